@@ -1,0 +1,147 @@
+//! Direct evaluation of a formula on an ultimately periodic word.
+//!
+//! This is the oracle the automata and the planner are tested against, so it
+//! is kept as plain as possible: one truth vector per subformula over the
+//! positions of `prefix · cycle`, computed bottom-up; `U` and `R` are least
+//! and greatest fixpoints, which two backward passes over the cycle reach.
+
+use crate::formula::{AtomId, FormulaId, Node, Store};
+use rustc_hash::FxHashMap;
+
+/// A letter: the atoms that hold at one position, sorted.
+pub type Letter = Vec<AtomId>;
+
+/// An ultimately periodic word `prefix · cycle^ω`. The cycle must not be empty.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct LassoWord {
+    /// The letters read once.
+    pub prefix: Vec<Letter>,
+    /// The letters repeated forever.
+    pub cycle: Vec<Letter>,
+}
+
+impl LassoWord {
+    /// A word; letters are sorted here.
+    pub fn new(prefix: Vec<Letter>, cycle: Vec<Letter>) -> LassoWord {
+        let sort = |mut l: Letter| {
+            l.sort_unstable();
+            l.dedup();
+            l
+        };
+        LassoWord {
+            prefix: prefix.into_iter().map(sort).collect(),
+            cycle: cycle.into_iter().map(sort).collect(),
+        }
+    }
+
+    fn letter(&self, i: usize) -> &Letter {
+        if i < self.prefix.len() {
+            &self.prefix[i]
+        } else {
+            &self.cycle[i - self.prefix.len()]
+        }
+    }
+}
+
+impl Store {
+    /// Whether `word` satisfies `f` (at its first position).
+    ///
+    /// # Panics
+    /// If the word's cycle is empty.
+    pub fn evaluate(&self, f: FormulaId, word: &LassoWord) -> bool {
+        assert!(
+            !word.cycle.is_empty(),
+            "a lasso word needs a non-empty cycle"
+        );
+        let p = word.prefix.len();
+        let n = p + word.cycle.len();
+        let succ = |i: usize| if i + 1 == n { p } else { i + 1 };
+        let mut val: FxHashMap<FormulaId, Vec<bool>> = FxHashMap::default();
+        for g in self.subformulas(f) {
+            let v: Vec<bool> = match self.node(g) {
+                Node::True => vec![true; n],
+                Node::False => vec![false; n],
+                Node::Atom(a) => (0..n)
+                    .map(|i| word.letter(i).binary_search(a).is_ok())
+                    .collect(),
+                Node::Not(a) => val[a].iter().map(|&x| !x).collect(),
+                Node::Next(a) => (0..n).map(|i| val[a][succ(i)]).collect(),
+                Node::And(xs) => (0..n).map(|i| xs.iter().all(|x| val[x][i])).collect(),
+                Node::Or(xs) => (0..n).map(|i| xs.iter().any(|x| val[x][i])).collect(),
+                Node::Implies(a, b) => (0..n).map(|i| !val[a][i] || val[b][i]).collect(),
+                Node::Equiv(a, b) => (0..n).map(|i| val[a][i] == val[b][i]).collect(),
+                Node::Xor(a, b) => (0..n).map(|i| val[a][i] != val[b][i]).collect(),
+                Node::Finally(a) => fixpoint(n, p, false, |_| true, |i| val[a][i]),
+                Node::Globally(a) => fixpoint(n, p, true, |i| val[a][i], |_| false),
+                Node::Until(a, b) => fixpoint(n, p, false, |i| val[a][i], |i| val[b][i]),
+                Node::WeakUntil(a, b) => fixpoint(n, p, true, |i| val[a][i], |i| val[b][i]),
+                // a R b = b & (a | X(a R b)): "stay" needs b, "release" needs a & b.
+                Node::Release(a, b) => {
+                    fixpoint(n, p, true, |i| val[b][i], |i| val[a][i] && val[b][i])
+                }
+                Node::StrongRelease(a, b) => {
+                    fixpoint(n, p, false, |i| val[b][i], |i| val[a][i] && val[b][i])
+                }
+            };
+            val.insert(g, v);
+        }
+        val[&f][0]
+    }
+}
+
+/// Solves `x[i] = done(i) | (stay(i) & x[succ(i)])` on the lasso, as the
+/// least (`greatest == false`) or greatest fixpoint.
+fn fixpoint(
+    n: usize,
+    p: usize,
+    greatest: bool,
+    stay: impl Fn(usize) -> bool,
+    done: impl Fn(usize) -> bool,
+) -> Vec<bool> {
+    let mut x = vec![greatest; n];
+    let succ = |i: usize| if i + 1 == n { p } else { i + 1 };
+    for _ in 0..2 {
+        for i in (p..n).rev() {
+            x[i] = done(i) || (stay(i) && x[succ(i)]);
+        }
+    }
+    for i in (0..p).rev() {
+        x[i] = done(i) || (stay(i) && x[i + 1]);
+    }
+    x
+}
+
+impl Store {
+    /// Reads a word written as letters like `{a,b} {} {c}`: `prefix` may be
+    /// empty, `cycle` must hold at least one letter. Atoms are interned.
+    pub fn parse_word(&mut self, prefix: &str, cycle: &str) -> Result<LassoWord, String> {
+        let prefix = self.parse_letters(prefix)?;
+        let cycle = self.parse_letters(cycle)?;
+        if cycle.is_empty() {
+            return Err("the cycle of a lasso word needs at least one letter".into());
+        }
+        Ok(LassoWord::new(prefix, cycle))
+    }
+
+    fn parse_letters(&mut self, text: &str) -> Result<Vec<Letter>, String> {
+        let mut letters = Vec::new();
+        let mut rest = text.trim();
+        while !rest.is_empty() {
+            let Some(body) = rest.strip_prefix('{') else {
+                return Err(format!("expected '{{' at '{rest}'"));
+            };
+            let Some(end) = body.find('}') else {
+                return Err(format!("a letter is not closed with '}}' in '{text}'"));
+            };
+            let letter = body[..end]
+                .split(',')
+                .map(str::trim)
+                .filter(|a| !a.is_empty())
+                .map(|a| self.atom_id(a))
+                .collect();
+            letters.push(letter);
+            rest = body[end + 1..].trim_start();
+        }
+        Ok(letters)
+    }
+}

@@ -1,0 +1,437 @@
+//! Simplification of formulas in negation normal form.
+//!
+//! The rules are the classic ones of LTL2BA's rewriting and Spot's basic
+//! rules: constant folding, idempotence, absorption through syntactic
+//! implication (in the style of Somenzi and Bloem), merging of like temporal
+//! operators under `&` and `|`, and the rules for purely eventual and purely
+//! universal formulas (`F e = e`, `G u = u`, `F(a & s) = F a & s`, ...).
+//! Every rule preserves the language; the property tests check it against
+//! the direct semantics.
+
+use crate::formula::{FormulaId, Node, Store};
+use rustc_hash::FxHashMap;
+
+/// Caches of the syntactic classes and of syntactic implication.
+#[derive(Default)]
+struct Oracle {
+    implies: FxHashMap<(FormulaId, FormulaId), bool>,
+}
+
+impl Store {
+    /// Whether `f` is purely eventual: `f` is equivalent to `F f` by syntax.
+    pub fn is_eventual(&self, f: FormulaId) -> bool {
+        match self.node(f) {
+            Node::True | Node::False => true,
+            Node::Finally(_) => true,
+            Node::Until(a, _) => matches!(self.node(*a), Node::True),
+            Node::Globally(a) | Node::Next(a) => self.is_eventual(*a),
+            Node::And(xs) | Node::Or(xs) => xs.iter().all(|&x| self.is_eventual(x)),
+            _ => false,
+        }
+    }
+
+    /// Whether `f` is purely universal: `f` is equivalent to `G f` by syntax.
+    pub fn is_universal(&self, f: FormulaId) -> bool {
+        match self.node(f) {
+            Node::True | Node::False => true,
+            Node::Globally(_) => true,
+            Node::Release(a, _) => matches!(self.node(*a), Node::False),
+            Node::Finally(a) | Node::Next(a) => self.is_universal(*a),
+            Node::And(xs) | Node::Or(xs) => xs.iter().all(|&x| self.is_universal(x)),
+            _ => false,
+        }
+    }
+
+    /// Whether `f` is both purely eventual and purely universal, so that
+    /// `X f = F f = G f = f`.
+    pub fn is_suspendable(&self, f: FormulaId) -> bool {
+        self.is_eventual(f) && self.is_universal(f)
+    }
+
+    /// Whether `a` implies `b` by the syntactic rules (sound, not complete).
+    /// Both must be in negation normal form.
+    pub fn syntactically_implies(&self, a: FormulaId, b: FormulaId) -> bool {
+        self.implies_cached(&mut Oracle::default(), a, b)
+    }
+
+    fn implies_cached(&self, o: &mut Oracle, a: FormulaId, b: FormulaId) -> bool {
+        if a == b {
+            return true;
+        }
+        if let Some(&r) = o.implies.get(&(a, b)) {
+            return r;
+        }
+        // Assume false while computing, which also stops any cycle.
+        o.implies.insert((a, b), false);
+        let r = self.implies_rules(o, a, b);
+        o.implies.insert((a, b), r);
+        r
+    }
+
+    fn implies_rules(&self, o: &mut Oracle, a: FormulaId, b: FormulaId) -> bool {
+        let (na, nb) = (self.node(a), self.node(b));
+        if matches!(nb, Node::True) || matches!(na, Node::False) {
+            return true;
+        }
+        // Decompose the left side's disjunctions and the right side's
+        // conjunctions first: both are exact.
+        if let Node::Or(xs) = na {
+            return xs.clone().iter().all(|&x| self.implies_cached(o, x, b));
+        }
+        if let Node::And(ys) = nb {
+            return ys.clone().iter().all(|&y| self.implies_cached(o, a, y));
+        }
+        if let Node::And(xs) = na {
+            if xs.clone().iter().any(|&x| self.implies_cached(o, x, b)) {
+                return true;
+            }
+        }
+        if let Node::Or(ys) = nb {
+            if ys.clone().iter().any(|&y| self.implies_cached(o, a, y)) {
+                return true;
+            }
+        }
+        match (na.clone(), nb.clone()) {
+            (Node::Next(x), Node::Next(y)) if self.implies_cached(o, x, y) => return true,
+            (Node::Finally(x), Node::Finally(y)) if self.implies_cached(o, x, y) => return true,
+            (Node::Globally(x), Node::Globally(y)) if self.implies_cached(o, x, y) => return true,
+            (Node::Until(x1, y1), Node::Until(x2, y2))
+                if self.implies_cached(o, x1, x2) && self.implies_cached(o, y1, y2) =>
+            {
+                return true
+            }
+            (Node::Release(x1, y1), Node::Release(x2, y2))
+                if self.implies_cached(o, x1, x2) && self.implies_cached(o, y1, y2) =>
+            {
+                return true
+            }
+            (Node::Globally(x), Node::Release(_, y)) if self.implies_cached(o, x, y) => {
+                return true
+            }
+            (Node::Until(_, y), Node::Finally(z)) if self.implies_cached(o, y, z) => return true,
+            _ => {}
+        }
+        // Right side weaker than something that holds now.
+        match nb.clone() {
+            Node::Finally(y) | Node::Until(_, y) if self.implies_cached(o, a, y) => return true,
+            Node::Release(x, y) if self.implies_cached(o, a, x) && self.implies_cached(o, a, y) => {
+                return true
+            }
+            _ => {}
+        }
+        // Left side stronger than something it forces now.
+        match na.clone() {
+            Node::Globally(x) if self.implies_cached(o, x, b) => true,
+            Node::Release(_, y) if self.implies_cached(o, y, b) => true,
+            Node::Until(x, y) => self.implies_cached(o, x, b) && self.implies_cached(o, y, b),
+            _ => false,
+        }
+    }
+
+    /// Negation normal form, then simplification.
+    pub fn simplify(&mut self, f: FormulaId) -> FormulaId {
+        let mut current = self.nnf(f);
+        // Each pass is bottom-up; a second pass catches rules enabled by the
+        // first. Stop when nothing changes.
+        for _ in 0..4 {
+            let mut oracle = Oracle::default();
+            let next = self.map_bottom_up(current, |s, node, kids| {
+                s.simplify_node(&mut oracle, node, kids)
+            });
+            if next == current {
+                break;
+            }
+            current = next;
+        }
+        current
+    }
+
+    fn simplify_node(&mut self, o: &mut Oracle, node: &Node, kids: &[FormulaId]) -> FormulaId {
+        match node {
+            Node::Next(_) => {
+                let a = kids[0];
+                match self.node(a) {
+                    Node::True | Node::False => a,
+                    _ if self.is_suspendable(a) => a,
+                    _ => self.next(a),
+                }
+            }
+            Node::Finally(_) => self.simplify_finally(o, kids[0]),
+            Node::Globally(_) => self.simplify_globally(o, kids[0]),
+            Node::Until(..) => self.simplify_until(o, kids[0], kids[1]),
+            Node::Release(..) => self.simplify_release(o, kids[0], kids[1]),
+            Node::And(_) => self.simplify_nary(o, true, kids.to_vec()),
+            Node::Or(_) => self.simplify_nary(o, false, kids.to_vec()),
+            _ => self.rebuild(node, kids),
+        }
+    }
+
+    fn simplify_finally(&mut self, o: &mut Oracle, a: FormulaId) -> FormulaId {
+        if self.is_eventual(a) {
+            return a;
+        }
+        match self.node(a).clone() {
+            // F(x U y) = F y
+            Node::Until(_, y) => self.simplify_finally(o, y),
+            // F X x = X F x
+            Node::Next(x) => {
+                let fx = self.simplify_finally(o, x);
+                self.next(fx)
+            }
+            // F(x | y) = F x | F y is left alone: one F is smaller.
+            // F(x & s) = F x & s for suspendable s.
+            Node::And(xs) => {
+                let (sus, rest): (Vec<_>, Vec<_>) =
+                    xs.iter().partition(|&&x| self.is_suspendable(x));
+                if sus.is_empty() {
+                    return self.finally(a);
+                }
+                let r = self.and(rest);
+                let mut parts = sus;
+                parts.push(self.simplify_finally(o, r));
+                self.simplify_nary(o, true, parts)
+            }
+            Node::Or(xs) => {
+                let (sus, rest): (Vec<_>, Vec<_>) = xs.iter().partition(|&&x| self.is_eventual(x));
+                if sus.is_empty() {
+                    return self.finally(a);
+                }
+                let r = self.or(rest);
+                let mut parts = sus;
+                parts.push(self.simplify_finally(o, r));
+                self.simplify_nary(o, false, parts)
+            }
+            _ => self.finally(a),
+        }
+    }
+
+    fn simplify_globally(&mut self, o: &mut Oracle, a: FormulaId) -> FormulaId {
+        if self.is_universal(a) {
+            return a;
+        }
+        match self.node(a).clone() {
+            // G(x R y) = G y
+            Node::Release(_, y) => self.simplify_globally(o, y),
+            Node::Next(x) => {
+                let gx = self.simplify_globally(o, x);
+                self.next(gx)
+            }
+            Node::Or(xs) => {
+                let (sus, rest): (Vec<_>, Vec<_>) =
+                    xs.iter().partition(|&&x| self.is_suspendable(x));
+                if sus.is_empty() {
+                    return self.globally(a);
+                }
+                let r = self.or(rest);
+                let mut parts = sus;
+                parts.push(self.simplify_globally(o, r));
+                self.simplify_nary(o, false, parts)
+            }
+            Node::And(xs) => {
+                let (sus, rest): (Vec<_>, Vec<_>) = xs.iter().partition(|&&x| self.is_universal(x));
+                if sus.is_empty() {
+                    return self.globally(a);
+                }
+                let r = self.and(rest);
+                let mut parts = sus;
+                parts.push(self.simplify_globally(o, r));
+                self.simplify_nary(o, true, parts)
+            }
+            _ => self.globally(a),
+        }
+    }
+
+    fn simplify_until(&mut self, o: &mut Oracle, a: FormulaId, b: FormulaId) -> FormulaId {
+        match (self.node(a), self.node(b)) {
+            (_, Node::True | Node::False) => return b,
+            (Node::False, _) => return b,
+            (Node::True, _) => return self.simplify_finally(o, b),
+            _ => {}
+        }
+        if self.is_eventual(b) || self.implies_cached(o, a, b) {
+            return b;
+        }
+        self.until(a, b)
+    }
+
+    fn simplify_release(&mut self, o: &mut Oracle, a: FormulaId, b: FormulaId) -> FormulaId {
+        match (self.node(a), self.node(b)) {
+            (_, Node::True | Node::False) => return b,
+            (Node::True, _) => return b,
+            (Node::False, _) => return self.simplify_globally(o, b),
+            _ => {}
+        }
+        if self.is_universal(b) || self.implies_cached(o, b, a) {
+            return b;
+        }
+        self.release(a, b)
+    }
+
+    fn simplify_nary(&mut self, o: &mut Oracle, conj: bool, parts: Vec<FormulaId>) -> FormulaId {
+        let f = if conj {
+            self.and(parts)
+        } else {
+            self.or(parts)
+        };
+        let xs: Vec<FormulaId> = match self.node(f) {
+            Node::And(xs) if conj => xs.to_vec(),
+            Node::Or(xs) if !conj => xs.to_vec(),
+            _ => return f,
+        };
+        // Absorption: in a conjunction drop what another conjunct implies; in
+        // a disjunction drop what implies another disjunct. Ties (mutual
+        // implication) keep the first.
+        let mut keep = vec![true; xs.len()];
+        for i in 0..xs.len() {
+            for j in 0..xs.len() {
+                if i == j || !keep[j] || !keep[i] {
+                    continue;
+                }
+                let weaker_i = if conj {
+                    self.implies_cached(o, xs[j], xs[i])
+                } else {
+                    self.implies_cached(o, xs[i], xs[j])
+                };
+                if weaker_i {
+                    keep[i] = false;
+                }
+            }
+        }
+        let xs: Vec<FormulaId> = xs
+            .into_iter()
+            .zip(keep)
+            .filter(|p| p.1)
+            .map(|p| p.0)
+            .collect();
+        // Merge like operators: G x & G y = G(x & y), X x & X y = X(x & y),
+        // (x U z) & (y U z) = (x & y) U z, (x R y) & (x R z) = x R (y & z), and
+        // the duals for disjunctions.
+        let mut merged: Vec<FormulaId> = Vec::new();
+        let mut next_kids = Vec::new();
+        let mut box_kids = Vec::new(); // G under &, F under |
+        let mut gf_kids = Vec::new(); // GF under |
+        let mut by_right: Vec<(FormulaId, Vec<FormulaId>)> = Vec::new(); // U under &, R under |
+        let mut by_left: Vec<(FormulaId, Vec<FormulaId>)> = Vec::new(); // R under &, U under |
+        for x in xs {
+            match self.node(x).clone() {
+                Node::Next(y) => next_kids.push(y),
+                Node::Globally(y) if conj && !self.is_eventual(y) => box_kids.push(y),
+                Node::Finally(y) if !conj && !self.is_universal(y) => box_kids.push(y),
+                Node::Globally(y) if !conj && matches!(self.node(y), Node::Finally(_)) => {
+                    if let Node::Finally(z) = *self.node(y) {
+                        gf_kids.push(z);
+                    }
+                }
+                Node::Until(l, r) if conj => push_group(&mut by_right, r, l),
+                Node::Release(l, r) if !conj => push_group(&mut by_right, r, l),
+                Node::Release(l, r) if conj => push_group(&mut by_left, l, r),
+                Node::Until(l, r) if !conj => push_group(&mut by_left, l, r),
+                _ => merged.push(x),
+            }
+        }
+        let join = |s: &mut Store, v: Vec<FormulaId>| if conj { s.and(v) } else { s.or(v) };
+        if !next_kids.is_empty() {
+            let inner = join(self, next_kids);
+            let inner = self.simplify_nary_if(o, conj, inner);
+            merged.push(self.next(inner));
+        }
+        if !box_kids.is_empty() {
+            let inner = join(self, box_kids);
+            let inner = self.simplify_nary_if(o, conj, inner);
+            merged.push(if conj {
+                self.simplify_globally(o, inner)
+            } else {
+                self.simplify_finally(o, inner)
+            });
+        }
+        if !gf_kids.is_empty() {
+            let inner = self.or(gf_kids);
+            let inner = self.simplify_nary_if(o, false, inner);
+            let f = self.simplify_finally(o, inner);
+            merged.push(self.simplify_globally(o, f));
+        }
+        for (r, ls) in by_right {
+            let l = join(self, ls);
+            let l = self.simplify_nary_if(o, conj, l);
+            merged.push(if conj {
+                self.simplify_until(o, l, r)
+            } else {
+                self.simplify_release(o, l, r)
+            });
+        }
+        for (l, rs) in by_left {
+            let r = join(self, rs);
+            let r = self.simplify_nary_if(o, conj, r);
+            merged.push(if conj {
+                self.simplify_release(o, l, r)
+            } else {
+                self.simplify_until(o, l, r)
+            });
+        }
+        let g = join(self, merged);
+        if g == f {
+            return g;
+        }
+        // The merges may enable more absorption.
+        match self.node(g) {
+            Node::And(_) if conj => self.absorb_only(o, true, g),
+            Node::Or(_) if !conj => self.absorb_only(o, false, g),
+            _ => g,
+        }
+    }
+
+    fn simplify_nary_if(&mut self, o: &mut Oracle, conj: bool, f: FormulaId) -> FormulaId {
+        match self.node(f) {
+            Node::And(xs) if conj => {
+                let xs = xs.to_vec();
+                self.simplify_nary(o, true, xs)
+            }
+            Node::Or(xs) if !conj => {
+                let xs = xs.to_vec();
+                self.simplify_nary(o, false, xs)
+            }
+            _ => f,
+        }
+    }
+
+    fn absorb_only(&mut self, o: &mut Oracle, conj: bool, f: FormulaId) -> FormulaId {
+        let xs: Vec<FormulaId> = match self.node(f) {
+            Node::And(xs) | Node::Or(xs) => xs.to_vec(),
+            _ => return f,
+        };
+        let mut keep = vec![true; xs.len()];
+        for i in 0..xs.len() {
+            for j in 0..xs.len() {
+                if i != j && keep[i] && keep[j] {
+                    let weaker_i = if conj {
+                        self.implies_cached(o, xs[j], xs[i])
+                    } else {
+                        self.implies_cached(o, xs[i], xs[j])
+                    };
+                    if weaker_i {
+                        keep[i] = false;
+                    }
+                }
+            }
+        }
+        let xs: Vec<FormulaId> = xs
+            .into_iter()
+            .zip(keep)
+            .filter(|p| p.1)
+            .map(|p| p.0)
+            .collect();
+        if conj {
+            self.and(xs)
+        } else {
+            self.or(xs)
+        }
+    }
+}
+
+fn push_group(groups: &mut Vec<(FormulaId, Vec<FormulaId>)>, key: FormulaId, value: FormulaId) {
+    if let Some(g) = groups.iter_mut().find(|g| g.0 == key) {
+        g.1.push(value);
+    } else {
+        groups.push((key, vec![value]));
+    }
+}
