@@ -1,1 +1,21 @@
-//! stub
+//! Büchi automata for ltlteam.
+//!
+//! The pipeline's second stage: [`Translator`] turns an LTL formula into a
+//! state-based [`Buchi`] automaton with cube labels; [`reduce`] shrinks
+//! automata; [`Buchi::is_empty`], [`Buchi::accepts_lasso`] and
+//! [`intersection_is_empty`] answer language questions; [`hoa`], [`spin`]
+//! and [`dot`] read and write automata as text. No I/O happens here: readers
+//! take strings and writers return them.
+
+mod buchi;
+mod cube;
+pub mod dot;
+pub mod hoa;
+pub mod reduce;
+pub mod scc;
+pub mod spin;
+mod translate;
+
+pub use buchi::{intersection_is_empty, Buchi, Edge, State, StateId};
+pub use cube::{covered, Cube, MAX_ATOMS};
+pub use translate::{translate, TranslateError, Translator};

@@ -251,6 +251,10 @@ impl Store {
         if self.is_eventual(b) || self.implies_cached(o, a, b) {
             return b;
         }
+        if let (Node::Next(x), Node::Next(y)) = (self.node(a).clone(), self.node(b).clone()) {
+            let u = self.simplify_until(o, x, y);
+            return self.next(u);
+        }
         self.until(a, b)
     }
 
@@ -263,6 +267,10 @@ impl Store {
         }
         if self.is_universal(b) || self.implies_cached(o, b, a) {
             return b;
+        }
+        if let (Node::Next(x), Node::Next(y)) = (self.node(a).clone(), self.node(b).clone()) {
+            let r = self.simplify_release(o, x, y);
+            return self.next(r);
         }
         self.release(a, b)
     }
@@ -278,6 +286,22 @@ impl Store {
             Node::Or(xs) if !conj => xs.to_vec(),
             _ => return f,
         };
+        // x | y is true when !x implies y; x & y is false when x implies !y.
+        let negs: Vec<FormulaId> = xs.iter().map(|&x| self.nnf_negated(x)).collect();
+        for i in 0..xs.len() {
+            for j in 0..xs.len() {
+                if i != j {
+                    let clash = if conj {
+                        self.implies_cached(o, xs[j], negs[i])
+                    } else {
+                        self.implies_cached(o, negs[i], xs[j])
+                    };
+                    if clash {
+                        return self.constant(!conj);
+                    }
+                }
+            }
+        }
         // Absorption: in a conjunction drop what another conjunct implies; in
         // a disjunction drop what implies another disjunct. Ties (mutual
         // implication) keep the first.
@@ -316,7 +340,7 @@ impl Store {
             match self.node(x).clone() {
                 Node::Next(y) => next_kids.push(y),
                 Node::Globally(y) if conj && !self.is_eventual(y) => box_kids.push(y),
-                Node::Finally(y) if !conj && !self.is_universal(y) => box_kids.push(y),
+                Node::Finally(y) if !conj => box_kids.push(y),
                 Node::Globally(y) if !conj && matches!(self.node(y), Node::Finally(_)) => {
                     if let Node::Finally(z) = *self.node(y) {
                         gf_kids.push(z);

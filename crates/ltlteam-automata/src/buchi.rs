@@ -1,0 +1,222 @@
+//! State-based Büchi automata with cube labels.
+
+use crate::cube::Cube;
+use crate::scc::{can_reach, tarjan};
+
+/// The ID of a state of a [`Buchi`] automaton.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct StateId(pub u32);
+
+impl StateId {
+    /// The ID as an index.
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// A transition: on any letter of `label`, go to `target`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Edge {
+    /// The letters that enable the transition.
+    pub label: Cube,
+    /// The state reached.
+    pub target: StateId,
+}
+
+/// A state: whether it is accepting and its outgoing transitions.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Hash)]
+pub struct State {
+    /// Whether runs that visit this state infinitely often are accepting.
+    pub accepting: bool,
+    /// The outgoing transitions, sorted.
+    pub edges: Vec<Edge>,
+}
+
+/// A Büchi automaton over the letters `2^atoms`, with one initial state and
+/// state-based acceptance.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Buchi {
+    /// Atom names; bit `i` of a cube is `atoms[i]`.
+    pub atoms: Vec<String>,
+    /// The states.
+    pub states: Vec<State>,
+    /// The initial state.
+    pub initial: StateId,
+}
+
+impl Buchi {
+    /// The automaton with no accepted word: one non-accepting state, no
+    /// transitions.
+    pub fn empty(atoms: Vec<String>) -> Buchi {
+        Buchi {
+            atoms,
+            states: vec![State::default()],
+            initial: StateId(0),
+        }
+    }
+
+    /// The number of states.
+    pub fn state_count(&self) -> usize {
+        self.states.len()
+    }
+
+    /// The number of transitions (labelled edges).
+    pub fn edge_count(&self) -> usize {
+        self.states.iter().map(|s| s.edges.len()).sum()
+    }
+
+    /// The state with the given ID.
+    pub fn state(&self, s: StateId) -> &State {
+        &self.states[s.index()]
+    }
+
+    /// The successor lists, ignoring labels.
+    pub fn successors(&self) -> Vec<Vec<u32>> {
+        self.states
+            .iter()
+            .map(|s| {
+                let mut v: Vec<u32> = s.edges.iter().map(|e| e.target.0).collect();
+                v.sort_unstable();
+                v.dedup();
+                v
+            })
+            .collect()
+    }
+
+    /// The states from which some accepting cycle can be reached.
+    pub fn live_states(&self) -> Vec<bool> {
+        let succ = self.successors();
+        let all: Vec<u32> = (0..self.states.len() as u32).collect();
+        let sccs = tarjan(&succ, &all);
+        let mut good_comp = vec![false; sccs.count as usize];
+        for (v, s) in self.states.iter().enumerate() {
+            let c = sccs.component[v] as usize;
+            if s.accepting && sccs.cyclic[c] {
+                good_comp[c] = true;
+            }
+        }
+        let targets: Vec<bool> = (0..self.states.len())
+            .map(|v| good_comp[sccs.component[v] as usize])
+            .collect();
+        can_reach(&succ, &targets)
+    }
+
+    /// Whether the automaton accepts no word.
+    pub fn is_empty(&self) -> bool {
+        !self.live_states()[self.initial.index()]
+    }
+
+    /// Whether the automaton accepts `prefix · cycle^ω`; letters are bitsets
+    /// over [`Buchi::atoms`].
+    ///
+    /// # Panics
+    /// If `cycle` is empty.
+    pub fn accepts_lasso(&self, prefix: &[u64], cycle: &[u64]) -> bool {
+        assert!(!cycle.is_empty(), "a lasso word needs a non-empty cycle");
+        let p = prefix.len();
+        let len = p + cycle.len();
+        let letter = |i: usize| if i < p { prefix[i] } else { cycle[i - p] };
+        let succ_pos = |i: usize| if i + 1 == len { p } else { i + 1 };
+        let n = self.states.len();
+        let node = |q: usize, i: usize| (q * len + i) as u32;
+        let mut succ: Vec<Vec<u32>> = vec![Vec::new(); n * len];
+        for (q, s) in self.states.iter().enumerate() {
+            for i in 0..len {
+                let l = letter(i);
+                let out = &mut succ[node(q, i) as usize];
+                for e in &s.edges {
+                    if e.label.matches(l) {
+                        out.push(node(e.target.index(), succ_pos(i)));
+                    }
+                }
+            }
+        }
+        let sccs = tarjan(&succ, &[node(self.initial.index(), 0)]);
+        (0..n).any(|q| {
+            self.states[q].accepting
+                && (p..len).any(|i| {
+                    let c = sccs.component[node(q, i) as usize];
+                    c != u32::MAX && sccs.cyclic[c as usize]
+                })
+        })
+    }
+
+    /// Renames atoms so that the automaton reads letters over `atoms`
+    /// (which must contain all of its own atoms).
+    pub fn with_atoms(&self, atoms: &[String]) -> Option<Buchi> {
+        let map: Option<Vec<usize>> = self
+            .atoms
+            .iter()
+            .map(|a| atoms.iter().position(|b| b == a))
+            .collect();
+        let map = map?;
+        if atoms.len() > crate::cube::MAX_ATOMS {
+            return None;
+        }
+        let remap = |bits: u64| {
+            let mut out = 0u64;
+            for (i, &j) in map.iter().enumerate() {
+                if bits >> i & 1 == 1 {
+                    out |= 1 << j;
+                }
+            }
+            out
+        };
+        let mut b = self.clone();
+        b.atoms = atoms.to_vec();
+        for s in &mut b.states {
+            for e in &mut s.edges {
+                e.label = Cube {
+                    pos: remap(e.label.pos),
+                    neg: remap(e.label.neg),
+                };
+            }
+            s.edges.sort_unstable();
+        }
+        Some(b)
+    }
+}
+
+/// Whether the intersection of the languages of `a` and `b` is empty. Both
+/// must read the same atoms in the same order (see [`Buchi::with_atoms`]).
+pub fn intersection_is_empty(a: &Buchi, b: &Buchi) -> bool {
+    assert_eq!(a.atoms, b.atoms, "both automata must read the same atoms");
+    let mut index = rustc_hash::FxHashMap::default();
+    let mut pairs: Vec<(StateId, StateId)> = Vec::new();
+    let mut succ: Vec<Vec<u32>> = Vec::new();
+    let start = (a.initial, b.initial);
+    index.insert(start, 0u32);
+    pairs.push(start);
+    succ.push(Vec::new());
+    let mut i = 0;
+    while i < pairs.len() {
+        let (p, q) = pairs[i];
+        let mut out = Vec::new();
+        for e in &a.state(p).edges {
+            for f in &b.state(q).edges {
+                if e.label.and(f.label).is_some() {
+                    let next = (e.target, f.target);
+                    let id = *index.entry(next).or_insert_with(|| {
+                        pairs.push(next);
+                        succ.push(Vec::new());
+                        (pairs.len() - 1) as u32
+                    });
+                    out.push(id);
+                }
+            }
+        }
+        succ[i] = out;
+        i += 1;
+    }
+    let sccs = tarjan(&succ, &[0]);
+    let mut acc_a = vec![false; sccs.count as usize];
+    let mut acc_b = vec![false; sccs.count as usize];
+    for (v, &(p, q)) in pairs.iter().enumerate() {
+        let c = sccs.component[v] as usize;
+        if sccs.cyclic[c] {
+            acc_a[c] |= a.state(p).accepting;
+            acc_b[c] |= b.state(q).accepting;
+        }
+    }
+    !(0..sccs.count as usize).any(|c| acc_a[c] && acc_b[c])
+}

@@ -1,0 +1,720 @@
+//! The LTL-to-Büchi translator, of the LTL2BA family (Gastin and Oddoux):
+//! formula, then very weak alternating automaton (VWAA), then transition-
+//! based generalized Büchi automaton (GBA), then state-based Büchi automaton,
+//! each step simplified, and the result reduced by simulation
+//! ([`crate::reduce`]).
+//!
+//! The VWAA's states are the temporal subformulas of the formula in negation
+//! normal form; a transition is a cube and a set of states (a conjunction).
+//! A GBA state is such a set, and its transitions are the products of its
+//! members' transitions. Transition sets are pruned by dominance after every
+//! product, which is what keeps the families that make LTL2BA slow (θn)
+//! small here.
+
+use crate::buchi::{Buchi, Edge, State, StateId};
+use crate::cube::{Cube, MAX_ATOMS};
+use crate::reduce;
+use ltlteam_ltl::{AtomId, FormulaId, Node, Store};
+use rustc_hash::FxHashMap;
+use std::fmt;
+use std::rc::Rc;
+
+/// Why a formula could not be translated.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum TranslateError {
+    /// More distinct atoms than a cube can hold.
+    TooManyAtoms(usize),
+    /// More `U` and `F` subformulas than acceptance sets can track.
+    TooManyEventualities(usize),
+}
+
+impl fmt::Display for TranslateError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            TranslateError::TooManyAtoms(n) => write!(
+                f,
+                "the formula has {n} distinct atoms; at most {MAX_ATOMS} are supported \
+                 (name sets of regions with groups to use fewer)"
+            ),
+            TranslateError::TooManyEventualities(n) => write!(
+                f,
+                "the formula has {n} distinct until/eventually subformulas; at most 64 are supported"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for TranslateError {}
+
+/// Options of the translator.
+#[derive(Clone, Copy, Debug)]
+pub struct Translator {
+    simplify: bool,
+    reduce: bool,
+}
+
+impl Default for Translator {
+    fn default() -> Self {
+        Translator {
+            simplify: true,
+            reduce: true,
+        }
+    }
+}
+
+type Set = Vec<u32>;
+/// VWAA transitions: a label, the states to go to, and the untils that the
+/// transition fulfils (their acceptance bits).
+type Trans = Vec<(Cube, Set, u64)>;
+
+impl Translator {
+    /// A translator with all simplifications on.
+    pub fn new() -> Translator {
+        Translator::default()
+    }
+
+    /// Whether to simplify the formula first (default on).
+    pub fn simplify_formula(mut self, yes: bool) -> Translator {
+        self.simplify = yes;
+        self
+    }
+
+    /// Whether to reduce the automaton by simulation (default on).
+    pub fn reduce_automaton(mut self, yes: bool) -> Translator {
+        self.reduce = yes;
+        self
+    }
+
+    /// Translates `f` into a Büchi automaton that accepts exactly the words
+    /// that satisfy it. The atoms are listed in order of first occurrence.
+    pub fn translate(&self, store: &mut Store, f: FormulaId) -> Result<Buchi, TranslateError> {
+        let g = if self.simplify {
+            store.simplify(f)
+        } else {
+            store.nnf(f)
+        };
+        let atoms = atoms_in_order(store, f);
+        if atoms.len() > MAX_ATOMS {
+            return Err(TranslateError::TooManyAtoms(atoms.len()));
+        }
+        let names: Vec<String> = atoms
+            .iter()
+            .map(|&a| store.atom_name(a).to_owned())
+            .collect();
+        let atom_index: FxHashMap<AtomId, usize> =
+            atoms.iter().enumerate().map(|(i, &a)| (a, i)).collect();
+        let mut vwaa = Vwaa {
+            store,
+            atom_index,
+            state_of: FxHashMap::default(),
+            formulas: Vec::new(),
+            until_bit: Vec::new(),
+            bits: 0,
+            memo: FxHashMap::default(),
+            implied: FxHashMap::default(),
+        };
+        let init = vwaa.dnf(g);
+        if vwaa.bits > 64 {
+            return Err(TranslateError::TooManyEventualities(vwaa.bits));
+        }
+        let gba = Gba::build(&mut vwaa, init)?;
+        let ba = gba.degeneralize(names);
+        Ok(if self.reduce {
+            reduce::reduce(ba)
+        } else {
+            reduce::trim(ba)
+        })
+    }
+}
+
+/// Translates with the default options.
+pub fn translate(store: &mut Store, f: FormulaId) -> Result<Buchi, TranslateError> {
+    Translator::new().translate(store, f)
+}
+
+fn atoms_in_order(store: &Store, f: FormulaId) -> Vec<AtomId> {
+    let mut out = Vec::new();
+    let mut seen = rustc_hash::FxHashSet::default();
+    let mut visited = rustc_hash::FxHashSet::default();
+    let mut stack = vec![f];
+    while let Some(g) = stack.pop() {
+        if !visited.insert(g) {
+            continue;
+        }
+        let node = store.node(g);
+        if let Node::Atom(a) = node {
+            if seen.insert(*a) {
+                out.push(*a);
+            }
+        }
+        let mut kids = Vec::new();
+        node.for_each_child(|c| kids.push(c));
+        stack.extend(kids.into_iter().rev());
+    }
+    out
+}
+
+struct Vwaa<'s> {
+    store: &'s Store,
+    atom_index: FxHashMap<AtomId, usize>,
+    state_of: FxHashMap<FormulaId, u32>,
+    formulas: Vec<FormulaId>,
+    /// For every state, its acceptance bit if it is an until (`U`, `F`, or
+    /// `G F`, which is tracked as one state with its own bit).
+    until_bit: Vec<Option<u32>>,
+    bits: usize,
+    memo: FxHashMap<FormulaId, Rc<Trans>>,
+    /// Syntactic implication between states, cached.
+    implied: FxHashMap<(u32, u32), bool>,
+}
+
+fn union_sets(a: &Set, b: &Set) -> Set {
+    let mut out = Vec::with_capacity(a.len() + b.len());
+    let (mut i, mut j) = (0, 0);
+    while i < a.len() && j < b.len() {
+        match a[i].cmp(&b[j]) {
+            std::cmp::Ordering::Less => {
+                out.push(a[i]);
+                i += 1;
+            }
+            std::cmp::Ordering::Greater => {
+                out.push(b[j]);
+                j += 1;
+            }
+            std::cmp::Ordering::Equal => {
+                out.push(a[i]);
+                i += 1;
+                j += 1;
+            }
+        }
+    }
+    out.extend_from_slice(&a[i..]);
+    out.extend_from_slice(&b[j..]);
+    out
+}
+
+fn is_subset(small: &Set, big: &Set) -> bool {
+    let mut j = 0;
+    for &x in small {
+        while j < big.len() && big[j] < x {
+            j += 1;
+        }
+        if j == big.len() || big[j] != x {
+            return false;
+        }
+        j += 1;
+    }
+    true
+}
+
+/// Removes duplicates and every transition that another one dominates:
+/// weaker label, fewer obligations, and at least the same marks.
+fn prune(mut t: Trans) -> Trans {
+    t.sort_unstable_by(|a, b| {
+        (a.1.len(), a.0.literals(), !a.2.count_ones(), &a.1, a.0, a.2).cmp(&(
+            b.1.len(),
+            b.0.literals(),
+            !b.2.count_ones(),
+            &b.1,
+            b.0,
+            b.2,
+        ))
+    });
+    t.dedup();
+    let mut kept: Vec<(Cube, Set, u64)> = Vec::with_capacity(t.len());
+    for (c, e, a) in t {
+        let dominated = kept
+            .iter()
+            .any(|(d, f, b)| c.implies(*d) && is_subset(f, &e) && a & !b == 0);
+        if !dominated {
+            kept.push((c, e, a));
+        }
+    }
+    kept
+}
+
+impl Vwaa<'_> {
+    fn state(&mut self, f: FormulaId) -> u32 {
+        if let Some(&s) = self.state_of.get(&f) {
+            return s;
+        }
+        let s = self.formulas.len() as u32;
+        self.formulas.push(f);
+        let until = matches!(self.store.node(f), Node::Until(..) | Node::Finally(_))
+            || self.infinitely_often(f).is_some();
+        self.until_bit.push(until.then(|| {
+            self.bits += 1;
+            (self.bits - 1) as u32
+        }));
+        self.state_of.insert(f, s);
+        s
+    }
+
+    /// The formula as a disjunction of conjunctions of states.
+    fn dnf(&mut self, f: FormulaId) -> Vec<Set> {
+        let mut sets = match self.store.node(f) {
+            Node::True => vec![Vec::new()],
+            Node::False => Vec::new(),
+            Node::And(xs) => {
+                let mut acc = vec![Vec::new()];
+                for &x in xs.iter() {
+                    let d = self.dnf(x);
+                    let mut next = Vec::new();
+                    for a in &acc {
+                        for b in &d {
+                            let u = union_sets(a, b);
+                            next.push(self.reduce_set(u));
+                        }
+                    }
+                    acc = next;
+                }
+                acc
+            }
+            Node::Or(xs) => {
+                let mut acc = Vec::new();
+                for &x in xs.iter() {
+                    acc.extend(self.dnf(x));
+                }
+                acc
+            }
+            _ => vec![vec![self.state(f)]],
+        };
+        sets.sort_unstable_by(|a, b| (a.len(), a).cmp(&(b.len(), b)));
+        sets.dedup();
+        let mut out: Vec<Set> = Vec::new();
+        for s in sets {
+            if !out.iter().any(|o| is_subset(o, &s)) {
+                out.push(s);
+            }
+        }
+        out
+    }
+
+    /// `Some(x)` when `f` is `G F x`.
+    fn infinitely_often(&self, f: FormulaId) -> Option<FormulaId> {
+        match *self.store.node(f) {
+            Node::Globally(g) => match *self.store.node(g) {
+                Node::Finally(x) => Some(x),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+
+    fn bit(&mut self, f: FormulaId) -> u64 {
+        let s = self.state(f);
+        self.until_bit[s as usize].map_or(0, |b| 1u64 << b)
+    }
+
+    /// Whether state `b` is redundant beside state `a`: both are pure safety
+    /// formulas (no `U` or `F` inside) and `a` implies `b`.
+    ///
+    /// The restriction to safety matters: dropping an eventuality because a
+    /// state that keeps spawning it implies it (as `G(F p & F !p)` implies
+    /// `F p`) would defer it forever. For safety states a violation is a
+    /// finite bad prefix, which the implying state also has, so nothing is
+    /// lost.
+    fn state_implies(&mut self, a: u32, b: u32) -> bool {
+        if let Some(&r) = self.implied.get(&(a, b)) {
+            return r;
+        }
+        let (fa, fb) = (self.formulas[a as usize], self.formulas[b as usize]);
+        let safety = |f: FormulaId| {
+            self.store
+                .subformulas(f)
+                .into_iter()
+                .all(|g| !matches!(self.store.node(g), Node::Until(..) | Node::Finally(_)))
+        };
+        let r = safety(fa) && safety(fb) && self.store.syntactically_implies(fa, fb);
+        self.implied.insert((a, b), r);
+        r
+    }
+
+    /// Drops every member of a conjunction of states that another member
+    /// implies: the conjunction keeps its language and the GBA gets fewer
+    /// states.
+    fn reduce_set(&mut self, set: Set) -> Set {
+        if set.len() < 2 {
+            return set;
+        }
+        let mut keep = vec![true; set.len()];
+        for i in 0..set.len() {
+            for j in 0..set.len() {
+                if i != j && keep[j] && self.state_implies(set[j], set[i]) {
+                    keep[i] = false;
+                    break;
+                }
+            }
+        }
+        set.into_iter()
+            .zip(keep)
+            .filter(|p| p.1)
+            .map(|p| p.0)
+            .collect()
+    }
+
+    /// The product of two transition sets, pruned by dominance.
+    fn product(&mut self, a: &Trans, b: &Trans) -> Trans {
+        let mut out = Vec::with_capacity(a.len() * b.len());
+        for (c, e, m) in a {
+            for (d, f, n) in b {
+                if let Some(cd) = c.and(*d) {
+                    let set = self.reduce_set(union_sets(e, f));
+                    out.push((cd, set, m | n));
+                }
+            }
+        }
+        prune(out)
+    }
+
+    /// `t` with the bit `mark` added to every transition.
+    fn marked(t: &Trans, mark: u64) -> Trans {
+        t.iter()
+            .map(|(c, e, m)| (*c, e.clone(), m | mark))
+            .collect()
+    }
+
+    /// The transitions of formula `f` (a state's transitions are those of
+    /// its formula).
+    fn delta(&mut self, f: FormulaId) -> Rc<Trans> {
+        if let Some(t) = self.memo.get(&f) {
+            return t.clone();
+        }
+        let node = self.store.node(f).clone();
+        let t: Trans = match node {
+            Node::True => vec![(Cube::TRUE, Vec::new(), 0)],
+            Node::False => Vec::new(),
+            Node::Atom(a) => vec![(Cube::literal(self.atom_index[&a], true), Vec::new(), 0)],
+            Node::Not(g) => match *self.store.node(g) {
+                Node::Atom(a) => vec![(Cube::literal(self.atom_index[&a], false), Vec::new(), 0)],
+                _ => unreachable!("the formula is in negation normal form"),
+            },
+            Node::And(xs) => {
+                let mut acc: Trans = vec![(Cube::TRUE, Vec::new(), 0)];
+                for &x in xs.iter() {
+                    let d = self.delta(x);
+                    acc = self.product(&acc, &d);
+                }
+                acc
+            }
+            Node::Or(xs) => {
+                let mut acc = Vec::new();
+                for &x in xs.iter() {
+                    acc.extend(self.delta(x).iter().cloned());
+                }
+                prune(acc)
+            }
+            Node::Next(g) => self
+                .dnf(g)
+                .into_iter()
+                .map(|e| (Cube::TRUE, e, 0))
+                .collect(),
+            Node::Until(a, b) => {
+                let me = vec![(Cube::TRUE, vec![self.state(f)], 0)];
+                let mark = self.bit(f);
+                let da = self.delta(a);
+                let mut t = Self::marked(&self.delta(b), mark);
+                t.extend(self.product(&da, &me));
+                prune(t)
+            }
+            Node::Finally(b) => {
+                let me = (Cube::TRUE, vec![self.state(f)], 0);
+                let mark = self.bit(f);
+                let mut t = Self::marked(&self.delta(b), mark);
+                t.push(me);
+                prune(t)
+            }
+            Node::Globally(b) if self.infinitely_often(f).is_some() => {
+                // G F x as one state: it always stays, and it is fulfilled
+                // whenever x starts to hold.
+                let x = self.infinitely_often(f).expect("checked");
+                let _ = b;
+                let me = vec![(Cube::TRUE, vec![self.state(f)], 0)];
+                let mark = self.bit(f);
+                let dx = Self::marked(&self.delta(x), mark);
+                let mut t = self.product(&dx, &me);
+                t.extend(me);
+                prune(t)
+            }
+            Node::Release(a, b) => {
+                let me = (Cube::TRUE, vec![self.state(f)], 0);
+                let mut stay = self.delta(a).to_vec();
+                stay.push(me);
+                let db = self.delta(b);
+                let stay = prune(stay);
+                self.product(&db, &stay)
+            }
+            Node::Globally(b) => {
+                let me = vec![(Cube::TRUE, vec![self.state(f)], 0)];
+                let db = self.delta(b);
+                self.product(&db, &me)
+            }
+            Node::Implies(..)
+            | Node::Equiv(..)
+            | Node::Xor(..)
+            | Node::WeakUntil(..)
+            | Node::StrongRelease(..) => unreachable!("the formula is in negation normal form"),
+        };
+        let t = Rc::new(t);
+        self.memo.insert(f, t.clone());
+        t
+    }
+
+    fn state_delta(&mut self, s: u32) -> Rc<Trans> {
+        let f = self.formulas[s as usize];
+        self.delta(f)
+    }
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Debug)]
+struct GTrans {
+    cube: Cube,
+    target: u32,
+    acc: u64,
+}
+
+struct Gba {
+    /// Transitions of every state.
+    trans: Vec<Vec<GTrans>>,
+    initial: Vec<u32>,
+    /// The acceptance bits in use.
+    bits: Vec<u32>,
+}
+
+/// How one strongly connected component of the GBA is degeneralized.
+struct SccLevels {
+    /// The acceptance bits that matter inside the component, in order; `None`
+    /// when no cycle of the component can be accepting.
+    bits: Option<Vec<u32>>,
+}
+
+impl Gba {
+    fn build(vwaa: &mut Vwaa<'_>, init: Vec<Set>) -> Result<Gba, TranslateError> {
+        let mut index: FxHashMap<Set, u32> = FxHashMap::default();
+        let mut sets: Vec<Set> = Vec::new();
+        let mut intern = |s: Set, sets: &mut Vec<Set>| -> u32 {
+            if let Some(&i) = index.get(&s) {
+                return i;
+            }
+            let i = sets.len() as u32;
+            index.insert(s.clone(), i);
+            sets.push(s);
+            i
+        };
+        let initial: Vec<u32> = init.into_iter().map(|s| intern(s, &mut sets)).collect();
+        let mut trans: Vec<Vec<GTrans>> = Vec::new();
+        let mut i = 0;
+        while i < sets.len() {
+            let e = sets[i].clone();
+            // The product of the members' transitions. Each transition
+            // carries the untils it fulfils: with them, dominance can prune
+            // during the product without losing a transition that fulfils
+            // an until.
+            let mut t: Trans = vec![(Cube::TRUE, Vec::new(), 0)];
+            for &q in &e {
+                let d = vwaa.state_delta(q);
+                t = vwaa.product(&t, &d);
+                if t.is_empty() {
+                    break;
+                }
+            }
+            if vwaa.bits > 64 {
+                return Err(TranslateError::TooManyEventualities(vwaa.bits));
+            }
+            // Acceptance: the bit of until u is set unless u stays pending
+            // without its own factor having fulfilled it.
+            let mut kept: Vec<(Cube, Set, u64)> = t
+                .into_iter()
+                .map(|(cube, target, done)| {
+                    let pending = target
+                        .iter()
+                        .filter_map(|&q| vwaa.until_bit[q as usize])
+                        .fold(0u64, |m, b| m | 1 << b);
+                    (cube, target, !(pending & !done))
+                })
+                .collect();
+            // One transition per label and target, with the union of marks.
+            kept.sort_unstable_by(|a, b| (a.0, &a.1).cmp(&(b.0, &b.1)));
+            let mut merged: Vec<(Cube, Set, u64)> = Vec::with_capacity(kept.len());
+            for (c, e2, a) in kept {
+                match merged.last_mut() {
+                    Some(last) if last.0 == c && last.1 == e2 => last.2 |= a,
+                    _ => merged.push((c, e2, a)),
+                }
+            }
+            let kept = prune(merged);
+            let mut out: Vec<GTrans> = kept
+                .into_iter()
+                .map(|(cube, target, acc)| GTrans {
+                    cube,
+                    target: intern(target, &mut sets),
+                    acc,
+                })
+                .collect();
+            out.sort_unstable();
+            trans.push(out);
+            i += 1;
+        }
+        let mut gba = Gba {
+            trans,
+            initial,
+            bits: (0..vwaa.bits as u32).collect(),
+        };
+        gba.merge_equal_states();
+        Ok(gba)
+    }
+
+    /// Merges states whose outgoing transitions are identical, until none
+    /// are left.
+    fn merge_equal_states(&mut self) {
+        let n = self.trans.len();
+        let mut alive = vec![true; n];
+        loop {
+            let mut index: FxHashMap<Vec<GTrans>, u32> = FxHashMap::default();
+            let mut rep: Vec<u32> = (0..n as u32).collect();
+            let mut changed = false;
+            for (v, ts) in self.trans.iter().enumerate() {
+                if !alive[v] {
+                    continue;
+                }
+                let r = *index.entry(ts.clone()).or_insert(v as u32);
+                if r != v as u32 {
+                    rep[v] = r;
+                    alive[v] = false;
+                    changed = true;
+                }
+            }
+            if !changed {
+                return;
+            }
+            for ts in &mut self.trans {
+                for t in ts.iter_mut() {
+                    t.target = rep[t.target as usize];
+                }
+                ts.sort_unstable();
+                ts.dedup();
+            }
+            for i in &mut self.initial {
+                *i = rep[*i as usize];
+            }
+            self.initial.sort_unstable();
+            self.initial.dedup();
+        }
+    }
+
+    /// Degeneralization with a level counter, component by component.
+    ///
+    /// Levels only matter on cycles, so each strongly connected component
+    /// counts only the acceptance bits that some but not all of its inner
+    /// transitions carry; a component whose inner transitions together miss
+    /// a bit can never accept and gets a single, non-accepting level; and a
+    /// run entering a component starts at level 0. Any choice of levels on
+    /// entering a component is sound, since a run crosses components only
+    /// finitely often.
+    fn degeneralize(&self, atoms: Vec<String>) -> Buchi {
+        let succ: Vec<Vec<u32>> = self
+            .trans
+            .iter()
+            .map(|ts| ts.iter().map(|t| t.target).collect())
+            .collect();
+        let sccs = crate::scc::tarjan(&succ, &self.initial);
+        let mut union = vec![0u64; sccs.count as usize];
+        let mut inter = vec![!0u64; sccs.count as usize];
+        let mut inner = vec![false; sccs.count as usize];
+        for (v, ts) in self.trans.iter().enumerate() {
+            let c = sccs.component[v];
+            if c == u32::MAX {
+                continue;
+            }
+            for t in ts {
+                if sccs.component[t.target as usize] == c {
+                    union[c as usize] |= t.acc;
+                    inter[c as usize] &= t.acc;
+                    inner[c as usize] = true;
+                }
+            }
+        }
+        let all: u64 = self.bits.iter().fold(0, |m, &b| m | 1 << b);
+        let levels: Vec<SccLevels> = (0..sccs.count as usize)
+            .map(|c| SccLevels {
+                bits: (inner[c] && union[c] & all == all).then(|| {
+                    self.bits
+                        .iter()
+                        .copied()
+                        .filter(|&b| inter[c] >> b & 1 == 0)
+                        .collect()
+                }),
+            })
+            .collect();
+        let comp = |g: u32| sccs.component[g as usize] as usize;
+        // The level reached by a transition from (g, level) to target h.
+        let step = |g: u32, level: usize, t: &GTrans| -> usize {
+            let c = comp(t.target);
+            let Some(bits) = &levels[c].bits else {
+                return 0;
+            };
+            let k = bits.len();
+            let mut i = if g == u32::MAX || comp(g) != c || level == k {
+                0
+            } else {
+                level
+            };
+            while i < k && t.acc >> bits[i] & 1 == 1 {
+                i += 1;
+            }
+            i
+        };
+        let accepting = |g: u32, level: usize| match &levels[comp(g)].bits {
+            Some(bits) => level == bits.len(),
+            None => false,
+        };
+        let mut index: FxHashMap<(u32, usize), u32> = FxHashMap::default();
+        let mut keys: Vec<(u32, usize)> = Vec::new();
+        let mut intern = |key: (u32, usize), keys: &mut Vec<(u32, usize)>| -> u32 {
+            *index.entry(key).or_insert_with(|| {
+                keys.push(key);
+                keys.len() as u32
+            })
+        };
+        // State 0 is a fresh initial state with the union of the initial
+        // GBA states' transitions.
+        let mut states: Vec<State> = vec![State::default()];
+        let mut init_edges = Vec::new();
+        for &g in &self.initial {
+            for t in &self.trans[g as usize] {
+                let id = intern((t.target, step(u32::MAX, 0, t)), &mut keys);
+                init_edges.push(Edge {
+                    label: t.cube,
+                    target: StateId(id),
+                });
+            }
+        }
+        init_edges.sort_unstable();
+        init_edges.dedup();
+        states[0].edges = init_edges;
+        let mut next = 0;
+        while next < keys.len() {
+            let (g, level) = keys[next];
+            let mut edges = Vec::new();
+            for t in &self.trans[g as usize] {
+                let id = intern((t.target, step(g, level, t)), &mut keys);
+                edges.push(Edge {
+                    label: t.cube,
+                    target: StateId(id),
+                });
+            }
+            edges.sort_unstable();
+            edges.dedup();
+            states.push(State {
+                accepting: accepting(g, level),
+                edges,
+            });
+            next += 1;
+        }
+        Buchi {
+            atoms,
+            states,
+            initial: StateId(0),
+        }
+    }
+}
