@@ -14,7 +14,7 @@ fn main() {
         let mut store = Store::new();
         let f = parse(&mut store, c[2]).unwrap();
         let t = std::time::Instant::now();
-        let ba = Translator::new().translate(&mut store, f).unwrap();
+        let ba = Translator::new().translate(&store, f).unwrap();
         let ms = t.elapsed().as_secs_f64() * 1e3;
         let n = ba.state_count();
         let l2s: Option<usize> = c[3].parse().ok();

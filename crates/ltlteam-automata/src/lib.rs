@@ -7,6 +7,8 @@
 //! and [`dot`] read and write automata as text. No I/O happens here: readers
 //! take strings and writers return them.
 
+#![allow(clippy::needless_range_loop)] // index loops read best in the matrix code
+
 mod buchi;
 mod cube;
 pub mod dot;

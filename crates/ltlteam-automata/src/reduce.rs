@@ -135,13 +135,20 @@ pub fn direct_simulation(ba: &Buchi) -> Vec<Vec<bool>> {
                     continue;
                 }
                 let ok = ba.states[p].edges.iter().all(|e| {
-                    let answers: Vec<_> = ba.states[q]
-                        .edges
-                        .iter()
-                        .filter(|f| sim[e.target.index()][f.target.index()])
-                        .map(|f| f.label)
-                        .collect();
-                    covered(e.label, &answers)
+                    let qe = &ba.states[q].edges;
+                    let se = &sim[e.target.index()];
+                    // Most moves are answered by one edge; only the rest
+                    // need the cover check.
+                    qe.iter()
+                        .any(|f| e.label.implies(f.label) && se[f.target.index()])
+                        || {
+                            let answers: Vec<_> = qe
+                                .iter()
+                                .filter(|f| se[f.target.index()])
+                                .map(|f| f.label)
+                                .collect();
+                            covered(e.label, &answers)
+                        }
                 });
                 if !ok {
                     sim[p][q] = false;

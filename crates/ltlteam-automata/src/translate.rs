@@ -87,7 +87,11 @@ impl Translator {
 
     /// Translates `f` into a Büchi automaton that accepts exactly the words
     /// that satisfy it. The atoms are listed in order of first occurrence.
-    pub fn translate(&self, store: &mut Store, f: FormulaId) -> Result<Buchi, TranslateError> {
+    pub fn translate(&self, store: &Store, f: FormulaId) -> Result<Buchi, TranslateError> {
+        // Work on a canonical copy: the result must not depend on what else
+        // the caller's store holds.
+        let (mut fresh, f) = store.canonical_copy(f);
+        let store = &mut fresh;
         let g = if self.simplify {
             store.simplify(f)
         } else {
@@ -128,7 +132,7 @@ impl Translator {
 }
 
 /// Translates with the default options.
-pub fn translate(store: &mut Store, f: FormulaId) -> Result<Buchi, TranslateError> {
+pub fn translate(store: &Store, f: FormulaId) -> Result<Buchi, TranslateError> {
     Translator::new().translate(store, f)
 }
 

@@ -40,7 +40,7 @@ fn automata_agree_with_known_answers() {
         let f = parse(&mut store, formula).unwrap();
         let ba = cache
             .entry(formula.to_owned())
-            .or_insert_with(|| Translator::new().translate(&mut store, f).unwrap())
+            .or_insert_with(|| Translator::new().translate(&store, f).unwrap())
             .clone();
         let word = store.parse_word(prefix, cycle).unwrap();
         let (p, c) = letters(&store, &ba, &word);
@@ -62,8 +62,8 @@ fn formula_and_negation_have_disjoint_languages() {
         let formula = line.split('\t').nth(2).unwrap();
         let f = parse(&mut store, formula).unwrap();
         let nf = store.not(f);
-        let a = Translator::new().translate(&mut store, f).unwrap();
-        let b = Translator::new().translate(&mut store, nf).unwrap();
+        let a = Translator::new().translate(&store, f).unwrap();
+        let b = Translator::new().translate(&store, nf).unwrap();
         let mut atoms = a.atoms.clone();
         for x in &b.atoms {
             if !atoms.contains(x) {
@@ -77,4 +77,40 @@ fn formula_and_negation_have_disjoint_languages() {
             "{formula} and its negation intersect"
         );
     }
+}
+
+#[test]
+fn sizes_match_the_golden_table_and_beat_the_oracles() {
+    let oracle = testdata("formulas/oracle_sizes.tsv");
+    let golden = testdata("golden_sizes.tsv");
+    let golden: Vec<Vec<&str>> = golden.lines().skip(1).map(|l| l.split('\t').collect()).collect();
+    let mut store = Store::new();
+    let (mut ours_total, mut ltl3ba_total, mut worse_than_ltl2ba) = (0, 0, Vec::new());
+    for (line, gold) in oracle.lines().skip(1).zip(&golden) {
+        let c: Vec<&str> = line.split('\t').collect();
+        assert_eq!((c[0], c[1]), (gold[0], gold[1]), "the golden table follows the oracle table");
+        let f = parse(&mut store, c[2]).unwrap();
+        let ba = Translator::new().translate(&store, f).unwrap();
+        let (states, edges) = (ba.state_count(), ba.edge_count());
+        assert_eq!(
+            (states.to_string(), edges.to_string()),
+            (gold[2].to_owned(), gold[3].to_owned()),
+            "{} {}: {} changed size; update testdata/golden_sizes.tsv if it got smaller",
+            c[0],
+            c[1],
+            c[2]
+        );
+        if let Ok(l2) = c[3].parse::<usize>() {
+            if states > l2 {
+                worse_than_ltl2ba.push(format!("{} {}", c[0], c[1]));
+            }
+        }
+        if c[3] != "timeout" && c[8] != "timeout" && c[12] != "timeout" {
+            ours_total += states;
+            ltl3ba_total += c[8].parse::<usize>().unwrap();
+        }
+    }
+    assert!(ours_total <= ltl3ba_total, "{ours_total} states in all, LTL3BA has {ltl3ba_total}");
+    // Known gaps; the list may only shrink.
+    assert!(worse_than_ltl2ba.len() <= 9, "larger than LTL2BA on {worse_than_ltl2ba:?}");
 }

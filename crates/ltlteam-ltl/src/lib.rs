@@ -6,6 +6,8 @@
 //! them, and [evaluate](Store::evaluate) them on lasso words, the oracle the
 //! rest of the project is tested against. No I/O happens here.
 
+#![allow(clippy::needless_range_loop)] // index loops read best in the matrix code
+
 mod eval;
 mod formula;
 mod nnf;

@@ -178,7 +178,7 @@ impl Store {
                         self.print_into(out, a, syntax, s, true);
                         out.push_str(" U ");
                         self.print_into(out, b, syntax, s, true);
-                        out.push_str(")");
+                        out.push(')');
                         out.push_str(s.or);
                         out.push_str(s.globally);
                         self.print_into(out, a, syntax, s, true);
@@ -209,5 +209,68 @@ impl Store {
         if paren {
             out.push(')');
         }
+    }
+}
+
+impl Store {
+    /// A copy of `f` in a fresh store, built in an order that depends only on
+    /// the formula's structure, not on the history of this store. Algorithms
+    /// whose result depends on IDs (such as the order of the operands of
+    /// `&`) run on this copy, so that the same formula always gives the same
+    /// result.
+    pub fn canonical_copy(&self, f: FormulaId) -> (Store, FormulaId) {
+        let mut text: rustc_hash::FxHashMap<FormulaId, String> = Default::default();
+        let s = symbols(Syntax::Spot);
+        for g in self.subformulas(f) {
+            let node = self.node(g);
+            let wrap = |t: &String, k: FormulaId| -> String {
+                let n = self.node(k);
+                if matches!(n, Node::And(_) | Node::Or(_)) || n.binary().is_some() {
+                    format!("({t})")
+                } else {
+                    t.clone()
+                }
+            };
+            let t = match node {
+                Node::True => "true".to_owned(),
+                Node::False => "false".to_owned(),
+                Node::Atom(a) => {
+                    let mut out = String::new();
+                    write_atom(&mut out, self.atom_name(*a));
+                    out
+                }
+                Node::Not(a) | Node::Next(a) | Node::Finally(a) | Node::Globally(a) => {
+                    let op = match node {
+                        Node::Not(_) => s.not,
+                        Node::Next(_) => s.next,
+                        Node::Finally(_) => s.finally,
+                        _ => s.globally,
+                    };
+                    format!("{op}{}", wrap(&text[a], *a))
+                }
+                Node::And(xs) | Node::Or(xs) => {
+                    let mut parts: Vec<String> = xs.iter().map(|x| wrap(&text[x], *x)).collect();
+                    parts.sort();
+                    parts.join(if matches!(node, Node::And(_)) { s.and } else { s.or })
+                }
+                _ => {
+                    let (a, b) = node.binary().expect("binary");
+                    let op = match node {
+                        Node::Implies(..) => s.implies,
+                        Node::Equiv(..) => s.equiv,
+                        Node::Xor(..) => s.xor,
+                        Node::Until(..) => " U ",
+                        Node::Release(..) => s.release,
+                        Node::WeakUntil(..) => " W ",
+                        _ => " M ",
+                    };
+                    format!("{}{op}{}", wrap(&text[&a], a), wrap(&text[&b], b))
+                }
+            };
+            text.insert(g, t);
+        }
+        let mut fresh = Store::new();
+        let g = crate::parse(&mut fresh, &text[&f]).expect("printed formulas parse back");
+        (fresh, g)
     }
 }

@@ -1,1 +1,36 @@
-fn main() {}
+//! The `ltlteam` command-line tool.
+
+mod translate_cmd;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Plan the motion of a robot team from a task in Linear Temporal Logic.
+#[derive(Parser)]
+#[command(name = "ltlteam", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Translate LTL formulas into Büchi automata (HOA by default).
+    Translate(translate_cmd::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    // The formula algorithms may recurse as deep as a formula is nested
+    // (the parser caps that), so run on a thread with a roomy stack.
+    let worker = std::thread::Builder::new()
+        .stack_size(512 << 20)
+        .spawn(move || match cli.command {
+            Command::Translate(args) => translate_cmd::run(args),
+        })
+        .expect("spawn the worker thread");
+    match worker.join() {
+        Ok(code) => ExitCode::from(code),
+        Err(_) => ExitCode::from(101),
+    }
+}

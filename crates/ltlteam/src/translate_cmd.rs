@@ -1,0 +1,120 @@
+//! `ltlteam translate`.
+
+use ltlteam_automata::{dot, hoa, spin, Translator};
+use ltlteam_ltl::{parse, Store};
+use std::io::Write;
+use std::time::Instant;
+
+/// Arguments of `ltlteam translate`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// A formula to translate (may be repeated).
+    #[arg(short = 'f', long = "formula", value_name = "FORMULA")]
+    formulas: Vec<String>,
+    /// A file with one formula per line (blank lines are skipped).
+    #[arg(short = 'F', long = "file", value_name = "FILE")]
+    files: Vec<std::path::PathBuf>,
+    /// Write Spin never claims instead of HOA.
+    #[arg(long, conflicts_with = "dot")]
+    spin: bool,
+    /// Write Graphviz DOT instead of HOA.
+    #[arg(long)]
+    dot: bool,
+    /// Print a TSV table (formula, states, transitions, ms) instead of automata.
+    #[arg(long)]
+    stats: bool,
+}
+
+struct Input {
+    text: String,
+    /// Where it came from, for messages: `FILE:LINE` or `-f`.
+    place: String,
+}
+
+/// Runs the command; the exit code is 0, or 2 when an input was bad.
+pub fn run(args: Args) -> u8 {
+    let mut inputs = Vec::new();
+    let mut failed = false;
+    for f in &args.formulas {
+        inputs.push(Input {
+            text: f.clone(),
+            place: "-f".into(),
+        });
+    }
+    for path in &args.files {
+        let bytes = match std::fs::read(path) {
+            Ok(b) => b,
+            Err(e) => {
+                eprintln!("error: cannot read {}: {e}", path.display());
+                failed = true;
+                continue;
+            }
+        };
+        let Ok(text) = String::from_utf8(bytes) else {
+            eprintln!("error: {} is not UTF-8 text", path.display());
+            failed = true;
+            continue;
+        };
+        for (i, line) in text.lines().enumerate() {
+            if !line.trim().is_empty() {
+                inputs.push(Input {
+                    text: line.to_owned(),
+                    place: format!("{}:{}", path.display(), i + 1),
+                });
+            }
+        }
+    }
+    if inputs.is_empty() && !failed {
+        eprintln!("error: give a formula with -f FORMULA or a file with -F FILE");
+        return 2;
+    }
+    let stdout = std::io::stdout();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    if args.stats {
+        let _ = writeln!(out, "formula\tstates\ttransitions\tms");
+    }
+    let translator = Translator::new();
+    for input in inputs {
+        let mut store = Store::new();
+        let start = Instant::now();
+        let f = match parse(&mut store, &input.text) {
+            Ok(f) => f,
+            Err(e) => {
+                let _ = out.flush();
+                eprintln!("error: {}: {}", input.place, e);
+                failed = true;
+                continue;
+            }
+        };
+        let ba = match translator.translate(&store, f) {
+            Ok(ba) => ba,
+            Err(e) => {
+                let _ = out.flush();
+                eprintln!("error: {}: {e}", input.place);
+                failed = true;
+                continue;
+            }
+        };
+        let ms = start.elapsed().as_secs_f64() * 1e3;
+        let text = store.to_spot(f);
+        let written = if args.stats {
+            writeln!(out, "{}\t{}\t{}\t{ms:.3}", input.text.trim(), ba.state_count(), ba.edge_count())
+        } else if args.spin {
+            write!(out, "{}", spin::to_never_claim(&ba, &store.print(f, ltlteam_ltl::Syntax::Spin)))
+        } else if args.dot {
+            write!(out, "{}", dot::to_dot(&ba))
+        } else {
+            write!(out, "{}", hoa::to_hoa(&ba, &text))
+        };
+        if written.is_err() {
+            // The reader went away (a closed pipe): stop quietly.
+            return if failed { 2 } else { 0 };
+        }
+    }
+    let _ = out.flush();
+    if failed {
+        2
+    } else {
+        0
+    }
+}
