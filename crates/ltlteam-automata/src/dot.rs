@@ -6,9 +6,15 @@ use crate::hoa::label_text;
 /// The automaton in DOT: accepting states are double circles, the initial
 /// state has an arrow from nowhere.
 pub fn to_dot(ba: &Buchi) -> String {
-    let mut out = String::from("digraph buchi {\n  rankdir=LR;\n  node [shape=circle];\n  init [shape=point];\n");
+    let mut out = String::from(
+        "digraph buchi {\n  rankdir=LR;\n  node [shape=circle];\n  init [shape=point];\n",
+    );
     for (i, s) in ba.states.iter().enumerate() {
-        let shape = if s.accepting { "doublecircle" } else { "circle" };
+        let shape = if s.accepting {
+            "doublecircle"
+        } else {
+            "circle"
+        };
         out.push_str(&format!("  {i} [shape={shape}];\n"));
     }
     out.push_str(&format!("  init -> {};\n", ba.initial.0));

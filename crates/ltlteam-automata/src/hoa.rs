@@ -9,7 +9,14 @@ use std::fmt;
 
 /// A cube as text: literals joined by `and`, atoms by name or (with
 /// `by_index` false) as in the given names.
-pub(crate) fn label_text(c: Cube, atoms: &[String], and: &str, not: &str, truth: &str, quote: bool) -> String {
+pub(crate) fn label_text(
+    c: Cube,
+    atoms: &[String],
+    and: &str,
+    not: &str,
+    truth: &str,
+    quote: bool,
+) -> String {
     if c.is_true() {
         return truth.to_owned();
     }
@@ -48,7 +55,11 @@ fn hoa_label(c: Cube, atoms: usize) -> String {
 pub fn to_hoa(ba: &Buchi, name: &str) -> String {
     let mut out = String::from("HOA: v1\n");
     out.push_str(&format!("name: \"{}\"\n", escape(name)));
-    out.push_str(&format!("States: {}\nStart: {}\n", ba.states.len(), ba.initial.0));
+    out.push_str(&format!(
+        "States: {}\nStart: {}\n",
+        ba.states.len(),
+        ba.initial.0
+    ));
     out.push_str(&format!("AP: {}", ba.atoms.len()));
     for a in &ba.atoms {
         out.push_str(&format!(" \"{}\"", escape(a)));
@@ -56,9 +67,16 @@ pub fn to_hoa(ba: &Buchi, name: &str) -> String {
     out.push_str("\nacc-name: Buchi\nAcceptance: 1 Inf(0)\n");
     out.push_str("properties: trans-labels explicit-labels state-acc\n--BODY--\n");
     for (i, s) in ba.states.iter().enumerate() {
-        out.push_str(&format!("State: {i}{}\n", if s.accepting { " {0}" } else { "" }));
+        out.push_str(&format!(
+            "State: {i}{}\n",
+            if s.accepting { " {0}" } else { "" }
+        ));
         for e in &s.edges {
-            out.push_str(&format!("[{}] {}\n", hoa_label(e.label, ba.atoms.len()), e.target.0));
+            out.push_str(&format!(
+                "[{}] {}\n",
+                hoa_label(e.label, ba.atoms.len()),
+                e.target.0
+            ));
         }
     }
     out.push_str("--END--\n");
@@ -82,7 +100,11 @@ pub struct HoaError {
 
 impl fmt::Display for HoaError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "line {}, column {}: {}", self.line, self.column, self.message)
+        write!(
+            f,
+            "line {}, column {}: {}",
+            self.line, self.column, self.message
+        )
     }
 }
 
@@ -109,7 +131,10 @@ impl Lexer<'_> {
     fn position(&self, offset: usize) -> (usize, usize) {
         let before = &self.text[..offset];
         let line = before.matches('\n').count() + 1;
-        let col = before[before.rfind('\n').map_or(0, |i| i + 1)..].chars().count() + 1;
+        let col = before[before.rfind('\n').map_or(0, |i| i + 1)..]
+            .chars()
+            .count()
+            + 1;
         (line, col)
     }
 
@@ -169,14 +194,19 @@ impl Lexer<'_> {
             return Err(self.error(start, "this string is never closed"));
         }
         if c.is_ascii_digit() {
-            let len = rest.find(|c: char| !c.is_ascii_digit()).unwrap_or(rest.len());
+            let len = rest
+                .find(|c: char| !c.is_ascii_digit())
+                .unwrap_or(rest.len());
             self.pos += len;
             let n = rest[..len]
                 .parse()
                 .map_err(|_| self.error(start, "this number is too large"))?;
             return Ok(Some((Tok::Int(n), start)));
         }
-        let ident_len = |s: &str| s.find(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == '-')).unwrap_or(s.len());
+        let ident_len = |s: &str| {
+            s.find(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == '-'))
+                .unwrap_or(s.len())
+        };
         if c == '@' {
             let len = ident_len(&rest[1..]);
             self.pos += 1 + len;
@@ -196,7 +226,10 @@ impl Lexer<'_> {
             self.pos += 1;
             return Ok(Some((Tok::Sym(c), start)));
         }
-        Err(self.error(start, format!("unexpected character '{}'", c.escape_debug())))
+        Err(self.error(
+            start,
+            format!("unexpected character '{}'", c.escape_debug()),
+        ))
     }
 }
 
@@ -215,9 +248,7 @@ enum Expr {
 fn to_cubes(e: &Expr, negate: bool) -> Result<Vec<Cube>, ()> {
     const MAX_CUBES: usize = 1 << 16;
     match (e, negate) {
-        (Expr::Const(b), n) => {
-            Ok(if *b != n { vec![Cube::TRUE] } else { vec![] })
-        }
+        (Expr::Const(b), n) => Ok(if *b != n { vec![Cube::TRUE] } else { vec![] }),
         (Expr::Ap(i), n) => Ok(vec![Cube::literal(*i, !n)]),
         (Expr::Not(x), n) => to_cubes(x, !n),
         (Expr::And(xs), false) | (Expr::Or(xs), true) => {
@@ -292,7 +323,10 @@ impl Parser<'_> {
         match self.bump()? {
             Some((Tok::Int(n), _)) => Ok(n),
             Some((_, at)) => Err(self.lexer.error(at, format!("expected {what}"))),
-            None => Err(self.lexer.error(self.lexer.text.len(), format!("expected {what}, found the end"))),
+            None => Err(self.lexer.error(
+                self.lexer.text.len(),
+                format!("expected {what}, found the end"),
+            )),
         }
     }
 
@@ -302,7 +336,11 @@ impl Parser<'_> {
             self.bump()?;
             parts.push(self.conj(depth)?);
         }
-        Ok(if parts.len() == 1 { parts.pop().expect("one part") } else { Expr::Or(parts) })
+        Ok(if parts.len() == 1 {
+            parts.pop().expect("one part")
+        } else {
+            Expr::Or(parts)
+        })
     }
 
     fn conj(&mut self, depth: usize) -> Result<Expr, HoaError> {
@@ -311,7 +349,11 @@ impl Parser<'_> {
             self.bump()?;
             parts.push(self.atom(depth)?);
         }
-        Ok(if parts.len() == 1 { parts.pop().expect("one part") } else { Expr::And(parts) })
+        Ok(if parts.len() == 1 {
+            parts.pop().expect("one part")
+        } else {
+            Expr::And(parts)
+        })
     }
 
     fn atom(&mut self, depth: usize) -> Result<Expr, HoaError> {
@@ -323,7 +365,10 @@ impl Parser<'_> {
             Some((Tok::Int(n), at)) => {
                 let i = n as usize;
                 if i >= self.ap_count {
-                    return Err(self.lexer.error(at, format!("atom {n} is not declared (AP: has {})", self.ap_count)));
+                    return Err(self.lexer.error(
+                        at,
+                        format!("atom {n} is not declared (AP: has {})", self.ap_count),
+                    ));
                 }
                 Ok(Expr::Ap(i))
             }
@@ -343,7 +388,10 @@ impl Parser<'_> {
                     _ => Err(self.lexer.error(at, "this '(' is never closed")),
                 }
             }
-            _ => Err(self.lexer.error(at, "expected a label: an atom number, t, f, !, ( or an alias")),
+            _ => Err(self.lexer.error(
+                at,
+                "expected a label: an atom number, t, f, !, ( or an alias",
+            )),
         }
     }
 
@@ -355,8 +403,17 @@ impl Parser<'_> {
                 match self.bump()? {
                     Some((Tok::Int(n), _)) => sets.push(n),
                     Some((Tok::Sym('}'), _)) => break,
-                    Some((_, at)) => return Err(self.lexer.error(at, "expected an acceptance set number or '}'")),
-                    None => return Err(self.lexer.error(self.lexer.text.len(), "an acceptance set list is never closed")),
+                    Some((_, at)) => {
+                        return Err(self
+                            .lexer
+                            .error(at, "expected an acceptance set number or '}'"))
+                    }
+                    None => {
+                        return Err(self.lexer.error(
+                            self.lexer.text.len(),
+                            "an acceptance set list is never closed",
+                        ))
+                    }
                 }
             }
         }
@@ -385,29 +442,39 @@ pub fn parse_hoa(text: &str) -> Result<Buchi, HoaError> {
         };
         match tok {
             Tok::Body => break,
-            Tok::Header(h) if h == "HOA" => {
-                match p.bump()? {
-                    Some((Tok::Ident(v), _)) if v == "v1" => saw_version = true,
-                    _ => return Err(p.lexer.error(at, "only HOA v1 is supported")),
-                }
+            Tok::Header(h) if h == "HOA" => match p.bump()? {
+                Some((Tok::Ident(v), _)) if v == "v1" => saw_version = true,
+                _ => return Err(p.lexer.error(at, "only HOA v1 is supported")),
+            },
+            Tok::Header(h) if h == "States" => {
+                states = Some(p.expect_int("a number of states")? as usize)
             }
-            Tok::Header(h) if h == "States" => states = Some(p.expect_int("a number of states")? as usize),
             Tok::Header(h) if h == "Start" => {
                 starts.push(p.expect_int("a start state")?);
                 if matches!(p.peek()?, Some((Tok::Sym('&'), _))) {
                     let at = p.here();
-                    return Err(p.lexer.error(at, "alternating automata (conjunctive starts) are not supported"));
+                    return Err(p.lexer.error(
+                        at,
+                        "alternating automata (conjunctive starts) are not supported",
+                    ));
                 }
             }
             Tok::Header(h) if h == "AP" => {
                 let n = p.expect_int("the number of atoms")? as usize;
                 if n > MAX_ATOMS {
-                    return Err(p.lexer.error(at, format!("{n} atoms; at most {MAX_ATOMS} are supported")));
+                    return Err(p
+                        .lexer
+                        .error(at, format!("{n} atoms; at most {MAX_ATOMS} are supported")));
                 }
                 for _ in 0..n {
                     match p.bump()? {
                         Some((Tok::Str(s), _)) => atoms.push(s),
-                        _ => return Err(p.lexer.error(at, format!("AP: declares {n} atoms but lists fewer names"))),
+                        _ => {
+                            return Err(p.lexer.error(
+                                at,
+                                format!("AP: declares {n} atoms but lists fewer names"),
+                            ))
+                        }
                     }
                 }
                 p.ap_count = n;
@@ -457,7 +524,11 @@ pub fn parse_hoa(text: &str) -> Result<Buchi, HoaError> {
                     p.bump()?;
                 }
             }
-            _ => return Err(p.lexer.error(at, "expected a header item such as States: or --BODY--")),
+            _ => {
+                return Err(p
+                    .lexer
+                    .error(at, "expected a header item such as States: or --BODY--"))
+            }
         }
     }
     if !saw_version {
@@ -479,14 +550,18 @@ pub fn parse_hoa(text: &str) -> Result<Buchi, HoaError> {
     let mut current: Option<usize> = None;
     loop {
         let Some((tok, at)) = p.bump()? else {
-            return Err(p.lexer.error(text.len(), "the body is never closed with --END--"));
+            return Err(p
+                .lexer
+                .error(text.len(), "the body is never closed with --END--"));
         };
         match tok {
             Tok::End => break,
             Tok::Header(h) if h == "State" => {
                 let s = p.expect_int("a state number")? as usize;
                 if s >= n {
-                    return Err(p.lexer.error(at, format!("state {s} is out of range (States: {n})")));
+                    return Err(p
+                        .lexer
+                        .error(at, format!("state {s} is out of range (States: {n})")));
                 }
                 if matches!(p.peek()?, Some((Tok::Str(_), _))) {
                     p.bump()?;
@@ -507,20 +582,32 @@ pub fn parse_hoa(text: &str) -> Result<Buchi, HoaError> {
                 }
                 let target = p.expect_int("a target state")? as usize;
                 if target >= n {
-                    return Err(p.lexer.error(at, format!("target {target} is out of range (States: {n})")));
+                    return Err(p
+                        .lexer
+                        .error(at, format!("target {target} is out of range (States: {n})")));
                 }
                 let marked = !p.acc_sets()?.is_empty();
                 let cubes = to_cubes(&label, false).map_err(|()| {
-                    p.lexer.error(at, "this label has too many cubes in disjunctive normal form")
+                    p.lexer.error(
+                        at,
+                        "this label has too many cubes in disjunctive normal form",
+                    )
                 })?;
                 for c in cubes {
                     edges[s].push((target, c, marked || all_accepting));
                 }
             }
             Tok::Int(_) => {
-                return Err(p.lexer.error(at, "implicit labels are not supported; write each edge as [label] target"))
+                return Err(p.lexer.error(
+                    at,
+                    "implicit labels are not supported; write each edge as [label] target",
+                ))
             }
-            _ => return Err(p.lexer.error(at, "expected State:, an edge [label] target, or --END--")),
+            _ => {
+                return Err(p
+                    .lexer
+                    .error(at, "expected State:, an edge [label] target, or --END--"))
+            }
         }
     }
     // Transition marks become state marks: state (q, 1) is entered by a
@@ -532,7 +619,11 @@ pub fn parse_hoa(text: &str) -> Result<Buchi, HoaError> {
     for q in 0..n {
         for flag in 0..copies {
             let s = &mut out[id(q, flag == 1)];
-            s.accepting = if transition_based { flag == 1 } else { state_acc[q] };
+            s.accepting = if transition_based {
+                flag == 1
+            } else {
+                state_acc[q]
+            };
             s.edges = edges[q]
                 .iter()
                 .map(|&(t, c, m)| Edge {
@@ -547,7 +638,9 @@ pub fn parse_hoa(text: &str) -> Result<Buchi, HoaError> {
     for &s in &starts {
         let s = s as usize;
         if s >= n {
-            return Err(p.lexer.error(0, format!("start state {s} is out of range (States: {n})")));
+            return Err(p
+                .lexer
+                .error(0, format!("start state {s} is out of range (States: {n})")));
         }
         init_edges.extend(out[id(s, false)].edges.iter().copied());
     }
@@ -573,7 +666,11 @@ mod tests {
         let ba = crate::translate(&store, f).unwrap();
         let back = parse_hoa(&to_hoa(&ba, "GFa & FG!b")).unwrap();
         assert_eq!(back.atoms, ba.atoms);
-        for (p, c) in [(vec![], vec![1u64]), (vec![2], vec![1, 0]), (vec![], vec![3])] {
+        for (p, c) in [
+            (vec![], vec![1u64]),
+            (vec![2], vec![1, 0]),
+            (vec![], vec![3]),
+        ] {
             assert_eq!(back.accepts_lasso(&p, &c), ba.accepts_lasso(&p, &c));
         }
     }
@@ -583,7 +680,10 @@ mod tests {
         let e = parse_hoa("HOA: v1\nStates: 1\nStart: 0\nAP: 1 \"a\"\nAcceptance: 1 Inf(0)\n--BODY--\nState: 0\n[0 & 3] 0\n--END--\n").unwrap_err();
         assert_eq!((e.line, e.column), (8, 6));
         assert!(e.message.contains("atom 3"), "{e}");
-        let e = parse_hoa("HOA: v1\nStates: 1\nStart: 0\nAcceptance: 2 Inf(0)&Inf(1)\n--BODY--\n--END--\n").unwrap_err();
+        let e = parse_hoa(
+            "HOA: v1\nStates: 1\nStart: 0\nAcceptance: 2 Inf(0)&Inf(1)\n--BODY--\n--END--\n",
+        )
+        .unwrap_err();
         assert!(e.message.contains("not supported"), "{e}");
     }
 }

@@ -28,7 +28,10 @@ pub fn to_never_claim(ba: &Buchi, comment: &str) -> String {
         out.push_str("\tif\n");
         for e in edges {
             let label = label_text(e.label, &ba.atoms, " && ", "!", "1", false);
-            out.push_str(&format!("\t:: ({label}) -> goto {}\n", name(e.target.index())));
+            out.push_str(&format!(
+                "\t:: ({label}) -> goto {}\n",
+                name(e.target.index())
+            ));
         }
         out.push_str("\tfi;\n");
     }

@@ -83,12 +83,20 @@ fn formula_and_negation_have_disjoint_languages() {
 fn sizes_match_the_golden_table_and_beat_the_oracles() {
     let oracle = testdata("formulas/oracle_sizes.tsv");
     let golden = testdata("golden_sizes.tsv");
-    let golden: Vec<Vec<&str>> = golden.lines().skip(1).map(|l| l.split('\t').collect()).collect();
+    let golden: Vec<Vec<&str>> = golden
+        .lines()
+        .skip(1)
+        .map(|l| l.split('\t').collect())
+        .collect();
     let mut store = Store::new();
     let (mut ours_total, mut ltl3ba_total, mut worse_than_ltl2ba) = (0, 0, Vec::new());
     for (line, gold) in oracle.lines().skip(1).zip(&golden) {
         let c: Vec<&str> = line.split('\t').collect();
-        assert_eq!((c[0], c[1]), (gold[0], gold[1]), "the golden table follows the oracle table");
+        assert_eq!(
+            (c[0], c[1]),
+            (gold[0], gold[1]),
+            "the golden table follows the oracle table"
+        );
         let f = parse(&mut store, c[2]).unwrap();
         let ba = Translator::new().translate(&store, f).unwrap();
         let (states, edges) = (ba.state_count(), ba.edge_count());
@@ -110,7 +118,13 @@ fn sizes_match_the_golden_table_and_beat_the_oracles() {
             ltl3ba_total += c[8].parse::<usize>().unwrap();
         }
     }
-    assert!(ours_total <= ltl3ba_total, "{ours_total} states in all, LTL3BA has {ltl3ba_total}");
+    assert!(
+        ours_total <= ltl3ba_total,
+        "{ours_total} states in all, LTL3BA has {ltl3ba_total}"
+    );
     // Known gaps; the list may only shrink.
-    assert!(worse_than_ltl2ba.len() <= 9, "larger than LTL2BA on {worse_than_ltl2ba:?}");
+    assert!(
+        worse_than_ltl2ba.len() <= 9,
+        "larger than LTL2BA on {worse_than_ltl2ba:?}"
+    );
 }

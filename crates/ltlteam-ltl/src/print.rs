@@ -251,7 +251,11 @@ impl Store {
                 Node::And(xs) | Node::Or(xs) => {
                     let mut parts: Vec<String> = xs.iter().map(|x| wrap(&text[x], *x)).collect();
                     parts.sort();
-                    parts.join(if matches!(node, Node::And(_)) { s.and } else { s.or })
+                    parts.join(if matches!(node, Node::And(_)) {
+                        s.and
+                    } else {
+                        s.or
+                    })
                 }
                 _ => {
                     let (a, b) = node.binary().expect("binary");

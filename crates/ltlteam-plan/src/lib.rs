@@ -1,1 +1,335 @@
-//! stub
+//! Planning for ltlteam.
+//!
+//! The pipeline's engine: the team model quotiented by robot permutations
+//! ([`team`]), the product with the task's Büchi automaton built on the fly
+//! and searched for a lasso of minimum cost ([`search`]), the lifting of the
+//! quotient run to one run per robot ([`lift`]), and a verifier that shares
+//! no code with the search ([`verify`]). Every plan [`plan`] returns has
+//! passed the verifier.
+
+#![allow(clippy::needless_range_loop)] // index loops read best in the matrix code
+
+pub mod all_starts;
+mod infeasible;
+pub mod lift;
+pub mod search;
+pub mod team;
+pub mod verify;
+
+use ltlteam_automata::{Buchi, TranslateError, Translator};
+use ltlteam_env::{Mission, RegionId, COST_SCALE};
+use ltlteam_ltl::{ParseError, Store};
+use std::fmt;
+use std::time::Instant;
+use team::{Config, Team};
+
+/// Figures of one planning run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Stats {
+    /// States of the ordered team, N!/(N-n)!.
+    pub team_states: u128,
+    /// States of the quotient, C(N, n).
+    pub quotient_states: u128,
+    /// States of the task automaton.
+    pub automaton_states: usize,
+    /// Product states explored.
+    pub product_states: usize,
+    /// Wall time in milliseconds.
+    pub time_ms: f64,
+}
+
+/// A verified plan.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Plan {
+    /// Configurations before the cycle, regions in robot order; the first
+    /// is the start (unless the prefix is empty).
+    pub prefix: Vec<Vec<RegionId>>,
+    /// The cycle, repeated forever.
+    pub suffix: Vec<Vec<RegionId>>,
+    /// How many traversals of the cycle of occupied sets the suffix holds.
+    pub suffix_cycles: usize,
+    /// Prefix cost in thousandths.
+    pub prefix_cost: u64,
+    /// Suffix cost per traversal, in thousandths.
+    pub suffix_cost: u64,
+    /// prefix + alpha × suffix, in millionths.
+    pub objective: u128,
+}
+
+/// What planning found.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Outcome {
+    /// A verified optimal plan.
+    Found(Plan),
+    /// No plan exists; the reason is a sentence.
+    Infeasible(String),
+    /// A limit was reached before the search ended.
+    Limit(String),
+}
+
+/// Why planning could not start.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PlanError {
+    /// The task does not parse.
+    Task(ParseError),
+    /// An atom of the task (at this byte offset of the task text) is
+    /// neither a region nor a group.
+    UnknownAtom {
+        /// The atom.
+        name: String,
+        /// Byte offset in the task text, if known.
+        offset: Option<usize>,
+        /// A near miss, if any.
+        suggestion: Option<String>,
+    },
+    /// The translator refused the task.
+    Translate(TranslateError),
+    /// The plan failed verification: a bug, reported rather than printed.
+    Unverified(String),
+}
+
+impl fmt::Display for PlanError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PlanError::Task(e) => write!(f, "the task does not parse: {e}"),
+            PlanError::UnknownAtom {
+                name, suggestion, ..
+            } => {
+                write!(f, "'{name}' in the task is neither a region nor a group")?;
+                if let Some(s) = suggestion {
+                    write!(f, "; {s}")?;
+                }
+                Ok(())
+            }
+            PlanError::Translate(e) => write!(f, "{e}"),
+            PlanError::Unverified(e) => {
+                write!(f, "internal error: the plan found failed verification: {e}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for PlanError {}
+
+/// Options of a planning run.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// Plan with this automaton instead of translating the task.
+    pub automaton: Option<Buchi>,
+    /// Stop with [`Outcome::Limit`] beyond this many product states.
+    pub max_states: usize,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            automaton: None,
+            max_states: 50_000_000,
+        }
+    }
+}
+
+/// The task's automaton and, for each of its atoms, the regions that make
+/// it true.
+pub struct TaskModel {
+    /// The automaton.
+    pub automaton: Buchi,
+    /// `atom_regions[i]`: the regions where atom `i` holds.
+    pub atom_regions: Vec<Vec<usize>>,
+}
+
+fn find_offset(task: &str, name: &str) -> Option<usize> {
+    let bytes = task.as_bytes();
+    let mut from = 0;
+    while let Some(i) = task[from..].find(name) {
+        let at = from + i;
+        let before = at.checked_sub(1).map(|j| bytes[j] as char);
+        let after = bytes.get(at + name.len()).map(|&b| b as char);
+        let word = |c: Option<char>| c.is_some_and(|c| c.is_ascii_alphanumeric() || c == '_');
+        if !word(before) && !word(after) {
+            return Some(at);
+        }
+        from = at + name.len();
+    }
+    None
+}
+
+/// Parses the task, checks its atoms and builds (or takes) its automaton.
+pub fn task_model(mission: &Mission, automaton: Option<Buchi>) -> Result<TaskModel, PlanError> {
+    let env = &mission.environment;
+    let mut store = Store::new();
+    let f = ltlteam_ltl::parse(&mut store, &mission.task).map_err(PlanError::Task)?;
+    let names = |a: &str| -> Option<Vec<usize>> {
+        if let Some(r) = env.region(a) {
+            return Some(vec![r.index()]);
+        }
+        env.groups
+            .iter()
+            .find(|g| g.name == a)
+            .map(|g| g.regions.iter().map(|r| r.index()).collect())
+    };
+    let candidates = || {
+        env.regions
+            .iter()
+            .map(|r| r.name.as_str())
+            .chain(env.groups.iter().map(|g| g.name.as_str()))
+    };
+    for a in store.atoms_of(f) {
+        let name = store.atom_name(a);
+        if names(name).is_none() {
+            return Err(PlanError::UnknownAtom {
+                name: name.to_owned(),
+                offset: find_offset(&mission.task, name),
+                suggestion: ltlteam_env::suggest(name, candidates()),
+            });
+        }
+    }
+    let automaton = match automaton {
+        Some(b) => b,
+        None => Translator::new()
+            .translate(&store, f)
+            .map_err(PlanError::Translate)?,
+    };
+    let mut atom_regions = Vec::new();
+    for a in &automaton.atoms {
+        match names(a) {
+            Some(rs) => atom_regions.push(rs),
+            None => {
+                return Err(PlanError::UnknownAtom {
+                    name: a.clone(),
+                    offset: None,
+                    suggestion: ltlteam_env::suggest(a, candidates()),
+                })
+            }
+        }
+    }
+    Ok(TaskModel {
+        automaton,
+        atom_regions,
+    })
+}
+
+fn region_atoms(mission: &Mission, model: &TaskModel) -> Vec<u64> {
+    let mut masks = vec![0u64; mission.environment.regions.len()];
+    for (i, rs) in model.atom_regions.iter().enumerate() {
+        for &r in rs {
+            masks[r] |= 1 << i;
+        }
+    }
+    masks
+}
+
+fn start_config(mission: &Mission) -> Config {
+    let mut s: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
+    s.sort_unstable();
+    Config::pack(&s)
+}
+
+/// Plans the mission: an optimal lasso, lifted to the robots and verified.
+pub fn plan(mission: &Mission, options: Options) -> Result<(Outcome, Stats), PlanError> {
+    let clock = Instant::now();
+    let model = task_model(mission, options.automaton)?;
+    let env = &mission.environment;
+    let n = mission.robots.len();
+    let mut team = Team::new(env, n, region_atoms(mission, &model));
+    let ba = &model.automaton;
+    let mut stats = Stats {
+        team_states: team::ordered_count(env.regions.len(), n),
+        quotient_states: team::quotient_count(env.regions.len(), n),
+        automaton_states: ba.state_count(),
+        product_states: 0,
+        time_ms: 0.0,
+    };
+    let start = start_config(mission);
+    let product = match search::explore(&mut team, ba, start, options.max_states) {
+        Ok(p) => p,
+        Err(reached) => {
+            stats.product_states = reached;
+            stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+            return Ok((
+                Outcome::Limit(format!(
+                    "the product grew past {} states",
+                    options.max_states
+                )),
+                stats,
+            ));
+        }
+    };
+    stats.product_states = product.states.len();
+    let lasso = search::best_lasso(
+        &product,
+        ba,
+        mission.objective.suffix_weight,
+        mission.objective.lasso,
+    );
+    let Some(lasso) = lasso else {
+        let reason = infeasible::explain(mission, ba, &model.atom_regions, &mut team);
+        stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+        return Ok((Outcome::Infeasible(reason), stats));
+    };
+    let sets = |ids: &[u32]| -> Vec<Vec<u16>> {
+        ids.iter()
+            .map(|&v| product.states[v as usize].0.regions(n))
+            .collect()
+    };
+    let starts: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
+    let run =
+        lift::lift(env, &starts, &sets(&lasso.prefix), &sets(&lasso.cycle)).ok_or_else(|| {
+            PlanError::Unverified("the quotient run could not be lifted to the robots".into())
+        })?;
+    let to_ids = |cs: &[Vec<u16>]| -> Vec<Vec<RegionId>> {
+        cs.iter()
+            .map(|c| c.iter().map(|&r| RegionId(r as u32)).collect())
+            .collect()
+    };
+    let objective = lasso.prefix_cost.0 as u128 * COST_SCALE as u128
+        + mission.objective.suffix_weight as u128 * lasso.cycle_cost.0 as u128;
+    let plan = Plan {
+        prefix: to_ids(&run.prefix),
+        suffix: to_ids(&run.suffix),
+        suffix_cycles: run.suffix_cycles,
+        prefix_cost: lasso.prefix_cost.0,
+        suffix_cost: lasso.cycle_cost.0,
+        objective,
+    };
+    verify::verify(mission, &to_check(mission, &plan)).map_err(|e| PlanError::Unverified(e.0))?;
+    stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+    Ok((Outcome::Found(plan), stats))
+}
+
+/// The plan in the verifier's terms (names, claimed costs).
+pub fn to_check(mission: &Mission, plan: &Plan) -> verify::PlanToCheck {
+    let env = &mission.environment;
+    let names = |cs: &[Vec<RegionId>]| -> Vec<Vec<String>> {
+        cs.iter()
+            .map(|c| {
+                c.iter()
+                    .map(|r| env.regions[r.index()].name.clone())
+                    .collect()
+            })
+            .collect()
+    };
+    verify::PlanToCheck {
+        robots: mission.robots.iter().map(|r| r.name.clone()).collect(),
+        prefix: names(&plan.prefix),
+        suffix: names(&plan.suffix),
+        suffix_cycles: plan.suffix_cycles as u64,
+        claimed: Some((plan.prefix_cost, plan.suffix_cost, plan.objective)),
+    }
+}
+
+/// From how many starts the task can be satisfied: (quotient
+/// configurations, robot-specific configurations, all quotient
+/// configurations).
+pub fn satisfying_starts(
+    mission: &Mission,
+    automaton: Option<Buchi>,
+) -> Result<(u64, u128, u64), PlanError> {
+    let model = task_model(mission, automaton)?;
+    let env = &mission.environment;
+    let n = mission.robots.len();
+    let mut team = Team::new(env, n, region_atoms(mission, &model));
+    let (good, total) = all_starts::count(&mut team, &model.automaton, env.regions.len(), n);
+    let perms: u128 = (1..=n as u128).product();
+    Ok((good, good as u128 * perms, total))
+}

@@ -1,5 +1,7 @@
 //! The `ltlteam` command-line tool.
 
+mod plan_cmd;
+mod render;
 mod translate_cmd;
 
 use clap::{Parser, Subcommand};
@@ -17,6 +19,10 @@ struct Cli {
 enum Command {
     /// Translate LTL formulas into Büchi automata (HOA by default).
     Translate(translate_cmd::Args),
+    /// Plan the team's motion for a mission file.
+    Plan(plan_cmd::PlanArgs),
+    /// Check a plan file against a mission file.
+    Verify(plan_cmd::VerifyArgs),
 }
 
 fn main() -> ExitCode {
@@ -27,6 +33,8 @@ fn main() -> ExitCode {
         .stack_size(512 << 20)
         .spawn(move || match cli.command {
             Command::Translate(args) => translate_cmd::run(args),
+            Command::Plan(args) => plan_cmd::run_plan(args),
+            Command::Verify(args) => plan_cmd::run_verify(args),
         })
         .expect("spawn the worker thread");
     match worker.join() {

@@ -98,9 +98,19 @@ pub fn run(args: Args) -> u8 {
         let ms = start.elapsed().as_secs_f64() * 1e3;
         let text = store.to_spot(f);
         let written = if args.stats {
-            writeln!(out, "{}\t{}\t{}\t{ms:.3}", input.text.trim(), ba.state_count(), ba.edge_count())
+            writeln!(
+                out,
+                "{}\t{}\t{}\t{ms:.3}",
+                input.text.trim(),
+                ba.state_count(),
+                ba.edge_count()
+            )
         } else if args.spin {
-            write!(out, "{}", spin::to_never_claim(&ba, &store.print(f, ltlteam_ltl::Syntax::Spin)))
+            write!(
+                out,
+                "{}",
+                spin::to_never_claim(&ba, &store.print(f, ltlteam_ltl::Syntax::Spin))
+            )
         } else if args.dot {
             write!(out, "{}", dot::to_dot(&ba))
         } else {

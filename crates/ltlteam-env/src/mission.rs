@@ -1,0 +1,616 @@
+//! Missions: the workspace (regions, adjacency, groups), the robots and the
+//! task, read from a YAML or JSON mission file (format version 1, see
+//! docs/mission-format.md).
+
+use crate::yaml::{self, Node, Pos, Value};
+use std::fmt;
+
+/// Costs are fixed-point integers in thousandths, so sums and ties are exact.
+pub const COST_SCALE: u64 = 1000;
+
+/// The ID of a region.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct RegionId(pub u32);
+
+impl RegionId {
+    /// The ID as an index.
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// A region of the workspace.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Region {
+    /// Its name, which is also the task atom for it.
+    pub name: String,
+    /// Whether a robot may stay in it for a step.
+    pub stay: bool,
+    /// Its outline, if given.
+    pub polygon: Option<Vec<[f64; 2]>>,
+    /// A representative point, if given.
+    pub at: Option<[f64; 2]>,
+}
+
+/// A named set of regions: true when some robot is in one of them.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Group {
+    /// The atom name.
+    pub name: String,
+    /// The regions.
+    pub regions: Vec<RegionId>,
+}
+
+/// The workspace: regions and the cost of moving between adjacent ones.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Environment {
+    /// The regions, in file order.
+    pub regions: Vec<Region>,
+    /// Undirected edges with their cost in thousandths.
+    pub edges: Vec<(RegionId, RegionId, u64)>,
+    /// Named groups of regions.
+    pub groups: Vec<Group>,
+    /// For every region, its neighbours and the cost of the move, sorted.
+    pub adjacency: Vec<Vec<(RegionId, u64)>>,
+}
+
+impl Environment {
+    /// The region named `name`.
+    pub fn region(&self, name: &str) -> Option<RegionId> {
+        self.regions
+            .iter()
+            .position(|r| r.name == name)
+            .map(|i| RegionId(i as u32))
+    }
+
+    /// The cost of moving from `a` to `b` (0 for staying where allowed), or
+    /// `None` when the move is not allowed.
+    pub fn move_cost(&self, a: RegionId, b: RegionId) -> Option<u64> {
+        if a == b {
+            return self.regions[a.index()].stay.then_some(0);
+        }
+        self.adjacency[a.index()]
+            .iter()
+            .find(|(r, _)| *r == b)
+            .map(|&(_, c)| c)
+    }
+}
+
+/// A robot: a name and a start region.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Robot {
+    /// Its name.
+    pub name: String,
+    /// Where it starts.
+    pub start: RegionId,
+}
+
+/// Where the cycle of a plan may be entered.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum LassoMode {
+    /// Anywhere on the cycle (default).
+    #[default]
+    Free,
+    /// Only at an accepting product state, as in the paper.
+    Accepting,
+}
+
+/// What the planner minimises.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Objective {
+    /// `alpha` in prefix cost + alpha × suffix cost, in thousandths.
+    pub suffix_weight: u64,
+    /// Where the cycle may be entered.
+    pub lasso: LassoMode,
+}
+
+impl Default for Objective {
+    fn default() -> Self {
+        Objective {
+            suffix_weight: COST_SCALE,
+            lasso: LassoMode::Free,
+        }
+    }
+}
+
+/// A mission: workspace, robots, task and objective.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mission {
+    /// The workspace.
+    pub environment: Environment,
+    /// The robots, in output order.
+    pub robots: Vec<Robot>,
+    /// The task as written.
+    pub task: String,
+    /// Where the task's text starts in the file, for messages about it.
+    pub task_pos: Pos,
+    /// Whether the task was a quoted scalar (its text starts one column
+    /// after `task_pos`).
+    pub task_quoted: bool,
+    /// What to minimise.
+    pub objective: Objective,
+}
+
+/// A problem with a mission file: where, what, and maybe a suggestion.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct MissionError {
+    /// Where, when known.
+    pub pos: Option<Pos>,
+    /// What is wrong.
+    pub message: String,
+    /// A hint, such as the name the user probably meant.
+    pub help: Option<String>,
+}
+
+impl MissionError {
+    /// An error at a position.
+    pub fn at(pos: Pos, message: impl Into<String>) -> MissionError {
+        MissionError {
+            pos: Some(pos),
+            message: message.into(),
+            help: None,
+        }
+    }
+
+    fn help(mut self, help: Option<String>) -> MissionError {
+        self.help = help;
+        self
+    }
+}
+
+impl fmt::Display for MissionError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(p) = self.pos {
+            write!(f, "{}:{}: ", p.line, p.column)?;
+        }
+        write!(f, "{}", self.message)?;
+        if let Some(h) = &self.help {
+            write!(f, "\n  help: {h}")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for MissionError {}
+
+/// Edit distance, for "did you mean" suggestions.
+fn distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for j in 0..b.len() {
+            let cur = row[j + 1];
+            row[j + 1] = if ca == b[j] {
+                prev
+            } else {
+                1 + prev.min(row[j]).min(row[j + 1])
+            };
+            prev = cur;
+        }
+    }
+    row[b.len()]
+}
+
+/// The candidate closest to `name`, if it is close enough to be a typo.
+pub fn suggest<'a>(name: &str, candidates: impl Iterator<Item = &'a str>) -> Option<String> {
+    let limit = (name.chars().count() / 3).max(1);
+    candidates
+        .map(|c| (distance(name, c), c))
+        .filter(|(d, _)| *d <= limit)
+        .min()
+        .map(|(_, c)| format!("did you mean '{c}'?"))
+}
+
+fn expect_map<'n>(node: &'n Node, what: &str) -> Result<&'n [(Node, Node)], MissionError> {
+    match &node.value {
+        Value::Map(items) => Ok(items),
+        _ => Err(MissionError::at(
+            node.pos,
+            format!("{what} must be a mapping, found {}", node.kind()),
+        )),
+    }
+}
+
+fn expect_seq<'n>(node: &'n Node, what: &str) -> Result<&'n [Node], MissionError> {
+    match &node.value {
+        Value::Seq(items) => Ok(items),
+        _ => Err(MissionError::at(
+            node.pos,
+            format!("{what} must be a list, found {}", node.kind()),
+        )),
+    }
+}
+
+fn expect_str<'n>(node: &'n Node, what: &str) -> Result<&'n str, MissionError> {
+    node.as_str().ok_or_else(|| {
+        MissionError::at(
+            node.pos,
+            format!("{what} must be a name, found {}", node.kind()),
+        )
+    })
+}
+
+/// The keys of a mapping, checked against the allowed ones (with a
+/// suggestion for a near miss) and for duplicates.
+fn fields<'n>(
+    items: &'n [(Node, Node)],
+    allowed: &[&str],
+    what: &str,
+) -> Result<Vec<(&'n str, &'n Node)>, MissionError> {
+    let mut out: Vec<(&str, &Node)> = Vec::new();
+    for (k, v) in items {
+        let key = expect_str(k, "a key")?;
+        if !allowed.contains(&key) {
+            return Err(
+                MissionError::at(k.pos, format!("unknown key '{key}' in {what}")).help(
+                    suggest(key, allowed.iter().copied())
+                        .or_else(|| Some(format!("the keys are: {}", allowed.join(", ")))),
+                ),
+            );
+        }
+        if out.iter().any(|(o, _)| *o == key) {
+            return Err(MissionError::at(
+                k.pos,
+                format!("'{key}' is given twice in {what}"),
+            ));
+        }
+        out.push((key, v));
+    }
+    Ok(out)
+}
+
+fn number(node: &Node, what: &str) -> Result<f64, MissionError> {
+    let text = expect_str(node, what)?;
+    let x: f64 = text.trim().parse().map_err(|_| {
+        MissionError::at(node.pos, format!("{what} must be a number, found '{text}'"))
+    })?;
+    if !x.is_finite() {
+        return Err(MissionError::at(
+            node.pos,
+            format!("{what} must be a finite number, found '{text}'"),
+        ));
+    }
+    Ok(x)
+}
+
+/// A positive quantity in thousandths.
+fn positive_fixed(node: &Node, what: &str) -> Result<u64, MissionError> {
+    let x = number(node, what)?;
+    if x <= 0.0 {
+        return Err(MissionError::at(
+            node.pos,
+            format!("{what} must be greater than 0, found {x}"),
+        ));
+    }
+    if x > 1e12 {
+        return Err(MissionError::at(
+            node.pos,
+            format!("{what} is too large ({x}); keep it below 10^12"),
+        ));
+    }
+    let scaled = (x * COST_SCALE as f64).round() as u64;
+    if scaled == 0 {
+        return Err(MissionError::at(
+            node.pos,
+            format!("{what} {x} is below the resolution of 0.001"),
+        ));
+    }
+    Ok(scaled)
+}
+
+fn point(node: &Node, what: &str) -> Result<[f64; 2], MissionError> {
+    let items = expect_seq(node, what)?;
+    if items.len() != 2 {
+        return Err(MissionError::at(node.pos, format!("{what} must be [x, y]")));
+    }
+    Ok([
+        number(&items[0], "a coordinate")?,
+        number(&items[1], "a coordinate")?,
+    ])
+}
+
+fn boolean(node: &Node, what: &str) -> Result<bool, MissionError> {
+    match node.as_str() {
+        Some("true") => Ok(true),
+        Some("false") => Ok(false),
+        _ => Err(MissionError::at(
+            node.pos,
+            format!("{what} must be true or false"),
+        )),
+    }
+}
+
+fn region_ref(env: &Environment, node: &Node, what: &str) -> Result<RegionId, MissionError> {
+    let name = expect_str(node, what)?;
+    env.region(name).ok_or_else(|| {
+        MissionError::at(node.pos, format!("unknown region '{name}' in {what}"))
+            .help(suggest(name, env.regions.iter().map(|r| r.name.as_str())))
+    })
+}
+
+/// Reads a mission from the text of a YAML or JSON file.
+pub fn parse_mission(text: &str) -> Result<Mission, MissionError> {
+    if text.trim().is_empty() {
+        return Err(MissionError::at(
+            Pos { line: 1, column: 1 },
+            "the mission file is empty",
+        ));
+    }
+    let root = yaml::parse(text)
+        .map_err(|e| MissionError::at(e.pos, format!("not valid YAML or JSON: {}", e.message)))?;
+    let top = fields(
+        expect_map(&root, "a mission")?,
+        &["format", "environment", "robots", "task", "objective"],
+        "the mission",
+    )?;
+    let get = |key: &str| top.iter().find(|(k, _)| *k == key).map(|(_, v)| *v);
+    if let Some(v) = get("format") {
+        if v.as_str() != Some("1") {
+            return Err(MissionError::at(
+                v.pos,
+                "this version of ltlteam reads mission format 1",
+            ));
+        }
+    }
+    let missing = |key: &str| MissionError::at(root.pos, format!("the mission has no '{key}'"));
+    let env_node = get("environment").ok_or_else(|| missing("environment"))?;
+    let environment = parse_environment(env_node)?;
+    let robots_node = get("robots").ok_or_else(|| missing("robots"))?;
+    let mut robots: Vec<Robot> = Vec::new();
+    let mut start_nodes: Vec<&Node> = Vec::new();
+    for item in expect_seq(robots_node, "robots")? {
+        let f = fields(expect_map(item, "a robot")?, &["name", "start"], "a robot")?;
+        let name_node = f
+            .iter()
+            .find(|(k, _)| *k == "name")
+            .map(|(_, v)| *v)
+            .ok_or_else(|| MissionError::at(item.pos, "a robot needs a name"))?;
+        let start_node = f
+            .iter()
+            .find(|(k, _)| *k == "start")
+            .map(|(_, v)| *v)
+            .ok_or_else(|| MissionError::at(item.pos, "a robot needs a start region"))?;
+        let name = expect_str(name_node, "a robot's name")?.to_owned();
+        if robots.iter().any(|r| r.name == name) {
+            return Err(MissionError::at(
+                name_node.pos,
+                format!("two robots are named '{name}'"),
+            ));
+        }
+        let start = region_ref(&environment, start_node, "a robot's start")?;
+        if let Some(other) = robots.iter().find(|r| r.start == start) {
+            return Err(MissionError::at(
+                start_node.pos,
+                format!(
+                    "robots '{}' and '{name}' both start in '{}'; no two robots may share a region",
+                    other.name,
+                    environment.regions[start.index()].name
+                ),
+            ));
+        }
+        robots.push(Robot { name, start });
+        start_nodes.push(start_node);
+    }
+    if robots.is_empty() {
+        return Err(MissionError::at(
+            robots_node.pos,
+            "the mission needs at least one robot",
+        ));
+    }
+    if robots.len() > environment.regions.len() {
+        return Err(MissionError::at(
+            robots_node.pos,
+            format!(
+                "{} robots cannot fit in {} regions",
+                robots.len(),
+                environment.regions.len()
+            ),
+        ));
+    }
+    if robots.len() > crate::MAX_ROBOTS {
+        return Err(MissionError::at(
+            robots_node.pos,
+            format!("at most {} robots are supported", crate::MAX_ROBOTS),
+        ));
+    }
+    let task_node = get("task").ok_or_else(|| missing("task"))?;
+    let task = expect_str(task_node, "the task")?.to_owned();
+    let task_quoted = matches!(task_node.value, Value::Scalar { quoted: true, .. });
+    let mut objective = Objective::default();
+    if let Some(node) = get("objective") {
+        for (k, v) in fields(
+            expect_map(node, "the objective")?,
+            &["suffix_weight", "lasso"],
+            "the objective",
+        )? {
+            match k {
+                "suffix_weight" => objective.suffix_weight = positive_fixed(v, "suffix_weight")?,
+                _ => {
+                    objective.lasso = match v.as_str() {
+                        Some("free") => LassoMode::Free,
+                        Some("accepting") => LassoMode::Accepting,
+                        _ => {
+                            return Err(MissionError::at(
+                                v.pos,
+                                "lasso must be 'free' or 'accepting'",
+                            ))
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Ok(Mission {
+        environment,
+        robots,
+        task,
+        task_pos: task_node.pos,
+        task_quoted,
+        objective,
+    })
+}
+
+fn parse_environment(node: &Node) -> Result<Environment, MissionError> {
+    let f = fields(
+        expect_map(node, "the environment")?,
+        &["regions", "edges", "groups"],
+        "the environment",
+    )?;
+    let get = |key: &str| f.iter().find(|(k, _)| *k == key).map(|(_, v)| *v);
+    let regions_node = get("regions")
+        .ok_or_else(|| MissionError::at(node.pos, "the environment has no 'regions'"))?;
+    let mut env = Environment {
+        regions: Vec::new(),
+        edges: Vec::new(),
+        groups: Vec::new(),
+        adjacency: Vec::new(),
+    };
+    for item in expect_seq(regions_node, "regions")? {
+        let (name_node, region) = match &item.value {
+            Value::Scalar { text, .. } => (
+                item,
+                Region {
+                    name: text.clone(),
+                    stay: true,
+                    polygon: None,
+                    at: None,
+                },
+            ),
+            Value::Map(items) => {
+                let f = fields(items, &["name", "stay", "polygon", "at"], "a region")?;
+                let name_node = f
+                    .iter()
+                    .find(|(k, _)| *k == "name")
+                    .map(|(_, v)| *v)
+                    .ok_or_else(|| MissionError::at(item.pos, "a region needs a name"))?;
+                let mut r = Region {
+                    name: expect_str(name_node, "a region's name")?.to_owned(),
+                    stay: true,
+                    polygon: None,
+                    at: None,
+                };
+                for (k, v) in f {
+                    match k {
+                        "stay" => r.stay = boolean(v, "stay")?,
+                        "at" => r.at = Some(point(v, "at")?),
+                        "polygon" => {
+                            let pts = expect_seq(v, "a polygon")?
+                                .iter()
+                                .map(|p| point(p, "a polygon vertex"))
+                                .collect::<Result<Vec<_>, _>>()?;
+                            if pts.len() < 3 {
+                                return Err(MissionError::at(
+                                    v.pos,
+                                    "a polygon needs at least 3 vertices",
+                                ));
+                            }
+                            r.polygon = Some(pts);
+                        }
+                        _ => {}
+                    }
+                }
+                (name_node, r)
+            }
+            Value::Seq(_) => {
+                return Err(MissionError::at(
+                    item.pos,
+                    "a region is a name or a mapping with a name",
+                ))
+            }
+        };
+        if region.name.is_empty() {
+            return Err(MissionError::at(
+                name_node.pos,
+                "a region name cannot be empty",
+            ));
+        }
+        if env.regions.iter().any(|r| r.name == region.name) {
+            return Err(MissionError::at(
+                name_node.pos,
+                format!("the region '{}' is defined twice", region.name),
+            ));
+        }
+        env.regions.push(region);
+    }
+    if env.regions.is_empty() {
+        return Err(MissionError::at(
+            regions_node.pos,
+            "the environment needs at least one region",
+        ));
+    }
+    if env.regions.len() > u16::MAX as usize {
+        return Err(MissionError::at(
+            regions_node.pos,
+            format!("at most {} regions are supported", u16::MAX),
+        ));
+    }
+    env.adjacency = vec![Vec::new(); env.regions.len()];
+    if let Some(edges) = get("edges") {
+        for item in expect_seq(edges, "edges")? {
+            let parts = expect_seq(item, "an edge")?;
+            if !(2..=3).contains(&parts.len()) {
+                return Err(MissionError::at(
+                    item.pos,
+                    "an edge is [region, region] or [region, region, cost]",
+                ));
+            }
+            let a = region_ref(&env, &parts[0], "an edge")?;
+            let b = region_ref(&env, &parts[1], "an edge")?;
+            if a == b {
+                return Err(MissionError::at(
+                    item.pos,
+                    format!("the edge joins '{}' to itself; staying is allowed unless the region says stay: false", env.regions[a.index()].name),
+                ));
+            }
+            let cost = match parts.get(2) {
+                Some(c) => positive_fixed(c, "an edge's cost")?,
+                None => COST_SCALE,
+            };
+            if env.adjacency[a.index()].iter().any(|(r, _)| *r == b) {
+                return Err(MissionError::at(
+                    item.pos,
+                    format!(
+                        "the edge between '{}' and '{}' is given twice",
+                        env.regions[a.index()].name,
+                        env.regions[b.index()].name
+                    ),
+                ));
+            }
+            env.adjacency[a.index()].push((b, cost));
+            env.adjacency[b.index()].push((a, cost));
+            env.edges.push((a, b, cost));
+        }
+    }
+    for adj in &mut env.adjacency {
+        adj.sort_unstable();
+    }
+    if let Some(groups) = get("groups") {
+        for (k, v) in expect_map(groups, "groups")? {
+            let name = expect_str(k, "a group name")?.to_owned();
+            if env.region(&name).is_some() {
+                return Err(MissionError::at(
+                    k.pos,
+                    format!("the group '{name}' has the name of a region"),
+                ));
+            }
+            if env.groups.iter().any(|g| g.name == name) {
+                return Err(MissionError::at(
+                    k.pos,
+                    format!("the group '{name}' is defined twice"),
+                ));
+            }
+            let mut regions = Vec::new();
+            for r in expect_seq(v, "a group")? {
+                let id = region_ref(&env, r, &format!("the group '{name}'"))?;
+                if !regions.contains(&id) {
+                    regions.push(id);
+                }
+            }
+            regions.sort_unstable();
+            env.groups.push(Group { name, regions });
+        }
+    }
+    Ok(env)
+}

@@ -1,0 +1,273 @@
+//! The product of the team quotient and the task automaton, explored from
+//! the start, and the search for a lasso of minimum cost.
+//!
+//! Costs are pairs (cost, steps) compared lexicographically, so ties go to
+//! fewer synchronous steps; remaining ties go to the lowest product state
+//! IDs, which are given in a deterministic breadth-first order.
+
+use crate::team::{Config, Team};
+use ltlteam_automata::scc::tarjan;
+use ltlteam_automata::Buchi;
+use ltlteam_env::LassoMode;
+use rustc_hash::FxHashMap;
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+/// A cost and a number of steps.
+pub type Dist = (u64, u32);
+
+const INF: Dist = (u64::MAX, u32::MAX);
+
+/// The explored product.
+pub struct Product {
+    /// (configuration, automaton state) of every product state.
+    pub states: Vec<(Config, u32)>,
+    /// Successors with the cost of the step.
+    pub succ: Vec<Vec<(u32, u64)>>,
+    /// The initial product states.
+    pub initial: Vec<u32>,
+}
+
+/// Builds the product reachable from `start` on the fly, breadth first.
+pub fn explore(
+    team: &mut Team<'_>,
+    ba: &Buchi,
+    start: Config,
+    max_states: usize,
+) -> Result<Product, usize> {
+    let mut index: FxHashMap<(Config, u32), u32> = FxHashMap::default();
+    let mut p = Product {
+        states: Vec::new(),
+        succ: Vec::new(),
+        initial: Vec::new(),
+    };
+    let letter = team.letter(start);
+    let mut init: Vec<u32> = ba
+        .state(ba.initial)
+        .edges
+        .iter()
+        .filter(|e| e.label.matches(letter))
+        .map(|e| e.target.0)
+        .collect();
+    init.sort_unstable();
+    init.dedup();
+    for b in init {
+        let id = p.states.len() as u32;
+        index.insert((start, b), id);
+        p.states.push((start, b));
+        p.initial.push(id);
+    }
+    let mut i = 0;
+    while i < p.states.len() {
+        let (c, b) = p.states[i];
+        let mut out: Vec<(u32, u64)> = Vec::new();
+        for &(c2, cost) in team.successors(c).iter() {
+            let l = team.letter(c2);
+            for e in &ba.state(ltlteam_automata::StateId(b)).edges {
+                if e.label.matches(l) {
+                    let key = (c2, e.target.0);
+                    let id = match index.get(&key) {
+                        Some(&id) => id,
+                        None => {
+                            if p.states.len() >= max_states {
+                                return Err(p.states.len());
+                            }
+                            let id = p.states.len() as u32;
+                            index.insert(key, id);
+                            p.states.push(key);
+                            id
+                        }
+                    };
+                    out.push((id, cost));
+                }
+            }
+        }
+        out.sort_unstable();
+        out.dedup_by_key(|e| e.0);
+        p.succ.push(out);
+        i += 1;
+    }
+    Ok(p)
+}
+
+/// Dijkstra over `succ` from `sources`, restricted to nodes where `allowed`
+/// holds; returns distances and parents.
+fn dijkstra(
+    succ: &[Vec<(u32, u64)>],
+    sources: &[u32],
+    allowed: impl Fn(u32) -> bool,
+) -> (Vec<Dist>, Vec<u32>) {
+    let n = succ.len();
+    let mut dist = vec![INF; n];
+    let mut parent = vec![u32::MAX; n];
+    let mut heap = BinaryHeap::new();
+    for &s in sources {
+        dist[s as usize] = (0, 0);
+        heap.push(Reverse(((0u64, 0u32), s)));
+    }
+    while let Some(Reverse((d, v))) = heap.pop() {
+        if d > dist[v as usize] {
+            continue;
+        }
+        for &(w, c) in &succ[v as usize] {
+            if !allowed(w) {
+                continue;
+            }
+            let nd = (d.0 + c, d.1 + 1);
+            if nd < dist[w as usize] {
+                dist[w as usize] = nd;
+                parent[w as usize] = v;
+                heap.push(Reverse((nd, w)));
+            }
+        }
+    }
+    (dist, parent)
+}
+
+/// An optimal lasso of the product: the prefix (product states from an
+/// initial state up to, not including, the cycle's entry) and the cycle
+/// (starting at its entry).
+pub struct Lasso {
+    /// Product states of the prefix.
+    pub prefix: Vec<u32>,
+    /// Product states of the cycle, from its entry.
+    pub cycle: Vec<u32>,
+    /// Cost and steps of the prefix.
+    pub prefix_cost: Dist,
+    /// Cost and steps of one traversal of the cycle.
+    pub cycle_cost: Dist,
+}
+
+fn path_to(parent: &[u32], to: u32) -> Vec<u32> {
+    let mut path = vec![to];
+    let mut v = to;
+    while parent[v as usize] != u32::MAX {
+        v = parent[v as usize];
+        path.push(v);
+    }
+    path.reverse();
+    path
+}
+
+/// The objective of a lasso in millionths: prefix + alpha × suffix, with
+/// steps as the tie-breaker.
+fn objective(prefix: Dist, cycle: Dist, alpha: u64) -> (u128, u64) {
+    (
+        prefix.0 as u128 * 1000 + alpha as u128 * cycle.0 as u128,
+        prefix.1 as u64 + cycle.1 as u64,
+    )
+}
+
+/// Finds a lasso of minimum objective, or `None` when no accepting cycle is
+/// reachable.
+pub fn best_lasso(p: &Product, ba: &Buchi, alpha: u64, mode: LassoMode) -> Option<Lasso> {
+    let n = p.states.len();
+    let (dist, parent) = dijkstra(&p.succ, &p.initial, |_| true);
+    let all: Vec<u32> = (0..n as u32).collect();
+    let plain: Vec<Vec<u32>> = p
+        .succ
+        .iter()
+        .map(|ws| ws.iter().map(|e| e.0).collect())
+        .collect();
+    let sccs = tarjan(&plain, &all);
+    let mut pred: Vec<Vec<(u32, u64)>> = vec![Vec::new(); n];
+    for (v, ws) in p.succ.iter().enumerate() {
+        for &(w, c) in ws {
+            pred[w as usize].push((v as u32, c));
+        }
+    }
+    let mut accepting: Vec<u32> = (0..n as u32)
+        .filter(|&v| {
+            let (_, b) = p.states[v as usize];
+            ba.states[b as usize].accepting && sccs.cyclic[sccs.component[v as usize] as usize]
+        })
+        .collect();
+    accepting.sort_by_key(|&v| (dist[v as usize], v));
+    let mut best: Option<((u128, u64), Lasso)> = None;
+    let lower_weight = alpha.min(1000) as u128;
+    for a in accepting {
+        let da = dist[a as usize];
+        let bound = match mode {
+            LassoMode::Accepting => da.0 as u128 * 1000,
+            LassoMode::Free => da.0 as u128 * lower_weight,
+        };
+        if let Some((b, _)) = &best {
+            if bound > b.0 {
+                // Accepting states come in order of distance: none later
+                // can do better either.
+                break;
+            }
+        }
+        let comp = sccs.component[a as usize];
+        let same = |w: u32| sccs.component[w as usize] == comp;
+        let (fwd, fwd_parent) = dijkstra(&p.succ, &[a], same);
+        // The cheapest cycle through a: a ~> q -> a.
+        let mut cycle_a: Option<(Dist, u32)> = None;
+        for &(q, c) in &pred[a as usize] {
+            if same(q) && fwd[q as usize] != INF {
+                let d = (fwd[q as usize].0 + c, fwd[q as usize].1 + 1);
+                if cycle_a.is_none_or(|(bd, _)| d < bd) {
+                    cycle_a = Some((d, q));
+                }
+            }
+        }
+        let Some((cyc, last)) = cycle_a else { continue };
+        let mut consider = |key: (u128, u64), make: &dyn Fn() -> Lasso| {
+            if best.as_ref().is_none_or(|(b, _)| key < *b) {
+                best = Some((key, make()));
+            }
+        };
+        let cycle_through_a = || {
+            let mut c = path_to(&fwd_parent, last);
+            // path_to starts at a (the source).
+            debug_assert_eq!(c[0], a);
+            c.dedup();
+            c
+        };
+        consider(objective(da, cyc, alpha), &|| {
+            let mut prefix = path_to(&parent, a);
+            prefix.pop();
+            Lasso {
+                prefix,
+                cycle: cycle_through_a(),
+                prefix_cost: da,
+                cycle_cost: cyc,
+            }
+        });
+        if mode == LassoMode::Free {
+            let (bwd, bwd_next) = dijkstra(&pred, &[a], same);
+            for v in 0..n as u32 {
+                if v == a || !same(v) || dist[v as usize] == INF {
+                    continue;
+                }
+                let (f, b) = (fwd[v as usize], bwd[v as usize]);
+                if f == INF || b == INF {
+                    continue;
+                }
+                let c = (f.0 + b.0, f.1 + b.1);
+                let dv = dist[v as usize];
+                consider(objective(dv, c, alpha), &|| {
+                    let mut prefix = path_to(&parent, v);
+                    prefix.pop();
+                    // v ~> a along the backward tree, then a ~> v forward.
+                    let mut cycle = vec![v];
+                    let mut x = v;
+                    while x != a {
+                        x = bwd_next[x as usize];
+                        cycle.push(x);
+                    }
+                    let mut back = path_to(&fwd_parent, v);
+                    back.pop();
+                    cycle.extend(back.into_iter().skip(1));
+                    Lasso {
+                        prefix,
+                        cycle,
+                        prefix_cost: dv,
+                        cycle_cost: c,
+                    }
+                });
+            }
+        }
+    }
+    best.map(|(_, l)| l)
+}

@@ -1,0 +1,479 @@
+//! `ltlteam plan` and `ltlteam verify`.
+
+use crate::render;
+use ltlteam_automata::hoa;
+use ltlteam_env::{parse_mission, LassoMode, Mission, COST_SCALE};
+use ltlteam_plan::{plan, satisfying_starts, verify, Options, Outcome, Plan, PlanError, Stats};
+use serde_json::{json, Value};
+use std::path::{Path, PathBuf};
+
+/// Arguments of `ltlteam plan`.
+#[derive(clap::Args)]
+pub struct PlanArgs {
+    /// The mission file (YAML or JSON).
+    mission: PathBuf,
+    /// Print the plan as JSON (schema ltlteam/plan/v1).
+    #[arg(long)]
+    json: bool,
+    /// Also write the JSON plan to this file.
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    output: Option<PathBuf>,
+    /// Plan with this automaton (HOA) instead of translating the task.
+    #[arg(long, value_name = "FILE.hoa")]
+    automaton: Option<PathBuf>,
+    /// alpha in: prefix cost + alpha × suffix cost (overrides the mission).
+    #[arg(long, value_name = "ALPHA")]
+    suffix_weight: Option<f64>,
+    /// Where the cycle may be entered: free or accepting (overrides the mission).
+    #[arg(long, value_name = "MODE")]
+    lasso: Option<String>,
+    /// Also report from how many starts the task can be satisfied.
+    #[arg(long)]
+    all_starts: bool,
+    /// Stop with status "limit" beyond this many product states.
+    #[arg(long, value_name = "N", default_value_t = 50_000_000)]
+    max_states: usize,
+}
+
+/// Arguments of `ltlteam verify`.
+#[derive(clap::Args)]
+pub struct VerifyArgs {
+    /// The mission file.
+    mission: PathBuf,
+    /// The plan file (JSON, schema ltlteam/plan/v1).
+    plan: PathBuf,
+}
+
+fn read_text(path: &Path) -> Result<String, String> {
+    let bytes =
+        std::fs::read(path).map_err(|e| format!("error: cannot read {}: {e}", path.display()))?;
+    String::from_utf8(bytes).map_err(|e| {
+        format!(
+            "error: {} is not UTF-8 text (invalid byte at offset {})",
+            path.display(),
+            e.utf8_error().valid_up_to()
+        )
+    })
+}
+
+/// Reads and checks a mission, with messages that point into the file.
+fn load_mission(path: &Path) -> Result<(Mission, String), String> {
+    let text = read_text(path)?;
+    let file = path.display().to_string();
+    let mission = parse_mission(&text).map_err(|e| match e.pos {
+        Some(p) => render::at(
+            &file,
+            &text,
+            p.line,
+            p.column,
+            &e.message,
+            e.help.as_deref(),
+        ),
+        None => format!("error: {file}: {e}"),
+    })?;
+    Ok((mission, text))
+}
+
+/// Where in the file a byte offset of the task text is.
+fn task_column(mission: &Mission, offset: usize) -> (usize, usize) {
+    let before = &mission.task[..offset.min(mission.task.len())];
+    if before.contains('\n') {
+        return (mission.task_pos.line, mission.task_pos.column);
+    }
+    (
+        mission.task_pos.line,
+        mission.task_pos.column + usize::from(mission.task_quoted) + before.chars().count(),
+    )
+}
+
+fn plan_error(mission: &Mission, text: &str, file: &str, e: &PlanError) -> String {
+    match e {
+        PlanError::Task(pe) => {
+            let (l, c) = task_column(mission, pe.offset());
+            render::at(
+                file,
+                text,
+                l,
+                c,
+                &format!("the task does not parse: {}", pe.message()),
+                None,
+            )
+        }
+        PlanError::UnknownAtom {
+            name,
+            offset: Some(o),
+            suggestion,
+        } => {
+            let (l, c) = task_column(mission, *o);
+            render::at(
+                file,
+                text,
+                l,
+                c,
+                &format!("'{name}' in the task is neither a region nor a group"),
+                suggestion.as_deref(),
+            )
+        }
+        other => format!("error: {file}: {other}"),
+    }
+}
+
+fn names(mission: &Mission, cs: &[Vec<ltlteam_env::RegionId>]) -> Vec<Vec<String>> {
+    cs.iter()
+        .map(|c| {
+            c.iter()
+                .map(|r| mission.environment.regions[r.index()].name.clone())
+                .collect()
+        })
+        .collect()
+}
+
+/// A count as a JSON number: exact while it fits in 64 bits.
+fn count(x: u128) -> Value {
+    match u64::try_from(x) {
+        Ok(v) => Value::from(v),
+        Err(_) => Value::from(x as f64),
+    }
+}
+
+fn stats_json(s: &Stats) -> Value {
+    json!({
+        "team_states": count(s.team_states),
+        "quotient_states": count(s.quotient_states),
+        "automaton_states": s.automaton_states,
+        "product_states": s.product_states,
+        "time_ms": (s.time_ms * 1000.0).round() / 1000.0,
+    })
+}
+
+fn plan_json(
+    mission: &Mission,
+    outcome: &Outcome,
+    stats: &Stats,
+    starts: Option<(u64, u128)>,
+) -> Value {
+    let robots: Vec<&str> = mission.robots.iter().map(|r| r.name.as_str()).collect();
+    let mut v = match outcome {
+        Outcome::Found(p) => json!({
+            "schema": "ltlteam/plan/v1",
+            "status": "found",
+            "robots": robots,
+            "prefix": names(mission, &p.prefix),
+            "suffix": names(mission, &p.suffix),
+            "suffix_cycles": p.suffix_cycles,
+            "cost": {
+                "prefix": render::json_number(p.prefix_cost as u128, 1000),
+                "suffix": render::json_number(p.suffix_cost as u128, 1000),
+                "suffix_weight": render::json_number(mission.objective.suffix_weight as u128, 1000),
+                "objective": render::json_number(p.objective, 1_000_000),
+            },
+        }),
+        Outcome::Infeasible(reason) => json!({
+            "schema": "ltlteam/plan/v1", "status": "infeasible", "robots": robots, "reason": reason,
+        }),
+        Outcome::Limit(reason) => json!({
+            "schema": "ltlteam/plan/v1", "status": "limit", "robots": robots, "reason": reason,
+        }),
+    };
+    v["stats"] = stats_json(stats);
+    if let Some((q, r)) = starts {
+        v["satisfying_starts"] = json!({"quotient": q, "robots": count(r)});
+    }
+    v
+}
+
+fn table(mission: &Mission, p: &Plan) -> String {
+    let robots: Vec<&str> = mission.robots.iter().map(|r| r.name.as_str()).collect();
+    let configs: Vec<Vec<String>> = names(mission, &p.prefix)
+        .into_iter()
+        .chain(names(mission, &p.suffix))
+        .collect();
+    let width = configs
+        .iter()
+        .flatten()
+        .map(|s| s.chars().count())
+        .chain(robots.iter().map(|r| r.chars().count()))
+        .max()
+        .unwrap_or(2);
+    let mut out = format!("{:>5}", "step");
+    for r in &robots {
+        out.push_str(&format!("  {r:<width$}"));
+    }
+    out.push('\n');
+    for (k, c) in configs.iter().enumerate() {
+        out.push_str(&format!("{k:>5}"));
+        for r in c {
+            out.push_str(&format!("  {r:<width$}"));
+        }
+        if k == 0 && !p.prefix.is_empty() {
+            out.push_str("   prefix");
+        }
+        if k == p.prefix.len() {
+            out.push_str("   suffix, repeated forever");
+        }
+        out.push('\n');
+    }
+    let alpha = render::thousandths(mission.objective.suffix_weight as u128);
+    out.push_str(&format!(
+        "cost: prefix {}, suffix {} per cycle{}, objective {} (prefix + {alpha} x suffix)\n",
+        render::thousandths(p.prefix_cost as u128),
+        render::thousandths(p.suffix_cost as u128),
+        if p.suffix_cycles > 1 {
+            format!(
+                " (the listed suffix is {} cycles, until every robot is back)",
+                p.suffix_cycles
+            )
+        } else {
+            String::new()
+        },
+        render::millionths(p.objective),
+    ));
+    out
+}
+
+fn stats_line(s: &Stats) -> String {
+    format!(
+        "ordered team states {}, quotient states {}, automaton states {}, product states explored {}, time {:.3} ms\n",
+        s.team_states, s.quotient_states, s.automaton_states, s.product_states, s.time_ms
+    )
+}
+
+/// Runs `ltlteam plan`: 0 found, 1 infeasible, 2 bad input, 3 limit.
+pub fn run_plan(args: PlanArgs) -> u8 {
+    let file = args.mission.display().to_string();
+    let (mut mission, text) = match load_mission(&args.mission) {
+        Ok(m) => m,
+        Err(e) => {
+            eprintln!("{e}");
+            return 2;
+        }
+    };
+    if let Some(w) = args.suffix_weight {
+        if !(w.is_finite() && w > 0.0 && w <= 1e9) || (w * COST_SCALE as f64).round() < 1.0 {
+            eprintln!(
+                "error: --suffix-weight must be a number above 0 (at least 0.001), found {w}"
+            );
+            return 2;
+        }
+        mission.objective.suffix_weight = (w * COST_SCALE as f64).round() as u64;
+    }
+    if let Some(l) = &args.lasso {
+        mission.objective.lasso = match l.as_str() {
+            "free" => LassoMode::Free,
+            "accepting" => LassoMode::Accepting,
+            _ => {
+                eprintln!("error: --lasso takes 'free' or 'accepting', found '{l}'");
+                return 2;
+            }
+        };
+    }
+    let automaton = match &args.automaton {
+        Some(path) => {
+            let t = match read_text(path) {
+                Ok(t) => t,
+                Err(e) => {
+                    eprintln!("{e}");
+                    return 2;
+                }
+            };
+            match hoa::parse_hoa(&t) {
+                Ok(b) => Some(b),
+                Err(e) => {
+                    eprintln!(
+                        "{}",
+                        render::at(
+                            &path.display().to_string(),
+                            &t,
+                            e.line,
+                            e.column,
+                            &e.message,
+                            None
+                        )
+                    );
+                    return 2;
+                }
+            }
+        }
+        None => None,
+    };
+    let options = Options {
+        automaton: automaton.clone(),
+        max_states: args.max_states,
+    };
+    let (outcome, stats) = match plan(&mission, options) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("{}", plan_error(&mission, &text, &file, &e));
+            return if matches!(e, PlanError::Unverified(_)) {
+                70
+            } else {
+                2
+            };
+        }
+    };
+    let starts = if args.all_starts {
+        match satisfying_starts(&mission, automaton) {
+            Ok((q, r, _)) => Some((q, r)),
+            Err(e) => {
+                eprintln!("{}", plan_error(&mission, &text, &file, &e));
+                return 2;
+            }
+        }
+    } else {
+        None
+    };
+    let json = plan_json(&mission, &outcome, &stats, starts);
+    let pretty = serde_json::to_string_pretty(&json).expect("JSON values serialize");
+    if let Some(out) = &args.output {
+        if let Err(e) = std::fs::write(out, format!("{pretty}\n")) {
+            eprintln!("error: cannot write {}: {e}", out.display());
+            return 2;
+        }
+    }
+    if args.json {
+        println!("{pretty}");
+    } else {
+        match &outcome {
+            Outcome::Found(p) => print!("{}", table(&mission, p)),
+            Outcome::Infeasible(r) => println!("infeasible: {r}"),
+            Outcome::Limit(r) => println!("limit: {r}"),
+        }
+        if let Some((q, r)) = starts {
+            println!(
+                "satisfying starts: {q} quotient configurations, {r} robot-specific configurations"
+            );
+        }
+        print!("{}", stats_line(&stats));
+    }
+    match outcome {
+        Outcome::Found(_) => 0,
+        Outcome::Infeasible(_) => 1,
+        Outcome::Limit(_) => 3,
+    }
+}
+
+fn configs_from(v: &Value, key: &str) -> Result<Vec<Vec<String>>, String> {
+    let arr = v
+        .get(key)
+        .and_then(Value::as_array)
+        .ok_or(format!("the plan has no '{key}' list"))?;
+    arr.iter()
+        .map(|c| {
+            c.as_array()
+                .ok_or(format!(
+                    "'{key}' must list configurations (lists of region names)"
+                ))?
+                .iter()
+                .map(|r| {
+                    r.as_str()
+                        .map(str::to_owned)
+                        .ok_or(format!("'{key}' holds a region that is not a name"))
+                })
+                .collect()
+        })
+        .collect()
+}
+
+fn fixed(v: Option<&Value>, scale: f64) -> Option<u128> {
+    v.and_then(Value::as_f64)
+        .map(|x| (x * scale).round() as u128)
+}
+
+/// Runs `ltlteam verify`: 0 valid, 1 invalid, 2 bad input.
+pub fn run_verify(args: VerifyArgs) -> u8 {
+    let (mission, _) = match load_mission(&args.mission) {
+        Ok(m) => m,
+        Err(e) => {
+            eprintln!("{e}");
+            return 2;
+        }
+    };
+    let text = match read_text(&args.plan) {
+        Ok(t) => t,
+        Err(e) => {
+            eprintln!("{e}");
+            return 2;
+        }
+    };
+    let v: Value = match serde_json::from_str(&text) {
+        Ok(v) => v,
+        Err(e) => {
+            eprintln!(
+                "{}",
+                render::at(
+                    &args.plan.display().to_string(),
+                    &text,
+                    e.line(),
+                    e.column(),
+                    &format!("not valid JSON: {e}"),
+                    None
+                )
+            );
+            return 2;
+        }
+    };
+    let parsed = (|| -> Result<verify::PlanToCheck, String> {
+        if v.get("status").and_then(Value::as_str) != Some("found") {
+            return Err("the plan's status is not \"found\": there is nothing to verify".into());
+        }
+        let robots = v
+            .get("robots")
+            .and_then(Value::as_array)
+            .ok_or("the plan has no 'robots' list")?;
+        let robots = robots
+            .iter()
+            .map(|r| {
+                r.as_str()
+                    .map(str::to_owned)
+                    .ok_or("a robot name is not a string")
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let cost = v.get("cost");
+        let claimed = match cost {
+            Some(c) => Some((
+                fixed(c.get("prefix"), 1000.0).ok_or("cost.prefix is missing")? as u64,
+                fixed(c.get("suffix"), 1000.0).ok_or("cost.suffix is missing")? as u64,
+                fixed(c.get("objective"), 1e6).ok_or("cost.objective is missing")?,
+            )),
+            None => None,
+        };
+        if let Some(w) = cost.and_then(|c| fixed(c.get("suffix_weight"), 1000.0)) {
+            if w != mission.objective.suffix_weight as u128 {
+                return Err(format!(
+                    "the plan was made with suffix_weight {}, the mission says {}",
+                    render::thousandths(w),
+                    render::thousandths(mission.objective.suffix_weight as u128)
+                ));
+            }
+        }
+        Ok(verify::PlanToCheck {
+            robots,
+            prefix: configs_from(&v, "prefix")?,
+            suffix: configs_from(&v, "suffix")?,
+            suffix_cycles: v.get("suffix_cycles").and_then(Value::as_u64).unwrap_or(1),
+            claimed,
+        })
+    })();
+    let check = match parsed {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("error: {}: {e}", args.plan.display());
+            return 2;
+        }
+    };
+    match verify::verify(&mission, &check) {
+        Ok(r) => {
+            println!(
+                "valid: prefix cost {}, suffix cost {}, objective {}",
+                render::thousandths(r.prefix_cost as u128),
+                render::thousandths(r.suffix_cost as u128),
+                render::millionths(r.objective)
+            );
+            0
+        }
+        Err(e) => {
+            println!("invalid: {e}");
+            1
+        }
+    }
+}
