@@ -1,0 +1,28 @@
+# corpus mission 16: response
+environment:
+  regions:
+    - q0
+    - q1
+    - q2
+    - q3
+    - q4
+    - q5
+    - q6
+    - q7
+    - q8
+  edges:
+    - [q0, q1]
+    - [q0, q2]
+    - [q0, q5]
+    - [q1, q4]
+    - [q2, q3]
+    - [q2, q6]
+    - [q2, q8]
+    - [q3, q7]
+robots:
+  - {name: R1, start: q2}
+  - {name: R2, start: q0}
+task: "G(q0 -> F q6) & G F q0"
+objective:
+  suffix_weight: 2
+  lasso: accepting

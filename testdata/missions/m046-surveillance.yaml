@@ -1,0 +1,28 @@
+# corpus mission 46: surveillance
+environment:
+  regions:
+    - c00
+    - c10
+    - c20
+    - c30
+    - c01
+    - c11
+    - {name: c21, stay: false}
+    - c31
+  edges:
+    - [c00, c10]
+    - [c00, c01]
+    - [c10, c20]
+    - [c10, c11]
+    - [c20, c30]
+    - [c20, c21]
+    - [c30, c31]
+    - [c01, c11]
+    - [c11, c21]
+    - [c21, c31]
+robots:
+  - {name: R1, start: c30}
+task: "G F c31 & G F c01"
+objective:
+  suffix_weight: 2
+  lasso: accepting

@@ -1,0 +1,26 @@
+# corpus mission 71: until
+environment:
+  regions:
+    - r0
+    - r1
+    - r2
+    - r3
+    - r4
+    - r5
+    - r6
+  edges:
+    - [r0, r1]
+    - [r1, r2]
+    - [r2, r3]
+    - [r3, r4]
+    - [r4, r5]
+    - [r5, r6]
+    - [r6, r0]
+robots:
+  - {name: R1, start: r6}
+  - {name: R2, start: r2}
+  - {name: R3, start: r3}
+task: "!r5 U r0"
+objective:
+  suffix_weight: 1
+  lasso: accepting

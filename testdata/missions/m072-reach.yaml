@@ -1,0 +1,28 @@
+# corpus mission 72: reach
+environment:
+  regions:
+    - c00
+    - c10
+    - c20
+    - c30
+    - c01
+    - c11
+    - c21
+    - c31
+  edges:
+    - [c00, c10]
+    - [c00, c01]
+    - [c10, c20]
+    - [c10, c11]
+    - [c20, c30]
+    - [c20, c21]
+    - [c30, c31]
+    - [c01, c11]
+    - [c11, c21]
+    - [c21, c31]
+robots:
+  - {name: R1, start: c21}
+task: "F c20"
+objective:
+  suffix_weight: 1
+  lasso: accepting
