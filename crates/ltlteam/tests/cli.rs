@@ -1,0 +1,154 @@
+//! The command line: exit codes, outputs and error messages.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn ltlteam(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_ltlteam")).args(args).output().unwrap()
+}
+
+fn root() -> PathBuf {
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+}
+
+fn case_study() -> String {
+    root().join("examples/kloetzer-belta-2006.yaml").display().to_string()
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+/// A mission file made from the case study with one substitution.
+fn mutated(name: &str, from: &str, to: &str) -> PathBuf {
+    let original = std::fs::read_to_string(case_study()).unwrap();
+    assert!(original.contains(from), "{from}");
+    let dir = std::env::temp_dir().join(format!("ltlteam-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, original.replacen(from, to, 1)).unwrap();
+    path
+}
+
+#[test]
+fn plan_prints_a_table_and_json() {
+    let out = ltlteam(&["plan", &case_study()]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let table = text(&out.stdout);
+    assert!(table.contains("objective 19"), "{table}");
+    assert!(table.contains("quotient states 66"), "{table}");
+    let out = ltlteam(&["plan", &case_study(), "--json", "--all-starts"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["schema"], "ltlteam/plan/v1");
+    assert_eq!(v["status"], "found");
+    assert_eq!(v["cost"]["objective"], 19);
+    assert_eq!(v["stats"]["team_states"], 132);
+    assert_eq!(v["satisfying_starts"]["quotient"], 36);
+    assert_eq!(v["satisfying_starts"]["robots"], 72);
+}
+
+#[test]
+fn written_plans_verify_and_tampered_ones_do_not() {
+    let dir = std::env::temp_dir().join(format!("ltlteam-verify-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let plan = dir.join("plan.json");
+    let hoa = root().join("testdata/case-study/ltl2ba-automaton.hoa");
+    let out = ltlteam(&["plan", &case_study(), "--automaton", hoa.to_str().unwrap(), "--lasso", "accepting", "-o", plan.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&plan).unwrap()).unwrap();
+    assert_eq!(v["prefix"].as_array().unwrap().len(), 9);
+    assert_eq!(v["cost"]["prefix"], 18);
+    assert_eq!(v["cost"]["suffix"], 2);
+    let ok = ltlteam(&["verify", &case_study(), plan.to_str().unwrap()]);
+    assert_eq!(ok.status.code(), Some(0), "{}", text(&ok.stdout));
+    // Teleport a robot.
+    let mut bad = v.clone();
+    bad["prefix"][1][0] = "q12".into();
+    std::fs::write(&plan, bad.to_string()).unwrap();
+    let out = ltlteam(&["verify", &case_study(), plan.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(text(&out.stdout).contains("not adjacent"), "{}", text(&out.stdout));
+    // Lie about the cost.
+    let mut bad = v;
+    bad["cost"]["prefix"] = 17.into();
+    std::fs::write(&plan, bad.to_string()).unwrap();
+    let out = ltlteam(&["verify", &case_study(), plan.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+}
+
+#[test]
+fn infeasible_is_an_outcome_with_a_reason() {
+    let path = mutated("three.yaml", "task: \"F(q10", "task: \"F(q1 & q2 & q3) & F(q10");
+    let out = ltlteam(&["plan", path.to_str().unwrap(), "--json"]);
+    assert_eq!(out.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["status"], "infeasible");
+    assert!(v["reason"].as_str().unwrap().contains("at least 3 robots"));
+}
+
+#[test]
+fn bad_missions_point_at_the_problem() {
+    let cases = [
+        ("start.yaml", "start: q3", "start: q13", "45:23", "unknown region 'q13'"),
+        ("atom.yaml", "q6 & q8))", "q6 & q88))", "46:43", "did you mean 'q8'?"),
+        ("cost.yaml", "- [q2, q3]", "- [q2, q3, 0]", "24:16", "greater than 0"),
+        ("nan.yaml", "- [q2, q3]", "- [q2, q3, abc]", "24:16", "must be a number"),
+        ("self.yaml", "- [q2, q3]", "- [q2, q2]", "24:7", "to itself"),
+        ("dup.yaml", "{name: q2,", "{name: q1,", "8:14", "defined twice"),
+        ("twice.yaml", "start: q3", "start: q1", "45:23", "both start in 'q1'"),
+        ("key.yaml", "robots:", "robot:", "43:1", "did you mean 'robots'?"),
+        ("syntax.yaml", "task: \"F(q10 &", "task: \"F(q10 & &", "46:16", "does not parse"),
+    ];
+    for (name, from, to, at, needle) in cases {
+        let path = mutated(name, from, to);
+        let out = ltlteam(&["plan", path.to_str().unwrap()]);
+        let err = text(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{name}: {err}");
+        assert!(err.contains(&format!("{name}:{at}:")), "{name}: {err}");
+        assert!(err.contains(needle), "{name}: {err}");
+        assert!(err.contains('^'), "{name}: {err}");
+    }
+}
+
+#[test]
+fn hostile_files_get_clean_errors() {
+    let dir = std::env::temp_dir().join(format!("ltlteam-hostile-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let files: [(&str, Vec<u8>); 5] = [
+        ("empty.yaml", b"".to_vec()),
+        ("binary.yaml", vec![0xff, 0xfe, 0x00, 0x41]),
+        ("deep.yaml", "[".repeat(100_000).into_bytes()),
+        ("aliases.yaml", b"a: &x [1]\nb: *x\n".to_vec()),
+        ("list.yaml", b"[1, 2, 3]\n".to_vec()),
+    ];
+    for (name, bytes) in files {
+        let path = dir.join(name);
+        std::fs::write(&path, bytes).unwrap();
+        let out = ltlteam(&["plan", path.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(2), "{name}: {}", text(&out.stderr));
+        assert!(text(&out.stderr).starts_with("error: "), "{name}: {}", text(&out.stderr));
+    }
+}
+
+#[test]
+fn translate_reports_bad_lines_and_goes_on() {
+    let dir = std::env::temp_dir().join(format!("ltlteam-translate-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("f.ltl");
+    std::fs::write(&path, "G F a\na U U b\n\nF b\n").unwrap();
+    let out = ltlteam(&["translate", "-F", path.to_str().unwrap(), "--stats"]);
+    assert_eq!(out.status.code(), Some(2));
+    let stdout = text(&out.stdout);
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert_eq!(lines[0], "formula\tstates\ttransitions\tms");
+    assert_eq!(lines.len(), 3, "{stdout}");
+    assert!(lines[1].starts_with("G F a\t"));
+    assert!(lines[2].starts_with("F b\t"));
+    assert!(text(&out.stderr).contains("f.ltl:2:"), "{}", text(&out.stderr));
+    let out = ltlteam(&["translate", "-f", "G F a", "--spin"]);
+    assert!(text(&out.stdout).starts_with("never {"));
+    let out = ltlteam(&["translate", "-f", "G F a", "--dot"]);
+    assert!(text(&out.stdout).starts_with("digraph"));
+    let out = ltlteam(&["translate", "-f", "G F a"]);
+    assert!(text(&out.stdout).starts_with("HOA: v1"));
+}
