@@ -4,7 +4,10 @@ use std::path::PathBuf;
 use std::process::{Command, Output};
 
 fn ltlteam(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_ltlteam")).args(args).output().unwrap()
+    Command::new(env!("CARGO_BIN_EXE_ltlteam"))
+        .args(args)
+        .output()
+        .unwrap()
 }
 
 fn root() -> PathBuf {
@@ -12,7 +15,10 @@ fn root() -> PathBuf {
 }
 
 fn case_study() -> String {
-    root().join("examples/kloetzer-belta-2006.yaml").display().to_string()
+    root()
+        .join("examples/kloetzer-belta-2006.yaml")
+        .display()
+        .to_string()
 }
 
 fn text(b: &[u8]) -> String {
@@ -53,9 +59,19 @@ fn written_plans_verify_and_tampered_ones_do_not() {
     std::fs::create_dir_all(&dir).unwrap();
     let plan = dir.join("plan.json");
     let hoa = root().join("testdata/case-study/ltl2ba-automaton.hoa");
-    let out = ltlteam(&["plan", &case_study(), "--automaton", hoa.to_str().unwrap(), "--lasso", "accepting", "-o", plan.to_str().unwrap()]);
+    let out = ltlteam(&[
+        "plan",
+        &case_study(),
+        "--automaton",
+        hoa.to_str().unwrap(),
+        "--lasso",
+        "accepting",
+        "-o",
+        plan.to_str().unwrap(),
+    ]);
     assert_eq!(out.status.code(), Some(0));
-    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&plan).unwrap()).unwrap();
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&plan).unwrap()).unwrap();
     assert_eq!(v["prefix"].as_array().unwrap().len(), 9);
     assert_eq!(v["cost"]["prefix"], 18);
     assert_eq!(v["cost"]["suffix"], 2);
@@ -67,7 +83,11 @@ fn written_plans_verify_and_tampered_ones_do_not() {
     std::fs::write(&plan, bad.to_string()).unwrap();
     let out = ltlteam(&["verify", &case_study(), plan.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(1));
-    assert!(text(&out.stdout).contains("not adjacent"), "{}", text(&out.stdout));
+    assert!(
+        text(&out.stdout).contains("not adjacent"),
+        "{}",
+        text(&out.stdout)
+    );
     // Lie about the cost.
     let mut bad = v;
     bad["cost"]["prefix"] = 17.into();
@@ -78,7 +98,11 @@ fn written_plans_verify_and_tampered_ones_do_not() {
 
 #[test]
 fn infeasible_is_an_outcome_with_a_reason() {
-    let path = mutated("three.yaml", "task: \"F(q10", "task: \"F(q1 & q2 & q3) & F(q10");
+    let path = mutated(
+        "three.yaml",
+        "task: \"F(q10",
+        "task: \"F(q1 & q2 & q3) & F(q10",
+    );
     let out = ltlteam(&["plan", path.to_str().unwrap(), "--json"]);
     assert_eq!(out.status.code(), Some(1));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
@@ -89,15 +113,63 @@ fn infeasible_is_an_outcome_with_a_reason() {
 #[test]
 fn bad_missions_point_at_the_problem() {
     let cases = [
-        ("start.yaml", "start: q3", "start: q13", "45:23", "unknown region 'q13'"),
-        ("atom.yaml", "q6 & q8))", "q6 & q88))", "46:43", "did you mean 'q8'?"),
-        ("cost.yaml", "- [q2, q3]", "- [q2, q3, 0]", "24:16", "greater than 0"),
-        ("nan.yaml", "- [q2, q3]", "- [q2, q3, abc]", "24:16", "must be a number"),
+        (
+            "start.yaml",
+            "start: q3",
+            "start: q13",
+            "45:23",
+            "unknown region 'q13'",
+        ),
+        (
+            "atom.yaml",
+            "q6 & q8))",
+            "q6 & q88))",
+            "46:43",
+            "did you mean 'q8'?",
+        ),
+        (
+            "cost.yaml",
+            "- [q2, q3]",
+            "- [q2, q3, 0]",
+            "24:16",
+            "greater than 0",
+        ),
+        (
+            "nan.yaml",
+            "- [q2, q3]",
+            "- [q2, q3, abc]",
+            "24:16",
+            "must be a number",
+        ),
         ("self.yaml", "- [q2, q3]", "- [q2, q2]", "24:7", "to itself"),
-        ("dup.yaml", "{name: q2,", "{name: q1,", "8:14", "defined twice"),
-        ("twice.yaml", "start: q3", "start: q1", "45:23", "both start in 'q1'"),
-        ("key.yaml", "robots:", "robot:", "43:1", "did you mean 'robots'?"),
-        ("syntax.yaml", "task: \"F(q10 &", "task: \"F(q10 & &", "46:16", "does not parse"),
+        (
+            "dup.yaml",
+            "{name: q2,",
+            "{name: q1,",
+            "8:14",
+            "defined twice",
+        ),
+        (
+            "twice.yaml",
+            "start: q3",
+            "start: q1",
+            "45:23",
+            "both start in 'q1'",
+        ),
+        (
+            "key.yaml",
+            "robots:",
+            "robot:",
+            "43:1",
+            "did you mean 'robots'?",
+        ),
+        (
+            "syntax.yaml",
+            "task: \"F(q10 &",
+            "task: \"F(q10 & &",
+            "46:16",
+            "does not parse",
+        ),
     ];
     for (name, from, to, at, needle) in cases {
         let path = mutated(name, from, to);
@@ -126,7 +198,11 @@ fn hostile_files_get_clean_errors() {
         std::fs::write(&path, bytes).unwrap();
         let out = ltlteam(&["plan", path.to_str().unwrap()]);
         assert_eq!(out.status.code(), Some(2), "{name}: {}", text(&out.stderr));
-        assert!(text(&out.stderr).starts_with("error: "), "{name}: {}", text(&out.stderr));
+        assert!(
+            text(&out.stderr).starts_with("error: "),
+            "{name}: {}",
+            text(&out.stderr)
+        );
     }
 }
 
@@ -144,7 +220,11 @@ fn translate_reports_bad_lines_and_goes_on() {
     assert_eq!(lines.len(), 3, "{stdout}");
     assert!(lines[1].starts_with("G F a\t"));
     assert!(lines[2].starts_with("F b\t"));
-    assert!(text(&out.stderr).contains("f.ltl:2:"), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("f.ltl:2:"),
+        "{}",
+        text(&out.stderr)
+    );
     let out = ltlteam(&["translate", "-f", "G F a", "--spin"]);
     assert!(text(&out.stdout).starts_with("never {"));
     let out = ltlteam(&["translate", "-f", "G F a", "--dot"]);

@@ -1,0 +1,60 @@
+//! Laws of the automata crate on random formulas: the automaton accepts a
+//! lasso word exactly when the formula holds on it, with and without
+//! reduction, and after a HOA round trip.
+
+use ltlteam_automata::{hoa, Buchi, Translator};
+use ltlteam_ltl::arbitrary::{tree, word, word_bits, ATOMS};
+use ltlteam_ltl::Store;
+use proptest::prelude::*;
+
+/// Letters over `ATOMS` as bitsets over the automaton's atoms.
+fn bits(ba: &Buchi, letters: &[u8]) -> Vec<u64> {
+    letters
+        .iter()
+        .map(|&l| {
+            let mut b = 0u64;
+            for (i, name) in ATOMS.iter().enumerate() {
+                if l >> i & 1 == 1 {
+                    if let Some(j) = ba.atoms.iter().position(|a| a == name) {
+                        b |= 1 << j;
+                    }
+                }
+            }
+            b
+        })
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(10_000))]
+
+    #[test]
+    fn acceptance_equals_the_direct_semantics(t in tree(), words in proptest::collection::vec(word_bits(), 4)) {
+        let mut store = Store::new();
+        let f = t.build(&mut store);
+        let ba = Translator::new().translate(&store, f).unwrap();
+        for (p, c) in &words {
+            let w = word(&mut store, p, c);
+            let expected = store.evaluate(f, &w);
+            prop_assert_eq!(ba.accepts_lasso(&bits(&ba, p), &bits(&ba, c)), expected, "{} on {:?} {:?}", store.to_spot(f), p, c);
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    #[test]
+    fn reduction_and_hoa_keep_the_language(t in tree(), words in proptest::collection::vec(word_bits(), 4)) {
+        let mut store = Store::new();
+        let f = t.build(&mut store);
+        let reduced = Translator::new().translate(&store, f).unwrap();
+        let plain = Translator::new().reduce_automaton(false).simplify_formula(false).translate(&store, f).unwrap();
+        let back = hoa::parse_hoa(&hoa::to_hoa(&reduced, "f")).unwrap();
+        for (p, c) in &words {
+            let expected = reduced.accepts_lasso(&bits(&reduced, p), &bits(&reduced, c));
+            prop_assert_eq!(plain.accepts_lasso(&bits(&plain, p), &bits(&plain, c)), expected);
+            prop_assert_eq!(back.accepts_lasso(&bits(&back, p), &bits(&back, c)), expected);
+        }
+    }
+}
