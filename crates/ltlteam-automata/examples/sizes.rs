@@ -1,4 +1,6 @@
-//! Prints, for every formula of the shared corpus, our size and LTL2BA's.
+//! Sizes over the shared corpus. `--golden` prints the golden table
+//! (testdata/golden_sizes.tsv); otherwise it prints the formulas where we
+//! are larger than LTL2BA and the totals against the oracles (`-v`: all).
 use ltlteam_automata::Translator;
 use ltlteam_ltl::{parse, Store};
 
@@ -8,6 +10,11 @@ fn main() {
         "/../../testdata/formulas/oracle_sizes.tsv"
     );
     let text = std::fs::read_to_string(path).unwrap();
+    let golden = std::env::args().any(|a| a == "--golden");
+    let verbose = std::env::args().any(|a| a == "-v");
+    if golden {
+        println!("set\tid\tstates\ttransitions");
+    }
     let (mut ours, mut l2, mut l3, mut spot, mut worse) = (0, 0, 0, 0, 0);
     for line in text.lines().skip(1) {
         let c: Vec<&str> = line.split('\t').collect();
@@ -17,9 +24,12 @@ fn main() {
         let ba = Translator::new().translate(&store, f).unwrap();
         let ms = t.elapsed().as_secs_f64() * 1e3;
         let n = ba.state_count();
+        if golden {
+            println!("{}\t{}\t{}\t{}", c[0], c[1], n, ba.edge_count());
+            continue;
+        }
         let l2s: Option<usize> = c[3].parse().ok();
-        let all = c[3] != "timeout" && c[8] != "timeout" && c[12] != "timeout";
-        if all {
+        if c[3] != "timeout" && c[8] != "timeout" && c[12] != "timeout" {
             ours += n;
             l2 += l2s.unwrap();
             l3 += c[8].parse::<usize>().unwrap();
@@ -28,16 +38,18 @@ fn main() {
         let flag = match l2s {
             Some(m) if n > m => {
                 worse += 1;
-                "WORSE"
+                "LARGER"
             }
             _ => "",
         };
-        if !flag.is_empty() || ms > 20.0 || std::env::args().any(|a| a == "-v") {
+        if !flag.is_empty() || verbose {
             println!(
-                "{}\t{}\t{}\tours={n}\tl2={}\tl3={}\tspot={}\t{ms:.1}ms\t{flag}",
+                "{}\t{}\t{}\tours={n}\tltl2ba={}\tltl3ba={}\tspot={}\t{ms:.1}ms\t{flag}",
                 c[0], c[1], c[2], c[3], c[8], c[12]
             );
         }
     }
-    println!("total over all-finished: ours={ours} ltl2ba={l2} ltl3ba={l3} spot={spot}; worse than ltl2ba: {worse}");
+    if !golden {
+        println!("total over the 420 formulas all oracles finish: ours={ours} ltl2ba={l2} ltl3ba={l3} spot={spot}; larger than ltl2ba: {worse}");
+    }
 }

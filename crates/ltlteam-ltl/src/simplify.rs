@@ -148,14 +148,7 @@ impl Store {
 
     fn simplify_node(&mut self, o: &mut Oracle, node: &Node, kids: &[FormulaId]) -> FormulaId {
         match node {
-            Node::Next(_) => {
-                let a = kids[0];
-                match self.node(a) {
-                    Node::True | Node::False => a,
-                    _ if self.is_suspendable(a) => a,
-                    _ => self.next(a),
-                }
-            }
+            Node::Next(_) => self.simplify_next(kids[0]),
             Node::Finally(_) => self.simplify_finally(o, kids[0]),
             Node::Globally(_) => self.simplify_globally(o, kids[0]),
             Node::Until(..) => self.simplify_until(o, kids[0], kids[1]),
@@ -163,6 +156,14 @@ impl Store {
             Node::And(_) => self.simplify_nary(o, true, kids.to_vec()),
             Node::Or(_) => self.simplify_nary(o, false, kids.to_vec()),
             _ => self.rebuild(node, kids),
+        }
+    }
+
+    fn simplify_next(&mut self, a: FormulaId) -> FormulaId {
+        match self.node(a) {
+            Node::True | Node::False => a,
+            _ if self.is_suspendable(a) => a,
+            _ => self.next(a),
         }
     }
 
@@ -176,7 +177,7 @@ impl Store {
             // F X x = X F x
             Node::Next(x) => {
                 let fx = self.simplify_finally(o, x);
-                self.next(fx)
+                self.simplify_next(fx)
             }
             // F(x | y) = F x | F y is left alone: one F is smaller.
             // F(x & s) = F x & s for suspendable s.
@@ -212,9 +213,29 @@ impl Store {
         match self.node(a).clone() {
             // G(x R y) = G y
             Node::Release(_, y) => self.simplify_globally(o, y),
+            // G F(x & e) = G F x & G F e for purely eventual e: e holds
+            // infinitely often, so (being eventual) always.
+            Node::Finally(inner) => {
+                let Node::And(xs) = self.node(inner).clone() else {
+                    return self.globally(a);
+                };
+                let (ev, rest): (Vec<_>, Vec<_>) = xs.iter().partition(|&&x| self.is_eventual(x));
+                if ev.is_empty() {
+                    return self.globally(a);
+                }
+                let mut parts = Vec::new();
+                for e in ev {
+                    let fe = self.simplify_finally(o, e);
+                    parts.push(self.simplify_globally(o, fe));
+                }
+                let r = self.and(rest);
+                let fr = self.simplify_finally(o, r);
+                parts.push(self.simplify_globally(o, fr));
+                self.simplify_nary(o, true, parts)
+            }
             Node::Next(x) => {
                 let gx = self.simplify_globally(o, x);
-                self.next(gx)
+                self.simplify_next(gx)
             }
             Node::Or(xs) => {
                 let (sus, rest): (Vec<_>, Vec<_>) =
@@ -228,12 +249,29 @@ impl Store {
                 self.simplify_nary(o, false, parts)
             }
             Node::And(xs) => {
-                let (sus, rest): (Vec<_>, Vec<_>) = xs.iter().partition(|&&x| self.is_universal(x));
-                if sus.is_empty() {
+                // G(x & y) = G x & G y: split off the conjuncts whose G is
+                // suspendable (such as G X F z = G F z), which the automaton
+                // handles best on their own; the rest stay under one G.
+                let mut parts = Vec::new();
+                let mut rest = Vec::new();
+                for &x in xs.iter() {
+                    if self.is_universal(x) {
+                        parts.push(x);
+                        continue;
+                    }
+                    let gx = match self.node(x) {
+                        Node::Next(_) | Node::Finally(_) => Some(self.simplify_globally(o, x)),
+                        _ => None,
+                    };
+                    match gx {
+                        Some(g) if self.is_suspendable(g) => parts.push(g),
+                        _ => rest.push(x),
+                    }
+                }
+                if parts.is_empty() {
                     return self.globally(a);
                 }
                 let r = self.and(rest);
-                let mut parts = sus;
                 parts.push(self.simplify_globally(o, r));
                 self.simplify_nary(o, true, parts)
             }

@@ -14,7 +14,12 @@ fn mission(name: &str) -> ltlteam::env::Mission {
 fn benches(c: &mut Criterion) {
     let mut group = c.benchmark_group("plan");
     group.sample_size(20);
-    for name in ["kloetzer-belta-2006.yaml", "grid4x4-2robots.yaml", "grid4x4-3robots.yaml", "grid4x4-4robots.yaml"] {
+    for name in [
+        "kloetzer-belta-2006.yaml",
+        "grid4x4-2robots.yaml",
+        "grid4x4-3robots.yaml",
+        "grid4x4-4robots.yaml",
+    ] {
         let m = mission(name);
         group.bench_function(name.trim_end_matches(".yaml"), |b| {
             b.iter(|| {

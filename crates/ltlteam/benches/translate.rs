@@ -17,7 +17,13 @@ fn corpus() -> Vec<String> {
     names.sort();
     names
         .iter()
-        .flat_map(|p| std::fs::read_to_string(p).unwrap().lines().map(str::to_owned).collect::<Vec<_>>())
+        .flat_map(|p| {
+            std::fs::read_to_string(p)
+                .unwrap()
+                .lines()
+                .map(str::to_owned)
+                .collect::<Vec<_>>()
+        })
         .filter(|l| !l.trim().is_empty())
         .collect()
 }
@@ -27,7 +33,10 @@ fn translate_all(formulas: &[String]) -> usize {
     for text in formulas {
         let mut store = Store::new();
         let f = parse(&mut store, text).unwrap();
-        states += Translator::new().translate(&store, f).unwrap().state_count();
+        states += Translator::new()
+            .translate(&store, f)
+            .unwrap()
+            .state_count();
     }
     states
 }
@@ -37,15 +46,28 @@ fn benches(c: &mut Criterion) {
     assert_eq!(formulas.len(), 424);
     let mut group = c.benchmark_group("translate");
     group.sample_size(10);
-    group.bench_function("corpus_424", |b| b.iter(|| black_box(translate_all(&formulas))));
-    let paper = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../testdata/formulas/ltl2ba_paper.ltl")).unwrap();
+    group.bench_function("corpus_424", |b| {
+        b.iter(|| black_box(translate_all(&formulas)))
+    });
+    let paper = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../testdata/formulas/ltl2ba_paper.ltl"
+    ))
+    .unwrap();
     let lines: Vec<&str> = paper.lines().collect();
-    for (name, line) in [("theta8", 8), ("theta10", 10), ("not_phi10", 28), ("phi10", 19)] {
+    for (name, line) in [
+        ("theta8", 8),
+        ("theta10", 10),
+        ("not_phi10", 28),
+        ("phi10", 19),
+    ] {
         let one = vec![lines[line - 1].to_owned()];
         group.bench_function(name, |b| b.iter(|| black_box(translate_all(&one))));
     }
     let task = vec!["F(q10 & q12 & G F(q5 & q8 & F(q6 & q8))) & G !(q4 | q7 | q9)".to_owned()];
-    group.bench_function("case_study_task", |b| b.iter(|| black_box(translate_all(&task))));
+    group.bench_function("case_study_task", |b| {
+        b.iter(|| black_box(translate_all(&task)))
+    });
     group.finish();
 }
 
