@@ -90,38 +90,66 @@ pub fn explore(
     Ok(p)
 }
 
-/// Dijkstra over `succ` from `sources`, restricted to nodes where `allowed`
-/// holds; returns distances and parents.
-fn dijkstra(
-    succ: &[Vec<(u32, u64)>],
-    sources: &[u32],
-    allowed: impl Fn(u32) -> bool,
-) -> (Vec<Dist>, Vec<u32>) {
-    let n = succ.len();
-    let mut dist = vec![INF; n];
-    let mut parent = vec![u32::MAX; n];
-    let mut heap = BinaryHeap::new();
-    for &s in sources {
-        dist[s as usize] = (0, 0);
-        heap.push(Reverse(((0u64, 0u32), s)));
-    }
-    while let Some(Reverse((d, v))) = heap.pop() {
-        if d > dist[v as usize] {
-            continue;
+/// Dijkstra with reusable arrays: a run resets only what the previous run
+/// touched, so many small searches over a large product stay cheap.
+struct Search {
+    dist: Vec<Dist>,
+    parent: Vec<u32>,
+    touched: Vec<u32>,
+    heap: BinaryHeap<Reverse<(Dist, u32)>>,
+}
+
+impl Search {
+    fn new(n: usize) -> Search {
+        Search {
+            dist: vec![INF; n],
+            parent: vec![u32::MAX; n],
+            touched: Vec::new(),
+            heap: BinaryHeap::new(),
         }
-        for &(w, c) in &succ[v as usize] {
-            if !allowed(w) {
+    }
+
+    /// Distances from `sources` over `succ`, through nodes where `allowed`
+    /// holds and up to cost `limit`.
+    fn run(
+        &mut self,
+        succ: &[Vec<(u32, u64)>],
+        sources: &[u32],
+        allowed: impl Fn(u32) -> bool,
+        limit: u64,
+    ) {
+        for &v in &self.touched {
+            self.dist[v as usize] = INF;
+            self.parent[v as usize] = u32::MAX;
+        }
+        self.touched.clear();
+        self.heap.clear();
+        for &s in sources {
+            self.dist[s as usize] = (0, 0);
+            self.touched.push(s);
+            self.heap.push(Reverse(((0u64, 0u32), s)));
+        }
+        while let Some(Reverse((d, v))) = self.heap.pop() {
+            if d > self.dist[v as usize] {
                 continue;
             }
-            let nd = (d.0 + c, d.1 + 1);
-            if nd < dist[w as usize] {
-                dist[w as usize] = nd;
-                parent[w as usize] = v;
-                heap.push(Reverse((nd, w)));
+            for &(w, c) in &succ[v as usize] {
+                if !allowed(w) {
+                    continue;
+                }
+                let nd = (d.0 + c, d.1 + 1);
+                let old = self.dist[w as usize];
+                if nd.0 <= limit && nd < old {
+                    if old == INF {
+                        self.touched.push(w);
+                    }
+                    self.dist[w as usize] = nd;
+                    self.parent[w as usize] = v;
+                    self.heap.push(Reverse((nd, w)));
+                }
             }
         }
     }
-    (dist, parent)
 }
 
 /// An optimal lasso of the product: the prefix (product states from an
@@ -162,7 +190,11 @@ fn objective(prefix: Dist, cycle: Dist, alpha: u64) -> (u128, u64) {
 /// reachable.
 pub fn best_lasso(p: &Product, ba: &Buchi, alpha: u64, mode: LassoMode) -> Option<Lasso> {
     let n = p.states.len();
-    let (dist, parent) = dijkstra(&p.succ, &p.initial, |_| true);
+    let mut main = Search::new(n);
+    main.run(&p.succ, &p.initial, |_| true, u64::MAX);
+    let (dist, parent) = (&main.dist, &main.parent);
+    let mut fwd_search = Search::new(n);
+    let mut bwd_search = Search::new(n);
     let all: Vec<u32> = (0..n as u32).collect();
     let plain: Vec<Vec<u32>> = p
         .succ
@@ -200,7 +232,31 @@ pub fn best_lasso(p: &Product, ba: &Buchi, alpha: u64, mode: LassoMode) -> Optio
         }
         let comp = sccs.component[a as usize];
         let same = |w: u32| sccs.component[w as usize] == comp;
-        let (fwd, fwd_parent) = dijkstra(&p.succ, &[a], same);
+        // Any lasso through a costs at least bound + alpha * d(a, v), so the
+        // search from a can stop where that reaches the best so far.
+        let limit = match &best {
+            None => u64::MAX,
+            Some((b, _)) => {
+                u64::try_from(b.0.saturating_sub(bound) / alpha as u128).unwrap_or(u64::MAX)
+            }
+        };
+        fwd_search.run(&p.succ, &[a], same, limit);
+        let (fwd, fwd_parent) = (&fwd_search.dist, &fwd_search.parent);
+        // The way back from a candidate v costs at most
+        // (best - d(i, v)) / alpha.
+        let nearest = fwd_search
+            .touched
+            .iter()
+            .map(|&v| dist[v as usize].0)
+            .min()
+            .unwrap_or(0);
+        let back_limit = match &best {
+            None => u64::MAX,
+            Some((b, _)) => {
+                u64::try_from(b.0.saturating_sub(nearest as u128 * 1000) / alpha as u128)
+                    .unwrap_or(u64::MAX)
+            }
+        };
         // The cheapest cycle through a: a ~> q -> a.
         let mut cycle_a: Option<(Dist, u32)> = None;
         for &(q, c) in &pred[a as usize] {
@@ -218,14 +274,14 @@ pub fn best_lasso(p: &Product, ba: &Buchi, alpha: u64, mode: LassoMode) -> Optio
             }
         };
         let cycle_through_a = || {
-            let mut c = path_to(&fwd_parent, last);
+            let mut c = path_to(fwd_parent, last);
             // path_to starts at a (the source).
             debug_assert_eq!(c[0], a);
             c.dedup();
             c
         };
         consider(objective(da, cyc, alpha), &|| {
-            let mut prefix = path_to(&parent, a);
+            let mut prefix = path_to(parent, a);
             prefix.pop();
             Lasso {
                 prefix,
@@ -235,9 +291,10 @@ pub fn best_lasso(p: &Product, ba: &Buchi, alpha: u64, mode: LassoMode) -> Optio
             }
         });
         if mode == LassoMode::Free {
-            let (bwd, bwd_next) = dijkstra(&pred, &[a], same);
-            for v in 0..n as u32 {
-                if v == a || !same(v) || dist[v as usize] == INF {
+            bwd_search.run(&pred, &[a], same, back_limit);
+            let (bwd, bwd_next) = (&bwd_search.dist, &bwd_search.parent);
+            for &v in &fwd_search.touched {
+                if v == a || dist[v as usize] == INF {
                     continue;
                 }
                 let (f, b) = (fwd[v as usize], bwd[v as usize]);
@@ -247,7 +304,7 @@ pub fn best_lasso(p: &Product, ba: &Buchi, alpha: u64, mode: LassoMode) -> Optio
                 let c = (f.0 + b.0, f.1 + b.1);
                 let dv = dist[v as usize];
                 consider(objective(dv, c, alpha), &|| {
-                    let mut prefix = path_to(&parent, v);
+                    let mut prefix = path_to(parent, v);
                     prefix.pop();
                     // v ~> a along the backward tree, then a ~> v forward.
                     let mut cycle = vec![v];
@@ -256,7 +313,7 @@ pub fn best_lasso(p: &Product, ba: &Buchi, alpha: u64, mode: LassoMode) -> Optio
                         x = bwd_next[x as usize];
                         cycle.push(x);
                     }
-                    let mut back = path_to(&fwd_parent, v);
+                    let mut back = path_to(fwd_parent, v);
                     back.pop();
                     cycle.extend(back.into_iter().skip(1));
                     Lasso {

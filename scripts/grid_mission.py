@@ -1,0 +1,54 @@
+#!/usr/bin/env python3
+"""Writes a k x k grid mission with about 10% obstacle cells (a group the
+task avoids), for the benchmark ladder.
+
+usage: grid_mission.py K ROBOTS TASK-KIND [SEED] > mission.yaml
+TASK-KIND: reach-avoid, sequence, surveil2, surveil3, surveil4, paper
+"""
+import random
+import sys
+
+k, robots, kind = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3]
+rng = random.Random(int(sys.argv[4]) if len(sys.argv) > 4 else 7)
+cells = [(x, y) for y in range(k) for x in range(k)]
+name = lambda c: f"c{c[0]}_{c[1]}"
+while True:
+    blocked = set(rng.sample(cells, k * k // 10))
+    free = [c for c in cells if c not in blocked]
+    # Keep the free cells connected.
+    seen, stack = {free[0]}, [free[0]]
+    while stack:
+        x, y = stack.pop()
+        for d in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+            n = (x + d[0], y + d[1])
+            if n in free and n not in seen:
+                seen.add(n)
+                stack.append(n)
+    if len(seen) == len(free):
+        break
+starts = free[:robots]
+goals = rng.sample([c for c in free if c not in starts], 6)
+g = [name(c) for c in goals]
+tasks = {
+    "reach-avoid": f"F {g[0]} & G !obstacles",
+    "sequence": f"F({g[0]} & F({g[1]} & F {g[2]})) & G !obstacles",
+    "surveil2": f"G F {g[0]} & G F {g[1]} & G !obstacles",
+    "surveil3": f"G F {g[0]} & G F {g[1]} & G F {g[2]} & G !obstacles",
+    "surveil4": f"G F {g[0]} & G F {g[1]} & G F {g[2]} & G F {g[3]} & G !obstacles",
+    "paper": f"F({g[0]} & {g[1]} & G F({g[2]} & {g[3]} & F({g[4]} & {g[3]}))) & G !obstacles",
+}
+print(f"# {k}x{k} grid, {len(blocked)} obstacle cells, {robots} robots, task {kind}")
+print("environment:")
+print("  regions: [" + ", ".join(name(c) for c in cells) + "]")
+print("  edges:")
+for (x, y) in cells:
+    for d in ((1, 0), (0, 1)):
+        n = (x + d[0], y + d[1])
+        if n in cells:
+            print(f"    - [{name((x, y))}, {name(n)}]")
+print("  groups:")
+print("    obstacles: [" + ", ".join(name(c) for c in sorted(blocked)) + "]")
+print("robots:")
+for i, s in enumerate(starts):
+    print(f"  - {{name: R{i + 1}, start: {name(s)}}}")
+print(f'task: "{tasks[kind]}"')
