@@ -436,6 +436,7 @@ pub fn parse_hoa(text: &str) -> Result<Buchi, HoaError> {
     let mut atoms: Vec<String> = Vec::new();
     let mut all_accepting = false;
     let mut saw_version = false;
+    let mut saw_ap = false;
     loop {
         let Some((tok, at)) = p.bump()? else {
             return Err(p.lexer.error(text.len(), "the text ends before --BODY--"));
@@ -447,6 +448,9 @@ pub fn parse_hoa(text: &str) -> Result<Buchi, HoaError> {
                 _ => return Err(p.lexer.error(at, "only HOA v1 is supported")),
             },
             Tok::Header(h) if h == "States" => {
+                if states.is_some() {
+                    return Err(p.lexer.error(at, "States: is given twice"));
+                }
                 states = Some(p.expect_int("a number of states")? as usize)
             }
             Tok::Header(h) if h == "Start" => {
@@ -460,6 +464,10 @@ pub fn parse_hoa(text: &str) -> Result<Buchi, HoaError> {
                 }
             }
             Tok::Header(h) if h == "AP" => {
+                if saw_ap {
+                    return Err(p.lexer.error(at, "AP: is given twice"));
+                }
+                saw_ap = true;
                 let n = p.expect_int("the number of atoms")? as usize;
                 if n > MAX_ATOMS {
                     return Err(p

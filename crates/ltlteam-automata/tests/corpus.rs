@@ -128,3 +128,27 @@ fn sizes_match_the_golden_table_and_beat_the_oracles() {
         "larger than LTL2BA on {worse_than_ltl2ba:?}"
     );
 }
+
+/// Inputs the fuzzer once found a panic with: each now reads cleanly (an
+/// automaton that writes and reads back, or an error).
+#[test]
+fn fuzz_regressions_read_cleanly() {
+    let dir = format!(
+        "{}/../../testdata/fuzz-regressions/parse_hoa",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let mut seen = 0;
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let bytes = std::fs::read(entry.unwrap().path()).unwrap();
+        let Ok(text) = String::from_utf8(bytes) else {
+            continue;
+        };
+        if let Ok(ba) = ltlteam_automata::hoa::parse_hoa(&text) {
+            let again =
+                ltlteam_automata::hoa::parse_hoa(&ltlteam_automata::hoa::to_hoa(&ba, "x")).unwrap();
+            assert_eq!(again.atoms, ba.atoms);
+        }
+        seen += 1;
+    }
+    assert!(seen >= 1);
+}
