@@ -8,7 +8,8 @@ fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
     if let Ok(m) = parse_mission(text) {
         if m.environment.regions.len() <= 12 && m.robots.len() <= 3 && m.task.len() <= 64 {
-            let options = ltlteam_plan::Options { max_states: 100_000, ..Default::default() };
+            let mut options = ltlteam_plan::Options::default();
+            options.limits.max_states = Some(100_000);
             let _ = ltlteam_plan::plan(&m, options);
         }
     }

@@ -12,6 +12,7 @@
 pub mod all_starts;
 mod infeasible;
 pub mod lift;
+pub mod limits;
 pub mod search;
 pub mod team;
 pub mod verify;
@@ -63,8 +64,16 @@ pub enum Outcome {
     Found(Plan),
     /// No plan exists; the reason is a sentence.
     Infeasible(String),
-    /// A limit was reached before the search ended.
-    Limit(String),
+    /// A limit stopped the search.
+    Limit {
+        /// Which limit.
+        reason: String,
+        /// The best verified plan found so far, if any.
+        plan: Option<Plan>,
+        /// A proven lower bound on the optimal objective (millionths), once
+        /// the cycle search had started.
+        lower_bound: Option<u128>,
+    },
 }
 
 /// Why planning could not start.
@@ -112,21 +121,12 @@ impl fmt::Display for PlanError {
 impl std::error::Error for PlanError {}
 
 /// Options of a planning run.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct Options {
     /// Plan with this automaton instead of translating the task.
     pub automaton: Option<Buchi>,
-    /// Stop with [`Outcome::Limit`] beyond this many product states.
-    pub max_states: usize,
-}
-
-impl Default for Options {
-    fn default() -> Self {
-        Options {
-            automaton: None,
-            max_states: 50_000_000,
-        }
-    }
+    /// What may stop the run early with [`Outcome::Limit`].
+    pub limits: limits::Limits,
 }
 
 /// The task's automaton and, for each of its atoms, the regions that make
@@ -227,6 +227,15 @@ fn start_config(mission: &Mission) -> Config {
 
 /// Plans the mission: an optimal lasso, lifted to the robots and verified.
 pub fn plan(mission: &Mission, options: Options) -> Result<(Outcome, Stats), PlanError> {
+    plan_with_progress(mission, options, &mut |_| {})
+}
+
+/// [`plan`], reporting progress now and then.
+pub fn plan_with_progress(
+    mission: &Mission,
+    options: Options,
+    progress: &mut dyn FnMut(limits::Progress),
+) -> Result<(Outcome, Stats), PlanError> {
     let clock = Instant::now();
     let model = task_model(mission, options.automaton)?;
     let env = &mission.environment;
@@ -241,32 +250,72 @@ pub fn plan(mission: &Mission, options: Options) -> Result<(Outcome, Stats), Pla
         time_ms: 0.0,
     };
     let start = start_config(mission);
-    let product = match search::explore(&mut team, ba, start, options.max_states) {
+    let product = match search::explore(&mut team, ba, start, &options.limits, progress) {
         Ok(p) => p,
-        Err(reached) => {
+        Err((reached, reason)) => {
             stats.product_states = reached;
             stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
-            return Ok((
-                Outcome::Limit(format!(
-                    "the product grew past {} states",
-                    options.max_states
-                )),
-                stats,
-            ));
+            let outcome = Outcome::Limit {
+                reason,
+                plan: None,
+                lower_bound: None,
+            };
+            return Ok((outcome, stats));
         }
     };
     stats.product_states = product.states.len();
-    let lasso = search::best_lasso(
+    let alpha = mission.objective.suffix_weight;
+    let (lasso, stopped) = match search::best_lasso(
         &product,
         ba,
-        mission.objective.suffix_weight,
+        alpha,
         mission.objective.lasso,
-    );
+        &options.limits,
+        progress,
+    ) {
+        search::Found::Optimal(l) => (l, None),
+        search::Found::Stopped(l, bound, reason) => (l, Some((bound, reason))),
+    };
     let Some(lasso) = lasso else {
-        let reason = infeasible::explain(mission, ba, &model.atom_regions, &mut team);
         stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+        if let Some((bound, reason)) = stopped {
+            return Ok((
+                Outcome::Limit {
+                    reason,
+                    plan: None,
+                    lower_bound: Some(bound),
+                },
+                stats,
+            ));
+        }
+        let reason = infeasible::explain(mission, ba, &model.atom_regions, &mut team);
         return Ok((Outcome::Infeasible(reason), stats));
     };
+    let plan = lift_and_verify(mission, &product, &lasso)?;
+    stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+    Ok(match stopped {
+        None => (Outcome::Found(plan), stats),
+        Some((bound, reason)) => {
+            let lower_bound = Some(bound.min(plan.objective));
+            (
+                Outcome::Limit {
+                    reason,
+                    plan: Some(plan),
+                    lower_bound,
+                },
+                stats,
+            )
+        }
+    })
+}
+
+fn lift_and_verify(
+    mission: &Mission,
+    product: &search::Product,
+    lasso: &search::Lasso,
+) -> Result<Plan, PlanError> {
+    let env = &mission.environment;
+    let n = mission.robots.len();
     let sets = |ids: &[u32]| -> Vec<Vec<u16>> {
         ids.iter()
             .map(|&v| product.states[v as usize].0.regions(n))
@@ -293,8 +342,7 @@ pub fn plan(mission: &Mission, options: Options) -> Result<(Outcome, Stats), Pla
         objective,
     };
     verify::verify(mission, &to_check(mission, &plan)).map_err(|e| PlanError::Unverified(e.0))?;
-    stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
-    Ok((Outcome::Found(plan), stats))
+    Ok(plan)
 }
 
 /// The plan in the verifier's terms (names, claimed costs).

@@ -5,6 +5,7 @@
 //! fewer synchronous steps; remaining ties go to the lowest product state
 //! IDs, which are given in a deterministic breadth-first order.
 
+use crate::limits::{Limits, Progress};
 use crate::team::{Config, Team};
 use ltlteam_automata::scc::tarjan;
 use ltlteam_automata::Buchi;
@@ -28,13 +29,26 @@ pub struct Product {
     pub initial: Vec<u32>,
 }
 
+/// Bytes stored per product state (the state, its index entry and its
+/// successor list's header) and per edge.
+pub const BYTES_PER_STATE: u64 =
+    (std::mem::size_of::<(Config, u32)>() * 2 + 8 + std::mem::size_of::<Vec<(u32, u64)>>()) as u64;
+/// Bytes stored per product edge.
+pub const BYTES_PER_EDGE: u64 = std::mem::size_of::<(u32, u64)>() as u64;
+
+/// The estimated memory of a product.
+pub fn bytes_estimate(states: usize, edges: usize) -> u64 {
+    states as u64 * BYTES_PER_STATE + edges as u64 * BYTES_PER_EDGE
+}
+
 /// Builds the product reachable from `start` on the fly, breadth first.
 pub fn explore(
     team: &mut Team<'_>,
     ba: &Buchi,
     start: Config,
-    max_states: usize,
-) -> Result<Product, usize> {
+    limits: &Limits,
+    progress: &mut dyn FnMut(Progress),
+) -> Result<Product, (usize, String)> {
     let mut index: FxHashMap<(Config, u32), u32> = FxHashMap::default();
     let mut p = Product {
         states: Vec::new(),
@@ -58,6 +72,7 @@ pub fn explore(
         p.initial.push(id);
     }
     let mut i = 0;
+    let mut edges = 0usize;
     while i < p.states.len() {
         let (c, b) = p.states[i];
         let mut out: Vec<(u32, u64)> = Vec::new();
@@ -69,8 +84,10 @@ pub fn explore(
                     let id = match index.get(&key) {
                         Some(&id) => id,
                         None => {
-                            if p.states.len() >= max_states {
-                                return Err(p.states.len());
+                            if limits.max_states.is_some_and(|m| p.states.len() >= m) {
+                                let reason =
+                                    limits.reached(p.states.len() + 1, 0).unwrap_or_default();
+                                return Err((p.states.len() + 1, reason));
                             }
                             let id = p.states.len() as u32;
                             index.insert(key, id);
@@ -84,8 +101,21 @@ pub fn explore(
         }
         out.sort_unstable();
         out.dedup_by_key(|e| e.0);
+        edges += out.len();
         p.succ.push(out);
         i += 1;
+        if i % 4096 == 0 {
+            let bytes = bytes_estimate(p.states.len(), edges);
+            progress(Progress {
+                states: p.states.len(),
+                bytes,
+                best: None,
+                bound: None,
+            });
+            if let Some(reason) = limits.reached(p.states.len(), bytes) {
+                return Err((p.states.len(), reason));
+            }
+        }
     }
     Ok(p)
 }
@@ -186,9 +216,24 @@ fn objective(prefix: Dist, cycle: Dist, alpha: u64) -> (u128, u64) {
     )
 }
 
-/// Finds a lasso of minimum objective, or `None` when no accepting cycle is
-/// reachable.
-pub fn best_lasso(p: &Product, ba: &Buchi, alpha: u64, mode: LassoMode) -> Option<Lasso> {
+/// What the lasso search found.
+pub enum Found {
+    /// The optimum, or `None` when no accepting cycle is reachable.
+    Optimal(Option<Lasso>),
+    /// A limit stopped the search: the best lasso so far (if any), the
+    /// proven lower bound on the objective, and the reason.
+    Stopped(Option<Lasso>, u128, String),
+}
+
+/// Finds a lasso of minimum objective.
+pub fn best_lasso(
+    p: &Product,
+    ba: &Buchi,
+    alpha: u64,
+    mode: LassoMode,
+    limits: &Limits,
+    progress: &mut dyn FnMut(Progress),
+) -> Found {
     let n = p.states.len();
     let mut main = Search::new(n);
     main.run(&p.succ, &p.initial, |_| true, u64::MAX);
@@ -216,6 +261,7 @@ pub fn best_lasso(p: &Product, ba: &Buchi, alpha: u64, mode: LassoMode) -> Optio
         .collect();
     accepting.sort_by_key(|&v| (dist[v as usize], v));
     let mut best: Option<((u128, u64), Lasso)> = None;
+    let mut searched = 0usize;
     let lower_weight = alpha.min(1000) as u128;
     for a in accepting {
         let da = dist[a as usize];
@@ -228,6 +274,20 @@ pub fn best_lasso(p: &Product, ba: &Buchi, alpha: u64, mode: LassoMode) -> Optio
                 // Accepting states come in order of distance: none later
                 // can do better either.
                 break;
+            }
+        }
+        searched += 1;
+        if searched % 64 == 0 {
+            let bytes = bytes_estimate(n, 0);
+            progress(Progress {
+                states: n,
+                bytes,
+                best: best.as_ref().map(|b| b.0 .0),
+                bound: Some(bound),
+            });
+            if let Some(reason) = limits.reached(0, 0) {
+                // Every lasso not yet considered costs at least `bound`.
+                return Found::Stopped(best.map(|(_, l)| l), bound, reason);
             }
         }
         let comp = sccs.component[a as usize];
@@ -326,5 +386,5 @@ pub fn best_lasso(p: &Product, ba: &Buchi, alpha: u64, mode: LassoMode) -> Optio
             }
         }
     }
-    best.map(|(_, l)| l)
+    Found::Optimal(best.map(|(_, l)| l))
 }

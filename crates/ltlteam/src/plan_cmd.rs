@@ -3,7 +3,7 @@
 use crate::render;
 use ltlteam_automata::hoa;
 use ltlteam_env::{parse_mission, LassoMode, Mission, COST_SCALE};
-use ltlteam_plan::{plan, satisfying_starts, verify, Options, Outcome, Plan, PlanError, Stats};
+use ltlteam_plan::{satisfying_starts, verify, Options, Outcome, Plan, PlanError, Stats};
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 
@@ -31,8 +31,37 @@ pub struct PlanArgs {
     #[arg(long)]
     all_starts: bool,
     /// Stop with status "limit" beyond this many product states.
-    #[arg(long, value_name = "N", default_value_t = 50_000_000)]
-    max_states: usize,
+    #[arg(long, value_name = "N")]
+    max_states: Option<usize>,
+    /// Stop with status "limit" after this many seconds.
+    #[arg(long, value_name = "SECONDS")]
+    time_limit: Option<f64>,
+    /// Stop with status "limit" when the product's memory passes this size
+    /// (for example 8G or 512M).
+    #[arg(long, value_name = "SIZE")]
+    memory_limit: Option<String>,
+    /// No progress display on stderr.
+    #[arg(short, long)]
+    quiet: bool,
+}
+
+/// Parses sizes such as `8G`, `512M`, `100K` or a number of bytes.
+fn parse_size(text: &str) -> Option<u64> {
+    let t = text.trim();
+    let (digits, unit) = match t.char_indices().find(|(_, c)| c.is_ascii_alphabetic()) {
+        Some((i, _)) => (&t[..i], t[i..].to_ascii_uppercase()),
+        None => (t, String::new()),
+    };
+    let x: f64 = digits.trim().parse().ok()?;
+    let scale: f64 = match unit.trim_end_matches("IB").trim_end_matches('B') {
+        "" => 1.0,
+        "K" => 1024.0,
+        "M" => 1024.0 * 1024.0,
+        "G" => 1024.0 * 1024.0 * 1024.0,
+        "T" => 1024.0f64.powi(4),
+        _ => return None,
+    };
+    (x.is_finite() && x > 0.0).then(|| (x * scale) as u64)
 }
 
 /// Arguments of `ltlteam verify`.
@@ -171,9 +200,33 @@ fn plan_json(
         Outcome::Infeasible(reason) => json!({
             "schema": "ltlteam/plan/v1", "status": "infeasible", "robots": robots, "reason": reason,
         }),
-        Outcome::Limit(reason) => json!({
-            "schema": "ltlteam/plan/v1", "status": "limit", "robots": robots, "reason": reason,
-        }),
+        Outcome::Limit {
+            reason,
+            plan,
+            lower_bound,
+        } => {
+            let mut v = json!({
+                "schema": "ltlteam/plan/v1", "status": "limit", "robots": robots, "reason": reason,
+            });
+            if let Some(p) = plan {
+                v["prefix"] = json!(names(mission, &p.prefix));
+                v["suffix"] = json!(names(mission, &p.suffix));
+                v["suffix_cycles"] = json!(p.suffix_cycles);
+                v["cost"] = json!({
+                    "prefix": render::json_number(p.prefix_cost as u128, 1000),
+                    "suffix": render::json_number(p.suffix_cost as u128, 1000),
+                    "suffix_weight": render::json_number(mission.objective.suffix_weight as u128, 1000),
+                    "objective": render::json_number(p.objective, 1_000_000),
+                });
+            }
+            if let Some(lb) = lower_bound {
+                v["lower_bound"] = render::json_number(*lb, 1_000_000);
+                if let Some(p) = plan {
+                    v["gap"] = render::json_number(p.objective - lb, 1_000_000);
+                }
+            }
+            v
+        }
     };
     v["stats"] = stats_json(stats);
     if let Some((q, r)) = starts {
@@ -296,11 +349,71 @@ pub fn run_plan(args: PlanArgs) -> u8 {
         }
         None => None,
     };
+    let mut limits = ltlteam_plan::limits::Limits {
+        max_states: args.max_states,
+        ..Default::default()
+    };
+    if let Some(t) = args.time_limit {
+        if !(t.is_finite() && t > 0.0) {
+            eprintln!("error: --time-limit takes a number of seconds above 0, found {t}");
+            return 2;
+        }
+        limits.deadline =
+            Some(std::time::Instant::now() + std::time::Duration::from_secs_f64(t.min(1e9)));
+    }
+    if let Some(m) = &args.memory_limit {
+        match parse_size(m) {
+            Some(b) => limits.memory_bytes = Some(b),
+            None => {
+                eprintln!("error: --memory-limit takes a size such as 8G or 512M, found '{m}'");
+                return 2;
+            }
+        }
+    }
+    let cancel = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    {
+        let flag = cancel.clone();
+        // If a handler cannot be installed, Ctrl-C simply ends the process.
+        let _ = ctrlc::set_handler(move || flag.store(true, std::sync::atomic::Ordering::Relaxed));
+    }
+    limits.cancel = Some(cancel);
     let options = Options {
         automaton: automaton.clone(),
-        max_states: args.max_states,
+        limits,
     };
-    let (outcome, stats) = match plan(&mission, options) {
+    let bar = (!args.quiet && std::io::IsTerminal::is_terminal(&std::io::stderr())).then(|| {
+        let bar = indicatif::ProgressBar::new_spinner();
+        bar.set_style(
+            indicatif::ProgressStyle::with_template("{spinner} {elapsed} {msg}")
+                .expect("a valid template"),
+        );
+        bar
+    });
+    let clock = std::time::Instant::now();
+    let mut report = |p: ltlteam_plan::limits::Progress| {
+        if let Some(bar) = &bar {
+            let secs = clock.elapsed().as_secs_f64().max(1e-3);
+            let mut msg = format!(
+                "{} product states, {:.0}/s, {} MiB",
+                p.states,
+                p.states as f64 / secs,
+                p.bytes >> 20
+            );
+            if let Some(b) = p.bound {
+                msg.push_str(&format!(", bound {}", render::millionths(b)));
+            }
+            if let Some(b) = p.best {
+                msg.push_str(&format!(", best {}", render::millionths(b)));
+            }
+            bar.set_message(msg);
+            bar.tick();
+        }
+    };
+    let result = ltlteam_plan::plan_with_progress(&mission, options, &mut report);
+    if let Some(bar) = &bar {
+        bar.finish_and_clear();
+    }
+    let (outcome, stats) = match result {
         Ok(r) => r,
         Err(e) => {
             eprintln!("{}", plan_error(&mission, &text, &file, &e));
@@ -336,7 +449,28 @@ pub fn run_plan(args: PlanArgs) -> u8 {
         match &outcome {
             Outcome::Found(p) => print!("{}", table(&mission, p)),
             Outcome::Infeasible(r) => println!("infeasible: {r}"),
-            Outcome::Limit(r) => println!("limit: {r}"),
+            Outcome::Limit {
+                reason,
+                plan,
+                lower_bound,
+            } => {
+                println!("limit: {reason}");
+                if let Some(p) = plan {
+                    print!("best plan so far:\n{}", table(&mission, p));
+                    if let Some(lb) = lower_bound {
+                        println!(
+                            "proven: the optimum is at least {}, so this plan is within {} of it",
+                            render::millionths(*lb),
+                            render::millionths(p.objective - lb)
+                        );
+                    }
+                } else if let Some(lb) = lower_bound {
+                    println!(
+                        "proven: the optimum, if any, is at least {}",
+                        render::millionths(*lb)
+                    );
+                }
+            }
         }
         if let Some((q, r)) = starts {
             println!(
@@ -348,7 +482,7 @@ pub fn run_plan(args: PlanArgs) -> u8 {
     match outcome {
         Outcome::Found(_) => 0,
         Outcome::Infeasible(_) => 1,
-        Outcome::Limit(_) => 3,
+        Outcome::Limit { .. } => 3,
     }
 }
 
