@@ -61,7 +61,7 @@ fn parse_size(text: &str) -> Option<u64> {
         "T" => 1024.0f64.powi(4),
         _ => return None,
     };
-    (x.is_finite() && x > 0.0).then(|| (x * scale) as u64)
+    (x.is_finite() && x > 0.0).then_some((x * scale) as u64)
 }
 
 /// Arguments of `ltlteam verify`.
