@@ -24,6 +24,9 @@ use std::fmt;
 use std::time::Instant;
 use team::{Config, Team};
 
+/// The most robots a configuration holds (16 bits each in a `u128`).
+pub const MAX_TEAM: usize = 8;
+
 /// Figures of one planning run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Stats {

@@ -70,16 +70,19 @@ impl<'e> Team<'e> {
             return s.clone();
         }
         let from = c.regions(self.n);
-        let mut best: FxHashMap<Config, u64> = FxHashMap::default();
+        let mut all: Vec<(Config, u64)> = Vec::new();
         let mut targets = vec![0u16; self.n];
         self.assign(&from, 0, 0, &mut targets, &mut |t, cost| {
-            let mut sorted = t.to_vec();
+            let mut sorted = [0u16; crate::MAX_TEAM];
+            let sorted = &mut sorted[..t.len()];
+            sorted.copy_from_slice(t);
             sorted.sort_unstable();
-            let e = best.entry(Config::pack(&sorted)).or_insert(u64::MAX);
-            *e = (*e).min(cost);
+            all.push((Config::pack(sorted), cost));
         });
-        let mut out: Vec<(Config, u64)> = best.into_iter().collect();
-        out.sort_unstable();
+        // The cheapest assignment for every target set.
+        all.sort_unstable();
+        all.dedup_by_key(|e| e.0);
+        let out = all;
         let out = std::rc::Rc::new(out);
         self.successor_cache.insert(c, out.clone());
         out

@@ -23,6 +23,8 @@ enum Command {
     Plan(plan_cmd::PlanArgs),
     /// Check a plan file against a mission file.
     Verify(plan_cmd::VerifyArgs),
+    /// Draw a plan over its workspace (SVG).
+    Render(plan_cmd::RenderArgs),
 }
 
 fn main() -> ExitCode {
@@ -35,6 +37,7 @@ fn main() -> ExitCode {
             Command::Translate(args) => translate_cmd::run(args),
             Command::Plan(args) => plan_cmd::run_plan(args),
             Command::Verify(args) => plan_cmd::run_verify(args),
+            Command::Render(args) => plan_cmd::run_render(args),
         })
         .expect("spawn the worker thread");
     match worker.join() {

@@ -611,3 +611,102 @@ pub fn run_verify(args: VerifyArgs) -> u8 {
         }
     }
 }
+
+/// Arguments of `ltlteam render`.
+#[derive(clap::Args)]
+pub struct RenderArgs {
+    /// The mission file.
+    mission: PathBuf,
+    /// The plan file (JSON, schema ltlteam/plan/v1).
+    plan: PathBuf,
+    /// Where to write the picture (.svg).
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    output: PathBuf,
+}
+
+/// Runs `ltlteam render`: 0 written, 2 bad input.
+pub fn run_render(args: RenderArgs) -> u8 {
+    let (mission, _) = match load_mission(&args.mission) {
+        Ok(m) => m,
+        Err(e) => {
+            eprintln!("{e}");
+            return 2;
+        }
+    };
+    let text = match read_text(&args.plan) {
+        Ok(t) => t,
+        Err(e) => {
+            eprintln!("{e}");
+            return 2;
+        }
+    };
+    let v: Value = match serde_json::from_str(&text) {
+        Ok(v) => v,
+        Err(e) => {
+            eprintln!(
+                "{}",
+                render::at(
+                    &args.plan.display().to_string(),
+                    &text,
+                    e.line(),
+                    e.column(),
+                    &format!("not valid JSON: {e}"),
+                    None
+                )
+            );
+            return 2;
+        }
+    };
+    let drawing = (|| -> Result<ltlteam_render::Drawing, String> {
+        let robots = v
+            .get("robots")
+            .and_then(Value::as_array)
+            .ok_or("the plan has no 'robots' list")?;
+        Ok(ltlteam_render::Drawing {
+            robots: robots
+                .iter()
+                .map(|r| r.as_str().unwrap_or("?").to_owned())
+                .collect(),
+            prefix: configs_from(&v, "prefix")?,
+            suffix: configs_from(&v, "suffix")?,
+        })
+    })();
+    let drawing = match drawing {
+        Ok(d) if !d.suffix.is_empty() => d,
+        Ok(_) => {
+            eprintln!(
+                "error: {}: the plan has an empty suffix: nothing to draw",
+                args.plan.display()
+            );
+            return 2;
+        }
+        Err(e) => {
+            eprintln!("error: {}: {e}", args.plan.display());
+            return 2;
+        }
+    };
+    let ext = args
+        .output
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("");
+    let picture = match ext {
+        "svg" => ltlteam_render::svg(&mission, &drawing),
+        _ => Err(format!(
+            "cannot write '.{ext}' pictures; use an .svg file (HTML output is not implemented yet)"
+        )),
+    };
+    match picture {
+        Ok(s) => match std::fs::write(&args.output, s) {
+            Ok(()) => 0,
+            Err(e) => {
+                eprintln!("error: cannot write {}: {e}", args.output.display());
+                2
+            }
+        },
+        Err(e) => {
+            eprintln!("error: {e}");
+            2
+        }
+    }
+}

@@ -1,0 +1,59 @@
+//! The SVG picture of the case study: every region, every robot's path, and
+//! the same bytes on every run.
+
+use ltlteam_env::parse_mission;
+use ltlteam_render::{svg, Drawing};
+
+fn names(v: &[&[&str]]) -> Vec<Vec<String>> {
+    v.iter()
+        .map(|c| c.iter().map(|s| s.to_string()).collect())
+        .collect()
+}
+
+#[test]
+fn case_study_picture() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/kloetzer-belta-2006.yaml"
+    ))
+    .unwrap();
+    let m = parse_mission(&text).unwrap();
+    let d = Drawing {
+        robots: vec!["R1".into(), "R2".into()],
+        prefix: names(&[&["q1", "q3"], &["q2", "q5"], &["q3", "q6"], &["q5", "q8"]]),
+        suffix: names(&[&["q6", "q8"], &["q5", "q8"]]),
+    };
+    let a = svg(&m, &d).unwrap();
+    assert_eq!(a.matches("<polygon").count(), 12);
+    assert_eq!(
+        a.matches("<polyline").count(),
+        4,
+        "a prefix and a suffix per robot"
+    );
+    assert_eq!(a.matches("stroke-dasharray").count(), 2);
+    assert!(a.contains(">q12</text>"));
+    assert_eq!(a, svg(&m, &d).unwrap());
+    let bad = Drawing {
+        suffix: names(&[&["q6", "q99"]]),
+        ..d
+    };
+    assert!(svg(&m, &bad).unwrap_err().contains("q99"));
+}
+
+#[test]
+fn graphs_without_geometry_get_a_layout() {
+    let m = parse_mission("environment:\n  regions: [a, b, c, d]\n  edges: [[a, b], [b, c], [c, d]]\nrobots:\n  - {name: r, start: a}\ntask: \"F d\"\n").unwrap();
+    let d = Drawing {
+        robots: vec!["r".into()],
+        prefix: names(&[&["a"], &["b"], &["c"]]),
+        suffix: names(&[&["d"]]),
+    };
+    let s = svg(&m, &d).unwrap();
+    assert_eq!(
+        s.matches("<circle cx").count() - 4,
+        4,
+        "four regions and four step markers"
+    );
+    assert_eq!(s.matches("<line").count(), 3);
+    assert!(!s.contains("NaN"));
+}
