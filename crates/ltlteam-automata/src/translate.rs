@@ -121,14 +121,53 @@ impl Translator {
         if vwaa.bits > 64 {
             return Err(TranslateError::TooManyEventualities(vwaa.bits));
         }
-        let gba = Gba::build(&mut vwaa, init)?;
-        let ba = gba.degeneralize(names);
-        Ok(if self.reduce {
-            reduce::reduce(ba)
+        let mut gba = Gba::build(&mut vwaa, init)?;
+        if !self.reduce {
+            return Ok(reduce::trim(gba.degeneralize(names)));
+        }
+        // The order in which degeneralization waits for the acceptance sets
+        // changes the result's size. With few sets, try every order and
+        // keep the smallest (the first on ties, so the result is fixed).
+        let orders = if gba.bits.len() <= MAX_ORDERED_BITS && gba.trans.len() <= MAX_ORDERED_STATES
+        {
+            permutations(&gba.bits)
         } else {
-            reduce::trim(ba)
-        })
+            vec![gba.bits.clone()]
+        };
+        let mut best: Option<Buchi> = None;
+        for order in orders {
+            gba.bits = order;
+            let ba = reduce::reduce(gba.degeneralize(names.clone()));
+            if best.as_ref().is_none_or(|b| {
+                (ba.state_count(), ba.edge_count()) < (b.state_count(), b.edge_count())
+            }) {
+                best = Some(ba);
+            }
+        }
+        Ok(best.expect("at least one order"))
     }
+}
+
+/// Up to this many acceptance sets, every degeneralization order is tried.
+const MAX_ORDERED_BITS: usize = 4;
+/// ... and only for generalized automata up to this size.
+const MAX_ORDERED_STATES: usize = 64;
+
+/// All orders of `items`, the given order first.
+fn permutations(items: &[u32]) -> Vec<Vec<u32>> {
+    if items.len() <= 1 {
+        return vec![items.to_vec()];
+    }
+    let mut out = Vec::new();
+    for i in 0..items.len() {
+        let mut rest = items.to_vec();
+        let first = rest.remove(i);
+        for mut tail in permutations(&rest) {
+            tail.insert(0, first);
+            out.push(tail);
+        }
+    }
+    out
 }
 
 /// Translates with the default options.
