@@ -8,12 +8,13 @@
 
 #![allow(clippy::needless_range_loop)] // index loops read best in the matrix code
 
+pub mod grid;
 mod mission;
 pub mod yaml;
 
 pub use mission::{
-    parse_mission, suggest, Environment, Group, LassoMode, Mission, MissionError, Objective,
-    Region, RegionId, Robot, COST_SCALE,
+    parse_mission, parse_mission_with, suggest, Environment, Group, LassoMode, Mission,
+    MissionError, Objective, Region, RegionId, Robot, COST_SCALE,
 };
 
 /// The largest team the planner accepts.

@@ -330,8 +330,20 @@ fn region_ref(env: &Environment, node: &Node, what: &str) -> Result<RegionId, Mi
     })
 }
 
-/// Reads a mission from the text of a YAML or JSON file.
+/// Reads a mission from the text of a YAML or JSON file that refers to no
+/// other file.
 pub fn parse_mission(text: &str) -> Result<Mission, MissionError> {
+    parse_mission_with(text, &|name: &str| {
+        Err(format!("cannot read '{name}': no files can be read here"))
+    })
+}
+
+/// Reads a mission; `load` returns the text of a file the mission refers
+/// to (such as a grid map), by the name written in the mission.
+pub fn parse_mission_with(
+    text: &str,
+    load: &dyn Fn(&str) -> Result<String, String>,
+) -> Result<Mission, MissionError> {
     if text.trim().is_empty() {
         return Err(MissionError::at(
             Pos { line: 1, column: 1 },
@@ -356,7 +368,7 @@ pub fn parse_mission(text: &str) -> Result<Mission, MissionError> {
     }
     let missing = |key: &str| MissionError::at(root.pos, format!("the mission has no '{key}'"));
     let env_node = get("environment").ok_or_else(|| missing("environment"))?;
-    let environment = parse_environment(env_node)?;
+    let environment = parse_environment(env_node, load)?;
     let robots_node = get("robots").ok_or_else(|| missing("robots"))?;
     let mut robots: Vec<Robot> = Vec::new();
     let mut start_nodes: Vec<&Node> = Vec::new();
@@ -452,13 +464,98 @@ pub fn parse_mission(text: &str) -> Result<Mission, MissionError> {
     })
 }
 
-fn parse_environment(node: &Node) -> Result<Environment, MissionError> {
+fn parse_grid(
+    node: &Node,
+    load: &dyn Fn(&str) -> Result<String, String>,
+) -> Result<Environment, MissionError> {
+    let f = fields(
+        expect_map(node, "the grid")?,
+        &["map", "block", "connectivity"],
+        "the grid",
+    )?;
+    let get = |key: &str| f.iter().find(|(k, _)| *k == key).map(|(_, v)| *v);
+    let map_node =
+        get("map").ok_or_else(|| MissionError::at(node.pos, "the grid needs a 'map' file"))?;
+    let name = expect_str(map_node, "the map")?;
+    let text = load(name).map_err(|e| MissionError::at(map_node.pos, e))?;
+    let grid = crate::grid::parse_movingai(&text).map_err(|e| {
+        MissionError::at(
+            map_node.pos,
+            format!(
+                "in the map '{name}', line {}, column {}: {}",
+                e.line, e.column, e.message
+            ),
+        )
+    })?;
+    let block = match get("block") {
+        Some(b) => match b.as_str().and_then(|t| t.parse::<usize>().ok()) {
+            Some(k) if (1..=1024).contains(&k) => k,
+            _ => {
+                return Err(MissionError::at(
+                    b.pos,
+                    "block must be a whole number of cells from 1 to 1024",
+                ))
+            }
+        },
+        None => 1,
+    };
+    let connectivity = match get("connectivity") {
+        Some(c) => match c.as_str() {
+            Some("4") => 4,
+            Some("8") => 8,
+            _ => return Err(MissionError::at(c.pos, "connectivity must be 4 or 8")),
+        },
+        None => 4,
+    };
+    let env = crate::grid::environment(
+        &grid,
+        crate::grid::GridOptions {
+            block,
+            connectivity,
+        },
+    );
+    if env.regions.is_empty() {
+        return Err(MissionError::at(
+            map_node.pos,
+            format!("the map '{name}' has no free cell (or no block whose cells are all free)"),
+        ));
+    }
+    if env.regions.len() > u16::MAX as usize {
+        return Err(MissionError::at(
+            map_node.pos,
+            format!(
+                "the map gives {} regions; at most {} are supported (use a larger block)",
+                env.regions.len(),
+                u16::MAX
+            ),
+        ));
+    }
+    Ok(env)
+}
+
+fn parse_environment(
+    node: &Node,
+    load: &dyn Fn(&str) -> Result<String, String>,
+) -> Result<Environment, MissionError> {
     let f = fields(
         expect_map(node, "the environment")?,
-        &["regions", "edges", "groups"],
+        &["regions", "edges", "groups", "grid"],
         "the environment",
     )?;
     let get = |key: &str| f.iter().find(|(k, _)| *k == key).map(|(_, v)| *v);
+    if let Some(grid) = get("grid") {
+        if let Some(other) = get("regions").or(get("edges")) {
+            return Err(MissionError::at(
+                other.pos,
+                "an environment with a grid takes its regions and edges from the map",
+            ));
+        }
+        let mut env = parse_grid(grid, load)?;
+        if let Some(groups) = get("groups") {
+            parse_groups(&mut env, groups)?;
+        }
+        return Ok(env);
+    }
     let regions_node = get("regions")
         .ok_or_else(|| MissionError::at(node.pos, "the environment has no 'regions'"))?;
     let mut env = Environment {
@@ -587,30 +684,36 @@ fn parse_environment(node: &Node) -> Result<Environment, MissionError> {
         adj.sort_unstable();
     }
     if let Some(groups) = get("groups") {
-        for (k, v) in expect_map(groups, "groups")? {
-            let name = expect_str(k, "a group name")?.to_owned();
-            if env.region(&name).is_some() {
-                return Err(MissionError::at(
-                    k.pos,
-                    format!("the group '{name}' has the name of a region"),
-                ));
-            }
-            if env.groups.iter().any(|g| g.name == name) {
-                return Err(MissionError::at(
-                    k.pos,
-                    format!("the group '{name}' is defined twice"),
-                ));
-            }
-            let mut regions = Vec::new();
-            for r in expect_seq(v, "a group")? {
-                let id = region_ref(&env, r, &format!("the group '{name}'"))?;
-                if !regions.contains(&id) {
-                    regions.push(id);
-                }
-            }
-            regions.sort_unstable();
-            env.groups.push(Group { name, regions });
-        }
+        parse_groups(&mut env, groups)?;
     }
     Ok(env)
+}
+
+fn parse_groups(env: &mut Environment, groups: &Node) -> Result<(), MissionError> {
+    for (k, v) in expect_map(groups, "groups")? {
+        let name = expect_str(k, "a group name")?.to_owned();
+        if env.region(&name).is_some() {
+            return Err(MissionError::at(
+                k.pos,
+                format!("the group '{name}' has the name of a region"),
+            ));
+        }
+        if env.groups.iter().any(|g| g.name == name) {
+            return Err(MissionError::at(
+                k.pos,
+                format!("the group '{name}' is defined twice"),
+            ));
+        }
+        let mut regions = Vec::new();
+        for r in expect_seq(v, "a group")? {
+            let id = region_ref(env, r, &format!("the group '{name}'"))?;
+            if !regions.contains(&id) {
+                regions.push(id);
+            }
+        }
+        regions.sort_unstable();
+        env.groups.push(Group { name, regions });
+    }
+
+    Ok(())
 }

@@ -2,7 +2,7 @@
 
 use crate::render;
 use ltlteam_automata::hoa;
-use ltlteam_env::{parse_mission, LassoMode, Mission, COST_SCALE};
+use ltlteam_env::{parse_mission_with, LassoMode, Mission, COST_SCALE};
 use ltlteam_plan::{satisfying_starts, verify, Options, Outcome, Plan, PlanError, Stats};
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
@@ -89,7 +89,13 @@ fn read_text(path: &Path) -> Result<String, String> {
 fn load_mission(path: &Path) -> Result<(Mission, String), String> {
     let text = read_text(path)?;
     let file = path.display().to_string();
-    let mission = parse_mission(&text).map_err(|e| match e.pos {
+    let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    let load = |name: &str| -> Result<String, String> {
+        let p = dir.join(name);
+        let bytes = std::fs::read(&p).map_err(|e| format!("cannot read {}: {e}", p.display()))?;
+        String::from_utf8(bytes).map_err(|_| format!("{} is not UTF-8 text", p.display()))
+    };
+    let mission = parse_mission_with(&text, &load).map_err(|e| match e.pos {
         Some(p) => render::at(
             &file,
             &text,

@@ -232,3 +232,60 @@ fn translate_reports_bad_lines_and_goes_on() {
     let out = ltlteam(&["translate", "-f", "G F a"]);
     assert!(text(&out.stdout).starts_with("HOA: v1"));
 }
+
+#[test]
+fn grid_maps_plan_and_render() {
+    let m = root().join("examples/warehouse/mission.yaml");
+    let dir = std::env::temp_dir().join(format!("ltlteam-grid-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let plan = dir.join("plan.json");
+    let out = ltlteam(&["plan", m.to_str().unwrap(), "-o", plan.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stdout).contains("quotient states 2850"),
+        "{}",
+        text(&out.stdout)
+    );
+    let ok = ltlteam(&["verify", m.to_str().unwrap(), plan.to_str().unwrap()]);
+    assert_eq!(ok.status.code(), Some(0));
+    let svg = dir.join("plan.svg");
+    let out = ltlteam(&[
+        "render",
+        m.to_str().unwrap(),
+        plan.to_str().unwrap(),
+        "-o",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert!(
+        std::fs::read_to_string(&svg)
+            .unwrap()
+            .matches("<polygon")
+            .count()
+            == 76,
+        "one square per free cell"
+    );
+    // A missing map and a start on a blocked cell are clean errors.
+    let bad = dir.join("bad.yaml");
+    std::fs::write(&bad, "environment:\n  grid: {map: nowhere.map}\nrobots: [{name: r, start: c0_0}]\ntask: \"F c0_0\"\n").unwrap();
+    let out = ltlteam(&["plan", bad.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        text(&out.stderr).contains("cannot read"),
+        "{}",
+        text(&out.stderr)
+    );
+    std::fs::copy(
+        root().join("examples/warehouse/warehouse.map"),
+        dir.join("warehouse.map"),
+    )
+    .unwrap();
+    std::fs::write(&bad, "environment:\n  grid: {map: warehouse.map}\nrobots: [{name: r, start: c2_1}]\ntask: \"F c0_0\"\n").unwrap();
+    let out = ltlteam(&["plan", bad.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        text(&out.stderr).contains("unknown region 'c2_1'"),
+        "{}",
+        text(&out.stderr)
+    );
+}
