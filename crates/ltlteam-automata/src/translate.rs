@@ -26,6 +26,9 @@ pub enum TranslateError {
     TooManyAtoms(usize),
     /// More `U` and `F` subformulas than acceptance sets can track.
     TooManyEventualities(usize),
+    /// The construction grew past its size budget (for example a long chain
+    /// of `xor` or `<->`, whose expansion is exponential).
+    TooLarge,
 }
 
 impl fmt::Display for TranslateError {
@@ -35,6 +38,11 @@ impl fmt::Display for TranslateError {
                 f,
                 "the formula has {n} distinct atoms; at most {MAX_ATOMS} are supported \
                  (name sets of regions with groups to use fewer)"
+            ),
+            TranslateError::TooLarge => write!(
+                f,
+                "the formula's automaton grew past {MAX_TRANSITIONS} transitions in one step or {MAX_GBA_STATES} states; \
+                 long chains of xor or <-> expand exponentially"
             ),
             TranslateError::TooManyEventualities(n) => write!(
                 f,
@@ -116,12 +124,16 @@ impl Translator {
             bits: 0,
             memo: FxHashMap::default(),
             implied: FxHashMap::default(),
+            overflow: false,
         };
         let init = vwaa.dnf(g);
         if vwaa.bits > 64 {
             return Err(TranslateError::TooManyEventualities(vwaa.bits));
         }
         let mut gba = Gba::build(&mut vwaa, init)?;
+        if vwaa.overflow {
+            return Err(TranslateError::TooLarge);
+        }
         if !self.reduce {
             return Ok(reduce::trim(gba.degeneralize(names)));
         }
@@ -147,6 +159,11 @@ impl Translator {
         Ok(best.expect("at least one order"))
     }
 }
+
+/// The most transitions one product may have before the translation gives up.
+pub const MAX_TRANSITIONS: usize = 20_000;
+/// The most states the generalized automaton may have.
+pub const MAX_GBA_STATES: usize = 200_000;
 
 /// Up to this many acceptance sets, every degeneralization order is tried.
 const MAX_ORDERED_BITS: usize = 4;
@@ -209,6 +226,9 @@ struct Vwaa<'s> {
     memo: FxHashMap<FormulaId, Rc<Trans>>,
     /// Syntactic implication between states, cached.
     implied: FxHashMap<(u32, u32), bool>,
+    /// Set when a product passed [`MAX_TRANSITIONS`]; the translation then
+    /// fails with [`TranslateError::TooLarge`].
+    overflow: bool,
 }
 
 fn union_sets(a: &Set, b: &Set) -> Set {
@@ -302,6 +322,10 @@ impl Vwaa<'_> {
                 let mut acc = vec![Vec::new()];
                 for &x in xs.iter() {
                     let d = self.dnf(x);
+                    if self.overflow || acc.len().saturating_mul(d.len()) > MAX_TRANSITIONS {
+                        self.overflow = true;
+                        return Vec::new();
+                    }
                     let mut next = Vec::new();
                     for a in &acc {
                         for b in &d {
@@ -398,6 +422,10 @@ impl Vwaa<'_> {
 
     /// The product of two transition sets, pruned by dominance.
     fn product(&mut self, a: &Trans, b: &Trans) -> Trans {
+        if self.overflow || a.len().saturating_mul(b.len()) > MAX_TRANSITIONS {
+            self.overflow = true;
+            return Vec::new();
+        }
         let mut out = Vec::with_capacity(a.len() * b.len());
         for (c, e, m) in a {
             for (d, f, n) in b {
@@ -548,6 +576,9 @@ impl Gba {
         let mut trans: Vec<Vec<GTrans>> = Vec::new();
         let mut i = 0;
         while i < sets.len() {
+            if vwaa.overflow || sets.len() > MAX_GBA_STATES {
+                return Err(TranslateError::TooLarge);
+            }
             let e = sets[i].clone();
             // The product of the members' transitions. Each transition
             // carries the untils it fulfils: with them, dominance can prune

@@ -152,3 +152,36 @@ fn fuzz_regressions_read_cleanly() {
     }
     assert!(seen >= 1);
 }
+
+/// Formulas that once made the translator hang: each now finishes, with an
+/// automaton that agrees with the direct semantics or a clean size error.
+#[test]
+fn slow_formulas_finish_or_refuse() {
+    let dir = format!(
+        "{}/../../testdata/fuzz-regressions/translate",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let mut inputs: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| std::fs::read_to_string(e.unwrap().path()).unwrap())
+        .collect();
+    // Thirty atoms in a chain of xor: 2^29 cubes.
+    inputs.push(
+        (0..30)
+            .map(|i| format!("p{i}"))
+            .collect::<Vec<_>>()
+            .join(" xor "),
+    );
+    for text in inputs {
+        let mut store = Store::new();
+        let f = parse(&mut store, &text).unwrap();
+        match Translator::new().translate(&store, f) {
+            Ok(ba) => {
+                let word = store.parse_word("", "{}").unwrap();
+                let (p, c) = letters(&store, &ba, &word);
+                assert_eq!(ba.accepts_lasso(&p, &c), store.evaluate(f, &word));
+            }
+            Err(e) => assert_eq!(e, ltlteam_automata::TranslateError::TooLarge, "{text}"),
+        }
+    }
+}
