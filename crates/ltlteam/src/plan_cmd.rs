@@ -514,6 +514,24 @@ fn configs_from(v: &Value, key: &str) -> Result<Vec<Vec<String>>, String> {
         .collect()
 }
 
+/// Reads a mission and a plan file (JSON), with messages that point into
+/// them.
+fn load_mission_and_plan(mission: &Path, plan: &Path) -> Result<(Mission, Value), String> {
+    let (mission, _) = load_mission(mission)?;
+    let text = read_text(plan)?;
+    let v: Value = serde_json::from_str(&text).map_err(|e| {
+        render::at(
+            &plan.display().to_string(),
+            &text,
+            e.line(),
+            e.column(),
+            &format!("not valid JSON: {e}"),
+            None,
+        )
+    })?;
+    Ok((mission, v))
+}
+
 fn fixed(v: Option<&Value>, scale: f64) -> Option<u128> {
     v.and_then(Value::as_f64)
         .map(|x| (x * scale).round() as u128)
@@ -521,34 +539,10 @@ fn fixed(v: Option<&Value>, scale: f64) -> Option<u128> {
 
 /// Runs `ltlteam verify`: 0 valid, 1 invalid, 2 bad input.
 pub fn run_verify(args: VerifyArgs) -> u8 {
-    let (mission, _) = match load_mission(&args.mission) {
-        Ok(m) => m,
+    let (mission, v) = match load_mission_and_plan(&args.mission, &args.plan) {
+        Ok(x) => x,
         Err(e) => {
             eprintln!("{e}");
-            return 2;
-        }
-    };
-    let text = match read_text(&args.plan) {
-        Ok(t) => t,
-        Err(e) => {
-            eprintln!("{e}");
-            return 2;
-        }
-    };
-    let v: Value = match serde_json::from_str(&text) {
-        Ok(v) => v,
-        Err(e) => {
-            eprintln!(
-                "{}",
-                render::at(
-                    &args.plan.display().to_string(),
-                    &text,
-                    e.line(),
-                    e.column(),
-                    &format!("not valid JSON: {e}"),
-                    None
-                )
-            );
             return 2;
         }
     };
@@ -632,34 +626,10 @@ pub struct RenderArgs {
 
 /// Runs `ltlteam render`: 0 written, 2 bad input.
 pub fn run_render(args: RenderArgs) -> u8 {
-    let (mission, _) = match load_mission(&args.mission) {
-        Ok(m) => m,
+    let (mission, v) = match load_mission_and_plan(&args.mission, &args.plan) {
+        Ok(x) => x,
         Err(e) => {
             eprintln!("{e}");
-            return 2;
-        }
-    };
-    let text = match read_text(&args.plan) {
-        Ok(t) => t,
-        Err(e) => {
-            eprintln!("{e}");
-            return 2;
-        }
-    };
-    let v: Value = match serde_json::from_str(&text) {
-        Ok(v) => v,
-        Err(e) => {
-            eprintln!(
-                "{}",
-                render::at(
-                    &args.plan.display().to_string(),
-                    &text,
-                    e.line(),
-                    e.column(),
-                    &format!("not valid JSON: {e}"),
-                    None
-                )
-            );
             return 2;
         }
     };
