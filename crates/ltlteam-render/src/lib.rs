@@ -36,27 +36,56 @@ fn escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// The plan drawn over the workspace, as a standalone SVG document.
-pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
-    let env = &mission.environment;
-    let shapes = layout::shapes(env);
-    let (min, max) = layout::bounds(&shapes);
-    let span = (max[0] - min[0]).max(max[1] - min[1]).max(1e-9);
-    let scale = (WIDTH - 2.0 * MARGIN) / span;
-    let height = (max[1] - min[1]) * scale + 2.0 * MARGIN + 40.0;
-    // Map coordinates have y up; SVG has y down.
-    let px = |p: [f64; 2]| -> (f64, f64) {
+/// Where things are drawn.
+struct Canvas {
+    shapes: Vec<layout::Shape>,
+    min: [f64; 2],
+    max: [f64; 2],
+    scale: f64,
+    height: f64,
+}
+
+impl Canvas {
+    fn new(mission: &Mission) -> Canvas {
+        let shapes = layout::shapes(&mission.environment);
+        let (min, max) = layout::bounds(&shapes);
+        let span = (max[0] - min[0]).max(max[1] - min[1]).max(1e-9);
+        let scale = (WIDTH - 2.0 * MARGIN) / span;
+        let height = (max[1] - min[1]) * scale + 2.0 * MARGIN + 40.0;
+        Canvas {
+            shapes,
+            min,
+            max,
+            scale,
+            height,
+        }
+    }
+
+    /// Map coordinates (y up) to SVG pixels (y down).
+    fn px(&self, p: [f64; 2]) -> (f64, f64) {
         (
-            MARGIN + (p[0] - min[0]) * scale,
-            MARGIN + (max[1] - p[1]) * scale,
+            MARGIN + (p[0] - self.min[0]) * self.scale,
+            MARGIN + (self.max[1] - p[1]) * self.scale,
         )
-    };
-    let index = |name: &str| -> Result<usize, String> {
-        env.regions
+    }
+
+    fn index(&self, mission: &Mission, name: &str) -> Result<usize, String> {
+        mission
+            .environment
+            .regions
             .iter()
             .position(|r| r.name == name)
             .ok_or_else(|| format!("the plan names an unknown region '{name}'"))
-    };
+    }
+}
+
+/// The plan drawn over the workspace, as a standalone SVG document.
+pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
+    let env = &mission.environment;
+    let canvas = Canvas::new(mission);
+    let (shapes, height) = (&canvas.shapes, canvas.height);
+    let px = |p: [f64; 2]| canvas.px(p);
+    let index = |name: &str| canvas.index(mission, name);
     let mut out = String::new();
     let _ = writeln!(
         out,
@@ -190,4 +219,101 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
     );
     out.push_str("</svg>\n");
     Ok(out)
+}
+
+/// A self-contained page (no network) that animates the team step by step:
+/// play, pause, step, and a slider; the suffix loops.
+pub fn html(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
+    let picture = svg(mission, drawing)?;
+    let canvas = Canvas::new(mission);
+    let configs: Vec<&Vec<String>> = drawing.prefix.iter().chain(&drawing.suffix).collect();
+    let mut frames = String::from("[");
+    for (k, c) in configs.iter().enumerate() {
+        if k > 0 {
+            frames.push(',');
+        }
+        frames.push('[');
+        for (r, name) in c.iter().enumerate() {
+            if r > 0 {
+                frames.push(',');
+            }
+            let (x, y) = canvas.px(canvas.shapes[canvas.index(mission, name)?].centre);
+            let _ = write!(frames, "[{x:.1},{y:.1}]");
+        }
+        frames.push(']');
+    }
+    frames.push(']');
+    // Robot names go into a script: keep only characters that need no
+    // escaping there.
+    let safe = |s: &str| -> String {
+        s.chars()
+            .filter(|c| c.is_alphanumeric() || " _-.".contains(*c))
+            .collect()
+    };
+    let names: Vec<String> = drawing
+        .robots
+        .iter()
+        .map(|r| format!("\"{}\"", safe(r)))
+        .collect();
+    let colours: Vec<String> = (0..drawing.robots.len())
+        .map(|r| format!("\"{}\"", PALETTE[r % PALETTE.len()]))
+        .collect();
+    let mut page = String::new();
+    let _ = write!(
+        page,
+        r##"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>ltlteam plan</title>
+<style>
+body {{ font-family: sans-serif; margin: 16px; color: #222; }}
+#controls {{ margin: 8px 0; display: flex; gap: 8px; align-items: center; }}
+button {{ font-size: 15px; padding: 4px 12px; }}
+#slider {{ width: 420px; }}
+</style></head>
+<body>
+<div id="controls">
+<button id="play">Pause</button><button id="step">Step</button>
+<input id="slider" type="range" min="0" max="{last}" value="0">
+<span id="label"></span>
+</div>
+<div id="picture">{picture}</div>
+<script>
+const frames = {frames};
+const prefix = {prefix};
+const names = [{names}];
+const colours = [{colours}];
+const svg = document.querySelector("#picture svg");
+const ns = "http://www.w3.org/2000/svg";
+const markers = names.map((n, r) => {{
+  const c = document.createElementNS(ns, "circle");
+  c.setAttribute("r", "11"); c.setAttribute("fill", colours[r]);
+  c.setAttribute("stroke", "#ffffff"); c.setAttribute("stroke-width", "3");
+  c.setAttribute("id", "marker-" + r);
+  svg.appendChild(c);
+  return c;
+}});
+let step = 0, playing = true;
+const slider = document.getElementById("slider"), label = document.getElementById("label");
+function show(k) {{
+  step = k;
+  frames[k].forEach((p, r) => {{ markers[r].setAttribute("cx", p[0]); markers[r].setAttribute("cy", p[1]); }});
+  slider.value = k;
+  label.textContent = "step " + k + (k < prefix ? " (prefix)" : " (suffix, repeats)");
+  document.body.dataset.step = k;
+}}
+function next() {{ show(step + 1 < frames.length ? step + 1 : prefix); }}
+const play = document.getElementById("play");
+play.onclick = () => {{ playing = !playing; play.textContent = playing ? "Pause" : "Play"; }};
+document.getElementById("step").onclick = () => {{ playing = false; play.textContent = "Play"; next(); }};
+slider.oninput = () => show(parseInt(slider.value, 10));
+setInterval(() => {{ if (playing) next(); }}, 700);
+show(0);
+</script>
+</body></html>
+"##,
+        last = configs.len().saturating_sub(1),
+        prefix = drawing.prefix.len(),
+        names = names.join(","),
+        colours = colours.join(","),
+    );
+    Ok(page)
 }

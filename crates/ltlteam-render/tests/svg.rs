@@ -57,3 +57,54 @@ fn graphs_without_geometry_get_a_layout() {
     assert_eq!(s.matches("<line").count(), 3);
     assert!(!s.contains("NaN"));
 }
+
+#[test]
+fn the_page_is_self_contained_and_has_its_controls() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/kloetzer-belta-2006.yaml"
+    ))
+    .unwrap();
+    let m = parse_mission(&text).unwrap();
+    let d = Drawing {
+        robots: vec!["R1".into(), "R2".into()],
+        prefix: names(&[&["q1", "q3"], &["q2", "q5"]]),
+        suffix: names(&[&["q5", "q8"], &["q6", "q8"]]),
+    };
+    let page = ltlteam_render::html(&m, &d).unwrap();
+    for needle in [
+        "id=\"play\"",
+        "id=\"step\"",
+        "type=\"range\"",
+        "max=\"3\"",
+        "const prefix = 2;",
+        "<svg",
+    ] {
+        assert!(page.contains(needle), "{needle}");
+    }
+    // No resource is fetched: the only URL is the SVG namespace.
+    let urls: Vec<&str> = page
+        .match_indices("http")
+        .map(|(i, _)| &page[i..i + 26])
+        .collect();
+    assert!(
+        urls.iter()
+            .all(|u| u.starts_with("http://www.w3.org/2000/svg")),
+        "{urls:?}"
+    );
+    assert!(!page.contains("<script src") && !page.contains("<link"));
+    // One frame per configuration, one point per robot.
+    let frames = page
+        .split("const frames = ")
+        .nth(1)
+        .unwrap()
+        .split(";\n")
+        .next()
+        .unwrap();
+    assert_eq!(frames.matches("]],[[").count() + 1, 4, "{frames}");
+    assert_eq!(
+        frames.matches("],[").count(),
+        3 + 4,
+        "two points a frame: {frames}"
+    );
+}

@@ -619,7 +619,7 @@ pub struct RenderArgs {
     mission: PathBuf,
     /// The plan file (JSON, schema ltlteam/plan/v1).
     plan: PathBuf,
-    /// Where to write the picture (.svg).
+    /// Where to write the picture: .svg, or .html for an animated page.
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     output: PathBuf,
 }
@@ -668,8 +668,9 @@ pub fn run_render(args: RenderArgs) -> u8 {
         .unwrap_or("");
     let picture = match ext {
         "svg" => ltlteam_render::svg(&mission, &drawing),
+        "html" | "htm" => ltlteam_render::html(&mission, &drawing),
         _ => Err(format!(
-            "cannot write '.{ext}' pictures; use an .svg file (HTML output is not implemented yet)"
+            "cannot write '.{ext}' pictures; name an .svg or .html file"
         )),
     };
     match picture {
