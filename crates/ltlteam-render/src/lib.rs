@@ -1,10 +1,11 @@
-//! Pictures of plans. [`svg`] draws the workspace (region polygons, or
+//! Pictures of plans, and waypoints for robots ([`waypoints`]). [`svg`] draws the workspace (region polygons, or
 //! points, or a deterministic graph layout when the mission has no
 //! geometry), groups in colour, and each robot's path with step numbers,
 //! the prefix solid and the suffix dashed. The output is a string; the
 //! caller writes it.
 
 mod layout;
+pub mod waypoints;
 
 use ltlteam_env::Mission;
 use std::fmt::Write;

@@ -619,9 +619,25 @@ pub struct RenderArgs {
     mission: PathBuf,
     /// The plan file (JSON, schema ltlteam/plan/v1).
     plan: PathBuf,
-    /// Where to write the picture: .svg, or .html for an animated page.
+    /// Where to write: .svg (a picture), .html (an animated page), or .json
+    /// / .csv (waypoints per robot in map coordinates).
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     output: PathBuf,
+}
+
+/// Waypoints as JSON, schema `ltlteam/waypoints/v1`.
+fn waypoints_json(drawing: &ltlteam_render::Drawing, routes: &[ltlteam_render::waypoints::Route]) -> String {
+    let points = |ps: &[(String, f64, f64)]| -> Vec<Value> {
+        ps.iter().map(|(r, x, y)| json!({"region": r, "x": x, "y": y})).collect()
+    };
+    let robots: Vec<Value> = drawing
+        .robots
+        .iter()
+        .zip(routes)
+        .map(|(name, (prefix, suffix))| json!({"name": name, "prefix": points(prefix), "suffix": points(suffix)}))
+        .collect();
+    let v = json!({"schema": "ltlteam/waypoints/v1", "robots": robots});
+    format!("{}\n", serde_json::to_string_pretty(&v).expect("JSON values serialize"))
 }
 
 /// Runs `ltlteam render`: 0 written, 2 bad input.
@@ -669,9 +685,14 @@ pub fn run_render(args: RenderArgs) -> u8 {
     let picture = match ext {
         "svg" => ltlteam_render::svg(&mission, &drawing),
         "html" | "htm" => ltlteam_render::html(&mission, &drawing),
-        _ => Err(format!(
-            "cannot write '.{ext}' pictures; name an .svg or .html file"
-        )),
+        "json" | "csv" => ltlteam_render::waypoints::routes(&mission, &drawing).map(|routes| {
+            if ext == "json" {
+                waypoints_json(&drawing, &routes)
+            } else {
+                ltlteam_render::waypoints::to_csv(&drawing, &routes)
+            }
+        }),
+        _ => Err(format!("cannot write '.{ext}' files; name an .svg, .html, .json (waypoints) or .csv (waypoints) file")),
     };
     match picture {
         Ok(s) => match std::fs::write(&args.output, s) {
