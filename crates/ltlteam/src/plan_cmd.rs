@@ -626,9 +626,14 @@ pub struct RenderArgs {
 }
 
 /// Waypoints as JSON, schema `ltlteam/waypoints/v1`.
-fn waypoints_json(drawing: &ltlteam_render::Drawing, routes: &[ltlteam_render::waypoints::Route]) -> String {
+fn waypoints_json(
+    drawing: &ltlteam_render::Drawing,
+    routes: &[ltlteam_render::waypoints::Route],
+) -> String {
     let points = |ps: &[(String, f64, f64)]| -> Vec<Value> {
-        ps.iter().map(|(r, x, y)| json!({"region": r, "x": x, "y": y})).collect()
+        ps.iter()
+            .map(|(r, x, y)| json!({"region": r, "x": x, "y": y}))
+            .collect()
     };
     let robots: Vec<Value> = drawing
         .robots
@@ -637,7 +642,10 @@ fn waypoints_json(drawing: &ltlteam_render::Drawing, routes: &[ltlteam_render::w
         .map(|(name, (prefix, suffix))| json!({"name": name, "prefix": points(prefix), "suffix": points(suffix)}))
         .collect();
     let v = json!({"schema": "ltlteam/waypoints/v1", "robots": robots});
-    format!("{}\n", serde_json::to_string_pretty(&v).expect("JSON values serialize"))
+    format!(
+        "{}\n",
+        serde_json::to_string_pretty(&v).expect("JSON values serialize")
+    )
 }
 
 /// Runs `ltlteam render`: 0 written, 2 bad input.
