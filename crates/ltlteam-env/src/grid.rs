@@ -5,7 +5,7 @@ use crate::mission::{Environment, Region, RegionId, COST_SCALE};
 use std::fmt;
 
 /// An occupancy grid; row 0 is the top row (MovingAI's origin).
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Grid {
     /// Columns.
     pub width: usize,
@@ -13,6 +13,10 @@ pub struct Grid {
     pub height: usize,
     /// Whether each cell (row-major, top row first) is free.
     pub free: Vec<bool>,
+    /// Map units per cell (1 for MovingAI maps, metres for ROS maps).
+    pub resolution: f64,
+    /// The map position of the bottom-left corner of the bottom-left cell.
+    pub origin: [f64; 2],
 }
 
 /// A problem in a map file.
@@ -131,6 +135,8 @@ pub fn parse_movingai(text: &str) -> Result<Grid, MapError> {
         width,
         height,
         free,
+        resolution: 1.0,
+        origin: [0.0, 0.0],
     })
 }
 
@@ -169,11 +175,17 @@ pub fn environment(grid: &Grid, options: GridOptions) -> Environment {
                     top - (((by + 1) * k).min(grid.height)) as f64,
                     top - (by * k) as f64,
                 );
+                let m = |x: f64, y: f64| {
+                    [
+                        grid.origin[0] + x * grid.resolution,
+                        grid.origin[1] + y * grid.resolution,
+                    ]
+                };
                 regions.push(Region {
                     name: format!("c{bx}_{by}"),
                     stay: true,
-                    polygon: Some(vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]]),
-                    at: Some([(x0 + x1) / 2.0, (y0 + y1) / 2.0]),
+                    polygon: Some(vec![m(x0, y0), m(x1, y0), m(x1, y1), m(x0, y1)]),
+                    at: Some(m((x0 + x1) / 2.0, (y0 + y1) / 2.0)),
                 });
             }
         }
@@ -224,6 +236,129 @@ pub fn environment(grid: &Grid, options: GridOptions) -> Environment {
     }
 }
 
+/// Reads a PGM image (binary `P5` or text `P2`): width, height, maximum
+/// value and the pixels, top row first.
+pub fn parse_pgm(bytes: &[u8]) -> Result<(usize, usize, u32, Vec<u32>), String> {
+    let mut pos = 0;
+    let mut token = |bytes: &[u8]| -> Result<String, String> {
+        loop {
+            while pos < bytes.len() && bytes[pos].is_ascii_whitespace() {
+                pos += 1;
+            }
+            if pos < bytes.len() && bytes[pos] == b'#' {
+                while pos < bytes.len() && bytes[pos] != b'\n' {
+                    pos += 1;
+                }
+                continue;
+            }
+            break;
+        }
+        let start = pos;
+        while pos < bytes.len() && !bytes[pos].is_ascii_whitespace() {
+            pos += 1;
+        }
+        if start == pos {
+            return Err("the image ends inside its header".into());
+        }
+        Ok(String::from_utf8_lossy(&bytes[start..pos]).into_owned())
+    };
+    let magic = token(bytes)?;
+    let number = |t: String, what: &str| {
+        t.parse::<usize>()
+            .map_err(|_| format!("the image's {what} '{t}' is not a number"))
+    };
+    let width = number(token(bytes)?, "width")?;
+    let height = number(token(bytes)?, "height")?;
+    let maxval = number(token(bytes)?, "maximum value")?;
+    if width == 0 || height == 0 || width.saturating_mul(height) > MAX_CELLS {
+        return Err(format!(
+            "a {width}x{height} image is empty or larger than {MAX_CELLS} pixels"
+        ));
+    }
+    if maxval == 0 || maxval > 65535 {
+        return Err(format!(
+            "the image's maximum value {maxval} is not between 1 and 65535"
+        ));
+    }
+    let n = width * height;
+    let pixels: Vec<u32> = match magic.as_str() {
+        "P5" => {
+            // One whitespace byte ends the header.
+            let data = &bytes[(pos + 1).min(bytes.len())..];
+            let per = if maxval < 256 { 1 } else { 2 };
+            if data.len() < n * per {
+                return Err(format!(
+                    "the image holds {} bytes of pixels; {width}x{height} needs {}",
+                    data.len(),
+                    n * per
+                ));
+            }
+            (0..n)
+                .map(|i| {
+                    if per == 1 {
+                        data[i] as u32
+                    } else {
+                        (data[2 * i] as u32) << 8 | data[2 * i + 1] as u32
+                    }
+                })
+                .collect()
+        }
+        "P2" => (0..n)
+            .map(|_| {
+                token(bytes).and_then(|t| {
+                    t.parse::<u32>()
+                        .map_err(|_| format!("the pixel '{t}' is not a number"))
+                })
+            })
+            .collect::<Result<_, _>>()?,
+        other => {
+            return Err(format!(
+                "'{}' is not a PGM image (P5 or P2)",
+                other.chars().take(8).collect::<String>()
+            ))
+        }
+    };
+    Ok((width, height, maxval as u32, pixels))
+}
+
+/// The thresholds of a ROS map_server map.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RosThresholds {
+    /// Occupancy above this is an obstacle.
+    pub occupied: f64,
+    /// Occupancy below this is free; between the two is unknown, which is
+    /// treated as blocked.
+    pub free: f64,
+    /// Whether white means occupied.
+    pub negate: bool,
+}
+
+/// A grid from a ROS map image, as map_server reads it: occupancy is
+/// `(max - value) / max` (or `value / max` when negated).
+pub fn ros_grid(
+    image: &[u8],
+    resolution: f64,
+    origin: [f64; 2],
+    t: RosThresholds,
+) -> Result<Grid, String> {
+    let (width, height, maxval, pixels) = parse_pgm(image)?;
+    let free = pixels
+        .iter()
+        .map(|&v| {
+            let v = v.min(maxval) as f64 / maxval as f64;
+            let occupancy = if t.negate { v } else { 1.0 - v };
+            occupancy < t.free
+        })
+        .collect();
+    Ok(Grid {
+        width,
+        height,
+        free,
+        resolution,
+        origin,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -270,6 +405,38 @@ mod tests {
                 .collect::<Vec<_>>(),
             ["c0_0", "c1_1"]
         );
+    }
+
+    #[test]
+    fn ros_images_and_thresholds() {
+        // 3x2, white free, black occupied, grey unknown.
+        let mut pgm = b"P5\n# made by hand\n3 2\n255\n".to_vec();
+        pgm.extend_from_slice(&[254, 0, 205, 254, 254, 254]);
+        let t = RosThresholds {
+            occupied: 0.65,
+            free: 0.196,
+            negate: false,
+        };
+        let g = ros_grid(&pgm, 0.5, [-1.0, 2.0], t).unwrap();
+        assert_eq!(g.free, [true, false, false, true, true, true]);
+        let e = environment(
+            &g,
+            GridOptions {
+                block: 1,
+                connectivity: 4,
+            },
+        );
+        // Cell c0_1 (bottom left) has its centre at origin + 0.5 cell.
+        let r = e.regions.iter().find(|r| r.name == "c0_1").unwrap();
+        assert_eq!(r.at, Some([-0.75, 2.25]));
+        let text = ros_grid(b"P2 2 1 15 15 0", 1.0, [0.0, 0.0], t).unwrap();
+        assert_eq!(text.free, [true, false]);
+        assert!(parse_pgm(b"P5 2 2 255\n\x00")
+            .unwrap_err()
+            .contains("needs 4"));
+        assert!(parse_pgm(b"P6 1 1 255\n\x00\x00\x00")
+            .unwrap_err()
+            .contains("not a PGM"));
     }
 
     #[test]

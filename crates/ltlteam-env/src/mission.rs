@@ -342,7 +342,7 @@ pub fn parse_mission(text: &str) -> Result<Mission, MissionError> {
 /// to (such as a grid map), by the name written in the mission.
 pub fn parse_mission_with(
     text: &str,
-    load: &dyn Fn(&str) -> Result<String, String>,
+    load: &dyn Fn(&str) -> Result<Vec<u8>, String>,
 ) -> Result<Mission, MissionError> {
     if text.trim().is_empty() {
         return Err(MissionError::at(
@@ -464,29 +464,131 @@ pub fn parse_mission_with(
     })
 }
 
+/// A ROS map_server map: its yaml (image, resolution, origin, thresholds,
+/// negate) and the PGM image it names, relative to the yaml.
+fn parse_ros(
+    node: &Node,
+    load: &dyn Fn(&str) -> Result<Vec<u8>, String>,
+) -> Result<crate::grid::Grid, MissionError> {
+    let name = expect_str(node, "the ROS map")?;
+    let at = |msg: String| MissionError::at(node.pos, format!("in the ROS map '{name}': {msg}"));
+    let bytes = load(name).map_err(|e| MissionError::at(node.pos, e))?;
+    let text = String::from_utf8(bytes).map_err(|_| at("the yaml is not UTF-8 text".into()))?;
+    let doc = yaml::parse(&text).map_err(|e| {
+        at(format!(
+            "line {}, column {}: {}",
+            e.pos.line, e.pos.column, e.message
+        ))
+    })?;
+    let items = match &doc.value {
+        Value::Map(items) => items,
+        _ => return Err(at("the yaml must be a mapping".into())),
+    };
+    let get = |key: &str| {
+        items
+            .iter()
+            .find(|(k, _)| k.as_str() == Some(key))
+            .map(|(_, v)| v)
+    };
+    let num = |key: &str| -> Result<f64, MissionError> {
+        let v = get(key).ok_or_else(|| at(format!("'{key}' is missing")))?;
+        v.as_str()
+            .and_then(|t| t.trim().parse::<f64>().ok())
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| at(format!("'{key}' must be a number")))
+    };
+    let image = get("image")
+        .and_then(Node::as_str)
+        .ok_or_else(|| at("'image' is missing".into()))?;
+    let resolution = num("resolution")?;
+    if resolution <= 0.0 {
+        return Err(at("'resolution' must be greater than 0".into()));
+    }
+    let origin = match get("origin").map(|o| &o.value) {
+        Some(Value::Seq(xs)) if xs.len() >= 2 => {
+            let c = |n: &Node| {
+                n.as_str()
+                    .and_then(|t| t.trim().parse::<f64>().ok())
+                    .filter(|x| x.is_finite())
+            };
+            match (c(&xs[0]), c(&xs[1])) {
+                (Some(x), Some(y)) => [x, y],
+                _ => return Err(at("'origin' must be [x, y, yaw] numbers".into())),
+            }
+        }
+        _ => return Err(at("'origin' must be [x, y, yaw]".into())),
+    };
+    let negate = match get("negate").and_then(Node::as_str) {
+        None | Some("0") | Some("false") => false,
+        Some("1") | Some("true") => true,
+        Some(other) => return Err(at(format!("'negate' must be 0 or 1, found '{other}'"))),
+    };
+    let t = crate::grid::RosThresholds {
+        occupied: num("occupied_thresh")?,
+        free: num("free_thresh")?,
+        negate,
+    };
+    if !(0.0..=1.0).contains(&t.free) || !(0.0..=1.0).contains(&t.occupied) || t.free > t.occupied {
+        return Err(at(
+            "the thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1".into(),
+        ));
+    }
+    // The image is relative to the yaml.
+    let image_path = if image.starts_with('/') {
+        image.to_owned()
+    } else {
+        match name.rfind('/') {
+            Some(i) => format!("{}/{image}", &name[..i]),
+            None => image.to_owned(),
+        }
+    };
+    let pixels = load(&image_path).map_err(&at)?;
+    crate::grid::ros_grid(&pixels, resolution, origin, t)
+        .map_err(|e| at(format!("the image '{image}': {e}")))
+}
+
 fn parse_grid(
     node: &Node,
-    load: &dyn Fn(&str) -> Result<String, String>,
+    load: &dyn Fn(&str) -> Result<Vec<u8>, String>,
 ) -> Result<Environment, MissionError> {
     let f = fields(
         expect_map(node, "the grid")?,
-        &["map", "block", "connectivity"],
+        &["map", "ros", "block", "connectivity"],
         "the grid",
     )?;
     let get = |key: &str| f.iter().find(|(k, _)| *k == key).map(|(_, v)| *v);
-    let map_node =
-        get("map").ok_or_else(|| MissionError::at(node.pos, "the grid needs a 'map' file"))?;
+    let (map_node, grid) = match (get("map"), get("ros")) {
+        (Some(m), None) => {
+            let name = expect_str(m, "the map")?;
+            let bytes = load(name).map_err(|e| MissionError::at(m.pos, e))?;
+            let text = String::from_utf8(bytes)
+                .map_err(|_| MissionError::at(m.pos, format!("the map '{name}' is not text")))?;
+            let grid = crate::grid::parse_movingai(&text).map_err(|e| {
+                MissionError::at(
+                    m.pos,
+                    format!(
+                        "in the map '{name}', line {}, column {}: {}",
+                        e.line, e.column, e.message
+                    ),
+                )
+            })?;
+            (m, grid)
+        }
+        (None, Some(r)) => (r, parse_ros(r, load)?),
+        (Some(_), Some(r)) => {
+            return Err(MissionError::at(
+                r.pos,
+                "give either 'map' (MovingAI) or 'ros' (map_server yaml), not both",
+            ))
+        }
+        (None, None) => {
+            return Err(MissionError::at(
+                node.pos,
+                "the grid needs a 'map' (MovingAI .map) or a 'ros' (map_server .yaml) file",
+            ))
+        }
+    };
     let name = expect_str(map_node, "the map")?;
-    let text = load(name).map_err(|e| MissionError::at(map_node.pos, e))?;
-    let grid = crate::grid::parse_movingai(&text).map_err(|e| {
-        MissionError::at(
-            map_node.pos,
-            format!(
-                "in the map '{name}', line {}, column {}: {}",
-                e.line, e.column, e.message
-            ),
-        )
-    })?;
     let block = match get("block") {
         Some(b) => match b.as_str().and_then(|t| t.parse::<usize>().ok()) {
             Some(k) if (1..=1024).contains(&k) => k,
@@ -535,7 +637,7 @@ fn parse_grid(
 
 fn parse_environment(
     node: &Node,
-    load: &dyn Fn(&str) -> Result<String, String>,
+    load: &dyn Fn(&str) -> Result<Vec<u8>, String>,
 ) -> Result<Environment, MissionError> {
     let f = fields(
         expect_map(node, "the environment")?,

@@ -17,14 +17,15 @@ pub fn routes(mission: &Mission, drawing: &Drawing) -> Result<Vec<Route>, String
             .iter()
             .find(|r| r.name == name)
             .ok_or_else(|| format!("the plan names an unknown region '{name}'"))?;
-        let p =
-            match (&r.at, &r.polygon) {
-                (Some(p), _) => *p,
-                (None, Some(poly)) => crate::layout::centroid(poly),
-                (None, None) => return Err(format!(
+        let p = match (&r.at, &r.polygon) {
+            (Some(p), _) => *p,
+            (None, Some(poly)) => crate::layout::centroid(poly),
+            (None, None) => {
+                return Err(format!(
                     "the region '{name}' has no position: give it 'at' or 'polygon' in the mission"
-                )),
-            };
+                ))
+            }
+        };
         Ok((name.to_owned(), p[0], p[1]))
     };
     let part = |configs: &[Vec<String>], r: usize| -> Result<Vec<(String, f64, f64)>, String> {

@@ -90,10 +90,9 @@ fn load_mission(path: &Path) -> Result<(Mission, String), String> {
     let text = read_text(path)?;
     let file = path.display().to_string();
     let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-    let load = |name: &str| -> Result<String, String> {
+    let load = |name: &str| -> Result<Vec<u8>, String> {
         let p = dir.join(name);
-        let bytes = std::fs::read(&p).map_err(|e| format!("cannot read {}: {e}", p.display()))?;
-        String::from_utf8(bytes).map_err(|_| format!("{} is not UTF-8 text", p.display()))
+        std::fs::read(&p).map_err(|e| format!("cannot read {}: {e}", p.display()))
     };
     let mission = parse_mission_with(&text, &load).map_err(|e| match e.pos {
         Some(p) => render::at(

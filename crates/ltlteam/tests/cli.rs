@@ -289,3 +289,32 @@ fn grid_maps_plan_and_render() {
         text(&out.stderr)
     );
 }
+
+#[test]
+fn ros_maps_plan_in_blocks() {
+    let m = root().join("examples/ros/mission.yaml");
+    let out = ltlteam(&["plan", m.to_str().unwrap(), "--json"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    // 20 x 20 blocks of 10 x 10 cells; those touching a wall or the unknown
+    // patch are left out, 266 remain.
+    assert_eq!(v["stats"]["quotient_states"], 266 * 265 / 2);
+    // A yaml whose image does not match says so.
+    let dir = std::env::temp_dir().join(format!("ltlteam-ros-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("m.yaml"), "image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\nnegate: 0\n").unwrap();
+    std::fs::write(dir.join("m.pgm"), b"P5\n4 4\n255\n\x00\x00").unwrap();
+    let mission = dir.join("mission.yaml");
+    std::fs::write(
+        &mission,
+        "environment:\n  grid: {ros: m.yaml}\nrobots: [{name: r, start: c0_0}]\ntask: \"F c0_0\"\n",
+    )
+    .unwrap();
+    let out = ltlteam(&["plan", mission.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        text(&out.stderr).contains("needs 16"),
+        "{}",
+        text(&out.stderr)
+    );
+}
