@@ -161,7 +161,7 @@ impl Translator {
 }
 
 /// The most transitions one product may have before the translation gives up.
-pub const MAX_TRANSITIONS: usize = 20_000;
+pub const MAX_TRANSITIONS: usize = 4_096;
 /// The most states the generalized automaton may have.
 pub const MAX_GBA_STATES: usize = 200_000;
 
