@@ -146,12 +146,14 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
             );
         }
     }
+    // Labels sit above the centre, clear of the step markers drawn there.
+    let font = if shapes.len() > 150 { 8 } else { 12 };
     for (i, shape) in shapes.iter().enumerate() {
         let (x, y) = px(shape.centre);
         let _ = writeln!(
             out,
-            r##"<text x="{x:.1}" y="{:.1}" font-size="12" text-anchor="middle" fill="#333333">{}</text>"##,
-            y - 6.0,
+            r##"<text x="{x:.1}" y="{:.1}" font-size="{font}" text-anchor="middle" fill="#555555">{}</text>"##,
+            y - 9.0,
             escape(&env.regions[i].name)
         );
     }
