@@ -10,6 +10,7 @@
 
 pub mod grid;
 mod mission;
+pub mod polygons;
 pub mod yaml;
 
 pub use mission::{

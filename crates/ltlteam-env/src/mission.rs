@@ -464,6 +464,142 @@ pub fn parse_mission_with(
     })
 }
 
+fn ring(node: &Node, what: &str) -> Result<Vec<[f64; 2]>, MissionError> {
+    let mut pts = expect_seq(node, what)?
+        .iter()
+        .map(|p| match &p.value {
+            // GeoJSON positions may carry a third coordinate.
+            Value::Seq(xs) if xs.len() >= 2 => Ok([
+                number(&xs[0], "a coordinate")?,
+                number(&xs[1], "a coordinate")?,
+            ]),
+            _ => Err(MissionError::at(
+                p.pos,
+                format!("{what} must list [x, y] points"),
+            )),
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    if pts.len() > 1 && pts.first() == pts.last() {
+        pts.pop();
+    }
+    if pts.len() < 3 {
+        return Err(MissionError::at(
+            node.pos,
+            format!("{what} needs at least 3 distinct points"),
+        ));
+    }
+    Ok(pts)
+}
+
+/// A GeoJSON FeatureCollection of polygons, each with a `name` property.
+fn parse_geojson(
+    node: &Node,
+    load: &dyn Fn(&str) -> Result<Vec<u8>, String>,
+    tolerance: f64,
+    costs: crate::polygons::Costs,
+) -> Result<Environment, MissionError> {
+    let file = expect_str(node, "the GeoJSON file")?;
+    let at = |p: Pos, msg: String| {
+        MissionError::at(
+            node.pos,
+            format!("in '{file}' at line {}, column {}: {msg}", p.line, p.column),
+        )
+    };
+    let bytes = load(file).map_err(|e| MissionError::at(node.pos, e))?;
+    let text = String::from_utf8(bytes)
+        .map_err(|_| MissionError::at(node.pos, format!("'{file}' is not UTF-8 text")))?;
+    let doc = yaml::parse(&text).map_err(|e| at(e.pos, e.message))?;
+    let field = |n: &Node, key: &str| -> Option<Node> {
+        match &n.value {
+            Value::Map(items) => items
+                .iter()
+                .find(|(k, _)| k.as_str() == Some(key))
+                .map(|(_, v)| v.clone()),
+            _ => None,
+        }
+    };
+    if field(&doc, "type").as_ref().and_then(Node::as_str) != Some("FeatureCollection") {
+        return Err(at(doc.pos, "expected a FeatureCollection".into()));
+    }
+    let features = field(&doc, "features")
+        .ok_or_else(|| at(doc.pos, "the collection has no 'features'".into()))?;
+    let mut named: Vec<(String, Vec<[f64; 2]>)> = Vec::new();
+    for f in expect_seq(&features, "features").map_err(|e| at(features.pos, e.message))? {
+        let props = field(f, "properties")
+            .ok_or_else(|| at(f.pos, "a feature has no 'properties'".into()))?;
+        let name = field(&props, "name")
+            .and_then(|n| n.as_str().map(str::to_owned))
+            .ok_or_else(|| at(props.pos, "a feature has no 'name' property".into()))?;
+        if named.iter().any(|(n, _)| *n == name) {
+            return Err(at(f.pos, format!("two features are named '{name}'")));
+        }
+        let geometry = field(f, "geometry")
+            .ok_or_else(|| at(f.pos, format!("the feature '{name}' has no geometry")))?;
+        if field(&geometry, "type").as_ref().and_then(Node::as_str) != Some("Polygon") {
+            return Err(at(
+                geometry.pos,
+                format!("the feature '{name}' is not a Polygon"),
+            ));
+        }
+        let coords = field(&geometry, "coordinates").ok_or_else(|| {
+            at(
+                geometry.pos,
+                format!("the polygon '{name}' has no coordinates"),
+            )
+        })?;
+        let rings = expect_seq(&coords, "coordinates").map_err(|e| at(coords.pos, e.message))?;
+        let outer = rings
+            .first()
+            .ok_or_else(|| at(coords.pos, format!("the polygon '{name}' has no ring")))?;
+        named.push((
+            name,
+            ring(outer, "a polygon ring").map_err(|e| at(e.pos.unwrap_or(outer.pos), e.message))?,
+        ));
+    }
+    if named.is_empty() {
+        return Err(at(features.pos, "the collection has no polygon".into()));
+    }
+    if named.len() > u16::MAX as usize {
+        return Err(at(
+            features.pos,
+            format!("at most {} regions are supported", u16::MAX),
+        ));
+    }
+    crate::polygons::partition(named, tolerance, costs)
+        .map_err(|e| MissionError::at(node.pos, format!("in '{file}': {e}")))
+}
+
+/// A free-space polygon with holes, split into triangles.
+fn parse_free_space(
+    node: &Node,
+    costs: crate::polygons::Costs,
+) -> Result<Environment, MissionError> {
+    let f = fields(
+        expect_map(node, "free_space")?,
+        &["polygon", "holes"],
+        "free_space",
+    )?;
+    let get = |key: &str| f.iter().find(|(k, _)| *k == key).map(|(_, v)| *v);
+    let outer = ring(
+        get("polygon").ok_or_else(|| MissionError::at(node.pos, "free_space needs a 'polygon'"))?,
+        "the polygon",
+    )?;
+    let holes = match get("holes") {
+        Some(h) => expect_seq(h, "holes")?
+            .iter()
+            .map(|r| ring(r, "a hole"))
+            .collect::<Result<Vec<_>, _>>()?,
+        None => Vec::new(),
+    };
+    if outer.len() + holes.iter().map(Vec::len).sum::<usize>() > 100_000 {
+        return Err(MissionError::at(
+            node.pos,
+            "the free space has more than 100,000 vertices",
+        ));
+    }
+    crate::polygons::triangulate(&outer, &holes, costs).map_err(|e| MissionError::at(node.pos, e))
+}
+
 /// A ROS map_server map: its yaml (image, resolution, origin, thresholds,
 /// negate) and the PGM image it names, relative to the yaml.
 fn parse_ros(
@@ -641,12 +777,83 @@ fn parse_environment(
 ) -> Result<Environment, MissionError> {
     let f = fields(
         expect_map(node, "the environment")?,
-        &["regions", "edges", "groups", "grid"],
+        &[
+            "regions",
+            "edges",
+            "groups",
+            "grid",
+            "geojson",
+            "free_space",
+            "tolerance",
+            "costs",
+        ],
         "the environment",
     )?;
     let get = |key: &str| f.iter().find(|(k, _)| *k == key).map(|(_, v)| *v);
+    let sources: Vec<(&str, &Node)> = ["regions", "grid", "geojson", "free_space"]
+        .iter()
+        .filter_map(|&k| get(k).map(|v| (k, v)))
+        .collect();
+    if sources.len() > 1 {
+        return Err(MissionError::at(
+            sources[1].1.pos,
+            format!(
+                "the environment has both '{}' and '{}'; give one",
+                sources[0].0, sources[1].0
+            ),
+        ));
+    }
+    let polygon_source = get("geojson").or(get("free_space"));
+    if polygon_source.is_none() {
+        for key in ["tolerance", "costs"] {
+            if let Some(v) = get(key) {
+                return Err(MissionError::at(
+                    v.pos,
+                    format!("'{key}' applies to geojson and free_space environments"),
+                ));
+            }
+        }
+    }
+    if let Some(src) = polygon_source {
+        let tolerance = match get("tolerance") {
+            Some(t) => {
+                let x = number(t, "tolerance")?;
+                if x < 0.0 {
+                    return Err(MissionError::at(t.pos, "tolerance must not be negative"));
+                }
+                x
+            }
+            None => 1e-6,
+        };
+        let costs = match get("costs").map(|c| (c, c.as_str())) {
+            None => crate::polygons::Costs::Unit,
+            Some((_, Some("unit"))) => crate::polygons::Costs::Unit,
+            Some((_, Some("distance"))) => crate::polygons::Costs::Distance,
+            Some((c, _)) => {
+                return Err(MissionError::at(
+                    c.pos,
+                    "costs must be 'unit' or 'distance'",
+                ))
+            }
+        };
+        if get("edges").is_some() {
+            return Err(MissionError::at(
+                src.pos,
+                "adjacency comes from the polygons; remove 'edges'",
+            ));
+        }
+        let mut env = if get("geojson").is_some() {
+            parse_geojson(src, load, tolerance, costs)?
+        } else {
+            parse_free_space(src, costs)?
+        };
+        if let Some(groups) = get("groups") {
+            parse_groups(&mut env, groups)?;
+        }
+        return Ok(env);
+    }
     if let Some(grid) = get("grid") {
-        if let Some(other) = get("regions").or(get("edges")) {
+        if let Some(other) = get("edges") {
             return Err(MissionError::at(
                 other.pos,
                 "an environment with a grid takes its regions and edges from the map",

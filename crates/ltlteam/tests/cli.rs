@@ -318,3 +318,50 @@ fn ros_maps_plan_in_blocks() {
         text(&out.stderr)
     );
 }
+
+#[test]
+fn polygon_workspaces_plan() {
+    for (mission, quotient) in [
+        ("examples/floorplan/mission.yaml", 10),
+        ("examples/floorplan/free-space.yaml", 12),
+    ] {
+        let m = root().join(mission);
+        let out = ltlteam(&["plan", m.to_str().unwrap(), "--json"]);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{mission}: {}",
+            text(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(v["stats"]["quotient_states"], quotient, "{mission}");
+    }
+    // Overlapping polygons are refused.
+    let dir = std::env::temp_dir().join(format!("ltlteam-geo-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let square = |x: f64| {
+        format!("{{\"type\":\"Feature\",\"properties\":{{\"name\":\"s{x}\"}},\"geometry\":{{\"type\":\"Polygon\",\"coordinates\":[[[{x},0],[{},0],[{},1],[{x},1],[{x},0]]]}}}}", x + 1.0, x + 1.0)
+    };
+    std::fs::write(
+        dir.join("o.geojson"),
+        format!(
+            "{{\"type\":\"FeatureCollection\",\"features\":[{},{}]}}",
+            square(0.0),
+            square(0.5)
+        ),
+    )
+    .unwrap();
+    let mission = dir.join("m.yaml");
+    std::fs::write(
+        &mission,
+        "environment:\n  geojson: o.geojson\nrobots: [{name: r, start: s0}]\ntask: \"F s0\"\n",
+    )
+    .unwrap();
+    let out = ltlteam(&["plan", mission.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        text(&out.stderr).contains("overlap"),
+        "{}",
+        text(&out.stderr)
+    );
+}
