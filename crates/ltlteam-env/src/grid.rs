@@ -233,6 +233,7 @@ pub fn environment(grid: &Grid, options: GridOptions) -> Environment {
         edges,
         groups: Vec::new(),
         adjacency,
+        grid_blocks: Some((bw, bh)),
     }
 }
 

@@ -52,9 +52,37 @@ pub struct Environment {
     pub groups: Vec<Group>,
     /// For every region, its neighbours and the cost of the move, sorted.
     pub adjacency: Vec<Vec<(RegionId, u64)>>,
+    /// For a grid map, its size in blocks (columns, rows), to explain names
+    /// of blocked cells.
+    pub grid_blocks: Option<(usize, usize)>,
 }
 
 impl Environment {
+    /// Why `name` is not a region, when something better than "unknown" can
+    /// be said: a blocked or outside cell of a grid map, or a near miss.
+    pub fn explain_unknown(&self, name: &str) -> Option<String> {
+        if let Some((w, h)) = self.grid_blocks {
+            let cell = name.strip_prefix('c').and_then(|rest| {
+                let (x, y) = rest.split_once('_')?;
+                Some((x.parse::<usize>().ok()?, y.parse::<usize>().ok()?))
+            });
+            if let Some((x, y)) = cell {
+                return Some(if x < w && y < h {
+                    format!(
+                        "'{name}' is a blocked cell of the map (or a block with a blocked cell)"
+                    )
+                } else {
+                    format!(
+                        "'{name}' is outside the map, which has {w} x {h} cells (c0_0 to c{}_{})",
+                        w - 1,
+                        h - 1
+                    )
+                });
+            }
+        }
+        suggest(name, self.regions.iter().map(|r| r.name.as_str()))
+    }
+
     /// The region named `name`.
     pub fn region(&self, name: &str) -> Option<RegionId> {
         self.regions
@@ -326,7 +354,7 @@ fn region_ref(env: &Environment, node: &Node, what: &str) -> Result<RegionId, Mi
     let name = expect_str(node, what)?;
     env.region(name).ok_or_else(|| {
         MissionError::at(node.pos, format!("unknown region '{name}' in {what}"))
-            .help(suggest(name, env.regions.iter().map(|r| r.name.as_str())))
+            .help(env.explain_unknown(name))
     })
 }
 
@@ -689,7 +717,7 @@ fn parse_grid(
 ) -> Result<Environment, MissionError> {
     let f = fields(
         expect_map(node, "the grid")?,
-        &["map", "ros", "block", "connectivity"],
+        &["map", "ros", "block", "connectivity", "names"],
         "the grid",
     )?;
     let get = |key: &str| f.iter().find(|(k, _)| *k == key).map(|(_, v)| *v);
@@ -745,13 +773,27 @@ fn parse_grid(
         },
         None => 4,
     };
-    let env = crate::grid::environment(
+    let mut env = crate::grid::environment(
         &grid,
         crate::grid::GridOptions {
             block,
             connectivity,
         },
     );
+    // Names for cells: `names: {dock: c0_0}` renames a cell's region.
+    if let Some(names) = get("names") {
+        for (k, v) in expect_map(names, "names")? {
+            let new = expect_str(k, "a name")?;
+            let id = region_ref(&env, v, &format!("the name '{new}'"))?;
+            if env.region(new).is_some() {
+                return Err(MissionError::at(
+                    k.pos,
+                    format!("'{new}' is already the name of a region"),
+                ));
+            }
+            env.regions[id.index()].name = new.to_owned();
+        }
+    }
     if env.regions.is_empty() {
         return Err(MissionError::at(
             map_node.pos,
@@ -872,6 +914,7 @@ fn parse_environment(
         edges: Vec::new(),
         groups: Vec::new(),
         adjacency: Vec::new(),
+        grid_blocks: None,
     };
     for item in expect_seq(regions_node, "regions")? {
         let (name_node, region) = match &item.value {

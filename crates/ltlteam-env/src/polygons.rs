@@ -153,6 +153,7 @@ pub fn partition(
         edges,
         groups: Vec::new(),
         adjacency,
+        grid_blocks: None,
     })
 }
 

@@ -183,7 +183,9 @@ pub fn task_model(mission: &Mission, automaton: Option<Buchi>) -> Result<TaskMod
             return Err(PlanError::UnknownAtom {
                 name: name.to_owned(),
                 offset: find_offset(&mission.task, name),
-                suggestion: ltlteam_env::suggest(name, candidates()),
+                suggestion: env
+                    .explain_unknown(name)
+                    .or_else(|| ltlteam_env::suggest(name, candidates())),
             });
         }
     }

@@ -108,3 +108,41 @@ fn the_page_is_self_contained_and_has_its_controls() {
         "two points a frame: {frames}"
     );
 }
+
+/// The paper's plan over the case study, against a checked-in picture. To
+/// accept a deliberate change of the drawing, run the test with
+/// `LTLTEAM_BLESS=1` and review the new file.
+#[test]
+fn golden_picture_of_the_papers_plan() {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
+    let m = parse_mission(
+        &std::fs::read_to_string(format!("{root}/examples/kloetzer-belta-2006.yaml")).unwrap(),
+    )
+    .unwrap();
+    let d = Drawing {
+        robots: vec!["R1".into(), "R2".into()],
+        prefix: names(&[
+            &["q1", "q3"],
+            &["q2", "q5"],
+            &["q3", "q6"],
+            &["q5", "q8"],
+            &["q6", "q12"],
+            &["q8", "q11"],
+            &["q12", "q10"],
+            &["q8", "q11"],
+            &["q6", "q12"],
+        ]),
+        suffix: names(&[&["q5", "q8"], &["q6", "q8"]]),
+    };
+    let picture = svg(&m, &d).unwrap();
+    let path = format!("{root}/testdata/render/case-study-paper-plan.svg");
+    if std::env::var_os("LTLTEAM_BLESS").is_some() {
+        std::fs::write(&path, &picture).unwrap();
+    }
+    let golden = std::fs::read_to_string(&path)
+        .expect("the golden picture exists (LTLTEAM_BLESS=1 writes it)");
+    assert!(
+        golden == picture,
+        "the picture changed; review it and bless it with LTLTEAM_BLESS=1"
+    );
+}

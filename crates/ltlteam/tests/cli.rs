@@ -288,6 +288,20 @@ fn grid_maps_plan_and_render() {
         "{}",
         text(&out.stderr)
     );
+    assert!(
+        text(&out.stderr).contains("blocked cell of the map"),
+        "{}",
+        text(&out.stderr)
+    );
+    // Cells can be named in the mission.
+    std::fs::write(
+        &bad,
+        "environment:\n  grid: {map: warehouse.map, names: {dock: c0_0, gate: c11_7}}\nrobots: [{name: r, start: dock}]\ntask: \"G F gate & G F dock\"\n",
+    )
+    .unwrap();
+    let out = ltlteam(&["plan", bad.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert!(text(&out.stdout).contains("gate"), "{}", text(&out.stdout));
 }
 
 #[test]
