@@ -56,43 +56,83 @@ pub fn trim(ba: Buchi) -> Buchi {
 }
 
 /// Sorts, removes duplicates and edges implied by another edge to the same
-/// target, and merges pairs of cubes that differ in one literal.
+/// target, and merges pairs of cubes that differ in one literal, until
+/// nothing changes. Each merging round pairs up as many cubes as it can
+/// (through a hash set of each target's cubes), so long lists shrink in a
+/// few rounds.
 pub fn clean_edges(edges: &mut Vec<Edge>) {
     loop {
         edges.sort_unstable();
         edges.dedup();
-        let mut changed = false;
-        // Implied edges.
+        let before = edges.len();
+        // Implied edges, within each target's run.
+        edges.sort_unstable_by_key(|e| (e.target, e.label));
         let mut keep = vec![true; edges.len()];
-        for i in 0..edges.len() {
-            for j in 0..edges.len() {
-                if i != j
-                    && keep[j]
-                    && edges[i].target == edges[j].target
-                    && edges[i].label.implies(edges[j].label)
-                {
-                    keep[i] = false;
-                    changed = true;
-                    break;
-                }
+        let mut start = 0;
+        while start < edges.len() {
+            let mut end = start;
+            while end < edges.len() && edges[end].target == edges[start].target {
+                end += 1;
             }
-        }
-        let mut k = keep.iter();
-        edges.retain(|_| *k.next().expect("one flag per edge"));
-        // Complementary cubes.
-        'outer: for i in 0..edges.len() {
-            for j in i + 1..edges.len() {
-                if edges[i].target == edges[j].target {
-                    if let Some(m) = edges[i].label.merge(edges[j].label) {
-                        edges[i].label = m;
-                        edges.swap_remove(j);
-                        changed = true;
-                        break 'outer;
+            for i in start..end {
+                for j in start..end {
+                    if i != j
+                        && keep[j]
+                        && edges[i].label.implies(edges[j].label)
+                        && edges[i].label != edges[j].label
+                    {
+                        keep[i] = false;
+                        break;
                     }
                 }
             }
+            start = end;
         }
-        if !changed {
+        let mut k = keep.iter();
+        edges.retain(|_| *k.next().expect("one flag per edge"));
+        edges.sort_unstable();
+        // Complementary cubes: c & v and c & !v become c.
+        let cubes: rustc_hash::FxHashSet<(crate::buchi::StateId, crate::cube::Cube)> =
+            edges.iter().map(|e| (e.target, e.label)).collect();
+        let mut used: rustc_hash::FxHashSet<(crate::buchi::StateId, crate::cube::Cube)> =
+            Default::default();
+        let mut merged: Vec<Edge> = Vec::new();
+        for e in edges.iter() {
+            if used.contains(&(e.target, e.label)) {
+                continue;
+            }
+            let mut vars = e.label.pos | e.label.neg;
+            let mut partner = None;
+            while vars != 0 {
+                let bit = vars & vars.wrapping_neg();
+                vars &= vars - 1;
+                let flipped = crate::cube::Cube {
+                    pos: e.label.pos ^ bit,
+                    neg: e.label.neg ^ bit,
+                };
+                if cubes.contains(&(e.target, flipped)) && !used.contains(&(e.target, flipped)) {
+                    partner = Some((flipped, bit));
+                    break;
+                }
+            }
+            if let Some((flipped, bit)) = partner {
+                used.insert((e.target, e.label));
+                used.insert((e.target, flipped));
+                merged.push(Edge {
+                    label: crate::cube::Cube {
+                        pos: e.label.pos & !bit,
+                        neg: e.label.neg & !bit,
+                    },
+                    target: e.target,
+                });
+            }
+        }
+        if !merged.is_empty() {
+            edges.retain(|e| !used.contains(&(e.target, e.label)));
+            edges.extend(merged);
+            continue;
+        }
+        if edges.len() == before {
             return;
         }
     }
