@@ -21,7 +21,8 @@ for k in $sizes; do
       m="$tmp/g${k}_${n}_${kind}.yaml"
       python3 scripts/grid_mission.py "$k" "$n" "$kind" > "$m"
       out="$tmp/out.json"
-      peak=$( { /usr/bin/time -f '%M' "$bin" plan "$m" --json --quiet --time-limit "$limit" > "$out" 2>/dev/null || true; } 2>&1 | tail -n 1)
+      /usr/bin/time -f '%M' -o "$tmp/mem" "$bin" plan "$m" --json --quiet --time-limit "$limit" > "$out" 2>/dev/null || true
+      peak=$(tail -n 1 "$tmp/mem")
       python3 - "$out" "$k" "$n" "$kind" "$peak" <<'PY'
 import json, sys
 path, k, n, kind, peak = sys.argv[1:]
