@@ -545,6 +545,24 @@ pub fn run_verify(args: VerifyArgs) -> u8 {
             return 2;
         }
     };
+    // The objective is checked with the weight the plan was made with (it
+    // may come from --suffix-weight rather than the mission).
+    let mut mission = mission;
+    if let Some(w) = v
+        .get("cost")
+        .and_then(|c| fixed(c.get("suffix_weight"), 1000.0))
+    {
+        match u64::try_from(w) {
+            Ok(w) if w > 0 => mission.objective.suffix_weight = w,
+            _ => {
+                eprintln!(
+                    "error: {}: cost.suffix_weight must be a number above 0",
+                    args.plan.display()
+                );
+                return 2;
+            }
+        }
+    }
     let parsed = (|| -> Result<verify::PlanToCheck, String> {
         if v.get("status").and_then(Value::as_str) != Some("found") {
             return Err("the plan's status is not \"found\": there is nothing to verify".into());
@@ -570,15 +588,7 @@ pub fn run_verify(args: VerifyArgs) -> u8 {
             )),
             None => None,
         };
-        if let Some(w) = cost.and_then(|c| fixed(c.get("suffix_weight"), 1000.0)) {
-            if w != mission.objective.suffix_weight as u128 {
-                return Err(format!(
-                    "the plan was made with suffix_weight {}, the mission says {}",
-                    render::thousandths(w),
-                    render::thousandths(mission.objective.suffix_weight as u128)
-                ));
-            }
-        }
+
         Ok(verify::PlanToCheck {
             robots,
             prefix: configs_from(&v, "prefix")?,

@@ -77,6 +77,24 @@ fn written_plans_verify_and_tampered_ones_do_not() {
     assert_eq!(v["cost"]["suffix"], 2);
     let ok = ltlteam(&["verify", &case_study(), plan.to_str().unwrap()]);
     assert_eq!(ok.status.code(), Some(0), "{}", text(&ok.stdout));
+    // A plan made with another suffix weight is checked with that weight.
+    let weighted = dir.join("weighted.json");
+    let out = ltlteam(&[
+        "plan",
+        &case_study(),
+        "--suffix-weight",
+        "2.5",
+        "-o",
+        weighted.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let ok = ltlteam(&["verify", &case_study(), weighted.to_str().unwrap()]);
+    assert_eq!(ok.status.code(), Some(0), "{}", text(&ok.stdout));
+    assert!(
+        text(&ok.stdout).contains("objective 22"),
+        "{}",
+        text(&ok.stdout)
+    );
     // Teleport a robot.
     let mut bad = v.clone();
     bad["prefix"][1][0] = "q12".into();
