@@ -277,10 +277,63 @@ pub fn simulation_quotient(ba: Buchi) -> Buchi {
     }
 }
 
+/// Above this many states, [`reduce`] skips the simulation.
+pub const MAX_SIMULATED_STATES: usize = 2_000;
+
+/// Merges states with the same acceptance and the same edges, until none
+/// are left, then trims.
+pub fn merge_identical(mut ba: Buchi) -> Buchi {
+    loop {
+        let mut index: FxHashMap<&State, u32> = FxHashMap::default();
+        let mut class: Vec<u32> = Vec::with_capacity(ba.states.len());
+        let mut reps: Vec<usize> = Vec::new();
+        for (i, st) in ba.states.iter().enumerate() {
+            let next = reps.len() as u32;
+            let c = *index.entry(st).or_insert(next);
+            if c == next {
+                reps.push(i);
+            }
+            class.push(c);
+        }
+        if reps.len() == ba.states.len() {
+            return trim(ba);
+        }
+        let states = reps
+            .iter()
+            .map(|&i| {
+                let mut edges: Vec<Edge> = ba.states[i]
+                    .edges
+                    .iter()
+                    .map(|e| Edge {
+                        label: e.label,
+                        target: StateId(class[e.target.index()]),
+                    })
+                    .collect();
+                edges.sort_unstable();
+                edges.dedup();
+                State {
+                    accepting: ba.states[i].accepting,
+                    edges,
+                }
+            })
+            .collect();
+        ba = Buchi {
+            atoms: ba.atoms,
+            states,
+            initial: StateId(class[ba.initial.index()]),
+        };
+    }
+}
+
 /// The full reduction: trim, then simulation quotients until the size no
 /// longer changes.
 pub fn reduce(ba: Buchi) -> Buchi {
     let mut ba = trim(ba);
+    if ba.state_count() > MAX_SIMULATED_STATES {
+        // The simulation relation is quadratic in states; large automata
+        // get the linear merge of identical states only.
+        return merge_identical(ba);
+    }
     loop {
         let before = (ba.state_count(), ba.edge_count());
         ba = trim(simulation_quotient(ba));
