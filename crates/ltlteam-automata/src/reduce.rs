@@ -239,16 +239,7 @@ pub fn simulation_quotient(ba: Buchi) -> Buchi {
     let states: Vec<State> = reps
         .iter()
         .map(|&p| {
-            let mut edges: Vec<Edge> = ba.states[p]
-                .edges
-                .iter()
-                .map(|e| Edge {
-                    label: e.label,
-                    target: StateId(class[e.target.index()]),
-                })
-                .collect();
-            edges.sort_unstable();
-            edges.dedup();
+            let mut edges = edges_to_classes(&ba.states[p], &class);
             // Little brothers.
             let strictly_below = |a: u32, b: u32| {
                 let (a, b) = (reps[a as usize], reps[b as usize]);
@@ -277,6 +268,22 @@ pub fn simulation_quotient(ba: Buchi) -> Buchi {
     }
 }
 
+/// A state's edges redirected to the classes of their targets, sorted and
+/// without duplicates.
+fn edges_to_classes(state: &State, class: &[u32]) -> Vec<Edge> {
+    let mut edges: Vec<Edge> = state
+        .edges
+        .iter()
+        .map(|e| Edge {
+            label: e.label,
+            target: StateId(class[e.target.index()]),
+        })
+        .collect();
+    edges.sort_unstable();
+    edges.dedup();
+    edges
+}
+
 /// Above this many states, [`reduce`] skips the simulation.
 pub const MAX_SIMULATED_STATES: usize = 2_000;
 
@@ -300,21 +307,9 @@ pub fn merge_identical(mut ba: Buchi) -> Buchi {
         }
         let states = reps
             .iter()
-            .map(|&i| {
-                let mut edges: Vec<Edge> = ba.states[i]
-                    .edges
-                    .iter()
-                    .map(|e| Edge {
-                        label: e.label,
-                        target: StateId(class[e.target.index()]),
-                    })
-                    .collect();
-                edges.sort_unstable();
-                edges.dedup();
-                State {
-                    accepting: ba.states[i].accepting,
-                    edges,
-                }
+            .map(|&i| State {
+                accepting: ba.states[i].accepting,
+                edges: edges_to_classes(&ba.states[i], &class),
             })
             .collect();
         ba = Buchi {

@@ -52,7 +52,8 @@ pub fn shared_length(a: &[[f64; 2]], b: &[[f64; 2]], eps: f64) -> f64 {
     total
 }
 
-fn centroid(ring: &[[f64; 2]]) -> [f64; 2] {
+/// The centroid of a simple polygon (the vertex mean if it has no area).
+pub fn centroid(ring: &[[f64; 2]]) -> [f64; 2] {
     let (mut a, mut cx, mut cy) = (0.0, 0.0, 0.0);
     for i in 0..ring.len() {
         let (p, q) = (ring[i], ring[(i + 1) % ring.len()]);

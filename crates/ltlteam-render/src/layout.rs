@@ -8,25 +8,7 @@ pub struct Shape {
     pub centre: [f64; 2],
 }
 
-/// The centroid of a simple polygon (the vertex mean if it is degenerate).
-pub fn centroid(poly: &[[f64; 2]]) -> [f64; 2] {
-    let (mut a, mut cx, mut cy) = (0.0, 0.0, 0.0);
-    for i in 0..poly.len() {
-        let (p, q) = (poly[i], poly[(i + 1) % poly.len()]);
-        let cross = p[0] * q[1] - q[0] * p[1];
-        a += cross;
-        cx += (p[0] + q[0]) * cross;
-        cy += (p[1] + q[1]) * cross;
-    }
-    if a.abs() < 1e-12 {
-        let n = poly.len() as f64;
-        return [
-            poly.iter().map(|p| p[0]).sum::<f64>() / n,
-            poly.iter().map(|p| p[1]).sum::<f64>() / n,
-        ];
-    }
-    [cx / (3.0 * a), cy / (3.0 * a)]
-}
+pub use ltlteam_env::polygons::centroid;
 
 pub fn shapes(env: &Environment) -> Vec<Shape> {
     let has_geometry = env
