@@ -250,8 +250,9 @@ impl Store {
             }
             Node::And(xs) => {
                 // G(x & y) = G x & G y: split off the conjuncts whose G is
-                // suspendable (such as G X F z = G F z), which the automaton
-                // handles best on their own; the rest stay under one G.
+                // suspendable (such as G X F z = G F z), and the X ones
+                // (G X z = X G z, so the automaton tracks one pending copy
+                // instead of one per step); the rest stay under one G.
                 let mut parts = Vec::new();
                 let mut rest = Vec::new();
                 for &x in xs.iter() {
@@ -264,7 +265,11 @@ impl Store {
                         _ => None,
                     };
                     match gx {
-                        Some(g) if self.is_suspendable(g) => parts.push(g),
+                        Some(g)
+                            if self.is_suspendable(g) || matches!(self.node(x), Node::Next(_)) =>
+                        {
+                            parts.push(g)
+                        }
                         _ => rest.push(x),
                     }
                 }
