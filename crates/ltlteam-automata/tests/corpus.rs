@@ -122,9 +122,8 @@ fn sizes_match_the_golden_table_and_beat_the_oracles() {
         ours_total <= ltl3ba_total,
         "{ours_total} states in all, LTL3BA has {ltl3ba_total}"
     );
-    // Known gaps; the list may only shrink.
     assert!(
-        worse_than_ltl2ba.len() <= 9,
+        worse_than_ltl2ba.is_empty(),
         "larger than LTL2BA on {worse_than_ltl2ba:?}"
     );
 }

@@ -109,6 +109,16 @@ impl Store {
                 return true
             }
             (Node::Until(_, y), Node::Finally(z)) if self.implies_cached(o, y, z) => return true,
+            // F G x implies G F y when x implies y.
+            (Node::Finally(fx), Node::Globally(gy)) => {
+                if let (Node::Globally(x), Node::Finally(y)) =
+                    (self.node(fx).clone(), self.node(gy).clone())
+                {
+                    if self.implies_cached(o, x, y) {
+                        return true;
+                    }
+                }
+            }
             _ => {}
         }
         // Right side weaker than something that holds now.
@@ -319,6 +329,11 @@ impl Store {
     }
 
     fn simplify_nary(&mut self, o: &mut Oracle, conj: bool, parts: Vec<FormulaId>) -> FormulaId {
+        let parts = if conj {
+            self.drop_known_conjuncts(parts)
+        } else {
+            parts
+        };
         let f = if conj {
             self.and(parts)
         } else {
@@ -445,6 +460,52 @@ impl Store {
             Node::Or(_) if !conj => self.absorb_only(o, false, g),
             _ => g,
         }
+    }
+
+    /// In `a & (a & c | d)`, `a` is known inside the disjunction, so the
+    /// inner `a` can go: `a & (c | d)`.
+    fn drop_known_conjuncts(&mut self, parts: Vec<FormulaId>) -> Vec<FormulaId> {
+        let mut known: Vec<FormulaId> = Vec::new();
+        for &p in &parts {
+            match self.node(p) {
+                Node::And(xs) => known.extend_from_slice(xs),
+                _ => known.push(p),
+            }
+        }
+        known.sort_unstable();
+        parts
+            .into_iter()
+            .map(|p| {
+                let Node::Or(ds) = self.node(p).clone() else {
+                    return p;
+                };
+                let mut changed = false;
+                let ds: Vec<FormulaId> = ds
+                    .iter()
+                    .map(|&d| match self.node(d).clone() {
+                        Node::And(cs) => {
+                            let rest: Vec<FormulaId> = cs
+                                .iter()
+                                .copied()
+                                .filter(|c| known.binary_search(c).is_err())
+                                .collect();
+                            if rest.len() == cs.len() {
+                                d
+                            } else {
+                                changed = true;
+                                self.and(rest)
+                            }
+                        }
+                        _ => d,
+                    })
+                    .collect();
+                if changed {
+                    self.or(ds)
+                } else {
+                    p
+                }
+            })
+            .collect()
     }
 
     fn simplify_nary_if(&mut self, o: &mut Oracle, conj: bool, f: FormulaId) -> FormulaId {
