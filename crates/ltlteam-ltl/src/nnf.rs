@@ -29,7 +29,7 @@ impl Store {
             let pair = match node {
                 Node::True => (self.tt(), self.ff()),
                 Node::False => (self.ff(), self.tt()),
-                Node::Atom(_) => (f, self.intern_not_atom(f)),
+                Node::Atom(_) => (f, self.not(f)),
                 Node::Not(a) => {
                     let (p, n) = get(a);
                     (n, p)
@@ -101,10 +101,6 @@ impl Store {
             memo.insert(f, pair);
         }
         memo[&root]
-    }
-
-    fn intern_not_atom(&mut self, atom: FormulaId) -> FormulaId {
-        self.not(atom)
     }
 
     /// Whether `f` is in negation normal form as [`Store::nnf`] produces it.
