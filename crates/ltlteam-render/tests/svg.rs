@@ -10,14 +10,17 @@ fn names(v: &[&[&str]]) -> Vec<Vec<String>> {
         .collect()
 }
 
-#[test]
-fn case_study_picture() {
-    let text = std::fs::read_to_string(concat!(
+fn case_study() -> ltlteam_env::Mission {
+    let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../examples/kloetzer-belta-2006.yaml"
-    ))
-    .unwrap();
-    let m = parse_mission(&text).unwrap();
+    );
+    parse_mission(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+#[test]
+fn case_study_picture() {
+    let m = case_study();
     let d = Drawing {
         robots: vec!["R1".into(), "R2".into()],
         prefix: names(&[&["q1", "q3"], &["q2", "q5"], &["q3", "q6"], &["q5", "q8"]]),
@@ -60,12 +63,7 @@ fn graphs_without_geometry_get_a_layout() {
 
 #[test]
 fn the_page_is_self_contained_and_has_its_controls() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../examples/kloetzer-belta-2006.yaml"
-    ))
-    .unwrap();
-    let m = parse_mission(&text).unwrap();
+    let m = case_study();
     let d = Drawing {
         robots: vec!["R1".into(), "R2".into()],
         prefix: names(&[&["q1", "q3"], &["q2", "q5"]]),
@@ -115,10 +113,7 @@ fn the_page_is_self_contained_and_has_its_controls() {
 #[test]
 fn golden_picture_of_the_papers_plan() {
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
-    let m = parse_mission(
-        &std::fs::read_to_string(format!("{root}/examples/kloetzer-belta-2006.yaml")).unwrap(),
-    )
-    .unwrap();
+    let m = case_study();
     let d = Drawing {
         robots: vec!["R1".into(), "R2".into()],
         prefix: names(&[
