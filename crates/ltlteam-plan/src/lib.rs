@@ -10,9 +10,14 @@
 #![allow(clippy::needless_range_loop)] // index loops read best in the matrix code
 
 pub mod all_starts;
+pub mod astar;
+pub mod distances;
+pub mod heuristic;
 mod infeasible;
 pub mod lift;
 pub mod limits;
+pub mod moves;
+pub mod requirements;
 pub mod search;
 pub mod team;
 pub mod verify;
@@ -36,10 +41,41 @@ pub struct Stats {
     pub quotient_states: u128,
     /// States of the task automaton.
     pub automaton_states: usize,
-    /// Product states explored.
+    /// Product states stored.
     pub product_states: usize,
+    /// Product states expanded (for the explicit search, all of them).
+    pub expanded: usize,
+    /// Bytes of the search's state at the end (estimated).
+    pub bytes: u64,
+    /// Which search ran.
+    pub engine: Engine,
+    /// The proven lower bound on the optimal objective (millionths) when
+    /// a plan was found.
+    pub lower_bound: Option<u128>,
     /// Wall time in milliseconds.
     pub time_ms: f64,
+}
+
+/// The search that finds the lasso.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Engine {
+    /// A* over the product built on the fly, guided by lower bounds
+    /// ([`astar`]).
+    #[default]
+    AStar,
+    /// The whole reachable product, then Dijkstra ([`search`]): the
+    /// reference the A* search is checked against.
+    Dijkstra,
+}
+
+impl Engine {
+    /// Its name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Engine::AStar => "astar",
+            Engine::Dijkstra => "dijkstra",
+        }
+    }
 }
 
 /// A verified plan.
@@ -130,6 +166,12 @@ pub struct Options {
     pub automaton: Option<Buchi>,
     /// What may stop the run early with [`Outcome::Limit`].
     pub limits: limits::Limits,
+    /// The search.
+    pub engine: Engine,
+    /// Accept a plan proven within this factor of the optimum, in
+    /// thousandths (for example 1500); `None` or 1000 for an exact plan.
+    /// Only the A* search uses it.
+    pub suboptimal: Option<u64>,
 }
 
 /// The task's automaton and, for each of its atoms, the regions that make
@@ -242,33 +284,166 @@ pub fn plan_with_progress(
     progress: &mut dyn FnMut(limits::Progress),
 ) -> Result<(Outcome, Stats), PlanError> {
     let clock = Instant::now();
-    let model = task_model(mission, options.automaton)?;
+    let model = task_model(mission, options.automaton.clone())?;
     let env = &mission.environment;
     let n = mission.robots.len();
-    let mut team = Team::new(env, n, region_atoms(mission, &model));
     let ba = &model.automaton;
     let mut stats = Stats {
         team_states: team::ordered_count(env.regions.len(), n),
         quotient_states: team::quotient_count(env.regions.len(), n),
         automaton_states: ba.state_count(),
         product_states: 0,
+        expanded: 0,
+        bytes: 0,
+        engine: options.engine,
+        lower_bound: None,
         time_ms: 0.0,
     };
+    let region_atoms = region_atoms(mission, &model);
+    let outcome = match options.engine {
+        Engine::AStar => {
+            match plan_astar(
+                mission,
+                &model,
+                &region_atoms,
+                &options,
+                &mut stats,
+                progress,
+            )? {
+                Some(o) => o,
+                None => {
+                    // A state does not fit one word: the explicit search
+                    // has no such limit.
+                    stats.engine = Engine::Dijkstra;
+                    plan_dijkstra(
+                        mission,
+                        &model,
+                        region_atoms,
+                        &options,
+                        &mut stats,
+                        progress,
+                    )?
+                }
+            }
+        }
+        Engine::Dijkstra => plan_dijkstra(
+            mission,
+            &model,
+            region_atoms,
+            &options,
+            &mut stats,
+            progress,
+        )?,
+    };
+    stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+    Ok((outcome, stats))
+}
+
+fn plan_astar(
+    mission: &Mission,
+    model: &TaskModel,
+    region_atoms: &[u64],
+    options: &Options,
+    stats: &mut Stats,
+    progress: &mut dyn FnMut(limits::Progress),
+) -> Result<Option<Outcome>, PlanError> {
+    let env = &mission.environment;
+    let n = mission.robots.len();
+    let ba = &model.automaton;
+    let alpha = mission.objective.suffix_weight;
+    let weight = options.suboptimal.unwrap_or(1000).max(1000);
+    let heuristic = heuristic::Heuristic::new(env, ba, &model.atom_regions, region_atoms, n, alpha);
+    let goal = astar::Goal {
+        alpha,
+        mode: mission.objective.lasso,
+        weight,
+    };
+    let Some(mut search) = astar::Search::new(env, ba, region_atoms, heuristic, n, goal) else {
+        return Ok(None);
+    };
+    let mut start: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
+    start.sort_unstable();
+    let searched = search.run(&start, &options.limits, progress);
+    let figures = search.figures();
+    stats.product_states = figures.stored;
+    stats.expanded = figures.expanded;
+    stats.bytes = figures.bytes;
+    drop(search);
+    Ok(Some(match searched {
+        astar::Searched::Found(lasso, bound) => {
+            let plan = lift_and_verify(
+                mission,
+                &lasso.prefix,
+                &lasso.cycle,
+                lasso.prefix_cost,
+                lasso.cycle_cost,
+            )?;
+            stats.lower_bound = Some(bound as u128);
+            Outcome::Found(plan)
+        }
+        astar::Searched::Exhausted => {
+            let mut team = Team::new(env, n, region_atoms.to_vec());
+            Outcome::Infeasible(infeasible::explain(
+                mission,
+                ba,
+                &model.atom_regions,
+                &mut team,
+            ))
+        }
+        astar::Searched::Stopped(lasso, bound, reason) => {
+            let plan = match lasso {
+                Some(l) => Some(lift_and_verify(
+                    mission,
+                    &l.prefix,
+                    &l.cycle,
+                    l.prefix_cost,
+                    l.cycle_cost,
+                )?),
+                None => None,
+            };
+            Outcome::Limit {
+                reason,
+                lower_bound: Some(
+                    plan.as_ref()
+                        .map_or(bound as u128, |p| p.objective.min(bound as u128)),
+                ),
+                plan,
+            }
+        }
+    }))
+}
+
+fn plan_dijkstra(
+    mission: &Mission,
+    model: &TaskModel,
+    region_atoms: Vec<u64>,
+    options: &Options,
+    stats: &mut Stats,
+    progress: &mut dyn FnMut(limits::Progress),
+) -> Result<Outcome, PlanError> {
+    let env = &mission.environment;
+    let n = mission.robots.len();
+    let mut team = Team::new(env, n, region_atoms);
+    let ba = &model.automaton;
     let start = start_config(mission);
     let product = match search::explore(&mut team, ba, start, &options.limits, progress) {
         Ok(p) => p,
         Err((reached, reason)) => {
             stats.product_states = reached;
-            stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
-            let outcome = Outcome::Limit {
+            stats.expanded = reached;
+            return Ok(Outcome::Limit {
                 reason,
                 plan: None,
                 lower_bound: None,
-            };
-            return Ok((outcome, stats));
+            });
         }
     };
     stats.product_states = product.states.len();
+    stats.expanded = product.states.len();
+    stats.bytes = search::bytes_estimate(
+        product.states.len(),
+        product.succ.iter().map(Vec::len).sum(),
+    );
     let alpha = mission.objective.suffix_weight;
     let (lasso, stopped) = match search::best_lasso(
         &product,
@@ -282,68 +457,69 @@ pub fn plan_with_progress(
         search::Found::Stopped(l, bound, reason) => (l, Some((bound, reason))),
     };
     let Some(lasso) = lasso else {
-        stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
         if let Some((bound, reason)) = stopped {
-            return Ok((
-                Outcome::Limit {
-                    reason,
-                    plan: None,
-                    lower_bound: Some(bound),
-                },
-                stats,
-            ));
+            return Ok(Outcome::Limit {
+                reason,
+                plan: None,
+                lower_bound: Some(bound),
+            });
         }
         let reason = infeasible::explain(mission, ba, &model.atom_regions, &mut team);
-        return Ok((Outcome::Infeasible(reason), stats));
+        return Ok(Outcome::Infeasible(reason));
     };
-    let plan = lift_and_verify(mission, &product, &lasso)?;
-    stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+    let sets = |ids: &[u32]| -> Vec<Vec<u16>> {
+        ids.iter()
+            .map(|&v| product.states[v as usize].0.regions(n))
+            .collect()
+    };
+    let plan = lift_and_verify(
+        mission,
+        &sets(&lasso.prefix),
+        &sets(&lasso.cycle),
+        lasso.prefix_cost.0,
+        lasso.cycle_cost.0,
+    )?;
     Ok(match stopped {
-        None => (Outcome::Found(plan), stats),
+        None => {
+            stats.lower_bound = Some(plan.objective);
+            Outcome::Found(plan)
+        }
         Some((bound, reason)) => {
             let lower_bound = Some(bound.min(plan.objective));
-            (
-                Outcome::Limit {
-                    reason,
-                    plan: Some(plan),
-                    lower_bound,
-                },
-                stats,
-            )
+            Outcome::Limit {
+                reason,
+                plan: Some(plan),
+                lower_bound,
+            }
         }
     })
 }
 
 fn lift_and_verify(
     mission: &Mission,
-    product: &search::Product,
-    lasso: &search::Lasso,
+    prefix: &[Vec<u16>],
+    cycle: &[Vec<u16>],
+    prefix_cost: u64,
+    cycle_cost: u64,
 ) -> Result<Plan, PlanError> {
     let env = &mission.environment;
-    let n = mission.robots.len();
-    let sets = |ids: &[u32]| -> Vec<Vec<u16>> {
-        ids.iter()
-            .map(|&v| product.states[v as usize].0.regions(n))
-            .collect()
-    };
     let starts: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
-    let run =
-        lift::lift(env, &starts, &sets(&lasso.prefix), &sets(&lasso.cycle)).ok_or_else(|| {
-            PlanError::Unverified("the quotient run could not be lifted to the robots".into())
-        })?;
+    let run = lift::lift(env, &starts, prefix, cycle).ok_or_else(|| {
+        PlanError::Unverified("the quotient run could not be lifted to the robots".into())
+    })?;
     let to_ids = |cs: &[Vec<u16>]| -> Vec<Vec<RegionId>> {
         cs.iter()
             .map(|c| c.iter().map(|&r| RegionId(r as u32)).collect())
             .collect()
     };
-    let objective = lasso.prefix_cost.0 as u128 * COST_SCALE as u128
-        + mission.objective.suffix_weight as u128 * lasso.cycle_cost.0 as u128;
+    let objective = prefix_cost as u128 * COST_SCALE as u128
+        + mission.objective.suffix_weight as u128 * cycle_cost as u128;
     let plan = Plan {
         prefix: to_ids(&run.prefix),
         suffix: to_ids(&run.suffix),
         suffix_cycles: run.suffix_cycles,
-        prefix_cost: lasso.prefix_cost.0,
-        suffix_cost: lasso.cycle_cost.0,
+        prefix_cost,
+        suffix_cost: cycle_cost,
         objective,
     };
     verify::verify(mission, &to_check(mission, &plan)).map_err(|e| PlanError::Unverified(e.0))?;

@@ -1,9 +1,11 @@
-//! The mission corpus: every plan verifies, and the optimum equals that of a
-//! brute-force search over the ordered team, without the quotient.
+//! The mission corpus: every plan verifies, and the optimum of every search
+//! (A*, the explicit Dijkstra) equals that of a brute-force search over the
+//! ordered team, without the quotient; bounded-suboptimal plans stay within
+//! their factor.
 
 use ltlteam_automata::{Buchi, Translator};
 use ltlteam_env::{parse_mission, LassoMode, Mission};
-use ltlteam_plan::{plan, Options, Outcome};
+use ltlteam_plan::{plan, Engine, Options, Outcome};
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashMap};
 
@@ -224,25 +226,54 @@ fn every_plan_verifies_and_matches_brute_force() {
     let (mut found, mut infeasible) = (0, 0);
     for (name, text) in ms {
         let m = parse_mission(&text).unwrap_or_else(|e| panic!("{name}: {e}"));
-        // plan() verifies every plan before it returns it.
-        let (outcome, stats) =
-            plan(&m, Options::default()).unwrap_or_else(|e| panic!("{name}: {e}"));
         let mut store = ltlteam_ltl::Store::new();
         let f = ltlteam_ltl::parse(&mut store, &m.task).unwrap();
         let ba = Translator::new().translate(&store, f).unwrap();
         let expected = brute_force(&m, &ba);
-        match (&outcome, expected) {
-            (Outcome::Found(p), Some((obj, steps))) => {
-                let our_steps = (p.prefix.len() + p.suffix.len() / p.suffix_cycles) as u64;
-                assert_eq!(
-                    (p.objective, our_steps),
-                    (obj, steps),
-                    "{name}: planner vs brute force"
-                );
-                found += 1;
+        for engine in [Engine::AStar, Engine::Dijkstra] {
+            // plan() verifies every plan before it returns it.
+            let options = Options {
+                engine,
+                ..Options::default()
+            };
+            let (outcome, stats) = plan(&m, options).unwrap_or_else(|e| panic!("{name}: {e}"));
+            match (&outcome, expected) {
+                (Outcome::Found(p), Some((obj, steps))) => {
+                    let our_steps = (p.prefix.len() + p.suffix.len() / p.suffix_cycles) as u64;
+                    assert_eq!(
+                        (p.objective, our_steps),
+                        (obj, steps),
+                        "{name}: {engine:?} vs brute force"
+                    );
+                    assert_eq!(stats.lower_bound, Some(obj), "{name}: {engine:?}");
+                    if engine == Engine::AStar {
+                        found += 1;
+                    }
+                }
+                (Outcome::Infeasible(_), None) => {
+                    if engine == Engine::AStar {
+                        infeasible += 1;
+                    }
+                }
+                (o, e) => panic!("{name}: {engine:?} says {o:?}, brute force {e:?} ({stats:?})"),
             }
-            (Outcome::Infeasible(_), None) => infeasible += 1,
-            (o, e) => panic!("{name}: planner says {o:?}, brute force {e:?} ({stats:?})"),
+        }
+        let options = Options {
+            suboptimal: Some(1500),
+            ..Options::default()
+        };
+        let (outcome, stats) = plan(&m, options).unwrap_or_else(|e| panic!("{name}: {e}"));
+        match (&outcome, expected) {
+            (Outcome::Found(p), Some((obj, _))) => {
+                let lb = stats.lower_bound.unwrap();
+                assert!(
+                    lb <= obj && obj <= p.objective && 2 * p.objective <= 3 * obj,
+                    "{name}: suboptimal {} with bound {lb}, optimum {obj}",
+                    p.objective
+                );
+            }
+            (Outcome::Infeasible(_), None) => {}
+            (o, e) => panic!("{name}: suboptimal says {o:?}, brute force {e:?}"),
         }
     }
     assert!(

@@ -2,7 +2,7 @@
 //! started, the best verified plan so far with a proven lower bound.
 
 use ltlteam_env::parse_mission;
-use ltlteam_plan::{plan, Options, Outcome};
+use ltlteam_plan::{plan, Engine, Options, Outcome};
 use std::time::Instant;
 
 fn grid4x4_4robots() -> ltlteam_env::Mission {
@@ -13,9 +13,24 @@ fn grid4x4_4robots() -> ltlteam_env::Mission {
     parse_mission(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
+fn ladder(name: &str) -> ltlteam_env::Mission {
+    let path = format!(
+        "{}/../../testdata/ladder/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    parse_mission(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+fn dijkstra() -> Options {
+    Options {
+        engine: Engine::Dijkstra,
+        ..Options::default()
+    }
+}
+
 #[test]
 fn max_states_stops_the_exploration() {
-    let mut options = Options::default();
+    let mut options = dijkstra();
     options.limits.max_states = Some(100);
     let (outcome, stats) = plan(&grid4x4_4robots(), options).unwrap();
     match outcome {
@@ -35,11 +50,11 @@ fn max_states_stops_the_exploration() {
 #[test]
 fn a_deadline_in_the_cycle_search_gives_the_best_plan_and_a_gap() {
     let m = grid4x4_4robots();
-    let (optimum, _) = plan(&m, Options::default()).unwrap();
+    let (optimum, _) = plan(&m, dijkstra()).unwrap();
     let Outcome::Found(optimum) = optimum else {
         panic!("the grid has a plan")
     };
-    let mut options = Options::default();
+    let mut options = dijkstra();
     // Passed already: the product (under 4,096 states) is explored whole,
     // then the cycle search stops at its first check.
     options.limits.deadline = Some(Instant::now());
@@ -62,5 +77,76 @@ fn a_deadline_in_the_cycle_search_gives_the_best_plan_and_a_gap() {
         }
         Outcome::Found(p) => assert_eq!(p.objective, optimum.objective),
         other => panic!("unexpected {other:?}"),
+    }
+}
+
+#[test]
+fn limits_stop_the_astar_search_with_a_proven_bound() {
+    let m = ladder("grid9x9-3robots-surveil3.yaml");
+    let (optimum, stats) = plan(&m, Options::default()).unwrap();
+    let Outcome::Found(optimum) = optimum else {
+        panic!("the grid has a plan")
+    };
+    assert!(stats.expanded > 2048, "{stats:?}");
+    let mut options = Options::default();
+    options.limits.max_states = Some(1000);
+    let (outcome, stats) = plan(&m, options).unwrap();
+    let Outcome::Limit {
+        reason,
+        lower_bound: Some(lb),
+        plan: best,
+    } = outcome
+    else {
+        panic!("expected a limit, got {outcome:?}")
+    };
+    assert!(reason.contains("max-states"), "{reason}");
+    assert!(stats.product_states > 1000);
+    assert!(lb <= optimum.objective, "{lb} > {}", optimum.objective);
+    assert!(lb > 0, "the bound grows with the search");
+    if let Some(p) = best {
+        assert!(p.objective >= optimum.objective && lb <= p.objective);
+    }
+    // A passed deadline stops it at the first check.
+    let mut options = Options::default();
+    options.limits.deadline = Some(Instant::now());
+    let (outcome, _) = plan(&m, options).unwrap();
+    assert!(
+        matches!(outcome, Outcome::Limit { lower_bound: Some(lb), .. } if lb <= optimum.objective)
+    );
+}
+
+#[test]
+fn a_bounded_suboptimal_plan_is_within_its_factor() {
+    for name in [
+        "grid9x9-3robots-surveil3.yaml",
+        "grid9x9-3robots-paper.yaml",
+    ] {
+        let m = ladder(name);
+        let exact = if name.contains("paper") {
+            // Known from the exact search (10 s); checked by the ladder.
+            None
+        } else {
+            match plan(&m, Options::default()).unwrap().0 {
+                Outcome::Found(p) => Some(p.objective),
+                o => panic!("{o:?}"),
+            }
+        };
+        let options = Options {
+            suboptimal: Some(2000),
+            ..Options::default()
+        };
+        let (outcome, stats) = plan(&m, options).unwrap();
+        let Outcome::Found(p) = outcome else {
+            panic!("{name}: {outcome:?}")
+        };
+        let lb = stats.lower_bound.unwrap();
+        assert!(
+            lb <= p.objective && p.objective <= 2 * lb,
+            "{name}: {lb} {}",
+            p.objective
+        );
+        if let Some(opt) = exact {
+            assert!(lb <= opt && opt <= p.objective && p.objective <= 2 * opt);
+        }
     }
 }

@@ -3,7 +3,7 @@
 use crate::render;
 use ltlteam_automata::hoa;
 use ltlteam_env::{parse_mission_with, LassoMode, Mission, COST_SCALE};
-use ltlteam_plan::{satisfying_starts, verify, Options, Outcome, Plan, PlanError, Stats};
+use ltlteam_plan::{satisfying_starts, verify, Engine, Options, Outcome, Plan, PlanError, Stats};
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 
@@ -40,6 +40,14 @@ pub struct PlanArgs {
     /// (for example 8G or 512M).
     #[arg(long, value_name = "SIZE")]
     memory_limit: Option<String>,
+    /// Accept a plan proven within this factor of the optimum (at least 1;
+    /// 1 is exact), found faster.
+    #[arg(long, value_name = "W")]
+    suboptimal: Option<f64>,
+    /// The search: astar (guided by lower bounds) or dijkstra (the whole
+    /// product, the reference).
+    #[arg(long, value_name = "ENGINE", default_value = "astar")]
+    search: String,
     /// No progress display on stderr.
     #[arg(short, long)]
     quiet: bool,
@@ -176,6 +184,10 @@ fn stats_json(s: &Stats) -> Value {
         "quotient_states": count(s.quotient_states),
         "automaton_states": s.automaton_states,
         "product_states": s.product_states,
+        "expanded": s.expanded,
+        "bytes": s.bytes,
+        "bytes_per_state": if s.product_states > 0 { s.bytes / s.product_states as u64 } else { 0 },
+        "search": s.engine.name(),
         "time_ms": (s.time_ms * 1000.0).round() / 1000.0,
     })
 }
@@ -185,6 +197,7 @@ fn plan_json(
     outcome: &Outcome,
     stats: &Stats,
     starts: Option<(u64, u128)>,
+    suboptimal: Option<u64>,
 ) -> Value {
     let robots: Vec<&str> = mission.robots.iter().map(|r| r.name.as_str()).collect();
     let mut v = match outcome {
@@ -201,6 +214,8 @@ fn plan_json(
                 "suffix_weight": render::json_number(mission.objective.suffix_weight as u128, 1000),
                 "objective": render::json_number(p.objective, 1_000_000),
             },
+            "lower_bound": render::json_number(stats.lower_bound.unwrap_or(p.objective), 1_000_000),
+            "exact": stats.lower_bound.is_none_or(|lb| lb == p.objective) && suboptimal.is_none(),
         }),
         Outcome::Infeasible(reason) => json!({
             "schema": "ltlteam/plan/v1", "status": "infeasible", "robots": robots, "reason": reason,
@@ -291,8 +306,15 @@ fn table(mission: &Mission, p: &Plan) -> String {
 
 fn stats_line(s: &Stats) -> String {
     format!(
-        "ordered team states {}, quotient states {}, automaton states {}, product states explored {}, time {:.3} ms\n",
-        s.team_states, s.quotient_states, s.automaton_states, s.product_states, s.time_ms
+        "ordered team states {}, quotient states {}, automaton states {}, product states stored {}, expanded {} ({}, {} bytes per state), time {:.3} ms\n",
+        s.team_states,
+        s.quotient_states,
+        s.automaton_states,
+        s.product_states,
+        s.expanded,
+        s.engine.name(),
+        if s.product_states > 0 { s.bytes / s.product_states as u64 } else { 0 },
+        s.time_ms
     )
 }
 
@@ -382,9 +404,34 @@ pub fn run_plan(args: PlanArgs) -> u8 {
         let _ = ctrlc::set_handler(move || flag.store(true, std::sync::atomic::Ordering::Relaxed));
     }
     limits.cancel = Some(cancel);
+    let engine = match args.search.as_str() {
+        "astar" => Engine::AStar,
+        "dijkstra" => Engine::Dijkstra,
+        other => {
+            eprintln!("error: --search takes 'astar' or 'dijkstra', found '{other}'");
+            return 2;
+        }
+    };
+    let suboptimal = match args.suboptimal {
+        None => None,
+        Some(w) if w.is_finite() && (1.0..=1e6).contains(&w) => {
+            let w = (w * 1000.0).round() as u64;
+            (w > 1000).then_some(w)
+        }
+        Some(w) => {
+            eprintln!("error: --suboptimal takes a factor of at least 1 (such as 1.5), found {w}");
+            return 2;
+        }
+    };
+    if suboptimal.is_some() && engine == Engine::Dijkstra {
+        eprintln!("error: --suboptimal needs --search astar");
+        return 2;
+    }
     let options = Options {
         automaton: automaton.clone(),
         limits,
+        engine,
+        suboptimal,
     };
     let bar = (!args.quiet && std::io::IsTerminal::is_terminal(&std::io::stderr())).then(|| {
         let bar = indicatif::ProgressBar::new_spinner();
@@ -440,7 +487,7 @@ pub fn run_plan(args: PlanArgs) -> u8 {
     } else {
         None
     };
-    let json = plan_json(&mission, &outcome, &stats, starts);
+    let json = plan_json(&mission, &outcome, &stats, starts, suboptimal);
     let pretty = serde_json::to_string_pretty(&json).expect("JSON values serialize");
     if let Some(out) = &args.output {
         if let Err(e) = std::fs::write(out, format!("{pretty}\n")) {
@@ -452,7 +499,17 @@ pub fn run_plan(args: PlanArgs) -> u8 {
         println!("{pretty}");
     } else {
         match &outcome {
-            Outcome::Found(p) => print!("{}", table(&mission, p)),
+            Outcome::Found(p) => {
+                print!("{}", table(&mission, p));
+                if let (Some(w), Some(lb)) = (suboptimal, stats.lower_bound) {
+                    println!(
+                        "bounded-suboptimal (--suboptimal {}): proven within a factor {} of the optimum, which is at least {}",
+                        render::thousandths(w as u128),
+                        render::thousandths(w as u128),
+                        render::millionths(lb)
+                    );
+                }
+            }
             Outcome::Infeasible(r) => println!("infeasible: {r}"),
             Outcome::Limit {
                 reason,

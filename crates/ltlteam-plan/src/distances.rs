@@ -1,0 +1,138 @@
+//! Shortest-path distances between regions, for the search's lower bounds.
+//!
+//! Edges are undirected, so a distance field from a set of regions is also
+//! the field to it. Regions that no edge of the automaton tolerates can
+//! never be occupied (every product state's letter was read by some edge),
+//! so no path passes through them; a field still gives them a value, the
+//! cost of leaving them, so that a bound never overestimates.
+
+use ltlteam_env::Environment;
+use rustc_hash::FxHashMap;
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+/// Unreachable.
+pub const UNREACHABLE: u32 = u32::MAX;
+
+/// Distances in thousandths, saturated below [`UNREACHABLE`] so a sum of
+/// two stays a lower bound.
+pub struct Distances {
+    adjacency: Vec<Vec<(u32, u32)>>,
+    /// Regions a robot may occupy.
+    allowed: Vec<bool>,
+    /// Fields from single regions, computed on demand.
+    rows: FxHashMap<u32, Box<[u32]>>,
+    /// Rows are dropped (all at once, so results do not depend on an order
+    /// of eviction) when they pass this many entries.
+    max_row_entries: usize,
+}
+
+fn saturate(c: u64) -> u32 {
+    c.min(UNREACHABLE as u64 - 1) as u32
+}
+
+impl Distances {
+    /// Distances over `env`, through the regions where `allowed` holds.
+    pub fn new(env: &Environment, allowed: Vec<bool>) -> Distances {
+        let adjacency = env
+            .adjacency
+            .iter()
+            .map(|a| a.iter().map(|&(r, c)| (r.0, saturate(c))).collect())
+            .collect();
+        Distances {
+            adjacency,
+            allowed,
+            rows: FxHashMap::default(),
+            max_row_entries: 1 << 25,
+        }
+    }
+
+    /// Whether a robot may ever occupy region `r`.
+    pub fn allowed(&self, r: usize) -> bool {
+        self.allowed[r]
+    }
+
+    /// The distance from every region to the nearest of `sources`, moving
+    /// only through allowed regions.
+    pub fn field(&self, sources: &[usize]) -> Box<[u32]> {
+        let n = self.adjacency.len();
+        let mut dist = vec![UNREACHABLE; n].into_boxed_slice();
+        let mut heap = BinaryHeap::new();
+        for &s in sources {
+            if self.allowed[s] && dist[s] != 0 {
+                dist[s] = 0;
+                heap.push(Reverse((0u32, s as u32)));
+            }
+        }
+        while let Some(Reverse((d, v))) = heap.pop() {
+            if d > dist[v as usize] {
+                continue;
+            }
+            // A region no robot may occupy ends a path backwards: it can
+            // only be where a path starts.
+            if !self.allowed[v as usize] {
+                continue;
+            }
+            for &(w, c) in &self.adjacency[v as usize] {
+                let nd = saturate(d as u64 + c as u64);
+                if nd < dist[w as usize] {
+                    dist[w as usize] = nd;
+                    heap.push(Reverse((nd, w)));
+                }
+            }
+        }
+        dist
+    }
+
+    /// The distance field of one region, cached.
+    pub fn row(&mut self, r: usize) -> &[u32] {
+        if !self.rows.contains_key(&(r as u32)) {
+            if (self.rows.len() + 1) * self.adjacency.len() > self.max_row_entries {
+                self.rows.clear();
+            }
+            let f = self.field(&[r]);
+            self.rows.insert(r as u32, f);
+        }
+        &self.rows[&(r as u32)]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn line(n: usize) -> Environment {
+        let text = format!(
+            "environment:\n  regions: [{}]\n  edges:\n{}robots:\n  - {{name: a, start: r0}}\ntask: \"F r0\"\n",
+            (0..n).map(|i| format!("r{i}")).collect::<Vec<_>>().join(", "),
+            (1..n)
+                .map(|i| format!("    - [r{}, r{i}]\n", i - 1))
+                .collect::<String>()
+        );
+        ltlteam_env::parse_mission(&text).unwrap().environment
+    }
+
+    #[test]
+    fn fields_avoid_forbidden_regions_but_leave_them() {
+        let env = line(5);
+        let mut allowed = vec![true; 5];
+        allowed[2] = false;
+        let d = Distances::new(&env, allowed);
+        let f = d.field(&[0]);
+        assert_eq!(&f[..], &[0, 1000, 2000, UNREACHABLE, UNREACHABLE]);
+        let f = d.field(&[4]);
+        assert_eq!(&f[..], &[UNREACHABLE, UNREACHABLE, 2000, 1000, 0]);
+    }
+
+    #[test]
+    fn rows_are_cached_and_dropped_together() {
+        let env = line(4);
+        let mut d = Distances::new(&env, vec![true; 4]);
+        d.max_row_entries = 8;
+        assert_eq!(d.row(0), &[0, 1000, 2000, 3000]);
+        assert_eq!(d.row(3), &[3000, 2000, 1000, 0]);
+        assert_eq!(d.rows.len(), 2);
+        assert_eq!(d.row(1), &[1000, 0, 1000, 2000]);
+        assert_eq!(d.rows.len(), 1);
+    }
+}

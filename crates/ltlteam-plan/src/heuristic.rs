@@ -1,0 +1,425 @@
+//! Lower bounds on what a lasso still costs, for the A* search.
+//!
+//! Relaxation: robots move independently along shortest paths (no
+//! collisions, no swaps, staying always allowed). Then:
+//! - meeting a demand set `S` of atoms from configuration `x` costs at least
+//!   the cheapest split of `S` among the robots, each robot walking the
+//!   shortest path from where it is through the atoms it is given, atoms
+//!   being at least the distance between their regions apart
+//!   ([`Heuristic::phi`]);
+//! - ending a cycle at configuration `v` costs at least the cheapest perfect
+//!   matching of `x` to `v` under shortest-path distances;
+//! - an atom met on the way back to `v` costs its robot `d(x_r, p)` plus the
+//!   distance from `p` to the nearest region of `v`.
+//!
+//! Which demand sets are possible comes from [`Requirements`]. All bounds are
+//! admissible; the search reopens states, so optimality does not depend on
+//! their being consistent.
+
+use crate::distances::{Distances, UNREACHABLE};
+use crate::requirements::Requirements;
+use ltlteam_automata::Buchi;
+use ltlteam_env::Environment;
+
+/// No bound: the state cannot reach an accepting lasso.
+const INF: u64 = u64::MAX / 4;
+
+/// Demand sets up to this many atoms are split among the robots exactly;
+/// larger ones fall back to the farthest single atom.
+const MAX_DP_ATOMS: usize = 6;
+
+/// Lower bounds over one mission and automaton.
+pub struct Heuristic {
+    n: usize,
+    /// Weight of prefix and cycle moves in the objective (thousandths).
+    prefix_weight: u64,
+    cycle_weight: u64,
+    /// `fields[p]`: distance from every region to atom `p`'s regions, for
+    /// atoms some edge demands.
+    fields: Vec<Option<Box<[u32]>>>,
+    requirements: Requirements,
+    distances: Distances,
+    /// `cost[i * 64 + p]` for the current configuration.
+    cost: Vec<u64>,
+    config: Vec<u16>,
+    /// Per atom, the distance to the nearest region of the current entry.
+    entry_back: Vec<u64>,
+    entry: Vec<u16>,
+    /// Scratch for the DPs.
+    table: Vec<u64>,
+    next: Vec<u64>,
+    walk: Vec<u64>,
+    path: Vec<u64>,
+    /// `apart[p * 64 + q]`: the distance between the regions of atoms `p`
+    /// and `q`.
+    apart: Vec<u64>,
+}
+
+fn widen(d: u32) -> u64 {
+    if d == UNREACHABLE {
+        INF
+    } else {
+        d as u64
+    }
+}
+
+/// The regions a robot may ever occupy: those some edge tolerates.
+pub fn allowed_regions(ba: &Buchi, region_atoms: &[u64]) -> Vec<bool> {
+    let mut negs: Vec<u64> = ba
+        .states
+        .iter()
+        .flat_map(|s| s.edges.iter().map(|e| e.label.neg))
+        .collect();
+    negs.sort_unstable();
+    negs.dedup();
+    region_atoms
+        .iter()
+        .map(|&a| negs.iter().any(|&n| n & a == 0))
+        .collect()
+}
+
+impl Heuristic {
+    /// Bounds for `n` robots; `alpha` is the suffix weight in thousandths.
+    pub fn new(
+        env: &Environment,
+        ba: &Buchi,
+        atom_regions: &[Vec<usize>],
+        region_atoms: &[u64],
+        n: usize,
+        alpha: u64,
+    ) -> Heuristic {
+        let distances = Distances::new(env, allowed_regions(ba, region_atoms));
+        let demanded = ba
+            .states
+            .iter()
+            .flat_map(|s| s.edges.iter().map(|e| e.label.pos))
+            .fold(0u64, |a, b| a | b);
+        let fields: Vec<Option<Box<[u32]>>> = (0..atom_regions.len())
+            .map(|p| (demanded >> p & 1 == 1).then(|| distances.field(&atom_regions[p])))
+            .collect();
+        let mut apart = vec![INF; 64 * 64];
+        for (p, fp) in fields.iter().enumerate() {
+            for (q, fq) in fields.iter().enumerate() {
+                if let (Some(_), Some(fq)) = (fp, fq) {
+                    apart[p * 64 + q] = atom_regions[p]
+                        .iter()
+                        .map(|&r| widen(fq[r]))
+                        .min()
+                        .unwrap_or(INF);
+                }
+            }
+        }
+        Heuristic {
+            n,
+            prefix_weight: alpha.min(1000),
+            cycle_weight: alpha,
+            fields,
+            requirements: Requirements::new(ba),
+            distances,
+            cost: vec![INF; n * 64],
+            config: Vec::new(),
+            entry_back: vec![0; 64],
+            entry: Vec::new(),
+            table: Vec::new(),
+            next: Vec::new(),
+            walk: Vec::new(),
+            path: Vec::new(),
+            apart,
+        }
+    }
+
+    /// Whether the demand sets were computed for this automaton.
+    pub fn exact_requirements(&self) -> bool {
+        self.requirements.exact
+    }
+
+    /// Sets the configuration the next bounds are for.
+    pub fn set_config(&mut self, x: &[u16]) {
+        if self.config == x {
+            return;
+        }
+        self.config.clear();
+        self.config.extend_from_slice(x);
+        for (p, f) in self.fields.iter().enumerate() {
+            if let Some(f) = f {
+                for (i, &r) in x.iter().enumerate() {
+                    self.cost[i * 64 + p] = widen(f[r as usize]);
+                }
+            }
+        }
+    }
+
+    /// Sets the cycle entry the next cycle bounds are for.
+    pub fn set_entry(&mut self, v: &[u16]) {
+        if self.entry == v {
+            return;
+        }
+        self.entry.clear();
+        self.entry.extend_from_slice(v);
+        for (p, f) in self.fields.iter().enumerate() {
+            if let Some(f) = f {
+                self.entry_back[p] = v.iter().map(|&r| widen(f[r as usize])).min().unwrap_or(0);
+            }
+        }
+    }
+
+    /// A lower bound (millionths) on the rest of a lasso from the current
+    /// configuration in automaton state `b`, before the cycle; `None` when
+    /// there is no accepting lasso.
+    pub fn prefix(&mut self, b: u32) -> Option<u64> {
+        let sets = self.requirements.lasso(b).to_vec();
+        let best = self.min_phi(&sets, false);
+        (best < INF).then(|| best * self.prefix_weight)
+    }
+
+    /// A lower bound (millionths) on the rest of a cycle from the current
+    /// configuration in automaton state `b` back to the entry, in state
+    /// `entry_state`; `accepted` says whether the cycle has already passed
+    /// an accepting state.
+    pub fn cycle(&mut self, b: u32, entry_state: u32, accepted: bool) -> Option<u64> {
+        let sets = if accepted {
+            self.requirements.cycle_closing(b, entry_state).to_vec()
+        } else {
+            self.requirements.cycle_open(b, entry_state).to_vec()
+        };
+        let demands = self.min_phi(&sets, true);
+        if demands >= INF {
+            return None;
+        }
+        let matching = self.matching();
+        if matching >= INF {
+            return None;
+        }
+        Some(demands.max(matching) * self.cycle_weight)
+    }
+
+    fn min_phi(&mut self, sets: &[u64], back_to_entry: bool) -> u64 {
+        let mut best = INF;
+        for &s in sets {
+            best = best.min(self.phi(s, back_to_entry));
+            if best == 0 {
+                break;
+            }
+        }
+        best
+    }
+
+    /// The cheapest way for the robots to meet every atom of `set`: the
+    /// atoms are split among the robots, and each robot walks at least the
+    /// shortest path from where it is through the atoms it is given (and,
+    /// for a cycle, on to the nearest region of the entry), with atoms
+    /// `d(p, q)` apart at least.
+    fn phi(&mut self, set: u64, back_to_entry: bool) -> u64 {
+        let mut atoms = [0usize; 64];
+        let mut k = 0;
+        let mut bits = set;
+        while bits != 0 {
+            atoms[k] = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            k += 1;
+        }
+        let atoms = &atoms[..k];
+        let n = self.n;
+        if k == 0 {
+            return 0;
+        }
+        let back = |p: usize, h: &Heuristic| if back_to_entry { h.entry_back[p] } else { 0 };
+        // An atom no robot can reach: nothing meets the set.
+        let mut farthest = 0;
+        for &p in atoms {
+            let near = (0..n).map(|i| self.cost[i * 64 + p]).min().unwrap_or(INF);
+            let near = near.saturating_add(back(p, self));
+            if near >= INF {
+                return INF;
+            }
+            farthest = farthest.max(near);
+        }
+        if k > MAX_DP_ATOMS {
+            return farthest;
+        }
+        let full = (1usize << k) - 1;
+        // walk[t]: robot i's shortest walk through the atoms of t.
+        self.walk.clear();
+        self.walk.resize((full + 1) * n, INF);
+        for i in 0..n {
+            // path[t * k + l]: from robot i through t, ending at atom l.
+            self.path.clear();
+            self.path.resize((full + 1) * k, INF);
+            for (l, &p) in atoms.iter().enumerate() {
+                self.path[(1 << l) * k + l] = self.cost[i * 64 + p];
+            }
+            self.walk[i * (full + 1)] = 0;
+            for t in 1..=full {
+                let mut best = INF;
+                for l in 0..k {
+                    let here = self.path[t * k + l];
+                    if here >= INF {
+                        continue;
+                    }
+                    best = best.min(here.saturating_add(back(atoms[l], self)));
+                    for m in 0..k {
+                        if t >> m & 1 == 0 {
+                            let step = self.apart[atoms[l] * 64 + atoms[m]];
+                            let v = here.saturating_add(step);
+                            let slot = &mut self.path[(t | 1 << m) * k + m];
+                            if v < *slot {
+                                *slot = v;
+                            }
+                        }
+                    }
+                }
+                self.walk[i * (full + 1) + t] = best.min(INF);
+            }
+        }
+        self.table.clear();
+        self.table.resize(full + 1, INF);
+        self.table[0] = 0;
+        for i in 0..n {
+            self.next.clear();
+            self.next.extend_from_slice(&self.table);
+            for m in 1..=full {
+                // Give robot i a nonempty part t of m.
+                let mut t = m;
+                while t != 0 {
+                    let v = self.table[m ^ t].saturating_add(self.walk[i * (full + 1) + t]);
+                    if v < self.next[m] {
+                        self.next[m] = v;
+                    }
+                    t = (t - 1) & m;
+                }
+            }
+            std::mem::swap(&mut self.table, &mut self.next);
+        }
+        self.table[full].min(INF).max(farthest)
+    }
+
+    /// The cheapest perfect matching of the current configuration to the
+    /// entry under shortest-path distances.
+    fn matching(&mut self) -> u64 {
+        let n = self.n;
+        let mut d = [[INF; crate::MAX_TEAM]; crate::MAX_TEAM];
+        for j in 0..n {
+            let row = self.distances.row(self.entry[j] as usize);
+            for i in 0..n {
+                d[i][j] = widen(row[self.config[i] as usize]);
+            }
+        }
+        let full = (1usize << n) - 1;
+        self.table.clear();
+        self.table.resize(full + 1, INF);
+        self.table[0] = 0;
+        for m in 0..full {
+            let f = self.table[m];
+            if f >= INF {
+                continue;
+            }
+            let i = m.count_ones() as usize;
+            for j in 0..n {
+                if m >> j & 1 == 0 {
+                    let v = f.saturating_add(d[i][j]);
+                    if v < self.table[m | 1 << j] {
+                        self.table[m | 1 << j] = v;
+                    }
+                }
+            }
+        }
+        self.table[full].min(INF)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ltlteam_automata::Translator;
+    use ltlteam_ltl::Store;
+
+    /// A 1 x 7 corridor r0 .. r6 and the automaton of `task`.
+    fn setup(task: &str, robots: usize, alpha: u64) -> (Heuristic, Buchi) {
+        let text = format!(
+            "environment:\n  regions: [{}]\n  edges:\n{}robots:\n{}task: \"{task}\"\n",
+            (0..7)
+                .map(|i| format!("r{i}"))
+                .collect::<Vec<_>>()
+                .join(", "),
+            (1..7)
+                .map(|i| format!("    - [r{}, r{i}]\n", i - 1))
+                .collect::<String>(),
+            (0..robots)
+                .map(|i| format!("  - {{name: a{i}, start: r{i}}}\n"))
+                .collect::<String>()
+        );
+        let m = ltlteam_env::parse_mission(&text).unwrap();
+        let mut store = Store::new();
+        let f = ltlteam_ltl::parse(&mut store, task).unwrap();
+        let ba = Translator::new().translate(&store, f).unwrap();
+        let atom_regions: Vec<Vec<usize>> = ba
+            .atoms
+            .iter()
+            .map(|a| vec![m.environment.region(a).unwrap().index()])
+            .collect();
+        let mut region_atoms = vec![0u64; 7];
+        for (p, rs) in atom_regions.iter().enumerate() {
+            for &r in rs {
+                region_atoms[r] |= 1 << p;
+            }
+        }
+        let h = Heuristic::new(
+            &m.environment,
+            &ba,
+            &atom_regions,
+            &region_atoms,
+            robots,
+            alpha,
+        );
+        (h, ba)
+    }
+
+    #[test]
+    fn two_goals_for_two_robots_add_up() {
+        // Robots at r0 and r1; r3 and r6 must be visited forever. The
+        // robot at r1 passes r3 on its way to r6 (5), cheaper than any
+        // split (3 + 5); alone, the robot at r0 travels 6.
+        let (mut h, ba) = setup("G F r3 & G F r6", 2, 1000);
+        h.set_config(&[0, 1]);
+        assert_eq!(h.prefix(ba.initial.0), Some(5 * 1000 * 1000));
+        // Robots at r2 and r5 each have one near: 1 + 1 beats 4 alone.
+        h.set_config(&[2, 5]);
+        assert_eq!(h.prefix(ba.initial.0), Some(2 * 1000 * 1000));
+        let (mut h, ba) = setup("G F r3 & G F r6", 1, 1000);
+        h.set_config(&[0]);
+        assert_eq!(h.prefix(ba.initial.0), Some(6 * 1000 * 1000));
+    }
+
+    #[test]
+    fn a_light_suffix_weighs_the_prefix_bound_down() {
+        let (mut h, ba) = setup("F r5", 1, 250);
+        h.set_config(&[1]);
+        assert_eq!(h.prefix(ba.initial.0), Some(4 * 1000 * 250));
+    }
+
+    #[test]
+    fn a_cycle_must_return_to_its_entry() {
+        // One robot at r2, entry r0: back costs at least 2, and a visit to
+        // r4 on the way costs 2 + 4.
+        let (mut h, ba) = setup("G F r4", 1, 1000);
+        h.set_config(&[2]);
+        h.set_entry(&[0]);
+        let q = ba.initial.0;
+        assert_eq!(h.cycle(q, q, true), Some(2 * 1000 * 1000));
+        let open = ba
+            .states
+            .iter()
+            .position(|s| !s.accepting)
+            .map(|q| q as u32);
+        if let Some(q) = open {
+            assert_eq!(h.cycle(q, q, false), Some(6 * 1000 * 1000));
+        }
+    }
+
+    #[test]
+    fn forbidden_regions_block_the_way() {
+        let (mut h, ba) = setup("F r6 & G !r3", 1, 1000);
+        h.set_config(&[0]);
+        assert_eq!(h.prefix(ba.initial.0), None);
+    }
+}

@@ -1,0 +1,221 @@
+//! Successors of a product state, generated against the automaton's guards.
+//!
+//! Robots are assigned targets one at a time. A target whose atoms meet an
+//! edge's negative literals rules that edge out; an edge whose positive
+//! literals the robots still to be assigned cannot complete is ruled out
+//! too; a partial assignment with no edge left is dropped. What survives is
+//! the quotient successor set (the cheapest legal assignment per set of
+//! occupied regions) restricted to the configurations some edge reads.
+
+use crate::team::Config;
+use ltlteam_automata::State;
+use ltlteam_env::Environment;
+
+/// One successor configuration: sorted regions, the cost of the cheapest
+/// legal joint move and its letter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub struct Step {
+    /// The occupied regions after the move.
+    pub config: Config,
+    /// The cost of the cheapest legal assignment, in thousandths.
+    pub cost: u64,
+    /// The atoms true after the move.
+    pub letter: u64,
+}
+
+/// Reusable scratch space for generating successors.
+pub struct Moves<'e> {
+    env: &'e Environment,
+    region_atoms: &'e [u64],
+    /// Per robot, the atoms it can make true in one step.
+    reach: Vec<u64>,
+    /// `reach_after[i]`: atoms robots i.. can make true.
+    reach_after: Vec<u64>,
+    targets: Vec<u16>,
+    pos: Vec<u64>,
+    neg: Vec<u64>,
+}
+
+impl<'e> Moves<'e> {
+    /// Scratch for moves over `env`; `region_atoms[r]` is the letter of
+    /// region `r`.
+    pub fn new(env: &'e Environment, region_atoms: &'e [u64]) -> Moves<'e> {
+        Moves {
+            env,
+            region_atoms,
+            reach: Vec::new(),
+            reach_after: Vec::new(),
+            targets: Vec::new(),
+            pos: Vec::new(),
+            neg: Vec::new(),
+        }
+    }
+
+    /// The letter of region `r`.
+    pub fn letter_of(&self, r: u16) -> u64 {
+        self.region_atoms[r as usize]
+    }
+
+    fn options(&self, p: u16) -> impl Iterator<Item = (u16, u64)> + '_ {
+        let stay = self.env.regions[p as usize].stay.then_some((p, 0));
+        stay.into_iter().chain(
+            self.env.adjacency[p as usize]
+                .iter()
+                .map(|&(q, c)| (q.0 as u16, c)),
+        )
+    }
+
+    /// The successors of configuration `from` (sorted regions) that some
+    /// edge of `state` reads, sorted by configuration, into `out`.
+    pub fn successors(&mut self, from: &[u16], state: &State, out: &mut Vec<Step>) {
+        let n = from.len();
+        out.clear();
+        if state.edges.is_empty() {
+            return;
+        }
+        self.pos.clear();
+        self.neg.clear();
+        for e in &state.edges {
+            self.pos.push(e.label.pos);
+            self.neg.push(e.label.neg);
+        }
+        self.reach.clear();
+        for &p in from {
+            let r = self
+                .options(p)
+                .fold(0u64, |a, (q, _)| a | self.region_atoms[q as usize]);
+            self.reach.push(r);
+        }
+        self.reach_after.clear();
+        self.reach_after.resize(n + 1, 0);
+        for i in (0..n).rev() {
+            self.reach_after[i] = self.reach_after[i + 1] | self.reach[i];
+        }
+        self.targets.clear();
+        self.targets.resize(n, 0);
+        // Edges beyond 64 are not pruned individually: they stay alive.
+        let edges = state.edges.len().min(64);
+        let alive = if edges == 64 {
+            u64::MAX
+        } else {
+            (1u64 << edges) - 1
+        };
+        let wide = state.edges.len() > 64;
+        self.assign(from, 0, 0, 0, alive, wide, out);
+        out.sort_unstable();
+        out.dedup_by_key(|s| s.config);
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn assign(
+        &mut self,
+        from: &[u16],
+        i: usize,
+        cost: u64,
+        letter: u64,
+        alive: u64,
+        wide: bool,
+        out: &mut Vec<Step>,
+    ) {
+        if i == from.len() {
+            let mut sorted = [0u16; crate::MAX_TEAM];
+            let sorted = &mut sorted[..from.len()];
+            sorted.copy_from_slice(&self.targets);
+            sorted.sort_unstable();
+            out.push(Step {
+                config: Config::pack(sorted),
+                cost,
+                letter,
+            });
+            return;
+        }
+        let p = from[i];
+        let stay = self.env.regions[p as usize].stay;
+        let adjacency = &self.env.adjacency[p as usize];
+        let count = usize::from(stay) + adjacency.len();
+        for k in 0..count {
+            let (q, c) = if stay && k == 0 {
+                (p, 0)
+            } else {
+                let (q, c) = adjacency[k - usize::from(stay)];
+                (q.0 as u16, c)
+            };
+            let clash =
+                (0..i).any(|j| self.targets[j] == q || (self.targets[j] == p && from[j] == q));
+            if clash {
+                continue;
+            }
+            let atoms = self.region_atoms[q as usize];
+            let letter2 = letter | atoms;
+            let mut alive2 = alive;
+            if !wide {
+                let mut bits = alive;
+                while bits != 0 {
+                    let e = bits.trailing_zeros() as usize;
+                    bits &= bits - 1;
+                    let missing = self.pos[e] & !letter2;
+                    if self.neg[e] & atoms != 0 || missing & !self.reach_after[i + 1] != 0 {
+                        alive2 &= !(1 << e);
+                    }
+                }
+                if alive2 == 0 {
+                    continue;
+                }
+            }
+            self.targets[i] = q;
+            self.assign(from, i + 1, cost + c, letter2, alive2, wide, out);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::team::Team;
+    use ltlteam_automata::Translator;
+    use ltlteam_ltl::Store;
+
+    #[test]
+    fn guard_driven_successors_are_the_quotient_successors_some_edge_reads() {
+        let text = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../examples/grid4x4-3robots.yaml"
+        ))
+        .unwrap();
+        let m = ltlteam_env::parse_mission(&text).unwrap();
+        let mut store = Store::new();
+        let f = ltlteam_ltl::parse(&mut store, &m.task).unwrap();
+        let ba = Translator::new().translate(&store, f).unwrap();
+        let model = crate::task_model(&m, Some(ba.clone())).unwrap();
+        let atoms = crate::region_atoms(&m, &model);
+        let mut team = Team::new(&m.environment, 3, atoms.clone());
+        let mut moves = Moves::new(&m.environment, &atoms);
+        let regions = m.environment.regions.len() as u16;
+        let mut checked = 0;
+        for a in 0..regions {
+            for b in a + 1..regions {
+                for c in b + 1..regions {
+                    let from = [a, b, c];
+                    let all = team.successors(Config::pack(&from));
+                    for s in &ba.states {
+                        let mut steps = Vec::new();
+                        moves.successors(&from, s, &mut steps);
+                        let got: Vec<(Config, u64)> =
+                            steps.iter().map(|st| (st.config, st.cost)).collect();
+                        let want: Vec<(Config, u64)> = all
+                            .iter()
+                            .copied()
+                            .filter(|&(c2, _)| {
+                                let l = team.letter(c2);
+                                s.edges.iter().any(|e| e.label.matches(l))
+                            })
+                            .collect();
+                        assert_eq!(got, want, "from {from:?}");
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked > 1000);
+    }
+}
