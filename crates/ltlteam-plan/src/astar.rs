@@ -18,6 +18,12 @@
 //! so the result is optimal for any admissible bound. With a weight W > 1
 //! on the bound, the first goal is within a factor W of the optimum.
 //!
+//! A step of the team is made one robot at a time (operator
+//! decomposition): each partial assignment is a node with its own bound,
+//! so of the up to 5ⁿ joint moves only the promising ones are followed and
+//! stored. Partial nodes are not merged; whole steps are, in a hash table
+//! keyed by the product state.
+//!
 //! A node stores its product state as one word: the sorted regions, a few
 //! bits each, and the automaton state ([`Codec`]).
 
@@ -28,7 +34,7 @@ use ltlteam_automata::Buchi;
 use ltlteam_env::{Environment, LassoMode};
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
-use std::hash::{BuildHasher, Hash, Hasher};
+use std::hash::{Hash, Hasher};
 
 /// Packs a product state (sorted regions, automaton state) into a `u128`.
 #[derive(Clone, Copy, Debug)]
@@ -68,14 +74,21 @@ impl Codec {
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Phase {
-    Prefix,
-    Open,
-    Accepted,
-    Goal,
+    Prefix = 0,
+    Open = 1,
+    Accepted = 2,
+    Goal = 3,
 }
 
 const NONE: u32 = u32::MAX;
+/// Queue entries for partial nodes carry this bit.
+const PARTIAL: u32 = 1 << 31;
+/// At most this many nodes of each kind: the entry and the phase share a
+/// word in the table.
+const MAX_NODES: usize = 1 << 30;
 
+/// A product state reached, in one phase (and, on the cycle, from one
+/// entry).
 #[derive(Clone, Copy, Debug)]
 struct Node {
     key: [u64; 2],
@@ -88,8 +101,35 @@ struct Node {
     entry: u32,
     parent: u32,
     steps: u32,
+    /// The bound on the steps of the rest.
+    hs: u32,
     phase: Phase,
     closed: bool,
+}
+
+/// A step in the making (operator decomposition): the robots of a node's
+/// configuration are moved one at a time, and each partial assignment is a
+/// node of its own with its own bound, so that only promising moves are
+/// followed. Partial nodes form trees under their node and are not merged.
+#[derive(Clone, Copy, Debug)]
+struct Partial {
+    /// The node whose step this is.
+    node: u32,
+    /// The previous partial node (for robot `level - 2`), or [`NONE`].
+    prev: u32,
+    /// The region robot `level - 1` moves to.
+    target: u16,
+    /// How many robots have moved.
+    level: u8,
+    closed: bool,
+    /// Cost of the moves so far, thousandths.
+    cost: u64,
+    letter: u64,
+    alive: u64,
+    /// The node's objective when this was made: stale once it improves.
+    base: u64,
+    h: u64,
+    hs: u32,
 }
 
 const DEAD: u64 = u64::MAX;
@@ -102,8 +142,28 @@ fn join(k: [u64; 2]) -> u128 {
     k[0] as u128 | (k[1] as u128) << 64
 }
 
-/// Bytes one stored state takes: the node and its hash-table slot.
-pub const BYTES_PER_STATE: u64 = std::mem::size_of::<Node>() as u64 + 5;
+/// A node's identity in the table: its word, then entry and phase.
+#[derive(Clone, Copy, Debug)]
+struct Slot {
+    key: [u64; 2],
+    tag: u32,
+    id: u32,
+    /// The node's objective, to reject worse offers without reading it.
+    g: u64,
+}
+
+fn tag(entry: u32, phase: Phase) -> u32 {
+    if phase == Phase::Prefix {
+        NONE
+    } else {
+        entry | (phase as u32) << 30
+    }
+}
+
+/// Bytes one stored state takes: the node and its table slot at the
+/// table's usual load.
+pub const BYTES_PER_STATE: u64 =
+    (std::mem::size_of::<Node>() + std::mem::size_of::<Slot>() * 8 / 7 + 1) as u64;
 
 /// What the search is for.
 #[derive(Clone, Copy, Debug)]
@@ -136,10 +196,12 @@ pub struct Lasso {
 /// Figures of a search.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Figures {
-    /// States expanded.
+    /// Product states expanded.
     pub expanded: usize,
-    /// States stored.
+    /// Product states stored.
     pub stored: usize,
+    /// Partial nodes (steps in the making) stored.
+    pub partial: usize,
     /// Bytes of the nodes, the table and the queue at the end.
     pub bytes: u64,
 }
@@ -157,71 +219,88 @@ pub enum Searched {
     Stopped(Option<Lasso>, u64, String),
 }
 
+/// A queue entry: the (objective, steps) estimate, then the deeper entry
+/// first (smaller bound), then the older; the id has [`PARTIAL`] set for
+/// partial nodes.
+type Queued = (u64, u32, u64, u32);
+
 struct Table {
     nodes: Vec<Node>,
-    index: hashbrown::HashTable<u32>,
-    hasher: rustc_hash::FxBuildHasher,
+    index: hashbrown::HashTable<Slot>,
+}
+
+fn slot_hash(key: [u64; 2], tag: u32) -> u64 {
+    let mut h = rustc_hash::FxHasher::default();
+    key.hash(&mut h);
+    tag.hash(&mut h);
+    h.finish()
 }
 
 impl Table {
-    fn hash(&self, key: [u64; 2], entry: u32, phase: Phase) -> u64 {
-        let mut h = self.hasher.build_hasher();
-        key.hash(&mut h);
-        entry.hash(&mut h);
-        (phase as u8).hash(&mut h);
-        h.finish()
+    fn find(&self, key: [u64; 2], tag: u32) -> Option<&Slot> {
+        self.index
+            .find(slot_hash(key, tag), |s| s.key == key && s.tag == tag)
     }
 
-    fn find(&self, key: [u64; 2], entry: u32, phase: Phase) -> Option<u32> {
-        let hash = self.hash(key, entry, phase);
-        let nodes = &self.nodes;
-        self.index
-            .find(hash, |&i| {
-                let n = &nodes[i as usize];
-                n.key == key && n.entry == entry && n.phase == phase
-            })
-            .copied()
+    fn set_g(&mut self, key: [u64; 2], tag: u32, g: u64) {
+        if let Some(s) = self
+            .index
+            .find_mut(slot_hash(key, tag), |s| s.key == key && s.tag == tag)
+        {
+            s.g = g;
+        }
     }
 
     fn insert(&mut self, node: Node) -> u32 {
         let id = self.nodes.len() as u32;
-        let hash = self.hash(node.key, node.entry, node.phase);
+        let tag = tag(node.entry, node.phase);
         self.nodes.push(node);
-        let nodes = &self.nodes;
-        let hasher = &self.hasher;
-        self.index.insert_unique(hash, id, |&i| {
-            let n = &nodes[i as usize];
-            let mut h = hasher.build_hasher();
-            n.key.hash(&mut h);
-            n.entry.hash(&mut h);
-            (n.phase as u8).hash(&mut h);
-            h.finish()
-        });
+        self.index.insert_unique(
+            slot_hash(node.key, tag),
+            Slot {
+                key: node.key,
+                tag,
+                id,
+                g: node.g,
+            },
+            |s| slot_hash(s.key, s.tag),
+        );
         id
     }
 
-    fn bytes(&self, queue: usize) -> u64 {
+    fn bytes(&self, partials: usize, queue: usize) -> u64 {
         (self.nodes.capacity() * std::mem::size_of::<Node>()
-            + self.index.capacity() * 5
-            + queue * std::mem::size_of::<Reverse<(u64, u32, u32)>>()) as u64
+            + self.index.capacity() * (std::mem::size_of::<Slot>() + 1)
+            + partials * std::mem::size_of::<Partial>()
+            + queue * std::mem::size_of::<Queued>()) as u64
     }
+}
+
+/// What a step being made needs to know of its node.
+struct StepContext {
+    id: u32,
+    node: Node,
+    b: u32,
+    x: [u16; crate::MAX_TEAM],
+    /// For a cycle node: its entry's word, objective and automaton state.
+    entry_key: u128,
+    entry_g: u64,
+    entry_state: u32,
 }
 
 /// The search over one mission.
 pub struct Search<'a> {
     ba: &'a Buchi,
     codec: Codec,
+    n: usize,
     moves: Moves<'a>,
     heuristic: Heuristic,
     goal: Goal,
     table: Table,
-    queue: BinaryHeap<Reverse<(u64, u32, u32)>>,
+    partials: Vec<Partial>,
+    queue: BinaryHeap<Reverse<Queued>>,
     incumbent: Option<u32>,
     figures: Figures,
-    x: Vec<u16>,
-    y: Vec<u16>,
-    v: Vec<u16>,
-    steps: Vec<crate::moves::Step>,
 }
 
 fn weigh(h: u64, weight: u64) -> u64 {
@@ -246,21 +325,18 @@ impl<'a> Search<'a> {
         Some(Search {
             ba,
             codec,
+            n,
             moves: Moves::new(env, region_atoms),
             heuristic,
             goal,
             table: Table {
                 nodes: Vec::new(),
                 index: hashbrown::HashTable::new(),
-                hasher: rustc_hash::FxBuildHasher,
             },
+            partials: Vec::new(),
             queue: BinaryHeap::new(),
             incumbent: None,
             figures: Figures::default(),
-            x: vec![0; n],
-            y: vec![0; n],
-            v: vec![0; n],
-            steps: Vec::new(),
         })
     }
 
@@ -268,16 +344,61 @@ impl<'a> Search<'a> {
     pub fn figures(&self) -> Figures {
         Figures {
             stored: self.table.nodes.len(),
-            bytes: self.table.bytes(self.queue.capacity()),
+            partial: self.partials.len(),
+            bytes: self
+                .table
+                .bytes(self.partials.capacity(), self.queue.capacity()),
             ..self.figures
         }
     }
 
-    fn f(&self, n: &Node) -> u64 {
-        n.g.saturating_add(weigh(n.h, self.goal.weight))
+    fn estimate(&self, g: u64, h: u64, steps: u32, hs: u32) -> (u64, u32) {
+        (
+            g.saturating_add(weigh(h, self.goal.weight)),
+            steps.saturating_add(hs),
+        )
     }
 
-    /// Offers a node; `bound` computes its bound when it is new.
+    /// The queue entry a node or partial node has now.
+    fn queued(&self, id: u32) -> Queued {
+        if id & PARTIAL != 0 {
+            let p = &self.partials[(id & !PARTIAL) as usize];
+            let n = &self.table.nodes[p.node as usize];
+            let (f, fs) = self.estimate(self.partial_g(p), p.h, n.steps, p.hs);
+            (f, fs, p.h, id)
+        } else {
+            let n = &self.table.nodes[id as usize];
+            let (f, fs) = self.estimate(n.g, n.h, n.steps, n.hs);
+            (f, fs, n.h, id)
+        }
+    }
+
+    /// Whether a queue entry still describes its node.
+    fn current(&self, q: &Queued) -> bool {
+        if q.3 & PARTIAL != 0 {
+            let p = &self.partials[(q.3 & !PARTIAL) as usize];
+            !p.closed && self.table.nodes[p.node as usize].g == p.base
+        } else {
+            let n = &self.table.nodes[q.3 as usize];
+            !n.closed && (q.0, q.1) == self.estimate(n.g, n.h, n.steps, n.hs)
+        }
+    }
+
+    /// The weight of a move in the phase of `node`, thousandths.
+    fn move_weight(&self, node: &Node) -> u64 {
+        if node.phase == Phase::Prefix {
+            1000
+        } else {
+            self.goal.alpha
+        }
+    }
+
+    fn partial_g(&self, p: &Partial) -> u64 {
+        let n = &self.table.nodes[p.node as usize];
+        p.base + self.move_weight(n) * p.cost
+    }
+
+    /// Offers a node; `bound` computes its bounds when it is new.
     #[allow(clippy::too_many_arguments)]
     fn offer(
         &mut self,
@@ -288,11 +409,14 @@ impl<'a> Search<'a> {
         cost: u64,
         steps: u32,
         parent: u32,
-        bound: impl FnOnce(&mut Self) -> Option<u64>,
+        bound: impl FnOnce(&mut Self) -> Option<(u64, u32)>,
     ) {
         let key = split(key);
-        let id = match self.table.find(key, entry, phase) {
-            Some(id) => {
+        let t = tag(entry, phase);
+        let id = match self.table.find(key, t) {
+            Some(slot) if g > slot.g => return,
+            Some(slot) => {
+                let id = slot.id;
                 let n = &mut self.table.nodes[id as usize];
                 if n.h == DEAD || (g, steps) >= (n.g, n.steps) {
                     return;
@@ -302,15 +426,17 @@ impl<'a> Search<'a> {
                 n.steps = steps;
                 n.parent = parent;
                 n.closed = false;
+                self.table.set_g(key, t, g);
                 id
             }
             None => {
-                let h = bound(self).unwrap_or(DEAD);
+                let (h, hs) = bound(self).unwrap_or((DEAD, 0));
                 let id = self.table.insert(Node {
                     key,
                     g,
                     cost,
                     h,
+                    hs,
                     entry,
                     parent,
                     steps,
@@ -323,20 +449,17 @@ impl<'a> Search<'a> {
                 id
             }
         };
-        let n = self.table.nodes[id as usize];
         if phase == Phase::Goal {
-            let better = match self.incumbent {
-                None => true,
-                Some(b) => {
-                    let b = &self.table.nodes[b as usize];
-                    (g, steps) < (b.g, b.steps)
-                }
-            };
+            let better = self.incumbent.is_none_or(|b| {
+                let b = &self.table.nodes[b as usize];
+                (g, steps) < (b.g, b.steps)
+            });
             if better {
                 self.incumbent = Some(id);
             }
         }
-        self.queue.push(Reverse((self.f(&n), n.steps, id)));
+        let q = self.queued(id);
+        self.queue.push(Reverse(q));
     }
 
     /// Runs from `start` (sorted regions) until a goal, exhaustion or a
@@ -348,10 +471,7 @@ impl<'a> Search<'a> {
         progress: &mut dyn FnMut(Progress),
     ) -> Searched {
         let ba = self.ba;
-        let mut letter = 0u64;
-        for &r in start {
-            letter |= self.moves.letter_of(r);
-        }
+        let letter = start.iter().fold(0, |l, &r| l | self.moves.letter_of(r));
         let mut initial: Vec<u32> = ba
             .state(ba.initial)
             .edges
@@ -368,24 +488,13 @@ impl<'a> Search<'a> {
                 s.heuristic.prefix(b)
             });
         }
-        let mut last_f;
-        while let Some(Reverse((f, steps, id))) = self.queue.pop() {
-            let node = self.table.nodes[id as usize];
-            if node.closed || (f, steps) != (self.f(&node), node.steps) {
+        let mut pops = 0usize;
+        while let Some(Reverse(q)) = self.queue.pop() {
+            if !self.current(&q) {
                 continue;
             }
-            last_f = f;
-            self.table.nodes[id as usize].closed = true;
-            if node.phase == Phase::Goal {
-                let bound = if self.goal.weight == 1000 {
-                    node.g
-                } else {
-                    self.open_bound().min(node.g)
-                };
-                return Searched::Found(self.lasso(id), bound);
-            }
-            self.figures.expanded += 1;
-            if self.figures.expanded % 1024 == 0 {
+            pops += 1;
+            if pops % 4096 == 0 {
                 let figures = self.figures();
                 progress(Progress {
                     states: figures.stored,
@@ -393,125 +502,266 @@ impl<'a> Search<'a> {
                     best: self
                         .incumbent
                         .map(|i| self.table.nodes[i as usize].g as u128),
-                    bound: Some(last_f as u128 * 1000 / self.goal.weight as u128),
+                    bound: Some(q.0 as u128 * 1000 / self.goal.weight as u128),
                 });
-                if let Some(reason) = limits.reached(figures.stored, figures.bytes) {
-                    let bound = self.open_bound();
+                let too_many = (figures.stored.max(figures.partial) >= MAX_NODES)
+                    .then(|| format!("the search passed {MAX_NODES} states"));
+                if let Some(reason) =
+                    too_many.or_else(|| limits.reached(figures.stored, figures.bytes))
+                {
+                    let bound = self.open_bound(Some(q));
                     let best = self.incumbent.map(|i| self.lasso(i));
                     return Searched::Stopped(best, bound, reason);
                 }
             }
+            let id = q.3;
+            if id & PARTIAL != 0 {
+                let pid = id & !PARTIAL;
+                self.partials[pid as usize].closed = true;
+                self.expand_partial(pid);
+                continue;
+            }
+            let node = self.table.nodes[id as usize];
+            self.table.nodes[id as usize].closed = true;
+            if node.phase == Phase::Goal {
+                let bound = if self.goal.weight == 1000 {
+                    node.g
+                } else {
+                    self.open_bound(None).min(node.g)
+                };
+                return Searched::Found(self.lasso(id), bound);
+            }
+            self.figures.expanded += 1;
             self.expand(id, node);
         }
         Searched::Exhausted
     }
 
-    /// The least bound over the open states: no lasso costs less.
-    fn open_bound(&self) -> u64 {
+    /// The least bound over the open nodes (and `popped`): no lasso costs
+    /// less.
+    fn open_bound(&self, popped: Option<Queued>) -> u64 {
         let mut best = self
             .incumbent
             .map_or(u64::MAX, |i| self.table.nodes[i as usize].g);
-        for Reverse((f, steps, id)) in self.queue.iter() {
-            let n = &self.table.nodes[*id as usize];
-            if n.closed || (*f, *steps) != (self.f(n), n.steps) {
+        for q in self.queue.iter().map(|r| &r.0).chain(popped.as_ref()) {
+            if !self.current(q) {
                 continue;
             }
-            best = best.min(n.g.saturating_add(n.h));
+            let (g, h) = if q.3 & PARTIAL != 0 {
+                let p = &self.partials[(q.3 & !PARTIAL) as usize];
+                (self.partial_g(p), p.h)
+            } else {
+                let n = &self.table.nodes[q.3 as usize];
+                (n.g, n.h)
+            };
+            best = best.min(g.saturating_add(h));
         }
         best
     }
 
+    fn context(&mut self, id: u32, node: Node) -> StepContext {
+        let mut x = [0u16; crate::MAX_TEAM];
+        let b = self.codec.decode(join(node.key), &mut x[..self.n]);
+        let (entry_key, entry_g, entry_state) = if node.phase == Phase::Prefix {
+            (0, 0, 0)
+        } else {
+            let e = self.table.nodes[node.entry as usize];
+            let mut v = [0u16; crate::MAX_TEAM];
+            let bv = self.codec.decode(join(e.key), &mut v[..self.n]);
+            self.heuristic.set_entry(&v[..self.n]);
+            (join(e.key), e.g, bv)
+        };
+        self.moves
+            .prepare(&x[..self.n], &self.ba.states[b as usize]);
+        StepContext {
+            id,
+            node,
+            b,
+            x,
+            entry_key,
+            entry_g,
+            entry_state,
+        }
+    }
+
     fn expand(&mut self, id: u32, node: Node) {
-        let ba = self.ba;
-        let mut x = std::mem::take(&mut self.x);
-        let b = self.codec.decode(join(node.key), &mut x);
-        let accepting = ba.states[b as usize].accepting;
-        let alpha = self.goal.alpha;
+        let ctx = self.context(id, node);
+        let b = ctx.b;
+        let accepting = self.ba.states[b as usize].accepting;
         if node.phase == Phase::Prefix && (self.goal.mode == LassoMode::Free || accepting) {
             let phase = if accepting {
                 Phase::Accepted
             } else {
                 Phase::Open
             };
+            let x = &ctx.x[..self.n];
             self.offer(join(node.key), id, phase, node.g, 0, node.steps, id, |s| {
-                s.heuristic.set_entry(&x);
-                s.heuristic.set_config(&x);
-                s.heuristic.cycle(b, b, accepting)
+                s.heuristic.set_entry(x);
+                s.heuristic.set_config(x);
+                s.heuristic.cycle(b, b, accepting).map(|h| (h, 0))
             });
         }
-        // The entry of a cycle node.
-        let (entry_key, entry_g) = if node.phase == Phase::Prefix {
-            (0, 0)
-        } else {
-            let e = self.table.nodes[node.entry as usize];
-            let mut v = std::mem::take(&mut self.v);
-            self.codec.decode(join(e.key), &mut v);
-            self.heuristic.set_entry(&v);
-            self.v = v;
-            (join(e.key), e.g)
-        };
-        let mut steps = std::mem::take(&mut self.steps);
-        self.moves
-            .successors(&x, &ba.states[b as usize], &mut steps);
-        let mut y = std::mem::take(&mut self.y);
-        let mut targets: Vec<u32> = Vec::new();
-        for st in &steps {
-            targets.clear();
-            for e in &ba.states[b as usize].edges {
-                if e.label.matches(st.letter) {
-                    targets.push(e.target.0);
-                }
+        if self.ba.states[b as usize].edges.is_empty() {
+            return;
+        }
+        let targets = [0u16; crate::MAX_TEAM];
+        let alive = self.moves.all_edges();
+        self.extend(&ctx, NONE, &targets, 0, 0, 0, alive);
+    }
+
+    fn expand_partial(&mut self, pid: u32) {
+        let p = self.partials[pid as usize];
+        let node = self.table.nodes[p.node as usize];
+        let ctx = self.context(p.node, node);
+        let mut targets = [0u16; crate::MAX_TEAM];
+        let mut at = pid;
+        while at != NONE {
+            let q = &self.partials[at as usize];
+            targets[q.level as usize - 1] = q.target;
+            at = q.prev;
+        }
+        self.extend(
+            &ctx,
+            pid,
+            &targets,
+            p.level as usize,
+            p.cost,
+            p.letter,
+            p.alive,
+        );
+    }
+
+    /// Moves robot `i`, given the moves of robots `0..i`: a partial node
+    /// each, or, for the last robot, the product states the step reaches.
+    #[allow(clippy::too_many_arguments)]
+    fn extend(
+        &mut self,
+        ctx: &StepContext,
+        prev: u32,
+        targets: &[u16; crate::MAX_TEAM],
+        i: usize,
+        cost: u64,
+        letter: u64,
+        alive: u64,
+    ) {
+        let n = self.n;
+        let x = &ctx.x[..n];
+        let options: Vec<(u16, u64)> = self.moves.moves_from(x[i]).collect();
+        for (q, c) in options {
+            let Some((letter2, alive2)) = self.moves.admit(x, &targets[..i], i, q, letter, alive)
+            else {
+                continue;
+            };
+            let mut t = *targets;
+            t[i] = q;
+            if i + 1 == n {
+                self.complete(ctx, &t[..n], cost + c, letter2, alive2);
+                continue;
             }
-            targets.sort_unstable();
-            targets.dedup();
-            unpack(st.config, &mut y);
-            let cost = node.cost + st.cost;
-            for &t in &targets {
-                let key = self.codec.encode(&y, t);
-                let steps = node.steps + 1;
-                match node.phase {
-                    Phase::Prefix => {
-                        self.offer(
-                            key,
-                            NONE,
-                            Phase::Prefix,
-                            cost * 1000,
-                            cost,
-                            steps,
-                            id,
-                            |s| {
-                                s.heuristic.set_config(&y);
-                                s.heuristic.prefix(t)
-                            },
-                        );
-                    }
-                    Phase::Open | Phase::Accepted => {
-                        let accepted =
-                            node.phase == Phase::Accepted || ba.states[t as usize].accepting;
-                        let g = entry_g + alpha * cost;
-                        if accepted && key == entry_key {
-                            self.offer(0, node.entry, Phase::Goal, g, cost, steps, id, |_| Some(0));
-                            continue;
-                        }
-                        let phase = if accepted {
-                            Phase::Accepted
-                        } else {
-                            Phase::Open
-                        };
-                        let entry_state =
-                            (entry_key >> (self.codec.n as u32 * self.codec.region_bits)) as u32;
-                        self.offer(key, node.entry, phase, g, cost, steps, id, |s| {
-                            s.heuristic.set_config(&y);
-                            s.heuristic.cycle(t, entry_state, accepted)
-                        });
-                    }
-                    Phase::Goal => unreachable!("goals are not expanded"),
+            // The robots that moved are where they went; the others have
+            // yet to move.
+            let mut mixed = ctx.x;
+            mixed[..=i].copy_from_slice(&t[..=i]);
+            let node = ctx.node;
+            let bound = if node.phase == Phase::Prefix {
+                self.heuristic.set_config(&mixed[..n]);
+                self.heuristic.prefix(ctx.b)
+            } else {
+                self.heuristic.set_config(&mixed[..n]);
+                self.heuristic
+                    .cycle(ctx.b, ctx.entry_state, node.phase == Phase::Accepted)
+                    .map(|h| (h, 0))
+            };
+            let Some((h, hs)) = bound else { continue };
+            let pid = self.partials.len() as u32;
+            self.partials.push(Partial {
+                node: ctx.id,
+                prev,
+                target: q,
+                level: (i + 1) as u8,
+                closed: false,
+                cost: cost + c,
+                letter: letter2,
+                alive: alive2,
+                base: node.g,
+                h,
+                hs,
+            });
+            let qd = self.queued(pid | PARTIAL);
+            self.queue.push(Reverse(qd));
+        }
+    }
+
+    /// A whole step: the product states it reaches.
+    fn complete(&mut self, ctx: &StepContext, t: &[u16], cost: u64, letter: u64, alive: u64) {
+        let ba = self.ba;
+        let node = ctx.node;
+        let mut y = [0u16; crate::MAX_TEAM];
+        let y = &mut y[..self.n];
+        y.copy_from_slice(t);
+        y.sort_unstable();
+        let y: &[u16] = y;
+        let edges = &ba.states[ctx.b as usize].edges;
+        let mut next: Vec<u32> = if self.moves.wide() {
+            edges
+                .iter()
+                .filter(|e| e.label.matches(letter))
+                .map(|e| e.target.0)
+                .collect()
+        } else {
+            let mut out = Vec::new();
+            let mut bits = alive;
+            while bits != 0 {
+                out.push(edges[bits.trailing_zeros() as usize].target.0);
+                bits &= bits - 1;
+            }
+            out
+        };
+        next.sort_unstable();
+        next.dedup();
+        let cost = node.cost + cost;
+        let steps = node.steps + 1;
+        for t in next {
+            let key = self.codec.encode(y, t);
+            match node.phase {
+                Phase::Prefix => {
+                    self.offer(
+                        key,
+                        NONE,
+                        Phase::Prefix,
+                        cost * 1000,
+                        cost,
+                        steps,
+                        ctx.id,
+                        |s| {
+                            s.heuristic.set_config(y);
+                            s.heuristic.prefix(t)
+                        },
+                    );
                 }
+                Phase::Open | Phase::Accepted => {
+                    let accepted = node.phase == Phase::Accepted || ba.states[t as usize].accepting;
+                    let g = ctx.entry_g + self.goal.alpha * cost;
+                    if accepted && key == ctx.entry_key {
+                        self.offer(0, node.entry, Phase::Goal, g, cost, steps, ctx.id, |_| {
+                            Some((0, 0))
+                        });
+                        continue;
+                    }
+                    let phase = if accepted {
+                        Phase::Accepted
+                    } else {
+                        Phase::Open
+                    };
+                    let entry_state = ctx.entry_state;
+                    self.offer(key, node.entry, phase, g, cost, steps, ctx.id, |s| {
+                        s.heuristic.set_config(y);
+                        s.heuristic.cycle(t, entry_state, accepted).map(|h| (h, 0))
+                    });
+                }
+                Phase::Goal => unreachable!("goals are not expanded"),
             }
         }
-        self.y = y;
-        self.x = x;
-        self.steps = steps;
     }
 
     /// The lasso a goal node closes.
@@ -520,7 +770,7 @@ impl<'a> Search<'a> {
         let g = nodes[goal as usize];
         let mut cycle = Vec::new();
         let mut i = g.parent;
-        let mut regions = vec![0u16; self.codec.n];
+        let mut regions = vec![0u16; self.n];
         while nodes[i as usize].phase != Phase::Prefix {
             self.codec.decode(join(nodes[i as usize].key), &mut regions);
             cycle.push(regions.clone());
@@ -544,14 +794,6 @@ impl<'a> Search<'a> {
             objective: g.g,
             steps: g.steps,
         }
-    }
-}
-
-fn unpack(c: crate::team::Config, out: &mut [u16]) {
-    let mut key = c.0;
-    for r in out.iter_mut() {
-        *r = (key & 0xffff) as u16 - 1;
-        key >>= 16;
     }
 }
 

@@ -84,6 +84,32 @@ impl Distances {
         dist
     }
 
+    /// The number of moves from every region to the nearest of `sources`,
+    /// through allowed regions.
+    pub fn hop_field(&self, sources: &[usize]) -> Box<[u32]> {
+        let n = self.adjacency.len();
+        let mut hops = vec![UNREACHABLE; n].into_boxed_slice();
+        let mut queue = std::collections::VecDeque::new();
+        for &s in sources {
+            if self.allowed[s] && hops[s] != 0 {
+                hops[s] = 0;
+                queue.push_back(s as u32);
+            }
+        }
+        while let Some(v) = queue.pop_front() {
+            if !self.allowed[v as usize] {
+                continue;
+            }
+            for &(w, _) in &self.adjacency[v as usize] {
+                if hops[w as usize] == UNREACHABLE {
+                    hops[w as usize] = hops[v as usize] + 1;
+                    queue.push_back(w);
+                }
+            }
+        }
+        hops
+    }
+
     /// The distance field of one region, cached.
     pub fn row(&mut self, r: usize) -> &[u32] {
         if !self.rows.contains_key(&(r as u32)) {
@@ -122,6 +148,8 @@ mod tests {
         assert_eq!(&f[..], &[0, 1000, 2000, UNREACHABLE, UNREACHABLE]);
         let f = d.field(&[4]);
         assert_eq!(&f[..], &[UNREACHABLE, UNREACHABLE, 2000, 1000, 0]);
+        let h = d.hop_field(&[4]);
+        assert_eq!(&h[..], &[UNREACHABLE, UNREACHABLE, 2, 1, 0]);
     }
 
     #[test]

@@ -37,6 +37,10 @@ pub struct Heuristic {
     /// `fields[p]`: distance from every region to atom `p`'s regions, for
     /// atoms some edge demands.
     fields: Vec<Option<Box<[u32]>>>,
+    /// `hops[p]`: moves from every region to atom `p`'s regions.
+    hops: Vec<Option<Box<[u32]>>>,
+    /// `hop[i * 64 + p]` for the current configuration.
+    hop: Vec<u32>,
     requirements: Requirements,
     distances: Distances,
     /// `cost[i * 64 + p]` for the current configuration.
@@ -97,6 +101,9 @@ impl Heuristic {
         let fields: Vec<Option<Box<[u32]>>> = (0..atom_regions.len())
             .map(|p| (demanded >> p & 1 == 1).then(|| distances.field(&atom_regions[p])))
             .collect();
+        let hops = (0..atom_regions.len())
+            .map(|p| (demanded >> p & 1 == 1).then(|| distances.hop_field(&atom_regions[p])))
+            .collect();
         let mut apart = vec![INF; 64 * 64];
         for (p, fp) in fields.iter().enumerate() {
             for (q, fq) in fields.iter().enumerate() {
@@ -114,6 +121,8 @@ impl Heuristic {
             prefix_weight: alpha.min(1000),
             cycle_weight: alpha,
             fields,
+            hops,
+            hop: vec![UNREACHABLE; n * 64],
             requirements: Requirements::new(ba),
             distances,
             cost: vec![INF; n * 64],
@@ -147,6 +156,13 @@ impl Heuristic {
                 }
             }
         }
+        for (p, f) in self.hops.iter().enumerate() {
+            if let Some(f) = f {
+                for (i, &r) in x.iter().enumerate() {
+                    self.hop[i * 64 + p] = f[r as usize];
+                }
+            }
+        }
     }
 
     /// Sets the cycle entry the next cycle bounds are for.
@@ -163,13 +179,31 @@ impl Heuristic {
         }
     }
 
-    /// A lower bound (millionths) on the rest of a lasso from the current
-    /// configuration in automaton state `b`, before the cycle; `None` when
-    /// there is no accepting lasso.
-    pub fn prefix(&mut self, b: u32) -> Option<u64> {
+    /// Lower bounds on the rest of a lasso from the current configuration
+    /// in automaton state `b`, before the cycle: on its objective
+    /// (millionths) and on its synchronous steps. `None` when there is no
+    /// accepting lasso.
+    pub fn prefix(&mut self, b: u32) -> Option<(u64, u32)> {
         let sets = self.requirements.lasso(b).to_vec();
         let best = self.min_phi(&sets, false);
-        (best < INF).then(|| best * self.prefix_weight)
+        if best >= INF {
+            return None;
+        }
+        // Steps: the atom farthest from its nearest robot, in moves.
+        let mut steps = u32::MAX;
+        for &set in &sets {
+            let mut far = 0u32;
+            let mut bits = set;
+            while bits != 0 {
+                let p = bits.trailing_zeros() as usize;
+                bits &= bits - 1;
+                let near = (0..self.n).map(|i| self.hop[i * 64 + p]).min().unwrap_or(0);
+                far = far.max(near);
+            }
+            steps = steps.min(far);
+        }
+        let steps = if steps == UNREACHABLE { 0 } else { steps };
+        Some((best * self.prefix_weight, steps))
     }
 
     /// A lower bound (millionths) on the rest of a cycle from the current
@@ -381,20 +415,20 @@ mod tests {
         // split (3 + 5); alone, the robot at r0 travels 6.
         let (mut h, ba) = setup("G F r3 & G F r6", 2, 1000);
         h.set_config(&[0, 1]);
-        assert_eq!(h.prefix(ba.initial.0), Some(5 * 1000 * 1000));
+        assert_eq!(h.prefix(ba.initial.0).map(|b| b.0), Some(5 * 1000 * 1000));
         // Robots at r2 and r5 each have one near: 1 + 1 beats 4 alone.
         h.set_config(&[2, 5]);
-        assert_eq!(h.prefix(ba.initial.0), Some(2 * 1000 * 1000));
+        assert_eq!(h.prefix(ba.initial.0), Some((2 * 1000 * 1000, 1)));
         let (mut h, ba) = setup("G F r3 & G F r6", 1, 1000);
         h.set_config(&[0]);
-        assert_eq!(h.prefix(ba.initial.0), Some(6 * 1000 * 1000));
+        assert_eq!(h.prefix(ba.initial.0).map(|b| b.0), Some(6 * 1000 * 1000));
     }
 
     #[test]
     fn a_light_suffix_weighs_the_prefix_bound_down() {
         let (mut h, ba) = setup("F r5", 1, 250);
         h.set_config(&[1]);
-        assert_eq!(h.prefix(ba.initial.0), Some(4 * 1000 * 250));
+        assert_eq!(h.prefix(ba.initial.0).map(|b| b.0), Some(4 * 1000 * 250));
     }
 
     #[test]

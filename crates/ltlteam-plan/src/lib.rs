@@ -45,6 +45,9 @@ pub struct Stats {
     pub product_states: usize,
     /// Product states expanded (for the explicit search, all of them).
     pub expanded: usize,
+    /// Partial nodes stored by the A* search (steps in the making, one
+    /// robot moved at a time).
+    pub partial_nodes: usize,
     /// Bytes of the search's state at the end (estimated).
     pub bytes: u64,
     /// Which search ran.
@@ -294,6 +297,7 @@ pub fn plan_with_progress(
         automaton_states: ba.state_count(),
         product_states: 0,
         expanded: 0,
+        partial_nodes: 0,
         bytes: 0,
         engine: options.engine,
         lower_bound: None,
@@ -367,6 +371,7 @@ fn plan_astar(
     let figures = search.figures();
     stats.product_states = figures.stored;
     stats.expanded = figures.expanded;
+    stats.partial_nodes = figures.partial;
     stats.bytes = figures.bytes;
     drop(search);
     Ok(Some(match searched {

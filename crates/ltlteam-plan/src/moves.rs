@@ -65,14 +65,10 @@ impl<'e> Moves<'e> {
         )
     }
 
-    /// The successors of configuration `from` (sorted regions) that some
-    /// edge of `state` reads, sorted by configuration, into `out`.
-    pub fn successors(&mut self, from: &[u16], state: &State, out: &mut Vec<Step>) {
+    /// Prepares for moves from `from` (sorted regions) in automaton state
+    /// `state`: what each edge demands and what the robots can reach.
+    pub fn prepare(&mut self, from: &[u16], state: &State) {
         let n = from.len();
-        out.clear();
-        if state.edges.is_empty() {
-            return;
-        }
         self.pos.clear();
         self.neg.clear();
         for e in &state.edges {
@@ -91,22 +87,81 @@ impl<'e> Moves<'e> {
         for i in (0..n).rev() {
             self.reach_after[i] = self.reach_after[i + 1] | self.reach[i];
         }
+    }
+
+    /// The edges of the prepared state still possible before any robot is
+    /// assigned; beyond 64 edges, edges are not pruned one by one.
+    pub fn all_edges(&self) -> u64 {
+        match self.pos.len() {
+            0 => 0,
+            e if e >= 64 => u64::MAX,
+            e => (1u64 << e) - 1,
+        }
+    }
+
+    /// Whether the prepared state has more edges than one mask holds.
+    pub fn wide(&self) -> bool {
+        self.pos.len() > 64
+    }
+
+    /// The moves of a robot at `p`: staying (where allowed), then to each
+    /// neighbour, with their costs.
+    pub fn moves_from(&self, p: u16) -> impl Iterator<Item = (u16, u64)> + '_ {
+        self.options(p)
+    }
+
+    /// Robot `i` (of `from`) moving to `q`, after robots `0..i` moved to
+    /// `targets[..i]` with `letter` true and `alive` edges possible: the
+    /// new letter and edges, or `None` when the robots collide or swap, or
+    /// no edge stays possible. At the last robot, the edges left are
+    /// exactly those that read the letter (unless [`Moves::wide`]).
+    pub fn admit(
+        &self,
+        from: &[u16],
+        targets: &[u16],
+        i: usize,
+        q: u16,
+        letter: u64,
+        alive: u64,
+    ) -> Option<(u64, u64)> {
+        let p = from[i];
+        if (0..i).any(|j| targets[j] == q || (targets[j] == p && from[j] == q)) {
+            return None;
+        }
+        let atoms = self.region_atoms[q as usize];
+        let letter2 = letter | atoms;
+        if self.wide() {
+            return Some((letter2, alive));
+        }
+        let mut alive2 = alive;
+        let mut bits = alive;
+        while bits != 0 {
+            let e = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            let missing = self.pos[e] & !letter2;
+            if self.neg[e] & atoms != 0 || missing & !self.reach_after[i + 1] != 0 {
+                alive2 &= !(1 << e);
+            }
+        }
+        (alive2 != 0).then_some((letter2, alive2))
+    }
+
+    /// The successors of configuration `from` (sorted regions) that some
+    /// edge of `state` reads, sorted by configuration, into `out`.
+    pub fn successors(&mut self, from: &[u16], state: &State, out: &mut Vec<Step>) {
+        out.clear();
+        if state.edges.is_empty() {
+            return;
+        }
+        self.prepare(from, state);
         self.targets.clear();
-        self.targets.resize(n, 0);
-        // Edges beyond 64 are not pruned individually: they stay alive.
-        let edges = state.edges.len().min(64);
-        let alive = if edges == 64 {
-            u64::MAX
-        } else {
-            (1u64 << edges) - 1
-        };
-        let wide = state.edges.len() > 64;
-        self.assign(from, 0, 0, 0, alive, wide, out);
+        self.targets.resize(from.len(), 0);
+        let alive = self.all_edges();
+        self.assign(from, 0, 0, 0, alive, out);
         out.sort_unstable();
         out.dedup_by_key(|s| s.config);
     }
 
-    #[allow(clippy::too_many_arguments)]
     fn assign(
         &mut self,
         from: &[u16],
@@ -114,7 +169,6 @@ impl<'e> Moves<'e> {
         cost: u64,
         letter: u64,
         alive: u64,
-        wide: bool,
         out: &mut Vec<Step>,
     ) {
         if i == from.len() {
@@ -129,41 +183,12 @@ impl<'e> Moves<'e> {
             });
             return;
         }
-        let p = from[i];
-        let stay = self.env.regions[p as usize].stay;
-        let adjacency = &self.env.adjacency[p as usize];
-        let count = usize::from(stay) + adjacency.len();
-        for k in 0..count {
-            let (q, c) = if stay && k == 0 {
-                (p, 0)
-            } else {
-                let (q, c) = adjacency[k - usize::from(stay)];
-                (q.0 as u16, c)
-            };
-            let clash =
-                (0..i).any(|j| self.targets[j] == q || (self.targets[j] == p && from[j] == q));
-            if clash {
-                continue;
+        let options: Vec<(u16, u64)> = self.options(from[i]).collect();
+        for (q, c) in options {
+            if let Some((letter2, alive2)) = self.admit(from, &self.targets, i, q, letter, alive) {
+                self.targets[i] = q;
+                self.assign(from, i + 1, cost + c, letter2, alive2, out);
             }
-            let atoms = self.region_atoms[q as usize];
-            let letter2 = letter | atoms;
-            let mut alive2 = alive;
-            if !wide {
-                let mut bits = alive;
-                while bits != 0 {
-                    let e = bits.trailing_zeros() as usize;
-                    bits &= bits - 1;
-                    let missing = self.pos[e] & !letter2;
-                    if self.neg[e] & atoms != 0 || missing & !self.reach_after[i + 1] != 0 {
-                        alive2 &= !(1 << e);
-                    }
-                }
-                if alive2 == 0 {
-                    continue;
-                }
-            }
-            self.targets[i] = q;
-            self.assign(from, i + 1, cost + c, letter2, alive2, wide, out);
         }
     }
 }

@@ -185,8 +185,8 @@ fn stats_json(s: &Stats) -> Value {
         "automaton_states": s.automaton_states,
         "product_states": s.product_states,
         "expanded": s.expanded,
+        "partial_nodes": s.partial_nodes,
         "bytes": s.bytes,
-        "bytes_per_state": if s.product_states > 0 { s.bytes / s.product_states as u64 } else { 0 },
         "search": s.engine.name(),
         "time_ms": (s.time_ms * 1000.0).round() / 1000.0,
     })
@@ -306,14 +306,15 @@ fn table(mission: &Mission, p: &Plan) -> String {
 
 fn stats_line(s: &Stats) -> String {
     format!(
-        "ordered team states {}, quotient states {}, automaton states {}, product states stored {}, expanded {} ({}, {} bytes per state), time {:.3} ms\n",
+        "ordered team states {}, quotient states {}, automaton states {}, product states stored {}, expanded {}, partial nodes {} ({}, {} MiB), time {:.3} ms\n",
         s.team_states,
         s.quotient_states,
         s.automaton_states,
         s.product_states,
         s.expanded,
+        s.partial_nodes,
         s.engine.name(),
-        if s.product_states > 0 { s.bytes / s.product_states as u64 } else { 0 },
+        s.bytes >> 20,
         s.time_ms
     )
 }
