@@ -9,12 +9,23 @@ use ltlteam_env::Environment;
 /// The assignment of robots (at `from`, in robot order) to the regions of
 /// `to`: the cheapest legal one, then the one moving fewest robots, then
 /// the first in a fixed order. `None` when there is none.
+///
+/// The choice depends on the occupied regions only, never on which robot
+/// is where: so one traversal of a cycle permutes the robots by a fixed
+/// permutation, and repeating the cycle brings every robot back.
 pub fn assign(env: &Environment, from: &[u16], to: &[u16]) -> Option<Vec<u16>> {
+    let mut sorted = from.to_vec();
+    sorted.sort_unstable();
     let mut best: Option<((u64, usize), Vec<u16>)> = None;
     let mut cur = vec![0u16; from.len()];
     let mut used = vec![false; to.len()];
-    search(env, from, to, 0, (0, 0), &mut cur, &mut used, &mut best);
-    best.map(|(_, a)| a)
+    search(env, &sorted, to, 0, (0, 0), &mut cur, &mut used, &mut best);
+    let (_, by_region) = best?;
+    Some(
+        from.iter()
+            .map(|p| by_region[sorted.binary_search(p).expect("from is in sorted")])
+            .collect(),
+    )
 }
 
 #[allow(clippy::too_many_arguments)]

@@ -327,29 +327,32 @@ pub fn best_lasso(
                 }
             }
         }
-        let Some((cyc, last)) = cycle_a else { continue };
         let mut consider = |key: (u128, u64), make: &dyn Fn() -> Lasso| {
             if best.as_ref().is_none_or(|(b, _)| key < *b) {
                 best = Some((key, make()));
             }
         };
-        let cycle_through_a = || {
-            let mut c = path_to(fwd_parent, last);
-            // path_to starts at a (the source).
-            debug_assert_eq!(c[0], a);
-            c.dedup();
-            c
-        };
-        consider(objective(da, cyc, alpha), &|| {
-            let mut prefix = path_to(parent, a);
-            prefix.pop();
-            Lasso {
-                prefix,
-                cycle: cycle_through_a(),
-                prefix_cost: da,
-                cycle_cost: cyc,
-            }
-        });
+        // Within the limits, a cycle through a itself may not exist while
+        // one through a and a cheaper entry does: both are considered.
+        if let Some((cyc, last)) = cycle_a {
+            let cycle_through_a = || {
+                let mut c = path_to(fwd_parent, last);
+                // path_to starts at a (the source).
+                debug_assert_eq!(c[0], a);
+                c.dedup();
+                c
+            };
+            consider(objective(da, cyc, alpha), &|| {
+                let mut prefix = path_to(parent, a);
+                prefix.pop();
+                Lasso {
+                    prefix,
+                    cycle: cycle_through_a(),
+                    prefix_cost: da,
+                    cycle_cost: cyc,
+                }
+            });
+        }
         if mode == LassoMode::Free {
             bwd_search.run(&pred, &[a], same, back_limit);
             let (bwd, bwd_next) = (&bwd_search.dist, &bwd_search.parent);

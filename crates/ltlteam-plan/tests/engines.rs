@@ -1,0 +1,110 @@
+//! The A* search equals the explicit Dijkstra search on random missions:
+//! same outcome, same objective, same number of steps; and a
+//! bounded-suboptimal plan stays within its factor.
+
+use ltlteam_env::parse_mission;
+use ltlteam_plan::{plan, Engine, Options, Outcome};
+use proptest::prelude::*;
+
+#[allow(clippy::too_many_arguments)]
+/// A w x h grid with some cells forbidden through a group, robots in the
+/// first free cells, and a task from a pattern.
+fn mission(
+    w: usize,
+    h: usize,
+    blocked: &[bool],
+    robots: usize,
+    pattern: usize,
+    goals: &[usize],
+    weight: u64,
+    accepting: bool,
+) -> Option<String> {
+    let cells = w * h;
+    let name = |c: usize| format!("c{}_{}", c % w, c / w);
+    let free: Vec<usize> = (0..cells)
+        .filter(|&c| !blocked[c % blocked.len()])
+        .collect();
+    if free.len() < robots + 2 {
+        return None;
+    }
+    let g: Vec<String> = goals.iter().map(|&i| name(free[i % free.len()])).collect();
+    let task = match pattern {
+        0 => format!("F {} & G !walls", g[0]),
+        1 => format!("F({} & F({} & F {})) & G !walls", g[0], g[1], g[2]),
+        2 => format!("G F {} & G F {} & G !walls", g[0], g[1]),
+        3 => format!("G F {} & G F {} & G F {}", g[0], g[1], g[2]),
+        4 => format!("F({} & {}) & G F {} & G !walls", g[0], g[1], g[2]),
+        5 => format!("G F({} & {}) & G F {}", g[0], g[1], g[2]),
+        6 => format!("G({} -> X !{}) & G F {} & G F {}", g[0], g[0], g[0], g[1]),
+        _ => format!("(!{} U {}) & G F {}", g[0], g[1], g[2]),
+    };
+    let mut edges = String::new();
+    for c in 0..cells {
+        if c % w + 1 < w {
+            edges.push_str(&format!("    - [{}, {}]\n", name(c), name(c + 1)));
+        }
+        if c + w < cells {
+            edges.push_str(&format!("    - [{}, {}]\n", name(c), name(c + w)));
+        }
+    }
+    let walls: Vec<String> = (0..cells)
+        .filter(|&c| blocked[c % blocked.len()])
+        .map(name)
+        .collect();
+    let walls = if walls.is_empty() {
+        // A group must name a region: one no task pattern reaches for.
+        vec![name(free[free.len() - 1])]
+    } else {
+        walls
+    };
+    let robots: String = (0..robots)
+        .map(|i| format!("  - {{name: r{i}, start: {}}}\n", name(free[i])))
+        .collect();
+    Some(format!(
+        "environment:\n  regions: [{}]\n  edges:\n{edges}  groups:\n    walls: [{}]\nrobots:\n{robots}task: \"{task}\"\nobjective:\n  suffix_weight: {}\n  lasso: {}\n",
+        (0..cells).map(name).collect::<Vec<_>>().join(", "),
+        walls.join(", "),
+        weight as f64 / 1000.0,
+        if accepting { "accepting" } else { "free" },
+    ))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 500, ..ProptestConfig::default() })]
+
+    #[test]
+    fn astar_equals_dijkstra(
+        w in 2usize..5,
+        h in 2usize..4,
+        blocked in proptest::collection::vec(prop::bool::weighted(0.15), 7..13),
+        robots in 1usize..4,
+        pattern in 0usize..8,
+        goals in proptest::collection::vec(0usize..20, 3),
+        weight in prop::sample::select(vec![250u64, 1000, 2500]),
+        accepting in prop::bool::weighted(0.3),
+    ) {
+        let Some(text) = mission(w, h, &blocked, robots, pattern, &goals, weight, accepting) else {
+            return Ok(());
+        };
+        let m = parse_mission(&text).unwrap_or_else(|e| panic!("{e}\n{text}"));
+        let run = |engine, suboptimal| {
+            let options = Options { engine, suboptimal, ..Options::default() };
+            plan(&m, options).unwrap_or_else(|e| panic!("{e}\n{text}"))
+        };
+        let (a, sa) = run(Engine::AStar, None);
+        let (d, _) = run(Engine::Dijkstra, None);
+        let steps = |p: &ltlteam_plan::Plan| p.prefix.len() + p.suffix.len() / p.suffix_cycles;
+        match (&a, &d) {
+            (Outcome::Found(pa), Outcome::Found(pd)) => {
+                prop_assert_eq!((pa.objective, steps(pa)), (pd.objective, steps(pd)), "{}", text);
+                prop_assert_eq!(sa.lower_bound, Some(pa.objective));
+                let (s, ss) = run(Engine::AStar, Some(2000));
+                let Outcome::Found(ps) = s else { panic!("suboptimal found nothing\n{text}") };
+                let lb = ss.lower_bound.unwrap();
+                prop_assert!(lb <= pd.objective && ps.objective <= 2 * pd.objective, "{}", text);
+            }
+            (Outcome::Infeasible(_), Outcome::Infeasible(_)) => {}
+            _ => prop_assert!(false, "A* {:?} but Dijkstra {:?}\n{}", a, d, text),
+        }
+    }
+}
