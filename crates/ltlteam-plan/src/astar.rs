@@ -217,6 +217,9 @@ pub enum Searched {
     /// A limit stopped the search: the best lasso so far, a proven lower
     /// bound and the reason.
     Stopped(Option<Lasso>, u64, String),
+    /// The search stored more than the budget it was given: exploring the
+    /// whole product is cheaper.
+    OverBudget,
 }
 
 /// A queue entry: the (objective, steps) estimate, then the deeper entry
@@ -301,6 +304,7 @@ pub struct Search<'a> {
     queue: BinaryHeap<Reverse<Queued>>,
     incumbent: Option<u32>,
     figures: Figures,
+    budget: usize,
 }
 
 fn weigh(h: u64, weight: u64) -> u64 {
@@ -337,7 +341,14 @@ impl<'a> Search<'a> {
             queue: BinaryHeap::new(),
             incumbent: None,
             figures: Figures::default(),
+            budget: usize::MAX,
         })
+    }
+
+    /// Gives up with [`Searched::OverBudget`] once the states stored, plus
+    /// the partial nodes counted a robot's move each, pass `states`.
+    pub fn set_budget(&mut self, states: usize) {
+        self.budget = states;
     }
 
     /// The figures so far.
@@ -504,6 +515,9 @@ impl<'a> Search<'a> {
                         .map(|i| self.table.nodes[i as usize].g as u128),
                     bound: Some(q.0 as u128 * 1000 / self.goal.weight as u128),
                 });
+                if figures.stored + figures.partial / self.n > self.budget {
+                    return Searched::OverBudget;
+                }
                 let too_many = (figures.stored.max(figures.partial) >= MAX_NODES)
                     .then(|| format!("the search passed {MAX_NODES} states"));
                 if let Some(reason) =
@@ -598,7 +612,7 @@ impl<'a> Search<'a> {
             self.offer(join(node.key), id, phase, node.g, 0, node.steps, id, |s| {
                 s.heuristic.set_entry(x);
                 s.heuristic.set_config(x);
-                s.heuristic.cycle(b, b, accepting).map(|h| (h, 0))
+                s.heuristic.cycle(b, b, accepting)
             });
         }
         if self.ba.states[b as usize].edges.is_empty() {
@@ -670,7 +684,6 @@ impl<'a> Search<'a> {
                 self.heuristic.set_config(&mixed[..n]);
                 self.heuristic
                     .cycle(ctx.b, ctx.entry_state, node.phase == Phase::Accepted)
-                    .map(|h| (h, 0))
             };
             let Some((h, hs)) = bound else { continue };
             let pid = self.partials.len() as u32;
@@ -756,7 +769,7 @@ impl<'a> Search<'a> {
                     let entry_state = ctx.entry_state;
                     self.offer(key, node.entry, phase, g, cost, steps, ctx.id, |s| {
                         s.heuristic.set_config(y);
-                        s.heuristic.cycle(t, entry_state, accepted).map(|h| (h, 0))
+                        s.heuristic.cycle(t, entry_state, accepted)
                     });
                 }
                 Phase::Goal => unreachable!("goals are not expanded"),

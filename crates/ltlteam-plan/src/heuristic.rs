@@ -57,6 +57,11 @@ pub struct Heuristic {
     /// `apart[p * 64 + q]`: the distance between the regions of atoms `p`
     /// and `q`.
     apart: Vec<u64>,
+    /// The dearest single move (thousandths).
+    max_move: u64,
+    /// From the last matching: the largest distance of a robot to the
+    /// entry's nearest region.
+    farthest_back: u64,
 }
 
 fn widen(d: u32) -> u64 {
@@ -134,6 +139,14 @@ impl Heuristic {
             walk: Vec::new(),
             path: Vec::new(),
             apart,
+            max_move: env
+                .adjacency
+                .iter()
+                .flatten()
+                .map(|&(_, c)| c)
+                .max()
+                .unwrap_or(0),
+            farthest_back: 0,
         }
     }
 
@@ -189,9 +202,14 @@ impl Heuristic {
         if best >= INF {
             return None;
         }
-        // Steps: the atom farthest from its nearest robot, in moves.
+        Some((best * self.prefix_weight, self.demand_steps(&sets)))
+    }
+
+    /// Steps: the atom farthest from its nearest robot, in moves, for the
+    /// most lenient demand set.
+    fn demand_steps(&self, sets: &[u64]) -> u32 {
         let mut steps = u32::MAX;
-        for &set in &sets {
+        for &set in sets {
             let mut far = 0u32;
             let mut bits = set;
             while bits != 0 {
@@ -202,15 +220,18 @@ impl Heuristic {
             }
             steps = steps.min(far);
         }
-        let steps = if steps == UNREACHABLE { 0 } else { steps };
-        Some((best * self.prefix_weight, steps))
+        if steps == UNREACHABLE {
+            0
+        } else {
+            steps
+        }
     }
 
     /// A lower bound (millionths) on the rest of a cycle from the current
     /// configuration in automaton state `b` back to the entry, in state
     /// `entry_state`; `accepted` says whether the cycle has already passed
     /// an accepting state.
-    pub fn cycle(&mut self, b: u32, entry_state: u32, accepted: bool) -> Option<u64> {
+    pub fn cycle(&mut self, b: u32, entry_state: u32, accepted: bool) -> Option<(u64, u32)> {
         let sets = if accepted {
             self.requirements.cycle_closing(b, entry_state).to_vec()
         } else {
@@ -224,7 +245,17 @@ impl Heuristic {
         if matching >= INF {
             return None;
         }
-        Some(demands.max(matching) * self.cycle_weight)
+        // Steps: every robot must get back to some region of the entry,
+        // at most the dearest move's cost per step.
+        let back = if self.max_move == 0 {
+            0
+        } else {
+            self.farthest_back
+                .div_ceil(self.max_move)
+                .min(u32::MAX as u64) as u32
+        };
+        let steps = back.max(self.demand_steps(&sets));
+        Some((demands.max(matching) * self.cycle_weight, steps))
     }
 
     fn min_phi(&mut self, sets: &[u64], back_to_entry: bool) -> u64 {
@@ -338,6 +369,10 @@ impl Heuristic {
                 d[i][j] = widen(row[self.config[i] as usize]);
             }
         }
+        self.farthest_back = (0..n)
+            .map(|i| (0..n).map(|j| d[i][j]).min().unwrap_or(0))
+            .max()
+            .unwrap_or(0);
         let full = (1usize << n) - 1;
         self.table.clear();
         self.table.resize(full + 1, INF);
@@ -439,14 +474,14 @@ mod tests {
         h.set_config(&[2]);
         h.set_entry(&[0]);
         let q = ba.initial.0;
-        assert_eq!(h.cycle(q, q, true), Some(2 * 1000 * 1000));
+        assert_eq!(h.cycle(q, q, true), Some((2 * 1000 * 1000, 2)));
         let open = ba
             .states
             .iter()
             .position(|s| !s.accepting)
             .map(|q| q as u32);
         if let Some(q) = open {
-            assert_eq!(h.cycle(q, q, false), Some(6 * 1000 * 1000));
+            assert_eq!(h.cycle(q, q, false).map(|b| b.0), Some(6 * 1000 * 1000));
         }
     }
 

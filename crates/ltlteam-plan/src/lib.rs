@@ -50,8 +50,11 @@ pub struct Stats {
     pub partial_nodes: usize,
     /// Bytes of the search's state at the end (estimated).
     pub bytes: u64,
-    /// Which search ran.
+    /// Which search found the result.
     pub engine: Engine,
+    /// When the A* search handed over to the explicit one: the states it
+    /// had stored by then.
+    pub handed_over_at: Option<usize>,
     /// The proven lower bound on the optimal objective (millionths) when
     /// a plan was found.
     pub lower_bound: Option<u128>,
@@ -300,6 +303,7 @@ pub fn plan_with_progress(
         partial_nodes: 0,
         bytes: 0,
         engine: options.engine,
+        handed_over_at: None,
         lower_bound: None,
         time_ms: 0.0,
     };
@@ -316,9 +320,13 @@ pub fn plan_with_progress(
             )? {
                 Some(o) => o,
                 None => {
-                    // A state does not fit one word: the explicit search
-                    // has no such limit.
+                    // A state does not fit one word, or the A* search
+                    // gave up for the explicit one.
                     stats.engine = Engine::Dijkstra;
+                    if stats.product_states > 0 {
+                        stats.handed_over_at = Some(stats.product_states);
+                    }
+                    stats.partial_nodes = 0;
                     plan_dijkstra(
                         mission,
                         &model,
@@ -365,6 +373,18 @@ fn plan_astar(
     let Some(mut search) = astar::Search::new(env, ba, region_atoms, heuristic, n, goal) else {
         return Ok(None);
     };
+    // The A* search stores (state, cycle entry) pairs: once it holds more
+    // than the whole product could, exploring the product is cheaper.
+    // Only the exact search switches; the bound keeps the result the same.
+    if weight == 1000 {
+        let occupiable = heuristic::allowed_regions(ba, region_atoms)
+            .iter()
+            .filter(|&&a| a)
+            .count();
+        let product = team::quotient_count(occupiable.max(n), n)
+            .saturating_mul(ba.state_count().max(1) as u128);
+        search.set_budget(usize::try_from(product).unwrap_or(usize::MAX));
+    }
     let mut start: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
     start.sort_unstable();
     let searched = search.run(&start, &options.limits, progress);
@@ -386,6 +406,7 @@ fn plan_astar(
             stats.lower_bound = Some(bound as u128);
             Outcome::Found(plan)
         }
+        astar::Searched::OverBudget => return Ok(None),
         astar::Searched::Exhausted => {
             let mut team = Team::new(env, n, region_atoms.to_vec());
             Outcome::Infeasible(infeasible::explain(

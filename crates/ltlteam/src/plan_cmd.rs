@@ -188,6 +188,7 @@ fn stats_json(s: &Stats) -> Value {
         "partial_nodes": s.partial_nodes,
         "bytes": s.bytes,
         "search": s.engine.name(),
+        "handed_over_at": s.handed_over_at,
         "time_ms": (s.time_ms * 1000.0).round() / 1000.0,
     })
 }
@@ -313,7 +314,10 @@ fn stats_line(s: &Stats) -> String {
         s.product_states,
         s.expanded,
         s.partial_nodes,
-        s.engine.name(),
+        match s.handed_over_at {
+            Some(k) => format!("dijkstra after A* stored {k} states"),
+            None => s.engine.name().to_string(),
+        },
         s.bytes >> 20,
         s.time_ms
     )
