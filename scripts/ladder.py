@@ -7,8 +7,9 @@ states expanded and stored, partial nodes, time and peak memory, then the same
 for Dijkstra, then the ratios Dijkstra / A* of time and stored states (only
 when both finished) and whether the objectives agree.
 
-usage: scripts/ladder.py [--limit SECONDS] [--sizes 4,6,9] [--robots 2,3]
-                         [--kinds reach-avoid,surveil3] [--no-dijkstra]
+usage: scripts/ladder.py [--limit SECONDS] [--memory 8G] [--sizes 4,6,9]
+                         [--robots 2,3] [--kinds reach-avoid,surveil3]
+                         [--no-dijkstra]
 Build first: cargo build --release -p ltlteam
 """
 import argparse
@@ -23,11 +24,12 @@ BIN = os.path.join(ROOT, "target", "release", "ltlteam")
 KINDS = "reach-avoid,sequence,surveil2,surveil3,surveil4,paper"
 
 
-def run(mission, search, limit):
+def run(mission, search, limit, memory):
     """Plans one mission; returns a dict of figures."""
     with tempfile.NamedTemporaryFile("r", suffix=".mem") as mem:
         cmd = ["/usr/bin/time", "-f", "%M", "-o", mem.name, BIN, "plan", mission,
-               "--json", "--quiet", "--search", search, "--time-limit", str(limit)]
+               "--json", "--quiet", "--search", search, "--time-limit", str(limit),
+               "--memory-limit", memory]
         p = subprocess.run(cmd, capture_output=True, text=True)
         lines = [l for l in open(mem.name).read().split("\n") if l.strip().isdigit()]
         peak = int(lines[-1]) // 1024 if lines else None
@@ -62,6 +64,7 @@ def main():
     ap.add_argument("--sizes", default="4,6,9,12,16,20")
     ap.add_argument("--robots", default="2,3,4,5,6")
     ap.add_argument("--kinds", default=KINDS)
+    ap.add_argument("--memory", default="8G", help="--memory-limit for each run")
     ap.add_argument("--no-dijkstra", action="store_true")
     a = ap.parse_args()
     if not os.path.exists(BIN):
@@ -80,9 +83,9 @@ def main():
                     with open(m, "w") as f:
                         subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "grid_mission.py"),
                                         str(k), str(n), kind], stdout=f, check=True)
-                    rows = {"astar": run(m, "astar", a.limit)}
+                    rows = {"astar": run(m, "astar", a.limit, a.memory)}
                     rows["dijkstra"] = ({"status": "skipped"} if a.no_dijkstra
-                                        else run(m, "dijkstra", a.limit))
+                                        else run(m, "dijkstra", a.limit, a.memory))
                     out = [f"{k}x{k}", str(n), kind]
                     for e in ["astar", "dijkstra"]:
                         r = rows[e]

@@ -17,9 +17,10 @@
 //! their being consistent.
 
 use crate::distances::{Distances, UNREACHABLE};
-use crate::requirements::Requirements;
+use crate::requirements::{atoms_of, Demand, Requirements};
 use ltlteam_automata::Buchi;
 use ltlteam_env::Environment;
+use std::rc::Rc;
 
 /// No bound: the state cannot reach an accepting lasso.
 const INF: u64 = u64::MAX / 4;
@@ -27,6 +28,10 @@ const INF: u64 = u64::MAX / 4;
 /// Demand sets up to this many atoms are split among the robots exactly;
 /// larger ones fall back to the farthest single atom.
 const MAX_DP_ATOMS: usize = 6;
+
+/// Groups are kept apart up to this many atoms in all; beyond, a demand is
+/// split as plain atoms.
+const MAX_DP_ITEMS: usize = 7;
 
 /// Lower bounds over one mission and automaton.
 pub struct Heuristic {
@@ -41,7 +46,7 @@ pub struct Heuristic {
     hops: Vec<Option<Box<[u32]>>>,
     /// `hop[i * 64 + p]` for the current configuration.
     hop: Vec<u32>,
-    requirements: Requirements,
+    requirements: Rc<Requirements>,
     distances: Distances,
     /// `cost[i * 64 + p]` for the current configuration.
     cost: Vec<u64>,
@@ -54,6 +59,7 @@ pub struct Heuristic {
     next: Vec<u64>,
     walk: Vec<u64>,
     path: Vec<u64>,
+    cover: Vec<usize>,
     /// `apart[p * 64 + q]`: the distance between the regions of atoms `p`
     /// and `q`.
     apart: Vec<u64>,
@@ -128,7 +134,13 @@ impl Heuristic {
             fields,
             hops,
             hop: vec![UNREACHABLE; n * 64],
-            requirements: Requirements::new(ba),
+            requirements: Rc::new(Requirements::new(ba, &|atoms: u64| {
+                let mut seen = std::collections::HashSet::new();
+                (0..64)
+                    .filter(|&p| atoms >> p & 1 == 1)
+                    .flat_map(|p| &atom_regions[p])
+                    .all(|&r| seen.insert(r))
+            })),
             distances,
             cost: vec![INF; n * 64],
             config: Vec::new(),
@@ -138,6 +150,7 @@ impl Heuristic {
             next: Vec::new(),
             walk: Vec::new(),
             path: Vec::new(),
+            cover: Vec::new(),
             apart,
             max_move: env
                 .adjacency
@@ -197,7 +210,8 @@ impl Heuristic {
     /// (millionths) and on its synchronous steps. `None` when there is no
     /// accepting lasso.
     pub fn prefix(&mut self, b: u32) -> Option<(u64, u32)> {
-        let sets = self.requirements.lasso(b).to_vec();
+        let requirements = self.requirements.clone();
+        let sets = requirements.lasso(b);
         let best = self.min_phi(&sets, false);
         if best >= INF {
             return None;
@@ -207,11 +221,11 @@ impl Heuristic {
 
     /// Steps: the atom farthest from its nearest robot, in moves, for the
     /// most lenient demand set.
-    fn demand_steps(&self, sets: &[u64]) -> u32 {
+    fn demand_steps(&self, sets: &[Demand]) -> u32 {
         let mut steps = u32::MAX;
-        for &set in sets {
+        for set in sets {
             let mut far = 0u32;
-            let mut bits = set;
+            let mut bits = atoms_of(set);
             while bits != 0 {
                 let p = bits.trailing_zeros() as usize;
                 bits &= bits - 1;
@@ -232,10 +246,11 @@ impl Heuristic {
     /// `entry_state`; `accepted` says whether the cycle has already passed
     /// an accepting state.
     pub fn cycle(&mut self, b: u32, entry_state: u32, accepted: bool) -> Option<(u64, u32)> {
+        let requirements = self.requirements.clone();
         let sets = if accepted {
-            self.requirements.cycle_closing(b, entry_state).to_vec()
+            requirements.cycle_closing(b, entry_state)
         } else {
-            self.requirements.cycle_open(b, entry_state).to_vec()
+            requirements.cycle_open(b, entry_state)
         };
         let demands = self.min_phi(&sets, true);
         if demands >= INF {
@@ -258,9 +273,9 @@ impl Heuristic {
         Some((demands.max(matching) * self.cycle_weight, steps))
     }
 
-    fn min_phi(&mut self, sets: &[u64], back_to_entry: bool) -> u64 {
+    fn min_phi(&mut self, sets: &[Demand], back_to_entry: bool) -> u64 {
         let mut best = INF;
-        for &s in sets {
+        for s in sets {
             best = best.min(self.phi(s, back_to_entry));
             if best == 0 {
                 break;
@@ -274,7 +289,8 @@ impl Heuristic {
     /// shortest path from where it is through the atoms it is given (and,
     /// for a cycle, on to the nearest region of the entry), with atoms
     /// `d(p, q)` apart at least.
-    fn phi(&mut self, set: u64, back_to_entry: bool) -> u64 {
+    fn phi(&mut self, demand: &[u64], back_to_entry: bool) -> u64 {
+        let set = atoms_of(demand);
         let mut atoms = [0usize; 64];
         let mut k = 0;
         let mut bits = set;
@@ -336,26 +352,76 @@ impl Heuristic {
                 self.walk[i * (full + 1) + t] = best.min(INF);
             }
         }
+        // Items: an atom within a group; a robot meets at most one item of
+        // a group, since the group's atoms hold at one time in disjoint
+        // regions. Without groups the items are the atoms.
+        let mut item_atom = [0usize; MAX_DP_ITEMS];
+        let mut item_group = [0usize; MAX_DP_ITEMS];
+        let mut items = 0;
+        let grouped = demand.iter().any(|g| g.count_ones() > 1);
+        if grouped {
+            for (gi, &g) in demand.iter().enumerate() {
+                let mut bits = g;
+                while bits != 0 {
+                    let p = bits.trailing_zeros() as usize;
+                    bits &= bits - 1;
+                    if items < MAX_DP_ITEMS {
+                        item_atom[items] = atoms.iter().position(|&a| a == p).unwrap_or(0);
+                        item_group[items] = gi;
+                    }
+                    items += 1;
+                }
+            }
+        }
+        if !grouped || items > MAX_DP_ITEMS {
+            // Each atom once, to any robot.
+            items = k;
+            for l in 0..k {
+                item_atom[l] = l;
+                item_group[l] = l;
+            }
+        }
+        let all = (1usize << items) - 1;
+        // For every set of items: the atoms it covers, or none if two of
+        // its items share a group.
+        self.cover.clear();
+        self.cover.resize(all + 1, 0);
+        for t in 1..=all {
+            let low = t.trailing_zeros() as usize;
+            let rest = self.cover[t & (t - 1)];
+            let clash = (t & (t - 1) != 0 && rest == usize::MAX)
+                || (0..items)
+                    .any(|j| j != low && t >> j & 1 == 1 && item_group[j] == item_group[low]);
+            self.cover[t] = if clash {
+                usize::MAX
+            } else {
+                rest | 1 << item_atom[low]
+            };
+        }
         self.table.clear();
-        self.table.resize(full + 1, INF);
+        self.table.resize(all + 1, INF);
         self.table[0] = 0;
         for i in 0..n {
             self.next.clear();
             self.next.extend_from_slice(&self.table);
-            for m in 1..=full {
+            for m in 1..=all {
                 // Give robot i a nonempty part t of m.
                 let mut t = m;
                 while t != 0 {
-                    let v = self.table[m ^ t].saturating_add(self.walk[i * (full + 1) + t]);
-                    if v < self.next[m] {
-                        self.next[m] = v;
+                    let atoms_t = self.cover[t];
+                    if atoms_t != usize::MAX {
+                        let v =
+                            self.table[m ^ t].saturating_add(self.walk[i * (full + 1) + atoms_t]);
+                        if v < self.next[m] {
+                            self.next[m] = v;
+                        }
                     }
                     t = (t - 1) & m;
                 }
             }
             std::mem::swap(&mut self.table, &mut self.next);
         }
-        self.table[full].min(INF).max(farthest)
+        self.table[all].min(INF).max(farthest)
     }
 
     /// The cheapest perfect matching of the current configuration to the

@@ -1,11 +1,13 @@
-//! What the automaton still demands: for a state, the sets of atoms that
-//! must each be made true at some later step on the way to acceptance.
+//! What the automaton still demands: for a state, the atoms that must be
+//! made true at some later step on the way to acceptance, in groups that
+//! must hold at one time.
 //!
-//! A path of the automaton demands the positive literals of its edges. Of
-//! all paths of a given shape only the minimal demand sets matter (an
-//! antichain under inclusion), and these depend on the automaton alone, so
-//! they are computed once; the search then bounds the cost of meeting a set
-//! from a configuration ([`crate::heuristic`]).
+//! A path of the automaton demands the positive literals of its edges; an
+//! edge's literals form one group (met by distinct robots) when their
+//! regions are disjoint. Of all paths of a given shape only the minimal
+//! demands matter (an antichain, see [`easier`]), and these depend on the
+//! automaton alone, so they are computed once; the search then bounds the
+//! cost of meeting a demand from a configuration ([`crate::heuristic`]).
 //!
 //! Three shapes are needed:
 //! - a lasso from `q`: a path `q ->* c` and then a cycle `c ->+ c` that
@@ -14,58 +16,110 @@
 //!   an accepting state ([`Requirements::cycle_open`]);
 //! - the rest of a cycle that has: `q ->* c` ([`Requirements::cycle_closing`]).
 //!
-//! When the automaton is too large for this, every shape demands the empty
-//! set, which bounds nothing but stays sound.
+//! When the automaton is too large for this, every shape demands nothing,
+//! which bounds nothing but stays sound.
 
 use ltlteam_automata::Buchi;
 
-/// Minimal demand sets (bitsets of atoms), sorted.
-pub type Antichain = Vec<u64>;
+/// A demand: groups of atoms (bitsets), each group to be true at one time.
+/// When a group has several atoms, their regions are disjoint, so distinct
+/// robots meet them. Normalized: sorted, no group inside another (such a
+/// group is met wherever the larger one is).
+pub type Demand = Vec<u64>;
 
-/// The demand sets of an automaton.
-pub struct Requirements {
-    states: usize,
-    lasso: Vec<Antichain>,
-    cycle_open: Vec<Antichain>,
-    cycle_closing: Vec<Antichain>,
-    /// Whether the sets were computed (rather than all taken as empty).
-    pub exact: bool,
+/// Minimal demands under [`easier`], in a fixed order.
+pub type Antichain = Vec<Demand>;
+
+/// Whether meeting `b` always meets `a`: every group of `a` lies in some
+/// group of `b`.
+pub fn easier(a: &[u64], b: &[u64]) -> bool {
+    a.iter().all(|&g| b.iter().any(|&h| g & !h == 0))
 }
 
-/// Adds `m` to the antichain unless a subset is there; drops supersets.
-/// Returns whether it was added.
-fn insert(chain: &mut Antichain, m: u64) -> bool {
-    if chain.iter().any(|&x| x & !m == 0) {
+/// The demand of meeting both.
+fn join(a: &[u64], b: &[u64]) -> Demand {
+    let mut all: Vec<u64> = a.iter().chain(b).copied().filter(|&g| g != 0).collect();
+    all.sort_unstable();
+    all.dedup();
+    let keep: Vec<u64> = all
+        .iter()
+        .copied()
+        .filter(|&g| !all.iter().any(|&h| h != g && g & !h == 0))
+        .collect();
+    keep
+}
+
+/// The demands of all atoms, merged into one group each (what a demand
+/// asks for when its group structure is not used).
+pub fn atoms_of(d: &[u64]) -> u64 {
+    d.iter().fold(0, |a, &g| a | g)
+}
+
+/// Adds `d` unless an easier demand is there; drops harder ones. Returns
+/// whether it was added.
+fn insert(chain: &mut Antichain, d: Demand) -> bool {
+    if chain.iter().any(|x| easier(x, &d)) {
         return false;
     }
-    chain.retain(|&x| m & !x != 0);
-    let at = chain.partition_point(|&x| x < m);
-    chain.insert(at, m);
+    chain.retain(|x| !easier(&d, x));
+    let at = chain.partition_point(|x| *x < d);
+    chain.insert(at, d);
     true
 }
 
 /// Work allowed before the computation gives up (antichain insertions).
-const BUDGET: usize = 4_000_000;
+const BUDGET: usize = 2_000_000;
+
+/// The demands of the edges: the positive literals as one group when their
+/// regions are pairwise disjoint, else one group per literal.
+fn edge_demands(ba: &Buchi, disjoint: &dyn Fn(u64) -> bool) -> Vec<Vec<Demand>> {
+    ba.states
+        .iter()
+        .map(|s| {
+            s.edges
+                .iter()
+                .map(|e| {
+                    let pos = e.label.pos;
+                    if pos.count_ones() <= 1 || disjoint(pos) {
+                        join(&[pos], &[])
+                    } else {
+                        let singles: Vec<u64> = (0..64)
+                            .filter(|&p| pos >> p & 1 == 1)
+                            .map(|p| 1 << p)
+                            .collect();
+                        join(&singles, &[])
+                    }
+                })
+                .collect()
+        })
+        .collect()
+}
 
 /// Paths from one source: for every (state, seen accepting), the minimal
-/// demand sets of paths that reach it.
-fn reach(ba: &Buchi, source: usize, seen0: bool, budget: &mut usize) -> Option<Vec<Antichain>> {
+/// demands of paths that reach it.
+fn reach(
+    ba: &Buchi,
+    edges: &[Vec<Demand>],
+    source: usize,
+    seen0: bool,
+    budget: &mut usize,
+) -> Option<Vec<Antichain>> {
     let n = ba.states.len();
     let mut sets: Vec<Antichain> = vec![Vec::new(); 2 * n];
     let slot = |q: usize, seen: bool| 2 * q + usize::from(seen);
-    let mut work = vec![(source, seen0, 0u64)];
-    sets[slot(source, seen0)].push(0);
+    let mut work = vec![(source, seen0, Vec::new())];
+    sets[slot(source, seen0)].push(Vec::new());
     while let Some((q, seen, m)) = work.pop() {
-        // A set dropped since it was queued is dominated: skip it.
-        if sets[slot(q, seen)].binary_search(&m).is_err() {
+        // A demand dropped since it was queued is dominated: skip it.
+        if !sets[slot(q, seen)].contains(&m) {
             continue;
         }
-        for e in &ba.states[q].edges {
+        for (e, d) in ba.states[q].edges.iter().zip(&edges[q]) {
             let t = e.target.index();
             let s = seen || ba.states[t].accepting;
-            let m2 = m | e.label.pos;
-            *budget = budget.checked_sub(1)?;
-            if insert(&mut sets[slot(t, s)], m2) {
+            let m2 = join(&m, d);
+            *budget = budget.checked_sub(1 + m2.len())?;
+            if insert(&mut sets[slot(t, s)], m2.clone()) {
                 work.push((t, s, m2));
             }
         }
@@ -73,42 +127,54 @@ fn reach(ba: &Buchi, source: usize, seen0: bool, budget: &mut usize) -> Option<V
     Some(sets)
 }
 
-fn minimal(sets: impl IntoIterator<Item = u64>) -> Antichain {
+fn minimal<'a>(sets: impl IntoIterator<Item = &'a Demand>) -> Antichain {
     let mut chain = Vec::new();
     for m in sets {
-        insert(&mut chain, m);
+        insert(&mut chain, m.clone());
     }
     chain
 }
 
+/// The demands of an automaton.
+pub struct Requirements {
+    states: usize,
+    lasso: Vec<Antichain>,
+    cycle_open: Vec<Antichain>,
+    cycle_closing: Vec<Antichain>,
+    /// Whether the demands were computed (rather than all taken as empty).
+    pub exact: bool,
+}
+
 impl Requirements {
-    /// The demand sets of `ba`.
-    pub fn new(ba: &Buchi) -> Requirements {
+    /// The demands of `ba`; `disjoint(atoms)` says whether the regions of
+    /// these atoms are pairwise disjoint.
+    pub fn new(ba: &Buchi, disjoint: &dyn Fn(u64) -> bool) -> Requirements {
         let n = ba.states.len();
-        Self::compute(ba).unwrap_or_else(|| Requirements {
+        Self::compute(ba, disjoint).unwrap_or_else(|| Requirements {
             states: n,
-            lasso: vec![vec![0]; n],
-            cycle_open: vec![vec![0]; n * n],
-            cycle_closing: vec![vec![0]; n * n],
+            lasso: vec![vec![Vec::new()]; n],
+            cycle_open: vec![vec![Vec::new()]; n * n],
+            cycle_closing: vec![vec![Vec::new()]; n * n],
             exact: false,
         })
     }
 
-    fn compute(ba: &Buchi) -> Option<Requirements> {
+    fn compute(ba: &Buchi, disjoint: &dyn Fn(u64) -> bool) -> Option<Requirements> {
         let n = ba.states.len();
-        if n > 512 {
+        if n > 256 {
             return None;
         }
+        let edges = edge_demands(ba, disjoint);
         let mut budget = BUDGET;
-        // plain[q][2c + seen]: paths q ->* c (zero edges allowed).
+        // plain[q][c]: paths q ->* c (zero edges allowed).
         let mut plain = Vec::with_capacity(n);
         // from_seen[d][c]: paths d ->* c visiting an accepting state,
         // counting d itself.
         let mut from_seen = Vec::with_capacity(n);
         for q in 0..n {
-            let r = reach(ba, q, ba.states[q].accepting, &mut budget)?;
+            let r = reach(ba, &edges, q, ba.states[q].accepting, &mut budget)?;
             let closing: Vec<Antichain> = (0..n)
-                .map(|c| minimal(r[2 * c].iter().chain(&r[2 * c + 1]).copied()))
+                .map(|c| minimal(r[2 * c].iter().chain(&r[2 * c + 1])))
                 .collect();
             let seen: Vec<Antichain> = (0..n).map(|c| r[2 * c + 1].clone()).collect();
             plain.push(closing);
@@ -117,12 +183,12 @@ impl Requirements {
         // cycle_open[q][c]: an edge q -> d, then d ->* c seen accepting.
         let mut cycle_open = vec![Vec::new(); n * n];
         for q in 0..n {
-            for e in &ba.states[q].edges {
+            for (e, ed) in ba.states[q].edges.iter().zip(&edges[q]) {
                 let d = e.target.index();
                 for c in 0..n {
-                    for &m in &from_seen[d][c] {
-                        budget = budget.checked_sub(1)?;
-                        insert(&mut cycle_open[q * n + c], m | e.label.pos);
+                    for m in &from_seen[d][c] {
+                        budget = budget.checked_sub(1 + m.len())?;
+                        insert(&mut cycle_open[q * n + c], join(m, ed));
                     }
                 }
             }
@@ -130,10 +196,10 @@ impl Requirements {
         let mut lasso = vec![Vec::new(); n];
         for q in 0..n {
             for c in 0..n {
-                for &s in &plain[q][c] {
-                    for &l in &cycle_open[c * n + c] {
-                        budget = budget.checked_sub(1)?;
-                        insert(&mut lasso[q], s | l);
+                for s in &plain[q][c] {
+                    for l in &cycle_open[c * n + c] {
+                        budget = budget.checked_sub(1 + s.len() + l.len())?;
+                        insert(&mut lasso[q], join(s, l));
                     }
                 }
             }
@@ -148,18 +214,18 @@ impl Requirements {
         })
     }
 
-    /// Demand sets of a lasso from `q`; empty when no lasso is accepting.
-    pub fn lasso(&self, q: u32) -> &[u64] {
+    /// Demands of a lasso from `q`; empty when no lasso is accepting.
+    pub fn lasso(&self, q: u32) -> &[Demand] {
         &self.lasso[q as usize]
     }
 
-    /// Demand sets of a path `q ->+ c` through an accepting state.
-    pub fn cycle_open(&self, q: u32, c: u32) -> &[u64] {
+    /// Demands of a path `q ->+ c` through an accepting state.
+    pub fn cycle_open(&self, q: u32, c: u32) -> &[Demand] {
         &self.cycle_open[q as usize * self.states + c as usize]
     }
 
-    /// Demand sets of a path `q ->* c`.
-    pub fn cycle_closing(&self, q: u32, c: u32) -> &[u64] {
+    /// Demands of a path `q ->* c`.
+    pub fn cycle_closing(&self, q: u32, c: u32) -> &[Demand] {
         &self.cycle_closing[q as usize * self.states + c as usize]
     }
 }
@@ -180,45 +246,70 @@ mod tests {
         1 << ba.atoms.iter().position(|a| a == atom).unwrap()
     }
 
+    fn all_disjoint(_: u64) -> bool {
+        true
+    }
+
     #[test]
-    fn antichains_keep_only_minimal_sets() {
+    fn antichains_keep_only_minimal_demands() {
         let mut c = Vec::new();
-        assert!(insert(&mut c, 0b110));
-        assert!(insert(&mut c, 0b011));
-        assert!(!insert(&mut c, 0b111));
-        assert!(insert(&mut c, 0b010));
-        assert_eq!(c, vec![0b010]);
+        assert!(insert(&mut c, vec![0b110]));
+        assert!(insert(&mut c, vec![0b001, 0b010]));
+        assert!(!insert(&mut c, vec![0b111]));
+        // Two groups that one group contains are easier than it.
+        assert!(insert(&mut c, vec![0b010]));
+        assert_eq!(c, vec![vec![0b010]]);
+        assert!(easier(&[0b01, 0b10], &[0b11]));
+        assert!(!easier(&[0b11], &[0b01, 0b10]));
+        assert_eq!(join(&[0b01], &[0b11, 0b100]), vec![0b11, 0b100]);
+    }
+
+    #[test]
+    fn simultaneous_goals_stay_together() {
+        let ba = automaton("G F (a & b) & G F c");
+        let r = Requirements::new(&ba, &all_disjoint);
+        let ab = bit(&ba, "a") | bit(&ba, "b");
+        let mut want = vec![ab, bit(&ba, "c")];
+        want.sort();
+        assert_eq!(r.lasso(ba.initial.0), &[want]);
+        // Regions that overlap ask for no distinct robots.
+        let r = Requirements::new(&ba, &|_| false);
+        let mut want = vec![bit(&ba, "a"), bit(&ba, "b"), bit(&ba, "c")];
+        want.sort();
+        assert_eq!(r.lasso(ba.initial.0), &[want]);
     }
 
     #[test]
     fn surveillance_demands_every_region_in_a_lasso() {
         let ba = automaton("G F a & G F b & G F c");
-        let r = Requirements::new(&ba);
+        let r = Requirements::new(&ba, &all_disjoint);
         assert!(r.exact);
-        let all = bit(&ba, "a") | bit(&ba, "b") | bit(&ba, "c");
+        let mut all = vec![bit(&ba, "a"), bit(&ba, "b"), bit(&ba, "c")];
+        all.sort();
         assert_eq!(r.lasso(ba.initial.0), &[all]);
     }
 
     #[test]
     fn a_sequence_demands_its_goals() {
         let ba = automaton("F (a & F (b & F c))");
-        let r = Requirements::new(&ba);
-        let all = bit(&ba, "a") | bit(&ba, "b") | bit(&ba, "c");
+        let r = Requirements::new(&ba, &all_disjoint);
+        let mut all = vec![bit(&ba, "a"), bit(&ba, "b"), bit(&ba, "c")];
+        all.sort();
         assert_eq!(r.lasso(ba.initial.0), &[all]);
     }
 
     #[test]
     fn an_unsatisfiable_task_has_no_lasso() {
         let ba = automaton("G a & F !a");
-        let r = Requirements::new(&ba);
+        let r = Requirements::new(&ba, &all_disjoint);
         assert!(ba.states.is_empty() || r.lasso(ba.initial.0).is_empty());
     }
 
     #[test]
     fn disjunctions_give_alternatives() {
         let ba = automaton("F a | F b");
-        let r = Requirements::new(&ba);
-        let mut expected = [bit(&ba, "a"), bit(&ba, "b")];
+        let r = Requirements::new(&ba, &all_disjoint);
+        let mut expected = [vec![bit(&ba, "a")], vec![bit(&ba, "b")]];
         expected.sort();
         assert_eq!(r.lasso(ba.initial.0), &expected[..]);
     }
