@@ -212,11 +212,11 @@ impl Heuristic {
     pub fn prefix(&mut self, b: u32) -> Option<(u64, u32)> {
         let requirements = self.requirements.clone();
         let sets = requirements.lasso(b);
-        let best = self.min_phi(&sets, false);
+        let best = self.min_phi(sets, false);
         if best >= INF {
             return None;
         }
-        Some((best * self.prefix_weight, self.demand_steps(&sets)))
+        Some((best * self.prefix_weight, self.demand_steps(sets)))
     }
 
     /// Steps: the atom farthest from its nearest robot, in moves, for the
@@ -252,7 +252,7 @@ impl Heuristic {
         } else {
             requirements.cycle_open(b, entry_state)
         };
-        let demands = self.min_phi(&sets, true);
+        let demands = self.min_phi(sets, true);
         if demands >= INF {
             return None;
         }
@@ -269,7 +269,7 @@ impl Heuristic {
                 .div_ceil(self.max_move)
                 .min(u32::MAX as u64) as u32
         };
-        let steps = back.max(self.demand_steps(&sets));
+        let steps = back.max(self.demand_steps(sets));
         Some((demands.max(matching) * self.cycle_weight, steps))
     }
 

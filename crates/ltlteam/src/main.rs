@@ -1,5 +1,7 @@
 //! The `ltlteam` command-line tool.
 
+#[macro_use]
+mod output;
 mod plan_cmd;
 mod render;
 mod translate_cmd;

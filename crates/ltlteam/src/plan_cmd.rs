@@ -198,7 +198,6 @@ fn plan_json(
     outcome: &Outcome,
     stats: &Stats,
     starts: Option<(u64, u128)>,
-    suboptimal: Option<u64>,
 ) -> Value {
     let robots: Vec<&str> = mission.robots.iter().map(|r| r.name.as_str()).collect();
     let mut v = match outcome {
@@ -216,7 +215,7 @@ fn plan_json(
                 "objective": render::json_number(p.objective, 1_000_000),
             },
             "lower_bound": render::json_number(stats.lower_bound.unwrap_or(p.objective), 1_000_000),
-            "exact": stats.lower_bound.is_none_or(|lb| lb == p.objective) && suboptimal.is_none(),
+            "optimal": stats.lower_bound.is_none_or(|lb| lb == p.objective),
         }),
         Outcome::Infeasible(reason) => json!({
             "schema": "ltlteam/plan/v1", "status": "infeasible", "robots": robots, "reason": reason,
@@ -492,7 +491,7 @@ pub fn run_plan(args: PlanArgs) -> u8 {
     } else {
         None
     };
-    let json = plan_json(&mission, &outcome, &stats, starts, suboptimal);
+    let json = plan_json(&mission, &outcome, &stats, starts);
     let pretty = serde_json::to_string_pretty(&json).expect("JSON values serialize");
     if let Some(out) = &args.output {
         if let Err(e) = std::fs::write(out, format!("{pretty}\n")) {
@@ -501,13 +500,13 @@ pub fn run_plan(args: PlanArgs) -> u8 {
         }
     }
     if args.json {
-        println!("{pretty}");
+        outln!("{pretty}");
     } else {
         match &outcome {
             Outcome::Found(p) => {
-                print!("{}", table(&mission, p));
+                out!("{}", table(&mission, p));
                 if let (Some(w), Some(lb)) = (suboptimal, stats.lower_bound) {
-                    println!(
+                    outln!(
                         "bounded-suboptimal (--suboptimal {}): proven within a factor {} of the optimum, which is at least {}",
                         render::thousandths(w as u128),
                         render::thousandths(w as u128),
@@ -515,24 +514,24 @@ pub fn run_plan(args: PlanArgs) -> u8 {
                     );
                 }
             }
-            Outcome::Infeasible(r) => println!("infeasible: {r}"),
+            Outcome::Infeasible(r) => outln!("infeasible: {r}"),
             Outcome::Limit {
                 reason,
                 plan,
                 lower_bound,
             } => {
-                println!("limit: {reason}");
+                outln!("limit: {reason}");
                 if let Some(p) = plan {
-                    print!("best plan so far:\n{}", table(&mission, p));
+                    out!("best plan so far:\n{}", table(&mission, p));
                     if let Some(lb) = lower_bound {
-                        println!(
+                        outln!(
                             "proven: the optimum is at least {}, so this plan is within {} of it",
                             render::millionths(*lb),
                             render::millionths(p.objective - lb)
                         );
                     }
                 } else if let Some(lb) = lower_bound {
-                    println!(
+                    outln!(
                         "proven: the optimum, if any, is at least {}",
                         render::millionths(*lb)
                     );
@@ -540,11 +539,11 @@ pub fn run_plan(args: PlanArgs) -> u8 {
             }
         }
         if let Some((q, r)) = starts {
-            println!(
+            outln!(
                 "satisfying starts: {q} quotient configurations, {r} robot-specific configurations"
             );
         }
-        print!("{}", stats_line(&stats));
+        out!("{}", stats_line(&stats));
     }
     match outcome {
         Outcome::Found(_) => 0,
@@ -668,7 +667,7 @@ pub fn run_verify(args: VerifyArgs) -> u8 {
     };
     match verify::verify(&mission, &check) {
         Ok(r) => {
-            println!(
+            outln!(
                 "valid: prefix cost {}, suffix cost {}, objective {}",
                 render::thousandths(r.prefix_cost as u128),
                 render::thousandths(r.suffix_cost as u128),
@@ -677,7 +676,7 @@ pub fn run_verify(args: VerifyArgs) -> u8 {
             0
         }
         Err(e) => {
-            println!("invalid: {e}");
+            outln!("invalid: {e}");
             1
         }
     }

@@ -397,3 +397,61 @@ fn polygon_workspaces_plan() {
         text(&out.stderr)
     );
 }
+
+#[test]
+fn a_closed_pipe_ends_the_output_quietly() {
+    use std::io::Read;
+    let file = root().join("testdata/formulas/dac.ltl");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_ltlteam"))
+        .args(["translate", "-F", &file.display().to_string()])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = [0u8; 8];
+    child.stdout.take().unwrap().read_exact(&mut first).unwrap();
+    // The reading end is dropped here: later writes meet a closed pipe.
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(&first, b"HOA: v1\n");
+    assert!(out.status.success(), "{:?}", out.status);
+    assert!(
+        !text(&out.stderr).contains("panicked"),
+        "{}",
+        text(&out.stderr)
+    );
+}
+
+#[test]
+fn search_and_suboptimal_flags() {
+    let cs = case_study();
+    let exact = ltlteam(&["plan", &cs, "--json", "--quiet"]);
+    let dijkstra = ltlteam(&["plan", &cs, "--json", "--quiet", "--search", "dijkstra"]);
+    let loose = ltlteam(&["plan", &cs, "--json", "--quiet", "--suboptimal", "1.5"]);
+    let value = |o: &Output| -> serde_json::Value { serde_json::from_slice(&o.stdout).unwrap() };
+    let (e, d, l) = (value(&exact), value(&dijkstra), value(&loose));
+    assert_eq!(e["cost"]["objective"], d["cost"]["objective"]);
+    assert_eq!(e["stats"]["search"], "astar");
+    assert_eq!(d["stats"]["search"], "dijkstra");
+    assert_eq!(e["optimal"], true);
+    assert_eq!(e["lower_bound"], e["cost"]["objective"]);
+    let (lo, lb) = (
+        l["cost"]["objective"].as_f64().unwrap(),
+        l["lower_bound"].as_f64().unwrap(),
+    );
+    assert_eq!(l["optimal"], lo == lb);
+    assert!(lb <= e["cost"]["objective"].as_f64().unwrap() && lo <= 1.5 * lb + 1e-9);
+    let table = text(&ltlteam(&["plan", &cs, "--suboptimal", "1.5"]).stdout);
+    assert!(table.contains("proven within a factor 1.5"), "{table}");
+    for (flag, value, message) in [
+        ("--search", "bfs", "--search takes 'astar' or 'dijkstra'"),
+        (
+            "--suboptimal",
+            "0.5",
+            "--suboptimal takes a factor of at least 1",
+        ),
+    ] {
+        let o = ltlteam(&["plan", &cs, flag, value]);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(text(&o.stderr).contains(message), "{}", text(&o.stderr));
+    }
+}

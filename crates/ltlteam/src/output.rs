@@ -1,0 +1,28 @@
+//! Standard output that tolerates a closed pipe: `ltlteam plan m.yaml | head`
+//! stops quietly instead of failing.
+
+use std::io::Write;
+
+/// Writes to standard output; exits quietly if the reader has gone, and
+/// with status 2 on any other write error.
+pub fn write_out(text: &str) {
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("error: cannot write to standard output: {e}");
+        std::process::exit(2);
+    }
+}
+
+/// `print!` through [`write_out`].
+macro_rules! out {
+    ($($t:tt)*) => { $crate::output::write_out(&format!($($t)*)) };
+}
+
+/// `println!` through [`write_out`].
+macro_rules! outln {
+    () => { $crate::output::write_out("\n") };
+    ($($t:tt)*) => { $crate::output::write_out(&format!("{}\n", format!($($t)*))) };
+}
