@@ -1,35 +1,70 @@
-//! Planning speed: the case study and 4×4 grids with 2 to 4 robots.
+//! Planning speed: the case study, 4×4 grids with 2 to 4 robots, and rungs
+//! of the benchmark ladder (`testdata/ladder`, made by
+//! `scripts/grid_mission.py`), each by the A* search and, where it finishes
+//! in seconds, by the explicit Dijkstra search it is checked against.
 #![allow(missing_docs)]
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use ltlteam::env::parse_mission;
-use ltlteam::plan::{plan, Options, Outcome};
+use ltlteam::plan::{plan, Engine, Options, Outcome};
 use std::hint::black_box;
 
-fn mission(name: &str) -> ltlteam::env::Mission {
-    let path = format!("{}/../../examples/{name}", env!("CARGO_MANIFEST_DIR"));
+fn mission(path: &str) -> ltlteam::env::Mission {
+    let path = format!("{}/../../{path}", env!("CARGO_MANIFEST_DIR"));
     parse_mission(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
-fn benches(c: &mut Criterion) {
+fn run(m: &ltlteam::env::Mission, engine: Engine) {
+    let options = Options {
+        engine,
+        ..Options::default()
+    };
+    let (outcome, _) = plan(black_box(m), options).unwrap();
+    assert!(matches!(outcome, Outcome::Found(_)));
+}
+
+fn examples(c: &mut Criterion) {
     let mut group = c.benchmark_group("plan");
     group.sample_size(20);
     for name in [
-        "kloetzer-belta-2006.yaml",
-        "grid4x4-2robots.yaml",
-        "grid4x4-3robots.yaml",
-        "grid4x4-4robots.yaml",
+        "kloetzer-belta-2006",
+        "grid4x4-2robots",
+        "grid4x4-3robots",
+        "grid4x4-4robots",
     ] {
-        let m = mission(name);
-        group.bench_function(name.trim_end_matches(".yaml"), |b| {
-            b.iter(|| {
-                let (outcome, _) = plan(black_box(&m), Options::default()).unwrap();
-                assert!(matches!(outcome, Outcome::Found(_)));
-            })
-        });
+        let m = mission(&format!("examples/{name}.yaml"));
+        group.bench_function(name, |b| b.iter(|| run(&m, Engine::AStar)));
     }
     group.finish();
 }
 
-criterion_group!(plan_benches, benches);
+fn ladder(c: &mut Criterion) {
+    let mut group = c.benchmark_group("ladder");
+    group.sample_size(10);
+    // (rung, whether the explicit search is quick enough to time too)
+    for (name, dijkstra) in [
+        ("grid6x6-3robots-surveil3", true),
+        ("grid9x9-3robots-surveil3", true),
+        ("grid9x9-3robots-sequence", false),
+        ("grid9x9-3robots-paper", false),
+        ("grid12x12-3robots-surveil4", false),
+        ("grid16x16-4robots-sequence", false),
+        ("grid16x16-4robots-surveil2", false),
+        ("grid20x20-4robots-sequence", false),
+        ("grid20x20-6robots-surveil2", false),
+    ] {
+        let m = mission(&format!("testdata/ladder/{name}.yaml"));
+        group.bench_function(format!("{name}/astar"), |b| {
+            b.iter(|| run(&m, Engine::AStar))
+        });
+        if dijkstra {
+            group.bench_function(format!("{name}/dijkstra"), |b| {
+                b.iter(|| run(&m, Engine::Dijkstra))
+            });
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(plan_benches, examples, ladder);
 criterion_main!(plan_benches);
