@@ -84,6 +84,40 @@ impl Distances {
         dist
     }
 
+    /// `min over u of d(r, u) + start[u]` for every region `r`: the cost of
+    /// reaching some region and paying what it asks there.
+    pub fn field_from(&self, start: &[u64]) -> Box<[u32]> {
+        let mut dist: Box<[u32]> = start
+            .iter()
+            .map(|&c| {
+                if c >= UNREACHABLE as u64 {
+                    UNREACHABLE
+                } else {
+                    c as u32
+                }
+            })
+            .collect();
+        let mut heap: BinaryHeap<Reverse<(u32, u32)>> = dist
+            .iter()
+            .enumerate()
+            .filter(|&(_, &d)| d != UNREACHABLE)
+            .map(|(v, &d)| Reverse((d, v as u32)))
+            .collect();
+        while let Some(Reverse((d, v))) = heap.pop() {
+            if d > dist[v as usize] || !self.allowed[v as usize] {
+                continue;
+            }
+            for &(w, c) in &self.adjacency[v as usize] {
+                let nd = saturate(d as u64 + c as u64);
+                if nd < dist[w as usize] {
+                    dist[w as usize] = nd;
+                    heap.push(Reverse((nd, w)));
+                }
+            }
+        }
+        dist
+    }
+
     /// The number of moves from every region to the nearest of `sources`,
     /// through allowed regions.
     pub fn hop_field(&self, sources: &[usize]) -> Box<[u32]> {

@@ -29,6 +29,34 @@ const INF: u64 = u64::MAX / 4;
 /// larger ones fall back to the farthest single atom.
 const MAX_DP_ATOMS: usize = 6;
 
+/// Cycles with up to this many atoms get bounds for robots that walk
+/// closed tours through several of them.
+const MAX_TOUR_ATOMS: usize = 4;
+
+/// Per subset of a cycle's atoms, the fields of closed tours through it,
+/// for 1..=n robots taking turns.
+type TourFields = Rc<Vec<(u64, Vec<Box<[u32]>>)>>;
+
+/// A subset of a cycle's atoms and each robot's cost of walking a closed
+/// tour through it alone.
+type ClosedWalks = (u64, [u64; crate::MAX_TEAM]);
+
+/// Calls `f` with every ordering of `items` (at most a handful).
+fn permutations(items: &[usize], f: &mut dyn FnMut(&[usize])) {
+    fn go(v: &mut Vec<usize>, k: usize, f: &mut dyn FnMut(&[usize])) {
+        if k == v.len() {
+            f(v);
+            return;
+        }
+        for i in k..v.len() {
+            v.swap(k, i);
+            go(v, k + 1, f);
+            v.swap(k, i);
+        }
+    }
+    go(&mut items.to_vec(), 0, f);
+}
+
 /// Groups are kept apart up to this many atoms in all; beyond, a demand is
 /// split as plain atoms.
 const MAX_DP_ITEMS: usize = 7;
@@ -65,6 +93,13 @@ pub struct Heuristic {
     apart: Vec<u64>,
     /// The dearest single move (thousandths).
     max_move: u64,
+    region_count: usize,
+    /// Fields of [`Heuristic::tour_fields`], by the cycle's atoms.
+    tours: std::collections::HashMap<u64, TourFields>,
+    closed: Vec<u64>,
+    /// Skip the bounds for cycles that a robot walks alone (too many
+    /// regions to keep their fields).
+    shuttles_off: bool,
     /// From the last matching: the largest distance of a robot to the
     /// entry's nearest region.
     farthest_back: u64,
@@ -160,6 +195,10 @@ impl Heuristic {
                 .max()
                 .unwrap_or(0),
             farthest_back: 0,
+            region_count: env.regions.len(),
+            tours: std::collections::HashMap::new(),
+            closed: Vec::new(),
+            shuttles_off: env.regions.len() > 1 << 20,
         }
     }
 
@@ -211,12 +250,124 @@ impl Heuristic {
     /// accepting lasso.
     pub fn prefix(&mut self, b: u32) -> Option<(u64, u32)> {
         let requirements = self.requirements.clone();
-        let sets = requirements.lasso(b);
-        let best = self.min_phi(sets, false);
+        let lassos = requirements.lasso(b);
+        let mut best = INF;
+        let mut steps = u32::MAX;
+        for (demand, cycle) in lassos {
+            best = best.min(self.lasso_bound(demand, *cycle));
+            steps = steps.min(self.demand_steps(std::slice::from_ref(demand)));
+            if best == 0 {
+                break;
+            }
+        }
         if best >= INF {
             return None;
         }
-        Some((best * self.prefix_weight, self.demand_steps(sets)))
+        Some((best * self.prefix_weight, steps))
+    }
+
+    /// A lasso that demands `demand`, with the atoms `cycle` on its cycle.
+    ///
+    /// Assign each atom of the cycle to a robot that visits it during the
+    /// cycle. If this can be done with distinct robots, the cycle's atoms
+    /// form one more group. If not, some robot visits a set S of at least
+    /// two of them in one traversal; then either its own walk closes, and
+    /// it walks at least `min over u of d(x, u) + tour(u, S)`, or it is one
+    /// of k >= 2 robots that take turns in its role, each of which walks a
+    /// closed tour through S over k traversals, so the k robots pay at least
+    /// `min over u of d(x, u) + tour(u, S) / k` each.
+    fn lasso_bound(&mut self, demand: &[u64], cycle: u64) -> u64 {
+        let plain = self.phi(demand, false, None);
+        let size = cycle.count_ones() as usize;
+        if !(2..=MAX_TOUR_ATOMS).contains(&size) || plain >= INF || self.shuttles_off {
+            return plain;
+        }
+        let distinct = if size <= self.n {
+            let mut d = demand.to_vec();
+            d.push(cycle);
+            let d = crate::requirements::normalized(d);
+            self.phi(&d, false, None)
+        } else {
+            INF
+        };
+        if distinct <= plain {
+            return plain;
+        }
+        let fields = self.tour_fields(cycle);
+        // Each robot's closed walk through each subset, alone.
+        let mut closed = Vec::with_capacity(fields.len());
+        let mut turns = INF;
+        let mut each: Vec<u64> = Vec::with_capacity(self.n);
+        for (set, by_k) in fields.iter() {
+            let mut alone = [INF; crate::MAX_TEAM];
+            for i in 0..self.n {
+                alone[i] = widen(by_k[0][self.config[i] as usize]);
+            }
+            closed.push((*set, alone));
+            for k in 2..=self.n {
+                each.clear();
+                each.extend((0..self.n).map(|i| widen(by_k[k - 1][self.config[i] as usize])));
+                each.sort_unstable();
+                turns = turns.min(each[..k].iter().fold(0u64, |a, &c| a.saturating_add(c)));
+            }
+        }
+        let alone = self.phi(demand, false, Some((cycle, &closed)));
+        distinct.min(alone).min(turns).max(plain)
+    }
+
+    /// For every subset S of the atoms `cycle` with at least two atoms:
+    /// `min over u of d(x, u) + tour(u, S) / k` for k = 1..=n, as fields
+    /// over the regions.
+    fn tour_fields(&mut self, cycle: u64) -> TourFields {
+        if let Some(f) = self.tours.get(&cycle) {
+            return f.clone();
+        }
+        let atoms: Vec<usize> = (0..64).filter(|&p| cycle >> p & 1 == 1).collect();
+        let m = atoms.len();
+        let mut out = Vec::new();
+        for sub in 1usize..1 << m {
+            if sub.count_ones() < 2 {
+                continue;
+            }
+            let members: Vec<usize> = (0..m)
+                .filter(|&j| sub >> j & 1 == 1)
+                .map(|j| atoms[j])
+                .collect();
+            let set = members.iter().fold(0u64, |a, &p| a | 1 << p);
+            // tour(u, S): from u through every atom of S and back, the atoms
+            // at least their regions' distance apart.
+            let tours: Vec<u64> = (0..self.region_count)
+                .map(|u| {
+                    if !self.distances.allowed(u) {
+                        return INF;
+                    }
+                    let mut best = INF;
+                    permutations(&members, &mut |order| {
+                        let to = |p: usize| self.fields[p].as_ref().map_or(INF, |f| widen(f[u]));
+                        let mut c = to(order[0]);
+                        for w in order.windows(2) {
+                            c = c.saturating_add(self.apart[w[0] * 64 + w[1]]);
+                        }
+                        c = c.saturating_add(to(order[order.len() - 1]));
+                        best = best.min(c);
+                    });
+                    best
+                })
+                .collect();
+            let by_k = (1..=self.n as u64)
+                .map(|k| {
+                    let start: Vec<u64> = tours
+                        .iter()
+                        .map(|&t| if t >= INF { INF } else { t / k })
+                        .collect();
+                    self.distances.field_from(&start)
+                })
+                .collect();
+            out.push((set, by_k));
+        }
+        let out = Rc::new(out);
+        self.tours.insert(cycle, out.clone());
+        out
     }
 
     /// Steps: the atom farthest from its nearest robot, in moves, for the
@@ -276,7 +427,7 @@ impl Heuristic {
     fn min_phi(&mut self, sets: &[Demand], back_to_entry: bool) -> u64 {
         let mut best = INF;
         for s in sets {
-            best = best.min(self.phi(s, back_to_entry));
+            best = best.min(self.phi(s, back_to_entry, None));
             if best == 0 {
                 break;
             }
@@ -289,7 +440,12 @@ impl Heuristic {
     /// shortest path from where it is through the atoms it is given (and,
     /// for a cycle, on to the nearest region of the entry), with atoms
     /// `d(p, q)` apart at least.
-    fn phi(&mut self, demand: &[u64], back_to_entry: bool) -> u64 {
+    fn phi(
+        &mut self,
+        demand: &[u64],
+        back_to_entry: bool,
+        shuttle: Option<(u64, &[ClosedWalks])>,
+    ) -> u64 {
         let set = atoms_of(demand);
         let mut atoms = [0usize; 64];
         let mut k = 0;
@@ -398,8 +554,32 @@ impl Heuristic {
                 rest | 1 << item_atom[low]
             };
         }
+        // With tours (the cycle's atoms, and for each subset of them each
+        // robot's cost of a closed walk through it), one robot is given at
+        // least two of the cycle's atoms and walks a closed tour through
+        // them: entries from `width` on are those where it has been given.
+        let mut tour_atoms = 0usize;
+        if let Some((cycle, closed)) = shuttle {
+            tour_atoms = (0..k)
+                .filter(|&l| cycle >> atoms[l] & 1 == 1)
+                .fold(0, |a, l| a | 1 << l);
+            self.closed.clear();
+            self.closed.resize((full + 1) * n, INF);
+            for (set, costs) in closed {
+                let local = (0..k)
+                    .filter(|&l| set >> atoms[l] & 1 == 1)
+                    .fold(0usize, |a, l| a | 1 << l);
+                if local.count_ones() == set.count_ones() {
+                    for i in 0..n {
+                        self.closed[local * n + i] = costs[i];
+                    }
+                }
+            }
+        }
+        let layers = if shuttle.is_some() { 2 } else { 1 };
+        let width = all + 1;
         self.table.clear();
-        self.table.resize(all + 1, INF);
+        self.table.resize(width * layers, INF);
         self.table[0] = 0;
         for i in 0..n {
             self.next.clear();
@@ -410,10 +590,20 @@ impl Heuristic {
                 while t != 0 {
                     let atoms_t = self.cover[t];
                     if atoms_t != usize::MAX {
-                        let v =
-                            self.table[m ^ t].saturating_add(self.walk[i * (full + 1) + atoms_t]);
-                        if v < self.next[m] {
-                            self.next[m] = v;
+                        let w = self.walk[i * (full + 1) + atoms_t];
+                        for layer in 0..layers {
+                            let v = self.table[layer * width + (m ^ t)].saturating_add(w);
+                            if v < self.next[layer * width + m] {
+                                self.next[layer * width + m] = v;
+                            }
+                        }
+                        let on_tour = atoms_t & tour_atoms;
+                        if on_tour.count_ones() >= 2 {
+                            let c = w.max(self.closed[on_tour * n + i]);
+                            let v = self.table[m ^ t].saturating_add(c);
+                            if v < self.next[width + m] {
+                                self.next[width + m] = v;
+                            }
                         }
                     }
                     t = (t - 1) & m;
@@ -421,7 +611,9 @@ impl Heuristic {
             }
             std::mem::swap(&mut self.table, &mut self.next);
         }
-        self.table[all].min(INF).max(farthest)
+        self.table[(layers - 1) * width + all]
+            .min(INF)
+            .max(farthest)
     }
 
     /// The cheapest perfect matching of the current configuration to the
@@ -511,18 +703,19 @@ mod tests {
 
     #[test]
     fn two_goals_for_two_robots_add_up() {
-        // Robots at r0 and r1; r3 and r6 must be visited forever. The
-        // robot at r1 passes r3 on its way to r6 (5), cheaper than any
-        // split (3 + 5); alone, the robot at r0 travels 6.
+        // Robots at r0 and r1; r3 and r6 must be visited forever. Parking
+        // one on each costs 3 + 5; the robot at r1 passing r3 on its way to
+        // r6 (5) would have to come back, 2 + 6 at least.
         let (mut h, ba) = setup("G F r3 & G F r6", 2, 1000);
         h.set_config(&[0, 1]);
-        assert_eq!(h.prefix(ba.initial.0).map(|b| b.0), Some(5 * 1000 * 1000));
-        // Robots at r2 and r5 each have one near: 1 + 1 beats 4 alone.
+        assert_eq!(h.prefix(ba.initial.0).map(|b| b.0), Some(8 * 1000 * 1000));
+        // Robots at r2 and r5 each have one near: 1 + 1.
         h.set_config(&[2, 5]);
         assert_eq!(h.prefix(ba.initial.0), Some((2 * 1000 * 1000, 1)));
+        // Alone, the robot at r0 reaches r3 and then walks r3, r6, r3.
         let (mut h, ba) = setup("G F r3 & G F r6", 1, 1000);
         h.set_config(&[0]);
-        assert_eq!(h.prefix(ba.initial.0).map(|b| b.0), Some(6 * 1000 * 1000));
+        assert_eq!(h.prefix(ba.initial.0).map(|b| b.0), Some(9 * 1000 * 1000));
     }
 
     #[test]

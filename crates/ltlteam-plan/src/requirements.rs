@@ -49,6 +49,11 @@ fn join(a: &[u64], b: &[u64]) -> Demand {
     keep
 }
 
+/// A demand made of these groups, normalized.
+pub fn normalized(groups: Vec<u64>) -> Demand {
+    join(&groups, &[])
+}
+
 /// The demands of all atoms, merged into one group each (what a demand
 /// asks for when its group structure is not used).
 pub fn atoms_of(d: &[u64]) -> u64 {
@@ -135,10 +140,22 @@ fn minimal<'a>(sets: impl IntoIterator<Item = &'a Demand>) -> Antichain {
     chain
 }
 
+/// Adds a lasso's demand (all of it, and the atoms of its cycle) unless one
+/// easier with the same cycle atoms is there; drops harder ones.
+fn insert_lasso(chain: &mut Vec<(Demand, u64)>, d: Demand, cycle: u64) {
+    if chain.iter().any(|(x, c)| *c == cycle && easier(x, &d)) {
+        return;
+    }
+    chain.retain(|(x, c)| !(*c == cycle && easier(&d, x)));
+    let item = (d, cycle);
+    let at = chain.partition_point(|x| *x < item);
+    chain.insert(at, item);
+}
+
 /// The demands of an automaton.
 pub struct Requirements {
     states: usize,
-    lasso: Vec<Antichain>,
+    lasso: Vec<Vec<(Demand, u64)>>,
     cycle_open: Vec<Antichain>,
     cycle_closing: Vec<Antichain>,
     /// Whether the demands were computed (rather than all taken as empty).
@@ -152,7 +169,7 @@ impl Requirements {
         let n = ba.states.len();
         Self::compute(ba, disjoint).unwrap_or_else(|| Requirements {
             states: n,
-            lasso: vec![vec![Vec::new()]; n],
+            lasso: vec![vec![(Vec::new(), 0)]; n],
             cycle_open: vec![vec![Vec::new()]; n * n],
             cycle_closing: vec![vec![Vec::new()]; n * n],
             exact: false,
@@ -199,7 +216,7 @@ impl Requirements {
                 for s in &plain[q][c] {
                     for l in &cycle_open[c * n + c] {
                         budget = budget.checked_sub(1 + s.len() + l.len())?;
-                        insert(&mut lasso[q], join(s, l));
+                        insert_lasso(&mut lasso[q], join(s, l), atoms_of(l));
                     }
                 }
             }
@@ -214,8 +231,9 @@ impl Requirements {
         })
     }
 
-    /// Demands of a lasso from `q`; empty when no lasso is accepting.
-    pub fn lasso(&self, q: u32) -> &[Demand] {
+    /// Demands of a lasso from `q`, each with the atoms its cycle demands;
+    /// empty when no lasso is accepting.
+    pub fn lasso(&self, q: u32) -> &[(Demand, u64)] {
         &self.lasso[q as usize]
     }
 
@@ -271,12 +289,16 @@ mod tests {
         let ab = bit(&ba, "a") | bit(&ba, "b");
         let mut want = vec![ab, bit(&ba, "c")];
         want.sort();
-        assert_eq!(r.lasso(ba.initial.0), &[want]);
+        assert_eq!(
+            r.lasso(ba.initial.0),
+            &[(want, atoms_of(&[ab, bit(&ba, "c")]))]
+        );
         // Regions that overlap ask for no distinct robots.
         let r = Requirements::new(&ba, &|_| false);
         let mut want = vec![bit(&ba, "a"), bit(&ba, "b"), bit(&ba, "c")];
         want.sort();
-        assert_eq!(r.lasso(ba.initial.0), &[want]);
+        let cycle = atoms_of(&want);
+        assert_eq!(r.lasso(ba.initial.0), &[(want, cycle)]);
     }
 
     #[test]
@@ -286,7 +308,8 @@ mod tests {
         assert!(r.exact);
         let mut all = vec![bit(&ba, "a"), bit(&ba, "b"), bit(&ba, "c")];
         all.sort();
-        assert_eq!(r.lasso(ba.initial.0), &[all]);
+        let cycle = atoms_of(&all);
+        assert_eq!(r.lasso(ba.initial.0), &[(all, cycle)]);
     }
 
     #[test]
@@ -295,7 +318,8 @@ mod tests {
         let r = Requirements::new(&ba, &all_disjoint);
         let mut all = vec![bit(&ba, "a"), bit(&ba, "b"), bit(&ba, "c")];
         all.sort();
-        assert_eq!(r.lasso(ba.initial.0), &[all]);
+        // Nothing is demanded again once the sequence is done.
+        assert_eq!(r.lasso(ba.initial.0), &[(all, 0)]);
     }
 
     #[test]
@@ -309,7 +333,7 @@ mod tests {
     fn disjunctions_give_alternatives() {
         let ba = automaton("F a | F b");
         let r = Requirements::new(&ba, &all_disjoint);
-        let mut expected = [vec![bit(&ba, "a")], vec![bit(&ba, "b")]];
+        let mut expected = [(vec![bit(&ba, "a")], 0), (vec![bit(&ba, "b")], 0)];
         expected.sort();
         assert_eq!(r.lasso(ba.initial.0), &expected[..]);
     }
