@@ -93,6 +93,9 @@ pub struct Heuristic {
     apart: Vec<u64>,
     /// The dearest single move (thousandths).
     max_move: u64,
+    config_version: u64,
+    entry_version: u64,
+    walk_key: Option<(u64, u64, u64, bool)>,
     region_count: usize,
     /// Fields of [`Heuristic::tour_fields`], by the cycle's atoms.
     tours: std::collections::HashMap<u64, TourFields>,
@@ -195,6 +198,9 @@ impl Heuristic {
                 .max()
                 .unwrap_or(0),
             farthest_back: 0,
+            config_version: 0,
+            entry_version: 0,
+            walk_key: None,
             region_count: env.regions.len(),
             tours: std::collections::HashMap::new(),
             closed: Vec::new(),
@@ -214,6 +220,7 @@ impl Heuristic {
         }
         self.config.clear();
         self.config.extend_from_slice(x);
+        self.config_version += 1;
         for (p, f) in self.fields.iter().enumerate() {
             if let Some(f) = f {
                 for (i, &r) in x.iter().enumerate() {
@@ -237,6 +244,7 @@ impl Heuristic {
         }
         self.entry.clear();
         self.entry.extend_from_slice(v);
+        self.entry_version += 1;
         for (p, f) in self.fields.iter().enumerate() {
             if let Some(f) = f {
                 self.entry_back[p] = v.iter().map(|&r| widen(f[r as usize])).min().unwrap_or(0);
@@ -277,7 +285,7 @@ impl Heuristic {
     /// closed tour through S over k traversals, so the k robots pay at least
     /// `min over u of d(x, u) + tour(u, S) / k` each.
     fn lasso_bound(&mut self, demand: &[u64], cycle: u64) -> u64 {
-        let plain = self.phi(demand, false, None);
+        let plain = self.phi(demand, false);
         let size = cycle.count_ones() as usize;
         if !(2..=MAX_TOUR_ATOMS).contains(&size) || plain >= INF || self.shuttles_off {
             return plain;
@@ -286,7 +294,7 @@ impl Heuristic {
             let mut d = demand.to_vec();
             d.push(cycle);
             let d = crate::requirements::normalized(d);
-            self.phi(&d, false, None)
+            self.phi(&d, false)
         } else {
             INF
         };
@@ -311,7 +319,10 @@ impl Heuristic {
                 turns = turns.min(each[..k].iter().fold(0u64, |a, &c| a.saturating_add(c)));
             }
         }
-        let alone = self.phi(demand, false, Some((cycle, &closed)));
+        if distinct.min(turns) <= plain {
+            return plain;
+        }
+        let alone = self.phi_layers(demand, false, Some((cycle, &closed))).1;
         distinct.min(alone).min(turns).max(plain)
     }
 
@@ -427,7 +438,7 @@ impl Heuristic {
     fn min_phi(&mut self, sets: &[Demand], back_to_entry: bool) -> u64 {
         let mut best = INF;
         for s in sets {
-            best = best.min(self.phi(s, back_to_entry, None));
+            best = best.min(self.phi(s, back_to_entry));
             if best == 0 {
                 break;
             }
@@ -440,12 +451,18 @@ impl Heuristic {
     /// shortest path from where it is through the atoms it is given (and,
     /// for a cycle, on to the nearest region of the entry), with atoms
     /// `d(p, q)` apart at least.
-    fn phi(
+    fn phi(&mut self, demand: &[u64], back_to_entry: bool) -> u64 {
+        self.phi_layers(demand, back_to_entry, None).0
+    }
+
+    /// [`Heuristic::phi`], and with `shuttle` also the bound where one
+    /// robot walks a closed tour through at least two of the cycle's atoms.
+    fn phi_layers(
         &mut self,
         demand: &[u64],
         back_to_entry: bool,
         shuttle: Option<(u64, &[ClosedWalks])>,
-    ) -> u64 {
+    ) -> (u64, u64) {
         let set = atoms_of(demand);
         let mut atoms = [0usize; 64];
         let mut k = 0;
@@ -458,7 +475,7 @@ impl Heuristic {
         let atoms = &atoms[..k];
         let n = self.n;
         if k == 0 {
-            return 0;
+            return (0, INF);
         }
         let back = |p: usize, h: &Heuristic| if back_to_entry { h.entry_back[p] } else { 0 };
         // An atom no robot can reach: nothing meets the set.
@@ -467,15 +484,27 @@ impl Heuristic {
             let near = (0..n).map(|i| self.cost[i * 64 + p]).min().unwrap_or(INF);
             let near = near.saturating_add(back(p, self));
             if near >= INF {
-                return INF;
+                return (INF, INF);
             }
             farthest = farthest.max(near);
         }
         if k > MAX_DP_ATOMS {
-            return farthest;
+            return (farthest, farthest);
         }
+        // walk[t]: robot i's shortest walk through the atoms of t; kept
+        // while the configuration, the entry and the atoms stay the same.
+        let key = (self.config_version, self.entry_version, set, back_to_entry);
+        if self.walk_key != Some(key) {
+            self.walk_key = Some(key);
+            self.compute_walks(atoms, back_to_entry);
+        }
+        self.split(demand, atoms, farthest, shuttle)
+    }
+
+    fn compute_walks(&mut self, atoms: &[usize], back_to_entry: bool) {
+        let (n, k) = (self.n, atoms.len());
         let full = (1usize << k) - 1;
-        // walk[t]: robot i's shortest walk through the atoms of t.
+        let back = |p: usize, h: &Heuristic| if back_to_entry { h.entry_back[p] } else { 0 };
         self.walk.clear();
         self.walk.resize((full + 1) * n, INF);
         for i in 0..n {
@@ -508,6 +537,19 @@ impl Heuristic {
                 self.walk[i * (full + 1) + t] = best.min(INF);
             }
         }
+    }
+
+    /// The cheapest split of the demand's items among the robots, given
+    /// the walks.
+    fn split(
+        &mut self,
+        demand: &[u64],
+        atoms: &[usize],
+        farthest: u64,
+        shuttle: Option<(u64, &[ClosedWalks])>,
+    ) -> (u64, u64) {
+        let (n, k) = (self.n, atoms.len());
+        let full = (1usize << k) - 1;
         // Items: an atom within a group; a robot meets at most one item of
         // a group, since the group's atoms hold at one time in disjoint
         // regions. Without groups the items are the atoms.
@@ -611,9 +653,13 @@ impl Heuristic {
             }
             std::mem::swap(&mut self.table, &mut self.next);
         }
-        self.table[(layers - 1) * width + all]
-            .min(INF)
-            .max(farthest)
+        let plain = self.table[all].min(INF).max(farthest);
+        let toured = if shuttle.is_some() {
+            self.table[width + all].min(INF).max(farthest)
+        } else {
+            INF
+        };
+        (plain, toured)
     }
 
     /// The cheapest perfect matching of the current configuration to the
