@@ -30,7 +30,12 @@ fn combinations(regions: usize, n: usize) -> Vec<Config> {
     }
 }
 
+/// The most product states (configurations times automaton states) that
+/// [`count`] builds: the count needs the whole product over every start.
+pub const MAX_COUNTED: u128 = 4_000_000;
+
 /// (starts that satisfy the task, all starts), as sets of occupied regions.
+/// Callers keep the product within [`MAX_COUNTED`].
 pub fn count(team: &mut Team<'_>, ba: &Buchi, regions: usize, n: usize) -> (u64, u64) {
     let configs = combinations(regions, n);
     let states = ba.states.len() as u32;

@@ -118,6 +118,13 @@ pub fn explain(
             )
         };
     }
+    let product = crate::team::quotient_count(regions, n).saturating_mul(ba.states.len() as u128);
+    if product > crate::all_starts::MAX_COUNTED {
+        return format!(
+            "no motion of the team from this start satisfies the task: the search ran out of states to try (the team has {} configurations, too many to count from how many of them the task could be satisfied)",
+            crate::team::quotient_count(regions, n)
+        );
+    }
     let (good, total) = crate::all_starts::count(team, ba, regions, n);
     if good > 0 {
         return format!(

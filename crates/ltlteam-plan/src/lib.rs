@@ -140,6 +140,11 @@ pub enum PlanError {
     Translate(TranslateError),
     /// The plan failed verification: a bug, reported rather than printed.
     Unverified(String),
+    /// Counting satisfying starts would build a product this large.
+    TooManyStarts {
+        /// Configurations times automaton states.
+        product: u128,
+    },
 }
 
 impl fmt::Display for PlanError {
@@ -159,6 +164,11 @@ impl fmt::Display for PlanError {
             PlanError::Unverified(e) => {
                 write!(f, "internal error: the plan found failed verification: {e}")
             }
+            PlanError::TooManyStarts { product } => write!(
+                f,
+                "counting satisfying starts would build a product of {product} states, more than the {} it handles",
+                all_starts::MAX_COUNTED
+            ),
         }
     }
 }
@@ -583,6 +593,11 @@ pub fn satisfying_starts(
     let model = task_model(mission, automaton)?;
     let env = &mission.environment;
     let n = mission.robots.len();
+    let product = team::quotient_count(env.regions.len(), n)
+        .saturating_mul(model.automaton.state_count() as u128);
+    if product > all_starts::MAX_COUNTED {
+        return Err(PlanError::TooManyStarts { product });
+    }
     let mut team = Team::new(env, n, region_atoms(mission, &model));
     let (good, total) = all_starts::count(&mut team, &model.automaton, env.regions.len(), n);
     let perms: u128 = (1..=n as u128).product();

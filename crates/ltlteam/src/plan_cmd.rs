@@ -465,6 +465,18 @@ pub fn run_plan(args: PlanArgs) -> u8 {
             bar.tick();
         }
     };
+    // Counted first: when the count cannot be made, nothing is planned.
+    let starts = if args.all_starts {
+        match satisfying_starts(&mission, automaton) {
+            Ok((q, r, _)) => Some((q, r)),
+            Err(e) => {
+                eprintln!("{}", plan_error(&mission, &text, &file, &e));
+                return 2;
+            }
+        }
+    } else {
+        None
+    };
     let result = ltlteam_plan::plan_with_progress(&mission, options, &mut report);
     if let Some(bar) = &bar {
         bar.finish_and_clear();
@@ -479,17 +491,6 @@ pub fn run_plan(args: PlanArgs) -> u8 {
                 2
             };
         }
-    };
-    let starts = if args.all_starts {
-        match satisfying_starts(&mission, automaton) {
-            Ok((q, r, _)) => Some((q, r)),
-            Err(e) => {
-                eprintln!("{}", plan_error(&mission, &text, &file, &e));
-                return 2;
-            }
-        }
-    } else {
-        None
     };
     let json = plan_json(&mission, &outcome, &stats, starts);
     let pretty = serde_json::to_string_pretty(&json).expect("JSON values serialize");

@@ -455,3 +455,16 @@ fn search_and_suboptimal_flags() {
         assert!(text(&o.stderr).contains(message), "{}", text(&o.stderr));
     }
 }
+
+#[test]
+fn counting_starts_on_a_large_team_is_refused_before_planning() {
+    let m = root().join("testdata/ladder/grid16x16-4robots-surveil2.yaml");
+    let o = ltlteam(&["plan", &m.display().to_string(), "--all-starts", "--quiet"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(o.stdout.is_empty());
+    assert!(
+        text(&o.stderr).contains("counting satisfying starts would build a product of"),
+        "{}",
+        text(&o.stderr)
+    );
+}
