@@ -583,6 +583,40 @@ pub fn to_check(mission: &Mission, plan: &Plan) -> verify::PlanToCheck {
     }
 }
 
+/// The A* search's lower bound on the optimal objective (millionths) at
+/// the start, before any search: `None` when the bound already shows that
+/// no plan exists.
+pub fn start_lower_bound(
+    mission: &Mission,
+    automaton: Option<Buchi>,
+) -> Result<Option<u128>, PlanError> {
+    let model = task_model(mission, automaton)?;
+    let atoms = region_atoms(mission, &model);
+    let n = mission.robots.len();
+    let ba = &model.automaton;
+    let mut h = heuristic::Heuristic::new(
+        &mission.environment,
+        ba,
+        &model.atom_regions,
+        &atoms,
+        n,
+        mission.objective.suffix_weight,
+    );
+    let mut start: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
+    start.sort_unstable();
+    let letter = start.iter().fold(0, |l, &r| l | atoms[r as usize]);
+    h.set_config(&start);
+    let mut best: Option<u128> = None;
+    for e in &ba.state(ba.initial).edges {
+        if e.label.matches(letter) {
+            if let Some((b, _)) = h.prefix(e.target.0) {
+                best = Some(best.map_or(b as u128, |x| x.min(b as u128)));
+            }
+        }
+    }
+    Ok(best)
+}
+
 /// From how many starts the task can be satisfied: (quotient
 /// configurations, robot-specific configurations, all quotient
 /// configurations).

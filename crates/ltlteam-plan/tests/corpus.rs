@@ -5,7 +5,7 @@
 
 use ltlteam_automata::{Buchi, Translator};
 use ltlteam_env::{parse_mission, LassoMode, Mission};
-use ltlteam_plan::{plan, Engine, Options, Outcome};
+use ltlteam_plan::{plan, start_lower_bound, Engine, Options, Outcome};
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashMap};
 
@@ -230,6 +230,13 @@ fn every_plan_verifies_and_matches_brute_force() {
         let f = ltlteam_ltl::parse(&mut store, &m.task).unwrap();
         let ba = Translator::new().translate(&store, f).unwrap();
         let expected = brute_force(&m, &ba);
+        let bound = start_lower_bound(&m, None).unwrap();
+        if let Some((obj, _)) = expected {
+            assert!(
+                bound.is_some_and(|b| b <= obj),
+                "{name}: the bound at the start, {bound:?}, is above the optimum {obj}"
+            );
+        }
         for engine in [Engine::AStar, Engine::Dijkstra] {
             // plan() verifies every plan before it returns it.
             let options = Options {

@@ -1,9 +1,10 @@
 //! The A* search equals the explicit Dijkstra search on random missions:
-//! same outcome, same objective, same number of steps; and a
-//! bounded-suboptimal plan stays within its factor.
+//! same outcome, same objective, same number of steps; its bound at the
+//! start never exceeds the optimum; and a bounded-suboptimal plan stays
+//! within its factor.
 
 use ltlteam_env::parse_mission;
-use ltlteam_plan::{plan, Engine, Options, Outcome};
+use ltlteam_plan::{plan, start_lower_bound, Engine, Options, Outcome};
 use proptest::prelude::*;
 
 #[allow(clippy::too_many_arguments)]
@@ -94,6 +95,10 @@ proptest! {
         let (a, sa) = run(Engine::AStar, None);
         let (d, _) = run(Engine::Dijkstra, None);
         let steps = |p: &ltlteam_plan::Plan| p.prefix.len() + p.suffix.len() / p.suffix_cycles;
+        let bound = start_lower_bound(&m, None).unwrap();
+        if let Outcome::Found(p) = &d {
+            prop_assert!(bound.is_some_and(|b| b <= p.objective), "bound {:?} above {}\n{}", bound, p.objective, text);
+        }
         match (&a, &d) {
             (Outcome::Found(pa), Outcome::Found(pd)) => {
                 prop_assert_eq!((pa.objective, steps(pa)), (pd.objective, steps(pd)), "{}", text);
