@@ -92,10 +92,9 @@ const MAX_NODES: usize = 1 << 30;
 #[derive(Clone, Copy, Debug)]
 struct Node {
     key: [u64; 2],
-    /// Objective so far, millionths.
+    /// Objective so far, millionths. The cost of the phase so far follows
+    /// from it ([`Search::phase_cost`]).
     g: u64,
-    /// Cost of this phase so far (prefix or cycle), thousandths.
-    cost: u64,
     /// The bound on the rest, millionths ([`DEAD`] when infinite).
     h: u64,
     entry: u32,
@@ -395,6 +394,18 @@ impl<'a> Search<'a> {
         }
     }
 
+    /// The cost (thousandths) of a node's phase so far: its objective is
+    /// 1000 times its prefix cost, or its entry's objective plus the suffix
+    /// weight times its cycle cost.
+    fn phase_cost(&self, node: &Node) -> u64 {
+        if node.phase == Phase::Prefix {
+            node.g / 1000
+        } else {
+            let entry = self.table.nodes[node.entry as usize].g;
+            (node.g - entry) / self.goal.alpha
+        }
+    }
+
     /// The weight of a move in the phase of `node`, thousandths.
     fn move_weight(&self, node: &Node) -> u64 {
         if node.phase == Phase::Prefix {
@@ -417,7 +428,6 @@ impl<'a> Search<'a> {
         entry: u32,
         phase: Phase,
         g: u64,
-        cost: u64,
         steps: u32,
         parent: u32,
         bound: impl FnOnce(&mut Self) -> Option<(u64, u32)>,
@@ -433,7 +443,6 @@ impl<'a> Search<'a> {
                     return;
                 }
                 n.g = g;
-                n.cost = cost;
                 n.steps = steps;
                 n.parent = parent;
                 n.closed = false;
@@ -445,7 +454,6 @@ impl<'a> Search<'a> {
                 let id = self.table.insert(Node {
                     key,
                     g,
-                    cost,
                     h,
                     hs,
                     entry,
@@ -494,7 +502,7 @@ impl<'a> Search<'a> {
         initial.dedup();
         for b in initial {
             let key = self.codec.encode(start, b);
-            self.offer(key, NONE, Phase::Prefix, 0, 0, 0, NONE, |s| {
+            self.offer(key, NONE, Phase::Prefix, 0, 0, NONE, |s| {
                 s.heuristic.set_config(start);
                 s.heuristic.prefix(b)
             });
@@ -609,7 +617,7 @@ impl<'a> Search<'a> {
                 Phase::Open
             };
             let x = &ctx.x[..self.n];
-            self.offer(join(node.key), id, phase, node.g, 0, node.steps, id, |s| {
+            self.offer(join(node.key), id, phase, node.g, node.steps, id, |s| {
                 s.heuristic.set_entry(x);
                 s.heuristic.set_config(x);
                 s.heuristic.cycle(b, b, accepting)
@@ -732,31 +740,22 @@ impl<'a> Search<'a> {
         };
         next.sort_unstable();
         next.dedup();
-        let cost = node.cost + cost;
+        let cost = self.phase_cost(&node) + cost;
         let steps = node.steps + 1;
         for t in next {
             let key = self.codec.encode(y, t);
             match node.phase {
                 Phase::Prefix => {
-                    self.offer(
-                        key,
-                        NONE,
-                        Phase::Prefix,
-                        cost * 1000,
-                        cost,
-                        steps,
-                        ctx.id,
-                        |s| {
-                            s.heuristic.set_config(y);
-                            s.heuristic.prefix(t)
-                        },
-                    );
+                    self.offer(key, NONE, Phase::Prefix, cost * 1000, steps, ctx.id, |s| {
+                        s.heuristic.set_config(y);
+                        s.heuristic.prefix(t)
+                    });
                 }
                 Phase::Open | Phase::Accepted => {
                     let accepted = node.phase == Phase::Accepted || ba.states[t as usize].accepting;
                     let g = ctx.entry_g + self.goal.alpha * cost;
                     if accepted && key == ctx.entry_key {
-                        self.offer(0, node.entry, Phase::Goal, g, cost, steps, ctx.id, |_| {
+                        self.offer(0, node.entry, Phase::Goal, g, steps, ctx.id, |_| {
                             Some((0, 0))
                         });
                         continue;
@@ -767,7 +766,7 @@ impl<'a> Search<'a> {
                         Phase::Open
                     };
                     let entry_state = ctx.entry_state;
-                    self.offer(key, node.entry, phase, g, cost, steps, ctx.id, |s| {
+                    self.offer(key, node.entry, phase, g, steps, ctx.id, |s| {
                         s.heuristic.set_config(y);
                         s.heuristic.cycle(t, entry_state, accepted)
                     });
@@ -802,8 +801,8 @@ impl<'a> Search<'a> {
         Lasso {
             prefix,
             cycle,
-            prefix_cost: entry.cost,
-            cycle_cost: g.cost,
+            prefix_cost: self.phase_cost(&entry),
+            cycle_cost: self.phase_cost(&g),
             objective: g.g,
             steps: g.steps,
         }

@@ -373,6 +373,11 @@ fn plan_astar(
     let n = mission.robots.len();
     let ba = &model.automaton;
     let alpha = mission.objective.suffix_weight;
+    // Objectives are u64 millionths here; past a suffix weight of 1000 they
+    // could overflow, and the explicit search (u128) takes over.
+    if alpha == 0 || alpha > 1_000_000 {
+        return Ok(None);
+    }
     let weight = options.suboptimal.unwrap_or(1000).max(1000);
     let heuristic = heuristic::Heuristic::new(env, ba, &model.atom_regions, region_atoms, n, alpha);
     let goal = astar::Goal {

@@ -33,8 +33,10 @@ pub struct Product {
 /// successor list's header) and per edge.
 pub const BYTES_PER_STATE: u64 =
     (std::mem::size_of::<(Config, u32)>() * 2 + 8 + std::mem::size_of::<Vec<(u32, u64)>>()) as u64;
-/// Bytes stored per product edge.
-pub const BYTES_PER_EDGE: u64 = std::mem::size_of::<(u32, u64)>() as u64;
+/// Bytes stored per product edge, counting (generously) the team's cached
+/// successor lists, which hold an entry for about every edge.
+pub const BYTES_PER_EDGE: u64 =
+    (std::mem::size_of::<(u32, u64)>() + std::mem::size_of::<(Config, u64)>()) as u64;
 
 /// The estimated memory of a product.
 pub fn bytes_estimate(states: usize, edges: usize) -> u64 {
@@ -285,10 +287,11 @@ pub fn best_lasso(
                 best: best.as_ref().map(|b| b.0 .0),
                 bound: Some(bound),
             });
-            if let Some(reason) = limits.reached(0, 0) {
-                // Every lasso not yet considered costs at least `bound`.
-                return Found::Stopped(best.map(|(_, l)| l), bound, reason);
-            }
+        }
+        // Each accepting state may start two searches: check before each.
+        if let Some(reason) = limits.reached(0, 0) {
+            // Every lasso not yet considered costs at least `bound`.
+            return Found::Stopped(best.map(|(_, l)| l), bound, reason);
         }
         let comp = sccs.component[a as usize];
         let same = |w: u32| sccs.component[w as usize] == comp;

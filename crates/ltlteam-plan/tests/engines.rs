@@ -113,3 +113,25 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn a_heavy_suffix_weight_goes_to_the_explicit_search() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/kloetzer-belta-2006.yaml"
+    );
+    let mut m = parse_mission(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let light = plan(&m, Options::default()).unwrap();
+    assert_eq!(light.1.engine, Engine::AStar);
+    // A suffix weight of 5000: objectives could pass 64 bits in A*.
+    m.objective.suffix_weight = 5_000_000;
+    let (outcome, stats) = plan(&m, Options::default()).unwrap();
+    assert_eq!(stats.engine, Engine::Dijkstra);
+    let Outcome::Found(p) = outcome else {
+        panic!("{outcome:?}")
+    };
+    assert_eq!(
+        p.objective,
+        p.prefix_cost as u128 * 1000 + 5_000_000 * p.suffix_cost as u128
+    );
+}
