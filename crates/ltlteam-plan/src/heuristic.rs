@@ -304,26 +304,84 @@ impl Heuristic {
         let fields = self.tour_fields(cycle);
         // Each robot's closed walk through each subset, alone.
         let mut closed = Vec::with_capacity(fields.len());
-        let mut turns = INF;
-        let mut each: Vec<u64> = Vec::with_capacity(self.n);
         for (set, by_k) in fields.iter() {
             let mut alone = [INF; crate::MAX_TEAM];
             for i in 0..self.n {
                 alone[i] = widen(by_k[0][self.config[i] as usize]);
             }
             closed.push((*set, alone));
-            for k in 2..=self.n {
-                each.clear();
-                each.extend((0..self.n).map(|i| widen(by_k[k - 1][self.config[i] as usize])));
-                each.sort_unstable();
-                turns = turns.min(each[..k].iter().fold(0u64, |a, &c| a.saturating_add(c)));
-            }
         }
+        let turns = self.turns_bound(demand, cycle, &fields);
         if distinct.min(turns) <= plain {
             return plain;
         }
         let alone = self.phi_layers(demand, false, Some((cycle, &closed))).1;
         distinct.min(alone).min(turns).max(plain)
+    }
+
+    /// The case where k >= 2 robots take turns in roles that together visit
+    /// a set S of the cycle's atoms: each of them pays `min_u d(x, u) +
+    /// tour(u, S) / k`, and the other robots walk to the cycle's atoms
+    /// outside S. Uses the walks of the last [`Heuristic::phi`] on
+    /// `demand`.
+    fn turns_bound(&mut self, demand: &[u64], cycle: u64, fields: &TourFields) -> u64 {
+        let set = atoms_of(demand);
+        let atoms: Vec<usize> = (0..64).filter(|&p| set >> p & 1 == 1).collect();
+        let (n, k_atoms) = (self.n, atoms.len());
+        if k_atoms > MAX_DP_ATOMS || n < 2 {
+            return if n < 2 { INF } else { 0 };
+        }
+        let local = |mask: u64| -> usize {
+            (0..k_atoms)
+                .filter(|&l| mask >> atoms[l] & 1 == 1)
+                .fold(0, |a, l| a | 1 << l)
+        };
+        let full = (1usize << k_atoms) - 1;
+        let cycle_local = local(cycle);
+        let mut best = INF;
+        // dp[c * (full + 1) + m]: c robots taking turns, atoms m walked to.
+        let mut dp = vec![INF; (n + 1) * (full + 1)];
+        let mut next = dp.clone();
+        for (s, by_k) in fields.iter() {
+            let rest = cycle_local & !local(*s);
+            for k in 2..=n {
+                dp.iter_mut().for_each(|v| *v = INF);
+                dp[0] = 0;
+                for i in 0..n {
+                    next.copy_from_slice(&dp);
+                    let turn = widen(by_k[k - 1][self.config[i] as usize]);
+                    for c in 0..=k {
+                        let mut m = rest;
+                        // Every submask m of rest, then every part t of
+                        // rest outside m for robot i to walk to.
+                        loop {
+                            let here = dp[c * (full + 1) + m];
+                            if here < INF {
+                                if c < k {
+                                    let slot = &mut next[(c + 1) * (full + 1) + m];
+                                    *slot = (*slot).min(here.saturating_add(turn));
+                                }
+                                let free = rest & !m;
+                                let mut t = free;
+                                while t != 0 {
+                                    let w = self.walk[i * (full + 1) + t];
+                                    let slot = &mut next[c * (full + 1) + (m | t)];
+                                    *slot = (*slot).min(here.saturating_add(w));
+                                    t = (t - 1) & free;
+                                }
+                            }
+                            if m == 0 {
+                                break;
+                            }
+                            m = (m - 1) & rest;
+                        }
+                    }
+                    std::mem::swap(&mut dp, &mut next);
+                }
+                best = best.min(dp[k * (full + 1) + rest]);
+            }
+        }
+        best
     }
 
     /// For every subset S of the atoms `cycle` with at least two atoms:

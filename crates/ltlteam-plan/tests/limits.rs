@@ -82,7 +82,7 @@ fn a_deadline_in_the_cycle_search_gives_the_best_plan_and_a_gap() {
 
 #[test]
 fn limits_stop_the_astar_search_with_a_proven_bound() {
-    let m = ladder("grid9x9-3robots-surveil4.yaml");
+    let m = ladder("grid16x16-4robots-surveil3.yaml");
     let (optimum, stats) = plan(&m, Options::default()).unwrap();
     let Outcome::Found(optimum) = optimum else {
         panic!("the grid has a plan")
