@@ -50,6 +50,7 @@ fn ladder(c: &mut Criterion) {
         ("grid12x12-3robots-surveil4", false),
         ("grid16x16-4robots-sequence", false),
         ("grid16x16-4robots-surveil2", false),
+        ("grid16x16-4robots-surveil3", false),
         ("grid20x20-4robots-sequence", false),
         ("grid20x20-6robots-surveil2", false),
     ] {
