@@ -70,6 +70,20 @@ impl Buchi {
         &self.states[s.index()]
     }
 
+    /// The states `s` moves to on `letter`, sorted, without repeats.
+    pub fn targets(&self, s: StateId, letter: u64) -> Vec<u32> {
+        let mut out: Vec<u32> = self
+            .state(s)
+            .edges
+            .iter()
+            .filter(|e| e.label.matches(letter))
+            .map(|e| e.target.0)
+            .collect();
+        out.sort_unstable();
+        out.dedup();
+        out
+    }
+
     /// The successor lists, ignoring labels.
     pub fn successors(&self) -> Vec<Vec<u32>> {
         self.states

@@ -491,16 +491,7 @@ impl<'a> Search<'a> {
     ) -> Searched {
         let ba = self.ba;
         let letter = start.iter().fold(0, |l, &r| l | self.moves.letter_of(r));
-        let mut initial: Vec<u32> = ba
-            .state(ba.initial)
-            .edges
-            .iter()
-            .filter(|e| e.label.matches(letter))
-            .map(|e| e.target.0)
-            .collect();
-        initial.sort_unstable();
-        initial.dedup();
-        for b in initial {
+        for b in ba.targets(ba.initial, letter) {
             let key = self.codec.encode(start, b);
             self.offer(key, NONE, Phase::Prefix, 0, 0, NONE, |s| {
                 s.heuristic.set_config(start);

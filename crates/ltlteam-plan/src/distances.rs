@@ -55,33 +55,13 @@ impl Distances {
     /// The distance from every region to the nearest of `sources`, moving
     /// only through allowed regions.
     pub fn field(&self, sources: &[usize]) -> Box<[u32]> {
-        let n = self.adjacency.len();
-        let mut dist = vec![UNREACHABLE; n].into_boxed_slice();
-        let mut heap = BinaryHeap::new();
+        let mut start = vec![u64::MAX; self.adjacency.len()];
         for &s in sources {
-            if self.allowed[s] && dist[s] != 0 {
-                dist[s] = 0;
-                heap.push(Reverse((0u32, s as u32)));
+            if self.allowed[s] {
+                start[s] = 0;
             }
         }
-        while let Some(Reverse((d, v))) = heap.pop() {
-            if d > dist[v as usize] {
-                continue;
-            }
-            // A region no robot may occupy ends a path backwards: it can
-            // only be where a path starts.
-            if !self.allowed[v as usize] {
-                continue;
-            }
-            for &(w, c) in &self.adjacency[v as usize] {
-                let nd = saturate(d as u64 + c as u64);
-                if nd < dist[w as usize] {
-                    dist[w as usize] = nd;
-                    heap.push(Reverse((nd, w)));
-                }
-            }
-        }
-        dist
+        self.field_from(&start)
     }
 
     /// `min over u of d(r, u) + start[u]` for every region `r`: the cost of
@@ -104,6 +84,8 @@ impl Distances {
             .map(|(v, &d)| Reverse((d, v as u32)))
             .collect();
         while let Some(Reverse((d, v))) = heap.pop() {
+            // A region no robot may occupy ends a path backwards: it can
+            // only be where a path starts.
             if d > dist[v as usize] || !self.allowed[v as usize] {
                 continue;
             }

@@ -318,44 +318,38 @@ pub fn plan_with_progress(
         time_ms: 0.0,
     };
     let region_atoms = region_atoms(mission, &model);
-    let outcome = match options.engine {
-        Engine::AStar => {
-            match plan_astar(
-                mission,
-                &model,
-                &region_atoms,
-                &options,
-                &mut stats,
-                progress,
-            )? {
-                Some(o) => o,
-                None => {
-                    // A state does not fit one word, or the A* search
-                    // gave up for the explicit one.
-                    stats.engine = Engine::Dijkstra;
-                    if stats.product_states > 0 {
-                        stats.handed_over_at = Some(stats.product_states);
-                    }
-                    stats.partial_nodes = 0;
-                    plan_dijkstra(
-                        mission,
-                        &model,
-                        region_atoms,
-                        &options,
-                        &mut stats,
-                        progress,
-                    )?
-                }
-            }
-        }
-        Engine::Dijkstra => plan_dijkstra(
+    let astar = match options.engine {
+        Engine::AStar => plan_astar(
             mission,
             &model,
-            region_atoms,
+            &region_atoms,
             &options,
             &mut stats,
             progress,
         )?,
+        Engine::Dijkstra => None,
+    };
+    let outcome = match astar {
+        Some(o) => o,
+        None => {
+            // Asked for, or the A* search could not hold a state in one
+            // word, or it gave up for the explicit search.
+            if stats.engine == Engine::AStar {
+                stats.engine = Engine::Dijkstra;
+                if stats.product_states > 0 {
+                    stats.handed_over_at = Some(stats.product_states);
+                }
+                stats.partial_nodes = 0;
+            }
+            plan_dijkstra(
+                mission,
+                &model,
+                region_atoms,
+                &options,
+                &mut stats,
+                progress,
+            )?
+        }
     };
     stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
     Ok((outcome, stats))
@@ -612,11 +606,9 @@ pub fn start_lower_bound(
     let letter = start.iter().fold(0, |l, &r| l | atoms[r as usize]);
     h.set_config(&start);
     let mut best: Option<u128> = None;
-    for e in &ba.state(ba.initial).edges {
-        if e.label.matches(letter) {
-            if let Some((b, _)) = h.prefix(e.target.0) {
-                best = Some(best.map_or(b as u128, |x| x.min(b as u128)));
-            }
+    for b in ba.targets(ba.initial, letter) {
+        if let Some((bound, _)) = h.prefix(b) {
+            best = Some(best.map_or(bound as u128, |x| x.min(bound as u128)));
         }
     }
     Ok(best)

@@ -58,16 +58,7 @@ pub fn explore(
         initial: Vec::new(),
     };
     let letter = team.letter(start);
-    let mut init: Vec<u32> = ba
-        .state(ba.initial)
-        .edges
-        .iter()
-        .filter(|e| e.label.matches(letter))
-        .map(|e| e.target.0)
-        .collect();
-    init.sort_unstable();
-    init.dedup();
-    for b in init {
+    for b in ba.targets(ba.initial, letter) {
         let id = p.states.len() as u32;
         index.insert((start, b), id);
         p.states.push((start, b));
