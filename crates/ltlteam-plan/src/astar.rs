@@ -304,6 +304,8 @@ pub struct Search<'a> {
     incumbent: Option<u32>,
     figures: Figures,
     budget: usize,
+    /// Scratch: one robot's moves.
+    options: Vec<(u16, u64)>,
 }
 
 fn weigh(h: u64, weight: u64) -> u64 {
@@ -341,6 +343,7 @@ impl<'a> Search<'a> {
             incumbent: None,
             figures: Figures::default(),
             budget: usize::MAX,
+            options: Vec::new(),
         })
     }
 
@@ -659,8 +662,10 @@ impl<'a> Search<'a> {
     ) {
         let n = self.n;
         let x = &ctx.x[..n];
-        let options: Vec<(u16, u64)> = self.moves.moves_from(x[i]).collect();
-        for (q, c) in options {
+        let mut options = std::mem::take(&mut self.options);
+        options.clear();
+        options.extend(self.moves.moves_from(x[i]));
+        for &(q, c) in &options {
             let Some((letter2, alive2)) = self.moves.admit(x, &targets[..i], i, q, letter, alive)
             else {
                 continue;
@@ -702,6 +707,7 @@ impl<'a> Search<'a> {
             let qd = self.queued(pid | PARTIAL);
             self.queue.push(Reverse(qd));
         }
+        self.options = options;
     }
 
     /// A whole step: the product states it reaches.

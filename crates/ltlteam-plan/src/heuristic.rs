@@ -102,7 +102,7 @@ pub struct Heuristic {
     closed: Vec<u64>,
     /// Skip the bounds for cycles that a robot walks alone (too many
     /// regions to keep their fields).
-    shuttles_off: bool,
+    tours_off: bool,
     /// From the last matching: the largest distance of a robot to the
     /// entry's nearest region.
     farthest_back: u64,
@@ -204,13 +204,8 @@ impl Heuristic {
             region_count: env.regions.len(),
             tours: std::collections::HashMap::new(),
             closed: Vec::new(),
-            shuttles_off: env.regions.len() > 1 << 20,
+            tours_off: env.regions.len() > 1 << 20,
         }
-    }
-
-    /// Whether the demand sets were computed for this automaton.
-    pub fn exact_requirements(&self) -> bool {
-        self.requirements.exact
     }
 
     /// Sets the configuration the next bounds are for.
@@ -287,7 +282,7 @@ impl Heuristic {
     fn lasso_bound(&mut self, demand: &[u64], cycle: u64) -> u64 {
         let plain = self.phi(demand, false);
         let size = cycle.count_ones() as usize;
-        if !(2..=MAX_TOUR_ATOMS).contains(&size) || plain >= INF || self.shuttles_off {
+        if !(2..=MAX_TOUR_ATOMS).contains(&size) || plain >= INF || self.tours_off {
             return plain;
         }
         let distinct = if size <= self.n {

@@ -2,7 +2,9 @@
 //! occupied regions, never an ordered tuple. A quotient transition costs the
 //! cheapest legal assignment of the current regions to the next ones.
 
-use ltlteam_env::{Environment, RegionId};
+use crate::moves::Moves;
+use ltlteam_automata::{Cube, Edge, State, StateId};
+use ltlteam_env::Environment;
 use rustc_hash::FxHashMap;
 
 /// A configuration: the occupied regions, sorted, packed 16 bits each into
@@ -69,54 +71,24 @@ impl<'e> Team<'e> {
         if let Some(s) = self.successor_cache.get(&c) {
             return s.clone();
         }
-        let from = c.regions(self.n);
-        let mut all: Vec<(Config, u64)> = Vec::new();
-        let mut targets = vec![0u16; self.n];
-        self.assign(&from, 0, 0, &mut targets, &mut |t, cost| {
-            let mut sorted = [0u16; crate::MAX_TEAM];
-            let sorted = &mut sorted[..t.len()];
-            sorted.copy_from_slice(t);
-            sorted.sort_unstable();
-            all.push((Config::pack(sorted), cost));
-        });
-        // The cheapest assignment for every target set.
-        all.sort_unstable();
-        all.dedup_by_key(|e| e.0);
-        let out = all;
-        let out = std::rc::Rc::new(out);
+        // Every move, through the guard-driven enumeration with a single
+        // edge that reads anything.
+        let anything = State {
+            accepting: false,
+            edges: vec![Edge {
+                label: Cube::TRUE,
+                target: StateId(0),
+            }],
+        };
+        let mut steps = Vec::new();
+        Moves::new(self.env, &self.region_atoms).successors(
+            &c.regions(self.n),
+            &anything,
+            &mut steps,
+        );
+        let out = std::rc::Rc::new(steps.iter().map(|s| (s.config, s.cost)).collect::<Vec<_>>());
         self.successor_cache.insert(c, out.clone());
         out
-    }
-
-    /// Enumerates every legal joint move: each robot stays (if allowed) or
-    /// moves to a neighbour, targets are distinct, and no two robots swap.
-    fn assign(
-        &self,
-        from: &[u16],
-        i: usize,
-        cost: u64,
-        targets: &mut [u16],
-        emit: &mut impl FnMut(&[u16], u64),
-    ) {
-        if i == from.len() {
-            emit(targets, cost);
-            return;
-        }
-        let p = from[i];
-        let region = &self.env.regions[p as usize];
-        let stay = region.stay.then_some((RegionId(p as u32), 0));
-        let moves = stay
-            .into_iter()
-            .chain(self.env.adjacency[p as usize].iter().copied());
-        for (q, c) in moves {
-            let q = q.0 as u16;
-            let clash = (0..i).any(|k| targets[k] == q || (targets[k] == p && from[k] == q));
-            if clash {
-                continue;
-            }
-            targets[i] = q;
-            self.assign(from, i + 1, cost + c, targets, emit);
-        }
     }
 }
 
