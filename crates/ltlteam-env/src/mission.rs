@@ -155,6 +155,9 @@ pub struct Mission {
     /// Whether the task was a quoted scalar (its text starts one column
     /// after `task_pos`).
     pub task_quoted: bool,
+    /// How the task's unparenthesised operators read (`syntax:`; Spot's
+    /// reading unless the mission says `ltl2ba`).
+    pub syntax: ltlteam_ltl::Dialect,
     /// What to minimise.
     pub objective: Objective,
 }
@@ -382,7 +385,14 @@ pub fn parse_mission_with(
         .map_err(|e| MissionError::at(e.pos, format!("not valid YAML or JSON: {}", e.message)))?;
     let top = fields(
         expect_map(&root, "a mission")?,
-        &["format", "environment", "robots", "task", "objective"],
+        &[
+            "format",
+            "environment",
+            "robots",
+            "task",
+            "syntax",
+            "objective",
+        ],
         "the mission",
     )?;
     let get = |key: &str| top.iter().find(|(k, _)| *k == key).map(|(_, v)| *v);
@@ -458,6 +468,18 @@ pub fn parse_mission_with(
     let task_node = get("task").ok_or_else(|| missing("task"))?;
     let task = expect_str(task_node, "the task")?.to_owned();
     let task_quoted = matches!(task_node.value, Value::Scalar { quoted: true, .. });
+    let syntax = match get("syntax") {
+        None => ltlteam_ltl::Dialect::Spot,
+        Some(v) => v
+            .as_str()
+            .and_then(ltlteam_ltl::Dialect::from_name)
+            .ok_or_else(|| {
+                MissionError::at(v.pos, "syntax must be 'spot' or 'ltl2ba'").help(Some(
+                    "'ltl2ba' reads && || -> <-> on one left-associative level, as LTL2BA does"
+                        .into(),
+                ))
+            })?,
+    };
     let mut objective = Objective::default();
     if let Some(node) = get("objective") {
         for (k, v) in fields(
@@ -488,6 +510,7 @@ pub fn parse_mission_with(
         task,
         task_pos: task_node.pos,
         task_quoted,
+        syntax,
         objective,
     })
 }

@@ -120,28 +120,60 @@ enum Binary {
     StrongRelease,
 }
 
-impl Binary {
-    fn precedence(self) -> u8 {
+/// Which tool's reading of unparenthesised formulas to follow.
+///
+/// The two agree on every fully parenthesised formula; they differ on how
+/// tightly the binary operators bind (see `docs/formulas.md`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Dialect {
+    /// Spot's reading, the default: `->` and `<->` on one loosest,
+    /// right-associative level, then `|`, then `xor`, then `&`, then
+    /// `U R W M` (right-associative), then the unary operators.
+    #[default]
+    Spot,
+    /// LTL2BA's (and Spin's) reading: all Boolean binary operators on one
+    /// left-associative level, then `U R W M` on one tighter left-associative
+    /// level, then the unary operators.
+    Ltl2ba,
+}
+
+impl Dialect {
+    /// The dialect's name as written in options and mission files.
+    pub fn name(self) -> &'static str {
         match self {
-            Binary::Equiv => 1,
-            Binary::Implies => 2,
-            Binary::Xor => 3,
-            Binary::Or => 4,
-            Binary::And => 5,
-            Binary::Until | Binary::Release | Binary::WeakUntil | Binary::StrongRelease => 6,
+            Dialect::Spot => "spot",
+            Dialect::Ltl2ba => "ltl2ba",
         }
     }
 
-    fn right_assoc(self) -> bool {
-        matches!(
+    /// The dialect of a name written in options and mission files.
+    pub fn from_name(name: &str) -> Option<Dialect> {
+        match name {
+            "spot" => Some(Dialect::Spot),
+            "ltl2ba" => Some(Dialect::Ltl2ba),
+            _ => None,
+        }
+    }
+}
+
+impl Binary {
+    /// How tightly the operator binds (higher is tighter) and whether it
+    /// associates to the right.
+    fn level(self, dialect: Dialect) -> (u8, bool) {
+        let temporal = matches!(
             self,
-            Binary::Equiv
-                | Binary::Implies
-                | Binary::Until
-                | Binary::Release
-                | Binary::WeakUntil
-                | Binary::StrongRelease
-        )
+            Binary::Until | Binary::Release | Binary::WeakUntil | Binary::StrongRelease
+        );
+        match dialect {
+            Dialect::Spot => match self {
+                Binary::Equiv | Binary::Implies => (1, true),
+                Binary::Or => (2, false),
+                Binary::Xor => (3, false),
+                Binary::And => (4, false),
+                _ => (5, true),
+            },
+            Dialect::Ltl2ba => (if temporal { 2 } else { 1 }, false),
+        }
     }
 }
 
@@ -445,8 +477,18 @@ fn describe(token: &Token) -> String {
     }
 }
 
-/// Parses `input` into a formula of `store`.
+/// Parses `input` into a formula of `store`, reading it as Spot does.
 pub fn parse(store: &mut Store, input: &str) -> Result<FormulaId, ParseError> {
+    parse_with(store, input, Dialect::Spot)
+}
+
+/// Parses `input` into a formula of `store`, reading unparenthesised
+/// operators as `dialect` does.
+pub fn parse_with(
+    store: &mut Store,
+    input: &str,
+    dialect: Dialect,
+) -> Result<FormulaId, ParseError> {
     let mut lexer = Lexer { input, pos: 0 };
     let mut machine = Machine {
         store,
@@ -493,8 +535,9 @@ pub fn parse(store: &mut Store, input: &str) -> Result<FormulaId, ParseError> {
                     let reduce = match *top {
                         Op::Prefix(..) => true,
                         Op::Binary(t, _) => {
-                            t.precedence() > b.precedence()
-                                || (t.precedence() == b.precedence() && !b.right_assoc())
+                            let (top, _) = t.level(dialect);
+                            let (new, right) = b.level(dialect);
+                            top > new || (top == new && !right)
                         }
                         Op::Open(_) => false,
                     };

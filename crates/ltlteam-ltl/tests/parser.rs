@@ -1,6 +1,6 @@
 //! The parser: precedence, spellings, errors, and hostile input.
 
-use ltlteam_ltl::{parse, Store, MAX_DEPTH};
+use ltlteam_ltl::{parse, parse_with, Dialect, FormulaId, Node, Store, MAX_DEPTH};
 
 fn same(a: &str, b: &str) {
     let mut s = Store::new();
@@ -14,7 +14,14 @@ fn precedence_and_associativity_are_spots() {
     same("a | b & c", "a | (b & c)");
     same("a -> b -> c", "a -> (b -> c)");
     same("a <-> b -> c", "a <-> (b -> c)");
-    same("a xor b | c", "a xor (b | c)");
+    same("a xor b | c", "(a xor b) | c");
+    same("a | b xor c", "a | (b xor c)");
+    same("a & b xor c", "(a & b) xor c");
+    same("a xor b & c", "a xor (b & c)");
+    same("a xor b xor c", "(a xor b) xor c");
+    same("a -> b <-> c", "a -> (b <-> c)");
+    same("a <-> b <-> c", "a <-> (b <-> c)");
+    same("a | b -> c | d", "(a | b) -> (c | d)");
     same("a & b U c", "a & (b U c)");
     same("a U b U c", "a U (b U c)");
     same("!a U b", "(!a) U b");
@@ -22,6 +29,83 @@ fn precedence_and_associativity_are_spots() {
     same("GFa", "G(F(a))");
     same("XXp", "X(X(p))");
     same("a W b M c", "a W (b M c)");
+}
+
+fn same_ltl2ba(a: &str, b: &str) {
+    let mut s = Store::new();
+    let fa = parse_with(&mut s, a, Dialect::Ltl2ba).unwrap_or_else(|e| panic!("{a}: {e}"));
+    let fb = parse(&mut s, b).unwrap_or_else(|e| panic!("{b}: {e}"));
+    assert_eq!(fa, fb, "{a} vs {b}: {} vs {}", s.to_spot(fa), s.to_spot(fb));
+}
+
+#[test]
+fn ltl2ba_reads_boolean_operators_on_one_left_associative_level() {
+    same_ltl2ba("a || b && c", "(a | b) & c");
+    same_ltl2ba("a && b || c", "(a & b) | c");
+    same_ltl2ba("a -> b -> c", "(a -> b) -> c");
+    same_ltl2ba("a -> b && c", "(a -> b) & c");
+    same_ltl2ba("a <-> b -> c", "(a <-> b) -> c");
+    same_ltl2ba("a U b U c", "(a U b) U c");
+    same_ltl2ba("a V b U c", "(a R b) U c");
+    same_ltl2ba("a && b U c", "a & (b U c)");
+    same_ltl2ba("[] a -> <> b", "G a -> F b");
+    same_ltl2ba("! a U b", "(!a) U b");
+    // Fully parenthesised formulas read the same in both dialects.
+    same_ltl2ba("(a || (b && c)) -> (d U (e U f))", "a | b & c -> d U e U f");
+}
+
+/// Spot's parser already applies a few trivial identities (`f U f = f`, and
+/// likewise for `R`, `W`, `M`) and orders the operands of `xor` and `<->`;
+/// ours builds what is written. Both sides of a comparison go through these
+/// identities, which never merge two different groupings.
+fn spot_trivial(s: &mut Store, f: FormulaId) -> FormulaId {
+    let node = s.node(f).clone();
+    let mut kids = Vec::new();
+    node.for_each_child(|k| kids.push(k));
+    let kids: Vec<FormulaId> = kids.into_iter().map(|k| spot_trivial(s, k)).collect();
+    match node {
+        Node::Until(..) | Node::Release(..) | Node::WeakUntil(..) | Node::StrongRelease(..)
+            if kids[0] == kids[1] =>
+        {
+            kids[0]
+        }
+        Node::Xor(..) | Node::Equiv(..) => {
+            let (a, b) = (kids[0].min(kids[1]), kids[0].max(kids[1]));
+            s.rebuild(&node, &[a, b])
+        }
+        _ => s.rebuild(&node, &kids),
+    }
+}
+
+/// Every row of Spot's readings of unparenthesised formulas: the text and
+/// Spot's fully parenthesised reading parse to one formula.
+#[test]
+fn precedence_corpus_reads_as_spot_reads_it() {
+    let table = include_str!("../../../testdata/formulas/precedence.tsv");
+    let mut rows = 0;
+    let mut wrong = Vec::new();
+    for line in table.lines().skip(1) {
+        let (text, reading) = line.split_once('\t').expect("two columns");
+        let mut s = Store::new();
+        let a = parse(&mut s, text).unwrap_or_else(|e| panic!("{text}: {e}"));
+        let b = parse(&mut s, reading).unwrap_or_else(|e| panic!("{reading}: {e}"));
+        let (a, b) = (spot_trivial(&mut s, a), spot_trivial(&mut s, b));
+        if a != b {
+            wrong.push(format!(
+                "{text}\n  ours: {}\n  Spot: {}",
+                s.to_spot(a),
+                s.to_spot(b)
+            ));
+        }
+        rows += 1;
+    }
+    assert_eq!(rows, 200);
+    assert!(
+        wrong.is_empty(),
+        "{} rows read differently:\n{}",
+        wrong.len(),
+        wrong.join("\n")
+    );
 }
 
 #[test]

@@ -219,7 +219,8 @@ fn find_offset(task: &str, name: &str) -> Option<usize> {
 pub fn task_model(mission: &Mission, automaton: Option<Buchi>) -> Result<TaskModel, PlanError> {
     let env = &mission.environment;
     let mut store = Store::new();
-    let f = ltlteam_ltl::parse(&mut store, &mission.task).map_err(PlanError::Task)?;
+    let f = ltlteam_ltl::parse_with(&mut store, &mission.task, mission.syntax)
+        .map_err(PlanError::Task)?;
     let names = |a: &str| -> Option<Vec<usize>> {
         if let Some(r) = env.region(a) {
             return Some(vec![r.index()]);

@@ -167,7 +167,7 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
     let suffix_cost = suffix_total / plan.suffix_cycles;
     // The task, on the word of occupied regions.
     let mut store = Store::new();
-    let f = ltlteam_ltl::parse(&mut store, &mission.task)
+    let f = ltlteam_ltl::parse_with(&mut store, &mission.task, mission.syntax)
         .map_err(|e| VerifyError(format!("the task does not parse: {e}")))?;
     let letter = |ids: &Vec<usize>, store: &mut Store| {
         let mut atoms = Vec::new();

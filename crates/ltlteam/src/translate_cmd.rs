@@ -1,7 +1,7 @@
 //! `ltlteam translate`.
 
 use ltlteam_automata::{dot, hoa, spin, Translator};
-use ltlteam_ltl::{parse, Store};
+use ltlteam_ltl::{parse_with, Dialect, Store};
 use std::io::Write;
 use std::time::Instant;
 
@@ -23,6 +23,29 @@ pub struct Args {
     /// Print a TSV table (formula, states, transitions, ms) instead of automata.
     #[arg(long)]
     stats: bool,
+    /// How to read operators written without parentheses: `spot` (the
+    /// default) or `ltl2ba` (all Boolean operators on one left-associative
+    /// level, as LTL2BA and Spin read them).
+    #[arg(long, value_enum, default_value_t = SyntaxArg::Spot)]
+    syntax: SyntaxArg,
+}
+
+/// The `--syntax` values.
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum SyntaxArg {
+    /// Spot's precedence.
+    Spot,
+    /// LTL2BA's precedence.
+    Ltl2ba,
+}
+
+impl From<SyntaxArg> for Dialect {
+    fn from(s: SyntaxArg) -> Dialect {
+        match s {
+            SyntaxArg::Spot => Dialect::Spot,
+            SyntaxArg::Ltl2ba => Dialect::Ltl2ba,
+        }
+    }
 }
 
 struct Input {
@@ -77,7 +100,7 @@ pub fn run(args: Args) -> u8 {
     for input in inputs {
         let mut store = Store::new();
         let start = Instant::now();
-        let f = match parse(&mut store, &input.text) {
+        let f = match parse_with(&mut store, &input.text, args.syntax.into()) {
             Ok(f) => f,
             Err(e) => {
                 let _ = out.flush();

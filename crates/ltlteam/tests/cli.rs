@@ -225,6 +225,37 @@ fn hostile_files_get_clean_errors() {
 }
 
 #[test]
+fn syntax_ltl2ba_reads_boolean_operators_left_to_right() {
+    let hoa = |args: &[&str]| text(&ltlteam(args).stdout);
+    let lt = hoa(&["translate", "-f", "a -> b -> c", "--syntax", "ltl2ba"]);
+    assert_eq!(lt, hoa(&["translate", "-f", "(a -> b) -> c"]));
+    assert_ne!(lt, hoa(&["translate", "-f", "a -> b -> c"]));
+    // Spot: q1 | (q4 & G !q1), true at the start. LTL2BA: (q1 | q4) & G !q1,
+    // false at the start, where a robot is in q1.
+    let task = r#"task: "q1 || q4 && G !q1""#;
+    let spot = mutated("spot.yaml", "task: \"F(q10", &format!("{task}\n#"));
+    let out = ltlteam(&["plan", spot.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let lt = mutated(
+        "ltl2ba.yaml",
+        "task: \"F(q10",
+        &format!("syntax: ltl2ba\n{task}\n#"),
+    );
+    let out = ltlteam(&["plan", lt.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stdout));
+    let bad = mutated(
+        "bad-syntax.yaml",
+        "task: \"F(q10",
+        "syntax: spin\ntask: \"F(q10",
+    );
+    let out = ltlteam(&["plan", bad.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = text(&out.stderr);
+    assert!(err.contains("syntax must be 'spot' or 'ltl2ba'"), "{err}");
+    assert!(err.contains(":46:9"), "{err}");
+}
+
+#[test]
 fn translate_reports_bad_lines_and_goes_on() {
     let dir = std::env::temp_dir().join(format!("ltlteam-translate-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
