@@ -1,13 +1,24 @@
 //! ltlteam plans the motion of a robot team from a task in Linear Temporal
-//! Logic. This crate is the facade over the pipeline's crates and holds the
-//! `ltlteam` command-line tool.
+//! Logic. This crate is the facade over the pipeline's crates, the layer
+//! that the `ltlteam` command-line tool and the Python package share, and
+//! the tool itself (feature `cli`, on by default).
 //!
 //! - [`ltl`]: formulas (parse, print, simplify, evaluate on lasso words);
 //! - [`automata`]: Büchi automata (the translator, HOA, never claims, DOT);
 //! - [`env`]: workspaces and mission files;
-//! - [`plan`]: the team model, the product search, lifting and verification.
+//! - [`plan`]: the team model, the product search, lifting and verification;
+//! - [`render`]: pictures and waypoints;
+//! - [`document`]: the plan and waypoint documents (serde types);
+//! - [`session`]: missions read from files with located errors, planning
+//!   settings, verification of plan documents;
+//! - [`message`]: error messages with a caret, and fixed-point decimals.
+
+pub mod document;
+pub mod message;
+pub mod session;
 
 pub use ltlteam_automata as automata;
 pub use ltlteam_env as env;
 pub use ltlteam_ltl as ltl;
 pub use ltlteam_plan as plan;
+pub use ltlteam_render as render;

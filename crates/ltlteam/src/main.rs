@@ -2,9 +2,7 @@
 
 #[macro_use]
 mod output;
-mod plan_cmd;
-mod render;
-mod translate_cmd;
+mod cmd;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -20,13 +18,13 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Translate LTL formulas into Büchi automata (HOA by default).
-    Translate(translate_cmd::Args),
+    Translate(cmd::translate::Args),
     /// Plan the team's motion for a mission file.
-    Plan(plan_cmd::PlanArgs),
+    Plan(cmd::plan::PlanArgs),
     /// Check a plan file against a mission file.
-    Verify(plan_cmd::VerifyArgs),
-    /// Draw a plan over its workspace (SVG).
-    Render(plan_cmd::RenderArgs),
+    Verify(cmd::verify::VerifyArgs),
+    /// Draw a plan over its workspace (SVG, animated HTML, waypoints).
+    Render(cmd::render::RenderArgs),
 }
 
 fn main() -> ExitCode {
@@ -36,10 +34,10 @@ fn main() -> ExitCode {
     let worker = std::thread::Builder::new()
         .stack_size(512 << 20)
         .spawn(move || match cli.command {
-            Command::Translate(args) => translate_cmd::run(args),
-            Command::Plan(args) => plan_cmd::run_plan(args),
-            Command::Verify(args) => plan_cmd::run_verify(args),
-            Command::Render(args) => plan_cmd::run_render(args),
+            Command::Translate(args) => cmd::translate::run(args),
+            Command::Plan(args) => cmd::plan::run(args),
+            Command::Verify(args) => cmd::verify::run(args),
+            Command::Render(args) => cmd::render::run(args),
         })
         .expect("spawn the worker thread");
     match worker.join() {

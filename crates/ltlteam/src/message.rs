@@ -45,12 +45,3 @@ fn decimal(x: u128, scale: u128) -> String {
     let f = format!("{frac:0digits$}");
     format!("{whole}.{}", f.trim_end_matches('0'))
 }
-
-/// The amount as a JSON number: an integer when whole.
-pub fn json_number(x: u128, scale: u128) -> serde_json::Value {
-    if x % scale == 0 {
-        serde_json::Value::from((x / scale) as u64)
-    } else {
-        serde_json::Value::from(x as f64 / scale as f64)
-    }
-}

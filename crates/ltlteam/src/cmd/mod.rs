@@ -1,0 +1,6 @@
+//! The commands of the `ltlteam` tool, one a file.
+
+pub mod plan;
+pub mod render;
+pub mod translate;
+pub mod verify;

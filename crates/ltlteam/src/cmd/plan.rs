@@ -1,0 +1,300 @@
+//! `ltlteam plan`.
+
+use ltlteam::document::{region_names, PlanDocument};
+use ltlteam::message;
+use ltlteam::plan::{satisfying_starts, Outcome, Plan, PlanError, Stats};
+use ltlteam::session::{self, Caller, Settings};
+use ltlteam::{automata::hoa, env::Mission};
+use std::path::PathBuf;
+
+/// Arguments of `ltlteam plan`.
+#[derive(clap::Args)]
+pub struct PlanArgs {
+    /// The mission file (YAML or JSON).
+    mission: PathBuf,
+    /// Print the plan as JSON (schema ltlteam/plan/v1).
+    #[arg(long)]
+    json: bool,
+    /// Also write the JSON plan to this file.
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    output: Option<PathBuf>,
+    /// Plan with this automaton (HOA) instead of translating the task.
+    #[arg(long, value_name = "FILE.hoa")]
+    automaton: Option<PathBuf>,
+    /// alpha in: prefix cost + alpha × suffix cost (overrides the mission).
+    #[arg(long, value_name = "ALPHA")]
+    suffix_weight: Option<f64>,
+    /// Where the cycle may be entered: free or accepting (overrides the mission).
+    #[arg(long, value_name = "MODE")]
+    lasso: Option<String>,
+    /// Also report from how many starts the task can be satisfied.
+    #[arg(long)]
+    all_starts: bool,
+    /// Stop with status "limit" beyond this many product states.
+    #[arg(long, value_name = "N")]
+    max_states: Option<usize>,
+    /// Stop with status "limit" after this many seconds.
+    #[arg(long, value_name = "SECONDS")]
+    time_limit: Option<f64>,
+    /// Stop with status "limit" when the product's memory passes this size
+    /// (for example 8G or 512M).
+    #[arg(long, value_name = "SIZE")]
+    memory_limit: Option<String>,
+    /// Accept a plan proven within this factor of the optimum (at least 1;
+    /// 1 is exact), found faster.
+    #[arg(long, value_name = "W")]
+    suboptimal: Option<f64>,
+    /// The search: astar (guided by lower bounds) or dijkstra (the whole
+    /// product, the reference).
+    #[arg(long, value_name = "ENGINE", default_value = "astar")]
+    search: String,
+    /// No progress display on stderr.
+    #[arg(short, long)]
+    quiet: bool,
+}
+
+fn table(mission: &Mission, p: &Plan) -> String {
+    let robots: Vec<&str> = mission.robots.iter().map(|r| r.name.as_str()).collect();
+    let configs: Vec<Vec<String>> = region_names(mission, &p.prefix)
+        .into_iter()
+        .chain(region_names(mission, &p.suffix))
+        .collect();
+    let width = configs
+        .iter()
+        .flatten()
+        .map(|s| s.chars().count())
+        .chain(robots.iter().map(|r| r.chars().count()))
+        .max()
+        .unwrap_or(2);
+    let mut out = format!("{:>5}", "step");
+    for r in &robots {
+        out.push_str(&format!("  {r:<width$}"));
+    }
+    out.push('\n');
+    for (k, c) in configs.iter().enumerate() {
+        out.push_str(&format!("{k:>5}"));
+        for r in c {
+            out.push_str(&format!("  {r:<width$}"));
+        }
+        if k == 0 && !p.prefix.is_empty() {
+            out.push_str("   prefix");
+        }
+        if k == p.prefix.len() {
+            out.push_str("   suffix, repeated forever");
+        }
+        out.push('\n');
+    }
+    let alpha = message::thousandths(mission.objective.suffix_weight as u128);
+    out.push_str(&format!(
+        "cost: prefix {}, suffix {} per cycle{}, objective {} (prefix + {alpha} x suffix)\n",
+        message::thousandths(p.prefix_cost as u128),
+        message::thousandths(p.suffix_cost as u128),
+        if p.suffix_cycles > 1 {
+            format!(
+                " (the listed suffix is {} cycles, until every robot is back)",
+                p.suffix_cycles
+            )
+        } else {
+            String::new()
+        },
+        message::millionths(p.objective),
+    ));
+    out
+}
+
+fn stats_line(s: &Stats) -> String {
+    format!(
+        "ordered team states {}, quotient states {}, automaton states {}, product states stored {}, expanded {}, partial nodes {} ({}, {} MiB), time {:.3} ms\n",
+        s.team_states,
+        s.quotient_states,
+        s.automaton_states,
+        s.product_states,
+        s.expanded,
+        s.partial_nodes,
+        match s.handed_over_at {
+            Some(k) => format!("dijkstra after A* stored {k} states"),
+            None => s.engine.name().to_string(),
+        },
+        s.bytes >> 20,
+        s.time_ms
+    )
+}
+
+/// Runs `ltlteam plan`: 0 found, 1 infeasible, 2 bad input, 3 limit.
+pub fn run(args: PlanArgs) -> u8 {
+    let loaded = match session::load_mission(&args.mission) {
+        Ok(m) => m,
+        Err(e) => {
+            eprintln!("{e}");
+            return 2;
+        }
+    };
+    let automaton = match &args.automaton {
+        Some(path) => {
+            let t = match session::read_text(path) {
+                Ok(t) => t,
+                Err(e) => {
+                    eprintln!("{e}");
+                    return 2;
+                }
+            };
+            match hoa::parse_hoa(&t) {
+                Ok(b) => Some(b),
+                Err(e) => {
+                    eprintln!(
+                        "{}",
+                        message::at(
+                            &path.display().to_string(),
+                            &t,
+                            e.line,
+                            e.column,
+                            &e.message,
+                            None
+                        )
+                    );
+                    return 2;
+                }
+            }
+        }
+        None => None,
+    };
+    let settings = Settings {
+        suffix_weight: args.suffix_weight,
+        lasso: args.lasso.clone(),
+        automaton,
+        max_states: args.max_states,
+        time_limit: args.time_limit,
+        memory_limit: args.memory_limit.clone(),
+        suboptimal: args.suboptimal,
+        search: Some(args.search.clone()),
+    };
+    let mut mission = loaded.mission.clone();
+    let mut options = match settings.apply(&mut mission, Caller::Cli) {
+        Ok(o) => o,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return 2;
+        }
+    };
+    let cancel = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    {
+        let flag = cancel.clone();
+        // If a handler cannot be installed, Ctrl-C simply ends the process.
+        let _ = ctrlc::set_handler(move || flag.store(true, std::sync::atomic::Ordering::Relaxed));
+    }
+    options.limits.cancel = Some(cancel);
+    let suboptimal = options.suboptimal;
+    let bar = (!args.quiet && std::io::IsTerminal::is_terminal(&std::io::stderr())).then(|| {
+        let bar = indicatif::ProgressBar::new_spinner();
+        bar.set_style(
+            indicatif::ProgressStyle::with_template("{spinner} {elapsed} {msg}")
+                .expect("a valid template"),
+        );
+        bar
+    });
+    let clock = std::time::Instant::now();
+    let mut report = |p: ltlteam_plan::limits::Progress| {
+        if let Some(bar) = &bar {
+            let secs = clock.elapsed().as_secs_f64().max(1e-3);
+            let mut msg = format!(
+                "{} product states, {:.0}/s, {} MiB",
+                p.states,
+                p.states as f64 / secs,
+                p.bytes >> 20
+            );
+            if let Some(b) = p.bound {
+                msg.push_str(&format!(", bound {}", message::millionths(b)));
+            }
+            if let Some(b) = p.best {
+                msg.push_str(&format!(", best {}", message::millionths(b)));
+            }
+            bar.set_message(msg);
+            bar.tick();
+        }
+    };
+    // Counted first: when the count cannot be made, nothing is planned.
+    let starts = if args.all_starts {
+        match satisfying_starts(&mission, options.automaton.clone()) {
+            Ok((q, r, _)) => Some((q, r)),
+            Err(e) => {
+                eprintln!("{}", loaded.plan_error(&e));
+                return 2;
+            }
+        }
+    } else {
+        None
+    };
+    let result = ltlteam::plan::plan_with_progress(&mission, options, &mut report);
+    if let Some(bar) = &bar {
+        bar.finish_and_clear();
+    }
+    let (outcome, stats) = match result {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("{}", loaded.plan_error(&e));
+            return if matches!(e, PlanError::Unverified(_)) {
+                70
+            } else {
+                2
+            };
+        }
+    };
+    let pretty = PlanDocument::new(&mission, &outcome, &stats, starts).to_json_pretty();
+    if let Some(out) = &args.output {
+        if let Err(e) = std::fs::write(out, &pretty) {
+            eprintln!("error: cannot write {}: {e}", out.display());
+            return 2;
+        }
+    }
+    if args.json {
+        out!("{pretty}");
+    } else {
+        match &outcome {
+            Outcome::Found(p) => {
+                out!("{}", table(&mission, p));
+                if let (Some(w), Some(lb)) = (suboptimal, stats.lower_bound) {
+                    outln!(
+                        "bounded-suboptimal (--suboptimal {}): proven within a factor {} of the optimum, which is at least {}",
+                        message::thousandths(w as u128),
+                        message::thousandths(w as u128),
+                        message::millionths(lb)
+                    );
+                }
+            }
+            Outcome::Infeasible(r) => outln!("infeasible: {r}"),
+            Outcome::Limit {
+                reason,
+                plan,
+                lower_bound,
+            } => {
+                outln!("limit: {reason}");
+                if let Some(p) = plan {
+                    out!("best plan so far:\n{}", table(&mission, p));
+                    if let Some(lb) = lower_bound {
+                        outln!(
+                            "proven: the optimum is at least {}, so this plan is within {} of it",
+                            message::millionths(*lb),
+                            message::millionths(p.objective - lb)
+                        );
+                    }
+                } else if let Some(lb) = lower_bound {
+                    outln!(
+                        "proven: the optimum, if any, is at least {}",
+                        message::millionths(*lb)
+                    );
+                }
+            }
+        }
+        if let Some((q, r)) = starts {
+            outln!(
+                "satisfying starts: {q} quotient configurations, {r} robot-specific configurations"
+            );
+        }
+        out!("{}", stats_line(&stats));
+    }
+    match outcome {
+        Outcome::Found(_) => 0,
+        Outcome::Infeasible(_) => 1,
+        Outcome::Limit { .. } => 3,
+    }
+}

@@ -1,0 +1,65 @@
+//! `ltlteam verify`.
+
+use ltlteam::document::PlanDocument;
+use ltlteam::message;
+use ltlteam::session::{self, InputError, LoadedMission};
+use std::path::{Path, PathBuf};
+
+/// Arguments of `ltlteam verify`.
+#[derive(clap::Args)]
+pub struct VerifyArgs {
+    /// The mission file.
+    mission: PathBuf,
+    /// The plan file (JSON, schema ltlteam/plan/v1).
+    plan: PathBuf,
+}
+
+/// Reads a mission and a plan file, with messages that point into them.
+pub fn load_mission_and_plan(
+    mission: &Path,
+    plan: &Path,
+) -> Result<(LoadedMission, PlanDocument), InputError> {
+    let loaded = session::load_mission(mission)?;
+    let text = session::read_text(plan)?;
+    let doc = PlanDocument::from_json(&text).map_err(|e| {
+        InputError::at(
+            &plan.display().to_string(),
+            &text,
+            e.line,
+            e.column,
+            e.message,
+            None,
+        )
+    })?;
+    Ok((loaded, doc))
+}
+
+/// Runs `ltlteam verify`: 0 valid, 1 invalid, 2 bad input.
+pub fn run(args: VerifyArgs) -> u8 {
+    let (loaded, doc) = match load_mission_and_plan(&args.mission, &args.plan) {
+        Ok(x) => x,
+        Err(e) => {
+            eprintln!("{e}");
+            return 2;
+        }
+    };
+    match session::verify_document(&loaded.mission, &doc) {
+        Err(e) => {
+            eprintln!("error: {}: {e}", args.plan.display());
+            2
+        }
+        Ok(Ok(r)) => {
+            outln!(
+                "valid: prefix cost {}, suffix cost {}, objective {}",
+                message::thousandths(r.prefix_cost as u128),
+                message::thousandths(r.suffix_cost as u128),
+                message::millionths(r.objective)
+            );
+            0
+        }
+        Ok(Err(e)) => {
+            outln!("invalid: {e}");
+            1
+        }
+    }
+}

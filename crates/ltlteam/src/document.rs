@@ -1,0 +1,549 @@
+//! The documents ltlteam writes and reads back: plans (schema
+//! `ltlteam/plan/v1`, `docs/plan-format.md`) and waypoints (schema
+//! `ltlteam/waypoints/v1`, `docs/waypoints.md`), as typed serde structs.
+//!
+//! The command line, `verify`, `render` and the Python package all go
+//! through these types, so a plan means the same thing everywhere. Amounts
+//! are fixed-point integers ([`Thousandths`], [`Millionths`]) written as
+//! JSON numbers: an integer when whole, else the nearest double.
+
+use ltlteam_env::{Mission, RegionId};
+use ltlteam_plan::{verify::PlanToCheck, Outcome, Plan, Stats};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+use std::fmt;
+
+/// The schema name of plan documents.
+pub const PLAN_SCHEMA: &str = "ltlteam/plan/v1";
+/// The schema name of waypoint documents.
+pub const WAYPOINTS_SCHEMA: &str = "ltlteam/waypoints/v1";
+
+/// What a planning run ended with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Status {
+    /// A verified plan.
+    Found,
+    /// No plan exists.
+    Infeasible,
+    /// A limit stopped the search.
+    Limit,
+}
+
+impl Status {
+    /// The name written in documents.
+    pub fn name(self) -> &'static str {
+        match self {
+            Status::Found => "found",
+            Status::Infeasible => "infeasible",
+            Status::Limit => "limit",
+        }
+    }
+}
+
+/// Writes `x / scale` as a JSON number: exact as an integer when whole.
+fn write_fixed<S: Serializer>(x: u128, scale: u128, s: S) -> Result<S::Ok, S::Error> {
+    if x % scale == 0 {
+        match u64::try_from(x / scale) {
+            Ok(v) => s.serialize_u64(v),
+            Err(_) => s.serialize_f64(x as f64 / scale as f64),
+        }
+    } else {
+        s.serialize_f64(x as f64 / scale as f64)
+    }
+}
+
+/// Reads a JSON number as `x * scale`, rounded to the nearest integer.
+fn read_fixed<'de, D: Deserializer<'de>>(d: D, scale: u128, what: &str) -> Result<u128, D::Error> {
+    let x = f64::deserialize(d)?;
+    let scaled = (x * scale as f64).round();
+    if !(0.0..3.4e38).contains(&scaled) {
+        return Err(serde::de::Error::custom(format!(
+            "{what} must be a number of at least 0, found {x}"
+        )));
+    }
+    Ok(scaled as u128)
+}
+
+/// An amount in thousandths (costs and weights), written as a decimal.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Thousandths(pub u128);
+
+impl Serialize for Thousandths {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        write_fixed(self.0, 1000, s)
+    }
+}
+
+impl<'de> Deserialize<'de> for Thousandths {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        read_fixed(d, 1000, "a cost").map(Thousandths)
+    }
+}
+
+impl fmt::Display for Thousandths {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&crate::message::thousandths(self.0))
+    }
+}
+
+/// An amount in millionths (objectives and bounds), written as a decimal.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Millionths(pub u128);
+
+impl Serialize for Millionths {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        write_fixed(self.0, 1_000_000, s)
+    }
+}
+
+impl<'de> Deserialize<'de> for Millionths {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        read_fixed(d, 1_000_000, "an objective").map(Millionths)
+    }
+}
+
+impl fmt::Display for Millionths {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&crate::message::millionths(self.0))
+    }
+}
+
+/// A count that may pass 64 bits (the ordered team's size): exact while it
+/// fits, else the nearest double.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Count(pub u128);
+
+impl Serialize for Count {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        write_fixed(self.0, 1, s)
+    }
+}
+
+impl<'de> Deserialize<'de> for Count {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        read_fixed(d, 1, "a count").map(Count)
+    }
+}
+
+/// The costs of a plan.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Cost {
+    /// The prefix's cost.
+    pub prefix: Thousandths,
+    /// One traversal of the cycle's cost.
+    pub suffix: Thousandths,
+    /// The weight of the suffix in the objective.
+    pub suffix_weight: Thousandths,
+    /// prefix + suffix_weight × suffix.
+    pub objective: Millionths,
+}
+
+/// The figures of a planning run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StatsDocument {
+    /// The ordered team's size, N!/(N−n)!.
+    pub team_states: Count,
+    /// The quotient's size, C(N, n).
+    pub quotient_states: Count,
+    /// The task automaton's states.
+    pub automaton_states: usize,
+    /// Product states stored.
+    pub product_states: usize,
+    /// Product states expanded.
+    pub expanded: usize,
+    /// Partial nodes of the A* search.
+    pub partial_nodes: usize,
+    /// Estimated bytes of the search's memory.
+    pub bytes: u64,
+    /// The search that gave the result: `astar` or `dijkstra`.
+    pub search: String,
+    /// The states the A* search had stored when it gave way to the explicit
+    /// one, if it did.
+    pub handed_over_at: Option<usize>,
+    /// Wall time in milliseconds.
+    pub time_ms: f64,
+}
+
+impl StatsDocument {
+    /// The figures of `stats`.
+    pub fn new(s: &Stats) -> StatsDocument {
+        StatsDocument {
+            team_states: Count(s.team_states),
+            quotient_states: Count(s.quotient_states),
+            automaton_states: s.automaton_states,
+            product_states: s.product_states,
+            expanded: s.expanded,
+            partial_nodes: s.partial_nodes,
+            bytes: s.bytes,
+            search: s.engine.name().to_owned(),
+            handed_over_at: s.handed_over_at,
+            time_ms: (s.time_ms * 1000.0).round() / 1000.0,
+        }
+    }
+}
+
+/// From how many starts the task can be satisfied (`--all-starts`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct SatisfyingStarts {
+    /// Sets of occupied regions.
+    pub quotient: u64,
+    /// Robot-specific configurations.
+    pub robots: Count,
+}
+
+/// A plan document, schema `ltlteam/plan/v1`.
+///
+/// Fields absent from a status are `None` and not written: only `found`
+/// (and `limit` with a plan so far) has `prefix`, `suffix`,
+/// `suffix_cycles` and `cost`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlanDocument {
+    /// Always [`PLAN_SCHEMA`].
+    pub schema: String,
+    /// How the run ended.
+    pub status: Status,
+    /// The robots, in the mission's order.
+    pub robots: Vec<String>,
+    /// Why the run ended without a plan, or which limit stopped it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
+    /// Configurations before the cycle (region names in robot order).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub prefix: Option<Vec<Vec<String>>>,
+    /// The configurations repeated forever.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub suffix: Option<Vec<Vec<String>>>,
+    /// How many traversals of the cycle of occupied sets the suffix holds.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub suffix_cycles: Option<u64>,
+    /// The plan's costs.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cost: Option<Cost>,
+    /// A proven lower bound on the optimal objective.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lower_bound: Option<Millionths>,
+    /// Whether the plan is proven optimal (status `found`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub optimal: Option<bool>,
+    /// The plan's objective minus the lower bound (status `limit`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gap: Option<Millionths>,
+    /// The run's figures.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stats: Option<StatsDocument>,
+    /// From how many starts the task can be satisfied, when counted.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub satisfying_starts: Option<SatisfyingStarts>,
+}
+
+/// Configurations, each a list of region names in robot order.
+pub type Configurations = Vec<Vec<String>>;
+
+/// The region names of configurations.
+pub fn region_names(mission: &Mission, cs: &[Vec<RegionId>]) -> Vec<Vec<String>> {
+    cs.iter()
+        .map(|c| {
+            c.iter()
+                .map(|r| mission.environment.regions[r.index()].name.clone())
+                .collect()
+        })
+        .collect()
+}
+
+impl PlanDocument {
+    /// The document of a planning run's outcome; `starts` are the counts of
+    /// satisfying starts (quotient, robots) when they were asked for.
+    pub fn new(
+        mission: &Mission,
+        outcome: &Outcome,
+        stats: &Stats,
+        starts: Option<(u64, u128)>,
+    ) -> PlanDocument {
+        let mut doc = PlanDocument {
+            schema: PLAN_SCHEMA.to_owned(),
+            status: Status::Found,
+            robots: mission.robots.iter().map(|r| r.name.clone()).collect(),
+            reason: None,
+            prefix: None,
+            suffix: None,
+            suffix_cycles: None,
+            cost: None,
+            lower_bound: None,
+            optimal: None,
+            gap: None,
+            stats: Some(StatsDocument::new(stats)),
+            satisfying_starts: starts.map(|(q, r)| SatisfyingStarts {
+                quotient: q,
+                robots: Count(r),
+            }),
+        };
+        let weight = mission.objective.suffix_weight;
+        match outcome {
+            Outcome::Found(p) => {
+                doc.set_plan(mission, p, weight);
+                let lb = stats.lower_bound.unwrap_or(p.objective);
+                doc.lower_bound = Some(Millionths(lb));
+                doc.optimal = Some(lb == p.objective);
+            }
+            Outcome::Infeasible(reason) => {
+                doc.status = Status::Infeasible;
+                doc.reason = Some(reason.clone());
+            }
+            Outcome::Limit {
+                reason,
+                plan,
+                lower_bound,
+            } => {
+                doc.status = Status::Limit;
+                doc.reason = Some(reason.clone());
+                if let Some(p) = plan {
+                    doc.set_plan(mission, p, weight);
+                }
+                if let Some(lb) = lower_bound {
+                    doc.lower_bound = Some(Millionths(*lb));
+                    if let Some(p) = plan {
+                        doc.gap = Some(Millionths(p.objective.saturating_sub(*lb)));
+                    }
+                }
+            }
+        }
+        doc
+    }
+
+    fn set_plan(&mut self, mission: &Mission, p: &Plan, weight: u64) {
+        self.prefix = Some(region_names(mission, &p.prefix));
+        self.suffix = Some(region_names(mission, &p.suffix));
+        self.suffix_cycles = Some(p.suffix_cycles as u64);
+        self.cost = Some(Cost {
+            prefix: Thousandths(p.prefix_cost as u128),
+            suffix: Thousandths(p.suffix_cost as u128),
+            suffix_weight: Thousandths(weight as u128),
+            objective: Millionths(p.objective),
+        });
+    }
+
+    /// The document as indented JSON, with a final newline.
+    pub fn to_json_pretty(&self) -> String {
+        let mut s = serde_json::to_string_pretty(self).expect("plan documents serialize");
+        s.push('\n');
+        s
+    }
+
+    /// Reads a plan document from JSON text; errors carry a line and column.
+    pub fn from_json(text: &str) -> Result<PlanDocument, DocumentError> {
+        serde_json::from_str(text).map_err(DocumentError::from_json)
+    }
+
+    /// The plan to hand to the verifier: refused unless the status is
+    /// `found` and the plan's lists are there.
+    pub fn to_check(&self) -> Result<PlanToCheck, String> {
+        if self.status != Status::Found {
+            return Err(format!(
+                "the plan's status is \"{}\", not \"found\": there is nothing to verify",
+                self.status.name()
+            ));
+        }
+        let (prefix, suffix) = self.lists()?;
+        Ok(PlanToCheck {
+            robots: self.robots.clone(),
+            prefix,
+            suffix,
+            suffix_cycles: self.suffix_cycles.unwrap_or(1),
+            claimed: match &self.cost {
+                Some(c) => Some((
+                    u64::try_from(c.prefix.0).map_err(|_| "cost.prefix is too large")?,
+                    u64::try_from(c.suffix.0).map_err(|_| "cost.suffix is too large")?,
+                    c.objective.0,
+                )),
+                None => None,
+            },
+        })
+    }
+
+    /// What `render` draws: the robots and their configurations.
+    pub fn to_drawing(&self) -> Result<ltlteam_render::Drawing, String> {
+        let (prefix, suffix) = self.lists()?;
+        if suffix.is_empty() {
+            return Err("the plan has an empty suffix: nothing to draw".into());
+        }
+        Ok(ltlteam_render::Drawing {
+            robots: self.robots.clone(),
+            prefix,
+            suffix,
+        })
+    }
+
+    fn lists(&self) -> Result<(Configurations, Configurations), String> {
+        let prefix = self.prefix.clone().ok_or("the plan has no 'prefix' list")?;
+        let suffix = self.suffix.clone().ok_or("the plan has no 'suffix' list")?;
+        Ok((prefix, suffix))
+    }
+}
+
+/// A document that could not be read: what, and where in the text.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct DocumentError {
+    /// What is wrong.
+    pub message: String,
+    /// 1-based line.
+    pub line: usize,
+    /// 1-based column.
+    pub column: usize,
+}
+
+impl DocumentError {
+    fn from_json(e: serde_json::Error) -> DocumentError {
+        let mut message = e.to_string();
+        // serde_json appends " at line L column C"; the location is kept apart.
+        if let Some(i) = message.rfind(" at line ") {
+            message.truncate(i);
+        }
+        let message = match e.classify() {
+            serde_json::error::Category::Data => format!("not a plan document: {message}"),
+            _ => format!("not valid JSON: {message}"),
+        };
+        DocumentError {
+            message,
+            line: e.line().max(1),
+            column: e.column().max(1),
+        }
+    }
+}
+
+impl fmt::Display for DocumentError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}:{}: {}", self.line, self.column, self.message)
+    }
+}
+
+impl std::error::Error for DocumentError {}
+
+/// One waypoint: a region and its position in map coordinates.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Waypoint {
+    /// The region.
+    pub region: String,
+    /// Its x coordinate.
+    pub x: f64,
+    /// Its y coordinate.
+    pub y: f64,
+}
+
+/// One robot's waypoints.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RobotRoute {
+    /// The robot.
+    pub name: String,
+    /// Its waypoints before the cycle.
+    pub prefix: Vec<Waypoint>,
+    /// Its waypoints repeated forever.
+    pub suffix: Vec<Waypoint>,
+}
+
+/// A waypoints document, schema `ltlteam/waypoints/v1`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct WaypointsDocument {
+    /// Always [`WAYPOINTS_SCHEMA`].
+    pub schema: String,
+    /// One route per robot, in the plan's order.
+    pub robots: Vec<RobotRoute>,
+}
+
+impl WaypointsDocument {
+    /// The waypoints of a drawing's robots along `routes`.
+    pub fn new(
+        drawing: &ltlteam_render::Drawing,
+        routes: &[ltlteam_render::waypoints::Route],
+    ) -> WaypointsDocument {
+        let points = |ps: &[(String, f64, f64)]| -> Vec<Waypoint> {
+            ps.iter()
+                .map(|(r, x, y)| Waypoint {
+                    region: r.clone(),
+                    x: *x,
+                    y: *y,
+                })
+                .collect()
+        };
+        WaypointsDocument {
+            schema: WAYPOINTS_SCHEMA.to_owned(),
+            robots: drawing
+                .robots
+                .iter()
+                .zip(routes)
+                .map(|(name, (prefix, suffix))| RobotRoute {
+                    name: name.clone(),
+                    prefix: points(prefix),
+                    suffix: points(suffix),
+                })
+                .collect(),
+        }
+    }
+
+    /// The document as indented JSON, with a final newline.
+    pub fn to_json_pretty(&self) -> String {
+        let mut s = serde_json::to_string_pretty(self).expect("waypoint documents serialize");
+        s.push('\n');
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn amounts_are_integers_when_whole() {
+        let c = Cost {
+            prefix: Thousandths(18_000),
+            suffix: Thousandths(2_500),
+            suffix_weight: Thousandths(1_000),
+            objective: Millionths(20_500_000),
+        };
+        let text = serde_json::to_string(&c).unwrap();
+        assert_eq!(
+            text,
+            r#"{"prefix":18,"suffix":2.5,"suffix_weight":1,"objective":20.5}"#
+        );
+        let back: Cost = serde_json::from_str(&text).unwrap();
+        assert_eq!(back, c);
+    }
+
+    #[test]
+    fn negative_amounts_are_refused_with_a_place() {
+        let e = PlanDocument::from_json(
+            "{\"schema\": \"ltlteam/plan/v1\", \"status\": \"found\", \"robots\": [],\n \"cost\": {\"prefix\": -1, \"suffix\": 0, \"suffix_weight\": 1, \"objective\": 0}}",
+        )
+        .unwrap_err();
+        assert_eq!(e.line, 2);
+        assert!(e.message.contains("at least 0"), "{e}");
+        let e = PlanDocument::from_json("{\"status\": \"lost\"}").unwrap_err();
+        assert!(e.message.contains("unknown variant"), "{e}");
+        let e = PlanDocument::from_json("{").unwrap_err();
+        assert!(e.message.starts_with("not valid JSON"), "{e}");
+    }
+
+    #[test]
+    fn only_found_plans_are_checked() {
+        let doc = PlanDocument {
+            schema: PLAN_SCHEMA.into(),
+            status: Status::Infeasible,
+            robots: vec!["a".into()],
+            reason: Some("no".into()),
+            prefix: None,
+            suffix: None,
+            suffix_cycles: None,
+            cost: None,
+            lower_bound: None,
+            optimal: None,
+            gap: None,
+            stats: None,
+            satisfying_starts: None,
+        };
+        assert!(doc.to_check().unwrap_err().contains("infeasible"));
+        let text = serde_json::to_string(&doc).unwrap();
+        assert_eq!(
+            text,
+            r#"{"schema":"ltlteam/plan/v1","status":"infeasible","robots":["a"],"reason":"no"}"#
+        );
+    }
+}

@@ -1,0 +1,387 @@
+//! What the command line and the Python package share, so that both say
+//! the same things: missions read from files or text with errors that point
+//! into the text, planning settings checked with one set of messages, and
+//! plan documents verified against their mission.
+
+use crate::document::PlanDocument;
+use crate::message;
+use ltlteam_automata::Buchi;
+use ltlteam_env::{parse_mission_with, LassoMode, Mission, COST_SCALE};
+use ltlteam_plan::{limits::Limits, verify, Engine, Options, PlanError};
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// Bad input: what is wrong and, when known, where (file, line, column),
+/// with the message rendered as the command line prints it (the offending
+/// line and a caret).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct InputError(Box<InputErrorInner>);
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+struct InputErrorInner {
+    file: Option<String>,
+    line: Option<usize>,
+    column: Option<usize>,
+    message: String,
+    help: Option<String>,
+    rendered: String,
+}
+
+impl InputError {
+    /// An error without a place.
+    pub fn plain(file: Option<&str>, message: impl Into<String>) -> InputError {
+        let message = message.into();
+        let rendered = match file {
+            Some(f) => format!("error: {f}: {message}"),
+            None => format!("error: {message}"),
+        };
+        InputError(Box::new(InputErrorInner {
+            file: file.map(str::to_owned),
+            line: None,
+            column: None,
+            message,
+            help: None,
+            rendered,
+        }))
+    }
+
+    /// An error at a line and column of `text`, the contents of `file`.
+    pub fn at(
+        file: &str,
+        text: &str,
+        line: usize,
+        column: usize,
+        message: impl Into<String>,
+        help: Option<String>,
+    ) -> InputError {
+        let message = message.into();
+        let rendered = message::at(file, text, line, column, &message, help.as_deref());
+        InputError(Box::new(InputErrorInner {
+            file: Some(file.to_owned()),
+            line: Some(line),
+            column: Some(column),
+            message,
+            help,
+            rendered,
+        }))
+    }
+
+    /// The file (or the label standing for it), when there is one.
+    pub fn file(&self) -> Option<&str> {
+        self.0.file.as_deref()
+    }
+
+    /// The 1-based line, when known.
+    pub fn line(&self) -> Option<usize> {
+        self.0.line
+    }
+
+    /// The 1-based column, when known.
+    pub fn column(&self) -> Option<usize> {
+        self.0.column
+    }
+
+    /// What is wrong, in one sentence.
+    pub fn message(&self) -> &str {
+        &self.0.message
+    }
+
+    /// A hint, such as the name probably meant.
+    pub fn help(&self) -> Option<&str> {
+        self.0.help.as_deref()
+    }
+
+    /// The message as the command line prints it: `error: FILE:LINE:COLUMN:
+    /// MESSAGE`, the line with a caret, and the help.
+    pub fn rendered(&self) -> &str {
+        &self.0.rendered
+    }
+}
+
+impl fmt::Display for InputError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0.rendered)
+    }
+}
+
+impl std::error::Error for InputError {}
+
+/// Reads a UTF-8 text file.
+pub fn read_text(path: &Path) -> Result<String, InputError> {
+    let file = path.display().to_string();
+    let bytes = std::fs::read(path)
+        .map_err(|e| InputError::plain(None, format!("cannot read {file}: {e}")))?;
+    String::from_utf8(bytes).map_err(|e| {
+        InputError::plain(
+            None,
+            format!(
+                "{file} is not UTF-8 text (invalid byte at offset {})",
+                e.utf8_error().valid_up_to()
+            ),
+        )
+    })
+}
+
+/// A mission with the text it was read from, for messages that point into
+/// it.
+#[derive(Clone, Debug)]
+pub struct LoadedMission {
+    /// The mission.
+    pub mission: Mission,
+    /// Its text.
+    pub text: String,
+    /// The file it came from, or a label such as `<dict>`.
+    pub file: String,
+    /// The folder that the files it names (maps) are read from.
+    pub dir: PathBuf,
+}
+
+/// Reads and checks a mission file.
+pub fn load_mission(path: &Path) -> Result<LoadedMission, InputError> {
+    let text = read_text(path)?;
+    let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    mission_from_text(text, &path.display().to_string(), &dir)
+}
+
+/// Reads and checks a mission given as text (YAML or JSON); the files it
+/// names are read from `dir`, and messages name `file`.
+pub fn mission_from_text(
+    text: String,
+    file: &str,
+    dir: &Path,
+) -> Result<LoadedMission, InputError> {
+    let load = |name: &str| -> Result<Vec<u8>, String> {
+        let p = dir.join(name);
+        std::fs::read(&p).map_err(|e| format!("cannot read {}: {e}", p.display()))
+    };
+    let mission = parse_mission_with(&text, &load).map_err(|e| match e.pos {
+        Some(p) => InputError::at(file, &text, p.line, p.column, e.message, e.help),
+        None => InputError::plain(Some(file), e.to_string()),
+    })?;
+    Ok(LoadedMission {
+        mission,
+        text,
+        file: file.to_owned(),
+        dir: dir.to_path_buf(),
+    })
+}
+
+impl LoadedMission {
+    /// Where in the file a byte offset of the task text is.
+    fn task_place(&self, offset: usize) -> (usize, usize) {
+        let m = &self.mission;
+        let before = &m.task[..offset.min(m.task.len())];
+        if before.contains('\n') {
+            return (m.task_pos.line, m.task_pos.column);
+        }
+        (
+            m.task_pos.line,
+            m.task_pos.column + usize::from(m.task_quoted) + before.chars().count(),
+        )
+    }
+
+    /// Why planning could not start, pointing into the mission's task where
+    /// that helps.
+    pub fn plan_error(&self, e: &PlanError) -> InputError {
+        match e {
+            PlanError::Task(pe) => {
+                let (l, c) = self.task_place(pe.offset());
+                InputError::at(
+                    &self.file,
+                    &self.text,
+                    l,
+                    c,
+                    format!("the task does not parse: {}", pe.message()),
+                    None,
+                )
+            }
+            PlanError::UnknownAtom {
+                name,
+                offset: Some(o),
+                suggestion,
+            } => {
+                let (l, c) = self.task_place(*o);
+                InputError::at(
+                    &self.file,
+                    &self.text,
+                    l,
+                    c,
+                    format!("'{name}' in the task is neither a region nor a group"),
+                    suggestion.clone(),
+                )
+            }
+            other => InputError::plain(Some(&self.file), other.to_string()),
+        }
+    }
+}
+
+/// Who asks: option names are spelled as the caller spells them in
+/// messages (`--suffix-weight` on the command line, `suffix_weight` in
+/// Python).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Caller {
+    /// The `ltlteam` command.
+    Cli,
+    /// The Python package.
+    Python,
+}
+
+impl Caller {
+    fn option(self, name: &str) -> String {
+        match self {
+            Caller::Cli => format!("--{name}"),
+            Caller::Python => name.replace('-', "_"),
+        }
+    }
+}
+
+/// The settings of a planning run, as given (not yet checked).
+#[derive(Clone, Debug, Default)]
+pub struct Settings {
+    /// Overrides the mission's suffix weight.
+    pub suffix_weight: Option<f64>,
+    /// Overrides the mission's lasso mode: `free` or `accepting`.
+    pub lasso: Option<String>,
+    /// Plan with this automaton instead of translating the task.
+    pub automaton: Option<Buchi>,
+    /// Stop beyond this many product states.
+    pub max_states: Option<usize>,
+    /// Stop after this many seconds.
+    pub time_limit: Option<f64>,
+    /// Stop when the search's memory passes this size (`8G`, `512M`, bytes).
+    pub memory_limit: Option<String>,
+    /// Accept a plan proven within this factor of the optimum.
+    pub suboptimal: Option<f64>,
+    /// `astar` (the default) or `dijkstra`.
+    pub search: Option<String>,
+}
+
+/// Parses sizes such as `8G`, `512M`, `100K` or a number of bytes.
+pub fn parse_size(text: &str) -> Option<u64> {
+    let t = text.trim();
+    let (digits, unit) = match t.char_indices().find(|(_, c)| c.is_ascii_alphabetic()) {
+        Some((i, _)) => (&t[..i], t[i..].to_ascii_uppercase()),
+        None => (t, String::new()),
+    };
+    let x: f64 = digits.trim().parse().ok()?;
+    let scale: f64 = match unit.trim_end_matches("IB").trim_end_matches('B') {
+        "" => 1.0,
+        "K" => 1024.0,
+        "M" => 1024.0 * 1024.0,
+        "G" => 1024.0 * 1024.0 * 1024.0,
+        "T" => 1024.0f64.powi(4),
+        _ => return None,
+    };
+    (x.is_finite() && x > 0.0).then_some((x * scale) as u64)
+}
+
+impl Settings {
+    /// Checks the settings, applies the objective overrides to `mission`
+    /// and gives the planner's options. The limits start counting now.
+    pub fn apply(&self, mission: &mut Mission, caller: Caller) -> Result<Options, String> {
+        let opt = |name: &str| caller.option(name);
+        if let Some(w) = self.suffix_weight {
+            if !(w.is_finite() && w > 0.0 && w <= 1e9) || (w * COST_SCALE as f64).round() < 1.0 {
+                return Err(format!(
+                    "{} must be a number above 0 (at least 0.001), found {w}",
+                    opt("suffix-weight")
+                ));
+            }
+            mission.objective.suffix_weight = (w * COST_SCALE as f64).round() as u64;
+        }
+        if let Some(l) = &self.lasso {
+            mission.objective.lasso = match l.as_str() {
+                "free" => LassoMode::Free,
+                "accepting" => LassoMode::Accepting,
+                _ => {
+                    return Err(format!(
+                        "{} takes 'free' or 'accepting', found '{l}'",
+                        opt("lasso")
+                    ))
+                }
+            };
+        }
+        let mut limits = Limits {
+            max_states: self.max_states,
+            ..Default::default()
+        };
+        if let Some(t) = self.time_limit {
+            if !(t.is_finite() && t > 0.0) {
+                return Err(format!(
+                    "{} takes a number of seconds above 0, found {t}",
+                    opt("time-limit")
+                ));
+            }
+            limits.deadline =
+                Some(std::time::Instant::now() + std::time::Duration::from_secs_f64(t.min(1e9)));
+        }
+        if let Some(m) = &self.memory_limit {
+            match parse_size(m) {
+                Some(b) => limits.memory_bytes = Some(b),
+                None => {
+                    return Err(format!(
+                        "{} takes a size such as 8G or 512M, found '{m}'",
+                        opt("memory-limit")
+                    ))
+                }
+            }
+        }
+        let engine = match self.search.as_deref().unwrap_or("astar") {
+            "astar" => Engine::AStar,
+            "dijkstra" => Engine::Dijkstra,
+            other => {
+                return Err(format!(
+                    "{} takes 'astar' or 'dijkstra', found '{other}'",
+                    opt("search")
+                ))
+            }
+        };
+        let suboptimal = match self.suboptimal {
+            None => None,
+            Some(w) if w.is_finite() && (1.0..=1e6).contains(&w) => {
+                let w = (w * 1000.0).round() as u64;
+                (w > 1000).then_some(w)
+            }
+            Some(w) => {
+                return Err(format!(
+                    "{} takes a factor of at least 1 (such as 1.5), found {w}",
+                    opt("suboptimal")
+                ))
+            }
+        };
+        if suboptimal.is_some() && engine == Engine::Dijkstra {
+            return Err(format!(
+                "{} needs {}",
+                opt("suboptimal"),
+                match caller {
+                    Caller::Cli => "--search astar",
+                    Caller::Python => "search=\"astar\"",
+                }
+            ));
+        }
+        Ok(Options {
+            automaton: self.automaton.clone(),
+            limits,
+            engine,
+            suboptimal,
+        })
+    }
+}
+
+/// Verifies a plan document against its mission, with the suffix weight the
+/// plan was made with (it may come from an override rather than the
+/// mission). `Err` is bad input; `Ok(Err(why))` a plan that does not hold.
+pub fn verify_document(
+    mission: &Mission,
+    doc: &PlanDocument,
+) -> Result<Result<verify::Verified, String>, String> {
+    let mut mission = mission.clone();
+    if let Some(c) = &doc.cost {
+        match u64::try_from(c.suffix_weight.0) {
+            Ok(w) if w > 0 => mission.objective.suffix_weight = w,
+            _ => return Err("cost.suffix_weight must be a number above 0".into()),
+        }
+    }
+    let check = doc.to_check()?;
+    Ok(verify::verify(&mission, &check).map_err(|e| e.0))
+}
