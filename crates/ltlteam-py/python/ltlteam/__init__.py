@@ -1,0 +1,572 @@
+"""ltlteam: plan the motion of a robot team from a task in Linear Temporal Logic.
+
+A mission describes a workspace as regions and adjacencies, where each robot
+starts, and a task in LTL over the regions. :func:`plan` returns, for every
+robot, a finite prefix of regions and then a suffix repeated forever,
+together satisfying the task, never two robots in one region, never two
+robots swapping across a border, at minimum cost. Every plan has passed an
+independent verifier.
+
+>>> import ltlteam
+>>> m = ltlteam.Mission.load("examples/kloetzer-belta-2006.yaml")
+>>> p = ltlteam.plan(m)
+>>> p.status, p.cost.objective
+('found', 19)
+
+The semantics and outputs are those of the ``ltlteam`` command:
+``Plan.to_dict()`` equals what ``ltlteam plan --json`` prints.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass
+from typing import (
+    Any,
+    Callable,
+    Dict,
+    Iterable,
+    List,
+    Mapping,
+    Optional,
+    Sequence,
+    Union,
+)
+
+from . import _ltlteam
+from ._errors import AutomatonError, FormulaError, MissionError
+
+__version__: str = _ltlteam.__version__
+
+__all__ = [
+    "Automaton",
+    "AutomatonError",
+    "Cost",
+    "FormulaError",
+    "Mission",
+    "MissionError",
+    "Plan",
+    "Verification",
+    "plan",
+    "plan_many",
+    "render_html",
+    "render_svg",
+    "translate",
+    "verify",
+    "waypoints",
+]
+
+PathLike = Union[str, "os.PathLike[str]"]
+Number = Union[int, float]
+
+
+def _plain(value: Any) -> Any:
+    """A value made of JSON types: tuples and arrays become lists, number
+    types of other libraries (numpy) become floats."""
+    if value is None or isinstance(value, (bool, int, float, str)):
+        return value
+    if isinstance(value, Mapping):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)) or hasattr(value, "tolist"):
+        seq = value.tolist() if hasattr(value, "tolist") else value
+        if isinstance(seq, (list, tuple)):
+            return [_plain(v) for v in seq]
+        return _plain(seq)
+    if hasattr(value, "__float__"):
+        return float(value)
+    return value
+
+
+class Mission:
+    """A checked mission: workspace, robots, task and objective.
+
+    Make one with :meth:`load` (a YAML or JSON mission file),
+    :meth:`from_dict` (the same keys as a file) or :meth:`from_networkx`.
+    Bad input raises :class:`MissionError` with the line and column.
+    """
+
+    __slots__ = ("_native", "_source")
+
+    def __init__(self, native: _ltlteam.NativeMission, source: Dict[str, Any]) -> None:
+        self._native = native
+        self._source = source
+
+    @classmethod
+    def load(cls, path: PathLike) -> "Mission":
+        """Reads a mission file (YAML or JSON, docs/mission-format.md).
+
+        Maps the file names (grid maps, GeoJSON) are read relative to it.
+
+        >>> m = ltlteam.Mission.load("examples/kloetzer-belta-2006.yaml")
+        >>> m.robots
+        ['R1', 'R2']
+        """
+        native = _ltlteam.NativeMission.load(os.fspath(path))
+        return cls(native, json.loads(native.source_json()))
+
+    @classmethod
+    def from_dict(
+        cls, d: Mapping[str, Any], *, base_dir: Optional[PathLike] = None
+    ) -> "Mission":
+        """A mission from a dict with the keys of a mission file.
+
+        Maps it names by path are read relative to ``base_dir`` (default:
+        the current directory). Errors point into the dict's JSON text,
+        which the message shows.
+
+        >>> m = ltlteam.Mission.from_dict({
+        ...     "environment": {"regions": ["a", "b"], "edges": [["a", "b"]]},
+        ...     "robots": [{"name": "r", "start": "a"}],
+        ...     "task": "G F b"})
+        """
+        try:
+            text = json.dumps(_plain(dict(d)), indent=2, allow_nan=False)
+        except (TypeError, ValueError) as e:
+            raise MissionError(
+                f"the mission holds a value that is not JSON: {e}", str(e)
+            ) from None
+        base = os.fspath(base_dir) if base_dir is not None else os.getcwd()
+        native = _ltlteam.NativeMission.from_json(text, base)
+        return cls(native, json.loads(text))
+
+    @classmethod
+    def from_networkx(
+        cls,
+        G: Any,
+        robots: Mapping[str, Any],
+        task: str,
+        *,
+        groups: Optional[Mapping[str, Iterable[Any]]] = None,
+        cost: Optional[str] = "weight",
+        objective: Optional[Mapping[str, Any]] = None,
+        syntax: Optional[str] = None,
+    ) -> "Mission":
+        """A mission on a networkx graph.
+
+        Nodes are regions, named ``str(node)``; the node attributes
+        ``stay``, ``at`` and ``polygon`` are honoured. Edges are undirected
+        adjacencies whose cost is the edge attribute ``cost`` (default
+        ``"weight"``; 1 where absent, or everywhere with ``cost=None``).
+        ``robots`` maps a robot's name to its start node, ``groups`` a group
+        name to nodes, ``objective`` is the mission's ``objective`` mapping
+        and ``syntax`` its ``syntax`` (``"spot"`` or ``"ltl2ba"``).
+
+        >>> import networkx as nx
+        >>> G = nx.path_graph(["a", "b", "c"])
+        >>> m = ltlteam.Mission.from_networkx(G, {"r1": "a"}, "G F c")
+        """
+        if G.is_directed():
+            raise MissionError(
+                "from_networkx takes an undirected graph (adjacency goes both "
+                "ways); pass G.to_undirected()",
+                "the graph is directed",
+            )
+        if G.is_multigraph():
+            raise MissionError(
+                "from_networkx takes a simple graph; merge parallel edges first "
+                "(nx.Graph(G))",
+                "the graph has parallel edges",
+            )
+        regions: List[Any] = []
+        for node, data in G.nodes(data=True):
+            region: Dict[str, Any] = {"name": str(node)}
+            for key in ("stay", "at", "polygon"):
+                if key in data:
+                    region[key] = _plain(data[key])
+            regions.append(region if len(region) > 1 else str(node))
+        edges: List[List[Any]] = []
+        for u, v, data in G.edges(data=True):
+            edge: List[Any] = [str(u), str(v)]
+            if cost is not None and cost in data:
+                edge.append(_plain(data[cost]))
+            edges.append(edge)
+        environment: Dict[str, Any] = {"regions": regions, "edges": edges}
+        if groups:
+            environment["groups"] = {
+                str(name): [str(n) for n in nodes] for name, nodes in groups.items()
+            }
+        d: Dict[str, Any] = {
+            "environment": environment,
+            "robots": [{"name": str(name), "start": str(start)} for name, start in robots.items()],
+            "task": task,
+        }
+        if syntax is not None:
+            d["syntax"] = syntax
+        if objective is not None:
+            d["objective"] = dict(objective)
+        return cls.from_dict(d)
+
+    def to_dict(self) -> Dict[str, Any]:
+        """The mission as a dict with the keys of a mission file, as written
+        (maps still named by path). ``Mission.from_dict(m.to_dict(),
+        base_dir=m.base_dir)`` is the same mission."""
+        return json.loads(json.dumps(self._source))
+
+    @property
+    def robots(self) -> List[str]:
+        """The robots' names, in the order of every configuration."""
+        return self._native.robots
+
+    @property
+    def regions(self) -> List[str]:
+        """The regions' names."""
+        return self._native.regions
+
+    @property
+    def task(self) -> str:
+        """The task, as written."""
+        return self._native.task
+
+    @property
+    def path(self) -> Optional[str]:
+        """The file the mission was read from, if any."""
+        return self._native.path
+
+    @property
+    def base_dir(self) -> str:
+        """The folder the mission's maps are read from."""
+        return self._native.base_dir
+
+    def __reduce__(self):  # type: ignore[no-untyped-def]
+        # Missions cross process boundaries (multiprocessing, Ray) as their
+        # source, read again on the other side.
+        return (_restore_mission, (self._source, self.base_dir))
+
+    def __repr__(self) -> str:
+        where = f" from {self.path!r}" if self.path else ""
+        return (
+            f"<ltlteam.Mission{where}: {len(self.regions)} regions, "
+            f"robots {self.robots}, task {self.task!r}>"
+        )
+
+
+def _restore_mission(source: Dict[str, Any], base_dir: str) -> Mission:
+    return Mission.from_dict(source, base_dir=base_dir)
+
+
+@dataclass(frozen=True)
+class Cost:
+    """A plan's costs: ``objective = prefix + suffix_weight * suffix``.
+
+    Costs are exact decimals in the mission (thousandths); they read as
+    ``int`` when whole.
+    """
+
+    prefix: Number
+    """The cost of the steps from the start up to the first suffix
+    configuration."""
+    suffix: Number
+    """The cost of one traversal of the cycle."""
+    suffix_weight: Number
+    """The weight of the suffix in the objective."""
+    objective: Number
+    """prefix + suffix_weight × suffix."""
+
+
+class Plan:
+    """The result of :func:`plan`.
+
+    ``status`` is ``"found"`` (a verified plan), ``"infeasible"`` (no plan
+    exists; ``reason`` says why) or ``"limit"`` (a limit stopped the search;
+    ``reason`` says which, and the best verified plan so far may be there
+    with its ``lower_bound`` and ``gap``). ``prefix`` and ``suffix`` are
+    lists of configurations, each a list of region names in the order of
+    ``robots``; the suffix repeats forever.
+    """
+
+    def __init__(self, document: Dict[str, Any], mission: Mission) -> None:
+        self._doc = document
+        self._mission = mission
+
+    @property
+    def status(self) -> str:
+        """``"found"``, ``"infeasible"`` or ``"limit"``."""
+        return self._doc["status"]
+
+    @property
+    def reason(self) -> Optional[str]:
+        """Why there is no plan, or which limit stopped the search."""
+        return self._doc.get("reason")
+
+    @property
+    def robots(self) -> List[str]:
+        """The robots, in the order of every configuration."""
+        return list(self._doc["robots"])
+
+    @property
+    def prefix(self) -> Optional[List[List[str]]]:
+        """The configurations before the cycle (the start first)."""
+        p = self._doc.get("prefix")
+        return None if p is None else [list(c) for c in p]
+
+    @property
+    def suffix(self) -> Optional[List[List[str]]]:
+        """The configurations repeated forever."""
+        s = self._doc.get("suffix")
+        return None if s is None else [list(c) for c in s]
+
+    @property
+    def suffix_cycles(self) -> Optional[int]:
+        """How many traversals of the cycle of occupied sets the listed
+        suffix holds (more than 1 when one traversal leaves the robots
+        permuted)."""
+        return self._doc.get("suffix_cycles")
+
+    @property
+    def cost(self) -> Optional[Cost]:
+        """The plan's costs, when there is a plan."""
+        c = self._doc.get("cost")
+        return None if c is None else Cost(**c)
+
+    @property
+    def optimal(self) -> bool:
+        """Whether the plan is proven optimal."""
+        return bool(self._doc.get("optimal", False))
+
+    @property
+    def lower_bound(self) -> Optional[Number]:
+        """A proven lower bound on the optimal objective."""
+        return self._doc.get("lower_bound")
+
+    @property
+    def gap(self) -> Optional[Number]:
+        """With status ``"limit"`` and a plan: its objective minus the lower
+        bound."""
+        return self._doc.get("gap")
+
+    @property
+    def stats(self) -> Dict[str, Any]:
+        """The run's figures (sizes of the team, quotient, automaton and
+        product, states expanded, bytes, the search, the time)."""
+        return dict(self._doc.get("stats") or {})
+
+    @property
+    def mission(self) -> Mission:
+        """The mission planned."""
+        return self._mission
+
+    def to_dict(self) -> Dict[str, Any]:
+        """The plan document (schema ``ltlteam/plan/v1``), equal to what
+        ``ltlteam plan --json`` prints for the same mission."""
+        return json.loads(json.dumps(self._doc))
+
+    def to_json(self, indent: Optional[int] = 2) -> str:
+        """The plan document as JSON text."""
+        return json.dumps(self._doc, indent=indent)
+
+    def _repr_svg_(self) -> Optional[str]:
+        """The plan drawn over its workspace, for Jupyter."""
+        if self._doc.get("suffix"):
+            return render_svg(self._mission, self)
+        return None
+
+    def __repr__(self) -> str:
+        if self.cost is not None:
+            return (
+                f"<ltlteam.Plan {self.status}: objective {self.cost.objective}, "
+                f"{len(self.prefix or [])} prefix and {len(self.suffix or [])} suffix "
+                f"configurations>"
+            )
+        return f"<ltlteam.Plan {self.status}: {self.reason}>"
+
+
+@dataclass(frozen=True)
+class Verification:
+    """The verdict of :func:`verify`."""
+
+    valid: bool
+    """Whether the plan holds."""
+    message: str
+    """What was found: the costs when valid, the first problem when not."""
+    cost: Optional[Cost]
+    """The recomputed costs, when valid."""
+
+
+class Automaton:
+    """A Büchi automaton: from :func:`translate` or :meth:`from_hoa`, and
+    usable as ``plan(..., automaton=...)``."""
+
+    __slots__ = ("_native",)
+
+    def __init__(self, native: _ltlteam.NativeAutomaton) -> None:
+        self._native = native
+
+    @classmethod
+    def from_hoa(cls, text: str) -> "Automaton":
+        """Reads a state-based Büchi automaton in HOA v1; raises
+        :class:`AutomatonError` with the line and column."""
+        return cls(_ltlteam.NativeAutomaton.from_hoa(text))
+
+    @property
+    def num_states(self) -> int:
+        """The number of states."""
+        return self._native.num_states
+
+    @property
+    def num_edges(self) -> int:
+        """The number of edges."""
+        return self._native.num_edges
+
+    @property
+    def atoms(self) -> List[str]:
+        """The atomic propositions."""
+        return self._native.atoms
+
+    def to_hoa(self) -> str:
+        """The automaton in HOA v1."""
+        return self._native.to_hoa()
+
+    def to_spin(self) -> str:
+        """The automaton as a Spin never claim."""
+        return self._native.to_spin()
+
+    def to_dot(self) -> str:
+        """The automaton in Graphviz DOT."""
+        return self._native.to_dot()
+
+    def __repr__(self) -> str:
+        return f"<ltlteam.Automaton: {self.num_states} states, {self.num_edges} edges>"
+
+
+def translate(formula: str, *, syntax: str = "spot") -> Automaton:
+    """Translates an LTL formula into a Büchi automaton.
+
+    ``syntax`` is ``"spot"`` (Spot's precedence) or ``"ltl2ba"``. A formula
+    that does not parse raises :class:`FormulaError` with its column.
+
+    >>> ltlteam.translate("G F a").num_states
+    1
+    """
+    return Automaton(_ltlteam.translate(formula, syntax))
+
+
+def _options(
+    suffix_weight: Optional[float],
+    lasso: Optional[str],
+    automaton: Optional[Automaton],
+    max_states: Optional[int],
+    time_limit: Optional[float],
+    memory_limit: Union[int, str, None],
+    suboptimal: Optional[float],
+    search: str,
+) -> Dict[str, Any]:
+    return {
+        "suffix_weight": suffix_weight,
+        "lasso": lasso,
+        "automaton": automaton._native if automaton is not None else None,
+        "max_states": max_states,
+        "time_limit": time_limit,
+        "memory_limit": memory_limit,
+        "suboptimal": suboptimal,
+        "search": search,
+    }
+
+
+def plan(
+    mission: Mission,
+    *,
+    suffix_weight: Optional[float] = None,
+    lasso: Optional[str] = None,
+    automaton: Optional[Automaton] = None,
+    max_states: Optional[int] = None,
+    time_limit: Optional[float] = None,
+    memory_limit: Union[int, str, None] = None,
+    suboptimal: Optional[float] = None,
+    search: str = "astar",
+    progress: Optional[Callable[[Dict[str, Any]], Any]] = None,
+) -> Plan:
+    """Plans a mission: an optimal, verified plan, or why there is none.
+
+    The options are those of ``ltlteam plan``: ``suffix_weight`` and
+    ``lasso`` (``"free"`` or ``"accepting"``) override the mission's
+    objective; ``automaton`` plans with a given automaton; ``max_states``,
+    ``time_limit`` (seconds) and ``memory_limit`` (bytes, or a size such as
+    ``"8G"``) stop the search with status ``"limit"``; ``suboptimal`` (W ≥ 1)
+    accepts a plan proven within W of the optimum; ``search`` is ``"astar"``
+    or ``"dijkstra"``. ``progress``, when given, is called about 10 times a
+    second with a dict of the figures so far (``states``,
+    ``states_per_second``, ``bytes``, ``elapsed``, ``bound``, ``best``).
+
+    The search runs without the GIL, so threads plan in parallel; Ctrl-C
+    stops it and raises ``KeyboardInterrupt``.
+
+    >>> p = ltlteam.plan(m, time_limit=10)
+    >>> p.status
+    'found'
+    """
+    document = _ltlteam.plan(
+        mission._native,
+        progress=progress,
+        **_options(
+            suffix_weight, lasso, automaton, max_states, time_limit, memory_limit, suboptimal, search
+        ),
+    )
+    return Plan(json.loads(document), mission)
+
+
+def plan_many(
+    missions: Sequence[Mission],
+    *,
+    workers: Optional[int] = None,
+    suffix_weight: Optional[float] = None,
+    lasso: Optional[str] = None,
+    automaton: Optional[Automaton] = None,
+    max_states: Optional[int] = None,
+    time_limit: Optional[float] = None,
+    memory_limit: Union[int, str, None] = None,
+    suboptimal: Optional[float] = None,
+    search: str = "astar",
+) -> List[Plan]:
+    """Plans many missions with the same options on ``workers`` Rust
+    threads (default: one per core); the plans come back in order.
+
+    >>> plans = ltlteam.plan_many([m1, m2, m3], workers=2)
+    """
+    missions = list(missions)
+    documents = _ltlteam.plan_many(
+        [m._native for m in missions],
+        workers=workers,
+        **_options(
+            suffix_weight, lasso, automaton, max_states, time_limit, memory_limit, suboptimal, search
+        ),
+    )
+    return [Plan(json.loads(d), m) for d, m in zip(documents, missions)]
+
+
+def _document(plan: Union[Plan, Mapping[str, Any]]) -> str:
+    if isinstance(plan, Plan):
+        return json.dumps(plan._doc)
+    return json.dumps(_plain(dict(plan)))
+
+
+def verify(mission: Mission, plan: Union[Plan, Mapping[str, Any]]) -> Verification:
+    """Checks a plan (a :class:`Plan` or a plan document as a dict) against
+    the mission, as ``ltlteam verify`` does: the start, every step
+    (adjacency, staying, collisions, swaps), the task on the lasso, and the
+    stated costs.
+
+    >>> ltlteam.verify(m, p).valid
+    True
+    """
+    v = json.loads(_ltlteam.verify(mission._native, _document(plan)))
+    cost = None if v["cost"] is None else Cost(**v["cost"])
+    return Verification(valid=v["valid"], message=v["message"], cost=cost)
+
+
+def render_svg(mission: Mission, plan: Union[Plan, Mapping[str, Any]]) -> str:
+    """The plan drawn over its workspace as SVG text, as ``ltlteam render
+    -o plan.svg`` writes it."""
+    return _ltlteam.render_svg(mission._native, _document(plan))
+
+
+def render_html(mission: Mission, plan: Union[Plan, Mapping[str, Any]]) -> str:
+    """A self-contained HTML page that animates the plan, as ``ltlteam
+    render -o plan.html`` writes it."""
+    return _ltlteam.render_html(mission._native, _document(plan))
+
+
+def waypoints(mission: Mission, plan: Union[Plan, Mapping[str, Any]]) -> Dict[str, Any]:
+    """Each robot's waypoints in map coordinates (schema
+    ``ltlteam/waypoints/v1``, docs/waypoints.md)."""
+    return json.loads(_ltlteam.waypoints(mission._native, _document(plan)))

@@ -1,0 +1,677 @@
+//! The native half of the `ltlteam` Python package (`ltlteam._ltlteam`).
+//!
+//! It is thin on purpose: missions are read, settings checked, plans made,
+//! verified and drawn by the same code as the command line
+//! ([`ltlteam::session`], [`ltlteam::document`]), and documents cross into
+//! Python as the JSON text the command line prints, so `Plan.to_dict()`
+//! and `ltlteam plan --json` agree by construction. The public, typed API
+//! is the Python package around this module.
+//!
+//! Long work runs on a thread of its own with a roomy stack (the formula
+//! algorithms may recurse as deep as a formula is nested) while the GIL is
+//! released; the calling thread wakes every 50 ms to let Python handle
+//! signals (Ctrl-C cancels the search and raises `KeyboardInterrupt`) and
+//! to call the progress callback.
+
+use ltlteam::automata::{dot, hoa, spin, Buchi, Translator};
+use ltlteam::document::{Millionths, PlanDocument, Thousandths, WaypointsDocument};
+use ltlteam::env::yaml::{self, Node, Value};
+use ltlteam::ltl::{parse_with, Dialect, Store, Syntax};
+use ltlteam::plan::{limits::Progress, Outcome, PlanError, Stats};
+use ltlteam::session::{self, Caller, InputError, LoadedMission, Settings};
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::mpsc::{channel, RecvTimeoutError};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+/// The stack of the threads that do the work.
+const STACK_BYTES: usize = 256 << 20;
+/// How often the waiting thread looks at signals.
+const TICK: Duration = Duration::from_millis(50);
+/// How often the progress callback is called.
+const PROGRESS_EVERY: Duration = Duration::from_millis(100);
+
+/// One of the package's exception classes (`ltlteam._errors`), called with
+/// `args`.
+fn raise<'py, A: pyo3::call::PyCallArgs<'py>>(py: Python<'py>, class: &str, args: A) -> PyErr {
+    let made = py
+        .import("ltlteam._errors")
+        .and_then(|m| m.getattr(class))
+        .and_then(|c| c.call1(args));
+    match made {
+        Ok(e) => PyErr::from_value(e),
+        Err(e) => e,
+    }
+}
+
+fn mission_error(py: Python<'_>, e: &InputError, path: Option<&str>) -> PyErr {
+    raise(
+        py,
+        "MissionError",
+        (
+            e.rendered().trim_start_matches("error: "),
+            e.message(),
+            e.line(),
+            e.column(),
+            path,
+            e.help(),
+        ),
+    )
+}
+
+/// Runs `work` on its own thread while the GIL is released. Every [`TICK`]
+/// the caller's thread checks for signals and runs `tick`; when either
+/// fails, `cancel` (if any) is set, the work is waited for, and the error
+/// is returned.
+fn run_detached<T, W, K>(
+    py: Python<'_>,
+    cancel: Option<&AtomicBool>,
+    mut tick: K,
+    work: W,
+) -> PyResult<T>
+where
+    T: Send,
+    W: FnOnce() -> T + Send,
+    K: FnMut(Python<'_>) -> PyResult<()> + Send,
+{
+    py.detach(|| {
+        std::thread::scope(|s| {
+            let (done, finished) = channel::<()>();
+            let handle = std::thread::Builder::new()
+                .stack_size(STACK_BYTES)
+                .spawn_scoped(s, move || {
+                    let value = work();
+                    let _ = done.send(());
+                    value
+                })
+                .map_err(|e| PyRuntimeError::new_err(format!("cannot start a thread: {e}")))?;
+            let mut failure: Option<PyErr> = None;
+            loop {
+                match finished.recv_timeout(TICK) {
+                    Ok(()) | Err(RecvTimeoutError::Disconnected) => break,
+                    Err(RecvTimeoutError::Timeout) if failure.is_none() => {
+                        let checked =
+                            Python::attach(|py| py.check_signals().and_then(|()| tick(py)));
+                        if let Err(e) = checked {
+                            failure = Some(e);
+                            if let Some(c) = cancel {
+                                c.store(true, Ordering::Relaxed);
+                            }
+                        }
+                    }
+                    Err(RecvTimeoutError::Timeout) => {}
+                }
+            }
+            let value = match handle.join() {
+                Ok(v) => v,
+                Err(panic) => std::panic::resume_unwind(panic),
+            };
+            match failure {
+                Some(e) => Err(e),
+                None => Ok(value),
+            }
+        })
+    })
+}
+
+/// A YAML document as the JSON value it stands for: unquoted scalars that
+/// read as numbers, booleans or null become those.
+fn yaml_to_json(node: &Node) -> serde_json::Value {
+    match &node.value {
+        Value::Scalar { text, quoted: true } => serde_json::Value::String(text.clone()),
+        Value::Scalar {
+            text,
+            quoted: false,
+        } => match text.as_str() {
+            "true" | "True" | "TRUE" => true.into(),
+            "false" | "False" | "FALSE" => false.into(),
+            "" | "~" | "null" | "Null" | "NULL" => serde_json::Value::Null,
+            t => {
+                if let Ok(i) = t.parse::<i64>() {
+                    i.into()
+                } else if let Some(n) = t
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|x| x.is_finite())
+                    .and_then(serde_json::Number::from_f64)
+                {
+                    serde_json::Value::Number(n)
+                } else {
+                    serde_json::Value::String(t.to_owned())
+                }
+            }
+        },
+        Value::Seq(items) => serde_json::Value::Array(items.iter().map(yaml_to_json).collect()),
+        Value::Map(entries) => serde_json::Value::Object(
+            entries
+                .iter()
+                .map(|(k, v)| {
+                    let key = match &k.value {
+                        Value::Scalar { text, .. } => text.clone(),
+                        _ => serde_json::to_string(&yaml_to_json(k)).unwrap_or_default(),
+                    };
+                    (key, yaml_to_json(v))
+                })
+                .collect(),
+        ),
+    }
+}
+
+/// A checked mission and the text it came from.
+#[pyclass(frozen, module = "ltlteam._ltlteam")]
+struct NativeMission {
+    loaded: Arc<LoadedMission>,
+    /// The file it was read from, if any.
+    path: Option<String>,
+    /// The mission as JSON text, as written (maps still named by path).
+    source: String,
+}
+
+#[pymethods]
+impl NativeMission {
+    /// Reads a mission file (YAML or JSON).
+    #[staticmethod]
+    fn load(py: Python<'_>, path: PathBuf) -> PyResult<NativeMission> {
+        let file = path.display().to_string();
+        let loaded = py
+            .detach(|| session::load_mission(&path))
+            .map_err(|e| mission_error(py, &e, Some(&file)))?;
+        // The text parsed as a mission, so it parses as YAML.
+        let source = yaml::parse(&loaded.text)
+            .map(|root| yaml_to_json(&root).to_string())
+            .unwrap_or_default();
+        Ok(NativeMission {
+            loaded: Arc::new(loaded),
+            path: Some(file),
+            source,
+        })
+    }
+
+    /// Reads a mission from JSON text; maps are read from `base_dir`.
+    #[staticmethod]
+    #[pyo3(signature = (text, base_dir=None))]
+    fn from_json(
+        py: Python<'_>,
+        text: String,
+        base_dir: Option<PathBuf>,
+    ) -> PyResult<NativeMission> {
+        let dir = base_dir.unwrap_or_default();
+        let source = text.clone();
+        let loaded = py
+            .detach(|| session::mission_from_text(text, "<mission>", &dir))
+            .map_err(|e| mission_error(py, &e, None))?;
+        Ok(NativeMission {
+            loaded: Arc::new(loaded),
+            path: None,
+            source,
+        })
+    }
+
+    /// The mission as JSON text, as written.
+    fn source_json(&self) -> &str {
+        &self.source
+    }
+
+    /// The file it was read from, if any.
+    #[getter]
+    fn path(&self) -> Option<&str> {
+        self.path.as_deref()
+    }
+
+    /// The folder its maps are read from.
+    #[getter]
+    fn base_dir(&self) -> String {
+        self.loaded.dir.display().to_string()
+    }
+
+    /// The robots' names, in order.
+    #[getter]
+    fn robots(&self) -> Vec<String> {
+        self.loaded
+            .mission
+            .robots
+            .iter()
+            .map(|r| r.name.clone())
+            .collect()
+    }
+
+    /// The regions' names, in order.
+    #[getter]
+    fn regions(&self) -> Vec<String> {
+        self.loaded
+            .mission
+            .environment
+            .regions
+            .iter()
+            .map(|r| r.name.clone())
+            .collect()
+    }
+
+    /// The task, as written.
+    #[getter]
+    fn task(&self) -> &str {
+        &self.loaded.mission.task
+    }
+}
+
+/// A Büchi automaton.
+#[pyclass(frozen, module = "ltlteam._ltlteam")]
+struct NativeAutomaton {
+    ba: Buchi,
+    /// The formula in Spot's syntax (the HOA name), when translated.
+    spot: String,
+    /// The formula in Spin's syntax (the never claim's comment).
+    spin: String,
+}
+
+#[pymethods]
+impl NativeAutomaton {
+    /// Reads an automaton in HOA v1.
+    #[staticmethod]
+    fn from_hoa(py: Python<'_>, text: &str) -> PyResult<NativeAutomaton> {
+        match hoa::parse_hoa(text) {
+            Ok(ba) => Ok(NativeAutomaton {
+                ba,
+                spot: String::new(),
+                spin: String::new(),
+            }),
+            Err(e) => Err(raise(
+                py,
+                "AutomatonError",
+                (
+                    format!("line {}, column {}: {}", e.line, e.column, e.message),
+                    e.message.clone(),
+                    e.line,
+                    e.column,
+                ),
+            )),
+        }
+    }
+
+    #[getter]
+    fn num_states(&self) -> usize {
+        self.ba.state_count()
+    }
+
+    #[getter]
+    fn num_edges(&self) -> usize {
+        self.ba.edge_count()
+    }
+
+    #[getter]
+    fn atoms(&self) -> Vec<String> {
+        self.ba.atoms.clone()
+    }
+
+    fn to_hoa(&self) -> String {
+        hoa::to_hoa(&self.ba, &self.spot)
+    }
+
+    fn to_spin(&self) -> String {
+        spin::to_never_claim(&self.ba, &self.spin)
+    }
+
+    fn to_dot(&self) -> String {
+        dot::to_dot(&self.ba)
+    }
+}
+
+fn dialect(syntax: &str) -> PyResult<Dialect> {
+    Dialect::from_name(syntax).ok_or_else(|| {
+        PyValueError::new_err(format!("syntax takes 'spot' or 'ltl2ba', found '{syntax}'"))
+    })
+}
+
+/// Translates a formula into a Büchi automaton.
+#[pyfunction]
+#[pyo3(signature = (formula, syntax="spot"))]
+fn translate(py: Python<'_>, formula: String, syntax: &str) -> PyResult<NativeAutomaton> {
+    let dialect = dialect(syntax)?;
+    let result = run_detached(
+        py,
+        None,
+        |_| Ok(()),
+        move || {
+            let mut store = Store::new();
+            let f = parse_with(&mut store, &formula, dialect).map_err(Err)?;
+            let ba = Translator::new()
+                .translate(&store, f)
+                .map_err(|e| Ok(e.to_string()))?;
+            Ok(NativeAutomaton {
+                ba,
+                spot: store.to_spot(f),
+                spin: store.print(f, Syntax::Spin),
+            })
+        },
+    )?;
+    match result {
+        Ok(a) => Ok(a),
+        Err(Err(e)) => Err(raise(
+            py,
+            "FormulaError",
+            (e.to_string(), e.message().to_owned(), e.line(), e.column()),
+        )),
+        Err(Ok(refused)) => Err(PyValueError::new_err(refused)),
+    }
+}
+
+/// The planning settings, as Python gives them.
+#[allow(clippy::too_many_arguments)]
+fn settings(
+    suffix_weight: Option<f64>,
+    lasso: Option<String>,
+    automaton: Option<&NativeAutomaton>,
+    max_states: Option<usize>,
+    time_limit: Option<f64>,
+    memory_limit: Option<&Bound<'_, PyAny>>,
+    suboptimal: Option<f64>,
+    search: Option<String>,
+) -> PyResult<Settings> {
+    let memory_limit = match memory_limit {
+        None => None,
+        Some(m) => Some(match m.extract::<u64>() {
+            Ok(bytes) => bytes.to_string(),
+            Err(_) => m.extract::<String>().map_err(|_| {
+                PyValueError::new_err("memory_limit takes a number of bytes or a size such as '8G'")
+            })?,
+        }),
+    };
+    Ok(Settings {
+        suffix_weight,
+        lasso,
+        automaton: automaton.map(|a| a.ba.clone()),
+        max_states,
+        time_limit,
+        memory_limit,
+        suboptimal,
+        search,
+    })
+}
+
+/// A planning run's figures, as the progress callback gets them.
+fn progress_dict<'py>(
+    py: Python<'py>,
+    p: &Progress,
+    elapsed: Duration,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    let secs = elapsed.as_secs_f64().max(1e-3);
+    d.set_item("states", p.states)?;
+    d.set_item("states_per_second", p.states as f64 / secs)?;
+    d.set_item("bytes", p.bytes)?;
+    d.set_item("elapsed", elapsed.as_secs_f64())?;
+    d.set_item("bound", p.bound.map(|b| b as f64 / 1e6))?;
+    d.set_item("best", p.best.map(|b| b as f64 / 1e6))?;
+    Ok(d)
+}
+
+fn planning_error(py: Python<'_>, mission: &NativeMission, e: &PlanError) -> PyErr {
+    match e {
+        PlanError::Unverified(_) => PyRuntimeError::new_err(e.to_string()),
+        _ => mission_error(py, &mission.loaded.plan_error(e), mission.path.as_deref()),
+    }
+}
+
+type Planned = Result<(Outcome, Stats, ltlteam::env::Mission), PlanError>;
+
+/// Checks the settings on `mission`, plans it, and gives the outcome with
+/// the mission as planned (objective overrides applied).
+fn plan_one(
+    loaded: &LoadedMission,
+    settings: &Settings,
+    cancel: &Arc<AtomicBool>,
+    progress: &mut dyn FnMut(Progress),
+) -> Result<Planned, String> {
+    let mut mission = loaded.mission.clone();
+    let mut options = settings.apply(&mut mission, Caller::Python)?;
+    options.limits.cancel = Some(cancel.clone());
+    Ok(
+        ltlteam::plan::plan_with_progress(&mission, options, progress)
+            .map(|(o, s)| (o, s, mission)),
+    )
+}
+
+fn document_json(planned: (Outcome, Stats, ltlteam::env::Mission)) -> String {
+    let (outcome, stats, mission) = planned;
+    serde_json::to_string(&PlanDocument::new(&mission, &outcome, &stats, None))
+        .expect("plan documents serialize")
+}
+
+/// Plans a mission; gives the plan document as JSON text.
+#[pyfunction]
+#[pyo3(signature = (mission, suffix_weight=None, lasso=None, automaton=None, max_states=None,
+    time_limit=None, memory_limit=None, suboptimal=None, search=None, progress=None))]
+#[allow(clippy::too_many_arguments)]
+fn plan(
+    py: Python<'_>,
+    mission: &NativeMission,
+    suffix_weight: Option<f64>,
+    lasso: Option<String>,
+    automaton: Option<PyRef<'_, NativeAutomaton>>,
+    max_states: Option<usize>,
+    time_limit: Option<f64>,
+    memory_limit: Option<Bound<'_, PyAny>>,
+    suboptimal: Option<f64>,
+    search: Option<String>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<String> {
+    let settings = settings(
+        suffix_weight,
+        lasso,
+        automaton.as_deref(),
+        max_states,
+        time_limit,
+        memory_limit.as_ref(),
+        suboptimal,
+        search,
+    )?;
+    let cancel = Arc::new(AtomicBool::new(false));
+    let latest: Mutex<Option<Progress>> = Mutex::new(None);
+    let clock = Instant::now();
+    let mut last_report = clock;
+    let loaded = &*mission.loaded;
+    let tick = |py: Python<'_>| -> PyResult<()> {
+        let Some(callback) = &progress else {
+            return Ok(());
+        };
+        if last_report.elapsed() < PROGRESS_EVERY {
+            return Ok(());
+        }
+        last_report = Instant::now();
+        let snapshot = latest.lock().ok().and_then(|g| *g);
+        if let Some(p) = snapshot {
+            callback.call1(py, (progress_dict(py, &p, clock.elapsed())?,))?;
+        }
+        Ok(())
+    };
+    let planned = run_detached(py, Some(&cancel), tick, || {
+        plan_one(loaded, &settings, &cancel, &mut |p| {
+            if let Ok(mut g) = latest.lock() {
+                *g = Some(p);
+            }
+        })
+    })?
+    .map_err(PyValueError::new_err)?
+    .map_err(|e| planning_error(py, mission, &e))?;
+    Ok(document_json(planned))
+}
+
+/// Plans many missions with the same settings on `workers` threads; gives
+/// the plan documents as JSON text, in order.
+#[pyfunction]
+#[pyo3(signature = (missions, workers=None, suffix_weight=None, lasso=None, automaton=None,
+    max_states=None, time_limit=None, memory_limit=None, suboptimal=None, search=None))]
+#[allow(clippy::too_many_arguments)]
+fn plan_many(
+    py: Python<'_>,
+    missions: Vec<PyRef<'_, NativeMission>>,
+    workers: Option<usize>,
+    suffix_weight: Option<f64>,
+    lasso: Option<String>,
+    automaton: Option<PyRef<'_, NativeAutomaton>>,
+    max_states: Option<usize>,
+    time_limit: Option<f64>,
+    memory_limit: Option<Bound<'_, PyAny>>,
+    suboptimal: Option<f64>,
+    search: Option<String>,
+) -> PyResult<Vec<String>> {
+    let settings = settings(
+        suffix_weight,
+        lasso,
+        automaton.as_deref(),
+        max_states,
+        time_limit,
+        memory_limit.as_ref(),
+        suboptimal,
+        search,
+    )?;
+    if let Some(m) = missions.first() {
+        // Bad settings are refused before any work starts.
+        settings
+            .apply(&mut m.loaded.mission.clone(), Caller::Python)
+            .map_err(PyValueError::new_err)?;
+    }
+    if workers == Some(0) {
+        return Err(PyValueError::new_err("workers must be at least 1"));
+    }
+    let workers = workers
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+        .min(missions.len().max(1));
+    let shared: Vec<Arc<LoadedMission>> = missions.iter().map(|m| m.loaded.clone()).collect();
+    let cancel = Arc::new(AtomicBool::new(false));
+    let next = AtomicUsize::new(0);
+    let results: Vec<Mutex<Option<Result<Planned, String>>>> =
+        shared.iter().map(|_| Mutex::new(None)).collect();
+    run_detached(
+        py,
+        Some(&cancel),
+        |_| Ok(()),
+        || {
+            std::thread::scope(|s| {
+                for _ in 0..workers {
+                    let spawned = std::thread::Builder::new()
+                        .stack_size(STACK_BYTES)
+                        .spawn_scoped(s, || loop {
+                            if cancel.load(Ordering::Relaxed) {
+                                break;
+                            }
+                            let i = next.fetch_add(1, Ordering::Relaxed);
+                            let Some(loaded) = shared.get(i) else { break };
+                            let r = plan_one(loaded, &settings, &cancel, &mut |_| {});
+                            if let Ok(mut slot) = results[i].lock() {
+                                *slot = Some(r);
+                            }
+                        });
+                    if spawned.is_err() {
+                        // Fewer threads than asked for: the others take the work.
+                        break;
+                    }
+                }
+            });
+        },
+    )?;
+    let mut out = Vec::with_capacity(results.len());
+    for (i, slot) in results.into_iter().enumerate() {
+        let r = slot
+            .into_inner()
+            .ok()
+            .flatten()
+            .ok_or_else(|| PyRuntimeError::new_err("a planning thread failed"))?;
+        let planned = r
+            .map_err(PyValueError::new_err)?
+            .map_err(|e| planning_error(py, &missions[i], &e))?;
+        out.push(document_json(planned));
+    }
+    Ok(out)
+}
+
+fn read_document(text: &str) -> PyResult<PlanDocument> {
+    PlanDocument::from_json(text).map_err(|e| PyValueError::new_err(format!("the plan: {e}")))
+}
+
+/// Verifies a plan document against its mission; gives `{"valid", "message",
+/// "cost"}` as JSON text.
+#[pyfunction]
+fn verify(py: Python<'_>, mission: &NativeMission, plan: &str) -> PyResult<String> {
+    let doc = read_document(plan)?;
+    let loaded = &*mission.loaded;
+    let weight = doc.cost.as_ref().map_or(
+        Thousandths(loaded.mission.objective.suffix_weight as u128),
+        |c| c.suffix_weight,
+    );
+    let verdict = run_detached(
+        py,
+        None,
+        |_| Ok(()),
+        || session::verify_document(&loaded.mission, &doc),
+    )?
+    .map_err(PyValueError::new_err)?;
+    let v = match verdict {
+        Ok(r) => serde_json::json!({
+            "valid": true,
+            "message": format!(
+                "valid: prefix cost {}, suffix cost {}, objective {}",
+                Thousandths(r.prefix_cost as u128),
+                Thousandths(r.suffix_cost as u128),
+                Millionths(r.objective)
+            ),
+            "cost": {
+                "prefix": Thousandths(r.prefix_cost as u128),
+                "suffix": Thousandths(r.suffix_cost as u128),
+                "suffix_weight": weight,
+                "objective": Millionths(r.objective),
+            },
+        }),
+        Err(why) => serde_json::json!({"valid": false, "message": why, "cost": null}),
+    };
+    Ok(v.to_string())
+}
+
+/// What to draw of a plan document.
+fn drawing(plan: &str) -> PyResult<ltlteam::render::Drawing> {
+    read_document(plan)?
+        .to_drawing()
+        .map_err(PyValueError::new_err)
+}
+
+/// The plan drawn over its workspace, as SVG.
+#[pyfunction]
+fn render_svg(mission: &NativeMission, plan: &str) -> PyResult<String> {
+    ltlteam::render::svg(&mission.loaded.mission, &drawing(plan)?).map_err(PyValueError::new_err)
+}
+
+/// A self-contained page that animates the plan.
+#[pyfunction]
+fn render_html(mission: &NativeMission, plan: &str) -> PyResult<String> {
+    ltlteam::render::html(&mission.loaded.mission, &drawing(plan)?).map_err(PyValueError::new_err)
+}
+
+/// Each robot's waypoints, as JSON text (schema `ltlteam/waypoints/v1`).
+#[pyfunction]
+fn waypoints(mission: &NativeMission, plan: &str) -> PyResult<String> {
+    let d = drawing(plan)?;
+    let routes = ltlteam::render::waypoints::routes(&mission.loaded.mission, &d)
+        .map_err(PyValueError::new_err)?;
+    Ok(serde_json::to_string(&WaypointsDocument::new(&d, &routes))
+        .expect("waypoint documents serialize"))
+}
+
+/// The native module.
+#[pymodule]
+fn _ltlteam(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<NativeMission>()?;
+    m.add_class::<NativeAutomaton>()?;
+    m.add_function(wrap_pyfunction!(translate, m)?)?;
+    m.add_function(wrap_pyfunction!(plan, m)?)?;
+    m.add_function(wrap_pyfunction!(plan_many, m)?)?;
+    m.add_function(wrap_pyfunction!(verify, m)?)?;
+    m.add_function(wrap_pyfunction!(render_svg, m)?)?;
+    m.add_function(wrap_pyfunction!(render_html, m)?)?;
+    m.add_function(wrap_pyfunction!(waypoints, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

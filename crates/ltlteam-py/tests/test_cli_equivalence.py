@@ -1,0 +1,104 @@
+"""``Plan.to_dict()`` equals ``ltlteam plan --json`` (all but the time), on
+the case study and on every mission of the planner's corpus; a networkx
+mission plans as the same mission written in YAML."""
+
+import json
+import subprocess
+
+import pytest
+
+import ltlteam
+
+from conftest import ROOT
+
+CORPUS = sorted((ROOT / "testdata" / "missions").glob("*.yaml"))
+
+
+def without_time(d):
+    d = json.loads(json.dumps(d))
+    d.get("stats", {}).pop("time_ms", None)
+    return d
+
+
+def cli_plan(cli, path, *args):
+    out = subprocess.run(
+        [cli, "plan", str(path), "--json", "--quiet", *args],
+        capture_output=True,
+        text=True,
+    )
+    assert out.returncode in (0, 1, 3), out.stderr
+    return json.loads(out.stdout)
+
+
+def test_the_corpus_is_there():
+    assert len(CORPUS) >= 100
+
+
+@pytest.mark.parametrize("path", [ROOT / "examples" / "kloetzer-belta-2006.yaml"] + CORPUS, ids=lambda p: p.name)
+def test_to_dict_equals_the_cli_json(cli, path):
+    mine = ltlteam.plan(ltlteam.Mission.load(path)).to_dict()
+    assert without_time(mine) == without_time(cli_plan(cli, path))
+
+
+def test_options_give_the_same_json(cli):
+    path = ROOT / "examples" / "kloetzer-belta-2006.yaml"
+    hoa = ROOT / "testdata" / "case-study" / "ltl2ba-automaton.hoa"
+    m = ltlteam.Mission.load(path)
+    mine = ltlteam.plan(
+        m,
+        suffix_weight=2.5,
+        lasso="accepting",
+        automaton=ltlteam.Automaton.from_hoa(hoa.read_text()),
+    ).to_dict()
+    theirs = cli_plan(
+        cli, path, "--suffix-weight", "2.5", "--lasso", "accepting", "--automaton", str(hoa)
+    )
+    assert without_time(mine) == without_time(theirs)
+    big = ROOT / "testdata" / "ladder" / "grid16x16-3robots-paper.yaml"
+    mine = ltlteam.plan(ltlteam.Mission.load(big), max_states=3000).to_dict()
+    assert mine["status"] == "limit"
+    assert without_time(mine) == without_time(cli_plan(cli, big, "--max-states", "3000"))
+
+
+def grid_from_yaml_mission(path):
+    """The grid of a mission from scripts/grid_mission.py, as networkx."""
+    import networkx as nx
+
+    d = ltlteam.Mission.load(path).to_dict()
+    G = nx.Graph()
+    G.add_nodes_from(d["environment"]["regions"])
+    G.add_edges_from(tuple(e) for e in d["environment"]["edges"])
+    robots = {r["name"]: r["start"] for r in d["robots"]}
+    return G, robots, d["task"], d["environment"]["groups"]
+
+
+def test_networkx_grid_plans_as_the_yaml_mission(cli):
+    import networkx as nx
+
+    path = ROOT / "testdata" / "ladder" / "grid9x9-3robots-surveil3.yaml"
+    G, robots, task, groups = grid_from_yaml_mission(path)
+    m = ltlteam.Mission.from_networkx(G, robots, task, groups=groups)
+    mine = ltlteam.plan(m).to_dict()
+    assert mine["status"] == "found"
+    assert without_time(mine) == without_time(cli_plan(cli, path))
+    # Edge weights and node attributes are honoured.
+    H = nx.Graph()
+    H.add_node("a", at=(0.0, 0.0))
+    H.add_node("b", at=(1.0, 0.0), stay=False)
+    H.add_node("c", at=(2.0, 0.0))
+    H.add_edge("a", "b", weight=2.5)
+    H.add_edge("b", "c", cost=4, weight=0.5)
+    m = ltlteam.Mission.from_networkx(H, {"r": "a"}, "F c")
+    assert m.to_dict()["environment"]["regions"][1] == {"name": "b", "at": [1.0, 0.0], "stay": False}
+    assert ltlteam.plan(m).cost.prefix == 3
+    m = ltlteam.Mission.from_networkx(H, {"r": "a"}, "F c", cost="cost")
+    assert ltlteam.plan(m).cost.prefix == 5
+    m = ltlteam.Mission.from_networkx(H, {"r": "a"}, "F c", cost=None)
+    assert ltlteam.plan(m).cost.prefix == 2
+    # Tuple nodes (networkx's own grids) are named by str(); quote them in the task.
+    g = nx.grid_2d_graph(3, 3)
+    m = ltlteam.Mission.from_networkx(g, {"r": (0, 0)}, 'G F "(2, 2)" & G F "(0, 0)"')
+    p = ltlteam.plan(m)
+    assert p.status == "found" and p.cost.suffix == 8
+    with pytest.raises(ltlteam.MissionError, match="undirected"):
+        ltlteam.Mission.from_networkx(nx.DiGraph(H), {"r": "a"}, "F c")

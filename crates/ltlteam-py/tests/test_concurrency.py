@@ -1,0 +1,105 @@
+"""The GIL is released while planning, so threads plan in parallel; Ctrl-C
+interrupts a long plan promptly and leaves the interpreter usable."""
+
+import _thread
+import threading
+import time
+
+import ltlteam
+
+from conftest import ROOT
+
+LADDER = ROOT / "testdata" / "ladder"
+# Two missions that take about a second each on the reference machine.
+SECOND_LONG = ["grid16x16-4robots-sequence.yaml", "grid16x16-4robots-surveil3.yaml"]
+# A mission the exact search does not finish for minutes.
+ENDLESS = "grid16x16-3robots-paper.yaml"
+
+
+def test_python_runs_while_a_plan_is_searched():
+    m = ltlteam.Mission.load(LADDER / SECOND_LONG[1])
+    done = threading.Event()
+    result = {}
+
+    def work():
+        result["plan"] = ltlteam.plan(m)
+        done.set()
+
+    t = threading.Thread(target=work)
+    t.start()
+    # This loop only advances while the planning thread does not hold the GIL.
+    spins = 0
+    while not done.is_set():
+        spins += 1
+        time.sleep(0.001)
+    t.join()
+    assert result["plan"].status == "found"
+    assert spins > 50, spins
+
+
+def test_two_threads_plan_in_parallel():
+    missions = [ltlteam.Mission.load(LADDER / name) for name in SECOND_LONG]
+    one_by_one = 0.0
+    expected = []
+    for m in missions:
+        start = time.perf_counter()
+        expected.append(ltlteam.plan(m).to_dict()["cost"])
+        one_by_one += time.perf_counter() - start
+    results = [None, None]
+
+    def work(i):
+        results[i] = ltlteam.plan(missions[i]).to_dict()["cost"]
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(2)]
+    start = time.perf_counter()
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    together = time.perf_counter() - start
+    assert results == expected
+    print(f"one by one {one_by_one:.3f} s, two threads {together:.3f} s")
+    # Serialised by a held GIL, the two would take the sum.
+    assert together < 0.8 * one_by_one, (together, one_by_one)
+
+
+def test_ctrl_c_interrupts_a_long_plan_within_200_ms():
+    m = ltlteam.Mission.load(LADDER / ENDLESS)
+    sent = {}
+
+    def interrupt():
+        time.sleep(0.5)
+        sent["at"] = time.perf_counter()
+        _thread.interrupt_main()
+
+    threading.Thread(target=interrupt).start()
+    try:
+        ltlteam.plan(m, time_limit=60)
+    except KeyboardInterrupt:
+        delay = time.perf_counter() - sent["at"]
+    else:
+        raise AssertionError("the plan finished instead of being interrupted")
+    print(f"KeyboardInterrupt {delay * 1000:.1f} ms after the signal")
+    assert delay < 0.2, delay
+    # The interpreter and the package are still usable.
+    p = ltlteam.plan(ltlteam.Mission.load(ROOT / "examples" / "kloetzer-belta-2006.yaml"))
+    assert p.status == "found"
+
+
+def test_ctrl_c_interrupts_plan_many():
+    m = ltlteam.Mission.load(LADDER / ENDLESS)
+    sent = {}
+
+    def interrupt():
+        time.sleep(0.3)
+        sent["at"] = time.perf_counter()
+        _thread.interrupt_main()
+
+    threading.Thread(target=interrupt).start()
+    try:
+        ltlteam.plan_many([m, m, m], workers=2, time_limit=60)
+    except KeyboardInterrupt:
+        delay = time.perf_counter() - sent["at"]
+    else:
+        raise AssertionError("the plans finished instead of being interrupted")
+    assert delay < 0.2, delay
