@@ -24,7 +24,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::mpsc::{channel, RecvTimeoutError};
+use std::sync::mpsc::{channel, RecvTimeoutError, Sender};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -32,6 +32,8 @@ use std::time::{Duration, Instant};
 const STACK_BYTES: usize = 256 << 20;
 /// How often the waiting thread looks at signals.
 const TICK: Duration = Duration::from_millis(50);
+/// The deepest task planned on the caller's thread (see [`shallow_task`]).
+const INLINE_DEPTH: u32 = 64;
 /// How often the progress callback is called.
 const PROGRESS_EVERY: Duration = Duration::from_millis(100);
 
@@ -63,10 +65,51 @@ fn mission_error(py: Python<'_>, e: &InputError, path: Option<&str>) -> PyErr {
     )
 }
 
-/// Runs `work` on its own thread while the GIL is released. Every [`TICK`]
+/// A job for a worker thread.
+type Job = Box<dyn FnOnce() + Send>;
+
+/// A thread with a roomy stack that runs jobs one after another. Workers
+/// are kept when idle: starting a thread with such a stack costs about
+/// 0.1 ms, as much as planning a small mission.
+struct Worker {
+    jobs: Sender<Job>,
+}
+
+/// Idle workers, at most [`MAX_IDLE`].
+static IDLE: Mutex<Vec<Worker>> = Mutex::new(Vec::new());
+const MAX_IDLE: usize = 64;
+
+impl Worker {
+    fn take() -> PyResult<Worker> {
+        if let Some(w) = IDLE.lock().ok().and_then(|mut idle| idle.pop()) {
+            return Ok(w);
+        }
+        let (jobs, inbox) = channel::<Job>();
+        std::thread::Builder::new()
+            .name("ltlteam".into())
+            .stack_size(STACK_BYTES)
+            .spawn(move || {
+                for job in inbox {
+                    job();
+                }
+            })
+            .map_err(|e| PyRuntimeError::new_err(format!("cannot start a thread: {e}")))?;
+        Ok(Worker { jobs })
+    }
+
+    fn give_back(self) {
+        if let Ok(mut idle) = IDLE.lock() {
+            if idle.len() < MAX_IDLE {
+                idle.push(self);
+            }
+        }
+    }
+}
+
+/// Runs `work` on a worker thread while the GIL is released. Every [`TICK`]
 /// the caller's thread checks for signals and runs `tick`; when either
 /// fails, `cancel` (if any) is set, the work is waited for, and the error
-/// is returned.
+/// is returned. A panic in the work is raised again here.
 fn run_detached<T, W, K>(
     py: Python<'_>,
     cancel: Option<&AtomicBool>,
@@ -74,39 +117,43 @@ fn run_detached<T, W, K>(
     work: W,
 ) -> PyResult<T>
 where
-    T: Send,
-    W: FnOnce() -> T + Send,
+    T: Send + 'static,
+    W: FnOnce() -> T + Send + 'static,
     K: FnMut(Python<'_>) -> PyResult<()> + Send,
 {
-    py.detach(|| {
-        std::thread::scope(|s| {
-            let (done, finished) = channel::<()>();
-            let handle = std::thread::Builder::new()
-                .stack_size(STACK_BYTES)
-                .spawn_scoped(s, move || {
-                    let value = work();
-                    let _ = done.send(());
-                    value
-                })
-                .map_err(|e| PyRuntimeError::new_err(format!("cannot start a thread: {e}")))?;
-            let mut failure: Option<PyErr> = None;
-            loop {
-                match finished.recv_timeout(TICK) {
-                    Ok(()) | Err(RecvTimeoutError::Disconnected) => break,
-                    Err(RecvTimeoutError::Timeout) if failure.is_none() => {
-                        let checked =
-                            Python::attach(|py| py.check_signals().and_then(|()| tick(py)));
-                        if let Err(e) = checked {
-                            failure = Some(e);
-                            if let Some(c) = cancel {
-                                c.store(true, Ordering::Relaxed);
-                            }
+    let worker = Worker::take()?;
+    let (done, finished) = channel::<std::thread::Result<T>>();
+    let job: Job = Box::new(move || {
+        let _ = done.send(std::panic::catch_unwind(std::panic::AssertUnwindSafe(work)));
+    });
+    worker
+        .jobs
+        .send(job)
+        .map_err(|_| PyRuntimeError::new_err("a worker thread has stopped"))?;
+    let tick = &mut tick;
+    let outcome = py.detach(move || {
+        let mut failure: Option<PyErr> = None;
+        loop {
+            match finished.recv_timeout(TICK) {
+                Ok(result) => return (Some(result), failure),
+                Err(RecvTimeoutError::Disconnected) => return (None, failure),
+                Err(RecvTimeoutError::Timeout) if failure.is_none() => {
+                    let checked = Python::attach(|py| py.check_signals().and_then(|()| tick(py)));
+                    if let Err(e) = checked {
+                        failure = Some(e);
+                        if let Some(c) = cancel {
+                            c.store(true, Ordering::Relaxed);
                         }
                     }
-                    Err(RecvTimeoutError::Timeout) => {}
                 }
+                Err(RecvTimeoutError::Timeout) => {}
             }
-            let value = match handle.join() {
+        }
+    });
+    match outcome {
+        (Some(result), failure) => {
+            worker.give_back();
+            let value = match result {
                 Ok(v) => v,
                 Err(panic) => std::panic::resume_unwind(panic),
             };
@@ -114,8 +161,9 @@ where
                 Some(e) => Err(e),
                 None => Ok(value),
             }
-        })
-    })
+        }
+        (None, _) => Err(PyRuntimeError::new_err("a worker thread has stopped")),
+    }
 }
 
 /// A YAML document as the JSON value it stands for: unquoted scalars that
@@ -470,34 +518,73 @@ fn plan(
         search,
     )?;
     let cancel = Arc::new(AtomicBool::new(false));
-    let latest: Mutex<Option<Progress>> = Mutex::new(None);
     let clock = Instant::now();
     let mut last_report = clock;
-    let loaded = &*mission.loaded;
-    let tick = |py: Python<'_>| -> PyResult<()> {
-        let Some(callback) = &progress else {
+    // Calls the progress callback at most every PROGRESS_EVERY.
+    let mut report = move |py: Python<'_>, p: Option<Progress>| -> PyResult<()> {
+        let (Some(callback), Some(p)) = (&progress, p) else {
             return Ok(());
         };
         if last_report.elapsed() < PROGRESS_EVERY {
             return Ok(());
         }
         last_report = Instant::now();
-        let snapshot = latest.lock().ok().and_then(|g| *g);
-        if let Some(p) = snapshot {
-            callback.call1(py, (progress_dict(py, &p, clock.elapsed())?,))?;
-        }
+        callback.call1(py, (progress_dict(py, &p, clock.elapsed())?,))?;
         Ok(())
     };
-    let planned = run_detached(py, Some(&cancel), tick, || {
-        plan_one(loaded, &settings, &cancel, &mut |p| {
-            if let Ok(mut g) = latest.lock() {
-                *g = Some(p);
+    let loaded = mission.loaded.clone();
+    let planned = if shallow_task(&loaded.mission) {
+        // On this thread, without the GIL: no hand-over to a worker, whose
+        // cost shows on small missions. The search's progress reports are
+        // where signals are checked.
+        py.detach(|| {
+            let mut failure: Option<PyErr> = None;
+            let mut last_check = Instant::now();
+            let planned = plan_one(&loaded, &settings, &cancel, &mut |p| {
+                if failure.is_some() || last_check.elapsed() < TICK {
+                    return;
+                }
+                last_check = Instant::now();
+                let checked =
+                    Python::attach(|py| py.check_signals().and_then(|()| report(py, Some(p))));
+                if let Err(e) = checked {
+                    failure = Some(e);
+                    cancel.store(true, Ordering::Relaxed);
+                }
+            });
+            match failure {
+                Some(e) => Err(e),
+                None => Ok(planned.map(|planned| planned.map(document_json))),
             }
-        })
-    })?
-    .map_err(PyValueError::new_err)?
-    .map_err(|e| planning_error(py, mission, &e))?;
-    Ok(document_json(planned))
+        })?
+    } else {
+        let latest: Arc<Mutex<Option<Progress>>> = Arc::new(Mutex::new(None));
+        let seen = latest.clone();
+        let tick = move |py: Python<'_>| report(py, seen.lock().ok().and_then(|g| *g));
+        let flag = cancel.clone();
+        run_detached(py, Some(&cancel), tick, move || {
+            plan_one(&loaded, &settings, &flag, &mut |p| {
+                if let Ok(mut g) = latest.lock() {
+                    *g = Some(p);
+                }
+            })
+            .map(|planned| planned.map(document_json))
+        })?
+    };
+    planned
+        .map_err(PyValueError::new_err)?
+        .map_err(|e| planning_error(py, mission, &e))
+}
+
+/// Whether the mission's task is shallow enough to plan on the caller's
+/// thread, whatever its stack: the formula algorithms recurse as deep as
+/// the formula is nested, and deeper tasks go to a worker with a roomy
+/// stack.
+fn shallow_task(mission: &ltlteam::env::Mission) -> bool {
+    let mut store = Store::new();
+    parse_with(&mut store, &mission.task, mission.syntax)
+        .map(|f| store.depth(f) <= INLINE_DEPTH)
+        .unwrap_or(true)
 }
 
 /// Plans many missions with the same settings on `workers` threads; gives
@@ -543,25 +630,26 @@ fn plan_many(
         .min(missions.len().max(1));
     let shared: Vec<Arc<LoadedMission>> = missions.iter().map(|m| m.loaded.clone()).collect();
     let cancel = Arc::new(AtomicBool::new(false));
-    let next = AtomicUsize::new(0);
-    let results: Vec<Mutex<Option<Result<Planned, String>>>> =
-        shared.iter().map(|_| Mutex::new(None)).collect();
-    run_detached(
+    let flag = cancel.clone();
+    let results = run_detached(
         py,
         Some(&cancel),
         |_| Ok(()),
-        || {
+        move || {
+            let next = AtomicUsize::new(0);
+            let results: Vec<Mutex<Option<Result<Planned, String>>>> =
+                shared.iter().map(|_| Mutex::new(None)).collect();
             std::thread::scope(|s| {
                 for _ in 0..workers {
                     let spawned = std::thread::Builder::new()
                         .stack_size(STACK_BYTES)
                         .spawn_scoped(s, || loop {
-                            if cancel.load(Ordering::Relaxed) {
+                            if flag.load(Ordering::Relaxed) {
                                 break;
                             }
                             let i = next.fetch_add(1, Ordering::Relaxed);
                             let Some(loaded) = shared.get(i) else { break };
-                            let r = plan_one(loaded, &settings, &cancel, &mut |_| {});
+                            let r = plan_one(loaded, &settings, &flag, &mut |_| {});
                             if let Ok(mut slot) = results[i].lock() {
                                 *slot = Some(r);
                             }
@@ -572,15 +660,15 @@ fn plan_many(
                     }
                 }
             });
+            results
+                .into_iter()
+                .map(|slot| slot.into_inner().ok().flatten())
+                .collect::<Vec<_>>()
         },
     )?;
     let mut out = Vec::with_capacity(results.len());
-    for (i, slot) in results.into_iter().enumerate() {
-        let r = slot
-            .into_inner()
-            .ok()
-            .flatten()
-            .ok_or_else(|| PyRuntimeError::new_err("a planning thread failed"))?;
+    for (i, r) in results.into_iter().enumerate() {
+        let r = r.ok_or_else(|| PyRuntimeError::new_err("a planning thread failed"))?;
         let planned = r
             .map_err(PyValueError::new_err)?
             .map_err(|e| planning_error(py, &missions[i], &e))?;
@@ -598,7 +686,7 @@ fn read_document(text: &str) -> PyResult<PlanDocument> {
 #[pyfunction]
 fn verify(py: Python<'_>, mission: &NativeMission, plan: &str) -> PyResult<String> {
     let doc = read_document(plan)?;
-    let loaded = &*mission.loaded;
+    let loaded = mission.loaded.clone();
     let weight = doc.cost.as_ref().map_or(
         Thousandths(loaded.mission.objective.suffix_weight as u128),
         |c| c.suffix_weight,
@@ -607,7 +695,7 @@ fn verify(py: Python<'_>, mission: &NativeMission, plan: &str) -> PyResult<Strin
         py,
         None,
         |_| Ok(()),
-        || session::verify_document(&loaded.mission, &doc),
+        move || session::verify_document(&loaded.mission, &doc),
     )?
     .map_err(PyValueError::new_err)?;
     let v = match verdict {
