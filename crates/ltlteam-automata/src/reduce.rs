@@ -284,6 +284,110 @@ fn edges_to_classes(state: &State, class: &[u32]) -> Vec<Edge> {
     edges
 }
 
+/// The backward (reverse) direct simulation preorder: `bw[p][q]` when `q`
+/// backward-simulates `p`: q accepts whenever p does, q is initial whenever
+/// p is, and every edge into p, from r, is answered by edges into q from
+/// states that backward-simulate r whose labels cover it. Every finite run
+/// that ends in p then has a counterpart on the same word that ends in q
+/// and accepts at least as often, so merging states that simulate each
+/// other backwards keeps the language (quotients by backward direct
+/// simulation are language-preserving for Büchi automata).
+pub fn backward_simulation(ba: &Buchi) -> Vec<Vec<bool>> {
+    let n = ba.states.len();
+    let init = ba.initial.index();
+    let mut incoming: Vec<Vec<(usize, crate::cube::Cube)>> = vec![Vec::new(); n];
+    for (r, st) in ba.states.iter().enumerate() {
+        for e in &st.edges {
+            incoming[e.target.index()].push((r, e.label));
+        }
+    }
+    let mut bw: Vec<Vec<bool>> = (0..n)
+        .map(|p| {
+            (0..n)
+                .map(|q| {
+                    (!ba.states[p].accepting || ba.states[q].accepting) && (p != init || q == init)
+                })
+                .collect()
+        })
+        .collect();
+    let mut changed = true;
+    while changed {
+        changed = false;
+        for p in 0..n {
+            for q in 0..n {
+                if p == q || !bw[p][q] {
+                    continue;
+                }
+                let ok = incoming[p].iter().all(|&(r, l)| {
+                    let br = &bw[r];
+                    incoming[q]
+                        .iter()
+                        .any(|&(r2, l2)| l.implies(l2) && br[r2])
+                        || {
+                            let answers: Vec<_> = incoming[q]
+                                .iter()
+                                .filter(|&&(r2, _)| br[r2])
+                                .map(|&(_, l2)| l2)
+                                .collect();
+                            covered(l, &answers)
+                        }
+                });
+                if !ok {
+                    bw[p][q] = false;
+                    changed = true;
+                }
+            }
+        }
+    }
+    bw
+}
+
+/// Merges states that simulate each other backwards (see
+/// [`backward_simulation`]); a merged state has the union of its members'
+/// edges.
+pub fn backward_quotient(ba: Buchi) -> Buchi {
+    let bw = backward_simulation(&ba);
+    let n = ba.states.len();
+    let mut class: Vec<u32> = vec![u32::MAX; n];
+    let mut reps: Vec<Vec<usize>> = Vec::new();
+    for p in 0..n {
+        if class[p] != u32::MAX {
+            continue;
+        }
+        let c = reps.len() as u32;
+        let mut members = Vec::new();
+        for q in p..n {
+            if class[q] == u32::MAX && bw[p][q] && bw[q][p] {
+                class[q] = c;
+                members.push(q);
+            }
+        }
+        reps.push(members);
+    }
+    if reps.len() == n {
+        return ba;
+    }
+    let states: Vec<State> = reps
+        .iter()
+        .map(|members| {
+            let mut edges: Vec<Edge> = members
+                .iter()
+                .flat_map(|&m| edges_to_classes(&ba.states[m], &class))
+                .collect();
+            clean_edges(&mut edges);
+            State {
+                accepting: ba.states[members[0]].accepting,
+                edges,
+            }
+        })
+        .collect();
+    Buchi {
+        atoms: ba.atoms,
+        states,
+        initial: StateId(class[ba.initial.index()]),
+    }
+}
+
 /// Above this many states, [`reduce`] skips the simulation.
 pub const MAX_SIMULATED_STATES: usize = 2_000;
 
@@ -331,7 +435,7 @@ pub fn reduce(ba: Buchi) -> Buchi {
     }
     loop {
         let before = (ba.state_count(), ba.edge_count());
-        ba = trim(simulation_quotient(ba));
+        ba = trim(backward_quotient(trim(simulation_quotient(ba))));
         if (ba.state_count(), ba.edge_count()) == before {
             return ba;
         }
