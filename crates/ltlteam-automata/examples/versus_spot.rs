@@ -1,7 +1,8 @@
 //! Sizes against Spot's `ltl2tgba -B` on the shared corpus (the 420
 //! formulas every oracle finishes) and on random1000.tsv: totals, how many
 //! formulas are larger and smaller, the slowest formula, and (with `-v`)
-//! every formula that differs.
+//! every formula that differs. `--containment` turns on the
+//! containment checks.
 use ltlteam_automata::Translator;
 use ltlteam_ltl::{parse, Store};
 
@@ -15,6 +16,7 @@ fn read(name: &str) -> String {
 
 fn main() {
     let verbose = std::env::args().any(|a| a == "-v");
+    let containment = std::env::args().any(|a| a == "--containment");
     let oracle = read("oracle_sizes.tsv");
     let random = read("random1000.tsv");
     let corpus: Vec<(String, usize)> = oracle
@@ -34,7 +36,7 @@ fn main() {
             (f.to_owned(), n.parse().unwrap())
         })
         .collect();
-    let translator = Translator::new();
+    let translator = Translator::new().containment_checks(containment);
     for (name, set) in [("corpus", corpus), ("random1000", random)] {
         let (mut ours, mut spot, mut larger, mut smaller) = (0, 0, 0, 0);
         let mut slowest = (0.0f64, String::new());

@@ -10,6 +10,7 @@
 #![allow(clippy::needless_range_loop)] // index loops read best in the matrix code
 
 mod buchi;
+mod containment;
 mod cube;
 pub mod dot;
 pub mod hoa;

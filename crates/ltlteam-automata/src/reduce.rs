@@ -167,6 +167,7 @@ pub fn direct_simulation(ba: &Buchi) -> Vec<Vec<bool>> {
         })
         .collect();
     let mut changed = true;
+    let mut answers = Vec::new();
     while changed {
         changed = false;
         for p in 0..n {
@@ -182,12 +183,11 @@ pub fn direct_simulation(ba: &Buchi) -> Vec<Vec<bool>> {
                     qe.iter()
                         .any(|f| e.label.implies(f.label) && se[f.target.index()])
                         || {
-                            let answers: Vec<_> = qe
-                                .iter()
-                                .filter(|f| se[f.target.index()])
-                                .map(|f| f.label)
-                                .collect();
-                            covered(e.label, &answers)
+                            answers.clear();
+                            answers.extend(
+                                qe.iter().filter(|f| se[f.target.index()]).map(|f| f.label),
+                            );
+                            answers.len() > 1 && covered(e.label, &answers)
                         }
                 });
                 if !ok {
@@ -311,6 +311,7 @@ pub fn backward_simulation(ba: &Buchi) -> Vec<Vec<bool>> {
         })
         .collect();
     let mut changed = true;
+    let mut answers = Vec::new();
     while changed {
         changed = false;
         for p in 0..n {
@@ -320,17 +321,16 @@ pub fn backward_simulation(ba: &Buchi) -> Vec<Vec<bool>> {
                 }
                 let ok = incoming[p].iter().all(|&(r, l)| {
                     let br = &bw[r];
-                    incoming[q]
-                        .iter()
-                        .any(|&(r2, l2)| l.implies(l2) && br[r2])
-                        || {
-                            let answers: Vec<_> = incoming[q]
+                    incoming[q].iter().any(|&(r2, l2)| l.implies(l2) && br[r2]) || {
+                        answers.clear();
+                        answers.extend(
+                            incoming[q]
                                 .iter()
                                 .filter(|&&(r2, _)| br[r2])
-                                .map(|&(_, l2)| l2)
-                                .collect();
-                            covered(l, &answers)
-                        }
+                                .map(|&(_, l2)| l2),
+                        );
+                        answers.len() > 1 && covered(l, &answers)
+                    }
                 });
                 if !ok {
                     bw[p][q] = false;

@@ -59,6 +59,7 @@ impl std::error::Error for TranslateError {}
 pub struct Translator {
     simplify: bool,
     reduce: bool,
+    containment: bool,
 }
 
 impl Default for Translator {
@@ -66,6 +67,7 @@ impl Default for Translator {
         Translator {
             simplify: true,
             reduce: true,
+            containment: false,
         }
     }
 }
@@ -87,6 +89,14 @@ impl Translator {
         self
     }
 
+    /// Whether to simplify with language-containment checks, each a
+    /// translation of its own (default off: on the shared corpora it saves
+    /// under 1 % of the states and doubles the time; needs `simplify_formula`).
+    pub fn containment_checks(mut self, yes: bool) -> Translator {
+        self.containment = yes;
+        self
+    }
+
     /// Whether to reduce the automaton by simulation (default on).
     pub fn reduce_automaton(mut self, yes: bool) -> Translator {
         self.reduce = yes;
@@ -101,7 +111,24 @@ impl Translator {
         let (mut fresh, f) = store.canonical_copy(f);
         let store = &mut fresh;
         let g = if self.simplify {
-            store.simplify(f)
+            let g = store.simplify(f);
+            if self.containment {
+                // The checks translate small formulas: without checks of
+                // their own, and without reduction (only emptiness matters).
+                let checker = Translator {
+                    simplify: true,
+                    reduce: false,
+                    containment: false,
+                };
+                let h = crate::containment::simplify(store, g, checker);
+                if h == g {
+                    g
+                } else {
+                    store.simplify(h)
+                }
+            } else {
+                g
+            }
         } else {
             store.nnf(f)
         };
@@ -123,7 +150,7 @@ impl Translator {
             until_bit: Vec::new(),
             bits: 0,
             memo: FxHashMap::default(),
-            implied: FxHashMap::default(),
+            implied: Vec::new(),
             overflow: false,
         };
         let init = vwaa.dnf(g);
@@ -137,6 +164,7 @@ impl Translator {
         if !self.reduce {
             return Ok(reduce::trim(gba.degeneralize(names)));
         }
+        gba.simulation_reduce();
         // The order in which degeneralization waits for the acceptance sets
         // changes the result's size. With few sets, try every order and
         // keep the smallest (the first on ties, so the result is fixed).
@@ -146,13 +174,24 @@ impl Translator {
         } else {
             vec![gba.bits.clone()]
         };
-        let mut best: Option<Buchi> = None;
+        // Reduction costs far more than degeneralization, so only the
+        // orders whose degeneralized automata are the smallest (trimmed)
+        // are reduced; identical automata are reduced once.
+        let mut candidates: Vec<Buchi> = Vec::new();
         for order in orders {
             gba.bits = order;
-            let ba = reduce::reduce(gba.degeneralize(names.clone()));
-            if best.as_ref().is_none_or(|b| {
-                (ba.state_count(), ba.edge_count()) < (b.state_count(), b.edge_count())
-            }) {
+            let ba = reduce::trim(gba.degeneralize(names.clone()));
+            if !candidates.contains(&ba) {
+                candidates.push(ba);
+            }
+        }
+        let size = |b: &Buchi| (b.state_count(), b.edge_count());
+        // Stable: among equal sizes the earlier order comes first.
+        candidates.sort_by_key(size);
+        let mut best: Option<Buchi> = None;
+        for ba in candidates.into_iter().take(REDUCED_ORDERS) {
+            let ba = reduce::reduce(ba);
+            if best.as_ref().is_none_or(|b| size(&ba) < size(b)) {
                 best = Some(ba);
             }
         }
@@ -169,6 +208,8 @@ pub const MAX_GBA_STATES: usize = 200_000;
 const MAX_ORDERED_BITS: usize = 4;
 /// ... and only for generalized automata up to this size.
 const MAX_ORDERED_STATES: usize = 64;
+/// How many of the smallest degeneralized automata are reduced.
+const REDUCED_ORDERS: usize = 4;
 
 /// All orders of `items`, the given order first.
 fn permutations(items: &[u32]) -> Vec<Vec<u32>> {
@@ -224,8 +265,10 @@ struct Vwaa<'s> {
     until_bit: Vec<Option<u32>>,
     bits: usize,
     memo: FxHashMap<FormulaId, Rc<Trans>>,
-    /// Syntactic implication between states, cached.
-    implied: FxHashMap<(u32, u32), bool>,
+    /// Syntactic implication between states, cached densely (it is asked
+    /// for every pair of every product's target sets): `implied[a][b]` is
+    /// 0 when not known yet, 1 when a does not imply b, 2 when it does.
+    implied: Vec<Vec<u8>>,
     /// Set when a product passed [`MAX_TRANSITIONS`]; the translation then
     /// fails with [`TranslateError::TooLarge`].
     overflow: bool,
@@ -382,8 +425,11 @@ impl Vwaa<'_> {
     /// finite bad prefix, which the implying state also has, so nothing is
     /// lost.
     fn state_implies(&mut self, a: u32, b: u32) -> bool {
-        if let Some(&r) = self.implied.get(&(a, b)) {
-            return r;
+        let (ai, bi) = (a as usize, b as usize);
+        if let Some(&known) = self.implied.get(ai).and_then(|row| row.get(bi)) {
+            if known != 0 {
+                return known == 2;
+            }
         }
         let (fa, fb) = (self.formulas[a as usize], self.formulas[b as usize]);
         let safety = |f: FormulaId| {
@@ -393,7 +439,14 @@ impl Vwaa<'_> {
                 .all(|g| !matches!(self.store.node(g), Node::Until(..) | Node::Finally(_)))
         };
         let r = safety(fa) && safety(fb) && self.store.syntactically_implies(fa, fb);
-        self.implied.insert((a, b), r);
+        if self.implied.len() <= ai {
+            self.implied.resize_with(ai + 1, Vec::new);
+        }
+        let row = &mut self.implied[ai];
+        if row.len() <= bi {
+            row.resize(bi + 1, 0);
+        }
+        row[bi] = if r { 2 } else { 1 };
         r
     }
 
@@ -574,6 +627,7 @@ impl Gba {
         };
         let initial: Vec<u32> = init.into_iter().map(|s| intern(s, &mut sets)).collect();
         let mut trans: Vec<Vec<GTrans>> = Vec::new();
+        let mut prefixes: FxHashMap<Vec<u32>, Rc<Trans>> = FxHashMap::default();
         let mut i = 0;
         while i < sets.len() {
             if vwaa.overflow || sets.len() > MAX_GBA_STATES {
@@ -584,14 +638,28 @@ impl Gba {
             // carries the untils it fulfils: with them, dominance can prune
             // during the product without losing a transition that fulfils
             // an until.
-            let mut t: Trans = vec![(Cube::TRUE, Vec::new(), 0)];
-            for &q in &e {
-                let d = vwaa.state_delta(q);
-                t = vwaa.product(&t, &d);
+            // States share prefixes of their (sorted) member lists, so the
+            // products of prefixes are kept and reused.
+            let mut start = e.len();
+            while start > 0 && !prefixes.contains_key(&e[..start]) {
+                start -= 1;
+            }
+            let mut t: Rc<Trans> = if start == 0 {
+                Rc::new(vec![(Cube::TRUE, Vec::new(), 0)])
+            } else {
+                prefixes[&e[..start]].clone()
+            };
+            for k in start..e.len() {
                 if t.is_empty() {
                     break;
                 }
+                let d = vwaa.state_delta(e[k]);
+                t = Rc::new(vwaa.product(&t, &d));
+                if k + 1 < e.len() {
+                    prefixes.insert(e[..=k].to_vec(), t.clone());
+                }
             }
+            let t: Trans = Rc::unwrap_or_clone(t);
             if vwaa.bits > 64 {
                 return Err(TranslateError::TooManyEventualities(vwaa.bits));
             }
@@ -636,6 +704,109 @@ impl Gba {
         };
         gba.merge_equal_states();
         Ok(gba)
+    }
+
+    /// The direct simulation preorder of the generalized automaton:
+    /// `sim[p][q]` when q answers every transition of p with transitions
+    /// whose labels cover it, that carry at least its acceptance marks, and
+    /// that lead to states simulating its target.
+    fn direct_simulation(&self) -> Vec<Vec<bool>> {
+        let n = self.trans.len();
+        let mut sim = vec![vec![true; n]; n];
+        let mut changed = true;
+        while changed {
+            changed = false;
+            for p in 0..n {
+                for q in 0..n {
+                    if p == q || !sim[p][q] {
+                        continue;
+                    }
+                    let ok = self.trans[p].iter().all(|t| {
+                        let st = &sim[t.target as usize];
+                        let answers = |u: &&GTrans| t.acc & !u.acc == 0 && st[u.target as usize];
+                        let qt = &self.trans[q];
+                        qt.iter().filter(answers).any(|u| t.cube.implies(u.cube)) || {
+                            let cubes: Vec<Cube> =
+                                qt.iter().filter(answers).map(|u| u.cube).collect();
+                            crate::cube::covered(t.cube, &cubes)
+                        }
+                    });
+                    if !ok {
+                        sim[p][q] = false;
+                        changed = true;
+                    }
+                }
+            }
+        }
+        sim
+    }
+
+    /// Merges states that simulate each other and drops transitions to
+    /// strictly simulated states where a transition of the same state with
+    /// a weaker label and at least the same marks leads to a simulating one
+    /// (and likewise among the initial states), then merges identical
+    /// states. Quotients by direct simulation that respects acceptance
+    /// marks keep the language of generalized Büchi automata.
+    fn simulation_reduce(&mut self) {
+        let n = self.trans.len();
+        if n > reduce::MAX_SIMULATED_STATES {
+            return;
+        }
+        let sim = self.direct_simulation();
+        let mut class = vec![u32::MAX; n];
+        let mut reps: Vec<usize> = Vec::new();
+        for p in 0..n {
+            if class[p] != u32::MAX {
+                continue;
+            }
+            let c = reps.len() as u32;
+            reps.push(p);
+            for q in p..n {
+                if class[q] == u32::MAX && sim[p][q] && sim[q][p] {
+                    class[q] = c;
+                }
+            }
+        }
+        let below = |a: u32, b: u32| {
+            let (a, b) = (reps[a as usize], reps[b as usize]);
+            sim[a][b] && !sim[b][a]
+        };
+        let trans: Vec<Vec<GTrans>> = reps
+            .iter()
+            .map(|&p| {
+                let mut ts: Vec<GTrans> = self.trans[p]
+                    .iter()
+                    .map(|t| GTrans {
+                        cube: t.cube,
+                        target: class[t.target as usize],
+                        acc: t.acc,
+                    })
+                    .collect();
+                ts.sort_unstable();
+                ts.dedup();
+                let keep: Vec<bool> = ts
+                    .iter()
+                    .map(|t| {
+                        !ts.iter().any(|u| {
+                            t.cube.implies(u.cube)
+                                && t.acc & !u.acc == 0
+                                && below(t.target, u.target)
+                        })
+                    })
+                    .collect();
+                let mut k = keep.iter();
+                ts.retain(|_| *k.next().expect("one flag per transition"));
+                ts
+            })
+            .collect();
+        let mut initial: Vec<u32> = self.initial.iter().map(|&i| class[i as usize]).collect();
+        initial.sort_unstable();
+        initial.dedup();
+        let all = initial.clone();
+        initial.retain(|&i| !all.iter().any(|&j| below(i, j)));
+        self.trans = trans;
+        self.initial = initial;
+        self.merge_equal_states();
     }
 
     /// Merges states whose outgoing transitions are identical, until none

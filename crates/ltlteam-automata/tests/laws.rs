@@ -58,3 +58,21 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(1500))]
+
+    #[test]
+    fn containment_checks_keep_the_language(t in tree(), words in proptest::collection::vec(word_bits(), 6)) {
+        let mut store = Store::new();
+        let f = t.build(&mut store);
+        let ba = Translator::new().containment_checks(true).translate(&store, f).unwrap();
+        let default = Translator::new().translate(&store, f).unwrap();
+        prop_assert!(ba.state_count() <= default.state_count().max(1) + 1, "{}", store.to_spot(f));
+        for (p, c) in &words {
+            let w = word(&mut store, p, c);
+            let expected = store.evaluate(f, &w);
+            prop_assert_eq!(ba.accepts_lasso(&bits(&ba, p), &bits(&ba, c)), expected, "{} on {:?} {:?}", store.to_spot(f), p, c);
+        }
+    }
+}
