@@ -2,7 +2,8 @@
 //! formulas every oracle finishes) and on random1000.tsv: totals, how many
 //! formulas are larger and smaller, the slowest formula, and (with `-v`)
 //! every formula that differs. `--containment` turns on the
-//! containment checks.
+//! containment checks; `--tgba` counts the transition-based generalized
+//! automata instead (Spot's figures stay those of `ltl2tgba -B`).
 use ltlteam_automata::Translator;
 use ltlteam_ltl::{parse, Store};
 
@@ -17,6 +18,7 @@ fn read(name: &str) -> String {
 fn main() {
     let verbose = std::env::args().any(|a| a == "-v");
     let containment = std::env::args().any(|a| a == "--containment");
+    let tgba = std::env::args().any(|a| a == "--tgba");
     let oracle = read("oracle_sizes.tsv");
     let random = read("random1000.tsv");
     let corpus: Vec<(String, usize)> = oracle
@@ -45,7 +47,11 @@ fn main() {
             let mut store = Store::new();
             let f = parse(&mut store, text).unwrap();
             let t = std::time::Instant::now();
-            let n = translator.translate(&store, f).unwrap().state_count();
+            let n = if tgba {
+                translator.translate_tgba(&store, f).unwrap().state_count()
+            } else {
+                translator.translate(&store, f).unwrap().state_count()
+            };
             let ms = t.elapsed().as_secs_f64() * 1e3;
             if ms > slowest.0 {
                 slowest = (ms, text.clone());

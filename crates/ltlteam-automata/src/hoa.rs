@@ -36,7 +36,7 @@ pub(crate) fn label_text(
     parts.join(and)
 }
 
-fn hoa_label(c: Cube, atoms: usize) -> String {
+pub(crate) fn hoa_label(c: Cube, atoms: usize) -> String {
     if c.is_true() {
         return "t".into();
     }

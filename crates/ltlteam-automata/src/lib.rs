@@ -17,8 +17,10 @@ pub mod hoa;
 pub mod reduce;
 pub mod scc;
 pub mod spin;
+mod tgba;
 mod translate;
 
 pub use buchi::{intersection_is_empty, Buchi, Edge, State, StateId};
 pub use cube::{covered, Cube, MAX_ATOMS};
+pub use tgba::{Tgba, TgbaEdge};
 pub use translate::{translate, TranslateError, Translator};

@@ -14,6 +14,7 @@
 use crate::buchi::{Buchi, Edge, State, StateId};
 use crate::cube::{Cube, MAX_ATOMS};
 use crate::reduce;
+use crate::tgba::{Tgba, TgbaEdge};
 use ltlteam_ltl::{AtomId, FormulaId, Node, Store};
 use rustc_hash::FxHashMap;
 use std::fmt;
@@ -103,9 +104,26 @@ impl Translator {
         self
     }
 
-    /// Translates `f` into a Büchi automaton that accepts exactly the words
-    /// that satisfy it. The atoms are listed in order of first occurrence.
-    pub fn translate(&self, store: &Store, f: FormulaId) -> Result<Buchi, TranslateError> {
+    /// Translates `f` into a transition-based generalized Büchi automaton
+    /// that accepts exactly the words that satisfy it: the automaton before
+    /// degeneralization, reduced by direct simulation, with the states that
+    /// cannot reach an accepting cycle and the acceptance sets that every
+    /// accepting cycle visits anyway removed.
+    pub fn translate_tgba(&self, store: &Store, f: FormulaId) -> Result<Tgba, TranslateError> {
+        let (mut gba, names) = self.generalized(store, f)?;
+        if !self.reduce {
+            return Ok(gba.to_tgba(names));
+        }
+        gba.simulation_reduce();
+        Ok(gba.to_tgba(names).reduce())
+    }
+
+    /// The generalized automaton of `f` and its atoms' names.
+    fn generalized(
+        &self,
+        store: &Store,
+        f: FormulaId,
+    ) -> Result<(Gba, Vec<String>), TranslateError> {
         // Work on a canonical copy: the result must not depend on what else
         // the caller's store holds.
         let (mut fresh, f) = store.canonical_copy(f);
@@ -157,40 +175,31 @@ impl Translator {
         if vwaa.bits > 64 {
             return Err(TranslateError::TooManyEventualities(vwaa.bits));
         }
-        let mut gba = Gba::build(&mut vwaa, init)?;
+        let gba = Gba::build(&mut vwaa, init)?;
         if vwaa.overflow {
             return Err(TranslateError::TooLarge);
         }
+        Ok((gba, names))
+    }
+
+    /// Translates `f` into a Büchi automaton that accepts exactly the words
+    /// that satisfy it. The atoms are listed in order of first occurrence.
+    pub fn translate(&self, store: &Store, f: FormulaId) -> Result<Buchi, TranslateError> {
+        let (mut gba, names) = self.generalized(store, f)?;
         if !self.reduce {
             return Ok(reduce::trim(gba.degeneralize(names)));
         }
         gba.simulation_reduce();
-        // The order in which degeneralization waits for the acceptance sets
-        // changes the result's size. With few sets, try every order and
-        // keep the smallest (the first on ties, so the result is fixed).
-        let orders = if gba.bits.len() <= MAX_ORDERED_BITS && gba.trans.len() <= MAX_ORDERED_STATES
-        {
-            permutations(&gba.bits)
-        } else {
-            vec![gba.bits.clone()]
-        };
-        // Reduction costs far more than degeneralization, so only the
-        // orders whose degeneralized automata are the smallest (trimmed)
-        // are reduced; identical automata are reduced once.
-        let mut candidates: Vec<Buchi> = Vec::new();
-        for order in orders {
-            gba.bits = order;
-            let ba = reduce::trim(gba.degeneralize(names.clone()));
-            if !candidates.contains(&ba) {
-                candidates.push(ba);
-            }
-        }
+        // Two pipelines: the generalized automaton as built, and its
+        // transition-based reduction (one initial state, backward
+        // simulation); the smaller result wins (the first on ties).
+        // The second only for small automata, where it is cheap.
+        let reduced = (gba.trans.len() <= MAX_PIPELINE_STATES)
+            .then(|| Gba::from_tgba(&gba.to_tgba(names.clone()).reduce()));
         let size = |b: &Buchi| (b.state_count(), b.edge_count());
-        // Stable: among equal sizes the earlier order comes first.
-        candidates.sort_by_key(size);
         let mut best: Option<Buchi> = None;
-        for ba in candidates.into_iter().take(REDUCED_ORDERS) {
-            let ba = reduce::reduce(ba);
+        for mut g in std::iter::once(gba).chain(reduced) {
+            let ba = g.degeneralize_smallest(&names);
             if best.as_ref().is_none_or(|b| size(&ba) < size(b)) {
                 best = Some(ba);
             }
@@ -204,6 +213,8 @@ pub const MAX_TRANSITIONS: usize = 4_096;
 /// The most states the generalized automaton may have.
 pub const MAX_GBA_STATES: usize = 200_000;
 
+/// Up to this many generalized states, both pipelines are tried.
+const MAX_PIPELINE_STATES: usize = 100;
 /// Up to this many acceptance sets, every degeneralization order is tried.
 const MAX_ORDERED_BITS: usize = 4;
 /// ... and only for generalized automata up to this size.
@@ -807,6 +818,196 @@ impl Gba {
         self.trans = trans;
         self.initial = initial;
         self.merge_equal_states();
+    }
+
+    /// Degeneralizes and reduces. The order in which degeneralization waits
+    /// for the acceptance sets changes the result's size: with few sets,
+    /// every order is tried, and the smallest reduced result kept (the
+    /// first on ties, so the result is fixed). Reduction costs far more
+    /// than degeneralization, so only the smallest degeneralized automata
+    /// are reduced, identical ones once.
+    fn degeneralize_smallest(&mut self, names: &[String]) -> Buchi {
+        let orders =
+            if self.bits.len() <= MAX_ORDERED_BITS && self.trans.len() <= MAX_ORDERED_STATES {
+                permutations(&self.bits)
+            } else {
+                vec![self.bits.clone()]
+            };
+        let mut candidates: Vec<Buchi> = Vec::new();
+        for order in orders {
+            self.bits = order;
+            let ba = reduce::trim(self.degeneralize(names.to_vec()));
+            if !candidates.contains(&ba) {
+                candidates.push(ba);
+            }
+        }
+        let size = |b: &Buchi| (b.state_count(), b.edge_count());
+        // Stable: among equal sizes the earlier order comes first.
+        candidates.sort_by_key(size);
+        let mut best: Option<Buchi> = None;
+        for ba in candidates.into_iter().take(REDUCED_ORDERS) {
+            let ba = reduce::reduce(ba);
+            if best.as_ref().is_none_or(|b| size(&ba) < size(b)) {
+                best = Some(ba);
+            }
+        }
+        best.expect("at least one order")
+    }
+
+    /// A generalized automaton with the states, transitions and acceptance
+    /// sets of `a`.
+    fn from_tgba(a: &Tgba) -> Gba {
+        Gba {
+            trans: a
+                .states
+                .iter()
+                .map(|es| {
+                    let mut ts: Vec<GTrans> = es
+                        .iter()
+                        .map(|e| GTrans {
+                            cube: e.label,
+                            target: e.target,
+                            acc: e.marks,
+                        })
+                        .collect();
+                    ts.sort_unstable();
+                    ts
+                })
+                .collect(),
+            initial: a.initial.clone(),
+            bits: (0..a.sets).collect(),
+        }
+    }
+
+    /// The automaton as a [`Tgba`]: only the states that can reach an
+    /// accepting cycle, numbered in breadth-first order from the initial
+    /// ones; marks kept only on transitions inside a component, and only
+    /// for the acceptance sets that some accepting component does not have
+    /// on all its inner transitions.
+    fn to_tgba(&self, atoms: Vec<String>) -> Tgba {
+        let succ: Vec<Vec<u32>> = self
+            .trans
+            .iter()
+            .map(|ts| ts.iter().map(|t| t.target).collect())
+            .collect();
+        let sccs = crate::scc::tarjan(&succ, &self.initial);
+        let count = sccs.count as usize;
+        let mut union = vec![0u64; count];
+        let mut inter = vec![!0u64; count];
+        let mut inner = vec![false; count];
+        for (v, ts) in self.trans.iter().enumerate() {
+            let c = sccs.component[v];
+            if c == u32::MAX {
+                continue;
+            }
+            for t in ts.iter().filter(|t| sccs.component[t.target as usize] == c) {
+                union[c as usize] |= t.acc;
+                inter[c as usize] &= t.acc;
+                inner[c as usize] = true;
+            }
+        }
+        let all: u64 = self.bits.iter().fold(0, |m, &b| m | 1 << b);
+        let accepting: Vec<bool> = (0..count)
+            .map(|c| inner[c] && union[c] & all == all)
+            .collect();
+        // Tarjan numbers a component after every component it reaches.
+        let mut useful = accepting.clone();
+        for c in 0..count {
+            if useful[c] {
+                continue;
+            }
+            useful[c] = self.trans.iter().enumerate().any(|(v, ts)| {
+                sccs.component[v] == c as u32
+                    && ts.iter().any(|t| {
+                        let d = sccs.component[t.target as usize];
+                        d != c as u32 && useful[d as usize]
+                    })
+            });
+        }
+        let mut kept: Vec<u32> = self
+            .bits
+            .iter()
+            .copied()
+            .filter(|&b| (0..count).any(|c| accepting[c] && inter[c] >> b & 1 == 0))
+            .collect();
+        // Cycles of the components that cannot accept must stay rejecting,
+        // which needs one set at least.
+        if kept.is_empty() && (0..count).any(|c| useful[c] && inner[c] && !accepting[c]) {
+            kept.extend(self.bits.first());
+        }
+        let remap = |acc: u64| -> u64 {
+            kept.iter()
+                .enumerate()
+                .filter(|(_, &b)| acc >> b & 1 == 1)
+                .fold(0, |m, (i, _)| m | 1 << i)
+        };
+        let is_useful = |v: u32| {
+            let c = sccs.component[v as usize];
+            c != u32::MAX && useful[c as usize]
+        };
+        let mut number: FxHashMap<u32, u32> = FxHashMap::default();
+        let mut order: Vec<u32> = Vec::new();
+        for &i in &self.initial {
+            if is_useful(i) && !number.contains_key(&i) {
+                number.insert(i, order.len() as u32);
+                order.push(i);
+            }
+        }
+        let mut k = 0;
+        while k < order.len() {
+            for t in &self.trans[order[k] as usize] {
+                if is_useful(t.target) && !number.contains_key(&t.target) {
+                    number.insert(t.target, order.len() as u32);
+                    order.push(t.target);
+                }
+            }
+            k += 1;
+        }
+        if order.is_empty() {
+            // The empty language: one state without transitions.
+            return Tgba {
+                atoms,
+                states: vec![Vec::new()],
+                initial: vec![0],
+                sets: 0,
+            };
+        }
+        let states = order
+            .iter()
+            .map(|&v| {
+                let c = sccs.component[v as usize];
+                let mut edges: Vec<TgbaEdge> = self.trans[v as usize]
+                    .iter()
+                    .filter(|t| is_useful(t.target))
+                    .map(|t| TgbaEdge {
+                        label: t.cube,
+                        target: number[&t.target],
+                        marks: if sccs.component[t.target as usize] == c && accepting[c as usize] {
+                            remap(t.acc)
+                        } else {
+                            0
+                        },
+                    })
+                    .collect();
+                edges.sort_unstable();
+                edges.dedup();
+                edges
+            })
+            .collect();
+        let mut initial: Vec<u32> = self
+            .initial
+            .iter()
+            .filter(|&&i| is_useful(i))
+            .map(|i| number[i])
+            .collect();
+        initial.sort_unstable();
+        initial.dedup();
+        Tgba {
+            atoms,
+            states,
+            initial,
+            sets: kept.len() as u32,
+        }
     }
 
     /// Merges states whose outgoing transitions are identical, until none

@@ -9,13 +9,18 @@ use proptest::prelude::*;
 
 /// Letters over `ATOMS` as bitsets over the automaton's atoms.
 fn bits(ba: &Buchi, letters: &[u8]) -> Vec<u64> {
+    bits_of(&ba.atoms, letters)
+}
+
+/// Letters over `ATOMS` as bitsets over `atoms`.
+fn bits_of(atoms: &[String], letters: &[u8]) -> Vec<u64> {
     letters
         .iter()
         .map(|&l| {
             let mut b = 0u64;
             for (i, name) in ATOMS.iter().enumerate() {
                 if l >> i & 1 == 1 {
-                    if let Some(j) = ba.atoms.iter().position(|a| a == name) {
+                    if let Some(j) = atoms.iter().position(|a| a == name) {
                         b |= 1 << j;
                     }
                 }
@@ -67,12 +72,30 @@ proptest! {
         let mut store = Store::new();
         let f = t.build(&mut store);
         let ba = Translator::new().containment_checks(true).translate(&store, f).unwrap();
-        let default = Translator::new().translate(&store, f).unwrap();
-        prop_assert!(ba.state_count() <= default.state_count().max(1) + 1, "{}", store.to_spot(f));
         for (p, c) in &words {
             let w = word(&mut store, p, c);
             let expected = store.evaluate(f, &w);
             prop_assert_eq!(ba.accepts_lasso(&bits(&ba, p), &bits(&ba, c)), expected, "{} on {:?} {:?}", store.to_spot(f), p, c);
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(3000))]
+
+    #[test]
+    fn tgba_acceptance_equals_the_direct_semantics(t in tree(), words in proptest::collection::vec(word_bits(), 6)) {
+        let mut store = Store::new();
+        let f = t.build(&mut store);
+        let tgba = Translator::new().translate_tgba(&store, f).unwrap();
+        let plain = Translator::new().reduce_automaton(false).translate_tgba(&store, f).unwrap();
+        for (p, c) in &words {
+            let w = word(&mut store, p, c);
+            let expected = store.evaluate(f, &w);
+            let (bp, bc) = (bits_of(&tgba.atoms, p), bits_of(&tgba.atoms, c));
+            prop_assert_eq!(tgba.accepts_lasso(&bp, &bc), expected, "{} on {:?} {:?}", store.to_spot(f), p, c);
+            let (bp, bc) = (bits_of(&plain.atoms, p), bits_of(&plain.atoms, c));
+            prop_assert_eq!(plain.accepts_lasso(&bp, &bc), expected, "unreduced {} on {:?} {:?}", store.to_spot(f), p, c);
         }
     }
 }

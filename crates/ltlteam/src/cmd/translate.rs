@@ -1,6 +1,6 @@
 //! `ltlteam translate`.
 
-use ltlteam_automata::{dot, hoa, spin, Translator};
+use ltlteam_automata::{dot, hoa, spin, Buchi, Tgba, Translator};
 use ltlteam_ltl::{parse_with, Dialect, Store};
 use std::io::Write;
 use std::time::Instant;
@@ -15,8 +15,17 @@ pub struct Args {
     #[arg(short = 'F', long = "file", value_name = "FILE")]
     files: Vec<std::path::PathBuf>,
     /// Write Spin never claims instead of HOA.
-    #[arg(long, conflicts_with = "dot")]
+    #[arg(long, conflicts_with_all = ["dot", "tgba"])]
     spin: bool,
+    /// Write transition-based generalized Büchi automata (HOA with
+    /// `Acceptance: n Inf(0)&…`) instead of state-based Büchi automata
+    /// (with --stats: their sizes).
+    #[arg(long, conflicts_with = "dot")]
+    tgba: bool,
+    /// Also simplify with language-containment checks (slower; smaller
+    /// automata for some formulas).
+    #[arg(long)]
+    containment: bool,
     /// Write Graphviz DOT instead of HOA.
     #[arg(long)]
     dot: bool,
@@ -46,6 +55,12 @@ impl From<SyntaxArg> for Dialect {
             SyntaxArg::Ltl2ba => Dialect::Ltl2ba,
         }
     }
+}
+
+/// What was translated.
+enum Automaton {
+    Buchi(Buchi),
+    Tgba(Tgba),
 }
 
 struct Input {
@@ -96,7 +111,7 @@ pub fn run(args: Args) -> u8 {
     if args.stats {
         let _ = writeln!(out, "formula\tstates\ttransitions\tms");
     }
-    let translator = Translator::new();
+    let translator = Translator::new().containment_checks(args.containment);
     for input in inputs {
         let mut store = Store::new();
         let start = Instant::now();
@@ -109,35 +124,42 @@ pub fn run(args: Args) -> u8 {
                 continue;
             }
         };
-        let ba = match translator.translate(&store, f) {
-            Ok(ba) => ba,
-            Err(e) => {
-                let _ = out.flush();
-                eprintln!("error: {}: {e}", input.place);
-                failed = true;
-                continue;
+        let text = store.to_spot(f);
+        let (states, edges, automaton) = if args.tgba {
+            match translator.translate_tgba(&store, f) {
+                Ok(a) => (a.state_count(), a.edge_count(), Automaton::Tgba(a)),
+                Err(e) => {
+                    let _ = out.flush();
+                    eprintln!("error: {}: {e}", input.place);
+                    failed = true;
+                    continue;
+                }
+            }
+        } else {
+            match translator.translate(&store, f) {
+                Ok(ba) => (ba.state_count(), ba.edge_count(), Automaton::Buchi(ba)),
+                Err(e) => {
+                    let _ = out.flush();
+                    eprintln!("error: {}: {e}", input.place);
+                    failed = true;
+                    continue;
+                }
             }
         };
         let ms = start.elapsed().as_secs_f64() * 1e3;
-        let text = store.to_spot(f);
         let written = if args.stats {
-            writeln!(
-                out,
-                "{}\t{}\t{}\t{ms:.3}",
-                input.text.trim(),
-                ba.state_count(),
-                ba.edge_count()
-            )
-        } else if args.spin {
-            write!(
-                out,
-                "{}",
-                spin::to_never_claim(&ba, &store.print(f, ltlteam_ltl::Syntax::Spin))
-            )
-        } else if args.dot {
-            write!(out, "{}", dot::to_dot(&ba))
+            writeln!(out, "{}\t{states}\t{edges}\t{ms:.3}", input.text.trim())
         } else {
-            write!(out, "{}", hoa::to_hoa(&ba, &text))
+            match &automaton {
+                Automaton::Tgba(a) => write!(out, "{}", a.to_hoa(&text)),
+                Automaton::Buchi(ba) if args.spin => write!(
+                    out,
+                    "{}",
+                    spin::to_never_claim(ba, &store.print(f, ltlteam_ltl::Syntax::Spin))
+                ),
+                Automaton::Buchi(ba) if args.dot => write!(out, "{}", dot::to_dot(ba)),
+                Automaton::Buchi(ba) => write!(out, "{}", hoa::to_hoa(ba, &text)),
+            }
         };
         if written.is_err() {
             // The reader went away (a closed pipe): stop quietly.
