@@ -185,11 +185,13 @@ impl Translator {
     /// Translates `f` into a Büchi automaton that accepts exactly the words
     /// that satisfy it. The atoms are listed in order of first occurrence.
     pub fn translate(&self, store: &Store, f: FormulaId) -> Result<Buchi, TranslateError> {
-        let (mut gba, names) = self.generalized(store, f)?;
+        let (gba, names) = self.generalized(store, f)?;
         if !self.reduce {
             return Ok(reduce::trim(gba.degeneralize(names)));
         }
-        gba.simulation_reduce();
+        // (Direct simulation on the generalized automaton here would save
+        // 10 states of 7,157 on random1000 for a fifth more time; the
+        // transition-based pipeline below does most of it for small ones.)
         // Two pipelines: the generalized automaton as built, and its
         // transition-based reduction (one initial state, backward
         // simulation); the smaller result wins (the first on ties).

@@ -1,5 +1,6 @@
-//! Translation speed: the whole shared corpus in one process, and the
-//! families that make LTL2BA slow.
+//! Translation speed: the whole shared corpus in one process, the 1,000
+//! random formulas of random1000.tsv, and the families that make LTL2BA
+//! slow.
 #![allow(missing_docs)]
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -48,6 +49,19 @@ fn benches(c: &mut Criterion) {
     group.sample_size(10);
     group.bench_function("corpus_424", |b| {
         b.iter(|| black_box(translate_all(&formulas)))
+    });
+    let random: Vec<String> = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../testdata/formulas/random1000.tsv"
+    ))
+    .unwrap()
+    .lines()
+    .skip(1)
+    .map(|l| l.split('\t').next().unwrap().to_owned())
+    .collect();
+    assert_eq!(random.len(), 1000);
+    group.bench_function("random1000", |b| {
+        b.iter(|| black_box(translate_all(&random)))
     });
     let paper = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),

@@ -283,11 +283,18 @@ fn translate_reports_bad_lines_and_goes_on() {
     let out = ltlteam(&["translate", "-f", "G F a & G F b", "--tgba"]);
     let hoa = text(&out.stdout);
     assert!(hoa.contains("Acceptance: 2 Inf(0)&Inf(1)"), "{hoa}");
-    assert!(hoa.contains("trans-acc") && hoa.contains("States: 1\n"), "{hoa}");
+    assert!(
+        hoa.contains("trans-acc") && hoa.contains("States: 1\n"),
+        "{hoa}"
+    );
     let out = ltlteam(&["translate", "-f", "G F a", "--tgba", "--dot"]);
     assert_eq!(out.status.code(), Some(2));
     let out = ltlteam(&["translate", "-f", "F(!e | G e)", "--containment", "--stats"]);
-    assert!(text(&out.stdout).contains("F(!e | G e)\t1\t1\t"), "{}", text(&out.stdout));
+    assert!(
+        text(&out.stdout).contains("F(!e | G e)\t1\t1\t"),
+        "{}",
+        text(&out.stdout)
+    );
 }
 
 #[test]
