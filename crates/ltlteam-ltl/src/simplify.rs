@@ -385,6 +385,7 @@ impl Store {
             .filter(|p| p.1)
             .map(|p| p.0)
             .collect();
+        let xs = self.fold_weak_and_strong(o, conj, xs);
         // Merge like operators: G x & G y = G(x & y), X x & X y = X(x & y),
         // (x U z) & (y U z) = (x & y) U z, (x R y) & (x R z) = x R (y & z), and
         // the duals for disjunctions.
@@ -459,6 +460,51 @@ impl Store {
             Node::And(_) if conj => self.absorb_only(o, true, g),
             Node::Or(_) if !conj => self.absorb_only(o, false, g),
             _ => g,
+        }
+    }
+
+    /// `(x U y) | G x = x W y`, written `y R (x | y)`, and dually
+    /// `(x R y) & F x = x M y`, written `y U (x & y)`: one operator where
+    /// there were two.
+    fn fold_weak_and_strong(
+        &mut self,
+        o: &mut Oracle,
+        conj: bool,
+        mut xs: Vec<FormulaId>,
+    ) -> Vec<FormulaId> {
+        loop {
+            let mut found = None;
+            'search: for (i, &a) in xs.iter().enumerate() {
+                let x = match (conj, self.node(a)) {
+                    (false, Node::Globally(x)) | (true, Node::Finally(x)) => *x,
+                    _ => continue,
+                };
+                for (j, &b) in xs.iter().enumerate() {
+                    match (conj, self.node(b)) {
+                        (false, Node::Until(l, r)) | (true, Node::Release(l, r)) if *l == x => {
+                            found = Some((i, j, x, *r));
+                            break 'search;
+                        }
+                        _ => {}
+                    }
+                }
+            }
+            let Some((i, j, x, y)) = found else {
+                return xs;
+            };
+            let folded = if conj {
+                let both = self.and2(x, y);
+                let both = self.simplify_nary_if(o, true, both);
+                self.simplify_until(o, y, both)
+            } else {
+                let either = self.or2(x, y);
+                let either = self.simplify_nary_if(o, false, either);
+                self.simplify_release(o, y, either)
+            };
+            let (lo, hi) = (i.min(j), i.max(j));
+            xs.remove(hi);
+            xs.remove(lo);
+            xs.push(folded);
         }
     }
 
