@@ -201,6 +201,47 @@ fn is_ident_char(c: char) -> bool {
     c.is_ascii_alphanumeric() || c == '_'
 }
 
+/// The length of the atom about a team at the start of `text`, if there is
+/// one: `R@q` (a robot or class name, which may start with any letter, `@`,
+/// a place), optionally followed by `>=` and digits, or `q>=n` (a place,
+/// `>=`, digits). Such an atom is one token with no spaces inside.
+fn team_atom(text: &str) -> Option<usize> {
+    let bytes = text.as_bytes();
+    let name_end = |from: usize| {
+        from + bytes[from..]
+            .iter()
+            .take_while(|&&b| b.is_ascii_alphanumeric() || b == b'_')
+            .count()
+    };
+    let count_end = |from: usize| {
+        if bytes[from..].starts_with(b">=") {
+            let digits = bytes[from + 2..]
+                .iter()
+                .take_while(|b| b.is_ascii_digit())
+                .count();
+            (digits > 0).then_some(from + 2 + digits)
+        } else {
+            None
+        }
+    };
+    let first = *bytes.first()?;
+    if !(first.is_ascii_alphabetic() || first == b'_') {
+        return None;
+    }
+    let end = name_end(0);
+    if bytes.get(end) == Some(&b'@') {
+        let place_end = name_end(end + 1);
+        if place_end == end + 1 {
+            return None;
+        }
+        return Some(count_end(place_end).unwrap_or(place_end));
+    }
+    if first.is_ascii_lowercase() || first == b'_' {
+        return count_end(end);
+    }
+    None
+}
+
 impl<'a> Lexer<'a> {
     fn peek_char(&self) -> Option<char> {
         self.input[self.pos..].chars().next()
@@ -265,6 +306,11 @@ impl<'a> Lexer<'a> {
         if self.rest().starts_with('⊥') {
             self.pos += '⊥'.len_utf8();
             return Ok((Token::Const(false), start));
+        }
+        if let Some(len) = team_atom(self.rest()) {
+            let word = &self.rest()[..len];
+            self.pos += len;
+            return Ok((Token::Atom(word.to_owned()), start));
         }
         if c.is_ascii_uppercase() {
             let token = match c {
@@ -354,9 +400,15 @@ impl<'a> Lexer<'a> {
             }
             return Err(self.error(start, "this quoted atom is never closed".into()));
         }
+        let hint = if matches!(c, '>' | '@' | '=') {
+            "; atoms about the team are one token without spaces, as in R1@q5, \
+             drone@roof, docks>=2 or ground@bays>=2"
+        } else {
+            ""
+        };
         Err(self.error(
             start,
-            format!("unexpected character '{}'", c.escape_debug()),
+            format!("unexpected character '{}'{hint}", c.escape_debug()),
         ))
     }
 }

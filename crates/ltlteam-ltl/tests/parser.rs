@@ -121,6 +121,46 @@ fn every_spelling_reads_the_same() {
 }
 
 #[test]
+fn atoms_about_the_team_are_single_tokens() {
+    let mut s = Store::new();
+    for (text, atoms) in [
+        ("F R1@q5", vec!["R1@q5"]),
+        ("G G2@dock", vec!["G2@dock"]),
+        (
+            "G F drone@roof & F docks>=2",
+            vec!["drone@roof", "docks>=2"],
+        ),
+        ("F ground@bays>=2 U X@y", vec!["ground@bays>=2", "X@y"]),
+        ("q>=12->F a", vec!["q>=12", "a"]),
+    ] {
+        let f = parse(&mut s, text).unwrap_or_else(|e| panic!("{text}: {e}"));
+        let names: Vec<String> = s
+            .atoms_of(f)
+            .iter()
+            .map(|&a| s.atom_name(a).to_owned())
+            .collect();
+        for a in &atoms {
+            assert!(names.contains(&a.to_string()), "{text}: {names:?}");
+        }
+        assert_eq!(names.len(), atoms.len(), "{text}: {names:?}");
+    }
+    // The quoted forms are the same atoms, and atoms print quoted.
+    same("F R1@q5 & G \"docks>=2\"", "F \"R1@q5\" & G docks>=2");
+    let f = parse(&mut s, "F R1@q5").unwrap();
+    assert_eq!(s.to_spot(f), "F\"R1@q5\"");
+    // Glued to an operator, the name is the robot's: FR1@q5 is one atom.
+    let f = parse(&mut s, "FR1@q5").unwrap();
+    assert_eq!(s.atoms_of(f).len(), 1);
+    assert!(matches!(s.node(f), Node::Atom(_)));
+    // Not atoms: a count with spaces or no digits, an empty place.
+    let e = parse(&mut s, "q >= 2").unwrap_err();
+    assert_eq!(e.column(), 3);
+    assert!(e.message().contains("without spaces"), "{e}");
+    assert!(parse(&mut s, "q>=").is_err());
+    assert!(parse(&mut s, "R1@ & a").is_err());
+}
+
+#[test]
 fn errors_point_at_the_character() {
     let mut s = Store::new();
     let e = parse(&mut s, "a & & b").unwrap_err();

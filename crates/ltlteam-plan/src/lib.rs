@@ -242,9 +242,16 @@ pub fn task_model(mission: &Mission, automaton: Option<Buchi>) -> Result<TaskMod
             return Err(PlanError::UnknownAtom {
                 name: name.to_owned(),
                 offset: find_offset(&mission.task, name),
-                suggestion: env
-                    .explain_unknown(name)
-                    .or_else(|| ltlteam_env::suggest(name, candidates())),
+                suggestion: if name.contains('@') || name.contains(">=") {
+                    Some(
+                        "atoms about robots, classes and counts (R@q, C@q, q>=n) are read, \
+                         but this version plans only atoms of regions and groups"
+                            .into(),
+                    )
+                } else {
+                    env.explain_unknown(name)
+                        .or_else(|| ltlteam_env::suggest(name, candidates()))
+                },
             });
         }
     }
