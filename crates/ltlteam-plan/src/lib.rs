@@ -217,6 +217,28 @@ fn find_offset(task: &str, name: &str) -> Option<usize> {
 
 /// Parses the task, checks its atoms and builds (or takes) its automaton.
 pub fn task_model(mission: &Mission, automaton: Option<Buchi>) -> Result<TaskModel, PlanError> {
+    task_model_of(mission, automaton, false)
+}
+
+/// The automaton of the task's negation (the words that violate it), with
+/// the same atom checks as [`task_model`], and whether the task uses `X`
+/// (so that it may tell apart words that differ only by repeated letters).
+pub fn negated_task_model(mission: &Mission) -> Result<(TaskModel, bool), PlanError> {
+    let mut store = Store::new();
+    let f = ltlteam_ltl::parse_with(&mut store, &mission.task, mission.syntax)
+        .map_err(PlanError::Task)?;
+    let uses_next = store
+        .subformulas(f)
+        .into_iter()
+        .any(|g| matches!(store.node(g), ltlteam_ltl::Node::Next(_)));
+    Ok((task_model_of(mission, None, true)?, uses_next))
+}
+
+fn task_model_of(
+    mission: &Mission,
+    automaton: Option<Buchi>,
+    negate: bool,
+) -> Result<TaskModel, PlanError> {
     let env = &mission.environment;
     let mut store = Store::new();
     let f = ltlteam_ltl::parse_with(&mut store, &mission.task, mission.syntax)
@@ -257,9 +279,12 @@ pub fn task_model(mission: &Mission, automaton: Option<Buchi>) -> Result<TaskMod
     }
     let automaton = match automaton {
         Some(b) => b,
-        None => Translator::new()
-            .translate(&store, f)
-            .map_err(PlanError::Translate)?,
+        None => {
+            let g = if negate { store.not(f) } else { f };
+            Translator::new()
+                .translate(&store, g)
+                .map_err(PlanError::Translate)?
+        }
     };
     let mut atom_regions = Vec::new();
     for a in &automaton.atoms {

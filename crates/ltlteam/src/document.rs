@@ -16,6 +16,8 @@ use std::fmt;
 pub const PLAN_SCHEMA: &str = "ltlteam/plan/v1";
 /// The schema name of waypoint documents.
 pub const WAYPOINTS_SCHEMA: &str = "ltlteam/waypoints/v1";
+/// The schema name of schedule documents.
+pub const SCHEDULE_SCHEMA: &str = "ltlteam/schedule/v1";
 
 /// What a planning run ended with.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -392,7 +394,7 @@ pub struct DocumentError {
 }
 
 impl DocumentError {
-    fn from_json(e: serde_json::Error) -> DocumentError {
+    pub(crate) fn from_json(e: serde_json::Error) -> DocumentError {
         let mut message = e.to_string();
         // serde_json appends " at line L column C"; the location is kept apart.
         if let Some(i) = message.rfind(" at line ") {
@@ -545,5 +547,65 @@ mod tests {
             text,
             r#"{"schema":"ltlteam/plan/v1","status":"infeasible","robots":["a"],"reason":"no"}"#
         );
+    }
+}
+
+/// A robot's move at a plan step, written `["R1", 3]`.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct MoveRef(pub String, pub usize);
+
+/// `first` happens before `then` (see docs/execution.md).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BeforeRef {
+    /// The move that comes first.
+    pub first: MoveRef,
+    /// The move that waits for it.
+    pub then: MoveRef,
+    /// For two cycle moves: the m-th occurrence of `first` precedes the
+    /// (m + lag)-th of `then`.
+    #[serde(default)]
+    pub lag: u32,
+}
+
+/// A schedule document, schema `ltlteam/schedule/v1`.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScheduleDocument {
+    /// Always [`SCHEDULE_SCHEMA`].
+    pub schema: String,
+    /// The plan's robots, in its order.
+    pub robots: Vec<String>,
+    /// The number of prefix configurations.
+    pub prefix_steps: usize,
+    /// The number of suffix configurations.
+    pub cycle_steps: usize,
+    /// `paths[i]`: robot i's region at plan steps 0 ..= prefix_steps +
+    /// cycle_steps.
+    pub paths: Vec<Vec<String>>,
+    /// Orderings.
+    #[serde(default)]
+    pub before: Vec<BeforeRef>,
+    /// Moves of distinct robots executed as one event.
+    #[serde(default)]
+    pub together: Vec<Vec<MoveRef>>,
+}
+
+impl ScheduleDocument {
+    /// The document as indented JSON, with a final newline.
+    pub fn to_json_pretty(&self) -> String {
+        let mut s = serde_json::to_string_pretty(self).expect("schedule documents serialize");
+        s.push('\n');
+        s
+    }
+
+    /// Reads a schedule document from JSON text; errors carry a line and
+    /// column.
+    pub fn from_json(text: &str) -> Result<ScheduleDocument, DocumentError> {
+        serde_json::from_str(text).map_err(|e| {
+            let mut d = DocumentError::from_json(e);
+            d.message = d.message.replace("a plan document", "a schedule document");
+            d
+        })
     }
 }

@@ -11,14 +11,18 @@
 //! - [`document`]: the plan and waypoint documents (serde types);
 //! - [`session`]: missions read from files with located errors, planning
 //!   settings, verification of plan documents;
-//! - [`message`]: error messages with a caret, and fixed-point decimals.
+//! - [`message`]: error messages with a caret, and fixed-point decimals;
+//! - [`schedule`]: schedules for execution without lockstep, and their
+//!   exact check ([`exec`]).
 
 pub mod document;
 pub mod message;
+pub mod schedule;
 pub mod session;
 
 pub use ltlteam_automata as automata;
 pub use ltlteam_env as env;
+pub use ltlteam_exec as exec;
 pub use ltlteam_ltl as ltl;
 pub use ltlteam_plan as plan;
 pub use ltlteam_render as render;

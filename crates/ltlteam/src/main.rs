@@ -25,6 +25,11 @@ enum Command {
     Verify(cmd::verify::VerifyArgs),
     /// Draw a plan over its workspace (SVG, animated HTML, waypoints).
     Render(cmd::render::RenderArgs),
+    /// Write a schedule that makes a plan safe to execute without lockstep.
+    Schedule(cmd::schedule::ScheduleArgs),
+    /// Check a schedule exactly: every execution that respects it is safe
+    /// and satisfies the task.
+    VerifySchedule(cmd::schedule::VerifyScheduleArgs),
 }
 
 fn main() -> ExitCode {
@@ -38,6 +43,8 @@ fn main() -> ExitCode {
             Command::Plan(args) => cmd::plan::run(args),
             Command::Verify(args) => cmd::verify::run(args),
             Command::Render(args) => cmd::render::run(args),
+            Command::Schedule(args) => cmd::schedule::run_schedule(args),
+            Command::VerifySchedule(args) => cmd::schedule::run_verify_schedule(args),
         })
         .expect("spawn the worker thread");
     match worker.join() {

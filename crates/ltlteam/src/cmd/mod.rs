@@ -2,5 +2,6 @@
 
 pub mod plan;
 pub mod render;
+pub mod schedule;
 pub mod translate;
 pub mod verify;

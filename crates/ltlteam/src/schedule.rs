@@ -1,0 +1,202 @@
+//! Schedules for plans executed without lockstep: the plan document as an
+//! [`Execution`], schedule documents read and written by robot and region
+//! names, and the exact check against the mission's task.
+
+use crate::document::{BeforeRef, MoveRef, PlanDocument, ScheduleDocument, SCHEDULE_SCHEMA};
+use ltlteam_env::Mission;
+use ltlteam_exec::{check, Before, Execution, Move, Schedule, Verdict};
+
+/// A plan ready for scheduling: its execution and the names to write.
+pub struct Scheduled {
+    /// The robots' names.
+    pub robots: Vec<String>,
+    /// The regions' names, by index.
+    pub regions: Vec<String>,
+    /// The execution.
+    pub execution: Execution,
+}
+
+/// The execution of a plan document (status `found`) in its mission.
+pub fn execution(mission: &Mission, plan: &PlanDocument) -> Result<Scheduled, String> {
+    let check = plan.to_check()?;
+    let env = &mission.environment;
+    let ids = |configs: &[Vec<String>], what: &str| -> Result<Vec<Vec<u32>>, String> {
+        configs
+            .iter()
+            .map(|c| {
+                c.iter()
+                    .map(|name| {
+                        env.region(name).map(|r| r.0).ok_or_else(|| {
+                            format!("the plan's {what} names an unknown region '{name}'")
+                        })
+                    })
+                    .collect()
+            })
+            .collect()
+    };
+    let prefix = ids(&check.prefix, "prefix")?;
+    let suffix = ids(&check.suffix, "suffix")?;
+    let execution = Execution::new(&prefix, &suffix)?;
+    if execution.robots() != check.robots.len() {
+        return Err("the plan's configurations do not have one region per robot".into());
+    }
+    Ok(Scheduled {
+        robots: check.robots,
+        regions: env.regions.iter().map(|r| r.name.clone()).collect(),
+        execution,
+    })
+}
+
+impl Scheduled {
+    /// The schedule as a document.
+    pub fn document(&self, schedule: &Schedule) -> ScheduleDocument {
+        let e = &self.execution;
+        let m = |mv: &Move| MoveRef(self.robots[mv.robot as usize].clone(), mv.step as usize);
+        ScheduleDocument {
+            schema: SCHEDULE_SCHEMA.to_owned(),
+            robots: self.robots.clone(),
+            prefix_steps: e.prefix_steps,
+            cycle_steps: e.cycle_steps,
+            paths: e
+                .paths
+                .iter()
+                .map(|p| {
+                    p.iter()
+                        .map(|&r| self.regions[r as usize].clone())
+                        .collect()
+                })
+                .collect(),
+            before: schedule
+                .before
+                .iter()
+                .map(|b| BeforeRef {
+                    first: m(&b.first),
+                    then: m(&b.then),
+                    lag: b.lag,
+                })
+                .collect(),
+            together: schedule
+                .together
+                .iter()
+                .map(|set| set.iter().map(m).collect())
+                .collect(),
+        }
+    }
+
+    /// The schedule a document describes, checked against this plan: the
+    /// same robots, steps and paths, and moves that exist.
+    pub fn schedule(&self, doc: &ScheduleDocument) -> Result<Schedule, String> {
+        if doc.schema != SCHEDULE_SCHEMA {
+            return Err(format!(
+                "the schema is '{}', not '{SCHEDULE_SCHEMA}'",
+                doc.schema
+            ));
+        }
+        if doc.robots != self.robots {
+            return Err(format!(
+                "the schedule's robots {:?} are not the plan's {:?}",
+                doc.robots, self.robots
+            ));
+        }
+        let e = &self.execution;
+        if (doc.prefix_steps, doc.cycle_steps) != (e.prefix_steps, e.cycle_steps) {
+            return Err(format!(
+                "the schedule has {} prefix and {} cycle steps; the plan has {} and {}",
+                doc.prefix_steps, doc.cycle_steps, e.prefix_steps, e.cycle_steps
+            ));
+        }
+        let paths: Vec<Vec<String>> = e
+            .paths
+            .iter()
+            .map(|p| {
+                p.iter()
+                    .map(|&r| self.regions[r as usize].clone())
+                    .collect()
+            })
+            .collect();
+        if doc.paths != paths {
+            return Err("the schedule's paths do not agree with the plan".into());
+        }
+        let steps = e.prefix_steps + e.cycle_steps;
+        let mv = |m: &MoveRef, what: &str| -> Result<Move, String> {
+            let robot = self.robots.iter().position(|r| *r == m.0).ok_or_else(|| {
+                format!(
+                    "{what} names an unknown robot '{}'{}",
+                    m.0,
+                    ltlteam_env::suggest(&m.0, self.robots.iter().map(String::as_str))
+                        .map(|s| format!("; {s}"))
+                        .unwrap_or_default()
+                )
+            })?;
+            if m.1 >= steps {
+                return Err(format!(
+                    "{what}: step {} is past the plan's last step, {}",
+                    m.1,
+                    steps - 1
+                ));
+            }
+            if !e.is_move(robot, m.1) {
+                return Err(format!(
+                    "{what}: {} does not move at step {} (it stays in {})",
+                    m.0, m.1, paths[robot][m.1]
+                ));
+            }
+            Ok(Move {
+                robot: robot as u32,
+                step: m.1 as u32,
+            })
+        };
+        let mut schedule = Schedule::default();
+        for (i, b) in doc.before.iter().enumerate() {
+            schedule.before.push(Before {
+                first: mv(&b.first, &format!("before[{i}].first"))?,
+                then: mv(&b.then, &format!("before[{i}].then"))?,
+                lag: b.lag,
+            });
+        }
+        for (i, set) in doc.together.iter().enumerate() {
+            let set: Vec<Move> = set
+                .iter()
+                .enumerate()
+                .map(|(j, m)| mv(m, &format!("together[{i}][{j}]")))
+                .collect::<Result<_, _>>()?;
+            schedule.together.push(set);
+        }
+        schedule.validate(e).map_err(|e| e.0)?;
+        Ok(schedule)
+    }
+}
+
+/// The outcome of checking a schedule.
+pub enum Checked {
+    /// The verdict.
+    Verdict(Verdict),
+    /// The task uses `X`, so the order of events is not all that matters.
+    NotCheckable,
+}
+
+/// Checks a schedule against the mission's task.
+pub fn check_schedule(
+    mission: &Mission,
+    scheduled: &Scheduled,
+    schedule: &Schedule,
+) -> Result<Checked, String> {
+    let (model, uses_next) =
+        ltlteam_plan::negated_task_model(mission).map_err(|e| e.to_string())?;
+    if uses_next {
+        return Ok(Checked::NotCheckable);
+    }
+    let mut masks = vec![0u64; mission.environment.regions.len()];
+    for (i, rs) in model.atom_regions.iter().enumerate() {
+        for &r in rs {
+            masks[r] |= 1 << i;
+        }
+    }
+    let letter = |config: &[u32]| config.iter().fold(0, |l, &r| l | masks[r as usize]);
+    Ok(Checked::Verdict(check(
+        &scheduled.execution,
+        schedule,
+        &model.automaton,
+        &letter,
+    )))
+}

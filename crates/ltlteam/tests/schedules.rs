@@ -1,0 +1,223 @@
+//! Schedules on the planner's corpus: lockstep schedules are correct; the
+//! exact check agrees on collisions and exchanges with a brute-force
+//! enumeration of interleavings (unrolled over a few cycles, counting
+//! occurrences exactly) for lockstep schedules, the empty schedule and
+//! every lockstep schedule with one constraint dropped.
+
+use ltlteam::document::PlanDocument;
+use ltlteam::env::{parse_mission, Mission};
+use ltlteam::exec::{Execution, Move, Schedule, Verdict, ViolationKind};
+use ltlteam::plan::{plan, Options, Outcome};
+use ltlteam::schedule::{check_schedule, execution, Checked, Scheduled};
+use std::collections::HashSet;
+
+fn corpus() -> Vec<(String, Mission)> {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
+    let mut files: Vec<_> = std::fs::read_dir(format!("{root}/testdata/missions"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
+        .collect();
+    files.sort();
+    files.push(format!("{root}/examples/kloetzer-belta-2006.yaml").into());
+    files
+        .into_iter()
+        .map(|p| {
+            let text = std::fs::read_to_string(&p).unwrap();
+            (
+                p.file_name().unwrap().to_string_lossy().into_owned(),
+                parse_mission(&text).unwrap(),
+            )
+        })
+        .collect()
+}
+
+fn planned(m: &Mission) -> Option<Scheduled> {
+    let (outcome, stats) = plan(m, Options::default()).unwrap();
+    if !matches!(outcome, Outcome::Found(_)) {
+        return None;
+    }
+    let doc = PlanDocument::new(m, &outcome, &stats, None);
+    Some(execution(m, &doc).unwrap())
+}
+
+fn verdict(m: &Mission, s: &Scheduled, schedule: &Schedule) -> Option<Verdict> {
+    match check_schedule(m, s, schedule).unwrap() {
+        Checked::Verdict(v) => Some(v),
+        Checked::NotCheckable => None,
+    }
+}
+
+#[test]
+fn lockstep_schedules_are_correct_on_the_corpus() {
+    let (mut checked, mut with_next) = (0, 0);
+    for (name, m) in corpus() {
+        let Some(s) = planned(&m) else { continue };
+        let lockstep = Schedule::lockstep(&s.execution);
+        lockstep.validate(&s.execution).unwrap();
+        // The document round trip gives the same schedule back.
+        let doc = s.document(&lockstep);
+        let text = doc.to_json_pretty();
+        let back = ltlteam::document::ScheduleDocument::from_json(&text).unwrap();
+        assert_eq!(s.schedule(&back).unwrap(), lockstep, "{name}");
+        match verdict(&m, &s, &lockstep) {
+            Some(Verdict::Correct { .. }) => checked += 1,
+            None => with_next += 1,
+            Some(v) => panic!("{name}: the lockstep schedule is not correct: {v:?}"),
+        }
+    }
+    assert!(checked >= 100, "{checked} checked, {with_next} with X");
+}
+
+#[test]
+fn no_synchronisation_breaks_the_case_study() {
+    let (_, m) = corpus().pop().unwrap();
+    let s = planned(&m).unwrap();
+    match verdict(&m, &s, &Schedule::default()) {
+        Some(Verdict::Incorrect(v)) => assert_eq!(v.kind, ViolationKind::Collision),
+        other => panic!("{other:?}"),
+    }
+}
+
+/// Whether some interleaving of at most `depth` events that respects the
+/// schedule reaches a collision or an exchange: counts of moves done,
+/// occurrences compared exactly.
+fn brute_force_unsafe(e: &Execution, schedule: &Schedule, depth: usize) -> bool {
+    let n = e.robots();
+    // Robot r's j-th move: (step, occurrence).
+    let nth = |r: usize, j: usize| -> Option<(u32, usize)> {
+        let (pre, cyc) = (&e.prefix_moves[r], &e.cycle_moves[r]);
+        if j < pre.len() {
+            Some((pre[j], 0))
+        } else if cyc.is_empty() {
+            None
+        } else {
+            let k = j - pre.len();
+            Some((cyc[k % cyc.len()], k / cyc.len()))
+        }
+    };
+    let region = |r: usize, j: usize| -> u32 {
+        if j == 0 {
+            e.paths[r][0]
+        } else {
+            e.paths[r][nth(r, j - 1).unwrap().0 as usize + 1]
+        }
+    };
+    // Occurrences of (r, step) done after j moves.
+    let done = |r: usize, step: u32, j: usize| -> usize {
+        (0..j).filter(|&i| nth(r, i).unwrap().0 == step).count()
+    };
+    let cycle = |t: u32| e.is_cycle_step(t as usize);
+    let allowed = |counts: &[usize], m: Move, occ: usize| -> bool {
+        schedule.before.iter().filter(|b| b.then == m).all(|b| {
+            let a = b.first.robot as usize;
+            let have = done(a, b.first.step, counts[a]);
+            if cycle(b.first.step) && cycle(b.then.step) {
+                occ < b.lag as usize || have > occ - b.lag as usize
+            } else {
+                occ > 0 || have > 0
+            }
+        })
+    };
+    let mut seen: HashSet<Vec<usize>> = HashSet::new();
+    let mut frontier = vec![vec![0usize; n]];
+    for _ in 0..depth {
+        let mut next = Vec::new();
+        for counts in frontier {
+            for r in 0..n {
+                let Some((step, occ)) = nth(r, counts[r]) else {
+                    continue;
+                };
+                let m = Move {
+                    robot: r as u32,
+                    step,
+                };
+                let set = schedule
+                    .together
+                    .iter()
+                    .find(|s| s.contains(&m))
+                    .filter(|s| occ == 0 || s.iter().all(|x| cycle(x.step)));
+                let event: Vec<Move> = match set {
+                    Some(s) => s.clone(),
+                    None => vec![m],
+                };
+                if event.iter().map(|x| x.robot).min() != Some(r as u32) {
+                    continue;
+                }
+                let ok = event.iter().all(|x| {
+                    let rr = x.robot as usize;
+                    matches!(nth(rr, counts[rr]), Some((st, o)) if st == x.step && (set.is_none() || o == occ))
+                        && allowed(&counts, *x, nth(rr, counts[rr]).unwrap().1)
+                });
+                if !ok {
+                    continue;
+                }
+                let mut after = counts.clone();
+                for x in &event {
+                    after[x.robot as usize] += 1;
+                }
+                let before_regions: Vec<u32> = (0..n).map(|r| region(r, counts[r])).collect();
+                let regions: Vec<u32> = (0..n).map(|r| region(r, after[r])).collect();
+                let distinct: HashSet<u32> = regions.iter().copied().collect();
+                if distinct.len() < n {
+                    return true;
+                }
+                for a in &event {
+                    for b in &event {
+                        let (x, y) = (a.robot as usize, b.robot as usize);
+                        if x != y
+                            && before_regions[x] == regions[y]
+                            && before_regions[y] == regions[x]
+                        {
+                            return true;
+                        }
+                    }
+                }
+                if seen.insert(after.clone()) {
+                    next.push(after);
+                }
+            }
+        }
+        frontier = next;
+    }
+    false
+}
+
+#[test]
+fn collisions_agree_with_brute_force_on_small_plans() {
+    let mut compared = 0;
+    let mut unsafe_found = 0;
+    for (name, m) in corpus() {
+        let Some(s) = planned(&m) else { continue };
+        let e = &s.execution;
+        let moves: usize = (0..e.robots())
+            .map(|r| e.prefix_moves[r].len() + 3 * e.cycle_moves[r].len())
+            .sum();
+        if e.robots() > 3 || moves > 40 {
+            continue;
+        }
+        let lockstep = Schedule::lockstep(e);
+        let mut variants = vec![lockstep.clone(), Schedule::default()];
+        for i in 0..lockstep.before.len() {
+            let mut v = lockstep.clone();
+            v.before.remove(i);
+            variants.push(v);
+        }
+        for schedule in variants {
+            let Some(v) = verdict(&m, &s, &schedule) else {
+                break;
+            };
+            let exact_unsafe = matches!(&v, Verdict::Incorrect(x) if matches!(x.kind, ViolationKind::Collision | ViolationKind::Exchange));
+            let deadlock = matches!(&v, Verdict::Incorrect(x) if x.kind == ViolationKind::Deadlock);
+            if deadlock {
+                continue;
+            }
+            let brute = brute_force_unsafe(e, &schedule, moves);
+            assert_eq!(exact_unsafe, brute, "{name}: {schedule:?}: {v:?}");
+            compared += 1;
+            unsafe_found += usize::from(brute);
+        }
+    }
+    assert!(compared >= 100, "{compared} compared");
+    assert!(unsafe_found >= 10, "{unsafe_found} unsafe");
+}
