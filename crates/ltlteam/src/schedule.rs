@@ -4,7 +4,7 @@
 
 use crate::document::{BeforeRef, MoveRef, PlanDocument, ScheduleDocument, SCHEDULE_SCHEMA};
 use ltlteam_env::Mission;
-use ltlteam_exec::{check, Before, Execution, Move, Schedule, Verdict};
+use ltlteam_exec::{check, minimal, Before, Execution, Minimal, Move, Schedule, Verdict};
 
 /// A plan ready for scheduling: its execution and the names to write.
 pub struct Scheduled {
@@ -175,16 +175,13 @@ pub enum Checked {
     NotCheckable,
 }
 
-/// Checks a schedule against the mission's task.
-pub fn check_schedule(
-    mission: &Mission,
-    scheduled: &Scheduled,
-    schedule: &Schedule,
-) -> Result<Checked, String> {
+/// The letters of configurations over the atoms of the negated task's
+/// automaton, and that automaton; `None` when the task uses `X`.
+fn negated_task(mission: &Mission) -> Result<Option<(ltlteam_automata::Buchi, Vec<u64>)>, String> {
     let (model, uses_next) =
         ltlteam_plan::negated_task_model(mission).map_err(|e| e.to_string())?;
     if uses_next {
-        return Ok(Checked::NotCheckable);
+        return Ok(None);
     }
     let mut masks = vec![0u64; mission.environment.regions.len()];
     for (i, rs) in model.atom_regions.iter().enumerate() {
@@ -192,11 +189,63 @@ pub fn check_schedule(
             masks[r] |= 1 << i;
         }
     }
+    Ok(Some((model.automaton, masks)))
+}
+
+/// What [`schedule_for`] made.
+pub struct Made {
+    /// The schedule.
+    pub schedule: Schedule,
+    /// Why it is the lockstep schedule, when it is.
+    pub lockstep_because: Option<String>,
+    /// How many exact checks the construction made.
+    pub checks: usize,
+}
+
+/// A minimal correct schedule for the plan (see [`ltlteam_exec::minimal`]),
+/// or the lockstep schedule when the task uses `X`.
+pub fn schedule_for(mission: &Mission, scheduled: &Scheduled) -> Result<Made, String> {
+    let Some((automaton, masks)) = negated_task(mission)? else {
+        return Ok(Made {
+            schedule: Schedule::lockstep(&scheduled.execution),
+            lockstep_because: Some(
+                "the task uses X, which can tell executions apart by more than the order of events"
+                    .into(),
+            ),
+            checks: 0,
+        });
+    };
+    let letter = |config: &[u32]| config.iter().fold(0, |l, &r| l | masks[r as usize]);
+    match minimal(&scheduled.execution, &automaton, &letter) {
+        Minimal::Found { schedule, checks } => Ok(Made {
+            schedule,
+            lockstep_because: None,
+            checks,
+        }),
+        Minimal::Lockstep(schedule, verdict) => Ok(Made {
+            schedule,
+            lockstep_because: Some(format!(
+                "the lockstep schedule itself did not pass the check ({verdict:?})"
+            )),
+            checks: 1,
+        }),
+    }
+}
+
+/// Checks a schedule against the mission's task.
+pub fn check_schedule(
+    mission: &Mission,
+    scheduled: &Scheduled,
+    schedule: &Schedule,
+) -> Result<Checked, String> {
+    let Some((automaton, masks)) = negated_task(mission)? else {
+        return Ok(Checked::NotCheckable);
+    };
     let letter = |config: &[u32]| config.iter().fold(0, |l, &r| l | masks[r as usize]);
     Ok(Checked::Verdict(check(
         &scheduled.execution,
         schedule,
-        &model.automaton,
+        &automaton,
         &letter,
     )))
 }

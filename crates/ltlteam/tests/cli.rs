@@ -514,3 +514,131 @@ fn counting_starts_on_a_large_team_is_refused_before_planning() {
         text(&o.stderr)
     );
 }
+
+#[test]
+fn schedules_are_written_checked_and_refused_when_bad() {
+    let dir = std::env::temp_dir().join(format!("ltlteam-schedule-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let plan = dir.join("plan.json");
+    let sched = dir.join("schedule.json");
+    let (p, s) = (plan.to_str().unwrap(), sched.to_str().unwrap());
+    assert_eq!(
+        ltlteam(&["plan", &case_study(), "-o", p, "--quiet"])
+            .status
+            .code(),
+        Some(0)
+    );
+    let out = ltlteam(&["schedule", &case_study(), p, "-o", s]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let out = ltlteam(&["verify-schedule", &case_study(), p, s]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stdout));
+    assert!(text(&out.stdout).starts_with("correct"));
+    let good: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&sched).unwrap()).unwrap();
+    let write = |name: &str, v: &serde_json::Value| {
+        let path = dir.join(name);
+        std::fs::write(&path, serde_json::to_string_pretty(v).unwrap()).unwrap();
+        path.to_str().unwrap().to_owned()
+    };
+    // No synchronisation: the robots collide, and the execution is shown.
+    let mut none = good.clone();
+    none["before"] = serde_json::json!([]);
+    let out = ltlteam(&[
+        "verify-schedule",
+        &case_study(),
+        p,
+        &write("none.json", &none),
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let msg = text(&out.stdout);
+    assert!(
+        msg.contains("incorrect (collision)") && msg.contains("=> {"),
+        "{msg}"
+    );
+    // Waiting on each other: a deadlock, with the cycle.
+    let mut dead = good.clone();
+    let first = good["before"][0].clone();
+    dead["before"]
+        .as_array_mut()
+        .unwrap()
+        .push(serde_json::json!({"first": first["then"], "then": first["first"]}));
+    let out = ltlteam(&[
+        "verify-schedule",
+        &case_study(),
+        p,
+        &write("dead.json", &dead),
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stdout).contains("deadlock"),
+        "{}",
+        text(&out.stdout)
+    );
+    // Bad files.
+    let mut schema = good.clone();
+    schema["schema"] = "ltlteam/schedule/v0".into();
+    let mut robot = good.clone();
+    robot["before"][0]["first"][0] = "R3".into();
+    let mut step = good.clone();
+    step["before"][0]["first"] = serde_json::json!(["R2", 10]);
+    let mut key = good.clone();
+    key["befor"] = serde_json::json!([]);
+    for (name, v, needle) in [
+        ("schema.json", schema, "not 'ltlteam/schedule/v1'"),
+        ("robot.json", robot, "unknown robot 'R3'"),
+        ("step.json", step, "R2 does not move at step 10"),
+        ("key.json", key, "unknown field `befor`"),
+    ] {
+        let out = ltlteam(&["verify-schedule", &case_study(), p, &write(name, &v)]);
+        assert_eq!(out.status.code(), Some(2), "{name}");
+        assert!(
+            text(&out.stderr).contains(needle),
+            "{name}: {}",
+            text(&out.stderr)
+        );
+    }
+    std::fs::write(dir.join("broken.json"), "{\"schema\": ").unwrap();
+    let out = ltlteam(&[
+        "verify-schedule",
+        &case_study(),
+        p,
+        dir.join("broken.json").to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains('^'), "{}", text(&out.stderr));
+    // A task with X: lockstep, and not checkable.
+    let x = mutated("next.yaml", "task: \"F(q10", "task: \"F(q1 & X q2) | F(q10");
+    let xp = dir.join("xplan.json");
+    assert_eq!(
+        ltlteam(&[
+            "plan",
+            x.to_str().unwrap(),
+            "-o",
+            xp.to_str().unwrap(),
+            "--quiet"
+        ])
+        .status
+        .code(),
+        Some(0)
+    );
+    let out = ltlteam(&[
+        "schedule",
+        x.to_str().unwrap(),
+        xp.to_str().unwrap(),
+        "-o",
+        s,
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(
+        text(&out.stderr).contains("uses X"),
+        "{}",
+        text(&out.stderr)
+    );
+    let out = ltlteam(&[
+        "verify-schedule",
+        x.to_str().unwrap(),
+        xp.to_str().unwrap(),
+        s,
+    ]);
+    assert_eq!(out.status.code(), Some(3));
+}

@@ -8,7 +8,7 @@ use ltlteam::document::PlanDocument;
 use ltlteam::env::{parse_mission, Mission};
 use ltlteam::exec::{Execution, Move, Schedule, Verdict, ViolationKind};
 use ltlteam::plan::{plan, Options, Outcome};
-use ltlteam::schedule::{check_schedule, execution, Checked, Scheduled};
+use ltlteam::schedule::{check_schedule, execution, schedule_for, Checked, Scheduled};
 use std::collections::HashSet;
 
 fn corpus() -> Vec<(String, Mission)> {
@@ -203,6 +203,18 @@ fn collisions_agree_with_brute_force_on_small_plans() {
             v.before.remove(i);
             variants.push(v);
         }
+        let made = schedule_for(&m, &s).unwrap();
+        for i in 0..made.schedule.before.len() {
+            let mut v = made.schedule.clone();
+            v.before.remove(i);
+            variants.push(v);
+        }
+        for i in 0..made.schedule.together.len() {
+            let mut v = made.schedule.clone();
+            v.together.remove(i);
+            variants.push(v);
+        }
+        variants.push(made.schedule);
         for schedule in variants {
             let Some(v) = verdict(&m, &s, &schedule) else {
                 break;
@@ -220,4 +232,44 @@ fn collisions_agree_with_brute_force_on_small_plans() {
     }
     assert!(compared >= 100, "{compared} compared");
     assert!(unsafe_found >= 10, "{unsafe_found} unsafe");
+}
+
+#[test]
+fn minimal_schedules_are_correct_and_minimal_on_the_corpus() {
+    let (mut plans, mut weaker) = (0, 0);
+    for (name, m) in corpus() {
+        let Some(s) = planned(&m) else { continue };
+        let made = schedule_for(&m, &s).unwrap();
+        if made.lockstep_because.is_some() {
+            continue;
+        }
+        let schedule = made.schedule;
+        assert!(
+            matches!(verdict(&m, &s, &schedule), Some(Verdict::Correct { .. })),
+            "{name}: the minimal schedule is not correct"
+        );
+        for i in 0..schedule.before.len() {
+            let mut v = schedule.clone();
+            v.before.remove(i);
+            assert!(
+                matches!(verdict(&m, &s, &v), Some(Verdict::Incorrect(_))),
+                "{name}: before[{i}] can be dropped"
+            );
+            weaker += 1;
+        }
+        for i in 0..schedule.together.len() {
+            let mut v = schedule.clone();
+            v.together.remove(i);
+            assert!(
+                matches!(verdict(&m, &s, &v), Some(Verdict::Incorrect(_))),
+                "{name}: together[{i}] can be split"
+            );
+            weaker += 1;
+        }
+        plans += 1;
+    }
+    assert!(plans >= 100, "{plans} plans");
+    // Many corpus plans need no synchronisation at all (one robot, or
+    // robots that never meet); 45 constraints were counted when written.
+    assert!(weaker >= 40, "{weaker} weaker variants");
 }

@@ -2,8 +2,8 @@
 
 use crate::cmd::verify::load_mission_and_plan;
 use ltlteam::document::ScheduleDocument;
-use ltlteam::exec::{Move, Schedule, Verdict, ViolationKind};
-use ltlteam::schedule::{check_schedule, execution, Checked, Scheduled};
+use ltlteam::exec::{Move, Verdict, ViolationKind};
+use ltlteam::schedule::{check_schedule, execution, schedule_for, Checked, Scheduled};
 use ltlteam::session::{self, InputError};
 use std::path::PathBuf;
 
@@ -50,21 +50,17 @@ pub fn run_schedule(args: ScheduleArgs) -> u8 {
             return 2;
         }
     };
-    let schedule = Schedule::lockstep(&scheduled.execution);
-    match check_schedule(&mission, &scheduled, &schedule) {
-        Ok(Checked::NotCheckable) => eprintln!(
-            "note: the task uses X, which can tell executions apart by more than the order of events: the schedule is lockstep"
-        ),
-        Ok(Checked::Verdict(Verdict::Correct { .. })) => {}
-        Ok(Checked::Verdict(v)) => {
-            eprintln!("error: internal: the lockstep schedule did not pass the check: {v:?}");
-            return 70;
-        }
+    let made = match schedule_for(&mission, &scheduled) {
+        Ok(m) => m,
         Err(e) => {
             eprintln!("error: {e}");
             return 2;
         }
+    };
+    if let Some(why) = &made.lockstep_because {
+        eprintln!("note: the schedule is lockstep: {why}");
     }
+    let schedule = made.schedule;
     let text = scheduled.document(&schedule).to_json_pretty();
     match &args.output {
         Some(path) => {
