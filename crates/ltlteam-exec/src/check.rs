@@ -35,6 +35,9 @@ use std::collections::VecDeque;
 const SLACK: i32 = 3;
 /// A saturated difference.
 const FAR: i32 = i32::MAX;
+/// The automaton state of executions on which the negated task has no run
+/// left.
+const DEAD: u32 = u32::MAX;
 /// The most states the check explores.
 pub const MAX_STATES: usize = 2_000_000;
 
@@ -309,7 +312,30 @@ pub fn check(
     let mut succ: Vec<Vec<(u32, u64, usize)>> = Vec::new();
     let mut event_list: Vec<Vec<Move>> = Vec::new();
     let mut queue = VecDeque::new();
-    for q in negated.targets(negated.initial, letter(&start)) {
+    // The automaton may have no run left (every continuation satisfies the
+    // task); the executions are still explored for collisions, in a state
+    // of their own.
+    let after_letter = |q: u32, l: u64| -> Vec<u32> {
+        let next = if q == DEAD {
+            Vec::new()
+        } else {
+            negated.targets(StateId(q), l)
+        };
+        if next.is_empty() {
+            vec![DEAD]
+        } else {
+            next
+        }
+    };
+    let first = {
+        let next = negated.targets(negated.initial, letter(&start));
+        if next.is_empty() {
+            vec![DEAD]
+        } else {
+            next
+        }
+    };
+    for q in first {
         let x = Node {
             phases: start_phases.clone(),
             gaps: vec![0; slots],
@@ -389,7 +415,7 @@ pub fn check(
             let mask = ev.iter().fold(0u64, |m, mv| m | 1 << (mv.robot % 64));
             let ev_id = event_list.len();
             event_list.push(ev.clone());
-            for q in negated.targets(StateId(x.q), letter(&after)) {
+            for q in after_letter(x.q, letter(&after)) {
                 let y = Node {
                     phases: phases.clone(),
                     gaps: gaps.clone(),
@@ -431,7 +457,7 @@ pub fn check(
             continue;
         }
         member[c as usize].get_or_insert(v);
-        if negated.state(StateId(nodes[v].q)).accepting {
+        if nodes[v].q != DEAD && negated.state(StateId(nodes[v].q)).accepting {
             accepting[c as usize].get_or_insert(v);
         }
         for &(y, mask, _) in out {

@@ -17,8 +17,10 @@ pub mod check;
 pub mod minimal;
 pub mod model;
 pub mod schedule;
+pub mod simulate;
 
 pub use check::{check, Verdict, Violation, ViolationKind};
 pub use minimal::{minimal, Minimal};
 pub use model::Execution;
 pub use schedule::{Before, Move, Schedule, ScheduleError};
+pub use simulate::{simulate, Run};

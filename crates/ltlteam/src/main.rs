@@ -30,6 +30,8 @@ enum Command {
     /// Check a schedule exactly: every execution that respects it is safe
     /// and satisfies the task.
     VerifySchedule(cmd::schedule::VerifyScheduleArgs),
+    /// Simulate asynchronous executions of a plan, with random delays.
+    Simulate(cmd::schedule::SimulateArgs),
 }
 
 fn main() -> ExitCode {
@@ -45,6 +47,7 @@ fn main() -> ExitCode {
             Command::Render(args) => cmd::render::run(args),
             Command::Schedule(args) => cmd::schedule::run_schedule(args),
             Command::VerifySchedule(args) => cmd::schedule::run_verify_schedule(args),
+            Command::Simulate(args) => cmd::schedule::run_simulate(args),
         })
         .expect("spawn the worker thread");
     match worker.join() {

@@ -249,3 +249,125 @@ pub fn check_schedule(
         &letter,
     )))
 }
+
+/// Figures over simulated runs (`ltlteam simulate --json`).
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct SimulationSummary {
+    /// Runs made.
+    pub runs: usize,
+    /// Runs in which two robots were in one region at once.
+    pub collisions: usize,
+    /// Runs whose observed word violates the task.
+    pub violations: usize,
+    /// Runs that stopped with moves left and none able to start.
+    pub stuck: usize,
+    /// When the last robot finished its prefix (seconds per thousand of
+    /// cost): mean and 95th percentile.
+    pub prefix_makespan: Spread,
+    /// The time of one cycle, after the first.
+    pub cycle_time: Spread,
+}
+
+/// A mean and a 95th percentile.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Spread {
+    /// The mean.
+    pub mean: f64,
+    /// The 95th percentile (nearest rank).
+    pub p95: f64,
+}
+
+fn spread(mut xs: Vec<f64>) -> Spread {
+    if xs.is_empty() {
+        return Spread {
+            mean: 0.0,
+            p95: 0.0,
+        };
+    }
+    xs.sort_by(f64::total_cmp);
+    let mean = xs.iter().sum::<f64>() / xs.len() as f64;
+    let rank = ((0.95 * xs.len() as f64).ceil() as usize).clamp(1, xs.len());
+    let round = |x: f64| (x * 1e6).round() / 1e6;
+    Spread {
+        mean: round(mean),
+        p95: round(xs[rank - 1]),
+    }
+}
+
+/// Simulates `runs` executions of the plan (seeds `seed`, `seed + 1`, …)
+/// over its prefix and `cycles` cycles, with log-normal delays of shape
+/// `sigma`, robots waiting only where `schedule` says. Each run's observed
+/// word is checked with the formula evaluator, read as a lasso whose cycle
+/// is the part after every robot's first cycle.
+pub fn simulate_runs(
+    mission: &Mission,
+    scheduled: &Scheduled,
+    schedule: Option<&Schedule>,
+    runs: usize,
+    seed: u64,
+    sigma: f64,
+    cycles: usize,
+) -> Result<SimulationSummary, String> {
+    let env = &mission.environment;
+    let mut store = ltlteam_ltl::Store::new();
+    let f = ltlteam_ltl::parse_with(&mut store, &mission.task, mission.syntax)
+        .map_err(|e| format!("the task does not parse: {e}"))?;
+    // The task's atoms that each region makes true.
+    let mut atoms_of: Vec<Vec<ltlteam_ltl::AtomId>> = vec![Vec::new(); env.regions.len()];
+    for a in store.atoms_of(f) {
+        let name = store.atom_name(a).to_owned();
+        for (i, r) in env.regions.iter().enumerate() {
+            let in_group = env
+                .groups
+                .iter()
+                .any(|g| g.name == name && g.regions.iter().any(|x| x.index() == i));
+            if r.name == name || in_group {
+                atoms_of[i].push(a);
+            }
+        }
+    }
+    let letter = |config: &[u32]| -> Vec<ltlteam_ltl::AtomId> {
+        config
+            .iter()
+            .flat_map(|&r| atoms_of[r as usize].iter().copied())
+            .collect()
+    };
+    let cost = |a: u32, b: u32| {
+        env.move_cost(ltlteam_env::RegionId(a), ltlteam_env::RegionId(b))
+            .unwrap_or(ltlteam_env::COST_SCALE)
+    };
+    let mut summary = SimulationSummary {
+        runs,
+        collisions: 0,
+        violations: 0,
+        stuck: 0,
+        prefix_makespan: spread(Vec::new()),
+        cycle_time: spread(Vec::new()),
+    };
+    let (mut makespans, mut cycle_times) = (Vec::new(), Vec::new());
+    for i in 0..runs {
+        let run = ltlteam_exec::simulate(
+            &scheduled.execution,
+            schedule,
+            &cost,
+            sigma,
+            cycles,
+            seed.wrapping_add(i as u64),
+        );
+        summary.collisions += usize::from(run.collision);
+        summary.stuck += usize::from(run.stuck);
+        let split = run.window.min(run.configs.len() - 1);
+        let word = ltlteam_ltl::LassoWord::new(
+            run.configs[..split].iter().map(|c| letter(c)).collect(),
+            run.configs[split..].iter().map(|c| letter(c)).collect(),
+        );
+        if !store.evaluate(f, &word) {
+            summary.violations += 1;
+        }
+        makespans.push(run.prefix_makespan);
+        cycle_times.push(run.cycle_time);
+    }
+    summary.prefix_makespan = spread(makespans);
+    summary.cycle_time = spread(cycle_times);
+    Ok(summary)
+}

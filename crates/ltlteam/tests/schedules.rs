@@ -193,7 +193,7 @@ fn collisions_agree_with_brute_force_on_small_plans() {
         let moves: usize = (0..e.robots())
             .map(|r| e.prefix_moves[r].len() + 3 * e.cycle_moves[r].len())
             .sum();
-        if e.robots() > 3 || moves > 40 {
+        if e.robots() > 4 || moves > 36 {
             continue;
         }
         let lockstep = Schedule::lockstep(e);
@@ -272,4 +272,35 @@ fn minimal_schedules_are_correct_and_minimal_on_the_corpus() {
     // Many corpus plans need no synchronisation at all (one robot, or
     // robots that never meet); 45 constraints were counted when written.
     assert!(weaker >= 40, "{weaker} weaker variants");
+}
+
+/// Simulated runs with log-normal(0.5) delays over the whole corpus: with
+/// their minimal schedules, no run collides or violates the task.
+#[test]
+fn simulated_runs_with_minimal_schedules_are_safe_and_satisfy_the_task() {
+    let (mut runs, mut plans) = (0, 0);
+    for (name, m) in corpus() {
+        let Some(s) = planned(&m) else { continue };
+        let made = schedule_for(&m, &s).unwrap();
+        let summary =
+            ltlteam::schedule::simulate_runs(&m, &s, Some(&made.schedule), 100, 7, 0.5, 3).unwrap();
+        assert_eq!(
+            (summary.collisions, summary.violations, summary.stuck),
+            (0, 0, 0),
+            "{name}: {summary:?}"
+        );
+        runs += summary.runs;
+        plans += 1;
+    }
+    assert!(runs >= 10_000, "{runs} runs over {plans} plans");
+}
+
+/// Without a schedule, the robots of the case study collide in most runs.
+#[test]
+fn without_a_schedule_the_case_study_goes_wrong() {
+    let (_, m) = corpus().pop().unwrap();
+    let s = planned(&m).unwrap();
+    let summary = ltlteam::schedule::simulate_runs(&m, &s, None, 1000, 1, 0.5, 3).unwrap();
+    assert!(summary.collisions > 500, "{summary:?}");
+    assert!(summary.violations > 500, "{summary:?}");
 }

@@ -18,6 +18,10 @@ pub struct ScheduleArgs {
     /// of printing it.
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     output: Option<PathBuf>,
+    /// Write the lockstep schedule (every step joined and ordered) instead
+    /// of a minimal one.
+    #[arg(long)]
+    lockstep: bool,
 }
 
 /// Arguments of `ltlteam verify-schedule`.
@@ -50,7 +54,16 @@ pub fn run_schedule(args: ScheduleArgs) -> u8 {
             return 2;
         }
     };
-    let made = match schedule_for(&mission, &scheduled) {
+    let made = if args.lockstep {
+        Ok(ltlteam::schedule::Made {
+            schedule: ltlteam::exec::Schedule::lockstep(&scheduled.execution),
+            lockstep_because: None,
+            checks: 0,
+        })
+    } else {
+        schedule_for(&mission, &scheduled)
+    };
+    let made = match made {
         Ok(m) => m,
         Err(e) => {
             eprintln!("error: {e}");
@@ -188,5 +201,127 @@ pub fn run_verify_schedule(args: VerifyScheduleArgs) -> u8 {
             }
             1
         }
+    }
+}
+
+/// Arguments of `ltlteam simulate`.
+#[derive(clap::Args)]
+pub struct SimulateArgs {
+    /// The mission file.
+    mission: PathBuf,
+    /// The plan file.
+    plan: PathBuf,
+    /// Robots wait where this schedule says; without one, they never wait.
+    #[arg(long, value_name = "SCHEDULE.json")]
+    schedule: Option<PathBuf>,
+    /// How many runs.
+    #[arg(long, default_value_t = 100)]
+    runs: usize,
+    /// The first run's seed (run i uses seed + i).
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// The delay of a move: its cost times a log-normal factor with median
+    /// 1, `lognormal:SIGMA`.
+    #[arg(long, default_value = "lognormal:0.5")]
+    delay: String,
+    /// How many cycles after the prefix each run lasts.
+    #[arg(long, default_value_t = 3)]
+    cycles: usize,
+    /// Print the summary as JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Runs `ltlteam simulate`: 0 no collision and no violation, 1 some, 2 bad
+/// input.
+pub fn run_simulate(args: SimulateArgs) -> u8 {
+    let (mission, scheduled) = match load(&args.mission, &args.plan) {
+        Ok(x) => x,
+        Err(e) => {
+            eprintln!("{e}");
+            return 2;
+        }
+    };
+    let sigma = match args
+        .delay
+        .strip_prefix("lognormal:")
+        .and_then(|s| s.parse::<f64>().ok())
+    {
+        Some(s) if s.is_finite() && (0.0..=10.0).contains(&s) => s,
+        _ => {
+            eprintln!(
+                "error: --delay takes lognormal:SIGMA with SIGMA from 0 to 10, found '{}'",
+                args.delay
+            );
+            return 2;
+        }
+    };
+    if args.runs == 0 || args.runs > 10_000_000 {
+        eprintln!("error: --runs takes a number from 1 to 10000000");
+        return 2;
+    }
+    if args.cycles == 0 || args.cycles > 1000 {
+        eprintln!("error: --cycles takes a number from 1 to 1000");
+        return 2;
+    }
+    let schedule = match &args.schedule {
+        None => None,
+        Some(path) => {
+            let file = path.display().to_string();
+            let doc = match session::read_text(path).and_then(|text| {
+                ScheduleDocument::from_json(&text)
+                    .map_err(|e| InputError::at(&file, &text, e.line, e.column, e.message, None))
+            }) {
+                Ok(d) => d,
+                Err(e) => {
+                    eprintln!("{e}");
+                    return 2;
+                }
+            };
+            match scheduled.schedule(&doc) {
+                Ok(s) => Some(s),
+                Err(e) => {
+                    eprintln!("error: {file}: {e}");
+                    return 2;
+                }
+            }
+        }
+    };
+    let summary = match ltlteam::schedule::simulate_runs(
+        &mission,
+        &scheduled,
+        schedule.as_ref(),
+        args.runs,
+        args.seed,
+        sigma,
+        args.cycles,
+    ) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return 2;
+        }
+    };
+    if args.json {
+        outln!(
+            "{}",
+            serde_json::to_string_pretty(&summary).expect("summaries serialize")
+        );
+    } else {
+        outln!(
+            "{} runs: {} with a collision, {} violating the task, {} stuck; prefix makespan mean {} (95th percentile {}), cycle time mean {}",
+            summary.runs,
+            summary.collisions,
+            summary.violations,
+            summary.stuck,
+            summary.prefix_makespan.mean,
+            summary.prefix_makespan.p95,
+            summary.cycle_time.mean
+        );
+    }
+    if summary.collisions + summary.violations + summary.stuck > 0 {
+        1
+    } else {
+        0
     }
 }
