@@ -429,6 +429,32 @@ pub struct Waypoint {
     pub x: f64,
     /// Its y coordinate.
     pub y: f64,
+    /// With a schedule: before heading here, wait until each of these
+    /// robots has reached the waypoint named (see docs/waypoints.md).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub wait_for: Vec<WaitFor>,
+    /// With a schedule: head here together with these robots, each to the
+    /// waypoint named, as one move.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub join: Vec<WaitFor>,
+}
+
+/// A robot's waypoint that another waits for, or moves with.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct WaitFor {
+    /// The robot.
+    pub robot: String,
+    /// Its waypoint, numbered over the prefix then the suffix (the suffix's
+    /// first waypoint is number `prefix.len()`).
+    pub waypoint: usize,
+    /// For two suffix waypoints: the occurrence of the awaited waypoint is
+    /// `lag` suffix rounds earlier than this one's.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub lag: u32,
+}
+
+fn is_zero(x: &u32) -> bool {
+    *x == 0
 }
 
 /// One robot's waypoints.
@@ -463,6 +489,8 @@ impl WaypointsDocument {
                     region: r.clone(),
                     x: *x,
                     y: *y,
+                    wait_for: Vec::new(),
+                    join: Vec::new(),
                 })
                 .collect()
         };
@@ -478,6 +506,57 @@ impl WaypointsDocument {
                     suffix: points(suffix),
                 })
                 .collect(),
+        }
+    }
+
+    /// Adds a schedule's orderings and joined moves to the waypoints: the
+    /// move of a robot at plan step t heads to its waypoint t + 1 (the
+    /// suffix's first one after the last step).
+    pub fn add_schedule(&mut self, e: &ltlteam_exec::Execution, schedule: &ltlteam_exec::Schedule) {
+        let steps = e.prefix_steps + e.cycle_steps;
+        let target = |step: u32| {
+            let t = step as usize + 1;
+            if t == steps {
+                e.prefix_steps
+            } else {
+                t
+            }
+        };
+        let names: Vec<String> = self.robots.iter().map(|r| r.name.clone()).collect();
+        fn at(routes: &mut [RobotRoute], robot: u32, waypoint: usize) -> Option<&mut Waypoint> {
+            let route = routes.get_mut(robot as usize)?;
+            let p = route.prefix.len();
+            if waypoint < p {
+                route.prefix.get_mut(waypoint)
+            } else {
+                route.suffix.get_mut(waypoint - p)
+            }
+        }
+        for b in &schedule.before {
+            let item = WaitFor {
+                robot: names[b.first.robot as usize].clone(),
+                waypoint: target(b.first.step),
+                lag: b.lag,
+            };
+            if let Some(w) = at(&mut self.robots, b.then.robot, target(b.then.step)) {
+                w.wait_for.push(item);
+            }
+        }
+        for set in &schedule.together {
+            for m in set {
+                let others: Vec<WaitFor> = set
+                    .iter()
+                    .filter(|o| o.robot != m.robot)
+                    .map(|o| WaitFor {
+                        robot: names[o.robot as usize].clone(),
+                        waypoint: target(o.step),
+                        lag: 0,
+                    })
+                    .collect();
+                if let Some(w) = at(&mut self.robots, m.robot, target(m.step)) {
+                    w.join.extend(others);
+                }
+            }
         }
     }
 

@@ -606,6 +606,63 @@ fn schedules_are_written_checked_and_refused_when_bad() {
     ]);
     assert_eq!(out.status.code(), Some(2));
     assert!(text(&out.stderr).contains('^'), "{}", text(&out.stderr));
+    // Waypoints with the schedule's orderings.
+    let route = dir.join("route.json");
+    let out = ltlteam(&[
+        "render",
+        &case_study(),
+        p,
+        "--schedule",
+        s,
+        "-o",
+        route.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let w: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&route).unwrap()).unwrap();
+    let waits: usize = w["robots"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|r| {
+            r["prefix"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .chain(r["suffix"].as_array().unwrap())
+        })
+        .map(|wp| {
+            wp.get("wait_for")
+                .and_then(|x| x.as_array())
+                .map_or(0, Vec::len)
+        })
+        .sum();
+    assert_eq!(waits, good["before"].as_array().unwrap().len());
+    // Simulation: the schedule keeps every run safe; without it, not.
+    let out = ltlteam(&[
+        "simulate",
+        &case_study(),
+        p,
+        "--schedule",
+        s,
+        "--runs",
+        "200",
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stdout));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(
+        (
+            v["runs"].as_u64(),
+            v["collisions"].as_u64(),
+            v["violations"].as_u64()
+        ),
+        (Some(200), Some(0), Some(0))
+    );
+    let out = ltlteam(&["simulate", &case_study(), p, "--runs", "200"]);
+    assert_eq!(out.status.code(), Some(1));
+    let out = ltlteam(&["simulate", &case_study(), p, "--delay", "normal:1"]);
+    assert_eq!(out.status.code(), Some(2));
     // A task with X: lockstep, and not checkable.
     let x = mutated("next.yaml", "task: \"F(q10", "task: \"F(q1 & X q2) | F(q10");
     let xp = dir.join("xplan.json");

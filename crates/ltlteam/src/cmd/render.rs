@@ -16,6 +16,30 @@ pub struct RenderArgs {
     /// / .csv (waypoints per robot in map coordinates).
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     output: PathBuf,
+    /// With .json waypoints: add this schedule's orderings (`wait_for`) and
+    /// joined moves (`join`) to the waypoints.
+    #[arg(long, value_name = "SCHEDULE.json")]
+    schedule: Option<PathBuf>,
+}
+
+/// The plan's execution and the schedule a file describes.
+fn read_schedule(
+    mission: &ltlteam::env::Mission,
+    plan: &ltlteam::document::PlanDocument,
+    path: &std::path::Path,
+) -> Result<(ltlteam::exec::Execution, ltlteam::exec::Schedule), String> {
+    let file = path.display().to_string();
+    let scheduled =
+        ltlteam::schedule::execution(mission, plan).map_err(|e| format!("error: {e}"))?;
+    let text = ltlteam::session::read_text(path).map_err(|e| e.to_string())?;
+    let doc = ltlteam::document::ScheduleDocument::from_json(&text).map_err(|e| {
+        ltlteam::session::InputError::at(&file, &text, e.line, e.column, e.message, None)
+            .to_string()
+    })?;
+    let schedule = scheduled
+        .schedule(&doc)
+        .map_err(|e| format!("error: {file}: {e}"))?;
+    Ok((scheduled.execution, schedule))
 }
 
 /// Runs `ltlteam render`: 0 written, 2 bad input.
@@ -35,6 +59,16 @@ pub fn run(args: RenderArgs) -> u8 {
             return 2;
         }
     };
+    let schedule = match &args.schedule {
+        None => None,
+        Some(path) => match read_schedule(mission, &doc, path) {
+            Ok(x) => Some(x),
+            Err(e) => {
+                eprintln!("{e}");
+                return 2;
+            }
+        },
+    };
     let ext = args
         .output
         .extension()
@@ -45,7 +79,11 @@ pub fn run(args: RenderArgs) -> u8 {
         "html" | "htm" => render::html(mission, &drawing),
         "json" | "csv" => render::waypoints::routes(mission, &drawing).map(|routes| {
             if ext == "json" {
-                WaypointsDocument::new(&drawing, &routes).to_json_pretty()
+                let mut doc = WaypointsDocument::new(&drawing, &routes);
+                if let Some((e, s)) = &schedule {
+                    doc.add_schedule(e, s);
+                }
+                doc.to_json_pretty()
             } else {
                 render::waypoints::to_csv(&drawing, &routes)
             }
