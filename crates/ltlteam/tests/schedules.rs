@@ -304,3 +304,193 @@ fn without_a_schedule_the_case_study_goes_wrong() {
     assert!(summary.collisions > 500, "{summary:?}");
     assert!(summary.violations > 500, "{summary:?}");
 }
+
+/// The task's atoms made true by each region, for the formula evaluator.
+fn word_of(
+    m: &Mission,
+) -> (
+    ltlteam::ltl::Store,
+    ltlteam::ltl::FormulaId,
+    Vec<Vec<ltlteam::ltl::AtomId>>,
+) {
+    let mut store = ltlteam::ltl::Store::new();
+    let f = ltlteam::ltl::parse_with(&mut store, &m.task, m.syntax).unwrap();
+    let env = &m.environment;
+    let mut atoms = vec![Vec::new(); env.regions.len()];
+    for a in store.atoms_of(f) {
+        let name = store.atom_name(a).to_owned();
+        for (i, r) in env.regions.iter().enumerate() {
+            if r.name == name
+                || env
+                    .groups
+                    .iter()
+                    .any(|g| g.name == name && g.regions.iter().any(|x| x.index() == i))
+            {
+                atoms[i].push(a);
+            }
+        }
+    }
+    (store, f, atoms)
+}
+
+/// Every task violation the check reports is a real one: its execution
+/// respects the schedule (replayed with exact counts) and its word, read
+/// by the formula evaluator, violates the task. And on small plans, every
+/// lasso-shaped execution found by brute force (a prefix of events, then a
+/// round in which every robot does its cycle once, repeated) that violates
+/// the task is caught by the check.
+#[test]
+fn task_violations_agree_with_the_formula_evaluator() {
+    let (mut reported, mut enumerated) = (0, 0);
+    for (name, m) in corpus() {
+        let Some(s) = planned(&m) else { continue };
+        let e = &s.execution;
+        let (store, f, atoms) = word_of(&m);
+        let letter = |c: &[u32]| -> Vec<ltlteam::ltl::AtomId> {
+            c.iter()
+                .flat_map(|&r| atoms[r as usize].iter().copied())
+                .collect()
+        };
+        let mut variants = vec![Schedule::default()];
+        let made = schedule_for(&m, &s).unwrap();
+        for i in 0..made.schedule.before.len() {
+            let mut v = made.schedule.clone();
+            v.before.remove(i);
+            variants.push(v);
+        }
+        for schedule in &variants {
+            let Some(v) = verdict(&m, &s, schedule) else {
+                break;
+            };
+            if let Verdict::Incorrect(x) = &v {
+                if x.kind == ViolationKind::Task && !x.saturated {
+                    let mut prefix = vec![letter(&x.start)];
+                    prefix.extend(x.prefix.iter().map(|(_, c)| letter(c)));
+                    let cycle: Vec<_> = x.cycle.iter().map(|(_, c)| letter(c)).collect();
+                    assert!(!cycle.is_empty(), "{name}");
+                    let word = ltlteam::ltl::LassoWord::new(prefix, cycle);
+                    assert!(
+                        !store.evaluate(f, &word),
+                        "{name}: the reported execution satisfies the task"
+                    );
+                    reported += 1;
+                }
+            }
+            // Brute force on small plans: lassos whose round moves every
+            // robot through its cycle once, from the end of a lockstep-like
+            // prefix (every robot through its prefix and first cycle in
+            // the schedule's own order, found by the same search).
+            let total: usize = (0..e.robots()).map(|r| e.cycle_moves[r].len()).sum();
+            if e.robots() > 4 || total == 0 || total > 14 {
+                continue;
+            }
+            if let Some(bad) = brute_force_violating_round(e, schedule, &letter, &store, f) {
+                enumerated += 1;
+                assert!(
+                    matches!(&v, Verdict::Incorrect(_)),
+                    "{name}: brute force found a violating execution {bad:?}, the check says {v:?}"
+                );
+            }
+        }
+    }
+    assert!(reported >= 5, "{reported} reported task violations checked");
+    // 2 were found when this was written (most corpus tasks hold in any
+    // collision-free order).
+    assert!(enumerated >= 2, "{enumerated} brute-force violations");
+}
+
+/// From the configuration after every robot's prefix and first cycle (in
+/// the lockstep order, which every schedule here allows), all orders of one
+/// round of cycle moves that respect the schedule's orderings within the
+/// round; the first whose lasso word violates the task.
+fn brute_force_violating_round(
+    e: &Execution,
+    schedule: &Schedule,
+    letter: &dyn Fn(&[u32]) -> Vec<ltlteam::ltl::AtomId>,
+    store: &ltlteam::ltl::Store,
+    f: ltlteam::ltl::FormulaId,
+) -> Option<Vec<Move>> {
+    let n = e.robots();
+    let steps = e.prefix_steps + e.cycle_steps;
+    // The lockstep prefix: the plan's configurations through the first cycle.
+    let prefix: Vec<Vec<u32>> = (0..=steps)
+        .map(|t| (0..n).map(|r| e.paths[r][t]).collect())
+        .collect();
+    let start: Vec<u32> = prefix.last().unwrap().clone();
+    let mut best = None;
+    let mut order = Vec::new();
+    let mut k = vec![0usize; n];
+    let mut configs = vec![start.clone()];
+    fn go(
+        e: &Execution,
+        schedule: &Schedule,
+        k: &mut Vec<usize>,
+        order: &mut Vec<Move>,
+        configs: &mut Vec<Vec<u32>>,
+        done: &mut dyn FnMut(&[Move], &[Vec<u32>]) -> bool,
+    ) -> bool {
+        let n = e.robots();
+        if (0..n).all(|r| k[r] == e.cycle_moves[r].len()) {
+            return done(order, configs);
+        }
+        for r in 0..n {
+            if k[r] == e.cycle_moves[r].len() {
+                continue;
+            }
+            let m = Move {
+                robot: r as u32,
+                step: e.cycle_moves[r][k[r]],
+            };
+            // Orderings between cycle moves with lag 0 bind within a round;
+            // joined moves are left to the exact check (skip such plans).
+            let waits = schedule.before.iter().any(|b| {
+                b.then == m && b.lag == 0 && e.is_cycle_step(b.first.step as usize) && {
+                    let a = b.first.robot as usize;
+                    let pos = e.cycle_moves[a]
+                        .iter()
+                        .position(|&s| s == b.first.step)
+                        .unwrap();
+                    k[a] <= pos
+                }
+            });
+            if waits || schedule.together.iter().any(|s| s.contains(&m)) {
+                continue;
+            }
+            let mut c = configs.last().unwrap().clone();
+            c[r] = e.paths[r][m.step as usize + 1];
+            k[r] += 1;
+            order.push(m);
+            configs.push(c);
+            if go(e, schedule, k, order, configs, done) {
+                return true;
+            }
+            configs.pop();
+            order.pop();
+            k[r] -= 1;
+        }
+        false
+    }
+    let mut done = |order: &[Move], configs: &[Vec<u32>]| -> bool {
+        // Collisions are the other tests' business; only collision-free
+        // rounds count here.
+        if configs.iter().any(|c| {
+            let mut s = c.clone();
+            s.sort_unstable();
+            s.windows(2).any(|w| w[0] == w[1])
+        }) {
+            return false;
+        }
+        let word = ltlteam::ltl::LassoWord::new(
+            prefix.iter().map(|c| letter(c)).collect(),
+            configs[1..].iter().map(|c| letter(c)).collect(),
+        );
+        if store.evaluate(f, &word) {
+            false
+        } else {
+            best = Some(order.to_vec());
+            true
+        }
+    };
+    go(e, schedule, &mut k, &mut order, &mut configs, &mut done);
+    best
+}
