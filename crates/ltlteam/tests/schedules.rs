@@ -399,6 +399,10 @@ fn task_violations_agree_with_the_formula_evaluator() {
     assert!(enumerated >= 2, "{enumerated} brute-force violations");
 }
 
+/// Called with each complete round (its moves and configurations); true
+/// stops the search.
+type RoundDone<'a> = dyn FnMut(&[Move], &[Vec<u32>]) -> bool + 'a;
+
 /// From the configuration after every robot's prefix and first cycle (in
 /// the lockstep order, which every schedule here allows), all orders of one
 /// round of cycle moves that respect the schedule's orderings within the
@@ -427,7 +431,7 @@ fn brute_force_violating_round(
         k: &mut Vec<usize>,
         order: &mut Vec<Move>,
         configs: &mut Vec<Vec<u32>>,
-        done: &mut dyn FnMut(&[Move], &[Vec<u32>]) -> bool,
+        done: &mut RoundDone<'_>,
     ) -> bool {
         let n = e.robots();
         if (0..n).all(|r| k[r] == e.cycle_moves[r].len()) {
