@@ -638,6 +638,18 @@ fn schedules_are_written_checked_and_refused_when_bad() {
         })
         .sum();
     assert_eq!(waits, good["before"].as_array().unwrap().len());
+    let page = dir.join("async.html");
+    let out = ltlteam(&[
+        "render",
+        &case_study(),
+        p,
+        "--schedule",
+        s,
+        "-o",
+        page.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert!(std::fs::read_to_string(&page).unwrap().contains("<svg"));
     // Simulation: the schedule keeps every run safe; without it, not.
     let out = ltlteam(&[
         "simulate",

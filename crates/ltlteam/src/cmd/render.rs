@@ -17,7 +17,8 @@ pub struct RenderArgs {
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     output: PathBuf,
     /// With .json waypoints: add this schedule's orderings (`wait_for`) and
-    /// joined moves (`join`) to the waypoints.
+    /// joined moves (`join`) to the waypoints; with .html: animate one
+    /// simulated run in which the robots wait only where the schedule says.
     #[arg(long, value_name = "SCHEDULE.json")]
     schedule: Option<PathBuf>,
 }
@@ -40,6 +41,38 @@ fn read_schedule(
         .schedule(&doc)
         .map_err(|e| format!("error: {file}: {e}"))?;
     Ok((scheduled.execution, schedule))
+}
+
+/// The configurations of one simulated run (log-normal(0.5) delays, seed
+/// 0, two cycles), as a drawing: one configuration per event, the part
+/// after every robot's first cycle as the suffix.
+fn simulated_drawing(
+    mission: &ltlteam::env::Mission,
+    drawing: &render::Drawing,
+    e: &ltlteam::exec::Execution,
+    s: &ltlteam::exec::Schedule,
+) -> render::Drawing {
+    let env = &mission.environment;
+    let cost = |a: u32, b: u32| {
+        env.move_cost(ltlteam::env::RegionId(a), ltlteam::env::RegionId(b))
+            .unwrap_or(ltlteam::env::COST_SCALE)
+    };
+    let run = ltlteam::exec::simulate(e, Some(s), &cost, 0.5, 2, 0);
+    let names = |cs: &[Vec<u32>]| -> Vec<Vec<String>> {
+        cs.iter()
+            .map(|c| {
+                c.iter()
+                    .map(|&r| env.regions[r as usize].name.clone())
+                    .collect()
+            })
+            .collect()
+    };
+    let split = run.window.min(run.configs.len() - 1);
+    render::Drawing {
+        robots: drawing.robots.clone(),
+        prefix: names(&run.configs[..split]),
+        suffix: names(&run.configs[split..]),
+    }
 }
 
 /// Runs `ltlteam render`: 0 written, 2 bad input.
@@ -76,7 +109,11 @@ pub fn run(args: RenderArgs) -> u8 {
         .unwrap_or("");
     let picture = match ext {
         "svg" => render::svg(mission, &drawing),
-        "html" | "htm" => render::html(mission, &drawing),
+        "html" | "htm" => match &schedule {
+            None => render::html(mission, &drawing),
+            // One simulated asynchronous run: a configuration per event.
+            Some((e, s)) => render::html(mission, &simulated_drawing(mission, &drawing, e, s)),
+        },
         "json" | "csv" => render::waypoints::routes(mission, &drawing).map(|routes| {
             if ext == "json" {
                 let mut doc = WaypointsDocument::new(&drawing, &routes);
