@@ -66,6 +66,7 @@ fn lockstep_schedules_are_correct_on_the_corpus() {
             Some(v) => panic!("{name}: the lockstep schedule is not correct: {v:?}"),
         }
     }
+    println!("{checked} lockstep schedules correct, {with_next} tasks with X");
     assert!(checked >= 100, "{checked} checked, {with_next} with X");
 }
 
@@ -187,6 +188,7 @@ fn brute_force_unsafe(e: &Execution, schedule: &Schedule, depth: usize) -> bool 
 fn collisions_agree_with_brute_force_on_small_plans() {
     let mut compared = 0;
     let mut unsafe_found = 0;
+    let mut small_plans = 0;
     for (name, m) in corpus() {
         let Some(s) = planned(&m) else { continue };
         let e = &s.execution;
@@ -196,6 +198,7 @@ fn collisions_agree_with_brute_force_on_small_plans() {
         if e.robots() > 4 || moves > 36 {
             continue;
         }
+        small_plans += 1;
         let lockstep = Schedule::lockstep(e);
         let mut variants = vec![lockstep.clone(), Schedule::default()];
         for i in 0..lockstep.before.len() {
@@ -230,6 +233,8 @@ fn collisions_agree_with_brute_force_on_small_plans() {
             unsafe_found += usize::from(brute);
         }
     }
+    println!("{compared} schedules of {small_plans} small plans compared with brute force, {unsafe_found} unsafe");
+    assert!(small_plans >= 100, "{small_plans} small plans");
     assert!(compared >= 100, "{compared} compared");
     assert!(unsafe_found >= 10, "{unsafe_found} unsafe");
 }
@@ -268,6 +273,7 @@ fn minimal_schedules_are_correct_and_minimal_on_the_corpus() {
         }
         plans += 1;
     }
+    println!("{plans} minimal schedules, {weaker} one-step-weaker variants, all incorrect");
     assert!(plans >= 100, "{plans} plans");
     // Many corpus plans need no synchronisation at all (one robot, or
     // robots that never meet); 45 constraints were counted when written.
@@ -292,6 +298,7 @@ fn simulated_runs_with_minimal_schedules_are_safe_and_satisfy_the_task() {
         runs += summary.runs;
         plans += 1;
     }
+    println!("{runs} simulated runs over {plans} plans");
     assert!(runs >= 10_000, "{runs} runs over {plans} plans");
 }
 
@@ -393,6 +400,9 @@ fn task_violations_agree_with_the_formula_evaluator() {
             }
         }
     }
+    println!(
+        "{reported} reported task violations confirmed, {enumerated} brute-force violations caught"
+    );
     assert!(reported >= 5, "{reported} reported task violations checked");
     // 2 were found when this was written (most corpus tasks hold in any
     // collision-free order).
