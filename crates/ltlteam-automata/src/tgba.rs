@@ -132,6 +132,15 @@ impl Tgba {
     }
 }
 
+/// What [`Tgba::components`] finds.
+struct Components {
+    component: Vec<u32>,
+    inter: Vec<u64>,
+    inner: Vec<bool>,
+    accepting: Vec<bool>,
+    useful: Vec<bool>,
+}
+
 /// Above this many states, [`Tgba::reduce`] leaves the automaton as it is.
 pub const MAX_REDUCED_STATES: usize = 2_000;
 
@@ -156,9 +165,11 @@ impl Tgba {
         self
     }
 
-    /// Keeps the states that are reachable and can reach a cycle that
-    /// visits every acceptance set, numbered in breadth-first order.
-    fn trim(self) -> Tgba {
+    /// For every state its component (`u32::MAX` when unreachable), and for
+    /// every component: the marks of its inner transitions together and in
+    /// common, whether it has inner transitions, and whether it can reach
+    /// an accepting cycle (one that visits every set).
+    fn components(&self) -> Components {
         let n = self.states.len();
         let succ: Vec<Vec<u32>> = self
             .states
@@ -173,6 +184,7 @@ impl Tgba {
             (1u64 << self.sets) - 1
         };
         let mut union = vec![0u64; count];
+        let mut inter = vec![!0u64; count];
         let mut inner = vec![false; count];
         for (v, es) in self.states.iter().enumerate() {
             let c = sccs.component[v];
@@ -181,13 +193,15 @@ impl Tgba {
             }
             for e in es.iter().filter(|e| sccs.component[e.target as usize] == c) {
                 union[c as usize] |= e.marks;
+                inter[c as usize] &= e.marks;
                 inner[c as usize] = true;
             }
         }
-        // Tarjan numbers a component after every component it reaches.
-        let mut useful: Vec<bool> = (0..count)
+        let accepting: Vec<bool> = (0..count)
             .map(|c| inner[c] && union[c] & all == all)
             .collect();
+        // Tarjan numbers a component after every component it reaches.
+        let mut useful = accepting.clone();
         let mut by_component: Vec<Vec<usize>> = vec![Vec::new(); count];
         for v in 0..n {
             if sccs.component[v] != u32::MAX {
@@ -204,8 +218,59 @@ impl Tgba {
                 });
             }
         }
+        Components {
+            component: sccs.component,
+            inter,
+            inner,
+            accepting,
+            useful,
+        }
+    }
+
+    /// Marks kept only on transitions inside accepting components, and
+    /// only for the sets that some accepting component does not carry on
+    /// all its inner transitions (at least one set while some cycle must
+    /// stay rejecting).
+    pub(crate) fn clean_marks(mut self) -> Tgba {
+        let k = self.components();
+        let count = k.accepting.len();
+        let mut kept: Vec<u32> = (0..self.sets)
+            .filter(|&b| (0..count).any(|c| k.accepting[c] && k.inter[c] >> b & 1 == 0))
+            .collect();
+        if kept.is_empty() && self.sets > 0 && (0..count).any(|c| k.inner[c] && !k.accepting[c]) {
+            kept.push(0);
+        }
+        let remap = |m: u64| -> u64 {
+            kept.iter()
+                .enumerate()
+                .filter(|(_, &b)| m >> b & 1 == 1)
+                .fold(0, |acc, (i, _)| acc | 1 << i)
+        };
+        for (v, es) in self.states.iter_mut().enumerate() {
+            let c = k.component[v];
+            for e in es.iter_mut() {
+                let inside = c != u32::MAX && k.component[e.target as usize] == c;
+                e.marks = if inside && k.accepting[c as usize] {
+                    remap(e.marks)
+                } else {
+                    0
+                };
+            }
+            es.sort_unstable();
+            es.dedup();
+        }
+        self.sets = kept.len() as u32;
+        self
+    }
+
+    /// Keeps the states that are reachable and can reach a cycle that
+    /// visits every acceptance set, numbered in breadth-first order.
+    pub(crate) fn trim(self) -> Tgba {
+        let n = self.states.len();
+        let k = self.components();
+        let (component, useful) = (k.component, k.useful);
         let is_useful = |v: u32| {
-            let c = sccs.component[v as usize];
+            let c = component[v as usize];
             c != u32::MAX && useful[c as usize]
         };
         let mut number = vec![u32::MAX; n];

@@ -881,135 +881,38 @@ impl Gba {
         }
     }
 
-    /// The automaton as a [`Tgba`]: only the states that can reach an
-    /// accepting cycle, numbered in breadth-first order from the initial
-    /// ones; marks kept only on transitions inside a component, and only
-    /// for the acceptance sets that some accepting component does not have
-    /// on all its inner transitions.
+    /// The automaton as a [`Tgba`] (acceptance sets numbered in the order
+    /// of [`Gba::bits`]), trimmed, with marks kept only where they matter
+    /// (see [`Tgba::clean_marks`]).
     fn to_tgba(&self, atoms: Vec<String>) -> Tgba {
-        let succ: Vec<Vec<u32>> = self
-            .trans
-            .iter()
-            .map(|ts| ts.iter().map(|t| t.target).collect())
-            .collect();
-        let sccs = crate::scc::tarjan(&succ, &self.initial);
-        let count = sccs.count as usize;
-        let mut union = vec![0u64; count];
-        let mut inter = vec![!0u64; count];
-        let mut inner = vec![false; count];
-        for (v, ts) in self.trans.iter().enumerate() {
-            let c = sccs.component[v];
-            if c == u32::MAX {
-                continue;
-            }
-            for t in ts.iter().filter(|t| sccs.component[t.target as usize] == c) {
-                union[c as usize] |= t.acc;
-                inter[c as usize] &= t.acc;
-                inner[c as usize] = true;
-            }
-        }
-        let all: u64 = self.bits.iter().fold(0, |m, &b| m | 1 << b);
-        let accepting: Vec<bool> = (0..count)
-            .map(|c| inner[c] && union[c] & all == all)
-            .collect();
-        // Tarjan numbers a component after every component it reaches.
-        let mut useful = accepting.clone();
-        for c in 0..count {
-            if useful[c] {
-                continue;
-            }
-            useful[c] = self.trans.iter().enumerate().any(|(v, ts)| {
-                sccs.component[v] == c as u32
-                    && ts.iter().any(|t| {
-                        let d = sccs.component[t.target as usize];
-                        d != c as u32 && useful[d as usize]
-                    })
-            });
-        }
-        let mut kept: Vec<u32> = self
-            .bits
-            .iter()
-            .copied()
-            .filter(|&b| (0..count).any(|c| accepting[c] && inter[c] >> b & 1 == 0))
-            .collect();
-        // Cycles of the components that cannot accept must stay rejecting,
-        // which needs one set at least.
-        if kept.is_empty() && (0..count).any(|c| useful[c] && inner[c] && !accepting[c]) {
-            kept.extend(self.bits.first());
-        }
         let remap = |acc: u64| -> u64 {
-            kept.iter()
+            self.bits
+                .iter()
                 .enumerate()
                 .filter(|(_, &b)| acc >> b & 1 == 1)
                 .fold(0, |m, (i, _)| m | 1 << i)
         };
-        let is_useful = |v: u32| {
-            let c = sccs.component[v as usize];
-            c != u32::MAX && useful[c as usize]
-        };
-        let mut number: FxHashMap<u32, u32> = FxHashMap::default();
-        let mut order: Vec<u32> = Vec::new();
-        for &i in &self.initial {
-            if is_useful(i) && !number.contains_key(&i) {
-                number.insert(i, order.len() as u32);
-                order.push(i);
-            }
-        }
-        let mut k = 0;
-        while k < order.len() {
-            for t in &self.trans[order[k] as usize] {
-                if is_useful(t.target) && !number.contains_key(&t.target) {
-                    number.insert(t.target, order.len() as u32);
-                    order.push(t.target);
-                }
-            }
-            k += 1;
-        }
-        if order.is_empty() {
-            // The empty language: one state without transitions.
-            return Tgba {
-                atoms,
-                states: vec![Vec::new()],
-                initial: vec![0],
-                sets: 0,
-            };
-        }
-        let states = order
+        let states = self
+            .trans
             .iter()
-            .map(|&v| {
-                let c = sccs.component[v as usize];
-                let mut edges: Vec<TgbaEdge> = self.trans[v as usize]
-                    .iter()
-                    .filter(|t| is_useful(t.target))
+            .map(|ts| {
+                ts.iter()
                     .map(|t| TgbaEdge {
                         label: t.cube,
-                        target: number[&t.target],
-                        marks: if sccs.component[t.target as usize] == c && accepting[c as usize] {
-                            remap(t.acc)
-                        } else {
-                            0
-                        },
+                        target: t.target,
+                        marks: remap(t.acc),
                     })
-                    .collect();
-                edges.sort_unstable();
-                edges.dedup();
-                edges
+                    .collect()
             })
             .collect();
-        let mut initial: Vec<u32> = self
-            .initial
-            .iter()
-            .filter(|&&i| is_useful(i))
-            .map(|i| number[i])
-            .collect();
-        initial.sort_unstable();
-        initial.dedup();
         Tgba {
             atoms,
             states,
-            initial,
-            sets: kept.len() as u32,
+            initial: self.initial.clone(),
+            sets: self.bits.len() as u32,
         }
+        .trim()
+        .clean_marks()
     }
 
     /// Merges states whose outgoing transitions are identical, until none

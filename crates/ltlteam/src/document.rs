@@ -66,21 +66,47 @@ fn read_fixed<'de, D: Deserializer<'de>>(d: D, scale: u128, what: &str) -> Resul
     Ok(scaled as u128)
 }
 
-/// An amount in thousandths (costs and weights), written as a decimal.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub struct Thousandths(pub u128);
+/// A fixed-point amount type: `$scale` units make 1, written as a JSON
+/// number (see [`write_fixed`]), read back rounded.
+macro_rules! fixed_point {
+    ($(#[$doc:meta])* $name:ident, $scale:expr, $what:expr) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
+        pub struct $name(pub u128);
 
-impl Serialize for Thousandths {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        write_fixed(self.0, 1000, s)
-    }
+        impl Serialize for $name {
+            fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+                write_fixed(self.0, $scale, s)
+            }
+        }
+
+        impl<'de> Deserialize<'de> for $name {
+            fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+                read_fixed(d, $scale, $what).map($name)
+            }
+        }
+    };
 }
 
-impl<'de> Deserialize<'de> for Thousandths {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        read_fixed(d, 1000, "a cost").map(Thousandths)
-    }
-}
+fixed_point!(
+    /// An amount in thousandths (costs and weights), written as a decimal.
+    Thousandths,
+    1000,
+    "a cost"
+);
+fixed_point!(
+    /// An amount in millionths (objectives and bounds), written as a decimal.
+    Millionths,
+    1_000_000,
+    "an objective"
+);
+fixed_point!(
+    /// A count that may pass 64 bits (the ordered team's size): exact while
+    /// it fits, else the nearest double.
+    Count,
+    1,
+    "a count"
+);
 
 impl fmt::Display for Thousandths {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -88,42 +114,9 @@ impl fmt::Display for Thousandths {
     }
 }
 
-/// An amount in millionths (objectives and bounds), written as a decimal.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub struct Millionths(pub u128);
-
-impl Serialize for Millionths {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        write_fixed(self.0, 1_000_000, s)
-    }
-}
-
-impl<'de> Deserialize<'de> for Millionths {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        read_fixed(d, 1_000_000, "an objective").map(Millionths)
-    }
-}
-
 impl fmt::Display for Millionths {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&crate::message::millionths(self.0))
-    }
-}
-
-/// A count that may pass 64 bits (the ordered team's size): exact while it
-/// fits, else the nearest double.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub struct Count(pub u128);
-
-impl Serialize for Count {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        write_fixed(self.0, 1, s)
-    }
-}
-
-impl<'de> Deserialize<'de> for Count {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        read_fixed(d, 1, "a count").map(Count)
     }
 }
 

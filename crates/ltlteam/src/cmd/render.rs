@@ -29,17 +29,9 @@ fn read_schedule(
     plan: &ltlteam::document::PlanDocument,
     path: &std::path::Path,
 ) -> Result<(ltlteam::exec::Execution, ltlteam::exec::Schedule), String> {
-    let file = path.display().to_string();
     let scheduled =
         ltlteam::schedule::execution(mission, plan).map_err(|e| format!("error: {e}"))?;
-    let text = ltlteam::session::read_text(path).map_err(|e| e.to_string())?;
-    let doc = ltlteam::document::ScheduleDocument::from_json(&text).map_err(|e| {
-        ltlteam::session::InputError::at(&file, &text, e.line, e.column, e.message, None)
-            .to_string()
-    })?;
-    let schedule = scheduled
-        .schedule(&doc)
-        .map_err(|e| format!("error: {file}: {e}"))?;
+    let schedule = crate::cmd::schedule::read_schedule(&scheduled, path)?;
     Ok((scheduled.execution, schedule))
 }
 

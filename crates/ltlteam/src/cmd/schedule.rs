@@ -2,7 +2,7 @@
 
 use crate::cmd::verify::load_mission_and_plan;
 use ltlteam::document::ScheduleDocument;
-use ltlteam::exec::{Move, Verdict, ViolationKind};
+use ltlteam::exec::{Move, Schedule, Verdict, ViolationKind};
 use ltlteam::schedule::{check_schedule, execution, schedule_for, Checked, Scheduled};
 use ltlteam::session::{self, InputError};
 use std::path::PathBuf;
@@ -87,6 +87,18 @@ pub fn run_schedule(args: ScheduleArgs) -> u8 {
     0
 }
 
+/// Reads a schedule file and checks it against the plan, with messages that
+/// point into the file.
+pub fn read_schedule(scheduled: &Scheduled, path: &std::path::Path) -> Result<Schedule, String> {
+    let file = path.display().to_string();
+    let text = session::read_text(path).map_err(|e| e.to_string())?;
+    let doc = ScheduleDocument::from_json(&text)
+        .map_err(|e| InputError::at(&file, &text, e.line, e.column, e.message, None).to_string())?;
+    scheduled
+        .schedule(&doc)
+        .map_err(|e| format!("error: {file}: {e}"))
+}
+
 fn describe(scheduled: &Scheduled, ev: &[Move]) -> String {
     ev.iter()
         .map(|m| {
@@ -123,21 +135,10 @@ pub fn run_verify_schedule(args: VerifyScheduleArgs) -> u8 {
             return 2;
         }
     };
-    let file = args.schedule.display().to_string();
-    let doc = match session::read_text(&args.schedule).and_then(|text| {
-        ScheduleDocument::from_json(&text)
-            .map_err(|e| InputError::at(&file, &text, e.line, e.column, e.message, None))
-    }) {
-        Ok(d) => d,
-        Err(e) => {
-            eprintln!("{e}");
-            return 2;
-        }
-    };
-    let schedule = match scheduled.schedule(&doc) {
+    let schedule = match read_schedule(&scheduled, &args.schedule) {
         Ok(s) => s,
         Err(e) => {
-            eprintln!("error: {file}: {e}");
+            eprintln!("{e}");
             return 2;
         }
     };
@@ -266,26 +267,13 @@ pub fn run_simulate(args: SimulateArgs) -> u8 {
     }
     let schedule = match &args.schedule {
         None => None,
-        Some(path) => {
-            let file = path.display().to_string();
-            let doc = match session::read_text(path).and_then(|text| {
-                ScheduleDocument::from_json(&text)
-                    .map_err(|e| InputError::at(&file, &text, e.line, e.column, e.message, None))
-            }) {
-                Ok(d) => d,
-                Err(e) => {
-                    eprintln!("{e}");
-                    return 2;
-                }
-            };
-            match scheduled.schedule(&doc) {
-                Ok(s) => Some(s),
-                Err(e) => {
-                    eprintln!("error: {file}: {e}");
-                    return 2;
-                }
+        Some(path) => match read_schedule(&scheduled, path) {
+            Ok(s) => Some(s),
+            Err(e) => {
+                eprintln!("{e}");
+                return 2;
             }
-        }
+        },
     };
     let summary = match ltlteam::schedule::simulate_runs(
         &mission,
