@@ -436,7 +436,7 @@ def translate(formula: str, *, syntax: str = "spot") -> Automaton:
     that does not parse raises :class:`FormulaError` with its column.
 
     >>> ltlteam.translate("G F a").num_states
-    1
+    2
     """
     return Automaton(_ltlteam.translate(formula, syntax))
 
