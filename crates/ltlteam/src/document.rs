@@ -664,11 +664,27 @@ pub struct ScheduleDocument {
 }
 
 impl ScheduleDocument {
-    /// The document as indented JSON, with a final newline.
+    /// The document as JSON, one line per path, ordering and joined set,
+    /// with a final newline.
     pub fn to_json_pretty(&self) -> String {
-        let mut s = serde_json::to_string_pretty(self).expect("schedule documents serialize");
-        s.push('\n');
-        s
+        let one = |v: &dyn oneline::Json| v.line();
+        let list = |items: Vec<String>| -> String {
+            if items.is_empty() {
+                "[]".into()
+            } else {
+                format!("[\n    {}\n  ]", items.join(",\n    "))
+            }
+        };
+        format!(
+            "{{\n  \"schema\": {},\n  \"robots\": {},\n  \"prefix_steps\": {},\n  \"cycle_steps\": {},\n  \"paths\": {},\n  \"before\": {},\n  \"together\": {}\n}}\n",
+            one(&self.schema),
+            one(&self.robots),
+            self.prefix_steps,
+            self.cycle_steps,
+            list(self.paths.iter().map(|p| one(p)).collect()),
+            list(self.before.iter().map(|b| one(b)).collect()),
+            list(self.together.iter().map(|t| one(t)).collect()),
+        )
     }
 
     /// Reads a schedule document from JSON text; errors carry a line and
@@ -679,5 +695,59 @@ impl ScheduleDocument {
             d.message = d.message.replace("a plan document", "a schedule document");
             d
         })
+    }
+}
+
+/// One-line JSON of any serializable value, with a space after each comma
+/// and colon.
+mod oneline {
+    use std::io::{self, Write};
+
+    /// A value written as one line of JSON.
+    pub trait Json {
+        /// The value as one line of JSON.
+        fn line(&self) -> String;
+    }
+
+    /// serde_json's compact formatter, with spaces after separators.
+    struct Spaced;
+
+    impl serde_json::ser::Formatter for Spaced {
+        fn begin_array_value<W: ?Sized + Write>(
+            &mut self,
+            w: &mut W,
+            first: bool,
+        ) -> io::Result<()> {
+            if first {
+                Ok(())
+            } else {
+                w.write_all(b", ")
+            }
+        }
+
+        fn begin_object_key<W: ?Sized + Write>(
+            &mut self,
+            w: &mut W,
+            first: bool,
+        ) -> io::Result<()> {
+            if first {
+                Ok(())
+            } else {
+                w.write_all(b", ")
+            }
+        }
+
+        fn begin_object_value<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
+            w.write_all(b": ")
+        }
+    }
+
+    impl<T: serde::Serialize> Json for T {
+        fn line(&self) -> String {
+            let mut out = Vec::new();
+            let mut ser = serde_json::Serializer::with_formatter(&mut out, Spaced);
+            self.serialize(&mut ser).expect("document parts serialize");
+            String::from_utf8(out).expect("JSON is UTF-8")
+        }
     }
 }
