@@ -14,6 +14,7 @@ mod containment;
 mod cube;
 pub mod dot;
 pub mod hoa;
+mod initial_loop;
 pub mod reduce;
 pub mod scc;
 pub mod spin;

@@ -245,13 +245,20 @@ pub fn simulation_quotient(ba: Buchi) -> Buchi {
                 let (a, b) = (reps[a as usize], reps[b as usize]);
                 sim[a][b] && !sim[b][a]
             };
+            // An edge goes when, for each of its letters, another edge leads
+            // to a state that strictly simulates its target: by one edge, or
+            // by several whose labels cover it. (Strict simulation is a
+            // strict order, so the big brothers are never all removed.)
             let keep: Vec<bool> = edges
                 .iter()
                 .map(|e| {
-                    !edges.iter().any(|f| {
-                        f.label != e.label || f.target != e.target
-                    } && e.label.implies(f.label)
-                        && strictly_below(e.target.0, f.target.0))
+                    let brothers: Vec<crate::cube::Cube> = edges
+                        .iter()
+                        .filter(|f| strictly_below(e.target.0, f.target.0))
+                        .map(|f| f.label)
+                        .collect();
+                    !(brothers.iter().any(|&l| e.label.implies(l))
+                        || (brothers.len() > 1 && covered(e.label, &brothers)))
                 })
                 .collect();
             let mut k = keep.iter();

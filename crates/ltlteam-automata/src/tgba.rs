@@ -429,14 +429,17 @@ impl Tgba {
                 es.sort_unstable();
                 es.dedup();
                 if forward {
+                    // By one big brother, or by several whose labels cover.
                     let keep: Vec<bool> = es
                         .iter()
                         .map(|e| {
-                            !es.iter().any(|f| {
-                                e.label.implies(f.label)
-                                    && e.marks & !f.marks == 0
-                                    && below(e.target, f.target)
-                            })
+                            let brothers: Vec<Cube> = es
+                                .iter()
+                                .filter(|f| e.marks & !f.marks == 0 && below(e.target, f.target))
+                                .map(|f| f.label)
+                                .collect();
+                            !(brothers.iter().any(|&l| e.label.implies(l))
+                                || (brothers.len() > 1 && crate::cube::covered(e.label, &brothers)))
                         })
                         .collect();
                     let mut k = keep.iter();

@@ -110,7 +110,7 @@ impl Translator {
     /// cannot reach an accepting cycle and the acceptance sets that every
     /// accepting cycle visits anyway removed.
     pub fn translate_tgba(&self, store: &Store, f: FormulaId) -> Result<Tgba, TranslateError> {
-        let (mut gba, names) = self.generalized(store, f)?;
+        let Generalized { mut gba, names, .. } = self.generalized(store, f)?;
         if !self.reduce {
             return Ok(gba.to_tgba(names));
         }
@@ -119,11 +119,7 @@ impl Translator {
     }
 
     /// The generalized automaton of `f` and its atoms' names.
-    fn generalized(
-        &self,
-        store: &Store,
-        f: FormulaId,
-    ) -> Result<(Gba, Vec<String>), TranslateError> {
+    fn generalized(&self, store: &Store, f: FormulaId) -> Result<Generalized, TranslateError> {
         // Work on a canonical copy: the result must not depend on what else
         // the caller's store holds.
         let (mut fresh, f) = store.canonical_copy(f);
@@ -179,13 +175,24 @@ impl Translator {
         if vwaa.overflow {
             return Err(TranslateError::TooLarge);
         }
-        Ok((gba, names))
+        drop(vwaa);
+        Ok(Generalized {
+            gba,
+            names,
+            store: fresh,
+            formula: g,
+        })
     }
 
     /// Translates `f` into a Büchi automaton that accepts exactly the words
     /// that satisfy it. The atoms are listed in order of first occurrence.
     pub fn translate(&self, store: &Store, f: FormulaId) -> Result<Buchi, TranslateError> {
-        let (gba, names) = self.generalized(store, f)?;
+        let Generalized {
+            gba,
+            names,
+            store: mut formulas,
+            formula,
+        } = self.generalized(store, f)?;
         if !self.reduce {
             return Ok(reduce::trim(gba.degeneralize(names)));
         }
@@ -206,8 +213,18 @@ impl Translator {
                 best = Some(ba);
             }
         }
-        Ok(best.expect("at least one order"))
+        let best = best.expect("at least one order");
+        Ok(crate::initial_loop::improve(best, &mut formulas, formula))
     }
+}
+
+/// The generalized automaton of a formula, with the store and the
+/// simplified formula it was built from.
+struct Generalized {
+    gba: Gba,
+    names: Vec<String>,
+    store: Store,
+    formula: FormulaId,
 }
 
 /// The most transitions one product may have before the translation gives up.
