@@ -249,14 +249,20 @@ pub fn simulation_quotient(ba: Buchi) -> Buchi {
             // to a state that strictly simulates its target: by one edge, or
             // by several whose labels cover it. (Strict simulation is a
             // strict order, so the big brothers are never all removed.)
+            let mut brothers = Vec::new();
             let keep: Vec<bool> = edges
                 .iter()
                 .map(|e| {
-                    let brothers: Vec<crate::cube::Cube> = edges
-                        .iter()
-                        .filter(|f| strictly_below(e.target.0, f.target.0))
-                        .map(|f| f.label)
-                        .collect();
+                    brothers.clear();
+                    brothers.extend(
+                        edges
+                            .iter()
+                            .filter(|f| {
+                                e.label.and(f.label).is_some()
+                                    && strictly_below(e.target.0, f.target.0)
+                            })
+                            .map(|f| f.label),
+                    );
                     !(brothers.iter().any(|&l| e.label.implies(l))
                         || (brothers.len() > 1 && covered(e.label, &brothers)))
                 })
@@ -395,6 +401,9 @@ pub fn backward_quotient(ba: Buchi) -> Buchi {
     }
 }
 
+/// Above this many states, [`reduce`] makes one round of quotients only.
+pub const ONE_ROUND_ABOVE: usize = 200;
+
 /// Above this many states, [`reduce`] skips the simulation.
 pub const MAX_SIMULATED_STATES: usize = 2_000;
 
@@ -443,7 +452,8 @@ pub fn reduce(ba: Buchi) -> Buchi {
     loop {
         let before = (ba.state_count(), ba.edge_count());
         ba = trim(backward_quotient(trim(simulation_quotient(ba))));
-        if (ba.state_count(), ba.edge_count()) == before {
+        // Large automata get one round: each costs about states² × edges².
+        if (ba.state_count(), ba.edge_count()) == before || before.0 > ONE_ROUND_ABOVE {
             return ba;
         }
     }

@@ -430,14 +430,20 @@ impl Tgba {
                 es.dedup();
                 if forward {
                     // By one big brother, or by several whose labels cover.
+                    let mut brothers: Vec<Cube> = Vec::new();
                     let keep: Vec<bool> = es
                         .iter()
                         .map(|e| {
-                            let brothers: Vec<Cube> = es
-                                .iter()
-                                .filter(|f| e.marks & !f.marks == 0 && below(e.target, f.target))
-                                .map(|f| f.label)
-                                .collect();
+                            brothers.clear();
+                            brothers.extend(
+                                es.iter()
+                                    .filter(|f| {
+                                        e.marks & !f.marks == 0
+                                            && e.label.and(f.label).is_some()
+                                            && below(e.target, f.target)
+                                    })
+                                    .map(|f| f.label),
+                            );
                             !(brothers.iter().any(|&l| e.label.implies(l))
                                 || (brothers.len() > 1 && crate::cube::covered(e.label, &brothers)))
                         })
