@@ -54,7 +54,11 @@ proptest! {
         let mut store = Store::new();
         let f = t.build(&mut store);
         let reduced = Translator::new().translate(&store, f).unwrap();
-        let plain = Translator::new().reduce_automaton(false).simplify_formula(false).translate(&store, f).unwrap();
+        // Without simplification, a random xor/<-> nest may pass the size
+        // budget: then there is nothing to compare.
+        let plain = Translator::new().reduce_automaton(false).simplify_formula(false).translate(&store, f);
+        prop_assume!(plain.is_ok());
+        let plain = plain.unwrap();
         let back = hoa::parse_hoa(&hoa::to_hoa(&reduced, "f")).unwrap();
         for (p, c) in &words {
             let expected = reduced.accepts_lasso(&bits(&reduced, p), &bits(&reduced, c));
