@@ -22,12 +22,12 @@ use crate::{reduce, Translator};
 use ltlteam_ltl::{FormulaId, Store};
 
 /// The most candidate classes tried.
-const MAX_CANDIDATES: usize = 4;
+const MAX_CANDIDATES: usize = 8;
 /// Only automata up to this many states are tried: the negation is
 /// translated once, then each candidate costs two products.
-const MAX_STATES: usize = 40;
+const MAX_STATES: usize = 100;
 /// ... and only formulas up to this size.
-const MAX_FORMULA: usize = 80;
+const MAX_FORMULA: usize = 200;
 
 /// `ba` (for `f`, a formula of `store`), or a smaller automaton with a
 /// self-loop on its initial state.
