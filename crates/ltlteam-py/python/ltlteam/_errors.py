@@ -46,7 +46,20 @@ class MissionError(ValueError):
         )
 
 
-class FormulaError(ValueError):
+class _TextError(ValueError):
+    """An error at a line and column of a text (a formula, HOA)."""
+
+    def __init__(self, text: str, message: str, line: int, column: int) -> None:
+        super().__init__(text)
+        self.message = message
+        self.line = line
+        self.column = column
+
+    def __reduce__(self):  # type: ignore[no-untyped-def]
+        return (type(self), (self.args[0], self.message, self.line, self.column))
+
+
+class FormulaError(_TextError):
     """A formula that does not parse.
 
     Attributes:
@@ -56,17 +69,8 @@ class FormulaError(ValueError):
             exception's text shows a caret under it.
     """
 
-    def __init__(self, text: str, message: str, line: int, column: int) -> None:
-        super().__init__(text)
-        self.message = message
-        self.line = line
-        self.column = column
 
-    def __reduce__(self):  # type: ignore[no-untyped-def]
-        return (type(self), (self.args[0], self.message, self.line, self.column))
-
-
-class AutomatonError(ValueError):
+class AutomatonError(_TextError):
     """An automaton (HOA text) that cannot be read.
 
     Attributes:
@@ -74,12 +78,3 @@ class AutomatonError(ValueError):
         line: the 1-based line in the HOA text.
         column: the 1-based column.
     """
-
-    def __init__(self, text: str, message: str, line: int, column: int) -> None:
-        super().__init__(text)
-        self.message = message
-        self.line = line
-        self.column = column
-
-    def __reduce__(self):  # type: ignore[no-untyped-def]
-        return (type(self), (self.args[0], self.message, self.line, self.column))
