@@ -14,8 +14,9 @@ pub mod polygons;
 pub mod yaml;
 
 pub use mission::{
-    parse_mission, parse_mission_with, suggest, Environment, Group, LassoMode, Mission,
-    MissionError, Objective, Region, RegionId, Robot, COST_SCALE,
+    parse_mission, parse_mission_with, scaled_cost, suggest, Class, ClassId, Environment, Group,
+    LassoMode, Mission, MissionError, Objective, Region, RegionId, Robot, COST_SCALE,
+    DEFAULT_CLASS,
 };
 
 /// The largest team the planner accepts.

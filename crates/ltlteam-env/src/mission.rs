@@ -104,13 +104,127 @@ impl Environment {
     }
 }
 
-/// A robot: a name and a start region.
+/// A robot: a name, a start region and a class.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Robot {
     /// Its name.
     pub name: String,
     /// Where it starts.
     pub start: RegionId,
+    /// Its class (index into [`Mission::classes`]).
+    pub class: ClassId,
+}
+
+/// The ID of a class of robots.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct ClassId(pub u32);
+
+impl ClassId {
+    /// The ID as an index.
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// The name of the class of robots that name none.
+pub const DEFAULT_CLASS: &str = "default";
+
+/// A class of robots and how its robots move: the regions they may occupy,
+/// the extra edges only they may use, and the factor on their moves' costs.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Class {
+    /// Its name.
+    pub name: String,
+    /// `regions[r]`: whether its robots may occupy region `r`.
+    pub regions: Vec<bool>,
+    /// Extra undirected edges (with their cost in thousandths, before the
+    /// factor) that only this class may use; one that repeats an
+    /// environment edge gives this class its own cost there.
+    pub edges: Vec<(RegionId, RegionId, u64)>,
+    /// The factor on its moves' costs, in thousandths.
+    pub cost_factor: u64,
+    /// For every region, the neighbours its robots may move to and the
+    /// cost of the move (factor applied), sorted; empty for regions they
+    /// may not occupy.
+    pub adjacency: Vec<Vec<(RegionId, u64)>>,
+}
+
+/// A cost times a factor, both in thousandths, rounded to the nearest
+/// thousandth (halves up).
+pub fn scaled_cost(cost: u64, factor: u64) -> u64 {
+    ((cost as u128 * factor as u128 + 500) / 1000).min(u64::MAX as u128) as u64
+}
+
+impl Class {
+    /// The unrestricted class over `env`: its robots move as the
+    /// environment says.
+    pub fn unrestricted(env: &Environment, name: &str) -> Class {
+        let mut c = Class {
+            name: name.to_owned(),
+            regions: vec![true; env.regions.len()],
+            edges: Vec::new(),
+            cost_factor: COST_SCALE,
+            adjacency: Vec::new(),
+        };
+        c.build_adjacency(env);
+        c
+    }
+
+    /// Recomputes [`Class::adjacency`] from the environment, the regions,
+    /// the extra edges and the factor.
+    pub fn build_adjacency(&mut self, env: &Environment) {
+        let n = env.regions.len();
+        let mut adj: Vec<Vec<(RegionId, u64)>> = vec![Vec::new(); n];
+        for &(a, b, c) in &env.edges {
+            if self
+                .edges
+                .iter()
+                .any(|&(x, y, _)| (x, y) == (a, b) || (x, y) == (b, a))
+            {
+                continue;
+            }
+            adj[a.index()].push((b, c));
+            adj[b.index()].push((a, c));
+        }
+        for &(a, b, c) in &self.edges {
+            adj[a.index()].push((b, c));
+            adj[b.index()].push((a, c));
+        }
+        for (r, list) in adj.iter_mut().enumerate() {
+            if !self.regions[r] {
+                list.clear();
+                continue;
+            }
+            list.retain(|(q, _)| self.regions[q.index()]);
+            for e in list.iter_mut() {
+                e.1 = scaled_cost(e.1, self.cost_factor);
+            }
+            list.sort_unstable();
+        }
+        self.adjacency = adj;
+    }
+
+    /// Whether its robots may stay in `r` for a step.
+    pub fn may_stay(&self, env: &Environment, r: RegionId) -> bool {
+        self.regions[r.index()] && env.regions[r.index()].stay
+    }
+
+    /// The cost of its robot moving from `a` to `b` (0 for staying where
+    /// allowed), or `None` when the move is not allowed.
+    pub fn move_cost(&self, env: &Environment, a: RegionId, b: RegionId) -> Option<u64> {
+        if a == b {
+            return self.may_stay(env, a).then_some(0);
+        }
+        self.adjacency[a.index()]
+            .iter()
+            .find(|(r, _)| *r == b)
+            .map(|&(_, c)| c)
+    }
+
+    /// Whether its robots move exactly as the environment says.
+    pub fn is_unrestricted(&self) -> bool {
+        self.regions.iter().all(|&x| x) && self.edges.is_empty() && self.cost_factor == COST_SCALE
+    }
 }
 
 /// Where the cycle of a plan may be entered.
@@ -160,6 +274,18 @@ pub struct Mission {
     pub syntax: ltlteam_ltl::Dialect,
     /// What to minimise.
     pub objective: Objective,
+    /// The classes of robots; the first is [`DEFAULT_CLASS`].
+    pub classes: Vec<Class>,
+    /// Whether the mission speaks of classes (a `classes:` key or a robot's
+    /// `class`): then plans list each robot's class.
+    pub declares_classes: bool,
+}
+
+impl Mission {
+    /// The class of robot `i`.
+    pub fn class_of(&self, i: usize) -> &Class {
+        &self.classes[self.robots[i].class.index()]
+    }
 }
 
 /// A problem with a mission file: where, what, and maybe a suggestion.
@@ -392,6 +518,7 @@ pub fn parse_mission_with(
             "task",
             "syntax",
             "objective",
+            "classes",
         ],
         "the mission",
     )?;
@@ -407,11 +534,21 @@ pub fn parse_mission_with(
     let missing = |key: &str| MissionError::at(root.pos, format!("the mission has no '{key}'"));
     let env_node = get("environment").ok_or_else(|| missing("environment"))?;
     let environment = parse_environment(env_node, load)?;
+    let classes_node = get("classes");
+    let classes = match classes_node {
+        Some(node) => parse_classes(&environment, node)?,
+        None => vec![Class::unrestricted(&environment, DEFAULT_CLASS)],
+    };
+    let mut declares_classes = classes_node.is_some();
     let robots_node = get("robots").ok_or_else(|| missing("robots"))?;
     let mut robots: Vec<Robot> = Vec::new();
     let mut start_nodes: Vec<&Node> = Vec::new();
     for item in expect_seq(robots_node, "robots")? {
-        let f = fields(expect_map(item, "a robot")?, &["name", "start"], "a robot")?;
+        let f = fields(
+            expect_map(item, "a robot")?,
+            &["name", "start", "class"],
+            "a robot",
+        )?;
         let name_node = f
             .iter()
             .find(|(k, _)| *k == "name")
@@ -430,6 +567,66 @@ pub fn parse_mission_with(
             ));
         }
         let start = region_ref(&environment, start_node, "a robot's start")?;
+        let class = match f.iter().find(|(k, _)| *k == "class").map(|(_, v)| *v) {
+            None => ClassId(0),
+            Some(node) => {
+                declares_classes = true;
+                let cname = expect_str(node, "a robot's class")?;
+                let at = classes
+                    .iter()
+                    .position(|c| c.name == cname)
+                    .ok_or_else(|| {
+                        MissionError::at(
+                            node.pos,
+                            format!("unknown class '{cname}' for the robot '{name}'"),
+                        )
+                        .help(
+                            suggest(cname, classes.iter().map(|c| c.name.as_str())).or_else(|| {
+                                Some(if classes_node.is_none() {
+                                    "define it under 'classes:'".into()
+                                } else {
+                                    format!(
+                                        "the classes are: {}",
+                                        classes
+                                            .iter()
+                                            .map(|c| c.name.as_str())
+                                            .collect::<Vec<_>>()
+                                            .join(", ")
+                                    )
+                                })
+                            }),
+                        )
+                    })?;
+                ClassId(at as u32)
+            }
+        };
+        let c = &classes[class.index()];
+        if !c.regions[start.index()] {
+            return Err(MissionError::at(
+                start_node.pos,
+                format!(
+                    "the robot '{name}' starts in '{}', where robots of the class '{}' may not be",
+                    environment.regions[start.index()].name,
+                    c.name
+                ),
+            ));
+        }
+        if environment.region(&name).is_some()
+            || environment.groups.iter().any(|g| g.name == name)
+            || classes.iter().any(|c| c.name == name)
+        {
+            let what = if environment.region(&name).is_some() {
+                "a region"
+            } else if classes.iter().any(|c| c.name == name) {
+                "a class"
+            } else {
+                "a group"
+            };
+            return Err(MissionError::at(
+                name_node.pos,
+                format!("the robot '{name}' has the name of {what}; robots, classes, regions and groups need distinct names"),
+            ));
+        }
         if let Some(other) = robots.iter().find(|r| r.start == start) {
             return Err(MissionError::at(
                 start_node.pos,
@@ -440,7 +637,7 @@ pub fn parse_mission_with(
                 ),
             ));
         }
-        robots.push(Robot { name, start });
+        robots.push(Robot { name, start, class });
         start_nodes.push(start_node);
     }
     if robots.is_empty() {
@@ -512,7 +709,160 @@ pub fn parse_mission_with(
         task_quoted,
         syntax,
         objective,
+        classes,
+        declares_classes,
     })
+}
+
+/// The `classes:` mapping: each class's regions, extra edges and cost
+/// factor. The class [`DEFAULT_CLASS`] comes first, defined or not.
+fn parse_classes(env: &Environment, node: &Node) -> Result<Vec<Class>, MissionError> {
+    let mut out = vec![Class::unrestricted(env, DEFAULT_CLASS)];
+    let mut default_defined = false;
+    for (k, v) in expect_map(node, "classes")? {
+        let name = expect_str(k, "a class name")?.to_owned();
+        let clash = if env.region(&name).is_some() {
+            Some("a region")
+        } else if env.groups.iter().any(|g| g.name == name) {
+            Some("a group")
+        } else {
+            None
+        };
+        if let Some(what) = clash {
+            return Err(MissionError::at(
+                k.pos,
+                format!("the class '{name}' has the name of {what}; robots, classes, regions and groups need distinct names"),
+            ));
+        }
+        if name == DEFAULT_CLASS {
+            if default_defined {
+                return Err(MissionError::at(
+                    k.pos,
+                    format!("the class '{name}' is defined twice"),
+                ));
+            }
+            default_defined = true;
+        } else if out.iter().any(|c| c.name == name) {
+            return Err(MissionError::at(
+                k.pos,
+                format!("the class '{name}' is defined twice"),
+            ));
+        }
+        let what = format!("the class '{name}'");
+        let f = fields(
+            expect_map(v, &what)?,
+            &["regions", "edges", "cost_factor"],
+            &what,
+        )?;
+        let mut class = Class::unrestricted(env, &name);
+        for (key, value) in f {
+            match key {
+                "regions" => {
+                    let mut allowed = vec![false; env.regions.len()];
+                    for item in expect_seq(value, "a class's regions")? {
+                        let r = expect_str(item, "a class's region")?;
+                        if let Some(id) = env.region(r) {
+                            allowed[id.index()] = true;
+                        } else if let Some(g) = env.groups.iter().find(|g| g.name == r) {
+                            for id in &g.regions {
+                                allowed[id.index()] = true;
+                            }
+                        } else {
+                            return Err(MissionError::at(
+                                item.pos,
+                                format!("unknown region or group '{r}' in the regions of {what}"),
+                            )
+                            .help(
+                                suggest(
+                                    r,
+                                    env.regions
+                                        .iter()
+                                        .map(|x| x.name.as_str())
+                                        .chain(env.groups.iter().map(|g| g.name.as_str())),
+                                )
+                                .or_else(|| env.explain_unknown(r)),
+                            ));
+                        }
+                    }
+                    class.regions = allowed;
+                }
+                "cost_factor" => {
+                    class.cost_factor = positive_fixed(value, "a cost_factor")?;
+                }
+                _ => {}
+            }
+        }
+        // Edges after regions, so that they can be checked against them.
+        if let Some((_, value)) = fields(
+            expect_map(v, &what)?,
+            &["regions", "edges", "cost_factor"],
+            &what,
+        )?
+        .into_iter()
+        .find(|(key, _)| *key == "edges")
+        {
+            for item in expect_seq(value, "a class's edges")? {
+                let parts = expect_seq(item, "an edge")?;
+                if !(2..=3).contains(&parts.len()) {
+                    return Err(MissionError::at(
+                        item.pos,
+                        "an edge is [region, region] or [region, region, cost]",
+                    ));
+                }
+                let mut ends = [RegionId(0); 2];
+                for (j, part) in parts[..2].iter().enumerate() {
+                    let id = region_ref(env, part, &format!("an edge of {what}"))?;
+                    if !class.regions[id.index()] {
+                        return Err(MissionError::at(
+                            part.pos,
+                            format!(
+                                "the edge of {what} reaches '{}', where its robots may not be",
+                                env.regions[id.index()].name
+                            ),
+                        )
+                        .help(Some(format!(
+                            "add '{}' to the regions of {what}",
+                            env.regions[id.index()].name
+                        ))));
+                    }
+                    ends[j] = id;
+                }
+                let [a, b] = ends;
+                if a == b {
+                    return Err(MissionError::at(
+                        item.pos,
+                        format!("the edge joins '{}' to itself", env.regions[a.index()].name),
+                    ));
+                }
+                let cost = match parts.get(2) {
+                    Some(c) => positive_fixed(c, "an edge's cost")?,
+                    None => COST_SCALE,
+                };
+                if class
+                    .edges
+                    .iter()
+                    .any(|&(x, y, _)| (x, y) == (a, b) || (x, y) == (b, a))
+                {
+                    return Err(MissionError::at(
+                        item.pos,
+                        format!(
+                            "the edge between '{}' and '{}' is given twice in {what}",
+                            env.regions[a.index()].name,
+                            env.regions[b.index()].name
+                        ),
+                    ));
+                }
+                class.edges.push((a, b, cost));
+            }
+        }
+        class.build_adjacency(env);
+        if name == DEFAULT_CLASS {
+            out[0] = class;
+        } else {
+            out.push(class);
+        }
+    }
+    Ok(out)
 }
 
 fn ring(node: &Node, what: &str) -> Result<Vec<[f64; 2]>, MissionError> {

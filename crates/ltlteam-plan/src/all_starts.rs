@@ -2,42 +2,60 @@
 //! product over all quotient configurations is built, and a start counts
 //! when one of its initial product states can reach an accepting cycle.
 
-use crate::team::{Config, Team};
+use crate::team::{Config, Team, TeamSpec};
 use ltlteam_automata::scc::{can_reach, tarjan};
 use ltlteam_automata::Buchi;
 use rustc_hash::FxHashMap;
 
-fn combinations(regions: usize, n: usize) -> Vec<Config> {
+/// Every canonical configuration: for each block in turn, a set of
+/// regions its class may occupy and no earlier block holds.
+fn configurations(spec: &TeamSpec<'_>) -> Vec<Config> {
+    fn block(
+        spec: &TeamSpec<'_>,
+        bi: usize,
+        k: usize,
+        from: usize,
+        cur: &mut Vec<u16>,
+        used: &mut Vec<bool>,
+        out: &mut Vec<Config>,
+    ) {
+        let blocks = &spec.layout.blocks;
+        if bi == blocks.len() {
+            out.push(Config::pack(cur));
+            return;
+        }
+        let b = &blocks[bi];
+        if k == b.robots.len() {
+            block(spec, bi + 1, 0, 0, cur, used, out);
+            return;
+        }
+        let class = &spec.classes[b.class.index()];
+        for r in from..spec.env.regions.len() {
+            if used[r] || !class.regions[r] {
+                continue;
+            }
+            used[r] = true;
+            cur.push(r as u16);
+            block(spec, bi, k + 1, r + 1, cur, used, out);
+            cur.pop();
+            used[r] = false;
+        }
+    }
     let mut out = Vec::new();
-    let mut cur: Vec<u16> = (0..n as u16).collect();
-    if n > regions {
-        return out;
-    }
-    loop {
-        out.push(Config::pack(&cur));
-        // The rightmost position that can still grow.
-        let mut i = n;
-        while i > 0 && cur[i - 1] as usize == regions - n + i - 1 {
-            i -= 1;
-        }
-        if i == 0 {
-            return out;
-        }
-        cur[i - 1] += 1;
-        for j in i..n {
-            cur[j] = cur[j - 1] + 1;
-        }
-    }
+    let mut used = vec![false; spec.env.regions.len()];
+    block(spec, 0, 0, 0, &mut Vec::new(), &mut used, &mut out);
+    out
 }
 
 /// The most product states (configurations times automaton states) that
 /// [`count`] builds: the count needs the whole product over every start.
 pub const MAX_COUNTED: u128 = 4_000_000;
 
-/// (starts that satisfy the task, all starts), as sets of occupied regions.
-/// Callers keep the product within [`MAX_COUNTED`].
-pub fn count(team: &mut Team<'_>, ba: &Buchi, regions: usize, n: usize) -> (u64, u64) {
-    let configs = combinations(regions, n);
+/// (starts that satisfy the task, all starts), as quotient configurations
+/// (sets of occupied regions per block of interchangeable robots). Callers
+/// keep the product within [`MAX_COUNTED`].
+pub fn count(team: &mut Team<'_, '_>, ba: &Buchi) -> (u64, u64) {
+    let configs = configurations(team.spec);
     let states = ba.states.len() as u32;
     let mut index: FxHashMap<Config, u32> = FxHashMap::default();
     for (i, &c) in configs.iter().enumerate() {

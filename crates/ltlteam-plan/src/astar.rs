@@ -30,6 +30,7 @@
 use crate::heuristic::Heuristic;
 use crate::limits::{Limits, Progress};
 use crate::moves::Moves;
+use crate::team::TeamSpec;
 use ltlteam_automata::Buchi;
 use ltlteam_env::{Environment, LassoMode};
 use std::cmp::Reverse;
@@ -317,21 +318,22 @@ fn weigh(h: u64, weight: u64) -> u64 {
 }
 
 impl<'a> Search<'a> {
-    /// A search for `n` robots; `None` when a state does not fit one word.
+    /// A search for the team `spec`; `None` when a state does not fit one
+    /// word.
     pub fn new(
         env: &'a Environment,
         ba: &'a Buchi,
-        region_atoms: &'a [u64],
+        spec: &'a TeamSpec<'a>,
         heuristic: Heuristic,
-        n: usize,
         goal: Goal,
     ) -> Option<Search<'a>> {
+        let n = spec.n();
         let codec = Codec::new(n, env.regions.len(), ba.states.len())?;
         Some(Search {
             ba,
             codec,
             n,
-            moves: Moves::new(env, region_atoms),
+            moves: Moves::new(spec),
             heuristic,
             goal,
             table: Table {
@@ -484,7 +486,7 @@ impl<'a> Search<'a> {
         self.queue.push(Reverse(q));
     }
 
-    /// Runs from `start` (sorted regions) until a goal, exhaustion or a
+    /// Runs from `start` (canonical) until a goal, exhaustion or a
     /// limit.
     pub fn run(
         &mut self,
@@ -493,7 +495,7 @@ impl<'a> Search<'a> {
         progress: &mut dyn FnMut(Progress),
     ) -> Searched {
         let ba = self.ba;
-        let letter = start.iter().fold(0, |l, &r| l | self.moves.letter_of(r));
+        let letter = self.moves.spec().letter_of(start);
         for b in ba.targets(ba.initial, letter) {
             let key = self.codec.encode(start, b);
             self.offer(key, NONE, Phase::Prefix, 0, 0, NONE, |s| {
@@ -664,7 +666,7 @@ impl<'a> Search<'a> {
         let x = &ctx.x[..n];
         let mut options = std::mem::take(&mut self.options);
         options.clear();
-        options.extend(self.moves.moves_from(x[i]));
+        options.extend(self.moves.moves_from(i, x[i]));
         for &(q, c) in &options {
             let Some((letter2, alive2)) = self.moves.admit(x, &targets[..i], i, q, letter, alive)
             else {
@@ -717,7 +719,7 @@ impl<'a> Search<'a> {
         let mut y = [0u16; crate::MAX_TEAM];
         let y = &mut y[..self.n];
         y.copy_from_slice(t);
-        y.sort_unstable();
+        self.moves.spec().layout.canonicalize(y);
         let y: &[u16] = y;
         let edges = &ba.states[ctx.b as usize].edges;
         let mut next: Vec<u32> = if self.moves.wide() {

@@ -6,7 +6,7 @@
 //! so no path passes through them; a field still gives them a value, the
 //! cost of leaving them, so that a bound never overestimates.
 
-use ltlteam_env::Environment;
+use ltlteam_env::{Environment, RegionId};
 use rustc_hash::FxHashMap;
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
@@ -34,8 +34,13 @@ fn saturate(c: u64) -> u32 {
 impl Distances {
     /// Distances over `env`, through the regions where `allowed` holds.
     pub fn new(env: &Environment, allowed: Vec<bool>) -> Distances {
-        let adjacency = env
-            .adjacency
+        Distances::with_adjacency(&env.adjacency, allowed)
+    }
+
+    /// Distances over `adjacency` (a class's moves), through the regions
+    /// where `allowed` holds.
+    pub fn with_adjacency(adjacency: &[Vec<(RegionId, u64)>], allowed: Vec<bool>) -> Distances {
+        let adjacency = adjacency
             .iter()
             .map(|a| a.iter().map(|&(r, c)| (r.0, saturate(c))).collect())
             .collect();

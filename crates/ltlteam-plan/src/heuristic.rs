@@ -18,8 +18,8 @@
 
 use crate::distances::{Distances, UNREACHABLE};
 use crate::requirements::{atoms_of, Demand, Requirements};
+use crate::team::TeamSpec;
 use ltlteam_automata::Buchi;
-use ltlteam_env::Environment;
 use std::rc::Rc;
 
 /// No bound: the state cannot reach an accepting lasso.
@@ -34,8 +34,23 @@ const MAX_DP_ATOMS: usize = 6;
 const MAX_TOUR_ATOMS: usize = 4;
 
 /// Per subset of a cycle's atoms, the fields of closed tours through it,
-/// for 1..=n robots taking turns.
-type TourFields = Rc<Vec<(u64, Vec<Box<[u32]>>)>>;
+/// for 1..=n robots taking turns; one list per block of interchangeable
+/// robots, all with the same subsets in the same order.
+type TourFields = Rc<Vec<Vec<(u64, Vec<Box<[u32]>>)>>>;
+
+/// How far the robots of one block (one class, and the atoms they can make
+/// true) are from things.
+struct BlockMetric {
+    distances: Distances,
+    /// `fields[p]`: distance from every region to where a robot of the
+    /// block makes atom `p` true, for atoms some edge demands.
+    fields: Vec<Option<Box<[u32]>>>,
+    /// `hops[p]`: the same in moves.
+    hops: Vec<Option<Box<[u32]>>>,
+    /// `apart[p * 64 + q]`: the distance between those regions of atoms
+    /// `p` and `q`.
+    apart: Vec<u64>,
+}
 
 /// A subset of a cycle's atoms and each robot's cost of walking a closed
 /// tour through it alone.
@@ -64,18 +79,15 @@ const MAX_DP_ITEMS: usize = 7;
 /// Lower bounds over one mission and automaton.
 pub struct Heuristic {
     n: usize,
+    /// For each slot, its block.
+    block_of: Vec<usize>,
+    blocks: Vec<BlockMetric>,
     /// Weight of prefix and cycle moves in the objective (thousandths).
     prefix_weight: u64,
     cycle_weight: u64,
-    /// `fields[p]`: distance from every region to atom `p`'s regions, for
-    /// atoms some edge demands.
-    fields: Vec<Option<Box<[u32]>>>,
-    /// `hops[p]`: moves from every region to atom `p`'s regions.
-    hops: Vec<Option<Box<[u32]>>>,
     /// `hop[i * 64 + p]` for the current configuration.
     hop: Vec<u32>,
     requirements: Rc<Requirements>,
-    distances: Distances,
     /// `cost[i * 64 + p]` for the current configuration.
     cost: Vec<u64>,
     config: Vec<u16>,
@@ -88,9 +100,6 @@ pub struct Heuristic {
     walk: Vec<u64>,
     path: Vec<u64>,
     cover: Vec<usize>,
-    /// `apart[p * 64 + q]`: the distance between the regions of atoms `p`
-    /// and `q`.
-    apart: Vec<u64>,
     /// The dearest single move (thousandths).
     max_move: u64,
     config_version: u64,
@@ -116,8 +125,7 @@ fn widen(d: u32) -> u64 {
     }
 }
 
-/// The regions a robot may ever occupy: those some edge tolerates.
-pub fn allowed_regions(ba: &Buchi, region_atoms: &[u64]) -> Vec<bool> {
+fn edge_negs(ba: &Buchi) -> Vec<u64> {
     let mut negs: Vec<u64> = ba
         .states
         .iter()
@@ -125,52 +133,110 @@ pub fn allowed_regions(ba: &Buchi, region_atoms: &[u64]) -> Vec<bool> {
         .collect();
     negs.sort_unstable();
     negs.dedup();
-    region_atoms
+    negs
+}
+
+/// The regions a robot of block `b` may ever occupy: those its class may
+/// occupy and some edge tolerates.
+fn block_allowed(spec: &TeamSpec<'_>, negs: &[u64], b: usize) -> Vec<bool> {
+    let class = &spec.classes[spec.layout.blocks[b].class.index()];
+    spec.block_atoms[b]
         .iter()
-        .map(|&a| negs.iter().any(|&n| n & a == 0))
+        .enumerate()
+        .map(|(r, &a)| class.regions[r] && negs.iter().any(|&n| n & a == 0))
+        .collect()
+}
+
+/// The regions some robot may ever occupy.
+pub fn allowed_regions(ba: &Buchi, spec: &TeamSpec<'_>) -> Vec<bool> {
+    let negs = edge_negs(ba);
+    let mut out = vec![false; spec.env.regions.len()];
+    for b in 0..spec.layout.blocks.len() {
+        for (r, ok) in block_allowed(spec, &negs, b).into_iter().enumerate() {
+            out[r] |= ok;
+        }
+    }
+    out
+}
+
+/// Where a robot of block `b` makes atom `p` true (for a counting atom:
+/// where it counts).
+fn atom_sites(spec: &TeamSpec<'_>, b: usize, p: usize, atom_regions: &[Vec<usize>]) -> Vec<usize> {
+    if let Some(c) = spec.counting.iter().find(|c| c.bit == 1 << p) {
+        return if c.counts[b] {
+            atom_regions[p].clone()
+        } else {
+            Vec::new()
+        };
+    }
+    atom_regions[p]
+        .iter()
+        .copied()
+        .filter(|&r| spec.block_atoms[b][r] >> p & 1 == 1)
         .collect()
 }
 
 impl Heuristic {
-    /// Bounds for `n` robots; `alpha` is the suffix weight in thousandths.
+    /// Bounds for the team `spec`; `alpha` is the suffix weight in
+    /// thousandths.
     pub fn new(
-        env: &Environment,
+        spec: &TeamSpec<'_>,
         ba: &Buchi,
         atom_regions: &[Vec<usize>],
-        region_atoms: &[u64],
-        n: usize,
         alpha: u64,
     ) -> Heuristic {
-        let distances = Distances::new(env, allowed_regions(ba, region_atoms));
+        let env = spec.env;
+        let n = spec.n();
         let demanded = ba
             .states
             .iter()
             .flat_map(|s| s.edges.iter().map(|e| e.label.pos))
             .fold(0u64, |a, b| a | b);
-        let fields: Vec<Option<Box<[u32]>>> = (0..atom_regions.len())
-            .map(|p| (demanded >> p & 1 == 1).then(|| distances.field(&atom_regions[p])))
-            .collect();
-        let hops = (0..atom_regions.len())
-            .map(|p| (demanded >> p & 1 == 1).then(|| distances.hop_field(&atom_regions[p])))
-            .collect();
-        let mut apart = vec![INF; 64 * 64];
-        for (p, fp) in fields.iter().enumerate() {
-            for (q, fq) in fields.iter().enumerate() {
-                if let (Some(_), Some(fq)) = (fp, fq) {
-                    apart[p * 64 + q] = atom_regions[p]
-                        .iter()
-                        .map(|&r| widen(fq[r]))
-                        .min()
-                        .unwrap_or(INF);
+        let negs = edge_negs(ba);
+        let blocks: Vec<BlockMetric> = (0..spec.layout.blocks.len())
+            .map(|b| {
+                let class = &spec.classes[spec.layout.blocks[b].class.index()];
+                let distances =
+                    Distances::with_adjacency(&class.adjacency, block_allowed(spec, &negs, b));
+                let sites: Vec<Vec<usize>> = (0..atom_regions.len())
+                    .map(|p| atom_sites(spec, b, p, atom_regions))
+                    .collect();
+                let useful = |p: usize| demanded >> p & 1 == 1 && !sites[p].is_empty();
+                let fields: Vec<Option<Box<[u32]>>> = (0..atom_regions.len())
+                    .map(|p| useful(p).then(|| distances.field(&sites[p])))
+                    .collect();
+                let hops = (0..atom_regions.len())
+                    .map(|p| useful(p).then(|| distances.hop_field(&sites[p])))
+                    .collect();
+                let mut apart = vec![INF; 64 * 64];
+                for (p, fp) in fields.iter().enumerate() {
+                    for (q, fq) in fields.iter().enumerate() {
+                        if let (Some(_), Some(fq)) = (fp, fq) {
+                            apart[p * 64 + q] =
+                                sites[p].iter().map(|&r| widen(fq[r])).min().unwrap_or(INF);
+                        }
+                    }
                 }
-            }
-        }
+                BlockMetric {
+                    distances,
+                    fields,
+                    hops,
+                    apart,
+                }
+            })
+            .collect();
+        let max_move = spec
+            .classes
+            .iter()
+            .flat_map(|c| c.adjacency.iter().flatten().map(|&(_, c)| c))
+            .max()
+            .unwrap_or(0);
         Heuristic {
             n,
+            block_of: spec.layout.block_of.clone(),
+            blocks,
             prefix_weight: alpha.min(1000),
             cycle_weight: alpha,
-            fields,
-            hops,
             hop: vec![UNREACHABLE; n * 64],
             requirements: Rc::new(Requirements::new(ba, &|atoms: u64| {
                 let mut seen = std::collections::HashSet::new();
@@ -179,7 +245,6 @@ impl Heuristic {
                     .flat_map(|p| &atom_regions[p])
                     .all(|&r| seen.insert(r))
             })),
-            distances,
             cost: vec![INF; n * 64],
             config: Vec::new(),
             entry_back: vec![0; 64],
@@ -189,14 +254,7 @@ impl Heuristic {
             walk: Vec::new(),
             path: Vec::new(),
             cover: Vec::new(),
-            apart,
-            max_move: env
-                .adjacency
-                .iter()
-                .flatten()
-                .map(|&(_, c)| c)
-                .max()
-                .unwrap_or(0),
+            max_move,
             farthest_back: 0,
             config_version: 0,
             entry_version: 0,
@@ -216,16 +274,17 @@ impl Heuristic {
         self.config.clear();
         self.config.extend_from_slice(x);
         self.config_version += 1;
-        for (p, f) in self.fields.iter().enumerate() {
-            if let Some(f) = f {
-                for (i, &r) in x.iter().enumerate() {
+        // Slots keep their block, so entries of atoms a block cannot make
+        // true stay infinite.
+        for (i, &r) in x.iter().enumerate() {
+            let metric = &self.blocks[self.block_of[i]];
+            for (p, f) in metric.fields.iter().enumerate() {
+                if let Some(f) = f {
                     self.cost[i * 64 + p] = widen(f[r as usize]);
                 }
             }
-        }
-        for (p, f) in self.hops.iter().enumerate() {
-            if let Some(f) = f {
-                for (i, &r) in x.iter().enumerate() {
+            for (p, f) in metric.hops.iter().enumerate() {
+                if let Some(f) = f {
                     self.hop[i * 64 + p] = f[r as usize];
                 }
             }
@@ -240,9 +299,20 @@ impl Heuristic {
         self.entry.clear();
         self.entry.extend_from_slice(v);
         self.entry_version += 1;
-        for (p, f) in self.fields.iter().enumerate() {
-            if let Some(f) = f {
-                self.entry_back[p] = v.iter().map(|&r| widen(f[r as usize])).min().unwrap_or(0);
+        // The robot that meets atom p goes back to a region of its own
+        // block in the entry.
+        self.entry_back.iter_mut().for_each(|x| *x = 0);
+        let atoms = self.blocks[0].fields.len();
+        for p in 0..atoms {
+            let mut best: Option<u64> = None;
+            for (j, &r) in v.iter().enumerate() {
+                if let Some(f) = &self.blocks[self.block_of[j]].fields[p] {
+                    let d = widen(f[r as usize]);
+                    best = Some(best.map_or(d, |b| b.min(d)));
+                }
+            }
+            if let Some(b) = best {
+                self.entry_back[p] = b;
             }
         }
     }
@@ -298,10 +368,11 @@ impl Heuristic {
         }
         let fields = self.tour_fields(cycle);
         // Each robot's closed walk through each subset, alone.
-        let mut closed = Vec::with_capacity(fields.len());
-        for (set, by_k) in fields.iter() {
+        let mut closed = Vec::with_capacity(fields[0].len());
+        for (si, (set, _)) in fields[0].iter().enumerate() {
             let mut alone = [INF; crate::MAX_TEAM];
             for i in 0..self.n {
+                let by_k = &fields[self.block_of[i]][si].1;
                 alone[i] = widen(by_k[0][self.config[i] as usize]);
             }
             closed.push((*set, alone));
@@ -337,13 +408,14 @@ impl Heuristic {
         // dp[c * (full + 1) + m]: c robots taking turns, atoms m walked to.
         let mut dp = vec![INF; (n + 1) * (full + 1)];
         let mut next = dp.clone();
-        for (s, by_k) in fields.iter() {
+        for (si, (s, _)) in fields[0].iter().enumerate() {
             let rest = cycle_local & !local(*s);
             for k in 2..=n {
                 dp.iter_mut().for_each(|v| *v = INF);
                 dp[0] = 0;
                 for i in 0..n {
                     next.copy_from_slice(&dp);
+                    let by_k = &fields[self.block_of[i]][si].1;
                     let turn = widen(by_k[k - 1][self.config[i] as usize]);
                     for c in 0..=k {
                         let mut m = rest;
@@ -389,45 +461,50 @@ impl Heuristic {
         let atoms: Vec<usize> = (0..64).filter(|&p| cycle >> p & 1 == 1).collect();
         let m = atoms.len();
         let mut out = Vec::new();
-        for sub in 1usize..1 << m {
-            if sub.count_ones() < 2 {
-                continue;
-            }
-            let members: Vec<usize> = (0..m)
-                .filter(|&j| sub >> j & 1 == 1)
-                .map(|j| atoms[j])
-                .collect();
-            let set = members.iter().fold(0u64, |a, &p| a | 1 << p);
-            // tour(u, S): from u through every atom of S and back, the atoms
-            // at least their regions' distance apart.
-            let tours: Vec<u64> = (0..self.region_count)
-                .map(|u| {
-                    if !self.distances.allowed(u) {
-                        return INF;
-                    }
-                    let mut best = INF;
-                    permutations(&members, &mut |order| {
-                        let to = |p: usize| self.fields[p].as_ref().map_or(INF, |f| widen(f[u]));
-                        let mut c = to(order[0]);
-                        for w in order.windows(2) {
-                            c = c.saturating_add(self.apart[w[0] * 64 + w[1]]);
+        for metric in &self.blocks {
+            let mut list = Vec::new();
+            for sub in 1usize..1 << m {
+                if sub.count_ones() < 2 {
+                    continue;
+                }
+                let members: Vec<usize> = (0..m)
+                    .filter(|&j| sub >> j & 1 == 1)
+                    .map(|j| atoms[j])
+                    .collect();
+                let set = members.iter().fold(0u64, |a, &p| a | 1 << p);
+                // tour(u, S): from u through every atom of S and back, the
+                // atoms at least their regions' distance apart.
+                let tours: Vec<u64> = (0..self.region_count)
+                    .map(|u| {
+                        if !metric.distances.allowed(u) {
+                            return INF;
                         }
-                        c = c.saturating_add(to(order[order.len() - 1]));
-                        best = best.min(c);
-                    });
-                    best
-                })
-                .collect();
-            let by_k = (1..=self.n as u64)
-                .map(|k| {
-                    let start: Vec<u64> = tours
-                        .iter()
-                        .map(|&t| if t >= INF { INF } else { t / k })
-                        .collect();
-                    self.distances.field_from(&start)
-                })
-                .collect();
-            out.push((set, by_k));
+                        let mut best = INF;
+                        permutations(&members, &mut |order| {
+                            let to =
+                                |p: usize| metric.fields[p].as_ref().map_or(INF, |f| widen(f[u]));
+                            let mut c = to(order[0]);
+                            for w in order.windows(2) {
+                                c = c.saturating_add(metric.apart[w[0] * 64 + w[1]]);
+                            }
+                            c = c.saturating_add(to(order[order.len() - 1]));
+                            best = best.min(c);
+                        });
+                        best
+                    })
+                    .collect();
+                let by_k = (1..=self.n as u64)
+                    .map(|k| {
+                        let start: Vec<u64> = tours
+                            .iter()
+                            .map(|&t| if t >= INF { INF } else { t / k })
+                            .collect();
+                        metric.distances.field_from(&start)
+                    })
+                    .collect();
+                list.push((set, by_k));
+            }
+            out.push(list);
         }
         let out = Rc::new(out);
         self.tours.insert(cycle, out.clone());
@@ -578,7 +655,8 @@ impl Heuristic {
                     best = best.min(here.saturating_add(back(atoms[l], self)));
                     for m in 0..k {
                         if t >> m & 1 == 0 {
-                            let step = self.apart[atoms[l] * 64 + atoms[m]];
+                            let step =
+                                self.blocks[self.block_of[i]].apart[atoms[l] * 64 + atoms[m]];
                             let v = here.saturating_add(step);
                             let slot = &mut self.path[(t | 1 << m) * k + m];
                             if v < *slot {
@@ -721,9 +799,13 @@ impl Heuristic {
         let n = self.n;
         let mut d = [[INF; crate::MAX_TEAM]; crate::MAX_TEAM];
         for j in 0..n {
-            let row = self.distances.row(self.entry[j] as usize);
+            let bj = self.block_of[j];
+            let row = self.blocks[bj].distances.row(self.entry[j] as usize);
             for i in 0..n {
-                d[i][j] = widen(row[self.config[i] as usize]);
+                // A robot returns to a slot of its own block.
+                if self.block_of[i] == bj {
+                    d[i][j] = widen(row[self.config[i] as usize]);
+                }
             }
         }
         self.farthest_back = (0..n)
@@ -778,25 +860,9 @@ mod tests {
         let mut store = Store::new();
         let f = ltlteam_ltl::parse(&mut store, task).unwrap();
         let ba = Translator::new().translate(&store, f).unwrap();
-        let atom_regions: Vec<Vec<usize>> = ba
-            .atoms
-            .iter()
-            .map(|a| vec![m.environment.region(a).unwrap().index()])
-            .collect();
-        let mut region_atoms = vec![0u64; 7];
-        for (p, rs) in atom_regions.iter().enumerate() {
-            for &r in rs {
-                region_atoms[r] |= 1 << p;
-            }
-        }
-        let h = Heuristic::new(
-            &m.environment,
-            &ba,
-            &atom_regions,
-            &region_atoms,
-            robots,
-            alpha,
-        );
+        let model = crate::task_model(&m, Some(ba.clone())).unwrap();
+        let spec = model.team(&m);
+        let h = Heuristic::new(&spec, &ba, &model.atom_regions, alpha);
         (h, ba)
     }
 

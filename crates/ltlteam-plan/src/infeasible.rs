@@ -1,18 +1,28 @@
 //! Reasons for infeasibility, from the cheapest check to the dearest: the
-//! task has no model at all; it needs more robots at one time than the
-//! team has; it needs regions no robot can reach; it can be satisfied, but
-//! not from this start.
+//! task has no model at all; it needs atoms that never hold in this team;
+//! it needs more robots at one time than the team has; it needs regions no
+//! robot can reach; it can be satisfied, but not from this start.
 
+use crate::atoms::Who;
 use crate::team::Team;
+use crate::TaskModel;
 use ltlteam_automata::{Buchi, Cube};
 use ltlteam_env::Mission;
 
-/// Whether some set of exactly `n` regions, drawn from `allowed`, makes the
-/// cube true. `atom_regions[i]` lists the regions that make atom `i` true.
-fn cube_realizable(c: Cube, n: usize, atom_regions: &[Vec<usize>], allowed: &[bool]) -> bool {
+/// Whether some set of exactly `n` regions, drawn from `allowed`, could
+/// make the cube true: a relaxation, so `false` is a proof. `atom_regions[i]`
+/// lists the regions atom `i` is about; only atoms of places (`places`)
+/// rule regions out when negated, since `R@q` false leaves q to others.
+fn cube_realizable(
+    c: Cube,
+    n: usize,
+    atom_regions: &[Vec<usize>],
+    places: u64,
+    allowed: &[bool],
+) -> bool {
     let mut ok = allowed.to_vec();
     for (i, regions) in atom_regions.iter().enumerate() {
-        if c.neg >> i & 1 == 1 {
+        if (c.neg & places) >> i & 1 == 1 {
             for &r in regions {
                 ok[r] = false;
             }
@@ -49,33 +59,71 @@ fn hitting_set_within(needs: &[Vec<usize>], chosen: &mut Vec<usize>, budget: usi
 
 /// The automaton without the edges that no set of `n` regions from
 /// `allowed` can take.
-fn restricted(ba: &Buchi, n: usize, atom_regions: &[Vec<usize>], allowed: &[bool]) -> Buchi {
+fn restricted(
+    ba: &Buchi,
+    n: usize,
+    atom_regions: &[Vec<usize>],
+    places: u64,
+    allowed: &[bool],
+) -> Buchi {
     let mut b = ba.clone();
     for s in &mut b.states {
         s.edges
-            .retain(|e| cube_realizable(e.label, n, atom_regions, allowed));
+            .retain(|e| cube_realizable(e.label, n, atom_regions, places, allowed));
     }
     b
 }
 
 /// A sentence saying why no plan exists. `satisfying` is how many quotient
 /// starts could satisfy the task, computed only if the cheaper checks pass.
-pub fn explain(
-    mission: &Mission,
-    ba: &Buchi,
-    atom_regions: &[Vec<usize>],
-    team: &mut Team<'_>,
-) -> String {
+pub fn explain(mission: &Mission, model: &TaskModel, team: &mut Team<'_, '_>) -> String {
+    let ba = &model.automaton;
+    let atom_regions = &model.atom_regions;
     let env = &mission.environment;
     let n = mission.robots.len();
     let regions = env.regions.len();
     if ba.is_empty() {
         return "the task is unsatisfiable: no sequence of configurations satisfies it".into();
     }
+    // Atoms that never hold: without the edges that need them, is the
+    // automaton empty?
+    let mut never = 0u64;
+    let mut why = Vec::new();
+    for (i, atom) in model.atoms.iter().enumerate() {
+        if let Some(reason) = crate::atoms::never_holds(mission, &ba.atoms[i], atom) {
+            never |= 1 << i;
+            why.push((i, reason));
+        }
+    }
+    if never != 0 {
+        let mut b = ba.clone();
+        for s in &mut b.states {
+            s.edges.retain(|e| e.label.pos & never == 0);
+        }
+        if b.is_empty() {
+            let used: Vec<String> = why
+                .into_iter()
+                .filter(|(i, _)| {
+                    ba.states
+                        .iter()
+                        .flat_map(|s| &s.edges)
+                        .any(|e| e.label.pos >> i & 1 == 1)
+                })
+                .map(|(_, r)| r)
+                .collect();
+            return format!("the task needs atoms that never hold: {}", used.join("; "));
+        }
+    }
+    let places = model
+        .atoms
+        .iter()
+        .enumerate()
+        .filter(|(_, a)| a.who == Who::Anyone && a.at_least == 1)
+        .fold(0u64, |m, (i, _)| m | 1 << i);
     let everywhere = vec![true; regions];
-    if restricted(ba, n, atom_regions, &everywhere).is_empty() {
-        let needed =
-            (n + 1..=regions).find(|&k| !restricted(ba, k, atom_regions, &everywhere).is_empty());
+    if restricted(ba, n, atom_regions, places, &everywhere).is_empty() {
+        let needed = (n + 1..=regions)
+            .find(|&k| !restricted(ba, k, atom_regions, places, &everywhere).is_empty());
         return match needed {
             Some(k) => {
                 format!("the task needs at least {k} robots at one time and the team has {n}")
@@ -85,19 +133,22 @@ pub fn explain(
     }
     // Regions some robot can reach, ignoring the other robots.
     let mut reach = vec![false; regions];
-    let mut stack: Vec<usize> = mission.robots.iter().map(|r| r.start.index()).collect();
-    for &s in &stack {
-        reach[s] = true;
-    }
-    while let Some(v) = stack.pop() {
-        for &(w, _) in &env.adjacency[v] {
-            if !reach[w.index()] {
-                reach[w.index()] = true;
-                stack.push(w.index());
+    for (i, robot) in mission.robots.iter().enumerate() {
+        let class = mission.class_of(i);
+        let mut seen = vec![false; regions];
+        let mut stack = vec![robot.start.index()];
+        seen[robot.start.index()] = true;
+        while let Some(v) = stack.pop() {
+            reach[v] = true;
+            for &(w, _) in &class.adjacency[v] {
+                if !seen[w.index()] {
+                    seen[w.index()] = true;
+                    stack.push(w.index());
+                }
             }
         }
     }
-    if restricted(ba, n, atom_regions, &reach).is_empty() {
+    if restricted(ba, n, atom_regions, places, &reach).is_empty() {
         let mut names: Vec<&str> = Vec::new();
         for (i, rs) in atom_regions.iter().enumerate() {
             let used = ba
@@ -118,14 +169,14 @@ pub fn explain(
             )
         };
     }
-    let product = crate::team::quotient_count(regions, n).saturating_mul(ba.states.len() as u128);
+    let (quotient, _) = crate::team::layout_counts(team.spec);
+    let product = quotient.saturating_mul(ba.states.len() as u128);
     if product > crate::all_starts::MAX_COUNTED {
         return format!(
-            "no motion of the team from this start satisfies the task: the search ran out of states to try (the team has {} configurations, too many to count from how many of them the task could be satisfied)",
-            crate::team::quotient_count(regions, n)
+            "no motion of the team from this start satisfies the task: the search ran out of states to try (the team has {quotient} configurations, too many to count from how many of them the task could be satisfied)"
         );
     }
-    let (good, total) = crate::all_starts::count(team, ba, regions, n);
+    let (good, total) = crate::all_starts::count(team, ba);
     if good > 0 {
         return format!(
             "the task can be satisfied, but not from this start: it can be from {good} of the {total} configurations of the team (as sets of occupied regions)"

@@ -11,6 +11,7 @@
 
 pub mod all_starts;
 pub mod astar;
+pub mod atoms;
 pub mod distances;
 pub mod heuristic;
 mod infeasible;
@@ -27,7 +28,7 @@ use ltlteam_env::{Mission, RegionId, COST_SCALE};
 use ltlteam_ltl::{ParseError, Store};
 use std::fmt;
 use std::time::Instant;
-use team::{Config, Team};
+use team::{Config, Team, TeamSpec};
 
 /// The most robots a configuration holds (16 bits each in a `u128`).
 pub const MAX_TEAM: usize = 8;
@@ -37,8 +38,12 @@ pub const MAX_TEAM: usize = 8;
 pub struct Stats {
     /// States of the ordered team, N!/(N-n)!.
     pub team_states: u128,
-    /// States of the quotient, C(N, n).
+    /// States of the quotient: the configurations up to permutations of
+    /// interchangeable robots (C(N, n) when all are).
     pub quotient_states: u128,
+    /// The sets of interchangeable robots (indices into the mission's
+    /// robots), in the order of their first robot.
+    pub interchangeable: Vec<Vec<usize>>,
     /// States of the task automaton.
     pub automaton_states: usize,
     /// Product states stored.
@@ -126,11 +131,14 @@ pub enum Outcome {
 pub enum PlanError {
     /// The task does not parse.
     Task(ParseError),
-    /// An atom of the task (at this byte offset of the task text) is
-    /// neither a region nor a group.
+    /// An atom of the task (at this byte offset of the task text) means
+    /// nothing in the mission: an unknown region, group, robot or class,
+    /// or a count of 0.
     UnknownAtom {
         /// The atom.
         name: String,
+        /// What is wrong with it.
+        message: String,
         /// Byte offset in the task text, if known.
         offset: Option<usize>,
         /// A near miss, if any.
@@ -152,9 +160,9 @@ impl fmt::Display for PlanError {
         match self {
             PlanError::Task(e) => write!(f, "the task does not parse: {e}"),
             PlanError::UnknownAtom {
-                name, suggestion, ..
+                message, suggestion, ..
             } => {
-                write!(f, "'{name}' in the task is neither a region nor a group")?;
+                write!(f, "{message}")?;
                 if let Some(s) = suggestion {
                     write!(f, "; {s}")?;
                 }
@@ -190,13 +198,24 @@ pub struct Options {
     pub suboptimal: Option<u64>,
 }
 
-/// The task's automaton and, for each of its atoms, the regions that make
-/// it true.
+/// The task's automaton and what each of its atoms means.
 pub struct TaskModel {
     /// The automaton.
     pub automaton: Buchi,
-    /// `atom_regions[i]`: the regions where atom `i` holds.
+    /// `atom_regions[i]`: the regions atom `i` is about.
     pub atom_regions: Vec<Vec<usize>>,
+    /// `atoms[i]`: the meaning of atom `i`.
+    pub atoms: Vec<atoms::Atom>,
+    /// For each robot, whether the task (or the automaton) names it.
+    pub named: Vec<bool>,
+}
+
+impl TaskModel {
+    /// The team the task is planned on: robots the task names in blocks of
+    /// their own.
+    pub fn team<'m>(&self, mission: &'m Mission) -> TeamSpec<'m> {
+        TeamSpec::new(mission, &self.atoms, &self.named)
+    }
 }
 
 fn find_offset(task: &str, name: &str) -> Option<usize> {
@@ -239,43 +258,25 @@ fn task_model_of(
     automaton: Option<Buchi>,
     negate: bool,
 ) -> Result<TaskModel, PlanError> {
-    let env = &mission.environment;
     let mut store = Store::new();
     let f = ltlteam_ltl::parse_with(&mut store, &mission.task, mission.syntax)
         .map_err(PlanError::Task)?;
-    let names = |a: &str| -> Option<Vec<usize>> {
-        if let Some(r) = env.region(a) {
-            return Some(vec![r.index()]);
+    let mut named = vec![false; mission.robots.len()];
+    let mut resolve = |name: &str, offset: Option<usize>| -> Result<atoms::Atom, PlanError> {
+        let atom = atoms::resolve(mission, name).map_err(|e| PlanError::UnknownAtom {
+            name: name.to_owned(),
+            message: e.message,
+            offset,
+            suggestion: e.suggestion,
+        })?;
+        if let atoms::Who::Robot(r) = atom.who {
+            named[r] = true;
         }
-        env.groups
-            .iter()
-            .find(|g| g.name == a)
-            .map(|g| g.regions.iter().map(|r| r.index()).collect())
-    };
-    let candidates = || {
-        env.regions
-            .iter()
-            .map(|r| r.name.as_str())
-            .chain(env.groups.iter().map(|g| g.name.as_str()))
+        Ok(atom)
     };
     for a in store.atoms_of(f) {
         let name = store.atom_name(a);
-        if names(name).is_none() {
-            return Err(PlanError::UnknownAtom {
-                name: name.to_owned(),
-                offset: find_offset(&mission.task, name),
-                suggestion: if name.contains('@') || name.contains(">=") {
-                    Some(
-                        "atoms about robots, classes and counts (R@q, C@q, q>=n) are read, \
-                         but this version plans only atoms of regions and groups"
-                            .into(),
-                    )
-                } else {
-                    env.explain_unknown(name)
-                        .or_else(|| ltlteam_env::suggest(name, candidates()))
-                },
-            });
-        }
+        resolve(name, find_offset(&mission.task, name))?;
     }
     let automaton = match automaton {
         Some(b) => b,
@@ -286,39 +287,17 @@ fn task_model_of(
                 .map_err(PlanError::Translate)?
         }
     };
-    let mut atom_regions = Vec::new();
+    let mut meanings = Vec::new();
     for a in &automaton.atoms {
-        match names(a) {
-            Some(rs) => atom_regions.push(rs),
-            None => {
-                return Err(PlanError::UnknownAtom {
-                    name: a.clone(),
-                    offset: None,
-                    suggestion: ltlteam_env::suggest(a, candidates()),
-                })
-            }
-        }
+        meanings.push(resolve(a, None)?);
     }
+    let atom_regions = meanings.iter().map(|a| a.regions.clone()).collect();
     Ok(TaskModel {
         automaton,
         atom_regions,
+        atoms: meanings,
+        named,
     })
-}
-
-fn region_atoms(mission: &Mission, model: &TaskModel) -> Vec<u64> {
-    let mut masks = vec![0u64; mission.environment.regions.len()];
-    for (i, rs) in model.atom_regions.iter().enumerate() {
-        for &r in rs {
-            masks[r] |= 1 << i;
-        }
-    }
-    masks
-}
-
-fn start_config(mission: &Mission) -> Config {
-    let mut s: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
-    s.sort_unstable();
-    Config::pack(&s)
 }
 
 /// Plans the mission: an optimal lasso, lifted to the robots and verified.
@@ -334,12 +313,18 @@ pub fn plan_with_progress(
 ) -> Result<(Outcome, Stats), PlanError> {
     let clock = Instant::now();
     let model = task_model(mission, options.automaton.clone())?;
-    let env = &mission.environment;
-    let n = mission.robots.len();
+    let spec = model.team(mission);
     let ba = &model.automaton;
+    let (quotient_states, team_states) = team::layout_counts(&spec);
     let mut stats = Stats {
-        team_states: team::ordered_count(env.regions.len(), n),
-        quotient_states: team::quotient_count(env.regions.len(), n),
+        team_states,
+        quotient_states,
+        interchangeable: spec
+            .layout
+            .blocks
+            .iter()
+            .map(|b| b.robots.clone())
+            .collect(),
         automaton_states: ba.state_count(),
         product_states: 0,
         expanded: 0,
@@ -350,16 +335,8 @@ pub fn plan_with_progress(
         lower_bound: None,
         time_ms: 0.0,
     };
-    let region_atoms = region_atoms(mission, &model);
     let astar = match options.engine {
-        Engine::AStar => plan_astar(
-            mission,
-            &model,
-            &region_atoms,
-            &options,
-            &mut stats,
-            progress,
-        )?,
+        Engine::AStar => plan_astar(mission, &model, &spec, &options, &mut stats, progress)?,
         Engine::Dijkstra => None,
     };
     let outcome = match astar {
@@ -374,14 +351,7 @@ pub fn plan_with_progress(
                 }
                 stats.partial_nodes = 0;
             }
-            plan_dijkstra(
-                mission,
-                &model,
-                region_atoms,
-                &options,
-                &mut stats,
-                progress,
-            )?
+            plan_dijkstra(mission, &model, &spec, &options, &mut stats, progress)?
         }
     };
     stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
@@ -391,7 +361,7 @@ pub fn plan_with_progress(
 fn plan_astar(
     mission: &Mission,
     model: &TaskModel,
-    region_atoms: &[u64],
+    spec: &TeamSpec<'_>,
     options: &Options,
     stats: &mut Stats,
     progress: &mut dyn FnMut(limits::Progress),
@@ -406,29 +376,29 @@ fn plan_astar(
         return Ok(None);
     }
     let weight = options.suboptimal.unwrap_or(1000).max(1000);
-    let heuristic = heuristic::Heuristic::new(env, ba, &model.atom_regions, region_atoms, n, alpha);
+    let heuristic = heuristic::Heuristic::new(spec, ba, &model.atom_regions, alpha);
     let goal = astar::Goal {
         alpha,
         mode: mission.objective.lasso,
         weight,
     };
-    let Some(mut search) = astar::Search::new(env, ba, region_atoms, heuristic, n, goal) else {
+    let Some(mut search) = astar::Search::new(env, ba, spec, heuristic, goal) else {
         return Ok(None);
     };
     // The A* search stores (state, cycle entry) pairs: once it holds more
     // than the whole product could, exploring the product is cheaper.
     // Only the exact search switches; the bound keeps the result the same.
     if weight == 1000 {
-        let occupiable = heuristic::allowed_regions(ba, region_atoms)
+        let occupiable = heuristic::allowed_regions(ba, spec)
             .iter()
             .filter(|&&a| a)
             .count();
         let product = team::quotient_count(occupiable.max(n), n)
+            .min(stats.quotient_states)
             .saturating_mul(ba.state_count().max(1) as u128);
         search.set_budget(usize::try_from(product).unwrap_or(usize::MAX));
     }
-    let mut start: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
-    start.sort_unstable();
+    let start = spec.start(mission);
     let searched = search.run(&start, &options.limits, progress);
     let figures = search.figures();
     stats.product_states = figures.stored;
@@ -440,6 +410,7 @@ fn plan_astar(
         astar::Searched::Found(lasso, bound) => {
             let plan = lift_and_verify(
                 mission,
+                spec,
                 &lasso.prefix,
                 &lasso.cycle,
                 lasso.prefix_cost,
@@ -450,18 +421,14 @@ fn plan_astar(
         }
         astar::Searched::OverBudget => return Ok(None),
         astar::Searched::Exhausted => {
-            let mut team = Team::new(env, n, region_atoms.to_vec());
-            Outcome::Infeasible(infeasible::explain(
-                mission,
-                ba,
-                &model.atom_regions,
-                &mut team,
-            ))
+            let mut team = Team::new(spec);
+            Outcome::Infeasible(infeasible::explain(mission, model, &mut team))
         }
         astar::Searched::Stopped(lasso, bound, reason) => {
             let plan = match lasso {
                 Some(l) => Some(lift_and_verify(
                     mission,
+                    spec,
                     &l.prefix,
                     &l.cycle,
                     l.prefix_cost,
@@ -484,16 +451,15 @@ fn plan_astar(
 fn plan_dijkstra(
     mission: &Mission,
     model: &TaskModel,
-    region_atoms: Vec<u64>,
+    spec: &TeamSpec<'_>,
     options: &Options,
     stats: &mut Stats,
     progress: &mut dyn FnMut(limits::Progress),
 ) -> Result<Outcome, PlanError> {
-    let env = &mission.environment;
     let n = mission.robots.len();
-    let mut team = Team::new(env, n, region_atoms);
+    let mut team = Team::new(spec);
     let ba = &model.automaton;
-    let start = start_config(mission);
+    let start = Config::pack(&spec.start(mission));
     let product = match search::explore(&mut team, ba, start, &options.limits, progress) {
         Ok(p) => p,
         Err((reached, reason)) => {
@@ -532,7 +498,7 @@ fn plan_dijkstra(
                 lower_bound: Some(bound),
             });
         }
-        let reason = infeasible::explain(mission, ba, &model.atom_regions, &mut team);
+        let reason = infeasible::explain(mission, model, &mut team);
         return Ok(Outcome::Infeasible(reason));
     };
     let sets = |ids: &[u32]| -> Vec<Vec<u16>> {
@@ -542,6 +508,7 @@ fn plan_dijkstra(
     };
     let plan = lift_and_verify(
         mission,
+        spec,
         &sets(&lasso.prefix),
         &sets(&lasso.cycle),
         lasso.prefix_cost.0,
@@ -565,14 +532,14 @@ fn plan_dijkstra(
 
 fn lift_and_verify(
     mission: &Mission,
+    spec: &TeamSpec<'_>,
     prefix: &[Vec<u16>],
     cycle: &[Vec<u16>],
     prefix_cost: u64,
     cycle_cost: u64,
 ) -> Result<Plan, PlanError> {
-    let env = &mission.environment;
     let starts: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
-    let run = lift::lift(env, &starts, prefix, cycle).ok_or_else(|| {
+    let run = lift::lift(spec, &starts, prefix, cycle).ok_or_else(|| {
         PlanError::Unverified("the quotient run could not be lifted to the robots".into())
     })?;
     let to_ids = |cs: &[Vec<u16>]| -> Vec<Vec<RegionId>> {
@@ -623,20 +590,16 @@ pub fn start_lower_bound(
     automaton: Option<Buchi>,
 ) -> Result<Option<u128>, PlanError> {
     let model = task_model(mission, automaton)?;
-    let atoms = region_atoms(mission, &model);
-    let n = mission.robots.len();
+    let spec = model.team(mission);
     let ba = &model.automaton;
     let mut h = heuristic::Heuristic::new(
-        &mission.environment,
+        &spec,
         ba,
         &model.atom_regions,
-        &atoms,
-        n,
         mission.objective.suffix_weight,
     );
-    let mut start: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
-    start.sort_unstable();
-    let letter = start.iter().fold(0, |l, &r| l | atoms[r as usize]);
+    let start = spec.start(mission);
+    let letter = spec.letter_of(&start);
     h.set_config(&start);
     let mut best: Option<u128> = None;
     for b in ba.targets(ba.initial, letter) {
@@ -655,15 +618,19 @@ pub fn satisfying_starts(
     automaton: Option<Buchi>,
 ) -> Result<(u64, u128, u64), PlanError> {
     let model = task_model(mission, automaton)?;
-    let env = &mission.environment;
-    let n = mission.robots.len();
-    let product = team::quotient_count(env.regions.len(), n)
-        .saturating_mul(model.automaton.state_count() as u128);
+    let spec = model.team(mission);
+    let (quotient, _) = team::layout_counts(&spec);
+    let product = quotient.saturating_mul(model.automaton.state_count() as u128);
     if product > all_starts::MAX_COUNTED {
         return Err(PlanError::TooManyStarts { product });
     }
-    let mut team = Team::new(env, n, region_atoms(mission, &model));
-    let (good, total) = all_starts::count(&mut team, &model.automaton, env.regions.len(), n);
-    let perms: u128 = (1..=n as u128).product();
+    let mut team = Team::new(&spec);
+    let (good, total) = all_starts::count(&mut team, &model.automaton);
+    let perms: u128 = spec
+        .layout
+        .blocks
+        .iter()
+        .map(|b| (1..=b.robots.len() as u128).product::<u128>())
+        .product();
     Ok((good, good as u128 * perms, total))
 }

@@ -2,35 +2,55 @@
 //! the cheapest legal assignment, and among those the one that moves the
 //! fewest robots (the paper's section VI). When one traversal of the cycle
 //! leaves the robots permuted, the cycle is repeated until every robot is
-//! back where it was.
+//! back where it was. Robots are assigned only within their block of
+//! interchangeable robots.
 
-use ltlteam_env::Environment;
+use crate::team::TeamSpec;
 
 /// The assignment of robots (at `from`, in robot order) to the regions of
-/// `to`: the cheapest legal one, then the one moving fewest robots, then
-/// the first in a fixed order. `None` when there is none.
+/// `to` (a canonical configuration, regions by slot): the cheapest legal
+/// one, then the one moving fewest robots, then the first in a fixed
+/// order. `None` when there is none.
 ///
-/// The choice depends on the occupied regions only, never on which robot
-/// is where: so one traversal of a cycle permutes the robots by a fixed
-/// permutation, and repeating the cycle brings every robot back.
-pub fn assign(env: &Environment, from: &[u16], to: &[u16]) -> Option<Vec<u16>> {
-    let mut sorted = from.to_vec();
-    sorted.sort_unstable();
+/// The choice depends on the canonical configuration only, never on which
+/// robot of a block is where: so one traversal of a cycle permutes the
+/// robots of each block by a fixed permutation, and repeating the cycle
+/// brings every robot back.
+pub fn assign(spec: &TeamSpec<'_>, from: &[u16], to: &[u16]) -> Option<Vec<u16>> {
+    let canonical = spec.layout.of_robots(from);
     let mut best: Option<((u64, usize), Vec<u16>)> = None;
     let mut cur = vec![0u16; from.len()];
     let mut used = vec![false; to.len()];
-    search(env, &sorted, to, 0, (0, 0), &mut cur, &mut used, &mut best);
-    let (_, by_region) = best?;
+    search(
+        spec,
+        &canonical,
+        to,
+        0,
+        (0, 0),
+        &mut cur,
+        &mut used,
+        &mut best,
+    );
+    let (_, by_slot) = best?;
+    // Robot r is in the slot of its block that holds its region.
+    let robot_block = spec.layout.block_of_robot(from.len());
     Some(
         from.iter()
-            .map(|p| by_region[sorted.binary_search(p).expect("from is in sorted")])
+            .enumerate()
+            .map(|(r, p)| {
+                let slots = spec.layout.blocks[robot_block[r]].slots();
+                let k = canonical[slots.clone()]
+                    .binary_search(p)
+                    .expect("a robot's region is in its block");
+                by_slot[slots.start + k]
+            })
             .collect(),
     )
 }
 
 #[allow(clippy::too_many_arguments)]
 fn search(
-    env: &Environment,
+    spec: &TeamSpec<'_>,
     from: &[u16],
     to: &[u16],
     i: usize,
@@ -47,11 +67,14 @@ fn search(
         return;
     }
     let p = from[i];
-    for (j, &q) in to.iter().enumerate() {
+    let block = &spec.layout.blocks[spec.layout.block_of[i]];
+    for j in block.slots() {
+        let q = to[j];
         if used[j] {
             continue;
         }
-        let Some(c) = env.move_cost(
+        let Some(c) = spec.class_of_slot(i).move_cost(
+            spec.env,
             ltlteam_env::RegionId(p as u32),
             ltlteam_env::RegionId(q as u32),
         ) else {
@@ -63,7 +86,7 @@ fn search(
         used[j] = true;
         cur[i] = q;
         search(
-            env,
+            spec,
             from,
             to,
             i + 1,
@@ -87,10 +110,10 @@ pub struct RobotRun {
     pub suffix_cycles: usize,
 }
 
-/// Lifts quotient configurations (sorted region sets) to robot
-/// configurations, starting with the robots at `start`.
+/// Lifts quotient configurations (canonical) to robot configurations,
+/// starting with the robots at `start`.
 pub fn lift(
-    env: &Environment,
+    spec: &TeamSpec<'_>,
     start: &[u16],
     prefix: &[Vec<u16>],
     cycle: &[Vec<u16>],
@@ -101,13 +124,9 @@ pub fn lift(
     // The first configuration is the start itself.
     for (k, set) in seq.iter().enumerate() {
         if k > 0 {
-            pos = assign(env, &pos, set)?;
-        } else {
-            let mut sorted = pos.clone();
-            sorted.sort_unstable();
-            if &sorted != *set {
-                return None;
-            }
+            pos = assign(spec, &pos, set)?;
+        } else if &spec.layout.of_robots(&pos) != *set {
+            return None;
         }
         if k < prefix.len() {
             out_prefix.push(pos.clone());
@@ -122,12 +141,12 @@ pub fn lift(
         cycles += 1;
         for (k, set) in cycle.iter().enumerate() {
             if k > 0 {
-                pos = assign(env, &pos, set)?;
+                pos = assign(spec, &pos, set)?;
             }
             suffix.push(pos.clone());
         }
         // Close the cycle: back to the entry's set.
-        pos = assign(env, &pos, &cycle[0])?;
+        pos = assign(spec, &pos, &cycle[0])?;
         if pos == entry {
             break;
         }

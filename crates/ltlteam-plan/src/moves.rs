@@ -7,9 +7,8 @@
 //! the quotient successor set (the cheapest legal assignment per set of
 //! occupied regions) restricted to the configurations some edge reads.
 
-use crate::team::Config;
+use crate::team::{Config, TeamSpec};
 use ltlteam_automata::State;
-use ltlteam_env::Environment;
 
 /// One successor configuration: sorted regions, the cost of the cheapest
 /// legal joint move and its letter.
@@ -24,9 +23,8 @@ pub struct Step {
 }
 
 /// Reusable scratch space for generating successors.
-pub struct Moves<'e> {
-    env: &'e Environment,
-    region_atoms: &'e [u64],
+pub struct Moves<'s> {
+    spec: &'s TeamSpec<'s>,
     /// Per robot, the atoms it can make true in one step.
     reach: Vec<u64>,
     /// `reach_after[i]`: atoms robots i.. can make true.
@@ -34,35 +32,32 @@ pub struct Moves<'e> {
     targets: Vec<u16>,
     pos: Vec<u64>,
     neg: Vec<u64>,
+    /// The edges' labels, for the exact check when counting atoms are in
+    /// play.
+    labels: Vec<ltlteam_automata::Cube>,
 }
 
-impl<'e> Moves<'e> {
-    /// Scratch for moves over `env`; `region_atoms[r]` is the letter of
-    /// region `r`.
-    pub fn new(env: &'e Environment, region_atoms: &'e [u64]) -> Moves<'e> {
+impl<'s> Moves<'s> {
+    /// Scratch for moves of the team `spec`.
+    pub fn new(spec: &'s TeamSpec<'s>) -> Moves<'s> {
         Moves {
-            env,
-            region_atoms,
+            spec,
             reach: Vec::new(),
             reach_after: Vec::new(),
             targets: Vec::new(),
             pos: Vec::new(),
             neg: Vec::new(),
+            labels: Vec::new(),
         }
     }
 
-    /// The letter of region `r`.
-    pub fn letter_of(&self, r: u16) -> u64 {
-        self.region_atoms[r as usize]
+    /// The team.
+    pub fn spec(&self) -> &'s TeamSpec<'s> {
+        self.spec
     }
 
-    fn options(&self, p: u16) -> impl Iterator<Item = (u16, u64)> + '_ {
-        let stay = self.env.regions[p as usize].stay.then_some((p, 0));
-        stay.into_iter().chain(
-            self.env.adjacency[p as usize]
-                .iter()
-                .map(|&(q, c)| (q.0 as u16, c)),
-        )
+    fn options(&self, i: usize, p: u16) -> impl Iterator<Item = (u16, u64)> + 's {
+        self.spec.options(i, p)
     }
 
     /// Prepares for moves from `from` (sorted regions) in automaton state
@@ -71,15 +66,20 @@ impl<'e> Moves<'e> {
         let n = from.len();
         self.pos.clear();
         self.neg.clear();
+        self.labels.clear();
+        // Counting atoms are known only once every robot has moved: they
+        // prune nothing before.
+        let counted = !self.spec.counting_mask;
         for e in &state.edges {
-            self.pos.push(e.label.pos);
-            self.neg.push(e.label.neg);
+            self.pos.push(e.label.pos & counted);
+            self.neg.push(e.label.neg & counted);
+            self.labels.push(e.label);
         }
         self.reach.clear();
-        for &p in from {
+        for (i, &p) in from.iter().enumerate() {
             let r = self
-                .options(p)
-                .fold(0u64, |a, (q, _)| a | self.region_atoms[q as usize]);
+                .options(i, p)
+                .fold(0u64, |a, (q, _)| a | self.spec.atoms_at(i, q));
             self.reach.push(r);
         }
         self.reach_after.clear();
@@ -104,10 +104,10 @@ impl<'e> Moves<'e> {
         self.pos.len() > 64
     }
 
-    /// The moves of a robot at `p`: staying (where allowed), then to each
-    /// neighbour, with their costs.
-    pub fn moves_from(&self, p: u16) -> impl Iterator<Item = (u16, u64)> + '_ {
-        self.options(p)
+    /// The moves of the robot in slot `i` at `p`: staying (where allowed),
+    /// then to each neighbour, with their costs.
+    pub fn moves_from(&self, i: usize, p: u16) -> impl Iterator<Item = (u16, u64)> + 's {
+        self.options(i, p)
     }
 
     /// Robot `i` (of `from`) moving to `q`, after robots `0..i` moved to
@@ -128,8 +128,15 @@ impl<'e> Moves<'e> {
         if (0..i).any(|j| targets[j] == q || (targets[j] == p && from[j] == q)) {
             return None;
         }
-        let atoms = self.region_atoms[q as usize];
-        let letter2 = letter | atoms;
+        let atoms = self.spec.atoms_at(i, q);
+        let mut letter2 = letter | atoms;
+        let last = i + 1 == from.len();
+        if last && self.spec.counting_mask != 0 {
+            let mut x = [0u16; crate::MAX_TEAM];
+            x[..i].copy_from_slice(&targets[..i]);
+            x[i] = q;
+            letter2 |= self.spec.counting_letter(&x[..=i]);
+        }
         if self.wide() {
             return Some((letter2, alive));
         }
@@ -141,6 +148,16 @@ impl<'e> Moves<'e> {
             let missing = self.pos[e] & !letter2;
             if self.neg[e] & atoms != 0 || missing & !self.reach_after[i + 1] != 0 {
                 alive2 &= !(1 << e);
+            }
+        }
+        if last && self.spec.counting_mask != 0 {
+            let mut bits = alive2;
+            while bits != 0 {
+                let e = bits.trailing_zeros() as usize;
+                bits &= bits - 1;
+                if !self.labels[e].matches(letter2) {
+                    alive2 &= !(1 << e);
+                }
             }
         }
         (alive2 != 0).then_some((letter2, alive2))
@@ -175,7 +192,7 @@ impl<'e> Moves<'e> {
             let mut sorted = [0u16; crate::MAX_TEAM];
             let sorted = &mut sorted[..from.len()];
             sorted.copy_from_slice(&self.targets);
-            sorted.sort_unstable();
+            self.spec.layout.canonicalize(sorted);
             out.push(Step {
                 config: Config::pack(sorted),
                 cost,
@@ -183,7 +200,7 @@ impl<'e> Moves<'e> {
             });
             return;
         }
-        let options: Vec<(u16, u64)> = self.options(from[i]).collect();
+        let options: Vec<(u16, u64)> = self.options(i, from[i]).collect();
         for (q, c) in options {
             if let Some((letter2, alive2)) = self.admit(from, &self.targets, i, q, letter, alive) {
                 self.targets[i] = q;
@@ -212,9 +229,9 @@ mod tests {
         let f = ltlteam_ltl::parse(&mut store, &m.task).unwrap();
         let ba = Translator::new().translate(&store, f).unwrap();
         let model = crate::task_model(&m, Some(ba.clone())).unwrap();
-        let atoms = crate::region_atoms(&m, &model);
-        let mut team = Team::new(&m.environment, 3, atoms.clone());
-        let mut moves = Moves::new(&m.environment, &atoms);
+        let spec = model.team(&m);
+        let mut team = Team::new(&spec);
+        let mut moves = Moves::new(&spec);
         let regions = m.environment.regions.len() as u16;
         let mut checked = 0;
         for a in 0..regions {

@@ -45,7 +45,7 @@ pub fn bytes_estimate(states: usize, edges: usize) -> u64 {
 
 /// Builds the product reachable from `start` on the fly, breadth first.
 pub fn explore(
-    team: &mut Team<'_>,
+    team: &mut Team<'_, '_>,
     ba: &Buchi,
     start: Config,
     limits: &Limits,

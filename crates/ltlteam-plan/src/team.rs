@@ -1,21 +1,30 @@
-//! The team model, quotiented by robot permutations: a state is the set of
-//! occupied regions, never an ordered tuple. A quotient transition costs the
-//! cheapest legal assignment of the current regions to the next ones.
+//! The team model, quotiented by the permutations of interchangeable
+//! robots.
+//!
+//! Robots are interchangeable when they are of one class and the task names
+//! neither. The robots split into blocks of interchangeable robots
+//! ([`Layout`]); a configuration lists a region per slot, the slots of a
+//! block side by side, and is canonical when each block's regions are
+//! sorted. So a block holds a set of occupied regions, never an ordered
+//! tuple: the paper's quotient is the case of one block, the ordered team
+//! the case of blocks of one robot each. A quotient transition costs the
+//! cheapest legal assignment of the current regions to the next ones within
+//! each block.
 
+use crate::atoms::{Atom, Who};
 use crate::moves::Moves;
 use ltlteam_automata::{Cube, Edge, State, StateId};
-use ltlteam_env::Environment;
+use ltlteam_env::{Class, ClassId, Environment, Mission};
 use rustc_hash::FxHashMap;
 
-/// A configuration: the occupied regions, sorted, packed 16 bits each into
-/// one `u128` (at most eight robots).
+/// A configuration: the regions of the slots, canonical, packed 16 bits
+/// each into one `u128` (at most eight robots).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct Config(pub u128);
 
 impl Config {
-    /// Packs sorted region indices.
+    /// Packs the regions of the slots (canonical).
     pub fn pack(regions: &[u16]) -> Config {
-        debug_assert!(regions.windows(2).all(|w| w[0] < w[1]));
         let mut key = 0u128;
         for (i, &r) in regions.iter().enumerate() {
             key |= (r as u128 + 1) << (16 * i);
@@ -23,7 +32,7 @@ impl Config {
         Config(key)
     }
 
-    /// The occupied regions, sorted.
+    /// The regions of the slots.
     pub fn regions(self, n: usize) -> Vec<u16> {
         (0..n)
             .map(|i| ((self.0 >> (16 * i)) & 0xffff) as u16 - 1)
@@ -31,38 +40,294 @@ impl Config {
     }
 }
 
-/// The quotient team model over an environment.
-pub struct Team<'e> {
-    env: &'e Environment,
+/// A set of interchangeable robots: one class, none named by the task.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Block {
+    /// Their class.
+    pub class: ClassId,
+    /// The robots (indices into the mission's robots), ascending.
+    pub robots: Vec<usize>,
+    /// The first of its slots.
+    pub first: usize,
+}
+
+impl Block {
+    /// Its slots.
+    pub fn slots(&self) -> std::ops::Range<usize> {
+        self.first..self.first + self.robots.len()
+    }
+}
+
+/// How the robots split into blocks, and which slots each block takes.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Layout {
+    /// The blocks, in the order of their first robot.
+    pub blocks: Vec<Block>,
+    /// For each slot, its block.
+    pub block_of: Vec<usize>,
+}
+
+impl Layout {
+    /// The layout of the mission's robots when the robots `named` are named
+    /// by the task.
+    pub fn new(mission: &Mission, named: &[bool]) -> Layout {
+        let mut blocks: Vec<Block> = Vec::new();
+        for (i, r) in mission.robots.iter().enumerate() {
+            let joins = (!named[i])
+                .then(|| {
+                    blocks
+                        .iter()
+                        .position(|b| b.class == r.class && !named[b.robots[0]])
+                })
+                .flatten();
+            match joins {
+                Some(b) => blocks[b].robots.push(i),
+                None => blocks.push(Block {
+                    class: r.class,
+                    robots: vec![i],
+                    first: 0,
+                }),
+            }
+        }
+        let mut first = 0;
+        let mut block_of = Vec::new();
+        for (bi, b) in blocks.iter_mut().enumerate() {
+            b.first = first;
+            first += b.robots.len();
+            block_of.extend(std::iter::repeat_n(bi, b.robots.len()));
+        }
+        Layout { blocks, block_of }
+    }
+
+    /// The number of slots (robots).
+    pub fn len(&self) -> usize {
+        self.block_of.len()
+    }
+
+    /// Whether there are no robots.
+    pub fn is_empty(&self) -> bool {
+        self.block_of.is_empty()
+    }
+
+    /// Whether all robots are interchangeable (the paper's quotient).
+    pub fn is_single(&self) -> bool {
+        self.blocks.len() == 1
+    }
+
+    /// Sorts each block's regions: the canonical representative.
+    pub fn canonicalize(&self, x: &mut [u16]) {
+        if self.is_single() {
+            x.sort_unstable();
+            return;
+        }
+        for b in &self.blocks {
+            x[b.slots()].sort_unstable();
+        }
+    }
+
+    /// The canonical configuration of robots at `positions` (robot order).
+    pub fn of_robots(&self, positions: &[u16]) -> Vec<u16> {
+        let mut x = vec![0u16; self.len()];
+        for b in &self.blocks {
+            for (k, &r) in b.robots.iter().enumerate() {
+                x[b.first + k] = positions[r];
+            }
+        }
+        self.canonicalize(&mut x);
+        x
+    }
+
+    /// Each robot's slot block.
+    pub fn block_of_robot(&self, robots: usize) -> Vec<usize> {
+        let mut out = vec![0; robots];
+        for (bi, b) in self.blocks.iter().enumerate() {
+            for &r in &b.robots {
+                out[r] = bi;
+            }
+        }
+        out
+    }
+}
+
+/// An atom that counts robots: it holds when at least `at_least` robots
+/// (of `who`) are in its regions.
+#[derive(Clone, Debug)]
+pub struct Counting {
+    /// Its bit in letters.
+    pub bit: u64,
+    /// For each block, whether its robots count.
+    pub counts: Vec<bool>,
+    /// `inside[r]`: whether region `r` is one of its regions.
+    pub inside: Vec<bool>,
+    /// How many robots it needs.
+    pub at_least: usize,
+}
+
+/// What the team is and what its configurations make true: the layout,
+/// each class's motion, and the letter of every configuration.
+pub struct TeamSpec<'e> {
+    /// The workspace.
+    pub env: &'e Environment,
+    /// The classes (the mission's).
+    pub classes: &'e [Class],
+    /// The blocks of interchangeable robots.
+    pub layout: Layout,
+    /// `block_atoms[b][r]`: the atoms (bits) a robot of block `b` in region
+    /// `r` makes true, counting atoms aside.
+    pub block_atoms: Vec<Vec<u64>>,
+    /// The counting atoms.
+    pub counting: Vec<Counting>,
+    /// The bits of the counting atoms.
+    pub counting_mask: u64,
+}
+
+impl<'e> TeamSpec<'e> {
+    /// The team of `mission` for the automaton atoms `atoms`, with the
+    /// robots the task names in blocks of their own.
+    pub fn new(mission: &'e Mission, atoms: &[Atom], named: &[bool]) -> TeamSpec<'e> {
+        let env = &mission.environment;
+        let layout = Layout::new(mission, named);
+        let regions = env.regions.len();
+        let robot_block = layout.block_of_robot(mission.robots.len());
+        let mut block_atoms = vec![vec![0u64; regions]; layout.blocks.len()];
+        let mut counting = Vec::new();
+        let mut counting_mask = 0;
+        for (p, atom) in atoms.iter().enumerate() {
+            let counts: Vec<bool> = layout
+                .blocks
+                .iter()
+                .enumerate()
+                .map(|(bi, b)| match atom.who {
+                    Who::Anyone => true,
+                    Who::Robot(r) => robot_block[r] == bi,
+                    Who::Class(c) => b.class == c,
+                })
+                .collect();
+            if atom.at_least >= 2 {
+                let mut inside = vec![false; regions];
+                for &r in &atom.regions {
+                    inside[r] = true;
+                }
+                counting.push(Counting {
+                    bit: 1 << p,
+                    counts,
+                    inside,
+                    at_least: atom.at_least,
+                });
+                counting_mask |= 1 << p;
+                continue;
+            }
+            for (bi, &c) in counts.iter().enumerate() {
+                if c {
+                    for &r in &atom.regions {
+                        block_atoms[bi][r] |= 1 << p;
+                    }
+                }
+            }
+        }
+        TeamSpec {
+            env,
+            classes: &mission.classes,
+            layout,
+            block_atoms,
+            counting,
+            counting_mask,
+        }
+    }
+
+    /// The number of robots.
+    pub fn n(&self) -> usize {
+        self.layout.len()
+    }
+
+    /// The class of the robot in slot `i`.
+    pub fn class_of_slot(&self, i: usize) -> &'e Class {
+        let classes: &'e [Class] = self.classes;
+        &classes[self.layout.blocks[self.layout.block_of[i]].class.index()]
+    }
+
+    /// The atoms (counting atoms aside) that the robot in slot `i` makes
+    /// true in region `r`.
+    pub fn atoms_at(&self, i: usize, r: u16) -> u64 {
+        self.block_atoms[self.layout.block_of[i]][r as usize]
+    }
+
+    /// The counting atoms that hold in `x` (regions by slot).
+    pub fn counting_letter(&self, x: &[u16]) -> u64 {
+        let mut l = 0;
+        for c in &self.counting {
+            let k = x
+                .iter()
+                .enumerate()
+                .filter(|&(i, &r)| c.counts[self.layout.block_of[i]] && c.inside[r as usize])
+                .count();
+            if k >= c.at_least {
+                l |= c.bit;
+            }
+        }
+        l
+    }
+
+    /// The letter (set of true atoms) of `x` (regions by slot).
+    pub fn letter_of(&self, x: &[u16]) -> u64 {
+        let mut l = 0;
+        for (i, &r) in x.iter().enumerate() {
+            l |= self.atoms_at(i, r);
+        }
+        if self.counting_mask != 0 {
+            l |= self.counting_letter(x);
+        }
+        l
+    }
+
+    /// The moves of the robot in slot `i` from `p`: staying (where
+    /// allowed), then to each neighbour, with their costs.
+    pub fn options(&self, i: usize, p: u16) -> impl Iterator<Item = (u16, u64)> + 'e {
+        let class = self.class_of_slot(i);
+        let stay = class
+            .may_stay(self.env, ltlteam_env::RegionId(p as u32))
+            .then_some((p, 0));
+        stay.into_iter().chain(
+            class.adjacency[p as usize]
+                .iter()
+                .map(|&(q, c)| (q.0 as u16, c)),
+        )
+    }
+
+    /// Whether the robot in slot `i` may be in region `r`.
+    pub fn may_occupy(&self, i: usize, r: usize) -> bool {
+        self.class_of_slot(i).regions[r]
+    }
+
+    /// The start (regions by slot, canonical).
+    pub fn start(&self, mission: &Mission) -> Vec<u16> {
+        let positions: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
+        self.layout.of_robots(&positions)
+    }
+}
+
+/// The quotient team model with cached successors.
+pub struct Team<'s, 'e> {
+    /// What the team is.
+    pub spec: &'s TeamSpec<'e>,
     /// Number of robots.
     pub n: usize,
-    /// For each region, the atoms (bits) it makes true.
-    region_atoms: Vec<u64>,
     successor_cache: FxHashMap<Config, std::rc::Rc<Vec<(Config, u64)>>>,
 }
 
-impl<'e> Team<'e> {
-    /// A team of `n` robots; `region_atoms[r]` is the bitset of automaton
-    /// atoms that region `r` makes true.
-    pub fn new(env: &'e Environment, n: usize, region_atoms: Vec<u64>) -> Team<'e> {
+impl<'s, 'e> Team<'s, 'e> {
+    /// The team of `spec`.
+    pub fn new(spec: &'s TeamSpec<'e>) -> Team<'s, 'e> {
         Team {
-            env,
-            n,
-            region_atoms,
+            spec,
+            n: spec.n(),
             successor_cache: FxHashMap::default(),
         }
     }
 
     /// The letter (set of true atoms) of a configuration.
     pub fn letter(&self, c: Config) -> u64 {
-        let mut l = 0;
-        let mut key = c.0;
-        while key != 0 {
-            let r = (key & 0xffff) as usize - 1;
-            l |= self.region_atoms[r];
-            key >>= 16;
-        }
-        l
+        self.spec.letter_of(&c.regions(self.n))
     }
 
     /// The quotient successors of `c` with the cost of the cheapest legal
@@ -81,11 +346,7 @@ impl<'e> Team<'e> {
             }],
         };
         let mut steps = Vec::new();
-        Moves::new(self.env, &self.region_atoms).successors(
-            &c.regions(self.n),
-            &anything,
-            &mut steps,
-        );
+        Moves::new(self.spec).successors(&c.regions(self.n), &anything, &mut steps);
         let out = std::rc::Rc::new(steps.iter().map(|s| (s.config, s.cost)).collect::<Vec<_>>());
         self.successor_cache.insert(c, out.clone());
         out
@@ -104,4 +365,63 @@ pub fn quotient_count(regions: usize, robots: usize) -> u128 {
         acc = acc.saturating_mul((regions - i) as u128) / (i as u128 + 1);
     }
     acc
+}
+
+/// The canonical configurations of `spec` (each block's regions a set
+/// inside what its class may occupy, no region shared), and the ordered
+/// team's configurations; saturating. A dynamic program over the regions
+/// whose state is how many robots of each block are placed.
+pub fn layout_counts(spec: &TeamSpec<'_>) -> (u128, u128) {
+    let blocks = &spec.layout.blocks;
+    if spec.layout.is_single()
+        && spec.classes[blocks[0].class.index()]
+            .regions
+            .iter()
+            .all(|&x| x)
+    {
+        let (r, n) = (spec.env.regions.len(), spec.n());
+        return (quotient_count(r, n), ordered_count(r, n));
+    }
+    let sizes: Vec<usize> = blocks.iter().map(|b| b.robots.len()).collect();
+    let states: usize = sizes.iter().map(|&k| k + 1).product();
+    let index = |counts: &[usize]| -> usize {
+        counts
+            .iter()
+            .zip(&sizes)
+            .fold(0, |acc, (&c, &k)| acc * (k + 1) + c)
+    };
+    let decode = |mut s: usize| -> Vec<usize> {
+        let mut out = vec![0; sizes.len()];
+        for j in (0..sizes.len()).rev() {
+            out[j] = s % (sizes[j] + 1);
+            s /= sizes[j] + 1;
+        }
+        out
+    };
+    let mut ways = vec![0u128; states];
+    ways[0] = 1;
+    for r in 0..spec.env.regions.len() {
+        let mut next = ways.clone();
+        for s in 0..states {
+            if ways[s] == 0 {
+                continue;
+            }
+            let counts = decode(s);
+            for (bi, b) in blocks.iter().enumerate() {
+                if counts[bi] < sizes[bi] && spec.classes[b.class.index()].regions[r] {
+                    let mut c = counts.clone();
+                    c[bi] += 1;
+                    let t = index(&c);
+                    next[t] = next[t].saturating_add(ways[s]);
+                }
+            }
+        }
+        ways = next;
+    }
+    let quotient = ways[states - 1];
+    let perms = sizes
+        .iter()
+        .map(|&k| (1..=k as u128).product::<u128>())
+        .fold(1u128, |a, b| a.saturating_mul(b));
+    (quotient, quotient.saturating_mul(perms))
 }

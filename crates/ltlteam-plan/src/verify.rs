@@ -1,6 +1,8 @@
 //! The verifier. It shares no code with the search: it replays a plan
-//! against the environment, evaluates the task on the plan's lasso word with
-//! the formula evaluator, and recomputes the costs from the edges.
+//! against the environment and each robot's class, evaluates the task on
+//! the plan's lasso word with the formula evaluator (every atom read from
+//! its name and evaluated on the robots' identities), and recomputes the
+//! costs from the edges.
 
 use ltlteam_env::{Mission, COST_SCALE};
 use ltlteam_ltl::{LassoWord, Store};
@@ -109,6 +111,39 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
     }
     // Replay every step, the wrap from the last suffix configuration back to
     // the first included.
+    // Each robot's class: where it may be, its edges and their costs.
+    let class_of: Vec<&ltlteam_env::Class> = mission
+        .robots
+        .iter()
+        .map(|r| &mission.classes[r.class.index()])
+        .collect();
+    for (k, c) in configs.iter().enumerate() {
+        for (i, &r) in c.iter().enumerate() {
+            if !class_of[i].regions[r] {
+                return fail(format!(
+                    "configuration {}: robot {} is in {}, where robots of the class '{}' may not be",
+                    k + 1,
+                    names[i],
+                    env.regions[r].name,
+                    class_of[i].name
+                ));
+            }
+        }
+    }
+    let edge_cost = |i: usize, x: usize, y: usize| -> Option<u64> {
+        let joins = |&&(p, q, _): &&(ltlteam_env::RegionId, ltlteam_env::RegionId, u64)| {
+            (p.index() == x && q.index() == y) || (p.index() == y && q.index() == x)
+        };
+        let class = class_of[i];
+        let raw = class
+            .edges
+            .iter()
+            .find(joins)
+            .or_else(|| env.edges.iter().find(joins))
+            .map(|&(_, _, c)| c)?;
+        // The class's factor, both in thousandths, rounded halves up.
+        Some(((raw as u128 * class.cost_factor as u128 + 500) / 1000) as u64)
+    };
     let step_cost = |k: usize, a: &[usize], b: &[usize]| -> Result<u64, VerifyError> {
         let mut total = 0;
         for i in 0..a.len() {
@@ -122,11 +157,8 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
                 }
                 continue;
             }
-            let edge = env.edges.iter().find(|&&(p, q, _)| {
-                (p.index() == x && q.index() == y) || (p.index() == y && q.index() == x)
-            });
-            match edge {
-                Some(&(_, _, c)) => total += c,
+            match edge_cost(i, x, y) {
+                Some(c) => total += c,
                 None => {
                     return fail(format!(
                         "step {k}: robot {} moves from {} to {}, which are not adjacent",
@@ -169,17 +201,19 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
     let mut store = Store::new();
     let f = ltlteam_ltl::parse_with(&mut store, &mission.task, mission.syntax)
         .map_err(|e| VerifyError(format!("the task does not parse: {e}")))?;
-    let letter = |ids: &Vec<usize>, store: &mut Store| {
-        let mut atoms = Vec::new();
-        for &i in ids {
-            atoms.push(store.atom_id(&env.regions[i].name));
-            for g in &env.groups {
-                if g.regions.iter().any(|r| r.index() == i) {
-                    atoms.push(store.atom_id(&g.name));
-                }
-            }
-        }
-        atoms
+    let mut holds: Vec<(ltlteam_ltl::AtomId, AtomTest<'_>)> = Vec::new();
+    for a in store.atoms_of(f) {
+        let name = store.atom_name(a).to_owned();
+        let test = atom_test(mission, &name)
+            .ok_or_else(|| VerifyError(format!("the task's atom '{name}' means nothing here")))?;
+        holds.push((a, test));
+    }
+    let letter = |ids: &Vec<usize>, _: &mut Store| {
+        holds
+            .iter()
+            .filter(|(_, t)| t(ids))
+            .map(|(a, _)| *a)
+            .collect::<Vec<_>>()
     };
     let prefix_letters: Vec<_> = configs[..p].iter().map(|c| letter(c, &mut store)).collect();
     let cycle_letters: Vec<_> = configs[p..].iter().map(|c| letter(c, &mut store)).collect();
@@ -201,4 +235,58 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
         suffix_cost,
         objective,
     })
+}
+
+/// Whether an atom holds, given the robots' regions (robot order).
+type AtomTest<'m> = Box<dyn Fn(&[usize]) -> bool + 'm>;
+
+/// The atom `name` as a test on the robots' regions (robot order): `q`,
+/// `R@q`, `C@q`, `q>=n`, `C@q>=n`, with `q` a region or a group. `None`
+/// when it names nothing of the mission.
+fn atom_test<'m>(mission: &'m Mission, name: &str) -> Option<AtomTest<'m>> {
+    let env = &mission.environment;
+    let (head, at_least) = match name.split_once(">=") {
+        Some((h, n)) => (h, n.parse::<usize>().ok().filter(|&n| n > 0)?),
+        None => (name, 1),
+    };
+    let (who, place) = match head.split_once('@') {
+        Some((w, p)) => (Some(w), p),
+        None => (None, head),
+    };
+    let mut inside = vec![false; env.regions.len()];
+    if let Some(i) = env.regions.iter().position(|r| r.name == place) {
+        inside[i] = true;
+    } else {
+        let g = env.groups.iter().find(|g| g.name == place)?;
+        for r in &g.regions {
+            inside[r.index()] = true;
+        }
+    }
+    // Which robots count, by identity.
+    let counts: Vec<bool> = match who {
+        None => vec![true; mission.robots.len()],
+        Some(w) => {
+            if mission.robots.iter().any(|r| r.name == w) {
+                if at_least != 1 {
+                    return None;
+                }
+                mission.robots.iter().map(|r| r.name == w).collect()
+            } else {
+                let c = mission.classes.iter().position(|c| c.name == w)?;
+                mission
+                    .robots
+                    .iter()
+                    .map(|r| r.class.index() == c)
+                    .collect()
+            }
+        }
+    };
+    Some(Box::new(move |regions: &[usize]| {
+        regions
+            .iter()
+            .zip(&counts)
+            .filter(|&(&r, &c)| c && inside[r])
+            .count()
+            >= at_least
+    }))
 }

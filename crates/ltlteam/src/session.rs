@@ -196,9 +196,10 @@ impl LoadedMission {
                 )
             }
             PlanError::UnknownAtom {
-                name,
+                message,
                 offset: Some(o),
                 suggestion,
+                ..
             } => {
                 let (l, c) = self.task_place(*o);
                 InputError::at(
@@ -206,7 +207,7 @@ impl LoadedMission {
                     &self.text,
                     l,
                     c,
-                    format!("'{name}' in the task is neither a region nor a group"),
+                    message.clone(),
                     suggestion.clone(),
                 )
             }
