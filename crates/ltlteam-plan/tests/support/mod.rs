@@ -1,0 +1,293 @@
+//! The brute force the planner is checked against: the ordered team's
+//! product built from the mission's rules directly, every atom evaluated on
+//! the robots' identities, and a cycle that closes when the configuration
+//! repeats up to a permutation of interchangeable robots (the same class,
+//! and neither named by the task). It shares no code with the planner.
+
+#![allow(dead_code)] // each test binary uses part of it
+
+use ltlteam_automata::Buchi;
+use ltlteam_env::{LassoMode, Mission};
+use std::cmp::Reverse;
+use std::collections::{BinaryHeap, HashMap};
+
+/// The mission files of a testdata folder, sorted: (file name, text).
+pub fn missions(folder: &str) -> Vec<(String, String)> {
+    let dir = format!("{}/../../testdata/{folder}", env!("CARGO_MANIFEST_DIR"));
+    let mut files: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
+        .collect();
+    files.sort();
+    files
+        .into_iter()
+        .map(|p| {
+            (
+                p.file_name().unwrap().to_string_lossy().into_owned(),
+                std::fs::read_to_string(&p).unwrap(),
+            )
+        })
+        .collect()
+}
+
+/// Whether atom `name` holds with the robots at `tuple` (robot order).
+fn holds(m: &Mission, name: &str, tuple: &[usize]) -> bool {
+    let env = &m.environment;
+    let (head, n) = match name.split_once(">=") {
+        Some((h, n)) => (h, n.parse::<usize>().unwrap()),
+        None => (name, 1),
+    };
+    let (who, place) = match head.split_once('@') {
+        Some((w, p)) => (Some(w), p),
+        None => (None, head),
+    };
+    let inside = |r: usize| {
+        env.regions[r].name == place
+            || env
+                .groups
+                .iter()
+                .any(|g| g.name == place && g.regions.iter().any(|x| x.index() == r))
+    };
+    let counts = |i: usize| match who {
+        None => true,
+        Some(w) => m.robots[i].name == w || m.classes[m.robots[i].class.index()].name == w,
+    };
+    (0..tuple.len())
+        .filter(|&i| counts(i) && inside(tuple[i]))
+        .count()
+        >= n
+}
+
+fn letter(m: &Mission, ba: &Buchi, tuple: &[usize]) -> u64 {
+    let mut l = 0;
+    for (i, a) in ba.atoms.iter().enumerate() {
+        if holds(m, a, tuple) {
+            l |= 1 << i;
+        }
+    }
+    l
+}
+
+/// Robot `i`'s moves from `p`, from its class's regions, edges and factor.
+fn robot_moves(m: &Mission, i: usize, p: usize) -> Vec<(usize, u64)> {
+    let env = &m.environment;
+    let class = &m.classes[m.robots[i].class.index()];
+    let mut out = Vec::new();
+    if env.regions[p].stay {
+        out.push((p, 0));
+    }
+    for q in 0..env.regions.len() {
+        if q == p || !class.regions[q] {
+            continue;
+        }
+        let joins = |&&(a, b, _): &&(ltlteam_env::RegionId, ltlteam_env::RegionId, u64)| {
+            (a.index(), b.index()) == (p, q) || (a.index(), b.index()) == (q, p)
+        };
+        let raw = class
+            .edges
+            .iter()
+            .find(joins)
+            .or_else(|| env.edges.iter().find(joins))
+            .map(|e| e.2);
+        if let Some(c) = raw {
+            let scaled = (c as u128 * class.cost_factor as u128 * 2 + 1000) / 2000;
+            out.push((q, scaled as u64));
+        }
+    }
+    out
+}
+
+/// Every joint move of the ordered team, written from the rules directly.
+fn moves(m: &Mission, t: &[usize]) -> Vec<(Vec<usize>, u64)> {
+    let mut out = vec![(Vec::new(), 0u64)];
+    for (i, &p) in t.iter().enumerate() {
+        let options = robot_moves(m, i, p);
+        let mut next = Vec::new();
+        for (partial, cost) in &out {
+            for &(q, c) in &options {
+                let mut v: Vec<usize> = partial.clone();
+                v.push(q);
+                next.push((v, cost + c));
+            }
+        }
+        out = next;
+    }
+    out.retain(|(u, _)| {
+        (0..u.len()).all(|i| {
+            (0..u.len()).all(|j| i == j || (u[i] != u[j] && !(u[i] == t[j] && u[j] == t[i])))
+        })
+    });
+    out
+}
+
+/// The ordered team's product, explicitly: nodes are (robot tuple,
+/// automaton state), edges carry the step cost.
+struct Ordered {
+    nodes: Vec<(Vec<usize>, u32)>,
+    succ: Vec<Vec<(usize, u64)>>,
+    init: Vec<usize>,
+}
+
+fn ordered_product(m: &Mission, ba: &Buchi) -> Ordered {
+    let start: Vec<usize> = m.robots.iter().map(|r| r.start.index()).collect();
+    let mut index: HashMap<(Vec<usize>, u32), usize> = HashMap::new();
+    let mut o = Ordered {
+        nodes: Vec::new(),
+        succ: Vec::new(),
+        init: Vec::new(),
+    };
+    let l0 = letter(m, ba, &start);
+    for e in &ba.state(ba.initial).edges {
+        if e.label.matches(l0) && !index.contains_key(&(start.clone(), e.target.0)) {
+            index.insert((start.clone(), e.target.0), o.nodes.len());
+            o.init.push(o.nodes.len());
+            o.nodes.push((start.clone(), e.target.0));
+        }
+    }
+    let mut i = 0;
+    while i < o.nodes.len() {
+        let (t, b) = o.nodes[i].clone();
+        let mut out = Vec::new();
+        for (u, c) in moves(m, &t) {
+            let l = letter(m, ba, &u);
+            for e in &ba.states[b as usize].edges {
+                if e.label.matches(l) {
+                    let key = (u.clone(), e.target.0);
+                    let id = *index.entry(key.clone()).or_insert_with(|| {
+                        o.nodes.push(key);
+                        o.nodes.len() - 1
+                    });
+                    out.push((id, c));
+                }
+            }
+        }
+        o.succ.push(out);
+        i += 1;
+    }
+    o
+}
+
+type D = (u64, u64);
+
+fn dijkstra(succ: &[Vec<(usize, u64)>], from: &[usize]) -> Vec<Option<D>> {
+    let mut dist: Vec<Option<D>> = vec![None; succ.len()];
+    let mut heap = BinaryHeap::new();
+    for &s in from {
+        dist[s] = Some((0, 0));
+        heap.push(Reverse(((0u64, 0u64), s)));
+    }
+    while let Some(Reverse((d, v))) = heap.pop() {
+        if Some(d) != dist[v] {
+            continue;
+        }
+        for &(w, c) in &succ[v] {
+            let nd = (d.0 + c, d.1 + 1);
+            if dist[w].is_none_or(|x| nd < x) {
+                dist[w] = Some(nd);
+                heap.push(Reverse((nd, w)));
+            }
+        }
+    }
+    dist
+}
+
+/// For each robot, the representative of its set of interchangeable
+/// robots: the first robot of its class that the task does not name (or
+/// itself, when the task names it).
+fn interchangeable(m: &Mission) -> Vec<usize> {
+    let named = |i: usize| {
+        let pattern = format!("{}@", m.robots[i].name);
+        m.task.match_indices(&pattern).any(|(at, _)| {
+            at == 0 || {
+                let c = m.task.as_bytes()[at - 1];
+                !(c.is_ascii_alphanumeric() || c == b'_')
+            }
+        })
+    };
+    (0..m.robots.len())
+        .map(|i| {
+            if named(i) {
+                return i;
+            }
+            (0..i)
+                .find(|&j| !named(j) && m.robots[j].class == m.robots[i].class)
+                .unwrap_or(i)
+        })
+        .collect()
+}
+
+/// The brute-force optimum (objective in millionths, steps), or None.
+pub fn brute_force(m: &Mission, ba: &Buchi) -> Option<(u128, u64)> {
+    let o = ordered_product(m, ba);
+    let n = o.nodes.len();
+    assert!(
+        n <= 6000,
+        "the ordered product has {n} states: keep corpus missions small"
+    );
+    let alpha = m.objective.suffix_weight as u128;
+    let from_init = dijkstra(&o.succ, &o.init);
+    let reps = interchangeable(m);
+    // The configuration up to permutations of interchangeable robots: per
+    // representative, the sorted regions of its set.
+    let key = |v: usize| {
+        let t = &o.nodes[v].0;
+        let mut sets: Vec<(usize, usize)> = (0..t.len()).map(|i| (reps[i], t[i])).collect();
+        sets.sort();
+        (sets, o.nodes[v].1)
+    };
+    let all: Vec<Vec<Option<D>>> = (0..n).map(|v| dijkstra(&o.succ, &[v])).collect();
+    let mut class_of: HashMap<(Vec<(usize, usize)>, u32), usize> = HashMap::new();
+    let class: Vec<usize> = (0..n)
+        .map(|v| {
+            let k = class_of.len();
+            *class_of.entry(key(v)).or_insert(k)
+        })
+        .collect();
+    let classes = class_of.len();
+    let add = |x: D, y: D| (x.0 + y.0, x.1 + y.1);
+    let mut best: Option<(u128, u64)> = None;
+    for a in 0..n {
+        if !ba.states[o.nodes[a].1 as usize].accepting {
+            continue;
+        }
+        // back0[K]: a ~> some w in class K (zero steps allowed);
+        // back1[K]: the same with at least one step.
+        let mut back0: Vec<Option<D>> = vec![None; classes];
+        let mut back1: Vec<Option<D>> = vec![None; classes];
+        for w in 0..n {
+            if let Some(d) = all[a][w] {
+                back0[class[w]] = Some(back0[class[w]].map_or(d, |b: D| b.min(d)));
+            }
+        }
+        for &(x, c) in &o.succ[a] {
+            for w in 0..n {
+                if let Some(d) = all[x][w] {
+                    let d = (d.0 + c, d.1 + 1);
+                    back1[class[w]] = Some(back1[class[w]].map_or(d, |b: D| b.min(d)));
+                }
+            }
+        }
+        for v in 0..n {
+            let Some(dv) = from_init[v] else { continue };
+            let cycle = if v == a {
+                back1[class[v]]
+            } else if m.objective.lasso == LassoMode::Accepting {
+                // The cut must sit at an accepting state: the cycle starts
+                // at a itself.
+                continue;
+            } else {
+                match (all[v][a], back0[class[v]]) {
+                    (Some(x), Some(y)) => Some(add(x, y)),
+                    _ => None,
+                }
+            };
+            let Some(c) = cycle else { continue };
+            let key = (dv.0 as u128 * 1000 + alpha * c.0 as u128, dv.1 + c.1);
+            if best.is_none_or(|b| key < b) {
+                best = Some(key);
+            }
+        }
+    }
+    best
+}
