@@ -179,3 +179,32 @@ pub fn never_holds(mission: &Mission, name: &str, atom: &Atom) -> Option<String>
     }
     None
 }
+
+impl Atom {
+    /// Whether the atom holds with the robots at `regions` (robot order).
+    pub fn holds(&self, mission: &Mission, regions: &[u32]) -> bool {
+        let count = regions
+            .iter()
+            .enumerate()
+            .filter(|&(i, &r)| {
+                let whose = match self.who {
+                    Who::Anyone => true,
+                    Who::Robot(x) => x == i,
+                    Who::Class(c) => mission.robots[i].class == c,
+                };
+                whose && self.regions.binary_search(&(r as usize)).is_ok()
+            })
+            .count();
+        count >= self.at_least
+    }
+}
+
+/// The letter (bit `i` for `atoms[i]`) of the robots at `regions` (robot
+/// order).
+pub fn robots_letter(mission: &Mission, atoms: &[Atom], regions: &[u32]) -> u64 {
+    atoms
+        .iter()
+        .enumerate()
+        .filter(|(_, a)| a.holds(mission, regions))
+        .fold(0, |l, (i, _)| l | 1 << i)
+}

@@ -744,8 +744,9 @@ fn waypoints(mission: &NativeMission, plan: &str) -> PyResult<String> {
     let d = drawing(plan)?;
     let routes = ltlteam::render::waypoints::routes(&mission.loaded.mission, &d)
         .map_err(PyValueError::new_err)?;
-    Ok(serde_json::to_string(&WaypointsDocument::new(&d, &routes))
-        .expect("waypoint documents serialize"))
+    let mut doc = WaypointsDocument::new(&d, &routes);
+    doc.set_classes(&mission.loaded.mission);
+    Ok(serde_json::to_string(&doc).expect("waypoint documents serialize"))
 }
 
 /// The native module.

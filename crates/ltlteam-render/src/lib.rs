@@ -27,6 +27,31 @@ const PALETTE: [&str; 8] = [
     "#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442", "#000000",
 ];
 
+/// Robot `r`'s colour: by class when the mission has classes, else its own.
+fn robot_colour(mission: &Mission, drawing: &Drawing, r: usize) -> &'static str {
+    if mission.declares_classes {
+        let class = mission
+            .robots
+            .iter()
+            .find(|x| x.name == drawing.robots[r])
+            .map_or(0, |x| x.class.index());
+        PALETTE[class % PALETTE.len()]
+    } else {
+        PALETTE[r % PALETTE.len()]
+    }
+}
+
+/// Robot `r`'s legend entry: its name, and its class when there are some.
+fn robot_label(mission: &Mission, drawing: &Drawing, r: usize) -> String {
+    let name = &drawing.robots[r];
+    match mission.robots.iter().find(|x| &x.name == name) {
+        Some(x) if mission.declares_classes => {
+            format!("{name} ({})", mission.classes[x.class.index()].name)
+        }
+        _ => name.clone(),
+    }
+}
+
 const WIDTH: f64 = 800.0;
 const MARGIN: f64 = 40.0;
 
@@ -162,7 +187,7 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
     let configs: Vec<&Vec<String>> = drawing.prefix.iter().chain(&drawing.suffix).collect();
     let p = drawing.prefix.len();
     for (r, name) in drawing.robots.iter().enumerate() {
-        let colour = PALETTE[r % PALETTE.len()];
+        let colour = robot_colour(mission, drawing, r);
         // Offset each robot a little so that shared corridors stay readable.
         let off = (r as f64 - (drawing.robots.len() as f64 - 1.0) / 2.0) * 4.0;
         let mut pts = Vec::new();
@@ -205,14 +230,15 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
     // Legend.
     let mut x = MARGIN;
     let y = height - 16.0;
-    for (r, name) in drawing.robots.iter().enumerate() {
-        let colour = PALETTE[r % PALETTE.len()];
+    for r in 0..drawing.robots.len() {
+        let colour = robot_colour(mission, drawing, r);
+        let name = robot_label(mission, drawing, r);
         let _ = writeln!(
             out,
             r##"<rect x="{x:.1}" y="{:.1}" width="14" height="14" fill="{colour}"/><text x="{:.1}" y="{y:.1}" font-size="13" fill="#222222">{}</text>"##,
             y - 12.0,
             x + 18.0,
-            escape(name)
+            escape(&name)
         );
         x += 30.0 + 8.0 * name.chars().count() as f64;
     }
@@ -259,7 +285,7 @@ pub fn html(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
         .map(|r| format!("\"{}\"", safe(r)))
         .collect();
     let colours: Vec<String> = (0..drawing.robots.len())
-        .map(|r| format!("\"{}\"", PALETTE[r % PALETTE.len()]))
+        .map(|r| format!("\"{}\"", robot_colour(mission, drawing, r)))
         .collect();
     let mut page = String::new();
     let _ = write!(

@@ -155,13 +155,18 @@ pub struct StatsDocument {
     /// The states the A* search had stored when it gave way to the explicit
     /// one, if it did.
     pub handed_over_at: Option<usize>,
+    /// The sets of interchangeable robots (names), for missions with
+    /// classes or tasks that name robots.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub interchangeable: Option<Vec<Vec<String>>>,
     /// Wall time in milliseconds.
     pub time_ms: f64,
 }
 
 impl StatsDocument {
-    /// The figures of `stats`.
-    pub fn new(s: &Stats) -> StatsDocument {
+    /// The figures of `stats` for `mission`.
+    pub fn new(s: &Stats, mission: &Mission) -> StatsDocument {
+        let split = mission.declares_classes || s.interchangeable.len() > 1;
         StatsDocument {
             team_states: Count(s.team_states),
             quotient_states: Count(s.quotient_states),
@@ -172,6 +177,12 @@ impl StatsDocument {
             bytes: s.bytes,
             search: s.engine.name().to_owned(),
             handed_over_at: s.handed_over_at,
+            interchangeable: split.then(|| {
+                s.interchangeable
+                    .iter()
+                    .map(|b| b.iter().map(|&r| mission.robots[r].name.clone()).collect())
+                    .collect()
+            }),
             time_ms: (s.time_ms * 1000.0).round() / 1000.0,
         }
     }
@@ -199,6 +210,9 @@ pub struct PlanDocument {
     pub status: Status,
     /// The robots, in the mission's order.
     pub robots: Vec<String>,
+    /// Each robot's class, in the same order, for missions with classes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub classes: Option<Vec<String>>,
     /// Why the run ended without a plan, or which limit stopped it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reason: Option<String>,
@@ -258,6 +272,11 @@ impl PlanDocument {
             schema: PLAN_SCHEMA.to_owned(),
             status: Status::Found,
             robots: mission.robots.iter().map(|r| r.name.clone()).collect(),
+            classes: mission.declares_classes.then(|| {
+                (0..mission.robots.len())
+                    .map(|i| mission.class_of(i).name.clone())
+                    .collect()
+            }),
             reason: None,
             prefix: None,
             suffix: None,
@@ -266,7 +285,7 @@ impl PlanDocument {
             lower_bound: None,
             optimal: None,
             gap: None,
-            stats: Some(StatsDocument::new(stats)),
+            stats: Some(StatsDocument::new(stats, mission)),
             satisfying_starts: starts.map(|(q, r)| SatisfyingStarts {
                 quotient: q,
                 robots: Count(r),
@@ -455,6 +474,9 @@ fn is_zero(x: &u32) -> bool {
 pub struct RobotRoute {
     /// The robot.
     pub name: String,
+    /// Its class, for missions with classes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub class: Option<String>,
     /// Its waypoints before the cycle.
     pub prefix: Vec<Waypoint>,
     /// Its waypoints repeated forever.
@@ -495,10 +517,25 @@ impl WaypointsDocument {
                 .zip(routes)
                 .map(|(name, (prefix, suffix))| RobotRoute {
                     name: name.clone(),
+                    class: None,
                     prefix: points(prefix),
                     suffix: points(suffix),
                 })
                 .collect(),
+        }
+    }
+
+    /// Names each robot's class, for missions with classes.
+    pub fn set_classes(&mut self, mission: &Mission) {
+        if !mission.declares_classes {
+            return;
+        }
+        for route in &mut self.robots {
+            route.class = mission
+                .robots
+                .iter()
+                .find(|r| r.name == route.name)
+                .map(|r| mission.classes[r.class.index()].name.clone());
         }
     }
 
@@ -602,6 +639,7 @@ mod tests {
             schema: PLAN_SCHEMA.into(),
             status: Status::Infeasible,
             robots: vec!["a".into()],
+            classes: None,
             reason: Some("no".into()),
             prefix: None,
             suffix: None,

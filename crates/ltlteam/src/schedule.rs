@@ -5,6 +5,7 @@
 use crate::document::{BeforeRef, MoveRef, PlanDocument, ScheduleDocument, SCHEDULE_SCHEMA};
 use ltlteam_env::Mission;
 use ltlteam_exec::{check, minimal, Before, Execution, Minimal, Move, Schedule, Verdict};
+use ltlteam_plan::atoms::{robots_letter, Atom};
 
 /// A plan ready for scheduling: its execution and the names to write.
 pub struct Scheduled {
@@ -175,21 +176,16 @@ pub enum Checked {
     NotCheckable,
 }
 
-/// The letters of configurations over the atoms of the negated task's
-/// automaton, and that automaton; `None` when the task uses `X`.
-fn negated_task(mission: &Mission) -> Result<Option<(ltlteam_automata::Buchi, Vec<u64>)>, String> {
+/// The automaton of the task's negation and the meaning of its atoms (the
+/// letter of a configuration is evaluated on the robots' identities);
+/// `None` when the task uses `X`.
+fn negated_task(mission: &Mission) -> Result<Option<(ltlteam_automata::Buchi, Vec<Atom>)>, String> {
     let (model, uses_next) =
         ltlteam_plan::negated_task_model(mission).map_err(|e| e.to_string())?;
     if uses_next {
         return Ok(None);
     }
-    let mut masks = vec![0u64; mission.environment.regions.len()];
-    for (i, rs) in model.atom_regions.iter().enumerate() {
-        for &r in rs {
-            masks[r] |= 1 << i;
-        }
-    }
-    Ok(Some((model.automaton, masks)))
+    Ok(Some((model.automaton, model.atoms)))
 }
 
 /// What [`schedule_for`] made.
@@ -205,7 +201,7 @@ pub struct Made {
 /// A minimal correct schedule for the plan (see [`ltlteam_exec::minimal`]),
 /// or the lockstep schedule when the task uses `X`.
 pub fn schedule_for(mission: &Mission, scheduled: &Scheduled) -> Result<Made, String> {
-    let Some((automaton, masks)) = negated_task(mission)? else {
+    let Some((automaton, atoms)) = negated_task(mission)? else {
         return Ok(Made {
             schedule: Schedule::lockstep(&scheduled.execution),
             lockstep_because: Some(
@@ -215,7 +211,7 @@ pub fn schedule_for(mission: &Mission, scheduled: &Scheduled) -> Result<Made, St
             checks: 0,
         });
     };
-    let letter = |config: &[u32]| config.iter().fold(0, |l, &r| l | masks[r as usize]);
+    let letter = |config: &[u32]| robots_letter(mission, &atoms, config);
     match minimal(&scheduled.execution, &automaton, &letter) {
         Minimal::Found { schedule, checks } => Ok(Made {
             schedule,
@@ -238,10 +234,10 @@ pub fn check_schedule(
     scheduled: &Scheduled,
     schedule: &Schedule,
 ) -> Result<Checked, String> {
-    let Some((automaton, masks)) = negated_task(mission)? else {
+    let Some((automaton, atoms)) = negated_task(mission)? else {
         return Ok(Checked::NotCheckable);
     };
-    let letter = |config: &[u32]| config.iter().fold(0, |l, &r| l | masks[r as usize]);
+    let letter = |config: &[u32]| robots_letter(mission, &atoms, config);
     Ok(Checked::Verdict(check(
         &scheduled.execution,
         schedule,
@@ -312,28 +308,29 @@ pub fn simulate_runs(
     let mut store = ltlteam_ltl::Store::new();
     let f = ltlteam_ltl::parse_with(&mut store, &mission.task, mission.syntax)
         .map_err(|e| format!("the task does not parse: {e}"))?;
-    // The task's atoms that each region makes true.
-    let mut atoms_of: Vec<Vec<ltlteam_ltl::AtomId>> = vec![Vec::new(); env.regions.len()];
+    // The task's atoms, each evaluated on the robots' identities.
+    let mut meanings = Vec::new();
     for a in store.atoms_of(f) {
         let name = store.atom_name(a).to_owned();
-        for (i, r) in env.regions.iter().enumerate() {
-            let in_group = env
-                .groups
-                .iter()
-                .any(|g| g.name == name && g.regions.iter().any(|x| x.index() == i));
-            if r.name == name || in_group {
-                atoms_of[i].push(a);
-            }
-        }
+        let atom = ltlteam_plan::atoms::resolve(mission, &name).map_err(|e| e.message)?;
+        meanings.push((a, atom));
     }
     let letter = |config: &[u32]| -> Vec<ltlteam_ltl::AtomId> {
-        config
+        meanings
             .iter()
-            .flat_map(|&r| atoms_of[r as usize].iter().copied())
+            .filter(|(_, atom)| atom.holds(mission, config))
+            .map(|(a, _)| *a)
             .collect()
     };
+    // A move's duration follows its cost for the robot's class; exec asks
+    // by regions, so the cheapest class that can make the move answers.
     let cost = |a: u32, b: u32| {
-        env.move_cost(ltlteam_env::RegionId(a), ltlteam_env::RegionId(b))
+        let (a, b) = (ltlteam_env::RegionId(a), ltlteam_env::RegionId(b));
+        mission
+            .classes
+            .iter()
+            .filter_map(|c| c.move_cost(env, a, b))
+            .min()
             .unwrap_or(ltlteam_env::COST_SCALE)
     };
     let mut summary = SimulationSummary {

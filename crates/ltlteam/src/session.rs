@@ -383,6 +383,16 @@ pub fn verify_document(
             _ => return Err("cost.suffix_weight must be a number above 0".into()),
         }
     }
+    if let Some(classes) = &doc.classes {
+        let want: Vec<&str> = (0..mission.robots.len())
+            .map(|i| mission.class_of(i).name.as_str())
+            .collect();
+        if classes.iter().map(String::as_str).ne(want.iter().copied()) {
+            return Ok(Err(format!(
+                "the plan's classes {classes:?} are not the mission's {want:?}"
+            )));
+        }
+    }
     let check = doc.to_check()?;
     Ok(verify::verify(&mission, &check).map_err(|e| e.0))
 }

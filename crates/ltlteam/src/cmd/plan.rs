@@ -66,11 +66,31 @@ fn table(mission: &Mission, p: &Plan) -> String {
         .chain(robots.iter().map(|r| r.chars().count()))
         .max()
         .unwrap_or(2);
+    let classes: Vec<&str> = (0..robots.len())
+        .map(|i| mission.class_of(i).name.as_str())
+        .collect();
+    let width = if mission.declares_classes {
+        classes
+            .iter()
+            .map(|c| c.chars().count())
+            .max()
+            .unwrap_or(0)
+            .max(width)
+    } else {
+        width
+    };
     let mut out = format!("{:>5}", "step");
     for r in &robots {
         out.push_str(&format!("  {r:<width$}"));
     }
     out.push('\n');
+    if mission.declares_classes {
+        out.push_str(&format!("{:>5}", "class"));
+        for c in &classes {
+            out.push_str(&format!("  {c:<width$}"));
+        }
+        out.push('\n');
+    }
     for (k, c) in configs.iter().enumerate() {
         out.push_str(&format!("{k:>5}"));
         for r in c {
@@ -102,9 +122,22 @@ fn table(mission: &Mission, p: &Plan) -> String {
     out
 }
 
-fn stats_line(s: &Stats) -> String {
+fn stats_line(s: &Stats, mission: &Mission) -> String {
+    let sets = if mission.declares_classes || s.interchangeable.len() > 1 {
+        let names: Vec<String> = s
+            .interchangeable
+            .iter()
+            .map(|b| {
+                let names: Vec<&str> = b.iter().map(|&r| mission.robots[r].name.as_str()).collect();
+                format!("{{{}}}", names.join(" "))
+            })
+            .collect();
+        format!(" (interchangeable: {})", names.join(" "))
+    } else {
+        String::new()
+    };
     format!(
-        "ordered team states {}, quotient states {}, automaton states {}, product states stored {}, expanded {}, partial nodes {} ({}, {} MiB), time {:.3} ms\n",
+        "ordered team states {}, quotient states {}{sets}, automaton states {}, product states stored {}, expanded {}, partial nodes {} ({}, {} MiB), time {:.3} ms\n",
         s.team_states,
         s.quotient_states,
         s.automaton_states,
@@ -290,7 +323,7 @@ pub fn run(args: PlanArgs) -> u8 {
                 "satisfying starts: {q} quotient configurations, {r} robot-specific configurations"
             );
         }
-        out!("{}", stats_line(&stats));
+        out!("{}", stats_line(&stats, &mission));
     }
     match outcome {
         Outcome::Found(_) => 0,

@@ -109,6 +109,7 @@ pub fn run(args: RenderArgs) -> u8 {
         "json" | "csv" => render::waypoints::routes(mission, &drawing).map(|routes| {
             if ext == "json" {
                 let mut doc = WaypointsDocument::new(&drawing, &routes);
+                doc.set_classes(mission);
                 if let Some((e, s)) = &schedule {
                     doc.add_schedule(e, s);
                 }
