@@ -186,6 +186,13 @@ impl Store {
         self.atom_names.len()
     }
 
+    /// The names of every interned atom, in the order they were first seen
+    /// (for a store that only parsed a formula: every atom of its text, also
+    /// those that simplification removed).
+    pub fn atom_names(&self) -> impl Iterator<Item = &str> {
+        self.atom_names.iter().map(String::as_str)
+    }
+
     fn intern(&mut self, node: Node) -> FormulaId {
         if let Some(&id) = self.index.get(&node) {
             return id;

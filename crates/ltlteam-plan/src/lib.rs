@@ -274,8 +274,9 @@ fn task_model_of(
         }
         Ok(atom)
     };
-    for a in store.atoms_of(f) {
-        let name = store.atom_name(a);
+    // Every atom the task's text holds, also those the parser's
+    // simplifications removed (`G (R1@q | !R1@q)` still names R1).
+    for name in store.atom_names() {
         resolve(name, find_offset(&mission.task, name))?;
     }
     let automaton = match automaton {
@@ -367,7 +368,6 @@ fn plan_astar(
     progress: &mut dyn FnMut(limits::Progress),
 ) -> Result<Option<Outcome>, PlanError> {
     let env = &mission.environment;
-    let n = mission.robots.len();
     let ba = &model.automaton;
     let alpha = mission.objective.suffix_weight;
     // Objectives are u64 millionths here; past a suffix weight of 1000 they
@@ -389,13 +389,9 @@ fn plan_astar(
     // than the whole product could, exploring the product is cheaper.
     // Only the exact search switches; the bound keeps the result the same.
     if weight == 1000 {
-        let occupiable = heuristic::allowed_regions(ba, spec)
-            .iter()
-            .filter(|&&a| a)
-            .count();
-        let product = team::quotient_count(occupiable.max(n), n)
-            .min(stats.quotient_states)
-            .saturating_mul(ba.state_count().max(1) as u128);
+        let occupiable = heuristic::allowed_regions(ba, spec);
+        let (configs, _) = team::layout_counts_within(spec, &occupiable);
+        let product = configs.saturating_mul(ba.state_count().max(1) as u128);
         search.set_budget(usize::try_from(product).unwrap_or(usize::MAX));
     }
     let start = spec.start(mission);

@@ -372,14 +372,16 @@ pub fn quotient_count(regions: usize, robots: usize) -> u128 {
 /// team's configurations; saturating. A dynamic program over the regions
 /// whose state is how many robots of each block are placed.
 pub fn layout_counts(spec: &TeamSpec<'_>) -> (u128, u128) {
+    layout_counts_within(spec, &vec![true; spec.env.regions.len()])
+}
+
+/// [`layout_counts`] with robots only in the regions where `within` holds.
+pub fn layout_counts_within(spec: &TeamSpec<'_>, within: &[bool]) -> (u128, u128) {
     let blocks = &spec.layout.blocks;
-    if spec.layout.is_single()
-        && spec.classes[blocks[0].class.index()]
-            .regions
-            .iter()
-            .all(|&x| x)
-    {
-        let (r, n) = (spec.env.regions.len(), spec.n());
+    let may = |b: &Block, r: usize| within[r] && spec.classes[b.class.index()].regions[r];
+    if spec.layout.is_single() && (0..within.len()).all(|r| may(&blocks[0], r) == within[r]) {
+        let (r, n) = (within.iter().filter(|&&x| x).count(), spec.n());
+        let r = r.max(n);
         return (quotient_count(r, n), ordered_count(r, n));
     }
     let sizes: Vec<usize> = blocks.iter().map(|b| b.robots.len()).collect();
@@ -408,7 +410,7 @@ pub fn layout_counts(spec: &TeamSpec<'_>) -> (u128, u128) {
             }
             let counts = decode(s);
             for (bi, b) in blocks.iter().enumerate() {
-                if counts[bi] < sizes[bi] && spec.classes[b.class.index()].regions[r] {
+                if counts[bi] < sizes[bi] && may(b, r) {
                     let mut c = counts.clone();
                     c[bi] += 1;
                     let t = index(&c);
