@@ -1,5 +1,6 @@
 //! Any text: the mission reader answers with a mission or an error, never a
-//! panic; small valid missions are planned, and their plans verify.
+//! panic; small valid missions (classes, named robots and counting atoms
+//! included) are planned, and their plans verify.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 use ltlteam_env::parse_mission;
@@ -10,7 +11,9 @@ fuzz_target!(|data: &[u8]| {
         if m.environment.regions.len() <= 12 && m.robots.len() <= 3 && m.task.len() <= 64 {
             let mut options = ltlteam_plan::Options::default();
             options.limits.max_states = Some(100_000);
-            let _ = ltlteam_plan::plan(&m, options);
+            if let Err(ltlteam_plan::PlanError::Unverified(e)) = ltlteam_plan::plan(&m, options) {
+                panic!("a plan failed verification: {e}");
+            }
         }
     }
 });

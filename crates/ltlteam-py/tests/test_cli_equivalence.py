@@ -12,6 +12,9 @@ import ltlteam
 from conftest import ROOT
 
 CORPUS = sorted((ROOT / "testdata" / "missions").glob("*.yaml"))
+MIXED = sorted((ROOT / "testdata" / "mixed").glob("*.yaml"))[::5] + [
+    ROOT / "examples" / "mixed-team" / "mission.yaml"
+]
 
 
 def without_time(d):
@@ -34,7 +37,9 @@ def test_the_corpus_is_there():
     assert len(CORPUS) >= 100
 
 
-@pytest.mark.parametrize("path", [ROOT / "examples" / "kloetzer-belta-2006.yaml"] + CORPUS, ids=lambda p: p.name)
+@pytest.mark.parametrize(
+    "path", [ROOT / "examples" / "kloetzer-belta-2006.yaml"] + CORPUS + MIXED, ids=lambda p: p.name
+)
 def test_to_dict_equals_the_cli_json(cli, path):
     mine = ltlteam.plan(ltlteam.Mission.load(path)).to_dict()
     assert without_time(mine) == without_time(cli_plan(cli, path))
@@ -102,3 +107,19 @@ def test_networkx_grid_plans_as_the_yaml_mission(cli):
     assert p.status == "found" and p.cost.suffix == 8
     with pytest.raises(ltlteam.MissionError, match="undirected"):
         ltlteam.Mission.from_networkx(nx.DiGraph(H), {"r": "a"}, "F c")
+
+
+def test_networkx_mixed_team_plans_as_the_yaml_mission(cli):
+    import networkx as nx
+
+    G = nx.grid_2d_graph(4, 3)
+    G = nx.relabel_nodes(G, {(x, y): f"c{x}_{y}" for x, y in G.nodes})
+    classes = {"ground": {"regions": ["c0_0", "c1_0", "c0_1", "c1_1", "c0_2", "c1_2"]},
+               "drone": {"cost_factor": 0.5, "edges": [("c0_0", "c3_2", 2)]}}
+    robots = {"g1": {"start": "c0_0", "class": "ground"}, "d1": {"start": "c3_0", "class": "drone"}}
+    task = "G F g1@c1_2 & G F drone@c0_0 & F (pair>=2)"
+    m = ltlteam.Mission.from_networkx(G, robots, task, classes=classes, groups={"pair": ["c1_1", "c2_1"]})
+    p = ltlteam.plan(m)
+    assert p.status == "found" and p.classes == ["ground", "drone"]
+    assert p.stats["interchangeable"] == [["g1"], ["d1"]]
+    assert ltlteam.verify(m, p).valid

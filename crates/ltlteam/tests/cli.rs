@@ -711,3 +711,204 @@ fn schedules_are_written_checked_and_refused_when_bad() {
     ]);
     assert_eq!(out.status.code(), Some(3));
 }
+
+/// The mixed-team example with one substitution.
+fn mixed_mutated(name: &str, from: &str, to: &str) -> PathBuf {
+    let original =
+        std::fs::read_to_string(root().join("examples/mixed-team/mission.yaml")).unwrap();
+    assert!(original.contains(from), "{from}");
+    let dir = std::env::temp_dir().join(format!("ltlteam-cli-mixed-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, original.replacen(from, to, 1)).unwrap();
+    path
+}
+
+fn line_of(path: &PathBuf, needle: &str) -> usize {
+    let text = std::fs::read_to_string(path).unwrap();
+    text.lines().position(|l| l.contains(needle)).unwrap() + 1
+}
+
+#[test]
+fn bad_mixed_missions_point_at_the_problem() {
+    // (file, from, to, a text on the line pointed at, message, help)
+    let cases = [
+        (
+            "class.yaml",
+            "class: drone}",
+            "class: dron}",
+            "class: dron}",
+            "unknown class 'dron'",
+            "did you mean 'drone'?",
+        ),
+        (
+            "start.yaml",
+            "start: c1_0, class: ground",
+            "start: c3_0, class: ground",
+            "start: c3_0",
+            "where robots of the class 'ground' may not be",
+            "",
+        ),
+        (
+            "edge.yaml",
+            "    cost_factor: 0.5",
+            "    cost_factor: 0.5\n    edges: [[c0_0, c9_9]]",
+            "edges: [[c0_0, c9_9]]",
+            "unknown region 'c9_9'",
+            "",
+        ),
+        (
+            "edge-region.yaml",
+            "    regions: [floor]",
+            "    regions: [floor]\n    edges: [[c2_0, c3_0]]",
+            "edges: [[c2_0, c3_0]]",
+            "where its robots may not be",
+            "add 'c3_0' to the regions",
+        ),
+        (
+            "factor.yaml",
+            "cost_factor: 0.5",
+            "cost_factor: 0",
+            "cost_factor: 0",
+            "greater than 0",
+            "",
+        ),
+        (
+            "clash.yaml",
+            "{name: g2,",
+            "{name: drone,",
+            "{name: drone,",
+            "has the name of a class",
+            "",
+        ),
+        (
+            "clash-region.yaml",
+            "  drone:\n",
+            "  c0_0:\n",
+            "  c0_0:",
+            "has the name of a region",
+            "",
+        ),
+        (
+            "robot-atom.yaml",
+            "G F g1@dock",
+            "G F g3@dock",
+            "task:",
+            "'g3' in the atom 'g3@dock' is neither a robot nor a class",
+            "did you mean 'g1'?",
+        ),
+        (
+            "place-atom.yaml",
+            "G F drone@roof",
+            "G F drone@rooff",
+            "task:",
+            "'rooff' in the atom 'drone@rooff' is neither a region nor a group",
+            "did you mean 'roof'?",
+        ),
+        (
+            "zero.yaml",
+            "G F bays>=2",
+            "G F bays>=0",
+            "task:",
+            "counts at least 0 robots",
+            "",
+        ),
+        (
+            "robot-count.yaml",
+            "G F bays>=2",
+            "G F g1@bays>=2",
+            "task:",
+            "counts a single robot",
+            "",
+        ),
+    ];
+    for (name, from, to, on_line, needle, help) in cases {
+        let path = mixed_mutated(name, from, to);
+        let out = ltlteam(&["plan", path.to_str().unwrap()]);
+        let err = text(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{name}: {err}");
+        let line = line_of(&path, on_line);
+        assert!(
+            err.contains(&format!("{name}:{line}:")),
+            "{name} (line {line}): {err}"
+        );
+        assert!(err.contains(needle), "{name}: {err}");
+        assert!(err.contains(help), "{name}: {err}");
+        assert!(err.contains('^'), "{name}: {err}");
+    }
+}
+
+#[test]
+fn atoms_that_never_hold_are_named_in_the_reason() {
+    for (name, to, needle) in [
+        (
+            "never-class.yaml",
+            "G F ground@c3_2",
+            "'ground@c3_2' never holds: no robot of the class 'ground' may enter it",
+        ),
+        (
+            "never-count.yaml",
+            "G F bays>=3",
+            "'bays>=3' never holds: it needs 3 robots there, and at most 2 can be",
+        ),
+    ] {
+        let path = mixed_mutated(name, "G F drone@roof", to);
+        let out = ltlteam(&["plan", path.to_str().unwrap()]);
+        let stdout = text(&out.stdout);
+        assert_eq!(out.status.code(), Some(1), "{name}: {stdout}");
+        assert!(stdout.contains(needle), "{name}: {stdout}");
+    }
+}
+
+#[test]
+fn mixed_team_plans_verify_and_render() {
+    let mission = root().join("examples/mixed-team/mission.yaml");
+    let mission = mission.to_str().unwrap();
+    let out = ltlteam(&["plan", mission, "--json"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(
+        doc["classes"],
+        serde_json::json!(["ground", "ground", "drone"])
+    );
+    assert_eq!(
+        doc["stats"]["interchangeable"],
+        serde_json::json!([["g1"], ["g2"], ["d1"]])
+    );
+    let dir = std::env::temp_dir().join(format!("ltlteam-cli-mixed-render-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let plan = dir.join("plan.json");
+    std::fs::write(&plan, &out.stdout).unwrap();
+    let verified = ltlteam(&["verify", mission, plan.to_str().unwrap()]);
+    assert_eq!(
+        verified.status.code(),
+        Some(0),
+        "{}",
+        text(&verified.stdout)
+    );
+    // Another class list than the mission's is refused.
+    let tampered = text(&out.stdout).replacen("\"drone\"", "\"ground\"", 1);
+    let bad = dir.join("bad.json");
+    std::fs::write(&bad, tampered).unwrap();
+    let refused = ltlteam(&["verify", mission, bad.to_str().unwrap()]);
+    assert_eq!(refused.status.code(), Some(1), "{}", text(&refused.stdout));
+    for ext in ["svg", "html", "json"] {
+        let picture = dir.join(format!("plan.{ext}"));
+        let r = ltlteam(&[
+            "render",
+            mission,
+            plan.to_str().unwrap(),
+            "-o",
+            picture.to_str().unwrap(),
+        ]);
+        assert_eq!(r.status.code(), Some(0), "{ext}: {}", text(&r.stderr));
+        let body = std::fs::read_to_string(&picture).unwrap();
+        match ext {
+            "json" => assert!(body.contains("\"class\": \"drone\""), "{body}"),
+            _ => assert!(
+                body.contains("d1 (drone)") && body.contains("g1 (ground)"),
+                "{ext}"
+            ),
+        }
+    }
+}

@@ -141,6 +141,7 @@ class Mission:
         cost: Optional[str] = "weight",
         objective: Optional[Mapping[str, Any]] = None,
         syntax: Optional[str] = None,
+        classes: Optional[Mapping[str, Mapping[str, Any]]] = None,
     ) -> "Mission":
         """A mission on a networkx graph.
 
@@ -148,9 +149,13 @@ class Mission:
         ``stay``, ``at`` and ``polygon`` are honoured. Edges are undirected
         adjacencies whose cost is the edge attribute ``cost`` (default
         ``"weight"``; 1 where absent, or everywhere with ``cost=None``).
-        ``robots`` maps a robot's name to its start node, ``groups`` a group
-        name to nodes, ``objective`` is the mission's ``objective`` mapping
-        and ``syntax`` its ``syntax`` (``"spot"`` or ``"ltl2ba"``).
+        ``robots`` maps a robot's name to its start node, or to a mapping
+        ``{"start": node, "class": name}``; ``groups`` maps a group name to
+        nodes, ``classes`` a class name to its ``regions`` (nodes or
+        groups), ``edges`` (extra ``(u, v)`` or ``(u, v, cost)``) and
+        ``cost_factor``, as in a mission file; ``objective`` is the
+        mission's ``objective`` mapping and ``syntax`` its ``syntax``
+        (``"spot"`` or ``"ltl2ba"``).
 
         >>> import networkx as nx
         >>> G = nx.path_graph(["a", "b", "c"])
@@ -186,11 +191,28 @@ class Mission:
             environment["groups"] = {
                 str(name): [str(n) for n in nodes] for name, nodes in groups.items()
             }
+        def robot(name: Any, start: Any) -> Dict[str, Any]:
+            if isinstance(start, Mapping):
+                r = {"name": str(name), "start": str(start.get("start"))}
+                if "class" in start:
+                    r["class"] = str(start["class"])
+                return r
+            return {"name": str(name), "start": str(start)}
+
         d: Dict[str, Any] = {
             "environment": environment,
-            "robots": [{"name": str(name), "start": str(start)} for name, start in robots.items()],
+            "robots": [robot(name, start) for name, start in robots.items()],
             "task": task,
         }
+        if classes is not None:
+            d["classes"] = {
+                str(c): {
+                    k: ([[str(x) if j < 2 else _plain(x) for j, x in enumerate(e)] for e in v]
+                        if k == "edges" else [str(x) for x in v] if k == "regions" else _plain(v))
+                    for k, v in spec.items()
+                }
+                for c, spec in classes.items()
+            }
         if syntax is not None:
             d["syntax"] = syntax
         if objective is not None:
@@ -293,6 +315,13 @@ class Plan:
     def robots(self) -> List[str]:
         """The robots, in the order of every configuration."""
         return list(self._doc["robots"])
+
+    @property
+    def classes(self) -> Optional[List[str]]:
+        """Each robot's class, in the order of ``robots``, for missions with
+        classes."""
+        c = self._doc.get("classes")
+        return None if c is None else list(c)
 
     @property
     def prefix(self) -> Optional[List[List[str]]]:
