@@ -50,6 +50,8 @@ struct BlockMetric {
     /// `apart[p * 64 + q]`: the distance between those regions of atoms
     /// `p` and `q`.
     apart: Vec<u64>,
+    /// The atoms with a field (and a hop field).
+    present: Vec<usize>,
 }
 
 /// A subset of a cycle's atoms and each robot's cost of walking a closed
@@ -217,11 +219,13 @@ impl Heuristic {
                         }
                     }
                 }
+                let present = (0..fields.len()).filter(|&p| fields[p].is_some()).collect();
                 BlockMetric {
                     distances,
                     fields,
                     hops,
                     apart,
+                    present,
                 }
             })
             .collect();
@@ -278,14 +282,11 @@ impl Heuristic {
         // true stay infinite.
         for (i, &r) in x.iter().enumerate() {
             let metric = &self.blocks[self.block_of[i]];
-            for (p, f) in metric.fields.iter().enumerate() {
-                if let Some(f) = f {
-                    self.cost[i * 64 + p] = widen(f[r as usize]);
-                }
-            }
-            for (p, f) in metric.hops.iter().enumerate() {
-                if let Some(f) = f {
-                    self.hop[i * 64 + p] = f[r as usize];
+            let r = r as usize;
+            for &p in &metric.present {
+                if let (Some(f), Some(h)) = (&metric.fields[p], &metric.hops[p]) {
+                    self.cost[i * 64 + p] = widen(f[r]);
+                    self.hop[i * 64 + p] = h[r];
                 }
             }
         }
@@ -634,38 +635,55 @@ impl Heuristic {
     fn compute_walks(&mut self, atoms: &[usize], back_to_entry: bool) {
         let (n, k) = (self.n, atoms.len());
         let full = (1usize << k) - 1;
-        let back = |p: usize, h: &Heuristic| if back_to_entry { h.entry_back[p] } else { 0 };
-        self.walk.clear();
-        self.walk.resize((full + 1) * n, INF);
-        for i in 0..n {
-            // path[t * k + l]: from robot i through t, ending at atom l.
-            self.path.clear();
-            self.path.resize((full + 1) * k, INF);
-            for (l, &p) in atoms.iter().enumerate() {
-                self.path[(1 << l) * k + l] = self.cost[i * 64 + p];
+        // Split the borrows: the DP writes `path` and `walk` and reads the
+        // rest.
+        let Heuristic {
+            blocks,
+            block_of,
+            path,
+            walk,
+            cost,
+            entry_back,
+            ..
+        } = self;
+        let back: [u64; MAX_DP_ATOMS] = std::array::from_fn(|l| {
+            if back_to_entry && l < k {
+                entry_back[atoms[l]]
+            } else {
+                0
             }
-            self.walk[i * (full + 1)] = 0;
+        });
+        walk.clear();
+        walk.resize((full + 1) * n, INF);
+        for i in 0..n {
+            let apart = &blocks[block_of[i]].apart;
+            // path[t * k + l]: from robot i through t, ending at atom l.
+            path.clear();
+            path.resize((full + 1) * k, INF);
+            for (l, &p) in atoms.iter().enumerate() {
+                path[(1 << l) * k + l] = cost[i * 64 + p];
+            }
+            walk[i * (full + 1)] = 0;
             for t in 1..=full {
                 let mut best = INF;
                 for l in 0..k {
-                    let here = self.path[t * k + l];
+                    let here = path[t * k + l];
                     if here >= INF {
                         continue;
                     }
-                    best = best.min(here.saturating_add(back(atoms[l], self)));
+                    best = best.min(here.saturating_add(back[l]));
+                    let base = atoms[l] * 64;
                     for m in 0..k {
                         if t >> m & 1 == 0 {
-                            let step =
-                                self.blocks[self.block_of[i]].apart[atoms[l] * 64 + atoms[m]];
-                            let v = here.saturating_add(step);
-                            let slot = &mut self.path[(t | 1 << m) * k + m];
+                            let v = here.saturating_add(apart[base + atoms[m]]);
+                            let slot = &mut path[(t | 1 << m) * k + m];
                             if v < *slot {
                                 *slot = v;
                             }
                         }
                     }
                 }
-                self.walk[i * (full + 1) + t] = best.min(INF);
+                walk[i * (full + 1) + t] = best.min(INF);
             }
         }
     }
