@@ -53,6 +53,10 @@ fn ladder(c: &mut Criterion) {
         ("grid16x16-4robots-surveil3", false),
         ("grid20x20-4robots-sequence", false),
         ("grid20x20-6robots-surveil2", false),
+        // A mixed team: 2 ground robots, 2 drones, one robot named; then
+        // all four named (no symmetry left).
+        ("grid9x9-mixed4-surveil3", false),
+        ("grid9x9-mixed4-surveil3-all-named", false),
     ] {
         let m = mission(&format!("testdata/ladder/{name}.yaml"));
         group.bench_function(format!("{name}/astar"), |b| {
