@@ -3,7 +3,8 @@
 task avoids), for the benchmark ladder.
 
 usage: grid_mission.py K ROBOTS TASK-KIND [SEED] > mission.yaml
-TASK-KIND: reach-avoid, sequence, surveil2, surveil3, surveil4, paper
+TASK-KIND: reach-avoid, sequence, surveil2, surveil3, surveil4, paper,
+  surveil6-pair (6 regions visited forever, and a pair that meets forever)
 """
 import random
 import sys
@@ -27,7 +28,7 @@ while True:
     if len(seen) == len(free):
         break
 starts = free[:robots]
-goals = rng.sample([c for c in free if c not in starts], 6)
+goals = rng.sample([c for c in free if c not in starts], 8)
 g = [name(c) for c in goals]
 tasks = {
     "reach-avoid": f"F {g[0]} & G !obstacles",
@@ -36,6 +37,7 @@ tasks = {
     "surveil3": f"G F {g[0]} & G F {g[1]} & G F {g[2]} & G !obstacles",
     "surveil4": f"G F {g[0]} & G F {g[1]} & G F {g[2]} & G F {g[3]} & G !obstacles",
     "paper": f"F({g[0]} & {g[1]} & G F({g[2]} & {g[3]} & F({g[4]} & {g[3]}))) & G !obstacles",
+    "surveil6-pair": " & ".join(f"G F {x}" for x in g[:6]) + f" & G F({g[6]} & {g[7]}) & G !obstacles",
 }
 print(f"# {k}x{k} grid, {len(blocked)} obstacle cells, {robots} robots, task {kind}")
 print("environment:")

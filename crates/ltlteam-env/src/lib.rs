@@ -18,6 +18,3 @@ pub use mission::{
     LassoMode, Mission, MissionError, Objective, Region, RegionId, Robot, COST_SCALE,
     DEFAULT_CLASS,
 };
-
-/// The largest team the planner accepts.
-pub const MAX_ROBOTS: usize = 8;

@@ -656,12 +656,6 @@ pub fn parse_mission_with(
             ),
         ));
     }
-    if robots.len() > crate::MAX_ROBOTS {
-        return Err(MissionError::at(
-            robots_node.pos,
-            format!("at most {} robots are supported", crate::MAX_ROBOTS),
-        ));
-    }
     let task_node = get("task").ok_or_else(|| missing("task"))?;
     let task = expect_str(task_node, "the task")?.to_owned();
     let task_quoted = matches!(task_node.value, Value::Scalar { quoted: true, .. });

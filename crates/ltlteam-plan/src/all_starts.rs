@@ -69,8 +69,7 @@ pub fn count(team: &mut Team<'_, '_>, ba: &Buchi) -> (u64, u64) {
         for b in 0..states {
             accepting[id(ci as u32, b) as usize] = ba.states[b as usize].accepting;
             let out = &mut succ[id(ci as u32, b) as usize];
-            for &(c2, _) in nexts.iter() {
-                let l = team.letter(c2);
+            for &(c2, _, l) in nexts.iter() {
                 for e in &ba.states[b as usize].edges {
                     if e.label.matches(l) {
                         out.push(id(index[&c2], e.target.0));

@@ -78,9 +78,17 @@ fn permutations(items: &[usize], f: &mut dyn FnMut(&[usize])) {
 /// split as plain atoms.
 const MAX_DP_ITEMS: usize = 7;
 
+/// With [`Heuristic::set_exhaustive`], demand sets up to this many atoms
+/// (and items) are split exactly: for a bound computed once.
+const MAX_EXHAUSTIVE: usize = 12;
+
 /// Lower bounds over one mission and automaton.
 pub struct Heuristic {
     n: usize,
+    /// Demand sets up to this many atoms are split exactly.
+    dp_atoms: usize,
+    /// Groups are kept apart up to this many atoms in all.
+    dp_items: usize,
     /// For each slot, its block.
     block_of: Vec<usize>,
     blocks: Vec<BlockMetric>,
@@ -237,6 +245,8 @@ impl Heuristic {
             .unwrap_or(0);
         Heuristic {
             n,
+            dp_atoms: MAX_DP_ATOMS,
+            dp_items: MAX_DP_ITEMS,
             block_of: spec.layout.block_of.clone(),
             blocks,
             prefix_weight: alpha.min(1000),
@@ -266,8 +276,17 @@ impl Heuristic {
             region_count: env.regions.len(),
             tours: std::collections::HashMap::new(),
             closed: Vec::new(),
-            tours_off: env.regions.len() > 1 << 20,
+            // Closed tours are bounded for teams that fit one state word.
+            tours_off: env.regions.len() > 1 << 20 || n > crate::MAX_TEAM,
         }
+    }
+
+    /// Splits demand sets of up to 12 atoms exactly (the default is 6): a
+    /// stronger bound, for one that is computed once (thousands of times
+    /// dearer per call for the largest sets).
+    pub fn set_exhaustive(&mut self) {
+        self.dp_atoms = MAX_EXHAUSTIVE;
+        self.dp_items = MAX_EXHAUSTIVE;
     }
 
     /// Sets the configuration the next bounds are for.
@@ -280,15 +299,25 @@ impl Heuristic {
         self.config_version += 1;
         // Slots keep their block, so entries of atoms a block cannot make
         // true stay infinite.
-        for (i, &r) in x.iter().enumerate() {
-            let metric = &self.blocks[self.block_of[i]];
-            let r = r as usize;
+        // Slots of a block are side by side: per block, per atom, per slot.
+        let mut first = 0;
+        while first < x.len() {
+            let b = self.block_of[first];
+            let mut end = first + 1;
+            while end < x.len() && self.block_of[end] == b {
+                end += 1;
+            }
+            let metric = &self.blocks[b];
             for &p in &metric.present {
                 if let (Some(f), Some(h)) = (&metric.fields[p], &metric.hops[p]) {
-                    self.cost[i * 64 + p] = widen(f[r]);
-                    self.hop[i * 64 + p] = h[r];
+                    for i in first..end {
+                        let r = x[i] as usize;
+                        self.cost[i * 64 + p] = widen(f[r]);
+                        self.hop[i * 64 + p] = h[r];
+                    }
                 }
             }
+            first = end;
         }
     }
 
@@ -619,8 +648,9 @@ impl Heuristic {
             }
             farthest = farthest.max(near);
         }
-        if k > MAX_DP_ATOMS {
-            return (farthest, farthest);
+        if k > self.dp_atoms {
+            let tree = self.spanning_bound(atoms).max(farthest);
+            return (tree, tree);
         }
         // walk[t]: robot i's shortest walk through the atoms of t; kept
         // while the configuration, the entry and the atoms stay the same.
@@ -630,6 +660,48 @@ impl Heuristic {
             self.compute_walks(atoms, back_to_entry);
         }
         self.split(demand, atoms, farthest, shuttle)
+    }
+
+    /// For demand sets too large to split exactly: the robots' walks
+    /// together connect every atom to a robot, so they cost at least a
+    /// minimum spanning tree over the atoms and one root, the root joined
+    /// to each atom at the distance of its nearest robot and atoms joined
+    /// at the least distance apart for any block (Prim's algorithm).
+    fn spanning_bound(&self, atoms: &[usize]) -> u64 {
+        let k = atoms.len();
+        let mut best: Vec<u64> = atoms
+            .iter()
+            .map(|&p| {
+                (0..self.n)
+                    .map(|i| self.cost[i * 64 + p])
+                    .min()
+                    .unwrap_or(INF)
+            })
+            .collect();
+        let mut done = vec![false; k];
+        let mut total = 0u64;
+        for _ in 0..k {
+            let Some(next) = (0..k).filter(|&a| !done[a]).min_by_key(|&a| best[a]) else {
+                break;
+            };
+            if best[next] >= INF {
+                return INF;
+            }
+            done[next] = true;
+            total = total.saturating_add(best[next]);
+            for a in 0..k {
+                if !done[a] {
+                    let apart = self
+                        .blocks
+                        .iter()
+                        .map(|b| b.apart[atoms[next] * 64 + atoms[a]])
+                        .min()
+                        .unwrap_or(INF);
+                    best[a] = best[a].min(apart);
+                }
+            }
+        }
+        total.min(INF)
     }
 
     fn compute_walks(&mut self, atoms: &[usize], back_to_entry: bool) {
@@ -646,7 +718,7 @@ impl Heuristic {
             entry_back,
             ..
         } = self;
-        let back: [u64; MAX_DP_ATOMS] = std::array::from_fn(|l| {
+        let back: [u64; MAX_EXHAUSTIVE] = std::array::from_fn(|l| {
             if back_to_entry && l < k {
                 entry_back[atoms[l]]
             } else {
@@ -702,8 +774,8 @@ impl Heuristic {
         // Items: an atom within a group; a robot meets at most one item of
         // a group, since the group's atoms hold at one time in disjoint
         // regions. Without groups the items are the atoms.
-        let mut item_atom = [0usize; MAX_DP_ITEMS];
-        let mut item_group = [0usize; MAX_DP_ITEMS];
+        let mut item_atom = [0usize; MAX_EXHAUSTIVE];
+        let mut item_group = [0usize; MAX_EXHAUSTIVE];
         let mut items = 0;
         let grouped = demand.iter().any(|g| g.count_ones() > 1);
         if grouped {
@@ -712,7 +784,7 @@ impl Heuristic {
                 while bits != 0 {
                     let p = bits.trailing_zeros() as usize;
                     bits &= bits - 1;
-                    if items < MAX_DP_ITEMS {
+                    if items < self.dp_items {
                         item_atom[items] = atoms.iter().position(|&a| a == p).unwrap_or(0);
                         item_group[items] = gi;
                     }
@@ -720,7 +792,7 @@ impl Heuristic {
                 }
             }
         }
-        if !grouped || items > MAX_DP_ITEMS {
+        if !grouped || items > self.dp_items {
             // Each atom once, to any robot.
             items = k;
             for l in 0..k {
@@ -811,10 +883,31 @@ impl Heuristic {
         (plain, toured)
     }
 
+    /// For large teams, a relaxation of the matching: each robot to its
+    /// nearest region of its own block in the entry.
+    fn nearest_back(&mut self) -> u64 {
+        let n = self.n;
+        let mut near = vec![INF; n];
+        for j in 0..n {
+            let bj = self.block_of[j];
+            let row = self.blocks[bj].distances.row(self.entry[j] as usize);
+            for i in 0..n {
+                if self.block_of[i] == bj {
+                    near[i] = near[i].min(widen(row[self.config[i] as usize]));
+                }
+            }
+        }
+        self.farthest_back = near.iter().copied().max().unwrap_or(0);
+        near.iter().fold(0u64, |a, &b| a.saturating_add(b)).min(INF)
+    }
+
     /// The cheapest perfect matching of the current configuration to the
     /// entry under shortest-path distances.
     fn matching(&mut self) -> u64 {
         let n = self.n;
+        if n > crate::MAX_TEAM {
+            return self.nearest_back();
+        }
         let mut d = [[INF; crate::MAX_TEAM]; crate::MAX_TEAM];
         for j in 0..n {
             let bj = self.block_of[j];

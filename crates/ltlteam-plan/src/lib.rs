@@ -19,6 +19,7 @@ pub mod lift;
 pub mod limits;
 pub mod moves;
 pub mod requirements;
+pub mod routing;
 pub mod search;
 pub mod team;
 pub mod verify;
@@ -63,8 +64,23 @@ pub struct Stats {
     /// The proven lower bound on the optimal objective (millionths) when
     /// a plan was found.
     pub lower_bound: Option<u128>,
+    /// Each better verified plan as it was found, with the bound then (an
+    /// anytime run: a time limit, or a team too large for the exact
+    /// search).
+    pub improvements: Vec<Improvement>,
     /// Wall time in milliseconds.
     pub time_ms: f64,
+}
+
+/// A better plan found during a run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Improvement {
+    /// When, in milliseconds from the start of the run.
+    pub time_ms: f64,
+    /// Its objective, millionths.
+    pub objective: u128,
+    /// The proven lower bound on the optimum then, millionths.
+    pub lower_bound: u128,
 }
 
 /// The search that finds the lasso.
@@ -334,8 +350,54 @@ pub fn plan_with_progress(
         engine: options.engine,
         handed_over_at: None,
         lower_bound: None,
+        improvements: Vec::new(),
         time_ms: 0.0,
     };
+    // A first plan by routing, for teams too large for the exact search and
+    // whenever a time limit asks for an answer in time.
+    let large = mission.robots.len() > MAX_TEAM;
+    let routed = if large || options.limits.deadline.is_some() {
+        routed_plan(mission, &model, &spec)?
+    } else {
+        None
+    };
+    if let Some((p, bound)) = &routed {
+        stats.improvements.push(Improvement {
+            time_ms: clock.elapsed().as_secs_f64() * 1e3,
+            objective: p.objective,
+            lower_bound: *bound,
+        });
+        progress(limits::Progress {
+            states: 0,
+            bytes: 0,
+            best: Some(p.objective),
+            bound: Some(*bound),
+        });
+    }
+    if large {
+        stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+        let outcome = match routed {
+            Some((p, bound)) if bound >= p.objective => {
+                stats.lower_bound = Some(p.objective);
+                Outcome::Found(p)
+            }
+            Some((p, bound)) => Outcome::Limit {
+                reason: format!(
+                    "the exact search holds teams of at most {MAX_TEAM} robots in this version: the plan comes from prioritised routing, with its gap to the proven bound"
+                ),
+                plan: Some(p),
+                lower_bound: Some(bound),
+            },
+            None => Outcome::Limit {
+                reason: format!(
+                    "the exact search holds teams of at most {MAX_TEAM} robots in this version, and prioritised routing found no plan"
+                ),
+                plan: None,
+                lower_bound: start_bound(mission, &model, &spec),
+            },
+        };
+        return Ok((outcome, stats));
+    }
     let astar = match options.engine {
         Engine::AStar => plan_astar(mission, &model, &spec, &options, &mut stats, progress)?,
         Engine::Dijkstra => None,
@@ -355,8 +417,98 @@ pub fn plan_with_progress(
             plan_dijkstra(mission, &model, &spec, &options, &mut stats, progress)?
         }
     };
+    let outcome = match (outcome, routed) {
+        // A limit: the routed plan stands in when it is better.
+        (
+            Outcome::Limit {
+                reason,
+                plan,
+                lower_bound,
+            },
+            Some((r, bound)),
+        ) => {
+            let better = plan.as_ref().is_none_or(|p| r.objective < p.objective);
+            let lower = lower_bound.map_or(bound, |b| b.max(bound));
+            Outcome::Limit {
+                reason,
+                plan: if better { Some(r) } else { plan },
+                lower_bound: Some(lower),
+            }
+        }
+        (o, _) => o,
+    };
+    if let Outcome::Found(p) = &outcome {
+        if stats
+            .improvements
+            .last()
+            .is_none_or(|i| p.objective < i.objective)
+        {
+            stats.improvements.push(Improvement {
+                time_ms: clock.elapsed().as_secs_f64() * 1e3,
+                objective: p.objective,
+                lower_bound: p.objective,
+            });
+        }
+    }
     stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
     Ok((outcome, stats))
+}
+
+/// The A* bound at the start: no lasso costs less (millionths). For teams
+/// beyond the exact search, demand sets are split exactly up to 12 atoms.
+fn start_bound(mission: &Mission, model: &TaskModel, spec: &TeamSpec<'_>) -> Option<u128> {
+    let ba = &model.automaton;
+    let mut h = heuristic::Heuristic::new(
+        spec,
+        ba,
+        &model.atom_regions,
+        mission.objective.suffix_weight,
+    );
+    if mission.robots.len() > MAX_TEAM {
+        h.set_exhaustive();
+    }
+    let start = spec.start(mission);
+    let letter = spec.letter_of(&start);
+    h.set_config(&start);
+    let mut best: Option<u128> = None;
+    for b in ba.targets(ba.initial, letter) {
+        if let Some((bound, _)) = h.prefix(b) {
+            best = Some(best.map_or(bound as u128, |x| x.min(bound as u128)));
+        }
+    }
+    best
+}
+
+/// A verified plan from prioritised routing ([`routing`]) and the bound at
+/// the start, if routing finds one.
+fn routed_plan(
+    mission: &Mission,
+    model: &TaskModel,
+    spec: &TeamSpec<'_>,
+) -> Result<Option<(Plan, u128)>, PlanError> {
+    let Some(bound) = start_bound(mission, model, spec) else {
+        return Ok(None);
+    };
+    let to_plan = |r: &routing::Routed| -> Plan {
+        let ids = |cs: &[Vec<u16>]| -> Vec<Vec<RegionId>> {
+            cs.iter()
+                .map(|c| c.iter().map(|&x| RegionId(x as u32)).collect())
+                .collect()
+        };
+        let last = r.configs.len() - 1;
+        Plan {
+            prefix: ids(&r.configs[..last]),
+            suffix: ids(&r.configs[last..]),
+            suffix_cycles: 1,
+            prefix_cost: r.cost,
+            suffix_cost: 0,
+            objective: r.cost as u128 * COST_SCALE as u128,
+        }
+    };
+    let mut accept =
+        |r: &routing::Routed| verify::verify(mission, &to_check(mission, &to_plan(r))).is_ok();
+    let routed = routing::park(mission, spec, &model.automaton, &model.atoms, &mut accept);
+    Ok(routed.map(|r| (to_plan(&r), bound)))
 }
 
 fn plan_astar(
@@ -587,23 +739,7 @@ pub fn start_lower_bound(
 ) -> Result<Option<u128>, PlanError> {
     let model = task_model(mission, automaton)?;
     let spec = model.team(mission);
-    let ba = &model.automaton;
-    let mut h = heuristic::Heuristic::new(
-        &spec,
-        ba,
-        &model.atom_regions,
-        mission.objective.suffix_weight,
-    );
-    let start = spec.start(mission);
-    let letter = spec.letter_of(&start);
-    h.set_config(&start);
-    let mut best: Option<u128> = None;
-    for b in ba.targets(ba.initial, letter) {
-        if let Some((bound, _)) = h.prefix(b) {
-            best = Some(best.map_or(bound as u128, |x| x.min(bound as u128)));
-        }
-    }
-    Ok(best)
+    Ok(start_bound(mission, &model, &spec))
 }
 
 /// From how many starts the task can be satisfied: (quotient

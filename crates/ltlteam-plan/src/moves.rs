@@ -247,10 +247,11 @@ mod tests {
                         let want: Vec<(Config, u64)> = all
                             .iter()
                             .copied()
-                            .filter(|&(c2, _)| {
-                                let l = team.letter(c2);
+                            .filter(|&(c2, _, l)| {
+                                assert_eq!(l, team.letter(c2));
                                 s.edges.iter().any(|e| e.label.matches(l))
                             })
+                            .map(|(c2, cost, _)| (c2, cost))
                             .collect();
                         assert_eq!(got, want, "from {from:?}");
                         checked += 1;

@@ -36,7 +36,7 @@ pub const BYTES_PER_STATE: u64 =
 /// Bytes stored per product edge, counting (generously) the team's cached
 /// successor lists, which hold an entry for about every edge.
 pub const BYTES_PER_EDGE: u64 =
-    (std::mem::size_of::<(u32, u64)>() + std::mem::size_of::<(Config, u64)>()) as u64;
+    (std::mem::size_of::<(u32, u64)>() + std::mem::size_of::<(Config, u64, u64)>()) as u64;
 
 /// The estimated memory of a product.
 pub fn bytes_estimate(states: usize, edges: usize) -> u64 {
@@ -69,8 +69,7 @@ pub fn explore(
     while i < p.states.len() {
         let (c, b) = p.states[i];
         let mut out: Vec<(u32, u64)> = Vec::new();
-        for &(c2, cost) in team.successors(c).iter() {
-            let l = team.letter(c2);
+        for &(c2, cost, l) in team.successors(c).iter() {
             for e in &ba.state(ltlteam_automata::StateId(b)).edges {
                 if e.label.matches(l) {
                     let key = (c2, e.target.0);

@@ -110,11 +110,13 @@ impl Layout {
     }
 
     /// Whether all robots are interchangeable (the paper's quotient).
+    #[inline]
     pub fn is_single(&self) -> bool {
         self.blocks.len() == 1
     }
 
     /// Sorts each block's regions: the canonical representative.
+    #[inline]
     pub fn canonicalize(&self, x: &mut [u16]) {
         if self.is_single() {
             x.sort_unstable();
@@ -179,6 +181,14 @@ pub struct TeamSpec<'e> {
     pub counting: Vec<Counting>,
     /// The bits of the counting atoms.
     pub counting_mask: u64,
+    /// The hot path's copies, flat: `flat_atoms[slot_base[i] + r]` is
+    /// `block_atoms[block of slot i][r]`.
+    flat_atoms: Vec<u64>,
+    slot_base: Vec<usize>,
+    /// Per slot, its class's index; `stay[class * regions + r]`: whether
+    /// robots of the class may stay in region r.
+    slot_class: Vec<usize>,
+    stay: Vec<bool>,
 }
 
 impl<'e> TeamSpec<'e> {
@@ -225,6 +235,18 @@ impl<'e> TeamSpec<'e> {
                 }
             }
         }
+        let flat_atoms = block_atoms.concat();
+        let slot_base = layout.block_of.iter().map(|&b| b * regions).collect();
+        let slot_class = layout
+            .block_of
+            .iter()
+            .map(|&b| layout.blocks[b].class.index())
+            .collect();
+        let stay = mission
+            .classes
+            .iter()
+            .flat_map(|c| (0..regions).map(move |r| c.regions[r] && env.regions[r].stay))
+            .collect();
         TeamSpec {
             env,
             classes: &mission.classes,
@@ -232,6 +254,10 @@ impl<'e> TeamSpec<'e> {
             block_atoms,
             counting,
             counting_mask,
+            flat_atoms,
+            slot_base,
+            slot_class,
+            stay,
         }
     }
 
@@ -248,8 +274,9 @@ impl<'e> TeamSpec<'e> {
 
     /// The atoms (counting atoms aside) that the robot in slot `i` makes
     /// true in region `r`.
+    #[inline]
     pub fn atoms_at(&self, i: usize, r: u16) -> u64 {
-        self.block_atoms[self.layout.block_of[i]][r as usize]
+        self.flat_atoms[self.slot_base[i] + r as usize]
     }
 
     /// The counting atoms that hold in `x` (regions by slot).
@@ -282,13 +309,13 @@ impl<'e> TeamSpec<'e> {
 
     /// The moves of the robot in slot `i` from `p`: staying (where
     /// allowed), then to each neighbour, with their costs.
+    #[inline]
     pub fn options(&self, i: usize, p: u16) -> impl Iterator<Item = (u16, u64)> + 'e {
-        let class = self.class_of_slot(i);
-        let stay = class
-            .may_stay(self.env, ltlteam_env::RegionId(p as u32))
-            .then_some((p, 0));
+        let ci = self.slot_class[i];
+        let classes: &'e [Class] = self.classes;
+        let stay = self.stay[ci * self.env.regions.len() + p as usize].then_some((p, 0));
         stay.into_iter().chain(
-            class.adjacency[p as usize]
+            classes[ci].adjacency[p as usize]
                 .iter()
                 .map(|&(q, c)| (q.0 as u16, c)),
         )
@@ -306,13 +333,17 @@ impl<'e> TeamSpec<'e> {
     }
 }
 
+/// Quotient successors: (configuration, cost of the cheapest legal
+/// assignment, letter), shared from the cache.
+pub type Successors = std::rc::Rc<Vec<(Config, u64, u64)>>;
+
 /// The quotient team model with cached successors.
 pub struct Team<'s, 'e> {
     /// What the team is.
     pub spec: &'s TeamSpec<'e>,
     /// Number of robots.
     pub n: usize,
-    successor_cache: FxHashMap<Config, std::rc::Rc<Vec<(Config, u64)>>>,
+    successor_cache: FxHashMap<Config, Successors>,
 }
 
 impl<'s, 'e> Team<'s, 'e> {
@@ -326,13 +357,33 @@ impl<'s, 'e> Team<'s, 'e> {
     }
 
     /// The letter (set of true atoms) of a configuration.
+    #[inline]
     pub fn letter(&self, c: Config) -> u64 {
-        self.spec.letter_of(&c.regions(self.n))
+        let spec = self.spec;
+        let mut l = 0;
+        let mut key = c.0;
+        if spec.layout.is_single() {
+            while key != 0 {
+                l |= spec.flat_atoms[(key & 0xffff) as usize - 1];
+                key >>= 16;
+            }
+        } else {
+            let mut i = 0;
+            while key != 0 {
+                l |= spec.atoms_at(i, (key & 0xffff) as u16 - 1);
+                key >>= 16;
+                i += 1;
+            }
+        }
+        if spec.counting_mask != 0 {
+            l |= spec.counting_letter(&c.regions(self.n));
+        }
+        l
     }
 
     /// The quotient successors of `c` with the cost of the cheapest legal
-    /// assignment, sorted by configuration.
-    pub fn successors(&mut self, c: Config) -> std::rc::Rc<Vec<(Config, u64)>> {
+    /// assignment and their letter, sorted by configuration.
+    pub fn successors(&mut self, c: Config) -> Successors {
         if let Some(s) = self.successor_cache.get(&c) {
             return s.clone();
         }
@@ -347,7 +398,12 @@ impl<'s, 'e> Team<'s, 'e> {
         };
         let mut steps = Vec::new();
         Moves::new(self.spec).successors(&c.regions(self.n), &anything, &mut steps);
-        let out = std::rc::Rc::new(steps.iter().map(|s| (s.config, s.cost)).collect::<Vec<_>>());
+        let out = std::rc::Rc::new(
+            steps
+                .iter()
+                .map(|s| (s.config, s.cost, s.letter))
+                .collect::<Vec<_>>(),
+        );
         self.successor_cache.insert(c, out.clone());
         out
     }
@@ -385,7 +441,21 @@ pub fn layout_counts_within(spec: &TeamSpec<'_>, within: &[bool]) -> (u128, u128
         return (quotient_count(r, n), ordered_count(r, n));
     }
     let sizes: Vec<usize> = blocks.iter().map(|b| b.robots.len()).collect();
-    let states: usize = sizes.iter().map(|&k| k + 1).product();
+    let perms = sizes
+        .iter()
+        .map(|&k| (1..=k as u128).fold(1u128, |a, b| a.saturating_mul(b)))
+        .fold(1u128, |a, b| a.saturating_mul(b));
+    let states = sizes
+        .iter()
+        .try_fold(1usize, |a, &k| a.checked_mul(k + 1))
+        .filter(|&s| s <= 1 << 20);
+    let Some(states) = states else {
+        // Too many blocks to count exactly: the count without the classes'
+        // restrictions, an upper bound.
+        let r = within.iter().filter(|&&x| x).count().max(spec.n());
+        let ordered = ordered_count(r, spec.n());
+        return (ordered / perms.max(1), ordered);
+    };
     let index = |counts: &[usize]| -> usize {
         counts
             .iter()
@@ -421,9 +491,5 @@ pub fn layout_counts_within(spec: &TeamSpec<'_>, within: &[bool]) -> (u128, u128
         ways = next;
     }
     let quotient = ways[states - 1];
-    let perms = sizes
-        .iter()
-        .map(|&k| (1..=k as u128).product::<u128>())
-        .fold(1u128, |a, b| a.saturating_mul(b));
     (quotient, quotient.saturating_mul(perms))
 }

@@ -237,12 +237,27 @@ pub struct PlanDocument {
     /// The plan's objective minus the lower bound (status `limit`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub gap: Option<Millionths>,
+    /// Each better verified plan as an anytime run found it.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub improvements: Vec<ImprovementDocument>,
     /// The run's figures.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stats: Option<StatsDocument>,
     /// From how many starts the task can be satisfied, when counted.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub satisfying_starts: Option<SatisfyingStarts>,
+}
+
+/// A better plan found during a run: when, its objective, the bound then.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ImprovementDocument {
+    /// Milliseconds from the start of the run.
+    pub time_ms: f64,
+    /// The plan's objective.
+    pub objective: Millionths,
+    /// The proven lower bound on the optimum then.
+    pub lower_bound: Millionths,
 }
 
 /// Configurations, each a list of region names in robot order.
@@ -285,6 +300,15 @@ impl PlanDocument {
             lower_bound: None,
             optimal: None,
             gap: None,
+            improvements: stats
+                .improvements
+                .iter()
+                .map(|i| ImprovementDocument {
+                    time_ms: (i.time_ms * 1000.0).round() / 1000.0,
+                    objective: Millionths(i.objective),
+                    lower_bound: Millionths(i.lower_bound),
+                })
+                .collect(),
             stats: Some(StatsDocument::new(stats, mission)),
             satisfying_starts: starts.map(|(q, r)| SatisfyingStarts {
                 quotient: q,
@@ -648,6 +672,7 @@ mod tests {
             lower_bound: None,
             optimal: None,
             gap: None,
+            improvements: Vec::new(),
             stats: None,
             satisfying_starts: None,
         };

@@ -1,0 +1,518 @@
+//! A first plan for large teams without the joint product: park robots on
+//! what the task demands, routed one at a time through space and time.
+//!
+//! The task automaton says which atoms must hold together along an
+//! accepting lasso. The simplest lasso ends in a configuration that repeats
+//! forever: an accepting state with a self-loop whose label the final
+//! configuration makes true. For such a label, each atom it demands gets a
+//! robot (a minimum-cost assignment of robots to demands, each robot of a
+//! class that can make the atom true), each gets a goal region, the other
+//! robots keep their start (or step to a region the label tolerates), and
+//! the robots are routed by prioritised planning (Silver, "Cooperative
+//! Pathfinding", AIIDE 2005): each robot in turn finds a cheapest path in
+//! space and time that avoids the regions and border crossings of the
+//! robots routed before it, waits where it must, and stays at its goal once
+//! it arrives. The plan is then the route as a prefix and the final
+//! configuration as a cycle of one step, and it goes to the independent
+//! verifier like every other plan; when the verifier refuses it (the
+//! transit broke the task), the next label is tried.
+//!
+//! This is a heuristic: it finds a plan or gives up, never proves one
+//! optimal. The caller reports its gap to the A* bound.
+
+use crate::atoms::{Atom, Who};
+use crate::team::TeamSpec;
+use ltlteam_automata::Buchi;
+use ltlteam_env::Mission;
+use rustc_hash::FxHashMap;
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+/// A routed plan: configurations in robot order, from the start; the last
+/// one repeats forever.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Routed {
+    /// Every configuration from the start to the final one, inclusive.
+    pub configs: Vec<Vec<u16>>,
+    /// The cost of the moves, thousandths.
+    pub cost: u64,
+}
+
+/// At most this many labels are tried.
+const MAX_LABELS: usize = 8;
+
+const INF: u64 = u64::MAX / 4;
+
+/// Dijkstra over a class's moves from `sources`, through `allowed` regions:
+/// (cost, hops) to every region.
+fn field(
+    spec: &TeamSpec<'_>,
+    slot_class: usize,
+    allowed: &[bool],
+    sources: &[usize],
+) -> Vec<(u64, u32)> {
+    let class = &spec.classes[slot_class];
+    let n = spec.env.regions.len();
+    let mut dist = vec![(INF, u32::MAX); n];
+    let mut heap = BinaryHeap::new();
+    for &s in sources {
+        if allowed[s] {
+            dist[s] = (0, 0);
+            heap.push(Reverse(((0u64, 0u32), s)));
+        }
+    }
+    while let Some(Reverse((d, v))) = heap.pop() {
+        if d != dist[v] {
+            continue;
+        }
+        for &(w, c) in &class.adjacency[v] {
+            let w = w.index();
+            if !allowed[w] {
+                continue;
+            }
+            let nd = (d.0 + c, d.1 + 1);
+            if nd < dist[w] {
+                dist[w] = nd;
+                heap.push(Reverse((nd, w)));
+            }
+        }
+    }
+    dist
+}
+
+/// The minimum-cost assignment of rows to distinct columns (rows ≤
+/// columns), by the Hungarian method with potentials; `None` when some row
+/// has no finite column left.
+fn assignment(cost: &[Vec<u64>]) -> Option<Vec<usize>> {
+    let rows = cost.len();
+    if rows == 0 {
+        return Some(Vec::new());
+    }
+    let cols = cost[0].len();
+    if cols < rows {
+        return None;
+    }
+    // 1-based arrays, column 0 a sentinel; costs as i128 so potentials fit.
+    let big = INF as i128;
+    let mut u = vec![0i128; rows + 1];
+    let mut v = vec![0i128; cols + 1];
+    let mut owner = vec![0usize; cols + 1];
+    let mut way = vec![0usize; cols + 1];
+    for i in 1..=rows {
+        owner[0] = i;
+        let mut j0 = 0;
+        let mut minv = vec![i128::MAX; cols + 1];
+        let mut used = vec![false; cols + 1];
+        loop {
+            used[j0] = true;
+            let i0 = owner[j0];
+            let mut delta = i128::MAX;
+            let mut j1 = 0;
+            for j in 1..=cols {
+                if used[j] {
+                    continue;
+                }
+                let c = (cost[i0 - 1][j - 1] as i128).min(big) - u[i0] - v[j];
+                if c < minv[j] {
+                    minv[j] = c;
+                    way[j] = j0;
+                }
+                if minv[j] < delta {
+                    delta = minv[j];
+                    j1 = j;
+                }
+            }
+            for j in 0..=cols {
+                if used[j] {
+                    u[owner[j]] += delta;
+                    v[j] -= delta;
+                } else {
+                    minv[j] -= delta;
+                }
+            }
+            j0 = j1;
+            if owner[j0] == 0 {
+                break;
+            }
+        }
+        loop {
+            let j1 = way[j0];
+            owner[j0] = owner[j1];
+            j0 = j1;
+            if j0 == 0 {
+                break;
+            }
+        }
+    }
+    let mut out = vec![usize::MAX; rows];
+    for j in 1..=cols {
+        if owner[j] != 0 {
+            out[owner[j] - 1] = j - 1;
+        }
+    }
+    if out
+        .iter()
+        .enumerate()
+        .any(|(i, &j)| j == usize::MAX || cost[i][j] >= INF)
+    {
+        return None;
+    }
+    Some(out)
+}
+
+/// Space-time reservations of the robots routed so far.
+#[derive(Default)]
+struct Reservations {
+    /// (region, time) → taken.
+    at: FxHashMap<(u16, u32), ()>,
+    /// (from, to, time of arrival) → a robot crossed that border then.
+    crossing: FxHashMap<(u16, u16, u32), ()>,
+    /// Regions taken for good from a time on (a parked robot).
+    parked: FxHashMap<u16, u32>,
+    /// The last time each region is taken by a moving robot.
+    last_use: FxHashMap<u16, u32>,
+}
+
+impl Reservations {
+    fn free(&self, r: u16, t: u32) -> bool {
+        !self.at.contains_key(&(r, t)) && self.parked.get(&r).is_none_or(|&from| t < from)
+    }
+
+    fn add(&mut self, path: &[u16]) {
+        let last = path.len() as u32 - 1;
+        for (t, &r) in path.iter().enumerate() {
+            let t = t as u32;
+            self.at.insert((r, t), ());
+            let e = self.last_use.entry(r).or_insert(0);
+            *e = (*e).max(t);
+            if t > 0 && path[t as usize - 1] != r {
+                self.crossing.insert((path[t as usize - 1], r, t), ());
+            }
+        }
+        self.parked.insert(path[last as usize], last);
+    }
+}
+
+/// The cheapest path in space and time for the robot of class `class` from
+/// `start` to `goal`, waiting allowed where the region allows it, avoiding
+/// the reservations, and arriving when nobody will pass the goal later.
+#[allow(clippy::too_many_arguments)]
+fn route(
+    spec: &TeamSpec<'_>,
+    class: usize,
+    allowed: &[bool],
+    start: u16,
+    goal: u16,
+    to_goal: &[(u64, u32)],
+    taken: &Reservations,
+    horizon: u32,
+) -> Option<(Vec<u16>, u64)> {
+    let env = spec.env;
+    let c = &spec.classes[class];
+    let settle = taken.last_use.get(&goal).map_or(0, |&t| t + 1);
+    // Nodes: (region, time); g = (cost, time); h = remaining cost along the
+    // static field.
+    type Key = (u16, u32);
+    let mut best: FxHashMap<Key, (u64, Key)> = FxHashMap::default();
+    // Ordered by (f, h, t): along equal bounds, progress before waiting.
+    type Entry = (u64, u64, u32, u64, u16);
+    let mut heap: BinaryHeap<Reverse<Entry>> = BinaryHeap::new();
+    if !taken.free(start, 0) {
+        return None;
+    }
+    best.insert((start, 0), (0, (u16::MAX, 0)));
+    let h0 = to_goal[start as usize].0;
+    heap.push(Reverse((h0, h0, 0, 0, start)));
+    let mut expanded = 0usize;
+    while let Some(Reverse((_, _, t, g, r))) = heap.pop() {
+        if best.get(&(r, t)).is_some_and(|&(b, _)| b < g) {
+            continue;
+        }
+        if r == goal && t >= settle {
+            let mut path = vec![r];
+            let mut key = (r, t);
+            while let Some(&(_, prev)) = best.get(&key) {
+                if prev.0 == u16::MAX {
+                    break;
+                }
+                path.push(prev.0);
+                key = prev;
+            }
+            path.reverse();
+            return Some((path, g));
+        }
+        expanded += 1;
+        if t >= horizon || expanded > 4_000_000 {
+            continue;
+        }
+        let stay = c
+            .may_stay(env, ltlteam_env::RegionId(r as u32))
+            .then_some((r, 0u64));
+        let moves = c.adjacency[r as usize]
+            .iter()
+            .map(|&(q, cost)| (q.0 as u16, cost));
+        for (q, cost) in stay.into_iter().chain(moves) {
+            if !allowed[q as usize] || to_goal[q as usize].0 >= INF {
+                continue;
+            }
+            let t2 = t + 1;
+            if !taken.free(q, t2) || (q != r && taken.crossing.contains_key(&(q, r, t2))) {
+                continue;
+            }
+            let g2 = g + cost;
+            let key = (q, t2);
+            if best.get(&key).is_some_and(|&(b, _)| b <= g2) {
+                continue;
+            }
+            best.insert(key, (g2, (r, t)));
+            let h = to_goal[q as usize].0;
+            heap.push(Reverse((g2 + h, h, t2, g2, q)));
+        }
+    }
+    None
+}
+
+/// The labels to try: self-loops of accepting states, fewest demanded atoms
+/// first.
+fn labels(ba: &Buchi) -> Vec<ltlteam_automata::Cube> {
+    let mut out: Vec<(u32, usize, ltlteam_automata::Cube)> = Vec::new();
+    for (s, state) in ba.states.iter().enumerate() {
+        if !state.accepting {
+            continue;
+        }
+        for e in &state.edges {
+            if e.target.index() == s {
+                out.push((e.label.pos.count_ones(), s, e.label));
+            }
+        }
+    }
+    out.sort_by_key(|&(k, s, c)| (k, s, c.pos, c.neg));
+    out.dedup_by_key(|x| x.2);
+    out.into_iter().map(|x| x.2).take(MAX_LABELS).collect()
+}
+
+/// Routes the team to a configuration that repeats forever and satisfies
+/// the task, trying the automaton's labels in turn; `accept` is the
+/// verifier's verdict on a candidate. `None` when no label gives a plan.
+pub fn park(
+    mission: &Mission,
+    spec: &TeamSpec<'_>,
+    ba: &Buchi,
+    atoms: &[Atom],
+    accept: &mut dyn FnMut(&Routed) -> bool,
+) -> Option<Routed> {
+    let env = &mission.environment;
+    let n = mission.robots.len();
+    let regions = env.regions.len();
+    let robot_block = spec.layout.block_of_robot(n);
+    // Regions each robot may pass: those its class may occupy and that no
+    // edge of the automaton forbids for it.
+    let allowed: Vec<Vec<bool>> = (0..n)
+        .map(|i| {
+            let b = robot_block[i];
+            let class = &mission.classes[mission.robots[i].class.index()];
+            (0..regions)
+                .map(|r| {
+                    class.regions[r]
+                        && ba.states.iter().any(|s| {
+                            s.edges
+                                .iter()
+                                .any(|e| e.label.neg & spec.block_atoms[b][r] == 0)
+                        })
+                })
+                .collect()
+        })
+        .collect();
+    let starts: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
+    for label in labels(ba) {
+        if let Some(routed) = park_on(mission, spec, atoms, label, &allowed, &starts, &robot_block)
+        {
+            if accept(&routed) {
+                return Some(routed);
+            }
+        }
+    }
+    None
+}
+
+fn park_on(
+    mission: &Mission,
+    spec: &TeamSpec<'_>,
+    atoms: &[Atom],
+    label: ltlteam_automata::Cube,
+    allowed: &[Vec<bool>],
+    starts: &[u16],
+    robot_block: &[usize],
+) -> Option<Routed> {
+    let env = &mission.environment;
+    let n = starts.len();
+    let regions = env.regions.len();
+    let class_of = |i: usize| mission.robots[i].class.index();
+    // Where robot i may rest in the final configuration: it makes no atom
+    // true that the label negates, and it may stay.
+    let rest_ok = |i: usize, r: usize| {
+        allowed[i][r] && env.regions[r].stay && spec.block_atoms[robot_block[i]][r] & label.neg == 0
+    };
+    // Demands: one item per robot an atom needs.
+    let mut items: Vec<usize> = Vec::new();
+    for p in 0..atoms.len() {
+        if label.pos >> p & 1 == 1 {
+            items.extend(std::iter::repeat_n(p, atoms[p].at_least));
+        }
+    }
+    if items.len() > n {
+        return None;
+    }
+    let eligible = |i: usize, p: usize| match atoms[p].who {
+        Who::Anyone => true,
+        Who::Robot(r) => r == i,
+        Who::Class(c) => mission.robots[i].class == c,
+    };
+    // Each robot's distance to each demanded atom's resting regions.
+    let mut from_robot: Vec<Vec<(u64, u32)>> = Vec::with_capacity(n);
+    for i in 0..n {
+        from_robot.push(field(spec, class_of(i), &allowed[i], &[starts[i] as usize]));
+    }
+    let sites = |i: usize, p: usize| -> Vec<usize> {
+        atoms[p]
+            .regions
+            .iter()
+            .copied()
+            .filter(|&r| rest_ok(i, r))
+            .collect()
+    };
+    let cost: Vec<Vec<u64>> = items
+        .iter()
+        .map(|&p| {
+            (0..n)
+                .map(|i| {
+                    if !eligible(i, p) {
+                        return INF;
+                    }
+                    sites(i, p)
+                        .iter()
+                        .map(|&r| from_robot[i][r].0)
+                        .min()
+                        .unwrap_or(INF)
+                })
+                .collect()
+        })
+        .collect();
+    let chosen = assignment(&cost)?;
+    // Goals: items in order of their cost, each at its nearest free site.
+    let mut goal: Vec<Option<u16>> = vec![None; n];
+    let mut taken = vec![false; regions];
+    let mut order: Vec<usize> = (0..items.len()).collect();
+    order.sort_by_key(|&k| (cost[k][chosen[k]], k));
+    for k in order {
+        let (p, i) = (items[k], chosen[k]);
+        let site = sites(i, p)
+            .into_iter()
+            .filter(|&r| !taken[r] && from_robot[i][r].0 < INF)
+            .min_by_key(|&r| (from_robot[i][r], r))?;
+        taken[site] = true;
+        goal[i] = Some(site as u16);
+    }
+    // The others stay where they are when they may, else step to the
+    // nearest region they may rest in.
+    for i in 0..n {
+        if goal[i].is_some() {
+            continue;
+        }
+        let s = starts[i] as usize;
+        let site = if rest_ok(i, s) && !taken[s] {
+            s
+        } else {
+            (0..regions)
+                .filter(|&r| rest_ok(i, r) && !taken[r] && from_robot[i][r].0 < INF)
+                .min_by_key(|&r| (from_robot[i][r], r))?
+        };
+        taken[site] = true;
+        goal[i] = Some(site as u16);
+    }
+    let goal: Vec<u16> = goal
+        .into_iter()
+        .map(|g| g.expect("every robot has a goal"))
+        .collect();
+    // A goal that is another robot's start: that robot has to leave first,
+    // so the robots whose start is nobody's goal go first; then the
+    // farthest first.
+    let is_goal = |r: u16| goal.contains(&r);
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by_key(|&i| {
+        (
+            Reverse(!is_goal(starts[i]) && goal[i] == starts[i]),
+            Reverse(from_robot[i][goal[i] as usize].0),
+            i,
+        )
+    });
+    let horizon = (regions as u32)
+        .saturating_mul(2)
+        .saturating_add(4 * n as u32 + 64);
+    let mut reservations = Reservations::default();
+    let mut paths: Vec<Vec<u16>> = vec![Vec::new(); n];
+    let mut total = 0u64;
+    for (k, &i) in order.iter().enumerate() {
+        let to_goal = field(spec, class_of(i), &allowed[i], &[goal[i] as usize]);
+        // The robots still to route sit on their starts at the first two
+        // instants; after that the later robot's own route keeps clear.
+        let mut taken_now = std::mem::take(&mut reservations);
+        let waiting: Vec<u16> = order[k + 1..].iter().map(|&j| starts[j]).collect();
+        for &r in &waiting {
+            taken_now.at.insert((r, 0), ());
+            taken_now.at.insert((r, 1), ());
+        }
+        let found = route(
+            spec,
+            class_of(i),
+            &allowed[i],
+            starts[i],
+            goal[i],
+            &to_goal,
+            &taken_now,
+            horizon,
+        );
+        for &r in &waiting {
+            taken_now.at.remove(&(r, 0));
+            taken_now.at.remove(&(r, 1));
+        }
+        reservations = taken_now;
+        let (path, c) = found?;
+        reservations.add(&path);
+        total += c;
+        paths[i] = path;
+    }
+    // Every conflict was checked by the later robot of each pair against
+    // the earlier one's reservations (the earlier one kept off the later
+    // one's start for the first two instants).
+    let steps = paths.iter().map(Vec::len).max().unwrap_or(1);
+    let mut configs = Vec::with_capacity(steps);
+    for t in 0..steps {
+        configs.push(
+            paths
+                .iter()
+                .map(|p| p[t.min(p.len() - 1)])
+                .collect::<Vec<u16>>(),
+        );
+    }
+    Some(Routed {
+        configs,
+        cost: total,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn assignment_is_the_cheapest() {
+        let cost = vec![vec![4, 1, 3], vec![2, 0, 5], vec![3, 2, 2]];
+        let a = assignment(&cost).unwrap();
+        let total: u64 = a.iter().enumerate().map(|(i, &j)| cost[i][j]).sum();
+        assert_eq!(total, 5);
+        assert!(assignment(&[vec![INF, INF]]).is_none());
+        let wide = vec![vec![5, 9, 1, 7]];
+        assert_eq!(assignment(&wide), Some(vec![2]));
+    }
+}
