@@ -10,6 +10,8 @@ when both finished) and whether the objectives agree.
 usage: scripts/ladder.py [--limit SECONDS] [--memory 8G] [--sizes 4,6,9]
                          [--robots 2,3] [--kinds reach-avoid,surveil3]
                          [--no-dijkstra]
+Large teams (plans from prioritised routing, with their gap to the bound):
+  scripts/ladder.py --sizes 32 --robots 8,10,20,50 --kinds surveil4,surveil6-pair --no-dijkstra
 Build first: cargo build --release -p ltlteam
 """
 import argparse
@@ -22,6 +24,7 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.path.join(ROOT, "target", "release", "ltlteam")
 KINDS = "reach-avoid,sequence,surveil2,surveil3,surveil4,paper"
+FIGURES = ["status", "objective", "lower_bound", "expanded", "stored", "partial", "time_ms", "peak_mib"]
 
 
 def run(mission, search, limit, memory):
@@ -71,9 +74,8 @@ def main():
         sys.exit(f"{BIN} is missing: run cargo build --release -p ltlteam")
     cols = ["grid", "robots", "task"]
     for e in ["astar", "dijkstra"]:
-        cols += [f"{e}_{c}" for c in
-                 ["status", "objective", "expanded", "stored", "partial", "time_ms", "peak_mib"]]
-    cols += ["time_ratio", "stored_ratio", "same_objective"]
+        cols += [f"{e}_{c}" for c in FIGURES]
+    cols += ["astar_objective_over_bound", "time_ratio", "stored_ratio", "same_objective"]
     print("\t".join(cols), flush=True)
     with tempfile.TemporaryDirectory() as tmp:
         for k in [int(x) for x in a.sizes.split(",")]:
@@ -89,9 +91,10 @@ def main():
                     out = [f"{k}x{k}", str(n), kind]
                     for e in ["astar", "dijkstra"]:
                         r = rows[e]
-                        out += [fmt(r.get(c)) for c in
-                                ["status", "objective", "expanded", "stored", "partial", "time_ms", "peak_mib"]]
+                        out += [fmt(r.get(c)) for c in FIGURES]
                     ra, rd = rows["astar"], rows["dijkstra"]
+                    ob, lb = ra.get("objective"), ra.get("lower_bound")
+                    out.append(fmt(ob / lb) if ob is not None and lb else "-")
                     done = ra["status"] == "found" and rd["status"] == "found"
                     out.append(fmt(rd["time_ms"] / max(ra["time_ms"], 1e-3)) if done else "-")
                     out.append(fmt(rd["stored"] / max(ra["stored"], 1)) if done else "-")

@@ -56,7 +56,7 @@ struct BlockMetric {
 
 /// A subset of a cycle's atoms and each robot's cost of walking a closed
 /// tour through it alone.
-type ClosedWalks = (u64, [u64; crate::MAX_TEAM]);
+type ClosedWalks = (u64, Box<[u64]>);
 
 /// Calls `f` with every ordering of `items` (at most a handful).
 fn permutations(items: &[usize], f: &mut dyn FnMut(&[usize])) {
@@ -276,7 +276,8 @@ impl Heuristic {
             region_count: env.regions.len(),
             tours: std::collections::HashMap::new(),
             closed: Vec::new(),
-            // Closed tours are bounded for teams that fit one state word.
+            // Closed tours are bounded for teams that fit one state word
+            // (and, with `set_exhaustive`, for a bound computed once).
             tours_off: env.regions.len() > 1 << 20 || n > crate::MAX_TEAM,
         }
     }
@@ -287,6 +288,7 @@ impl Heuristic {
     pub fn set_exhaustive(&mut self) {
         self.dp_atoms = MAX_EXHAUSTIVE;
         self.dp_items = MAX_EXHAUSTIVE;
+        self.tours_off = self.region_count > 1 << 20;
     }
 
     /// Sets the configuration the next bounds are for.
@@ -400,7 +402,7 @@ impl Heuristic {
         // Each robot's closed walk through each subset, alone.
         let mut closed = Vec::with_capacity(fields[0].len());
         for (si, (set, _)) in fields[0].iter().enumerate() {
-            let mut alone = [INF; crate::MAX_TEAM];
+            let mut alone = vec![INF; self.n].into_boxed_slice();
             for i in 0..self.n {
                 let by_k = &fields[self.block_of[i]][si].1;
                 alone[i] = widen(by_k[0][self.config[i] as usize]);

@@ -388,12 +388,17 @@ pub fn plan_with_progress(
                 plan: Some(p),
                 lower_bound: Some(bound),
             },
-            None => Outcome::Limit {
-                reason: format!(
-                    "the exact search holds teams of at most {MAX_TEAM} robots in this version, and prioritised routing found no plan"
+            None => match start_bound(mission, &model, &spec) {
+                None => Outcome::Infeasible(
+                    "no plan exists from this start: even robots moving independently along shortest paths, through the regions the task tolerates, cannot satisfy the task".into(),
                 ),
-                plan: None,
-                lower_bound: start_bound(mission, &model, &spec),
+                Some(bound) => Outcome::Limit {
+                    reason: format!(
+                        "the exact search holds teams of at most {MAX_TEAM} robots in this version, and prioritised routing found no plan"
+                    ),
+                    plan: None,
+                    lower_bound: Some(bound),
+                },
             },
         };
         return Ok((outcome, stats));

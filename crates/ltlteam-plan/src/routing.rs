@@ -272,8 +272,10 @@ fn route(
     None
 }
 
-/// The labels to try: self-loops of accepting states, fewest demanded atoms
-/// first.
+/// The final letters to try, as cubes: for each self-loop of an accepting
+/// state, its label, with the atoms demanded on a shortest way there from
+/// the initial state added (so that `F a & G F b` parks a robot on `a`
+/// too); fewest demanded atoms first.
 fn labels(ba: &Buchi) -> Vec<ltlteam_automata::Cube> {
     let mut out: Vec<(u32, usize, ltlteam_automata::Cube)> = Vec::new();
     for (s, state) in ba.states.iter().enumerate() {
@@ -281,9 +283,42 @@ fn labels(ba: &Buchi) -> Vec<ltlteam_automata::Cube> {
             continue;
         }
         for e in &state.edges {
-            if e.target.index() == s {
-                out.push((e.label.pos.count_ones(), s, e.label));
+            if e.target.index() != s {
+                continue;
             }
+            let loop_label = e.label;
+            // Breadth first from the initial state over edges the final
+            // letter does not contradict.
+            let fits = |c: ltlteam_automata::Cube| c.pos & loop_label.neg == 0;
+            let mut parent: Vec<Option<(usize, u64)>> = vec![None; ba.states.len()];
+            let init = ba.initial.index();
+            let mut queue = std::collections::VecDeque::from([init]);
+            let mut seen = vec![false; ba.states.len()];
+            seen[init] = true;
+            while let Some(v) = queue.pop_front() {
+                for f in &ba.states[v].edges {
+                    let w = f.target.index();
+                    if !seen[w] && fits(f.label) {
+                        seen[w] = true;
+                        parent[w] = Some((v, f.label.pos));
+                        queue.push_back(w);
+                    }
+                }
+            }
+            if !seen[s] {
+                continue;
+            }
+            let mut pos = loop_label.pos;
+            let mut at = s;
+            while let Some((v, p)) = parent[at] {
+                pos |= p;
+                at = v;
+            }
+            let cube = ltlteam_automata::Cube {
+                pos,
+                neg: loop_label.neg,
+            };
+            out.push((cube.pos.count_ones(), s, cube));
         }
     }
     out.sort_by_key(|&(k, s, c)| (k, s, c.pos, c.neg));
