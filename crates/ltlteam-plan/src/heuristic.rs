@@ -56,7 +56,8 @@ struct BlockMetric {
 
 /// A subset of a cycle's atoms and each robot's cost of walking a closed
 /// tour through it alone.
-type ClosedWalks = (u64, Box<[u64]>);
+/// (`costs[start + i]` is robot i's cost, in a shared list of costs).
+type ClosedWalks = (u64, usize);
 
 /// Calls `f` with every ordering of `items` (at most a handful).
 fn permutations(items: &[usize], f: &mut dyn FnMut(&[usize])) {
@@ -119,6 +120,8 @@ pub struct Heuristic {
     /// Fields of [`Heuristic::tour_fields`], by the cycle's atoms.
     tours: std::collections::HashMap<u64, TourFields>,
     closed: Vec<u64>,
+    /// Scratch: robots' closed walks through subsets of a cycle's atoms.
+    alone_costs: Vec<u64>,
     /// Skip the bounds for cycles that a robot walks alone (too many
     /// regions to keep their fields).
     tours_off: bool,
@@ -276,6 +279,7 @@ impl Heuristic {
             region_count: env.regions.len(),
             tours: std::collections::HashMap::new(),
             closed: Vec::new(),
+            alone_costs: Vec::new(),
             // Closed tours are bounded for teams that fit one state word
             // (and, with `set_exhaustive`, for a bound computed once).
             tours_off: env.regions.len() > 1 << 20 || n > crate::MAX_TEAM,
@@ -401,19 +405,24 @@ impl Heuristic {
         let fields = self.tour_fields(cycle);
         // Each robot's closed walk through each subset, alone.
         let mut closed = Vec::with_capacity(fields[0].len());
+        let mut costs = std::mem::take(&mut self.alone_costs);
+        costs.clear();
         for (si, (set, _)) in fields[0].iter().enumerate() {
-            let mut alone = vec![INF; self.n].into_boxed_slice();
+            closed.push((*set, costs.len()));
             for i in 0..self.n {
                 let by_k = &fields[self.block_of[i]][si].1;
-                alone[i] = widen(by_k[0][self.config[i] as usize]);
+                costs.push(widen(by_k[0][self.config[i] as usize]));
             }
-            closed.push((*set, alone));
         }
         let turns = self.turns_bound(demand, cycle, &fields);
         if distinct.min(turns) <= plain {
+            self.alone_costs = costs;
             return plain;
         }
-        let alone = self.phi_layers(demand, false, Some((cycle, &closed))).1;
+        let alone = self
+            .phi_layers(demand, false, Some((cycle, &closed, &costs)))
+            .1;
+        self.alone_costs = costs;
         distinct.min(alone).min(turns).max(plain)
     }
 
@@ -623,7 +632,7 @@ impl Heuristic {
         &mut self,
         demand: &[u64],
         back_to_entry: bool,
-        shuttle: Option<(u64, &[ClosedWalks])>,
+        shuttle: Option<(u64, &[ClosedWalks], &[u64])>,
     ) -> (u64, u64) {
         let set = atoms_of(demand);
         let mut atoms = [0usize; 64];
@@ -720,13 +729,6 @@ impl Heuristic {
             entry_back,
             ..
         } = self;
-        let back: [u64; MAX_EXHAUSTIVE] = std::array::from_fn(|l| {
-            if back_to_entry && l < k {
-                entry_back[atoms[l]]
-            } else {
-                0
-            }
-        });
         walk.clear();
         walk.resize((full + 1) * n, INF);
         for i in 0..n {
@@ -745,7 +747,12 @@ impl Heuristic {
                     if here >= INF {
                         continue;
                     }
-                    best = best.min(here.saturating_add(back[l]));
+                    let back = if back_to_entry {
+                        entry_back[atoms[l]]
+                    } else {
+                        0
+                    };
+                    best = best.min(here.saturating_add(back));
                     let base = atoms[l] * 64;
                     for m in 0..k {
                         if t >> m & 1 == 0 {
@@ -769,7 +776,7 @@ impl Heuristic {
         demand: &[u64],
         atoms: &[usize],
         farthest: u64,
-        shuttle: Option<(u64, &[ClosedWalks])>,
+        shuttle: Option<(u64, &[ClosedWalks], &[u64])>,
     ) -> (u64, u64) {
         let (n, k) = (self.n, atoms.len());
         let full = (1usize << k) - 1;
@@ -824,13 +831,14 @@ impl Heuristic {
         // least two of the cycle's atoms and walks a closed tour through
         // them: entries from `width` on are those where it has been given.
         let mut tour_atoms = 0usize;
-        if let Some((cycle, closed)) = shuttle {
+        if let Some((cycle, closed, costs)) = shuttle {
             tour_atoms = (0..k)
                 .filter(|&l| cycle >> atoms[l] & 1 == 1)
                 .fold(0, |a, l| a | 1 << l);
             self.closed.clear();
             self.closed.resize((full + 1) * n, INF);
-            for (set, costs) in closed {
+            for &(set, start) in closed {
+                let costs = &costs[start..start + n];
                 let local = (0..k)
                     .filter(|&l| set >> atoms[l] & 1 == 1)
                     .fold(0usize, |a, l| a | 1 << l);

@@ -442,7 +442,8 @@ pub fn plan_with_progress(
         }
         (o, _) => o,
     };
-    if let Outcome::Found(p) = &outcome {
+    let anytime = options.limits.deadline.is_some();
+    if let (Outcome::Found(p), true) = (&outcome, anytime) {
         if stats
             .improvements
             .last()

@@ -20,6 +20,8 @@ MIXED = sorted((ROOT / "testdata" / "mixed").glob("*.yaml"))[::5] + [
 def without_time(d):
     d = json.loads(json.dumps(d))
     d.get("stats", {}).pop("time_ms", None)
+    for i in d.get("improvements", []):
+        i["time_ms"] = None
     return d
 
 
@@ -123,3 +125,19 @@ def test_networkx_mixed_team_plans_as_the_yaml_mission(cli):
     assert p.status == "found" and p.classes == ["ground", "drone"]
     assert p.stats["interchangeable"] == [["g1"], ["d1"]]
     assert ltlteam.verify(m, p).valid
+
+
+def test_a_large_team_gets_a_routed_plan_with_its_gap(cli, tmp_path):
+    import networkx as nx
+
+    G = nx.grid_2d_graph(8, 8)
+    G = nx.relabel_nodes(G, {(x, y): f"c{x}_{y}" for x, y in G.nodes})
+    robots = {f"R{i}": f"c{i % 8}_{i // 8}" for i in range(12)}
+    m = ltlteam.Mission.from_networkx(G, robots, "G F c7_7 & G F c0_7 & F c7_4")
+    p = ltlteam.plan(m)
+    assert p.status == "limit" and p.gap is not None and p.lower_bound <= p.cost.objective
+    assert [i["objective"] for i in p.improvements] == [p.cost.objective]
+    assert ltlteam.verify(m, p).valid
+    path = tmp_path / "large.json"
+    path.write_text(json.dumps(m.to_dict()))
+    assert without_time(p.to_dict()) == without_time(cli_plan(cli, path))

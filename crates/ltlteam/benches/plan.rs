@@ -71,5 +71,24 @@ fn ladder(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(plan_benches, examples, ladder);
+/// Teams beyond the exact search: the routed plan, verified, and the bound.
+fn large(c: &mut Criterion) {
+    let mut group = c.benchmark_group("large");
+    group.sample_size(10);
+    for path in [
+        "testdata/ladder/grid32x32-20robots-surveil6-pair.yaml",
+        "examples/warehouse-large/mission.yaml",
+    ] {
+        let m = mission(path);
+        group.bench_function(path, |b| {
+            b.iter(|| {
+                let (outcome, _) = plan(&m, Options::default()).unwrap();
+                assert!(matches!(outcome, Outcome::Limit { plan: Some(_), .. }));
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(plan_benches, examples, ladder, large);
 criterion_main!(plan_benches);

@@ -375,7 +375,9 @@ impl PlanDocument {
     /// The plan to hand to the verifier: refused unless the status is
     /// `found` and the plan's lists are there.
     pub fn to_check(&self) -> Result<PlanToCheck, String> {
-        if self.status != Status::Found {
+        // A limit that carries its best plan so far has a plan to check.
+        let carries_plan = self.status == Status::Limit && self.suffix.is_some();
+        if self.status != Status::Found && !carries_plan {
             return Err(format!(
                 "the plan's status is \"{}\", not \"found\": there is nothing to verify",
                 self.status.name()

@@ -317,6 +317,13 @@ class Plan:
         return list(self._doc["robots"])
 
     @property
+    def improvements(self) -> List[Dict[str, Any]]:
+        """Each better verified plan of an anytime run (a time limit, or a
+        team too large for the exact search): ``time_ms``, ``objective``,
+        ``lower_bound``."""
+        return [dict(i) for i in self._doc.get("improvements", [])]
+
+    @property
     def classes(self) -> Optional[List[str]]:
         """Each robot's class, in the order of ``robots``, for missions with
         classes."""
