@@ -5,13 +5,16 @@
 #![allow(missing_docs)]
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use ltlteam::env::parse_mission;
+use ltlteam::env::parse_mission_with;
 use ltlteam::plan::{plan, Engine, Options, Outcome};
 use std::hint::black_box;
 
 fn mission(path: &str) -> ltlteam::env::Mission {
-    let path = format!("{}/../../{path}", env!("CARGO_MANIFEST_DIR"));
-    parse_mission(&std::fs::read_to_string(path).unwrap()).unwrap()
+    let path = std::path::PathBuf::from(format!("{}/../../{path}", env!("CARGO_MANIFEST_DIR")));
+    let dir = path.parent().unwrap().to_path_buf();
+    // Maps a mission names are read beside it.
+    let load = move |name: &str| std::fs::read(dir.join(name)).map_err(|e| e.to_string());
+    parse_mission_with(&std::fs::read_to_string(&path).unwrap(), &load).unwrap()
 }
 
 fn run(m: &ltlteam::env::Mission, engine: Engine) {
