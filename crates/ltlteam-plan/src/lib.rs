@@ -403,6 +403,60 @@ pub fn plan_with_progress(
         };
         return Ok((outcome, stats));
     }
+    // Anytime: under a time limit, bounded-suboptimal searches with a
+    // decreasing weight improve on the first plan before the exact search
+    // runs. Each is a fresh search (not a repaired one); each finished one
+    // is a plan within its weight of the optimum.
+    let mut best: Option<(Plan, u128)> = routed;
+    let mut proven: Option<u128> = best.as_ref().map(|b| b.1);
+    if let (Some(deadline), Engine::AStar, true) = (
+        options.limits.deadline,
+        options.engine,
+        options.suboptimal.is_none_or(|w| w <= 1000),
+    ) {
+        for weight in [3000, 2000, 1500, 1200] {
+            // Each gets a quarter of the time left, so the exact search
+            // keeps most of it.
+            let now = std::time::Instant::now();
+            let mut weighted = Options {
+                suboptimal: Some(weight),
+                ..options.clone()
+            };
+            weighted.limits.deadline = Some(now + deadline.saturating_duration_since(now) / 4);
+            let mut scratch = stats.clone();
+            match plan_astar(mission, &model, &spec, &weighted, &mut scratch, progress)? {
+                Some(Outcome::Found(p)) => {
+                    let lb = scratch.lower_bound.unwrap_or(0);
+                    proven = Some(proven.map_or(lb, |x| x.max(lb)));
+                    if best.as_ref().is_none_or(|(b, _)| p.objective < b.objective) {
+                        let bound = proven.unwrap_or(lb);
+                        stats.improvements.push(Improvement {
+                            time_ms: clock.elapsed().as_secs_f64() * 1e3,
+                            objective: p.objective,
+                            lower_bound: bound,
+                        });
+                        progress(limits::Progress {
+                            states: scratch.product_states,
+                            bytes: scratch.bytes,
+                            best: Some(p.objective),
+                            bound: Some(bound),
+                        });
+                        best = Some((p, bound));
+                    }
+                }
+                // Infeasible, stopped or handed over: the exact search
+                // decides.
+                _ => break,
+            }
+            if best
+                .as_ref()
+                .is_some_and(|(b, _)| proven.is_some_and(|x| x >= b.objective))
+            {
+                break;
+            }
+        }
+    }
+    let routed = best.map(|(p, _)| (p, proven.unwrap_or(0)));
     let astar = match options.engine {
         Engine::AStar => plan_astar(mission, &model, &spec, &options, &mut stats, progress)?,
         Engine::Dijkstra => None,
