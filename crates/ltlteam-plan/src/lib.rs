@@ -423,6 +423,9 @@ pub fn plan_with_progress(
                 ..options.clone()
             };
             weighted.limits.deadline = Some(now + deadline.saturating_duration_since(now) / 4);
+            if options.limits.reached(0, 0).is_some() {
+                break;
+            }
             let mut scratch = stats.clone();
             match plan_astar(mission, &model, &spec, &weighted, &mut scratch, progress)? {
                 Some(Outcome::Found(p)) => {
@@ -457,6 +460,18 @@ pub fn plan_with_progress(
         }
     }
     let routed = best.map(|(p, _)| (p, proven.unwrap_or(0)));
+    // Stopped already (time up, or interrupted during the weighted runs):
+    // the best plan so far is the answer.
+    let anytime_run = options.limits.deadline.is_some();
+    if let (true, Some(reason)) = (anytime_run, options.limits.reached(0, 0)) {
+        stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+        let outcome = Outcome::Limit {
+            reason,
+            lower_bound: routed.as_ref().map(|r| r.1).or(proven),
+            plan: routed.map(|r| r.0),
+        };
+        return Ok((outcome, stats));
+    }
     let astar = match options.engine {
         Engine::AStar => plan_astar(mission, &model, &spec, &options, &mut stats, progress)?,
         Engine::Dijkstra => None,

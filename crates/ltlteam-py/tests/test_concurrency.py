@@ -39,28 +39,28 @@ def test_python_runs_while_a_plan_is_searched():
 
 def test_two_threads_plan_in_parallel():
     missions = [ltlteam.Mission.load(LADDER / name) for name in SECOND_LONG]
-    one_by_one = 0.0
-    expected = []
-    for m in missions:
-        start = time.perf_counter()
-        expected.append(ltlteam.plan(m).to_dict()["cost"])
-        one_by_one += time.perf_counter() - start
+    expected = [ltlteam.plan(m).to_dict()["cost"] for m in missions]
     results = [None, None]
+    events = []
 
     def work(i):
-        results[i] = ltlteam.plan(missions[i]).to_dict()["cost"]
+        results[i] = ltlteam.plan(missions[i], progress=lambda _: events.append(i)).to_dict()["cost"]
 
     threads = [threading.Thread(target=work, args=(i,)) for i in range(2)]
-    start = time.perf_counter()
     for t in threads:
         t.start()
     for t in threads:
         t.join()
-    together = time.perf_counter() - start
     assert results == expected
-    print(f"one by one {one_by_one:.3f} s, two threads {together:.3f} s")
-    # Serialised by a held GIL, the two would take the sum.
-    assert together < 0.8 * one_by_one, (together, one_by_one)
+    # Progress reports come while a plan runs. Serialised by a held GIL,
+    # all of one plan's reports would come before all of the other's;
+    # released, they interleave. (An order of events, not a speed: it
+    # holds on a loaded machine too.)
+    first = [k for k, i in enumerate(events) if i == 0]
+    second = [k for k, i in enumerate(events) if i == 1]
+    assert first and second, events
+    assert first[0] < second[-1] and second[0] < first[-1], events
+    assert any(first[0] < k < first[-1] for k in second), events
 
 
 def test_ctrl_c_interrupts_a_long_plan_within_200_ms():
