@@ -10,6 +10,7 @@
 #![allow(clippy::needless_range_loop)] // index loops read best in the matrix code
 
 pub mod all_starts;
+mod anytime;
 pub mod astar;
 pub mod atoms;
 pub mod distances;
@@ -353,122 +354,31 @@ pub fn plan_with_progress(
         improvements: Vec::new(),
         time_ms: 0.0,
     };
-    // A first plan by routing, for teams too large for the exact search and
-    // whenever a time limit asks for an answer in time.
-    let large = mission.robots.len() > MAX_TEAM;
-    let routed = if large || options.limits.deadline.is_some() {
-        routed_plan(mission, &model, &spec)?
+    if mission.robots.len() > MAX_TEAM {
+        let outcome = anytime::large_team(mission, &model, &spec, &mut stats, clock, progress)?;
+        stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+        return Ok((outcome, stats));
+    }
+    // Under a time limit: first plans before the exact search.
+    let timed = options.limits.deadline.is_some();
+    let best = if timed {
+        anytime::first_plans(
+            mission, &model, &spec, &options, &mut stats, clock, progress,
+        )?
     } else {
         None
     };
-    if let Some((p, bound)) = &routed {
-        stats.improvements.push(Improvement {
-            time_ms: clock.elapsed().as_secs_f64() * 1e3,
-            objective: p.objective,
-            lower_bound: *bound,
-        });
-        progress(limits::Progress {
-            states: 0,
-            bytes: 0,
-            best: Some(p.objective),
-            bound: Some(*bound),
-        });
-    }
-    if large {
+    if let (true, Some(reason)) = (timed, options.limits.reached(0, 0)) {
+        // Stopped already (time up, or interrupted): the best so far.
         stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
-        let outcome = match routed {
-            Some((p, bound)) if bound >= p.objective => {
-                stats.lower_bound = Some(p.objective);
-                Outcome::Found(p)
-            }
-            Some((p, bound)) => Outcome::Limit {
-                reason: format!(
-                    "the exact search holds teams of at most {MAX_TEAM} robots in this version: the plan comes from prioritised routing, with its gap to the proven bound"
-                ),
-                plan: Some(p),
-                lower_bound: Some(bound),
-            },
-            None => match start_bound(mission, &model, &spec) {
-                None => Outcome::Infeasible(
-                    "no plan exists from this start: even robots moving independently along shortest paths, through the regions the task tolerates, cannot satisfy the task".into(),
-                ),
-                Some(bound) => Outcome::Limit {
-                    reason: format!(
-                        "the exact search holds teams of at most {MAX_TEAM} robots in this version, and prioritised routing found no plan"
-                    ),
-                    plan: None,
-                    lower_bound: Some(bound),
-                },
-            },
+        let (plan, lower_bound) = match best {
+            Some((p, b)) => (Some(p), Some(b)),
+            None => (None, None),
         };
-        return Ok((outcome, stats));
-    }
-    // Anytime: under a time limit, bounded-suboptimal searches with a
-    // decreasing weight improve on the first plan before the exact search
-    // runs. Each is a fresh search (not a repaired one); each finished one
-    // is a plan within its weight of the optimum.
-    let mut best: Option<(Plan, u128)> = routed;
-    let mut proven: Option<u128> = best.as_ref().map(|b| b.1);
-    if let (Some(deadline), Engine::AStar, true) = (
-        options.limits.deadline,
-        options.engine,
-        options.suboptimal.is_none_or(|w| w <= 1000),
-    ) {
-        for weight in [3000, 2000, 1500, 1200] {
-            // Each gets a quarter of the time left, so the exact search
-            // keeps most of it.
-            let now = std::time::Instant::now();
-            let mut weighted = Options {
-                suboptimal: Some(weight),
-                ..options.clone()
-            };
-            weighted.limits.deadline = Some(now + deadline.saturating_duration_since(now) / 4);
-            if options.limits.reached(0, 0).is_some() {
-                break;
-            }
-            let mut scratch = stats.clone();
-            match plan_astar(mission, &model, &spec, &weighted, &mut scratch, progress)? {
-                Some(Outcome::Found(p)) => {
-                    let lb = scratch.lower_bound.unwrap_or(0);
-                    proven = Some(proven.map_or(lb, |x| x.max(lb)));
-                    if best.as_ref().is_none_or(|(b, _)| p.objective < b.objective) {
-                        let bound = proven.unwrap_or(lb);
-                        stats.improvements.push(Improvement {
-                            time_ms: clock.elapsed().as_secs_f64() * 1e3,
-                            objective: p.objective,
-                            lower_bound: bound,
-                        });
-                        progress(limits::Progress {
-                            states: scratch.product_states,
-                            bytes: scratch.bytes,
-                            best: Some(p.objective),
-                            bound: Some(bound),
-                        });
-                        best = Some((p, bound));
-                    }
-                }
-                // Infeasible, stopped or handed over: the exact search
-                // decides.
-                _ => break,
-            }
-            if best
-                .as_ref()
-                .is_some_and(|(b, _)| proven.is_some_and(|x| x >= b.objective))
-            {
-                break;
-            }
-        }
-    }
-    let routed = best.map(|(p, _)| (p, proven.unwrap_or(0)));
-    // Stopped already (time up, or interrupted during the weighted runs):
-    // the best plan so far is the answer.
-    let anytime_run = options.limits.deadline.is_some();
-    if let (true, Some(reason)) = (anytime_run, options.limits.reached(0, 0)) {
-        stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
         let outcome = Outcome::Limit {
             reason,
-            lower_bound: routed.as_ref().map(|r| r.1).or(proven),
-            plan: routed.map(|r| r.0),
+            plan,
+            lower_bound,
         };
         return Ok((outcome, stats));
     }
@@ -491,47 +401,22 @@ pub fn plan_with_progress(
             plan_dijkstra(mission, &model, &spec, &options, &mut stats, progress)?
         }
     };
-    let outcome = match (outcome, routed) {
-        // A limit: the routed plan stands in when it is better.
-        (
-            Outcome::Limit {
-                reason,
-                plan,
-                lower_bound,
-            },
-            Some((r, bound)),
-        ) => {
-            let better = plan.as_ref().is_none_or(|p| r.objective < p.objective);
-            let lower = lower_bound.map_or(bound, |b| b.max(bound));
-            Outcome::Limit {
-                reason,
-                plan: if better { Some(r) } else { plan },
-                lower_bound: Some(lower),
-            }
-        }
-        (o, _) => o,
+    let outcome = if timed {
+        anytime::after_exact(outcome, best, &mut stats, clock)
+    } else {
+        outcome
     };
-    let anytime = options.limits.deadline.is_some();
-    if let (Outcome::Found(p), true) = (&outcome, anytime) {
-        if stats
-            .improvements
-            .last()
-            .is_none_or(|i| p.objective < i.objective)
-        {
-            stats.improvements.push(Improvement {
-                time_ms: clock.elapsed().as_secs_f64() * 1e3,
-                objective: p.objective,
-                lower_bound: p.objective,
-            });
-        }
-    }
     stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
     Ok((outcome, stats))
 }
 
 /// The A* bound at the start: no lasso costs less (millionths). For teams
 /// beyond the exact search, demand sets are split exactly up to 12 atoms.
-fn start_bound(mission: &Mission, model: &TaskModel, spec: &TeamSpec<'_>) -> Option<u128> {
+pub(crate) fn start_bound(
+    mission: &Mission,
+    model: &TaskModel,
+    spec: &TeamSpec<'_>,
+) -> Option<u128> {
     let ba = &model.automaton;
     let mut h = heuristic::Heuristic::new(
         spec,
@@ -554,39 +439,7 @@ fn start_bound(mission: &Mission, model: &TaskModel, spec: &TeamSpec<'_>) -> Opt
     best
 }
 
-/// A verified plan from prioritised routing ([`routing`]) and the bound at
-/// the start, if routing finds one.
-fn routed_plan(
-    mission: &Mission,
-    model: &TaskModel,
-    spec: &TeamSpec<'_>,
-) -> Result<Option<(Plan, u128)>, PlanError> {
-    let Some(bound) = start_bound(mission, model, spec) else {
-        return Ok(None);
-    };
-    let to_plan = |r: &routing::Routed| -> Plan {
-        let ids = |cs: &[Vec<u16>]| -> Vec<Vec<RegionId>> {
-            cs.iter()
-                .map(|c| c.iter().map(|&x| RegionId(x as u32)).collect())
-                .collect()
-        };
-        let last = r.configs.len() - 1;
-        Plan {
-            prefix: ids(&r.configs[..last]),
-            suffix: ids(&r.configs[last..]),
-            suffix_cycles: 1,
-            prefix_cost: r.cost,
-            suffix_cost: 0,
-            objective: r.cost as u128 * COST_SCALE as u128,
-        }
-    };
-    let mut accept =
-        |r: &routing::Routed| verify::verify(mission, &to_check(mission, &to_plan(r))).is_ok();
-    let routed = routing::park(mission, spec, &model.automaton, &model.atoms, &mut accept);
-    Ok(routed.map(|r| (to_plan(&r), bound)))
-}
-
-fn plan_astar(
+pub(crate) fn plan_astar(
     mission: &Mission,
     model: &TaskModel,
     spec: &TeamSpec<'_>,

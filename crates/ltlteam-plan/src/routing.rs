@@ -21,10 +21,11 @@
 //! optimal. The caller reports its gap to the A* bound.
 
 use crate::atoms::{Atom, Who};
+use crate::distances::{Distances, UNREACHABLE};
 use crate::team::TeamSpec;
 use ltlteam_automata::Buchi;
 use ltlteam_env::Mission;
-use rustc_hash::FxHashMap;
+use rustc_hash::{FxHashMap, FxHashSet};
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
@@ -43,41 +44,15 @@ const MAX_LABELS: usize = 8;
 
 const INF: u64 = u64::MAX / 4;
 
-/// Dijkstra over a class's moves from `sources`, through `allowed` regions:
-/// (cost, hops) to every region.
-fn field(
-    spec: &TeamSpec<'_>,
-    slot_class: usize,
-    allowed: &[bool],
-    sources: &[usize],
-) -> Vec<(u64, u32)> {
-    let class = &spec.classes[slot_class];
-    let n = spec.env.regions.len();
-    let mut dist = vec![(INF, u32::MAX); n];
-    let mut heap = BinaryHeap::new();
-    for &s in sources {
-        if allowed[s] {
-            dist[s] = (0, 0);
-            heap.push(Reverse(((0u64, 0u32), s)));
-        }
-    }
-    while let Some(Reverse((d, v))) = heap.pop() {
-        if d != dist[v] {
-            continue;
-        }
-        for &(w, c) in &class.adjacency[v] {
-            let w = w.index();
-            if !allowed[w] {
-                continue;
-            }
-            let nd = (d.0 + c, d.1 + 1);
-            if nd < dist[w] {
-                dist[w] = nd;
-                heap.push(Reverse((nd, w)));
-            }
-        }
-    }
-    dist
+/// The cost from every region to the nearest of `sources` for robots of
+/// class `class` (the search's distance fields), [`INF`] where unreachable.
+fn field(spec: &TeamSpec<'_>, class: usize, allowed: &[bool], sources: &[usize]) -> Vec<u64> {
+    let distances = Distances::with_adjacency(&spec.classes[class].adjacency, allowed.to_vec());
+    distances
+        .field(sources)
+        .iter()
+        .map(|&d| if d == UNREACHABLE { INF } else { d as u64 })
+        .collect()
 }
 
 /// The minimum-cost assignment of rows to distinct columns (rows ≤
@@ -163,10 +138,10 @@ fn assignment(cost: &[Vec<u64>]) -> Option<Vec<usize>> {
 /// Space-time reservations of the robots routed so far.
 #[derive(Default)]
 struct Reservations {
-    /// (region, time) → taken.
-    at: FxHashMap<(u16, u32), ()>,
-    /// (from, to, time of arrival) → a robot crossed that border then.
-    crossing: FxHashMap<(u16, u16, u32), ()>,
+    /// (region, time) taken.
+    at: FxHashSet<(u16, u32)>,
+    /// (from, to, time of arrival): a robot crossed that border then.
+    crossing: FxHashSet<(u16, u16, u32)>,
     /// Regions taken for good from a time on (a parked robot).
     parked: FxHashMap<u16, u32>,
     /// The last time each region is taken by a moving robot.
@@ -175,18 +150,18 @@ struct Reservations {
 
 impl Reservations {
     fn free(&self, r: u16, t: u32) -> bool {
-        !self.at.contains_key(&(r, t)) && self.parked.get(&r).is_none_or(|&from| t < from)
+        !self.at.contains(&(r, t)) && self.parked.get(&r).is_none_or(|&from| t < from)
     }
 
     fn add(&mut self, path: &[u16]) {
         let last = path.len() as u32 - 1;
         for (t, &r) in path.iter().enumerate() {
             let t = t as u32;
-            self.at.insert((r, t), ());
+            self.at.insert((r, t));
             let e = self.last_use.entry(r).or_insert(0);
             *e = (*e).max(t);
             if t > 0 && path[t as usize - 1] != r {
-                self.crossing.insert((path[t as usize - 1], r, t), ());
+                self.crossing.insert((path[t as usize - 1], r, t));
             }
         }
         self.parked.insert(path[last as usize], last);
@@ -203,7 +178,7 @@ fn route(
     allowed: &[bool],
     start: u16,
     goal: u16,
-    to_goal: &[(u64, u32)],
+    to_goal: &[u64],
     taken: &Reservations,
     horizon: u32,
 ) -> Option<(Vec<u16>, u64)> {
@@ -221,7 +196,7 @@ fn route(
         return None;
     }
     best.insert((start, 0), (0, (u16::MAX, 0)));
-    let h0 = to_goal[start as usize].0;
+    let h0 = to_goal[start as usize];
     heap.push(Reverse((h0, h0, 0, 0, start)));
     let mut expanded = 0usize;
     while let Some(Reverse((_, _, t, g, r))) = heap.pop() {
@@ -252,11 +227,11 @@ fn route(
             .iter()
             .map(|&(q, cost)| (q.0 as u16, cost));
         for (q, cost) in stay.into_iter().chain(moves) {
-            if !allowed[q as usize] || to_goal[q as usize].0 >= INF {
+            if !allowed[q as usize] || to_goal[q as usize] >= INF {
                 continue;
             }
             let t2 = t + 1;
-            if !taken.free(q, t2) || (q != r && taken.crossing.contains_key(&(q, r, t2))) {
+            if !taken.free(q, t2) || (q != r && taken.crossing.contains(&(q, r, t2))) {
                 continue;
             }
             let g2 = g + cost;
@@ -265,7 +240,7 @@ fn route(
                 continue;
             }
             best.insert(key, (g2, (r, t)));
-            let h = to_goal[q as usize].0;
+            let h = to_goal[q as usize];
             heap.push(Reverse((g2 + h, h, t2, g2, q)));
         }
     }
@@ -404,7 +379,7 @@ fn park_on(
         Who::Class(c) => mission.robots[i].class == c,
     };
     // Each robot's distance to each demanded atom's resting regions.
-    let mut from_robot: Vec<Vec<(u64, u32)>> = Vec::with_capacity(n);
+    let mut from_robot: Vec<Vec<u64>> = Vec::with_capacity(n);
     for i in 0..n {
         from_robot.push(field(spec, class_of(i), &allowed[i], &[starts[i] as usize]));
     }
@@ -426,7 +401,7 @@ fn park_on(
                     }
                     sites(i, p)
                         .iter()
-                        .map(|&r| from_robot[i][r].0)
+                        .map(|&r| from_robot[i][r])
                         .min()
                         .unwrap_or(INF)
                 })
@@ -443,7 +418,7 @@ fn park_on(
         let (p, i) = (items[k], chosen[k]);
         let site = sites(i, p)
             .into_iter()
-            .filter(|&r| !taken[r] && from_robot[i][r].0 < INF)
+            .filter(|&r| !taken[r] && from_robot[i][r] < INF)
             .min_by_key(|&r| (from_robot[i][r], r))?;
         taken[site] = true;
         goal[i] = Some(site as u16);
@@ -459,7 +434,7 @@ fn park_on(
             s
         } else {
             (0..regions)
-                .filter(|&r| rest_ok(i, r) && !taken[r] && from_robot[i][r].0 < INF)
+                .filter(|&r| rest_ok(i, r) && !taken[r] && from_robot[i][r] < INF)
                 .min_by_key(|&r| (from_robot[i][r], r))?
         };
         taken[site] = true;
@@ -477,7 +452,7 @@ fn park_on(
     order.sort_by_key(|&i| {
         (
             Reverse(!is_goal(starts[i]) && goal[i] == starts[i]),
-            Reverse(from_robot[i][goal[i] as usize].0),
+            Reverse(from_robot[i][goal[i] as usize]),
             i,
         )
     });
@@ -494,8 +469,8 @@ fn park_on(
         let mut taken_now = std::mem::take(&mut reservations);
         let waiting: Vec<u16> = order[k + 1..].iter().map(|&j| starts[j]).collect();
         for &r in &waiting {
-            taken_now.at.insert((r, 0), ());
-            taken_now.at.insert((r, 1), ());
+            taken_now.at.insert((r, 0));
+            taken_now.at.insert((r, 1));
         }
         let found = route(
             spec,

@@ -1,0 +1,216 @@
+//! Anytime planning: plans before the optimum, each verified, with the best
+//! proven bound so far (docs/large-teams.md).
+//!
+//! For a team beyond the exact search, prioritised routing gives the plan.
+//! Under a time limit, routing gives a first plan, then bounded-suboptimal
+//! searches with a decreasing weight improve on it (each a fresh search
+//! with a quarter of the time left), then the exact search runs with the
+//! rest; when the limit stops it, the best plan so far stands.
+
+use crate::limits::Progress;
+use crate::team::TeamSpec;
+use crate::{
+    plan_astar, start_bound, Engine, Improvement, Options, Outcome, Plan, PlanError, Stats,
+    TaskModel, MAX_TEAM,
+};
+use ltlteam_env::{Mission, RegionId, COST_SCALE};
+use std::time::Instant;
+
+/// Weights (thousandths) of the searches between the first plan and the
+/// exact one.
+const WEIGHTS: [u64; 4] = [3000, 2000, 1500, 1200];
+
+fn record(
+    stats: &mut Stats,
+    clock: Instant,
+    progress: &mut dyn FnMut(Progress),
+    p: &Plan,
+    bound: u128,
+) {
+    stats.improvements.push(Improvement {
+        time_ms: clock.elapsed().as_secs_f64() * 1e3,
+        objective: p.objective,
+        lower_bound: bound,
+    });
+    progress(Progress {
+        states: stats.product_states,
+        bytes: stats.bytes,
+        best: Some(p.objective),
+        bound: Some(bound),
+    });
+}
+
+/// The outcome for a team beyond the exact search: the routed plan with
+/// its gap, proven optimal when it meets the bound, or infeasible when the
+/// bound shows it.
+pub(crate) fn large_team(
+    mission: &Mission,
+    model: &TaskModel,
+    spec: &TeamSpec<'_>,
+    stats: &mut Stats,
+    clock: Instant,
+    progress: &mut dyn FnMut(Progress),
+) -> Result<Outcome, PlanError> {
+    Ok(match routed_plan(mission, model, spec)? {
+        Some((p, bound)) => {
+            record(stats, clock, progress, &p, bound);
+            if bound >= p.objective {
+                stats.lower_bound = Some(p.objective);
+                Outcome::Found(p)
+            } else {
+                Outcome::Limit {
+                    reason: format!(
+                        "the exact search holds teams of at most {MAX_TEAM} robots in this version: the plan comes from prioritised routing, with its gap to the proven bound"
+                    ),
+                    plan: Some(p),
+                    lower_bound: Some(bound),
+                }
+            }
+        }
+        None => match start_bound(mission, model, spec) {
+            None => Outcome::Infeasible(
+                "no plan exists from this start: even robots moving independently along shortest paths, through the regions the task tolerates, cannot satisfy the task".into(),
+            ),
+            Some(bound) => Outcome::Limit {
+                reason: format!(
+                    "the exact search holds teams of at most {MAX_TEAM} robots in this version, and prioritised routing found no plan"
+                ),
+                plan: None,
+                lower_bound: Some(bound),
+            },
+        },
+    })
+}
+
+/// Under a time limit, before the exact search: the routed plan, then the
+/// weighted searches. The best plan so far and the best proven bound.
+pub(crate) fn first_plans(
+    mission: &Mission,
+    model: &TaskModel,
+    spec: &TeamSpec<'_>,
+    options: &Options,
+    stats: &mut Stats,
+    clock: Instant,
+    progress: &mut dyn FnMut(Progress),
+) -> Result<Option<(Plan, u128)>, PlanError> {
+    let mut best: Option<Plan> = None;
+    let mut proven: Option<u128> = None;
+    if let Some((p, bound)) = routed_plan(mission, model, spec)? {
+        record(stats, clock, progress, &p, bound);
+        proven = Some(bound);
+        best = Some(p);
+    }
+    let (Some(deadline), Engine::AStar, true) = (
+        options.limits.deadline,
+        options.engine,
+        options.suboptimal.is_none_or(|w| w <= 1000),
+    ) else {
+        return Ok(best.map(|p| (p, proven.unwrap_or(0))));
+    };
+    for weight in WEIGHTS {
+        let done = best
+            .as_ref()
+            .is_some_and(|b| proven.is_some_and(|x| x >= b.objective));
+        if done || options.limits.reached(0, 0).is_some() {
+            break;
+        }
+        // A quarter of the time left, so the exact search keeps most.
+        let now = Instant::now();
+        let mut weighted = Options {
+            suboptimal: Some(weight),
+            ..options.clone()
+        };
+        weighted.limits.deadline = Some(now + deadline.saturating_duration_since(now) / 4);
+        let mut scratch = stats.clone();
+        // Infeasible, stopped or handed over: the exact search decides.
+        let Some(Outcome::Found(p)) =
+            plan_astar(mission, model, spec, &weighted, &mut scratch, progress)?
+        else {
+            break;
+        };
+        let lb = scratch.lower_bound.unwrap_or(0);
+        let bound = proven.map_or(lb, |x| x.max(lb));
+        proven = Some(bound);
+        if best.as_ref().is_none_or(|b| p.objective < b.objective) {
+            record(stats, clock, progress, &p, bound);
+            best = Some(p);
+        }
+    }
+    Ok(best.map(|p| (p, proven.unwrap_or(0))))
+}
+
+/// After the exact search under a time limit: when a limit stopped it, the
+/// best plan so far stands in, with the best bound of all the runs; the
+/// optimum closes the list of improvements.
+pub(crate) fn after_exact(
+    outcome: Outcome,
+    best: Option<(Plan, u128)>,
+    stats: &mut Stats,
+    clock: Instant,
+) -> Outcome {
+    let outcome = match (outcome, best) {
+        (
+            Outcome::Limit {
+                reason,
+                plan,
+                lower_bound,
+            },
+            Some((r, bound)),
+        ) => {
+            let better = plan.as_ref().is_none_or(|p| r.objective < p.objective);
+            Outcome::Limit {
+                reason,
+                plan: if better { Some(r) } else { plan },
+                lower_bound: Some(lower_bound.map_or(bound, |b| b.max(bound))),
+            }
+        }
+        (o, _) => o,
+    };
+    if let Outcome::Found(p) = &outcome {
+        if stats
+            .improvements
+            .last()
+            .is_none_or(|i| p.objective < i.objective)
+        {
+            stats.improvements.push(Improvement {
+                time_ms: clock.elapsed().as_secs_f64() * 1e3,
+                objective: p.objective,
+                lower_bound: p.objective,
+            });
+        }
+    }
+    outcome
+}
+
+/// A verified plan from prioritised routing ([`crate::routing`]) and the bound at
+/// the start, if routing finds one.
+fn routed_plan(
+    mission: &Mission,
+    model: &TaskModel,
+    spec: &TeamSpec<'_>,
+) -> Result<Option<(Plan, u128)>, PlanError> {
+    let Some(bound) = start_bound(mission, model, spec) else {
+        return Ok(None);
+    };
+    let to_plan = |r: &crate::routing::Routed| -> Plan {
+        let ids = |cs: &[Vec<u16>]| -> Vec<Vec<RegionId>> {
+            cs.iter()
+                .map(|c| c.iter().map(|&x| RegionId(x as u32)).collect())
+                .collect()
+        };
+        let last = r.configs.len() - 1;
+        Plan {
+            prefix: ids(&r.configs[..last]),
+            suffix: ids(&r.configs[last..]),
+            suffix_cycles: 1,
+            prefix_cost: r.cost,
+            suffix_cost: 0,
+            objective: r.cost as u128 * COST_SCALE as u128,
+        }
+    };
+    let mut accept = |r: &crate::routing::Routed| {
+        crate::verify::verify(mission, &crate::to_check(mission, &to_plan(r))).is_ok()
+    };
+    let routed = crate::routing::park(mission, spec, &model.automaton, &model.atoms, &mut accept);
+    Ok(routed.map(|r| (to_plan(&r), bound)))
+}
