@@ -796,42 +796,19 @@ fn parse_classes(env: &Environment, node: &Node) -> Result<Vec<Class>, MissionEr
         .find(|(key, _)| *key == "edges")
         {
             for item in expect_seq(value, "a class's edges")? {
-                let parts = expect_seq(item, "an edge")?;
-                if !(2..=3).contains(&parts.len()) {
-                    return Err(MissionError::at(
-                        item.pos,
-                        "an edge is [region, region] or [region, region, cost]",
-                    ));
-                }
-                let mut ends = [RegionId(0); 2];
-                for (j, part) in parts[..2].iter().enumerate() {
-                    let id = region_ref(env, part, &format!("an edge of {what}"))?;
-                    if !class.regions[id.index()] {
-                        return Err(MissionError::at(
-                            part.pos,
-                            format!(
-                                "the edge of {what} reaches '{}', where its robots may not be",
-                                env.regions[id.index()].name
-                            ),
-                        )
-                        .help(Some(format!(
-                            "add '{}' to the regions of {what}",
-                            env.regions[id.index()].name
-                        ))));
+                let allowed = &class.regions;
+                let may = |part: &Node, id: RegionId| {
+                    if allowed[id.index()] {
+                        return Ok(());
                     }
-                    ends[j] = id;
-                }
-                let [a, b] = ends;
-                if a == b {
-                    return Err(MissionError::at(
-                        item.pos,
-                        format!("the edge joins '{}' to itself", env.regions[a.index()].name),
-                    ));
-                }
-                let cost = match parts.get(2) {
-                    Some(c) => positive_fixed(c, "an edge's cost")?,
-                    None => COST_SCALE,
+                    let name = &env.regions[id.index()].name;
+                    Err(MissionError::at(
+                        part.pos,
+                        format!("the edge of {what} reaches '{name}', where its robots may not be"),
+                    )
+                    .help(Some(format!("add '{name}' to the regions of {what}"))))
                 };
+                let (a, b, cost) = edge_item(env, item, &format!("an edge of {what}"), &may)?;
                 if class
                     .edges
                     .iter()
@@ -1365,25 +1342,7 @@ fn parse_environment(
     env.adjacency = vec![Vec::new(); env.regions.len()];
     if let Some(edges) = get("edges") {
         for item in expect_seq(edges, "edges")? {
-            let parts = expect_seq(item, "an edge")?;
-            if !(2..=3).contains(&parts.len()) {
-                return Err(MissionError::at(
-                    item.pos,
-                    "an edge is [region, region] or [region, region, cost]",
-                ));
-            }
-            let a = region_ref(&env, &parts[0], "an edge")?;
-            let b = region_ref(&env, &parts[1], "an edge")?;
-            if a == b {
-                return Err(MissionError::at(
-                    item.pos,
-                    format!("the edge joins '{}' to itself; staying is allowed unless the region says stay: false", env.regions[a.index()].name),
-                ));
-            }
-            let cost = match parts.get(2) {
-                Some(c) => positive_fixed(c, "an edge's cost")?,
-                None => COST_SCALE,
-            };
+            let (a, b, cost) = edge_item(&env, item, "an edge", &|_, _| Ok(()))?;
             if env.adjacency[a.index()].iter().any(|(r, _)| *r == b) {
                 return Err(MissionError::at(
                     item.pos,
@@ -1406,6 +1365,41 @@ fn parse_environment(
         parse_groups(&mut env, groups)?;
     }
     Ok(env)
+}
+
+/// One edge `[a, b]` or `[a, b, cost]`: its ends (each checked by `may`)
+/// and its cost in thousandths.
+fn edge_item(
+    env: &Environment,
+    item: &Node,
+    what: &str,
+    may: &dyn Fn(&Node, RegionId) -> Result<(), MissionError>,
+) -> Result<(RegionId, RegionId, u64), MissionError> {
+    let parts = expect_seq(item, "an edge")?;
+    if !(2..=3).contains(&parts.len()) {
+        return Err(MissionError::at(
+            item.pos,
+            "an edge is [region, region] or [region, region, cost]",
+        ));
+    }
+    let a = region_ref(env, &parts[0], what)?;
+    may(&parts[0], a)?;
+    let b = region_ref(env, &parts[1], what)?;
+    may(&parts[1], b)?;
+    if a == b {
+        return Err(MissionError::at(
+            item.pos,
+            format!(
+                "the edge joins '{}' to itself; staying is allowed unless the region says stay: false",
+                env.regions[a.index()].name
+            ),
+        ));
+    }
+    let cost = match parts.get(2) {
+        Some(c) => positive_fixed(c, "an edge's cost")?,
+        None => COST_SCALE,
+    };
+    Ok((a, b, cost))
 }
 
 fn parse_groups(env: &mut Environment, groups: &Node) -> Result<(), MissionError> {

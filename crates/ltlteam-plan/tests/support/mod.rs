@@ -291,3 +291,50 @@ pub fn brute_force(m: &Mission, ba: &Buchi) -> Option<(u128, u64)> {
     }
     best
 }
+
+/// Plans `m` with both searches and checks each against the brute force:
+/// equal (objective, steps), the proven bound equal to the optimum, the
+/// bound at the start never above it, infeasible when the brute force
+/// finds nothing. Returns the brute force's answer and the A* run's stats.
+pub fn check_both_searches(name: &str, m: &Mission) -> (Option<(u128, u64)>, ltlteam_plan::Stats) {
+    use ltlteam_plan::{plan, start_lower_bound, Engine, Options, Outcome};
+    let mut store = ltlteam_ltl::Store::new();
+    let f = ltlteam_ltl::parse(&mut store, &m.task).unwrap();
+    let ba = ltlteam_automata::Translator::new()
+        .translate(&store, f)
+        .unwrap();
+    let expected = brute_force(m, &ba);
+    let bound = start_lower_bound(m, None).unwrap();
+    if let Some((obj, _)) = expected {
+        assert!(
+            bound.is_some_and(|b| b <= obj),
+            "{name}: the bound at the start, {bound:?}, is above the optimum {obj}"
+        );
+    }
+    let mut astar_stats = None;
+    for engine in [Engine::AStar, Engine::Dijkstra] {
+        // plan() verifies every plan before it returns it.
+        let options = Options {
+            engine,
+            ..Options::default()
+        };
+        let (outcome, stats) = plan(m, options).unwrap_or_else(|e| panic!("{name}: {e}"));
+        match (&outcome, expected) {
+            (Outcome::Found(p), Some((obj, steps))) => {
+                let our_steps = (p.prefix.len() + p.suffix.len() / p.suffix_cycles) as u64;
+                assert_eq!(
+                    (p.objective, our_steps),
+                    (obj, steps),
+                    "{name}: {engine:?} vs brute force"
+                );
+                assert_eq!(stats.lower_bound, Some(obj), "{name}: {engine:?}");
+            }
+            (Outcome::Infeasible(_), None) => {}
+            (o, e) => panic!("{name}: {engine:?} says {o:?}, brute force {e:?} ({stats:?})"),
+        }
+        if engine == Engine::AStar {
+            astar_stats = Some(stats);
+        }
+    }
+    (expected, astar_stats.expect("the A* search ran"))
+}
