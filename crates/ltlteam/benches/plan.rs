@@ -79,7 +79,9 @@ fn large(c: &mut Criterion) {
     let mut group = c.benchmark_group("large");
     group.sample_size(10);
     for path in [
+        "testdata/ladder/grid32x32-10robots-surveil6-pair.yaml",
         "testdata/ladder/grid32x32-20robots-surveil6-pair.yaml",
+        "testdata/ladder/grid32x32-50robots-surveil6-pair.yaml",
         "examples/warehouse-large/mission.yaml",
     ] {
         let m = mission(path);
