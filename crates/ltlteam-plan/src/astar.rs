@@ -24,8 +24,9 @@
 //! stored. Partial nodes are not merged; whole steps are, in a hash table
 //! keyed by the product state.
 //!
-//! A node stores its product state as one word: the sorted regions, a few
-//! bits each, and the automaton state ([`Codec`]).
+//! A node stores its product state as one word: the canonical regions (see
+//! [`crate::team::Layout`]), a few bits each, and the automaton state
+//! ([`Codec`]).
 
 use crate::heuristic::Heuristic;
 use crate::limits::{Limits, Progress};
@@ -37,7 +38,7 @@ use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 use std::hash::{Hash, Hasher};
 
-/// Packs a product state (sorted regions, automaton state) into a `u128`.
+/// Packs a product state (canonical regions, automaton state) into a `u128`.
 #[derive(Clone, Copy, Debug)]
 pub struct Codec {
     n: usize,
@@ -176,7 +177,7 @@ pub struct Goal {
     pub weight: u64,
 }
 
-/// A lasso of configurations (sorted regions).
+/// A lasso of configurations (canonical regions).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Lasso {
     /// From the start up to, not including, the entry.

@@ -10,7 +10,7 @@
 use crate::team::{Config, TeamSpec};
 use ltlteam_automata::State;
 
-/// One successor configuration: sorted regions, the cost of the cheapest
+/// One successor configuration: canonical regions, the cost of the cheapest
 /// legal joint move and its letter.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub struct Step {
@@ -60,7 +60,7 @@ impl<'s> Moves<'s> {
         self.spec.options(i, p)
     }
 
-    /// Prepares for moves from `from` (sorted regions) in automaton state
+    /// Prepares for moves from `from` (canonical regions) in automaton state
     /// `state`: what each edge demands and what the robots can reach.
     pub fn prepare(&mut self, from: &[u16], state: &State) {
         let n = from.len();
@@ -163,7 +163,7 @@ impl<'s> Moves<'s> {
         (alive2 != 0).then_some((letter2, alive2))
     }
 
-    /// The successors of configuration `from` (sorted regions) that some
+    /// The successors of configuration `from` (canonical regions) that some
     /// edge of `state` reads, sorted by configuration, into `out`.
     pub fn successors(&mut self, from: &[u16], state: &State, out: &mut Vec<Step>) {
         out.clear();
