@@ -6,27 +6,17 @@ usage: grid_mission.py K ROBOTS TASK-KIND [SEED] > mission.yaml
 TASK-KIND: reach-avoid, sequence, surveil2, surveil3, surveil4, paper,
   surveil6-pair (6 regions visited forever, and a pair that meets forever)
 """
+import os
 import random
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from gridgen import obstacles  # noqa: E402
+
 k, robots, kind = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3]
 rng = random.Random(int(sys.argv[4]) if len(sys.argv) > 4 else 7)
-cells = [(x, y) for y in range(k) for x in range(k)]
+cells, blocked, free = obstacles(k, rng)
 name = lambda c: f"c{c[0]}_{c[1]}"
-while True:
-    blocked = set(rng.sample(cells, k * k // 10))
-    free = [c for c in cells if c not in blocked]
-    # Keep the free cells connected.
-    seen, stack = {free[0]}, [free[0]]
-    while stack:
-        x, y = stack.pop()
-        for d in ((1, 0), (-1, 0), (0, 1), (0, -1)):
-            n = (x + d[0], y + d[1])
-            if n in free and n not in seen:
-                seen.add(n)
-                stack.append(n)
-    if len(seen) == len(free):
-        break
 starts = free[:robots]
 goals = rng.sample([c for c in free if c not in starts], 8)
 g = [name(c) for c in goals]

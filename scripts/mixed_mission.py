@@ -7,28 +7,19 @@ robots too, so that no two robots are interchangeable.
 
 usage: mixed_mission.py K [--all-named] [SEED] > mission.yaml
 """
+import os
 import random
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from gridgen import obstacles  # noqa: E402
 
 args = [a for a in sys.argv[1:] if not a.startswith("--")]
 all_named = "--all-named" in sys.argv
 k = int(args[0])
 rng = random.Random(int(args[1]) if len(args) > 1 else 7)
-cells = [(x, y) for y in range(k) for x in range(k)]
+cells, blocked, free = obstacles(k, rng)
 name = lambda c: f"c{c[0]}_{c[1]}"
-while True:
-    blocked = set(rng.sample(cells, k * k // 10))
-    free = [c for c in cells if c not in blocked]
-    seen, stack = {free[0]}, [free[0]]
-    while stack:
-        x, y = stack.pop()
-        for d in ((1, 0), (-1, 0), (0, 1), (0, -1)):
-            n = (x + d[0], y + d[1])
-            if n in free and n not in seen:
-                seen.add(n)
-                stack.append(n)
-    if len(seen) == len(free):
-        break
 starts = free[:4]
 goals = [name(c) for c in rng.sample([c for c in free if c not in starts], 3)]
 robots = [("g1", "ground"), ("g2", "ground"), ("d1", "drone"), ("d2", "drone")]

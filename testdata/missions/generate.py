@@ -24,7 +24,7 @@ def ring(n):
     return names, [(names[i], names[(i + 1) % n]) for i in range(n)]
 
 
-def random_graph(n, extra):
+def random_graph(n, extra, rng=rng):
     names = [f"q{i}" for i in range(n)]
     edges = set()
     for i in range(1, n):
@@ -122,4 +122,5 @@ def main():
     print(i, "missions")
 
 
-main()
+if __name__ == "__main__":
+    main()

@@ -6,39 +6,20 @@ atoms (C@q) and counting atoms (q>=n, C@q>=n), and some infeasible ones.
 Deterministic (fixed seed); run it from this folder to rebuild the corpus.
 Sizes are kept so that the ordered team stays small enough for the
 brute force of crates/ltlteam-plan/tests/mixed.rs."""
+import os
 import random
+import sys
 
+# The grid, ring and random-graph shapes of the other corpus.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "missions"))
+import generate as corpus  # noqa: E402
+
+grid, ring = corpus.grid, corpus.ring
 rng = random.Random(20261216)
 
 
-def grid(w, h):
-    names = [f"c{x}{y}" for y in range(h) for x in range(w)]
-    edges = []
-    for y in range(h):
-        for x in range(w):
-            if x + 1 < w:
-                edges.append((f"c{x}{y}", f"c{x+1}{y}"))
-            if y + 1 < h:
-                edges.append((f"c{x}{y}", f"c{x}{y+1}"))
-    return names, edges
-
-
-def ring(n):
-    names = [f"r{i}" for i in range(n)]
-    return names, [(names[i], names[(i + 1) % n]) for i in range(n)]
-
-
 def random_graph(n, extra):
-    names = [f"q{i}" for i in range(n)]
-    edges = set()
-    for i in range(1, n):
-        j = rng.randrange(i)
-        edges.add((names[j], names[i]))
-    for _ in range(extra):
-        a, b = rng.sample(names, 2)
-        if (a, b) not in edges and (b, a) not in edges:
-            edges.add((a, b))
-    return names, sorted(edges)
+    return corpus.random_graph(n, extra, rng)
 
 
 def max_regions(robots):
