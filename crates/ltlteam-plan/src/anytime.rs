@@ -1,17 +1,18 @@
 //! Anytime planning: plans before the optimum, each verified, with the best
 //! proven bound so far (docs/large-teams.md).
 //!
-//! For a team beyond the exact search, prioritised routing gives the plan.
-//! Under a time limit, routing gives a first plan, then bounded-suboptimal
-//! searches with a decreasing weight improve on it (each a fresh search
-//! with a quarter of the time left), then the exact search runs with the
-//! rest; when the limit stops it, the best plan so far stands.
+//! Under a time limit, and for large teams (beyond the explicit search),
+//! prioritised routing gives a first plan; under a time limit,
+//! bounded-suboptimal searches with a decreasing weight then improve on it
+//! (each a fresh search with a quarter of the time left); then the exact
+//! search runs with the rest. When a limit stops it, the best plan so far
+//! stands.
 
 use crate::limits::Progress;
 use crate::team::TeamSpec;
 use crate::{
     plan_astar, start_bound, Engine, Improvement, Options, Outcome, Plan, PlanError, Stats,
-    TaskModel, MAX_TEAM,
+    TaskModel,
 };
 use ltlteam_env::{Mission, RegionId, COST_SCALE};
 use std::time::Instant;
@@ -40,50 +41,33 @@ fn record(
     });
 }
 
-/// The outcome for a team beyond the exact search: the routed plan with
-/// its gap, proven optimal when it meets the bound, or infeasible when the
-/// bound shows it.
-pub(crate) fn large_team(
+/// For a large team, before the exact search: the routed plan when it
+/// meets the bound (proven optimal), infeasible when the bound at the start
+/// proves it, or `None`: the exact search goes on.
+pub(crate) fn settled(
     mission: &Mission,
     model: &TaskModel,
     spec: &TeamSpec<'_>,
+    best: &Option<(Plan, u128)>,
     stats: &mut Stats,
-    clock: Instant,
-    progress: &mut dyn FnMut(Progress),
-) -> Result<Outcome, PlanError> {
-    Ok(match routed_plan(mission, model, spec)? {
-        Some((p, bound)) => {
-            record(stats, clock, progress, &p, bound);
-            if bound >= p.objective {
-                stats.lower_bound = Some(p.objective);
-                Outcome::Found(p)
-            } else {
-                Outcome::Limit {
-                    reason: format!(
-                        "the exact search holds teams of at most {MAX_TEAM} robots in this version: the plan comes from prioritised routing, with its gap to the proven bound"
-                    ),
-                    plan: Some(p),
-                    lower_bound: Some(bound),
-                }
-            }
+) -> Option<Outcome> {
+    match best {
+        Some((p, bound)) if *bound >= p.objective => {
+            stats.lower_bound = Some(p.objective);
+            Some(Outcome::Found(p.clone()))
         }
-        None => match start_bound(mission, model, spec) {
-            None => Outcome::Infeasible(
+        Some(_) => None,
+        None => start_bound(mission, model, spec).is_none().then(|| {
+            Outcome::Infeasible(
                 "no plan exists from this start: even robots moving independently along shortest paths, through the regions the task tolerates, cannot satisfy the task".into(),
-            ),
-            Some(bound) => Outcome::Limit {
-                reason: format!(
-                    "the exact search holds teams of at most {MAX_TEAM} robots in this version, and prioritised routing found no plan"
-                ),
-                plan: None,
-                lower_bound: Some(bound),
-            },
-        },
-    })
+            )
+        }),
+    }
 }
 
-/// Under a time limit, before the exact search: the routed plan, then the
-/// weighted searches. The best plan so far and the best proven bound.
+/// Before the exact search (under a time limit, or for a large team): the
+/// routed plan, then, under a time limit, the weighted searches. The best
+/// plan so far and the best proven bound.
 pub(crate) fn first_plans(
     mission: &Mission,
     model: &TaskModel,

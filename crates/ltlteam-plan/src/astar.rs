@@ -38,39 +38,68 @@ use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 use std::hash::{Hash, Hasher};
 
-/// Packs a product state (canonical regions, automaton state) into a `u128`.
+/// Packs a product state (canonical regions, automaton state) into `W`
+/// words: a few bits per region, then the automaton state. Two words hold
+/// the usual teams; wider teams take more ([`search`] picks the width).
 #[derive(Clone, Copy, Debug)]
-pub struct Codec {
+pub struct Codec<const W: usize> {
     n: usize,
     region_bits: u32,
+    state_bits: u32,
 }
 
-impl Codec {
+fn put<const W: usize>(key: &mut [u64; W], at: u32, width: u32, v: u64) {
+    let (word, shift) = ((at / 64) as usize, at % 64);
+    key[word] |= v << shift;
+    if shift + width > 64 {
+        key[word + 1] |= v >> (64 - shift);
+    }
+}
+
+fn get<const W: usize>(key: &[u64; W], at: u32, width: u32) -> u64 {
+    let (word, shift) = ((at / 64) as usize, at % 64);
+    let mut v = key[word] >> shift;
+    if shift + width > 64 {
+        v |= key[word + 1] << (64 - shift);
+    }
+    v & ((1u64 << width) - 1)
+}
+
+impl<const W: usize> Codec<W> {
     /// A codec for `n` robots over `regions` regions and an automaton of
-    /// `states` states, if one word holds them.
-    pub fn new(n: usize, regions: usize, states: usize) -> Option<Codec> {
+    /// `states` states, if `W` words hold them.
+    pub fn new(n: usize, regions: usize, states: usize) -> Option<Codec<W>> {
         let bits = |x: usize| usize::BITS - x.max(1).leading_zeros();
-        let region_bits = bits(regions);
-        (n as u32 * region_bits + bits(states) <= 128).then_some(Codec { n, region_bits })
+        let (region_bits, state_bits) = (bits(regions), bits(states));
+        (n as u64 * region_bits as u64 + state_bits as u64 <= 64 * W as u64).then_some(Codec {
+            n,
+            region_bits,
+            state_bits,
+        })
     }
 
-    /// The word of a state.
-    pub fn encode(&self, regions: &[u16], b: u32) -> u128 {
-        let mut key = b as u128;
-        for &r in regions {
-            key = key << self.region_bits | r as u128;
+    /// The words of a state.
+    pub fn encode(&self, regions: &[u16], b: u32) -> [u64; W] {
+        let mut key = [0u64; W];
+        for (i, &r) in regions.iter().enumerate() {
+            put(
+                &mut key,
+                i as u32 * self.region_bits,
+                self.region_bits,
+                r as u64,
+            );
         }
+        let at = self.n as u32 * self.region_bits;
+        put(&mut key, at, self.state_bits, b as u64);
         key
     }
 
-    /// The regions (into `out`) and automaton state of a word.
-    pub fn decode(&self, mut key: u128, out: &mut [u16]) -> u32 {
-        let mask = (1u128 << self.region_bits) - 1;
-        for i in (0..self.n).rev() {
-            out[i] = (key & mask) as u16;
-            key >>= self.region_bits;
+    /// The regions (into `out`) and automaton state of a state's words.
+    pub fn decode(&self, key: &[u64; W], out: &mut [u16]) -> u32 {
+        for (i, o) in out.iter_mut().enumerate().take(self.n) {
+            *o = get(key, i as u32 * self.region_bits, self.region_bits) as u16;
         }
-        key as u32
+        get(key, self.n as u32 * self.region_bits, self.state_bits) as u32
     }
 }
 
@@ -92,8 +121,8 @@ const MAX_NODES: usize = 1 << 30;
 /// A product state reached, in one phase (and, on the cycle, from one
 /// entry).
 #[derive(Clone, Copy, Debug)]
-struct Node {
-    key: [u64; 2],
+struct Node<const W: usize> {
+    key: [u64; W],
     /// Objective so far, millionths. The cost of the phase so far follows
     /// from it ([`Search::phase_cost`]).
     g: u64,
@@ -121,7 +150,7 @@ struct Partial {
     /// The region robot `level - 1` moves to.
     target: u16,
     /// How many robots have moved.
-    level: u8,
+    level: u16,
     closed: bool,
     /// Cost of the moves so far, thousandths.
     cost: u64,
@@ -135,18 +164,10 @@ struct Partial {
 
 const DEAD: u64 = u64::MAX;
 
-fn split(k: u128) -> [u64; 2] {
-    [k as u64, (k >> 64) as u64]
-}
-
-fn join(k: [u64; 2]) -> u128 {
-    k[0] as u128 | (k[1] as u128) << 64
-}
-
 /// A node's identity in the table: its word, then entry and phase.
 #[derive(Clone, Copy, Debug)]
-struct Slot {
-    key: [u64; 2],
+struct Slot<const W: usize> {
+    key: [u64; W],
     tag: u32,
     id: u32,
     /// The node's objective, to reject worse offers without reading it.
@@ -161,10 +182,11 @@ fn tag(entry: u32, phase: Phase) -> u32 {
     }
 }
 
-/// Bytes one stored state takes: the node and its table slot at the
-/// table's usual load.
-pub const BYTES_PER_STATE: u64 =
-    (std::mem::size_of::<Node>() + std::mem::size_of::<Slot>() * 8 / 7 + 1) as u64;
+/// Bytes one stored state takes with `W` words a state: the node and its
+/// table slot at the table's usual load.
+pub const fn bytes_per_state<const W: usize>() -> u64 {
+    (std::mem::size_of::<Node<W>>() + std::mem::size_of::<Slot<W>>() * 8 / 7 + 1) as u64
+}
 
 /// What the search is for.
 #[derive(Clone, Copy, Debug)]
@@ -228,79 +250,79 @@ pub enum Searched {
 /// partial nodes.
 type Queued = (u64, u32, u64, u32);
 
-struct Table {
-    nodes: Vec<Node>,
-    index: hashbrown::HashTable<Slot>,
+struct Table<const W: usize> {
+    nodes: Vec<Node<W>>,
+    index: hashbrown::HashTable<Slot<W>>,
 }
 
-fn slot_hash(key: [u64; 2], tag: u32) -> u64 {
+fn slot_hash<const W: usize>(key: &[u64; W], tag: u32) -> u64 {
     let mut h = rustc_hash::FxHasher::default();
     key.hash(&mut h);
     tag.hash(&mut h);
     h.finish()
 }
 
-impl Table {
-    fn find(&self, key: [u64; 2], tag: u32) -> Option<&Slot> {
+impl<const W: usize> Table<W> {
+    fn find(&self, key: &[u64; W], tag: u32) -> Option<&Slot<W>> {
         self.index
-            .find(slot_hash(key, tag), |s| s.key == key && s.tag == tag)
+            .find(slot_hash(key, tag), |s| s.key == *key && s.tag == tag)
     }
 
-    fn set_g(&mut self, key: [u64; 2], tag: u32, g: u64) {
+    fn set_g(&mut self, key: &[u64; W], tag: u32, g: u64) {
         if let Some(s) = self
             .index
-            .find_mut(slot_hash(key, tag), |s| s.key == key && s.tag == tag)
+            .find_mut(slot_hash(key, tag), |s| s.key == *key && s.tag == tag)
         {
             s.g = g;
         }
     }
 
-    fn insert(&mut self, node: Node) -> u32 {
+    fn insert(&mut self, node: Node<W>) -> u32 {
         let id = self.nodes.len() as u32;
         let tag = tag(node.entry, node.phase);
         self.nodes.push(node);
         self.index.insert_unique(
-            slot_hash(node.key, tag),
+            slot_hash(&node.key, tag),
             Slot {
                 key: node.key,
                 tag,
                 id,
                 g: node.g,
             },
-            |s| slot_hash(s.key, s.tag),
+            |s| slot_hash(&s.key, s.tag),
         );
         id
     }
 
     fn bytes(&self, partials: usize, queue: usize) -> u64 {
-        (self.nodes.capacity() * std::mem::size_of::<Node>()
-            + self.index.capacity() * (std::mem::size_of::<Slot>() + 1)
+        (self.nodes.capacity() * std::mem::size_of::<Node<W>>()
+            + self.index.capacity() * (std::mem::size_of::<Slot<W>>() + 1)
             + partials * std::mem::size_of::<Partial>()
             + queue * std::mem::size_of::<Queued>()) as u64
     }
 }
 
 /// What a step being made needs to know of its node.
-struct StepContext {
+struct StepContext<const W: usize, const R: usize> {
     id: u32,
-    node: Node,
+    node: Node<W>,
     b: u32,
-    x: [u16; crate::MAX_TEAM],
-    /// For a cycle node: its entry's word, objective and automaton state.
-    entry_key: u128,
+    x: [u16; R],
+    /// For a cycle node: its entry's words, objective and automaton state.
+    entry_key: [u64; W],
     entry_g: u64,
     entry_state: u32,
 }
 
 /// The search over one mission.
-pub struct Search<'a> {
+pub struct Search<'a, const W: usize, const R: usize> {
     ba: &'a Buchi,
-    codec: Codec,
+    codec: Codec<W>,
     n: usize,
     moves: Moves<'a>,
     heuristic: Heuristic,
     goal: Goal,
-    table: Table,
+    table: Table<W>,
     partials: Vec<Partial>,
     queue: BinaryHeap<Reverse<Queued>>,
     incumbent: Option<u32>,
@@ -308,6 +330,93 @@ pub struct Search<'a> {
     budget: usize,
     /// Scratch: one robot's moves.
     options: Vec<(u16, u64)>,
+}
+
+/// What [`search`] reports besides the result.
+#[derive(Clone, Copy, Debug)]
+pub struct Run {
+    /// The search's figures at the end.
+    pub figures: Figures,
+    /// Bytes one stored state takes at the width chosen.
+    pub bytes_per_state: u64,
+}
+
+/// The widest team the search holds, in robots.
+pub const MAX_ROBOTS: usize = 256;
+
+/// One search at `W` words a state for up to `R` robots.
+#[allow(clippy::too_many_arguments)]
+fn run_at<const W: usize, const R: usize>(
+    env: &Environment,
+    ba: &Buchi,
+    spec: &TeamSpec<'_>,
+    heuristic: Heuristic,
+    goal: Goal,
+    budget: Option<usize>,
+    start: &[u16],
+    limits: &Limits,
+    progress: &mut dyn FnMut(Progress),
+) -> Option<(Searched, Run)> {
+    let mut s = Search::<W, R>::new(env, ba, spec, heuristic, goal)?;
+    if let Some(b) = budget {
+        s.set_budget(b);
+    }
+    let searched = s.run(start, limits, progress);
+    let run = Run {
+        figures: s.figures(),
+        bytes_per_state: bytes_per_state::<W>(),
+    };
+    Some((searched, run))
+}
+
+/// The widths the search comes in: words a state, and robots.
+const WIDTHS: [(usize, usize); 6] = [
+    (2, 8),
+    (4, 16),
+    (8, 32),
+    (16, 64),
+    (32, 128),
+    (64, MAX_ROBOTS),
+];
+
+/// The words a state of `n` robots over `regions` regions and an automaton
+/// of `states` states takes: the narrowest width that holds it, if any.
+pub fn words(n: usize, regions: usize, states: usize) -> Option<usize> {
+    let bits = |x: usize| (usize::BITS - x.max(1).leading_zeros()) as usize;
+    let need = n * bits(regions) + bits(states);
+    WIDTHS
+        .iter()
+        .find(|&&(w, r)| n <= r && need <= 64 * w)
+        .map(|&(w, _)| w)
+}
+
+/// Searches from `start` (canonical) with the narrowest state words that
+/// hold the team, but at least `min_words`: two words (eight robots of
+/// 16-bit regions) as the fast path, then 4, 8, 16, 32 or 64. `None` when
+/// even the widest does not hold it. `budget` as in [`Search::set_budget`].
+#[allow(clippy::too_many_arguments)]
+pub fn search(
+    env: &Environment,
+    ba: &Buchi,
+    spec: &TeamSpec<'_>,
+    heuristic: Heuristic,
+    goal: Goal,
+    budget: Option<usize>,
+    min_words: usize,
+    start: &[u16],
+    limits: &Limits,
+    progress: &mut dyn FnMut(Progress),
+) -> Option<(Searched, Run)> {
+    let w = words(spec.n(), env.regions.len(), ba.states.len())?.max(min_words);
+    let h = heuristic;
+    match w {
+        2 => run_at::<2, 8>(env, ba, spec, h, goal, budget, start, limits, progress),
+        3..=4 => run_at::<4, 16>(env, ba, spec, h, goal, budget, start, limits, progress),
+        5..=8 => run_at::<8, 32>(env, ba, spec, h, goal, budget, start, limits, progress),
+        9..=16 => run_at::<16, 64>(env, ba, spec, h, goal, budget, start, limits, progress),
+        17..=32 => run_at::<32, 128>(env, ba, spec, h, goal, budget, start, limits, progress),
+        _ => run_at::<64, MAX_ROBOTS>(env, ba, spec, h, goal, budget, start, limits, progress),
+    }
 }
 
 fn weigh(h: u64, weight: u64) -> u64 {
@@ -318,7 +427,7 @@ fn weigh(h: u64, weight: u64) -> u64 {
     }
 }
 
-impl<'a> Search<'a> {
+impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
     /// A search for the team `spec`; `None` when a state does not fit one
     /// word.
     pub fn new(
@@ -327,8 +436,11 @@ impl<'a> Search<'a> {
         spec: &'a TeamSpec<'a>,
         heuristic: Heuristic,
         goal: Goal,
-    ) -> Option<Search<'a>> {
+    ) -> Option<Search<'a, W, R>> {
         let n = spec.n();
+        if n > R {
+            return None;
+        }
         let codec = Codec::new(n, env.regions.len(), ba.states.len())?;
         Some(Search {
             ba,
@@ -403,7 +515,7 @@ impl<'a> Search<'a> {
     /// The cost (thousandths) of a node's phase so far: its objective is
     /// 1000 times its prefix cost, or its entry's objective plus the suffix
     /// weight times its cycle cost.
-    fn phase_cost(&self, node: &Node) -> u64 {
+    fn phase_cost(&self, node: &Node<W>) -> u64 {
         if node.phase == Phase::Prefix {
             node.g / 1000
         } else {
@@ -413,7 +525,7 @@ impl<'a> Search<'a> {
     }
 
     /// The weight of a move in the phase of `node`, thousandths.
-    fn move_weight(&self, node: &Node) -> u64 {
+    fn move_weight(&self, node: &Node<W>) -> u64 {
         if node.phase == Phase::Prefix {
             1000
         } else {
@@ -430,7 +542,7 @@ impl<'a> Search<'a> {
     #[allow(clippy::too_many_arguments)]
     fn offer(
         &mut self,
-        key: u128,
+        key: [u64; W],
         entry: u32,
         phase: Phase,
         g: u64,
@@ -438,9 +550,8 @@ impl<'a> Search<'a> {
         parent: u32,
         bound: impl FnOnce(&mut Self) -> Option<(u64, u32)>,
     ) {
-        let key = split(key);
         let t = tag(entry, phase);
-        let id = match self.table.find(key, t) {
+        let id = match self.table.find(&key, t) {
             Some(slot) if g > slot.g => return,
             Some(slot) => {
                 let id = slot.id;
@@ -452,7 +563,7 @@ impl<'a> Search<'a> {
                 n.steps = steps;
                 n.parent = parent;
                 n.closed = false;
-                self.table.set_g(key, t, g);
+                self.table.set_g(&key, t, g);
                 id
             }
             None => {
@@ -578,17 +689,17 @@ impl<'a> Search<'a> {
         best
     }
 
-    fn context(&mut self, id: u32, node: Node) -> StepContext {
-        let mut x = [0u16; crate::MAX_TEAM];
-        let b = self.codec.decode(join(node.key), &mut x[..self.n]);
+    fn context(&mut self, id: u32, node: Node<W>) -> StepContext<W, R> {
+        let mut x = [0u16; R];
+        let b = self.codec.decode(&node.key, &mut x[..self.n]);
         let (entry_key, entry_g, entry_state) = if node.phase == Phase::Prefix {
-            (0, 0, 0)
+            ([0; W], 0, 0)
         } else {
             let e = self.table.nodes[node.entry as usize];
-            let mut v = [0u16; crate::MAX_TEAM];
-            let bv = self.codec.decode(join(e.key), &mut v[..self.n]);
+            let mut v = [0u16; R];
+            let bv = self.codec.decode(&e.key, &mut v[..self.n]);
             self.heuristic.set_entry(&v[..self.n]);
-            (join(e.key), e.g, bv)
+            (e.key, e.g, bv)
         };
         self.moves
             .prepare(&x[..self.n], &self.ba.states[b as usize]);
@@ -603,7 +714,7 @@ impl<'a> Search<'a> {
         }
     }
 
-    fn expand(&mut self, id: u32, node: Node) {
+    fn expand(&mut self, id: u32, node: Node<W>) {
         let ctx = self.context(id, node);
         let b = ctx.b;
         let accepting = self.ba.states[b as usize].accepting;
@@ -614,7 +725,7 @@ impl<'a> Search<'a> {
                 Phase::Open
             };
             let x = &ctx.x[..self.n];
-            self.offer(join(node.key), id, phase, node.g, node.steps, id, |s| {
+            self.offer(node.key, id, phase, node.g, node.steps, id, |s| {
                 s.heuristic.set_entry(x);
                 s.heuristic.set_config(x);
                 s.heuristic.cycle(b, b, accepting)
@@ -623,7 +734,7 @@ impl<'a> Search<'a> {
         if self.ba.states[b as usize].edges.is_empty() {
             return;
         }
-        let targets = [0u16; crate::MAX_TEAM];
+        let targets = [0u16; R];
         let alive = self.moves.all_edges();
         self.extend(&ctx, NONE, &targets, 0, 0, 0, alive);
     }
@@ -632,7 +743,7 @@ impl<'a> Search<'a> {
         let p = self.partials[pid as usize];
         let node = self.table.nodes[p.node as usize];
         let ctx = self.context(p.node, node);
-        let mut targets = [0u16; crate::MAX_TEAM];
+        let mut targets = [0u16; R];
         let mut at = pid;
         while at != NONE {
             let q = &self.partials[at as usize];
@@ -655,9 +766,9 @@ impl<'a> Search<'a> {
     #[allow(clippy::too_many_arguments)]
     fn extend(
         &mut self,
-        ctx: &StepContext,
+        ctx: &StepContext<W, R>,
         prev: u32,
-        targets: &[u16; crate::MAX_TEAM],
+        targets: &[u16; R],
         i: usize,
         cost: u64,
         letter: u64,
@@ -698,7 +809,7 @@ impl<'a> Search<'a> {
                 node: ctx.id,
                 prev,
                 target: q,
-                level: (i + 1) as u8,
+                level: (i + 1) as u16,
                 closed: false,
                 cost: cost + c,
                 letter: letter2,
@@ -714,10 +825,10 @@ impl<'a> Search<'a> {
     }
 
     /// A whole step: the product states it reaches.
-    fn complete(&mut self, ctx: &StepContext, t: &[u16], cost: u64, letter: u64, alive: u64) {
+    fn complete(&mut self, ctx: &StepContext<W, R>, t: &[u16], cost: u64, letter: u64, alive: u64) {
         let ba = self.ba;
         let node = ctx.node;
-        let mut y = [0u16; crate::MAX_TEAM];
+        let mut y = [0u16; R];
         let y = &mut y[..self.n];
         y.copy_from_slice(t);
         self.moves.spec().layout.canonicalize(y);
@@ -755,7 +866,7 @@ impl<'a> Search<'a> {
                     let accepted = node.phase == Phase::Accepted || ba.states[t as usize].accepting;
                     let g = ctx.entry_g + self.goal.alpha * cost;
                     if accepted && key == ctx.entry_key {
-                        self.offer(0, node.entry, Phase::Goal, g, steps, ctx.id, |_| {
+                        self.offer([0; W], node.entry, Phase::Goal, g, steps, ctx.id, |_| {
                             Some((0, 0))
                         });
                         continue;
@@ -784,7 +895,7 @@ impl<'a> Search<'a> {
         let mut i = g.parent;
         let mut regions = vec![0u16; self.n];
         while nodes[i as usize].phase != Phase::Prefix {
-            self.codec.decode(join(nodes[i as usize].key), &mut regions);
+            self.codec.decode(&nodes[i as usize].key, &mut regions);
             cycle.push(regions.clone());
             i = nodes[i as usize].parent;
         }
@@ -793,7 +904,7 @@ impl<'a> Search<'a> {
         let mut prefix = Vec::new();
         let mut i = entry.parent;
         while i != NONE {
-            self.codec.decode(join(nodes[i as usize].key), &mut regions);
+            self.codec.decode(&nodes[i as usize].key, &mut regions);
             prefix.push(regions.clone());
             i = nodes[i as usize].parent;
         }
@@ -815,14 +926,82 @@ mod tests {
 
     #[test]
     fn codec_round_trips() {
-        let c = Codec::new(4, 400, 13).unwrap();
+        let c = Codec::<2>::new(4, 400, 13).unwrap();
         let mut out = [0u16; 4];
         for (rs, b) in [([0u16, 1, 2, 3], 0u32), ([5, 77, 300, 399], 12)] {
             let k = c.encode(&rs, b);
-            assert_eq!(c.decode(k, &mut out), b);
+            assert_eq!(c.decode(&k, &mut out), b);
             assert_eq!(out, rs);
         }
-        assert!(Codec::new(8, 65535, 2).is_none());
-        assert!(Codec::new(8, 16383, 65535).is_some());
+        assert!(Codec::<2>::new(8, 65535, 2).is_none());
+        assert!(Codec::<2>::new(8, 16383, 65535).is_some());
+        // Wide states straddle words: 40 robots of 11 bits and 7 bits of
+        // automaton state in 8 words.
+        let c = Codec::<8>::new(40, 2000, 100).unwrap();
+        let rs: Vec<u16> = (0..40).map(|i| (i * 97 % 2000) as u16).collect();
+        let mut out = vec![0u16; 40];
+        let k = c.encode(&rs, 99);
+        assert_eq!(c.decode(&k, &mut out), 99);
+        assert_eq!(out, rs);
+        assert!(Codec::<4>::new(40, 2000, 100).is_none());
+    }
+
+    /// One corpus mission searched at every width: the same result and the
+    /// same figures but for the bytes.
+    #[test]
+    fn every_width_searches_alike() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../testdata/missions");
+        let mut names: Vec<_> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
+            .collect();
+        names.sort();
+        let mut compared = 0;
+        for path in names.iter().step_by(4) {
+            let m = ltlteam_env::parse_mission(&std::fs::read_to_string(path).unwrap()).unwrap();
+            let model = crate::task_model(&m, None).unwrap();
+            let spec = model.team(&m);
+            let ba = &model.automaton;
+            let alpha = m.objective.suffix_weight;
+            if alpha == 0 || alpha > 1_000_000 {
+                continue;
+            }
+            let goal = Goal {
+                alpha,
+                mode: m.objective.lasso,
+                weight: 1000,
+            };
+            let start = spec.start(&m);
+            let limits = Limits::default();
+            let h = || Heuristic::new(&spec, ba, &model.atom_regions, alpha);
+            let env = &m.environment;
+            let run = |words: usize| {
+                let (s, run) = search(
+                    env,
+                    ba,
+                    &spec,
+                    h(),
+                    goal,
+                    None,
+                    words,
+                    &start,
+                    &limits,
+                    &mut |_| {},
+                )
+                .expect("the team fits");
+                (
+                    s,
+                    run.figures.expanded,
+                    run.figures.stored,
+                    run.figures.partial,
+                )
+            };
+            let narrow = run(2);
+            let wide = run(16);
+            assert_eq!(narrow, wide, "{}", path.display());
+            compared += 1;
+        }
+        assert!(compared > 20, "{compared}");
     }
 }

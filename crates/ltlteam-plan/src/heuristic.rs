@@ -116,6 +116,9 @@ pub struct Heuristic {
     config_version: u64,
     entry_version: u64,
     walk_key: Option<(u64, u64, u64, bool)>,
+    /// The configuration the walks were computed for: after a move of one
+    /// robot, only its walks are recomputed.
+    walk_config: Vec<u16>,
     region_count: usize,
     /// Fields of [`Heuristic::tour_fields`], by the cycle's atoms.
     tours: std::collections::HashMap<u64, TourFields>,
@@ -276,6 +279,7 @@ impl Heuristic {
             config_version: 0,
             entry_version: 0,
             walk_key: None,
+            walk_config: Vec::new(),
             region_count: env.regions.len(),
             tours: std::collections::HashMap::new(),
             closed: Vec::new(),
@@ -666,9 +670,17 @@ impl Heuristic {
         // walk[t]: robot i's shortest walk through the atoms of t; kept
         // while the configuration, the entry and the atoms stay the same.
         let key = (self.config_version, self.entry_version, set, back_to_entry);
-        if self.walk_key != Some(key) {
-            self.walk_key = Some(key);
-            self.compute_walks(atoms, back_to_entry);
+        match self.walk_key {
+            Some(k) if k == key => {}
+            // Same entry and atoms: only the robots that moved.
+            Some(k) if (k.1, k.2, k.3) == (key.1, key.2, key.3) => {
+                self.walk_key = Some(key);
+                self.compute_walks(atoms, back_to_entry, true);
+            }
+            _ => {
+                self.walk_key = Some(key);
+                self.compute_walks(atoms, back_to_entry, false);
+            }
         }
         self.split(demand, atoms, farthest, shuttle)
     }
@@ -715,7 +727,9 @@ impl Heuristic {
         total.min(INF)
     }
 
-    fn compute_walks(&mut self, atoms: &[usize], back_to_entry: bool) {
+    /// With `moved_only`, the walks of robots whose region is unchanged
+    /// since the last call (same atoms and entry) are kept.
+    fn compute_walks(&mut self, atoms: &[usize], back_to_entry: bool, moved_only: bool) {
         let (n, k) = (self.n, atoms.len());
         let full = (1usize << k) - 1;
         // Split the borrows: the DP writes `path` and `walk` and reads the
@@ -727,11 +741,19 @@ impl Heuristic {
             walk,
             cost,
             entry_back,
+            config,
+            walk_config,
             ..
         } = self;
-        walk.clear();
-        walk.resize((full + 1) * n, INF);
+        let moved_only = moved_only && walk_config.len() == n;
+        if !moved_only {
+            walk.clear();
+            walk.resize((full + 1) * n, INF);
+        }
         for i in 0..n {
+            if moved_only && walk_config[i] == config[i] {
+                continue;
+            }
             let apart = &blocks[block_of[i]].apart;
             // path[t * k + l]: from robot i through t, ending at atom l.
             path.clear();
@@ -767,6 +789,8 @@ impl Heuristic {
                 walk[i * (full + 1) + t] = best.min(INF);
             }
         }
+        walk_config.clear();
+        walk_config.extend_from_slice(config);
     }
 
     /// The cheapest split of the demand's items among the robots, given

@@ -171,6 +171,11 @@ pub fn explain(mission: &Mission, model: &TaskModel, team: &mut Team<'_, '_>) ->
     }
     let (quotient, _) = crate::team::layout_counts(team.spec);
     let product = quotient.saturating_mul(ba.states.len() as u128);
+    if n > crate::MAX_TEAM {
+        // Counting starts walks the explicit product, which holds at most
+        // MAX_TEAM robots.
+        return "no motion of the team from this start satisfies the task: the search tried every state it could reach".into();
+    }
     if product > crate::all_starts::MAX_COUNTED {
         return format!(
             "no motion of the team from this start satisfies the task: the search ran out of states to try (the team has {quotient} configurations, too many to count from how many of them the task could be satisfied)"

@@ -57,6 +57,9 @@ pub struct Stats {
     pub partial_nodes: usize,
     /// Bytes of the search's state at the end (estimated).
     pub bytes: u64,
+    /// Bytes one stored product state takes: it grows with the team (the
+    /// A* search packs a state into 2 to 64 words).
+    pub bytes_per_state: u64,
     /// Which search found the result.
     pub engine: Engine,
     /// When the A* search handed over to the explicit one: the states it
@@ -348,27 +351,44 @@ pub fn plan_with_progress(
         expanded: 0,
         partial_nodes: 0,
         bytes: 0,
+        bytes_per_state: 0,
         engine: options.engine,
         handed_over_at: None,
         lower_bound: None,
         improvements: Vec::new(),
         time_ms: 0.0,
     };
-    if mission.robots.len() > MAX_TEAM {
-        let outcome = anytime::large_team(mission, &model, &spec, &mut stats, clock, progress)?;
+    // A team beyond the explicit search (more than MAX_TEAM robots) is
+    // large: it gets a routed plan first, and only the A* search after.
+    let large = mission.robots.len() > MAX_TEAM;
+    let timed = options.limits.deadline.is_some();
+    if large && options.engine == Engine::Dijkstra {
         stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+        let outcome = Outcome::Limit {
+            reason: format!(
+                "the explicit search (--search dijkstra) holds teams of at most {MAX_TEAM} robots; the A* search (the default) holds more"
+            ),
+            plan: None,
+            lower_bound: None,
+        };
         return Ok((outcome, stats));
     }
-    // Under a time limit: first plans before the exact search.
-    let timed = options.limits.deadline.is_some();
-    let best = if timed {
+    // Under a time limit, or for a large team: first plans before the
+    // exact search.
+    let best = if timed || large {
         anytime::first_plans(
             mission, &model, &spec, &options, &mut stats, clock, progress,
         )?
     } else {
         None
     };
-    if let (true, Some(reason)) = (timed, options.limits.reached(0, 0)) {
+    if large {
+        if let Some(outcome) = anytime::settled(mission, &model, &spec, &best, &mut stats) {
+            stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+            return Ok((outcome, stats));
+        }
+    }
+    if let (true, Some(reason)) = (timed || large, options.limits.reached(0, 0)) {
         // Stopped already (time up, or interrupted): the best so far.
         stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
         let (plan, lower_bound) = match best {
@@ -388,6 +408,23 @@ pub fn plan_with_progress(
     };
     let outcome = match astar {
         Some(o) => o,
+        None if large => {
+            let alpha = mission.objective.suffix_weight;
+            let reason = if alpha == 0 || alpha > 1_000_000 {
+                format!("the A* search takes suffix weights up to 1000, and the explicit search, which takes more, holds at most {MAX_TEAM} robots")
+            } else {
+                format!(
+                    "the exact search holds at most {} robots, fewer on large maps (a state takes at most 64 words)",
+                    astar::MAX_ROBOTS
+                )
+            };
+            // The routed plan, if any, stands in (below).
+            Outcome::Limit {
+                reason,
+                plan: None,
+                lower_bound: None,
+            }
+        }
         None => {
             // Asked for, or the A* search could not hold a state in one
             // word, or it gave up for the explicit search.
@@ -401,7 +438,7 @@ pub fn plan_with_progress(
             plan_dijkstra(mission, &model, &spec, &options, &mut stats, progress)?
         }
     };
-    let outcome = if timed {
+    let outcome = if timed || large {
         anytime::after_exact(outcome, best, &mut stats, clock)
     } else {
         outcome
@@ -462,26 +499,37 @@ pub(crate) fn plan_astar(
         mode: mission.objective.lasso,
         weight,
     };
-    let Some(mut search) = astar::Search::new(env, ba, spec, heuristic, goal) else {
-        return Ok(None);
-    };
     // The A* search stores (state, cycle entry) pairs: once it holds more
     // than the whole product could, exploring the product is cheaper.
-    // Only the exact search switches; the bound keeps the result the same.
-    if weight == 1000 {
+    // Only the exact search switches, and only where the explicit search
+    // holds the team; the bound keeps the result the same.
+    let budget = (weight == 1000 && spec.n() <= MAX_TEAM).then(|| {
         let occupiable = heuristic::allowed_regions(ba, spec);
         let (configs, _) = team::layout_counts_within(spec, &occupiable);
         let product = configs.saturating_mul(ba.state_count().max(1) as u128);
-        search.set_budget(usize::try_from(product).unwrap_or(usize::MAX));
-    }
+        usize::try_from(product).unwrap_or(usize::MAX)
+    });
     let start = spec.start(mission);
-    let searched = search.run(&start, &options.limits, progress);
-    let figures = search.figures();
+    let Some((searched, run)) = astar::search(
+        env,
+        ba,
+        spec,
+        heuristic,
+        goal,
+        budget,
+        2,
+        &start,
+        &options.limits,
+        progress,
+    ) else {
+        return Ok(None);
+    };
+    let figures = run.figures;
     stats.product_states = figures.stored;
     stats.expanded = figures.expanded;
     stats.partial_nodes = figures.partial;
     stats.bytes = figures.bytes;
-    drop(search);
+    stats.bytes_per_state = run.bytes_per_state;
     Ok(Some(match searched {
         astar::Searched::Found(lasso, bound) => {
             let plan = lift_and_verify(
@@ -554,6 +602,7 @@ fn plan_dijkstra(
         product.states.len(),
         product.succ.iter().map(Vec::len).sum(),
     );
+    stats.bytes_per_state = search::BYTES_PER_STATE;
     let alpha = mission.objective.suffix_weight;
     let (lasso, stopped) = match search::best_lasso(
         &product,

@@ -1,6 +1,7 @@
-//! Teams beyond the exact search and anytime runs: a first plan by
-//! prioritised routing, verified, with a bound that never exceeds the
-//! optimum; a time limit never changes an exact answer.
+//! Large teams and anytime runs: a first plan by prioritised routing,
+//! verified, with a bound that never exceeds the optimum; the exact search
+//! on wide states agrees with the narrow one; a time limit never changes an
+//! exact answer.
 
 mod support;
 
@@ -33,10 +34,12 @@ fn grid_mission(k: usize, robots: usize, task: &str) -> String {
 }
 
 #[test]
-fn a_team_of_twelve_gets_a_verified_routed_plan_with_its_gap() {
+fn a_team_of_twelve_gets_a_verified_plan_with_its_gap_under_a_state_limit() {
     let task = "G F c9_9 & G F c0_9 & G F c9_0 & F c5_7 & G F (c2_8 & c8_2) & G !hazard";
     let m = parse_mission(&grid_mission(10, 12, task)).unwrap();
-    let (outcome, stats) = plan(&m, Options::default()).unwrap();
+    let mut options = Options::default();
+    options.limits.max_states = Some(3000);
+    let (outcome, stats) = plan(&m, options.clone()).unwrap();
     let Outcome::Limit {
         plan: Some(p),
         lower_bound: Some(lb),
@@ -45,15 +48,85 @@ fn a_team_of_twelve_gets_a_verified_routed_plan_with_its_gap() {
     else {
         panic!("{outcome:?}")
     };
-    assert!(reason.contains("prioritised routing"), "{reason}");
+    assert!(reason.contains("--max-states"), "{reason}");
     assert!(*lb <= p.objective && *lb > 0, "{lb} {}", p.objective);
-    assert_eq!(stats.improvements.len(), 1);
+    // The routed plan came first; the search ran on wide states.
     assert_eq!(stats.improvements[0].objective, p.objective);
+    assert!(stats.product_states > 3000 && stats.bytes_per_state > 64);
     // plan() verified it; the verifier agrees once more, and the run is
-    // deterministic.
+    // deterministic for a given state limit.
     ltlteam_plan::verify::verify(&m, &ltlteam_plan::to_check(&m, p)).unwrap();
-    let (again, _) = plan(&m, Options::default()).unwrap();
+    let (again, _) = plan(&m, options).unwrap();
     assert_eq!(outcome, again);
+}
+
+/// A 4 x 4 grid with the robots `active` on it, and `parked` more robots
+/// each alone in a region of its own, joined to nothing: they never move
+/// and change nothing.
+fn with_parked_robots(active: &[&str], parked: usize, task: &str) -> String {
+    let k = 4;
+    let cell = |x: usize, y: usize| format!("c{x}_{y}");
+    let mut edges = String::new();
+    for y in 0..k {
+        for x in 0..k {
+            if x + 1 < k {
+                edges.push_str(&format!("    - [{}, {}]\n", cell(x, y), cell(x + 1, y)));
+            }
+            if y + 1 < k {
+                edges.push_str(&format!("    - [{}, {}]\n", cell(x, y), cell(x, y + 1)));
+            }
+        }
+    }
+    let mut regions: Vec<String> = (0..k * k).map(|c| cell(c % k, c / k)).collect();
+    regions.extend((0..parked).map(|i| format!("bay{i}")));
+    let mut robots: String = active
+        .iter()
+        .enumerate()
+        .map(|(i, s)| format!("  - {{name: A{i}, start: {s}}}\n"))
+        .collect();
+    robots.extend((0..parked).map(|i| format!("  - {{name: P{i}, start: bay{i}}}\n")));
+    format!(
+        "environment:\n  regions: [{}]\n  edges:\n{edges}robots:\n{robots}task: \"{task}\"\n",
+        regions.join(", "),
+    )
+}
+
+#[test]
+fn the_exact_search_on_wide_states_agrees_with_the_narrow_one() {
+    // 3 robots that move, then the same with 9 (16 words a state: 25
+    // robots of 6 bits) and 61 parked robots (64 robots of 7 bits: 8
+    // words) that cannot.
+    let starts = ["c0_0", "c3_0", "c0_3"];
+    let mut wide_runs = 0;
+    for task in [
+        "G F (c3_3 & c2_3) & G F c0_0 & G !c1_1",
+        "F (c1_2 & c2_1 & G F (c3_3 & c0_1 & F (c3_0 & c0_1)))",
+        "G F (c3_3 & c0_3) & G F (c0_0 & c3_0) & G !c1_1",
+        "G F c3_3 & G F c0_3 & G F c0_0 & G F c3_0 & G !c2_2",
+    ] {
+        let small = parse_mission(&with_parked_robots(&starts, 0, task)).unwrap();
+        let (want, small_stats) = plan(&small, Options::default()).unwrap();
+        let Outcome::Found(want) = want else {
+            panic!("{want:?}")
+        };
+        for parked in [9, 61] {
+            let m = parse_mission(&with_parked_robots(&starts, parked, task)).unwrap();
+            let (got, stats) = plan(&m, Options::default()).unwrap();
+            let Outcome::Found(got) = got else {
+                panic!("{parked}: {got:?}")
+            };
+            assert_eq!(got.objective, want.objective, "{task} with {parked} parked");
+            if stats.product_states > 0 {
+                // The search ran (the routed plan did not meet the bound).
+                assert!(stats.bytes_per_state > small_stats.bytes_per_state);
+                wide_runs += 1;
+            }
+            for c in got.prefix.iter().chain(&got.suffix) {
+                assert_eq!(c.len(), 3 + parked);
+            }
+        }
+    }
+    assert!(wide_runs >= 4, "{wide_runs}");
 }
 
 #[test]
@@ -65,17 +138,17 @@ fn a_start_that_breaks_the_task_is_infeasible_for_large_teams_too() {
 }
 
 #[test]
-fn sixty_four_robots_are_accepted() {
+fn sixty_four_robots_are_planned() {
     let m = parse_mission(&grid_mission(10, 64, "G F c9_9 & G !hazard")).unwrap();
     let (outcome, stats) = plan(&m, Options::default()).unwrap();
     assert_eq!(m.robots.len(), 64);
     assert_eq!(stats.interchangeable, vec![(0..64).collect::<Vec<_>>()]);
-    match outcome {
-        Outcome::Limit { plan: Some(p), .. } | Outcome::Found(p) => {
-            assert_eq!(p.prefix.first().map_or(64, Vec::len), 64);
-        }
-        o => panic!("{o:?}"),
-    }
+    // The routed plan meets the bound: proven optimal.
+    let Outcome::Found(p) = outcome else {
+        panic!("{outcome:?}")
+    };
+    assert_eq!(p.prefix.first().map_or(64, Vec::len), 64);
+    assert_eq!(stats.lower_bound, Some(p.objective));
 }
 
 #[test]

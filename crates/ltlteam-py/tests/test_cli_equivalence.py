@@ -133,11 +133,12 @@ def test_a_large_team_gets_a_routed_plan_with_its_gap(cli, tmp_path):
     G = nx.grid_2d_graph(8, 8)
     G = nx.relabel_nodes(G, {(x, y): f"c{x}_{y}" for x, y in G.nodes})
     robots = {f"R{i}": f"c{i % 8}_{i // 8}" for i in range(12)}
-    m = ltlteam.Mission.from_networkx(G, robots, "G F c7_7 & G F c0_7 & F c7_4")
-    p = ltlteam.plan(m)
+    m = ltlteam.Mission.from_networkx(G, robots, "G F c7_7 & G F c0_7 & G F c7_0 & F c5_6 & G F (c2_7 & c6_2)")
+    p = ltlteam.plan(m, max_states=500)
     assert p.status == "limit" and p.gap is not None and p.lower_bound <= p.cost.objective
-    assert [i["objective"] for i in p.improvements] == [p.cost.objective]
+    # The routed plan first, then the search's, when better.
+    assert p.improvements[-1]["objective"] == p.cost.objective
     assert ltlteam.verify(m, p).valid
     path = tmp_path / "large.json"
     path.write_text(json.dumps(m.to_dict()))
-    assert without_time(p.to_dict()) == without_time(cli_plan(cli, path))
+    assert without_time(p.to_dict()) == without_time(cli_plan(cli, path, "--max-states", "500"))

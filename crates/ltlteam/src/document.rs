@@ -150,6 +150,10 @@ pub struct StatsDocument {
     pub partial_nodes: usize,
     /// Estimated bytes of the search's memory.
     pub bytes: u64,
+    /// Bytes one stored product state takes (0 when no search ran): it
+    /// grows with the team.
+    #[serde(default)]
+    pub bytes_per_state: u64,
     /// The search that gave the result: `astar` or `dijkstra`.
     pub search: String,
     /// The states the A* search had stored when it gave way to the explicit
@@ -175,6 +179,7 @@ impl StatsDocument {
             expanded: s.expanded,
             partial_nodes: s.partial_nodes,
             bytes: s.bytes,
+            bytes_per_state: s.bytes_per_state,
             search: s.engine.name().to_owned(),
             handed_over_at: s.handed_over_at,
             interchangeable: split.then(|| {
