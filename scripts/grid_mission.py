@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Writes a k x k grid mission with about 10% obstacle cells (a group the
-task avoids), for the benchmark ladder.
+task avoids), for the benchmark ladder: 4-connected, regions named row by
+row r1 .. r(k^2).
 
 usage: grid_mission.py K ROBOTS TASK-KIND [SEED] > mission.yaml
 TASK-KIND: reach-avoid, sequence, surveil2, surveil3, surveil4, paper,
@@ -16,7 +17,8 @@ from gridgen import obstacles  # noqa: E402
 k, robots, kind = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3]
 rng = random.Random(int(sys.argv[4]) if len(sys.argv) > 4 else 7)
 cells, blocked, free = obstacles(k, rng)
-name = lambda c: f"c{c[0]}_{c[1]}"
+# Row-major names r1 .. r(k^2): cell (x, y) is r(y k + x + 1).
+name = lambda c: f"r{c[1] * k + c[0] + 1}"
 starts = free[:robots]
 goals = rng.sample([c for c in free if c not in starts], 8)
 g = [name(c) for c in goals]
@@ -39,7 +41,7 @@ for (x, y) in cells:
         if n in cells:
             print(f"    - [{name((x, y))}, {name(n)}]")
 print("  groups:")
-print("    obstacles: [" + ", ".join(name(c) for c in sorted(blocked)) + "]")
+print("    obstacles: [" + ", ".join(name(c) for c in sorted(blocked, key=lambda c: (c[1], c[0]))) + "]")
 print("robots:")
 for i, s in enumerate(starts):
     print(f"  - {{name: R{i + 1}, start: {name(s)}}}")

@@ -8,6 +8,9 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use ltlteam::env::parse_mission_with;
 use ltlteam::plan::{plan, Engine, Options, Outcome};
 use std::hint::black_box;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
 
 fn mission(path: &str) -> ltlteam::env::Mission {
     let path = std::path::PathBuf::from(format!("{}/../../{path}", env!("CARGO_MANIFEST_DIR")));
@@ -74,20 +77,40 @@ fn ladder(c: &mut Criterion) {
     group.finish();
 }
 
-/// Teams beyond the exact search: the routed plan, verified, and the bound.
+/// Large teams: the first plan (prioritised routing, verified, with the
+/// bound), the run interrupted from the start so that it stops there; then
+/// the exact search on wide states, its first 20,000 stored states.
 fn large(c: &mut Criterion) {
     let mut group = c.benchmark_group("large");
     group.sample_size(10);
     for path in [
+        "testdata/ladder/grid32x32-8robots-surveil6-pair.yaml",
         "testdata/ladder/grid32x32-10robots-surveil6-pair.yaml",
         "testdata/ladder/grid32x32-20robots-surveil6-pair.yaml",
         "testdata/ladder/grid32x32-50robots-surveil6-pair.yaml",
         "examples/warehouse-large/mission.yaml",
     ] {
         let m = mission(path);
-        group.bench_function(path, |b| {
+        group.bench_function(format!("{path}/first-plan"), |b| {
             b.iter(|| {
-                let (outcome, _) = plan(&m, Options::default()).unwrap();
+                let mut options = Options::default();
+                options.limits.cancel = Some(Arc::new(AtomicBool::new(true)));
+                options.limits.deadline = Some(Instant::now() + Duration::from_secs(600));
+                let (outcome, _) = plan(&m, options).unwrap();
+                assert!(matches!(outcome, Outcome::Limit { plan: Some(_), .. }));
+            })
+        });
+    }
+    for path in [
+        "testdata/ladder/grid32x32-10robots-surveil6-pair.yaml",
+        "testdata/ladder/grid32x32-20robots-surveil6-pair.yaml",
+    ] {
+        let m = mission(path);
+        group.bench_function(format!("{path}/search-20000-states"), |b| {
+            b.iter(|| {
+                let mut options = Options::default();
+                options.limits.max_states = Some(20_000);
+                let (outcome, _) = plan(&m, options).unwrap();
                 assert!(matches!(outcome, Outcome::Limit { plan: Some(_), .. }));
             })
         });
