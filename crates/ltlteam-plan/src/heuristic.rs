@@ -111,6 +111,9 @@ pub struct Heuristic {
     walk: Vec<u64>,
     path: Vec<u64>,
     cover: Vec<usize>,
+    /// Scratch of the split: one robot's cost per part, plain and toured.
+    part_walk: Vec<u64>,
+    part_tour: Vec<u64>,
     /// The dearest single move (thousandths).
     max_move: u64,
     config_version: u64,
@@ -274,6 +277,8 @@ impl Heuristic {
             walk: Vec::new(),
             path: Vec::new(),
             cover: Vec::new(),
+            part_walk: Vec::new(),
+            part_tour: Vec::new(),
             max_move,
             farthest_back: 0,
             config_version: 0,
@@ -878,35 +883,64 @@ impl Heuristic {
         self.table.clear();
         self.table.resize(width * layers, INF);
         self.table[0] = 0;
+        let Heuristic {
+            table,
+            next,
+            cover,
+            walk,
+            closed,
+            part_walk,
+            part_tour,
+            ..
+        } = self;
         for i in 0..n {
-            self.next.clear();
-            self.next.extend_from_slice(&self.table);
+            // Robot i's cost of each part t of the items (infinite when two
+            // of its items share a group), and of t with a closed tour
+            // through its cycle atoms. Costs at or past INF are all
+            // infinite, so parts that cost that much are skipped.
+            part_walk.clear();
+            part_tour.clear();
+            for &atoms_t in cover.iter() {
+                if atoms_t == usize::MAX {
+                    part_walk.push(INF);
+                    part_tour.push(INF);
+                    continue;
+                }
+                let w = walk[i * (full + 1) + atoms_t];
+                let on_tour = atoms_t & tour_atoms;
+                part_walk.push(w);
+                part_tour.push(if on_tour.count_ones() >= 2 {
+                    w.max(closed[on_tour * n + i])
+                } else {
+                    INF
+                });
+            }
+            next.clear();
+            next.extend_from_slice(table);
             for m in 1..=all {
                 // Give robot i a nonempty part t of m.
+                let (mut plain, mut toured) =
+                    (next[m], if layers == 2 { next[width + m] } else { INF });
                 let mut t = m;
                 while t != 0 {
-                    let atoms_t = self.cover[t];
-                    if atoms_t != usize::MAX {
-                        let w = self.walk[i * (full + 1) + atoms_t];
-                        for layer in 0..layers {
-                            let v = self.table[layer * width + (m ^ t)].saturating_add(w);
-                            if v < self.next[layer * width + m] {
-                                self.next[layer * width + m] = v;
-                            }
-                        }
-                        let on_tour = atoms_t & tour_atoms;
-                        if on_tour.count_ones() >= 2 {
-                            let c = w.max(self.closed[on_tour * n + i]);
-                            let v = self.table[m ^ t].saturating_add(c);
-                            if v < self.next[width + m] {
-                                self.next[width + m] = v;
-                            }
+                    let w = part_walk[t];
+                    if w < INF {
+                        let rest = m ^ t;
+                        plain = plain.min(table[rest].saturating_add(w));
+                        if layers == 2 {
+                            toured = toured
+                                .min(table[width + rest].saturating_add(w))
+                                .min(table[rest].saturating_add(part_tour[t]));
                         }
                     }
                     t = (t - 1) & m;
                 }
+                next[m] = plain;
+                if layers == 2 {
+                    next[width + m] = toured;
+                }
             }
-            std::mem::swap(&mut self.table, &mut self.next);
+            std::mem::swap(table, next);
         }
         let plain = self.table[all].min(INF).max(farthest);
         let toured = if shuttle.is_some() {
