@@ -9,9 +9,12 @@ when both finished) and whether the objectives agree.
 
 usage: scripts/ladder.py [--limit SECONDS] [--memory 8G] [--sizes 4,6,9]
                          [--robots 2,3] [--kinds reach-avoid,surveil3]
-                         [--no-dijkstra]
+                         [--no-dijkstra] [--previous OTHER-BIN]
+With --previous, another build (say the previous version) plans each mission
+by A* as well, and the table gains its status, time and the ratio of its time
+to this build's.
 Large teams (plans from prioritised routing, with their gap to the bound):
-  scripts/ladder.py --sizes 32 --robots 8,10,20,50 --kinds surveil4,surveil6-pair --no-dijkstra
+  scripts/ladder.py --sizes 32 --robots 8,10,20,50 --kinds surveil4,surveil6-pair --no-dijkstra --limit 60
 Build first: cargo build --release -p ltlteam
 """
 import argparse
@@ -27,10 +30,10 @@ KINDS = "reach-avoid,sequence,surveil2,surveil3,surveil4,paper"
 FIGURES = ["status", "objective", "lower_bound", "expanded", "stored", "partial", "time_ms", "peak_mib"]
 
 
-def run(mission, search, limit, memory):
+def run(mission, search, limit, memory, binary=BIN):
     """Plans one mission; returns a dict of figures."""
     with tempfile.NamedTemporaryFile("r", suffix=".mem") as mem:
-        cmd = ["/usr/bin/time", "-f", "%M", "-o", mem.name, BIN, "plan", mission,
+        cmd = ["/usr/bin/time", "-f", "%M", "-o", mem.name, binary, "plan", mission,
                "--json", "--quiet", "--search", search, "--time-limit", str(limit),
                "--memory-limit", memory]
         p = subprocess.run(cmd, capture_output=True, text=True)
@@ -69,6 +72,7 @@ def main():
     ap.add_argument("--kinds", default=KINDS)
     ap.add_argument("--memory", default="8G", help="--memory-limit for each run")
     ap.add_argument("--no-dijkstra", action="store_true")
+    ap.add_argument("--previous", help="another ltlteam binary to time against")
     a = ap.parse_args()
     if not os.path.exists(BIN):
         sys.exit(f"{BIN} is missing: run cargo build --release -p ltlteam")
@@ -76,6 +80,8 @@ def main():
     for e in ["astar", "dijkstra"]:
         cols += [f"{e}_{c}" for c in FIGURES]
     cols += ["astar_objective_over_bound", "time_ratio", "stored_ratio", "same_objective"]
+    if a.previous:
+        cols += ["previous_status", "previous_objective", "previous_time_ms", "previous_time_ratio"]
     print("\t".join(cols), flush=True)
     with tempfile.TemporaryDirectory() as tmp:
         for k in [int(x) for x in a.sizes.split(",")]:
@@ -99,6 +105,11 @@ def main():
                     out.append(fmt(rd["time_ms"] / max(ra["time_ms"], 1e-3)) if done else "-")
                     out.append(fmt(rd["stored"] / max(ra["stored"], 1)) if done else "-")
                     out.append(("yes" if ra["objective"] == rd["objective"] else "NO") if done else "-")
+                    if a.previous:
+                        rp = run(m, "astar", a.limit, a.memory, a.previous)
+                        both = ra["status"] == "found" and rp["status"] == "found"
+                        out += [rp["status"], fmt(rp.get("objective")), fmt(rp.get("time_ms")),
+                                fmt(rp["time_ms"] / max(ra["time_ms"], 1e-3)) if both else "-"]
                     print("\t".join(out), flush=True)
 
 

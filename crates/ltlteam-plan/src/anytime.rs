@@ -4,7 +4,8 @@
 //! Under a time limit, and for large teams (beyond the explicit search),
 //! prioritised routing gives a first plan; under a time limit,
 //! bounded-suboptimal searches with a decreasing weight then improve on it
-//! (each a fresh search with a quarter of the time left); then the exact
+//! (each a fresh search with a tenth of the time left; the first that does
+//! not finish ends the sequence); then the exact
 //! search runs with the rest. When a limit stops it, the best plan so far
 //! stands.
 
@@ -98,13 +99,15 @@ pub(crate) fn first_plans(
         if done || options.limits.reached(0, 0).is_some() {
             break;
         }
-        // A quarter of the time left, so the exact search keeps most.
+        // A tenth of the time left: a weighted search can take longer than
+        // the exact one (it dives, and opens cycles from many entries), so
+        // the exact search keeps most.
         let now = Instant::now();
         let mut weighted = Options {
             suboptimal: Some(weight),
             ..options.clone()
         };
-        weighted.limits.deadline = Some(now + deadline.saturating_duration_since(now) / 4);
+        weighted.limits.deadline = Some(now + deadline.saturating_duration_since(now) / 10);
         let mut scratch = stats.clone();
         // Infeasible, stopped or handed over: the exact search decides.
         let Some(Outcome::Found(p)) =

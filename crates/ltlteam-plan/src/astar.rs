@@ -475,7 +475,8 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
             partial: self.partials.len(),
             bytes: self
                 .table
-                .bytes(self.partials.capacity(), self.queue.capacity()),
+                .bytes(self.partials.capacity(), self.queue.capacity())
+                + self.heuristic.memo_bytes(),
             ..self.figures
         }
     }

@@ -20,10 +20,15 @@ use crate::distances::{Distances, UNREACHABLE};
 use crate::requirements::{atoms_of, Demand, Requirements};
 use crate::team::TeamSpec;
 use ltlteam_automata::Buchi;
+use rustc_hash::FxHashMap;
 use std::rc::Rc;
 
 /// No bound: the state cannot reach an accepting lasso.
 const INF: u64 = u64::MAX / 4;
+
+/// Prefix bounds remembered at most (then the memo starts afresh): about
+/// 80 MB.
+const MEMO_CAPACITY: usize = 1 << 21;
 
 /// Demand sets up to this many atoms are split among the robots exactly;
 /// larger ones fall back to the farthest single atom.
@@ -128,6 +133,13 @@ pub struct Heuristic {
     closed: Vec<u64>,
     /// Scratch: robots' closed walks through subsets of a cycle's atoms.
     alone_costs: Vec<u64>,
+    /// Prefix bounds computed, by packed canonical configuration and
+    /// automaton state: the bound depends on these alone, and the partial
+    /// steps of different states often meet in one configuration.
+    prefix_memo: FxHashMap<u128, Option<(u64, u32)>>,
+    /// Bits per region in a memo key; `None` when a key does not fit.
+    memo_bits: Option<u32>,
+    memo_scratch: Vec<u16>,
     /// Skip the bounds for cycles that a robot walks alone (too many
     /// regions to keep their fields).
     tours_off: bool,
@@ -289,6 +301,12 @@ impl Heuristic {
             tours: std::collections::HashMap::new(),
             closed: Vec::new(),
             alone_costs: Vec::new(),
+            prefix_memo: FxHashMap::default(),
+            memo_bits: {
+                let bits = usize::BITS - env.regions.len().max(1).leading_zeros();
+                (n as u32 * bits + 32 <= 128).then_some(bits)
+            },
+            memo_scratch: Vec::new(),
             // Closed tours are bounded for teams that fit one state word
             // (and, with `set_exhaustive`, for a bound computed once).
             tours_off: env.regions.len() > 1 << 20 || n > crate::MAX_TEAM,
@@ -302,6 +320,7 @@ impl Heuristic {
         self.dp_atoms = MAX_EXHAUSTIVE;
         self.dp_items = MAX_EXHAUSTIVE;
         self.tours_off = self.region_count > 1 << 20;
+        self.prefix_memo.clear();
     }
 
     /// Sets the configuration the next bounds are for.
@@ -367,6 +386,47 @@ impl Heuristic {
     /// (millionths) and on its synchronous steps. `None` when there is no
     /// accepting lasso.
     pub fn prefix(&mut self, b: u32) -> Option<(u64, u32)> {
+        let key = self.memo_key(b);
+        if let Some(&v) = key.and_then(|k| self.prefix_memo.get(&k)) {
+            return v;
+        }
+        let v = self.prefix_uncached(b);
+        if let Some(k) = key {
+            if self.prefix_memo.len() >= MEMO_CAPACITY {
+                self.prefix_memo.clear();
+            }
+            self.prefix_memo.insert(k, v);
+        }
+        v
+    }
+
+    /// Bytes the memo of prefix bounds holds.
+    pub fn memo_bytes(&self) -> u64 {
+        (self.prefix_memo.capacity() * (std::mem::size_of::<(u128, Option<(u64, u32)>)>() + 1))
+            as u64
+    }
+
+    /// The memo key of the current configuration in automaton state `b`:
+    /// the configuration sorted within each block (the bounds do not tell
+    /// robots of one block apart), packed with `b`.
+    fn memo_key(&mut self, b: u32) -> Option<u128> {
+        let bits = self.memo_bits?;
+        let x = &mut self.memo_scratch;
+        x.clear();
+        x.extend_from_slice(&self.config);
+        let mut first = 0;
+        while first < x.len() {
+            let mut end = first + 1;
+            while end < x.len() && self.block_of[end] == self.block_of[first] {
+                end += 1;
+            }
+            x[first..end].sort_unstable();
+            first = end;
+        }
+        Some(x.iter().fold(b as u128, |k, &r| k << bits | r as u128))
+    }
+
+    fn prefix_uncached(&mut self, b: u32) -> Option<(u64, u32)> {
         let requirements = self.requirements.clone();
         let lassos = requirements.lasso(b);
         let mut best = INF;

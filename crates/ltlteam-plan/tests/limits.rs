@@ -82,7 +82,7 @@ fn a_deadline_in_the_cycle_search_gives_the_best_plan_and_a_gap() {
 
 #[test]
 fn limits_stop_the_astar_search_with_a_proven_bound() {
-    let m = ladder("grid16x16-4robots-surveil3.yaml");
+    let m = ladder("grid16x16-4robots-surveil2.yaml");
     let (optimum, stats) = plan(&m, Options::default()).unwrap();
     let Outcome::Found(optimum) = optimum else {
         panic!("the grid has a plan")
@@ -122,14 +122,9 @@ fn a_bounded_suboptimal_plan_is_within_its_factor() {
         "grid9x9-3robots-paper.yaml",
     ] {
         let m = ladder(name);
-        let exact = if name.contains("paper") {
-            // Known from the exact search (10 s); checked by the ladder.
-            None
-        } else {
-            match plan(&m, Options::default()).unwrap().0 {
-                Outcome::Found(p) => Some(p.objective),
-                o => panic!("{o:?}"),
-            }
+        let exact = match plan(&m, Options::default()).unwrap().0 {
+            Outcome::Found(p) => Some(p.objective),
+            o => panic!("{o:?}"),
         };
         let options = Options {
             suboptimal: Some(2000),
