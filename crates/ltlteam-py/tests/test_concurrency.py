@@ -10,9 +10,9 @@ import ltlteam
 from conftest import ROOT
 
 LADDER = ROOT / "testdata" / "ladder"
-# Two missions that take about a second each on the reference machine.
-SECOND_LONG = ["grid16x16-4robots-sequence.yaml", "grid16x16-4robots-surveil3.yaml"]
-# A mission the exact search does not finish for minutes.
+# Two missions that take two to four seconds each on the reference machine.
+SECOND_LONG = ["grid20x20-4robots-sequence.yaml", "grid16x16-4robots-surveil4.yaml"]
+# A mission the exact search takes about 20 seconds for.
 ENDLESS = "grid16x16-3robots-paper.yaml"
 
 
