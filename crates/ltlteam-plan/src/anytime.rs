@@ -153,16 +153,27 @@ pub(crate) fn after_exact(
         }
         (o, _) => o,
     };
-    if let Outcome::Found(p) = &outcome {
+    // The answer closes the list when it is better than the last entry: the
+    // optimum, or the search's best lasso when a limit stopped it.
+    let last = match &outcome {
+        Outcome::Found(p) => Some((p.objective, p.objective)),
+        Outcome::Limit {
+            plan: Some(p),
+            lower_bound,
+            ..
+        } => Some((p.objective, lower_bound.unwrap_or(0))),
+        _ => None,
+    };
+    if let Some((objective, lower_bound)) = last {
         if stats
             .improvements
             .last()
-            .is_none_or(|i| p.objective < i.objective)
+            .is_none_or(|i| objective < i.objective)
         {
             stats.improvements.push(Improvement {
                 time_ms: clock.elapsed().as_secs_f64() * 1e3,
-                objective: p.objective,
-                lower_bound: p.objective,
+                objective,
+                lower_bound,
             });
         }
     }

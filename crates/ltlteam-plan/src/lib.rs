@@ -447,8 +447,9 @@ pub fn plan_with_progress(
     Ok((outcome, stats))
 }
 
-/// The A* bound at the start: no lasso costs less (millionths). For teams
-/// beyond the exact search, demand sets are split exactly up to 12 atoms.
+/// The A* bound at the start: no lasso costs less (millionths). For large
+/// teams (beyond the explicit search), demand sets are split exactly up to
+/// 12 atoms.
 pub(crate) fn start_bound(
     mission: &Mission,
     model: &TaskModel,

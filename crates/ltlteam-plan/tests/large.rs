@@ -50,8 +50,10 @@ fn a_team_of_twelve_gets_a_verified_plan_with_its_gap_under_a_state_limit() {
     };
     assert!(reason.contains("--max-states"), "{reason}");
     assert!(*lb <= p.objective && *lb > 0, "{lb} {}", p.objective);
-    // The routed plan came first; the search ran on wide states.
-    assert_eq!(stats.improvements[0].objective, p.objective);
+    // The routed plan came first, the answer last; the search ran on wide
+    // states.
+    assert!(stats.improvements[0].objective >= p.objective);
+    assert_eq!(stats.improvements.last().unwrap().objective, p.objective);
     assert!(stats.product_states > 3000 && stats.bytes_per_state > 64);
     // plan() verified it; the verifier agrees once more, and the run is
     // deterministic for a given state limit.

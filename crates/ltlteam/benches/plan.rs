@@ -1,7 +1,8 @@
 //! Planning speed: the case study, 4×4 grids with 2 to 4 robots, and rungs
 //! of the benchmark ladder (`testdata/ladder`, made by
 //! `scripts/grid_mission.py`), each by the A* search and, where it finishes
-//! in seconds, by the explicit Dijkstra search it is checked against.
+//! in seconds, by the explicit Dijkstra search it is checked against; the
+//! exact targets of the large-teams work; and teams of 8 to 50 robots.
 #![allow(missing_docs)]
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -77,6 +78,24 @@ fn ladder(c: &mut Criterion) {
     group.finish();
 }
 
+/// The exact targets of the large-teams work: the paper's pattern with 4
+/// robots on 9x9 and 3 on 16x16, surveillance of 4 regions with 4 robots
+/// on 16x16 (seconds each: ten samples, no more).
+fn exact_targets(c: &mut Criterion) {
+    let mut group = c.benchmark_group("exact");
+    group.sample_size(10);
+    group.measurement_time(Duration::from_secs(20));
+    for name in [
+        "grid9x9-4robots-paper",
+        "grid16x16-4robots-surveil4",
+        "grid16x16-3robots-paper",
+    ] {
+        let m = mission(&format!("testdata/ladder/{name}.yaml"));
+        group.bench_function(name, |b| b.iter(|| run(&m, Engine::AStar)));
+    }
+    group.finish();
+}
+
 /// Large teams: the first plan (prioritised routing, verified, with the
 /// bound), the run interrupted from the start so that it stops there; then
 /// the exact search on wide states, its first 20,000 stored states.
@@ -118,5 +137,5 @@ fn large(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(plan_benches, examples, ladder, large);
+criterion_group!(plan_benches, examples, ladder, exact_targets, large);
 criterion_main!(plan_benches);
