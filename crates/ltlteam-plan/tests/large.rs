@@ -177,3 +177,69 @@ fn a_time_limit_keeps_exact_answers_and_reports_improvements() {
         }
     }
 }
+
+mod random_large_teams {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// A random large team on a 6 x 6 grid: 9 to 16 robots on distinct
+    /// cells, and a task from a few patterns over goal cells.
+    fn mission(starts: &[usize], goals: &[usize], pattern: usize) -> String {
+        let k = 6;
+        let cell = |c: usize| format!("c{}_{}", c % k, c / k);
+        let mut text = grid_mission(k, 0, "x");
+        // grid_mission places robots row by row; put them where asked.
+        let robots: String = starts
+            .iter()
+            .enumerate()
+            .map(|(i, &s)| format!("  - {{name: R{i}, start: {}}}\n", cell(s)))
+            .collect();
+        let g = |i: usize| cell(goals[i]);
+        let task = match pattern {
+            0 => format!("G F {} & G F {} & G !hazard", g(0), g(1)),
+            1 => format!("F ({} & {}) & G F {}", g(0), g(1), g(2)),
+            2 => format!("G F ({} & {}) & G F {}", g(0), g(1), g(2)),
+            _ => format!("F {} & G !{}", g(0), g(1)),
+        };
+        text = text.replace(
+            "robots:\ntask: \"x\"\n",
+            &format!("robots:\n{robots}task: \"{task}\"\n"),
+        );
+        text
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 64, .. ProptestConfig::default() })]
+
+        /// Every plan of a large team, routed or searched on wide states,
+        /// passed the verifier (plan() refuses to return one that does
+        /// not); the bound never exceeds the plan; the run is deterministic
+        /// for a given state limit.
+        #[test]
+        fn large_team_plans_verify(
+            cells in proptest::sample::subsequence((0..36usize).collect::<Vec<_>>(), 12..=19),
+            pattern in 0..4usize,
+        ) {
+            let (goals, starts) = cells.split_at(3);
+            let text = mission(starts, goals, pattern);
+            let m = parse_mission(&text).unwrap();
+            prop_assert!(m.robots.len() > 8);
+            let mut options = Options::default();
+            options.limits.max_states = Some(2000);
+            let (outcome, stats) = plan(&m, options.clone()).unwrap();
+            match &outcome {
+                Outcome::Found(p) => prop_assert_eq!(stats.lower_bound, Some(p.objective)),
+                Outcome::Limit { plan: Some(p), lower_bound: Some(lb), .. } => {
+                    prop_assert!(*lb <= p.objective);
+                }
+                Outcome::Limit { plan: None, .. } | Outcome::Infeasible(_) => {}
+                o => prop_assert!(false, "{o:?}"),
+            }
+            if let Outcome::Found(p) | Outcome::Limit { plan: Some(p), .. } = &outcome {
+                ltlteam_plan::verify::verify(&m, &ltlteam_plan::to_check(&m, p)).unwrap();
+            }
+            let (again, _) = plan(&m, options).unwrap();
+            prop_assert_eq!(outcome, again);
+        }
+    }
+}
