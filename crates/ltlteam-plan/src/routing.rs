@@ -42,7 +42,7 @@ pub struct Routed {
 /// At most this many labels are tried.
 const MAX_LABELS: usize = 8;
 
-const INF: u64 = u64::MAX / 4;
+pub(crate) const INF: u64 = u64::MAX / 4;
 
 /// The cost from every region to the nearest of `sources` for robots of
 /// class `class` (the search's distance fields), [`INF`] where unreachable.
@@ -58,7 +58,7 @@ fn field(spec: &TeamSpec<'_>, class: usize, allowed: &[bool], sources: &[usize])
 /// The minimum-cost assignment of rows to distinct columns (rows ≤
 /// columns), by the Hungarian method with potentials; `None` when some row
 /// has no finite column left.
-fn assignment(cost: &[Vec<u64>]) -> Option<Vec<usize>> {
+pub(crate) fn assignment(cost: &[Vec<u64>]) -> Option<Vec<usize>> {
     let rows = cost.len();
     if rows == 0 {
         return Some(Vec::new());
