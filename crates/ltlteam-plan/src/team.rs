@@ -418,7 +418,12 @@ pub fn ordered_count(regions: usize, robots: usize) -> u128 {
 pub fn quotient_count(regions: usize, robots: usize) -> u128 {
     let mut acc = 1u128;
     for i in 0..robots {
-        acc = acc.saturating_mul((regions - i) as u128) / (i as u128 + 1);
+        // Once past 128 bits, saturated for good (dividing a saturated
+        // product would give a wrong, smaller count).
+        match acc.checked_mul((regions - i) as u128) {
+            Some(v) => acc = v / (i as u128 + 1),
+            None => return u128::MAX,
+        }
     }
     acc
 }
@@ -454,7 +459,12 @@ pub fn layout_counts_within(spec: &TeamSpec<'_>, within: &[bool]) -> (u128, u128
         // restrictions, an upper bound.
         let r = within.iter().filter(|&&x| x).count().max(spec.n());
         let ordered = ordered_count(r, spec.n());
-        return (ordered / perms.max(1), ordered);
+        let quotient = if ordered == u128::MAX {
+            u128::MAX
+        } else {
+            ordered / perms.max(1)
+        };
+        return (quotient, ordered);
     };
     let index = |counts: &[usize]| -> usize {
         counts
@@ -492,4 +502,19 @@ pub fn layout_counts_within(spec: &TeamSpec<'_>, within: &[bool]) -> (u128, u128
     }
     let quotient = ways[states - 1];
     (quotient, quotient.saturating_mul(perms))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn counts_are_exact_while_they_fit_and_saturate_for_good() {
+        assert_eq!(quotient_count(10, 3), 120);
+        assert_eq!(quotient_count(65536, 8), 8435937701339247225663743728803840);
+        assert_eq!(quotient_count(300, 20), 7500433758922134083130376809510);
+        assert_eq!(quotient_count(924, 20), u128::MAX);
+        assert_eq!(ordered_count(924, 20), u128::MAX);
+        assert_eq!(ordered_count(12, 2), 132);
+    }
 }

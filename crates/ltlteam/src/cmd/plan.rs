@@ -138,8 +138,8 @@ fn stats_line(s: &Stats, mission: &Mission) -> String {
     };
     format!(
         "ordered team states {}, quotient states {}{sets}, automaton states {}, product states stored {}, expanded {}, partial nodes {} ({}, {} MiB), time {:.3} ms\n",
-        s.team_states,
-        s.quotient_states,
+        huge(s.team_states),
+        huge(s.quotient_states),
         s.automaton_states,
         s.product_states,
         s.expanded,
@@ -329,5 +329,14 @@ pub fn run(args: PlanArgs) -> u8 {
         Outcome::Found(_) => 0,
         Outcome::Infeasible(_) => 1,
         Outcome::Limit { .. } => 3,
+    }
+}
+
+/// A team size for people: sizes past 128 bits are saturated, and say so.
+fn huge(n: u128) -> String {
+    if n == u128::MAX {
+        "over 3.4e38".to_string()
+    } else {
+        n.to_string()
     }
 }
