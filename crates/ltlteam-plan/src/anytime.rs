@@ -28,9 +28,10 @@ fn record(
     progress: &mut dyn FnMut(Progress),
     p: &Plan,
     bound: u128,
+    at: Instant,
 ) {
     stats.improvements.push(Improvement {
-        time_ms: clock.elapsed().as_secs_f64() * 1e3,
+        time_ms: at.saturating_duration_since(clock).as_secs_f64() * 1e3,
         objective: p.objective,
         lower_bound: bound,
     });
@@ -80,8 +81,8 @@ pub(crate) fn first_plans(
 ) -> Result<Option<(Plan, u128)>, PlanError> {
     let mut best: Option<Plan> = None;
     let mut proven: Option<u128> = None;
-    if let Some((p, bound)) = routed_plan(mission, model, spec)? {
-        record(stats, clock, progress, &p, bound);
+    for (p, bound, at) in routed_plans(mission, model, spec)? {
+        record(stats, clock, progress, &p, bound, at);
         proven = Some(bound);
         best = Some(p);
     }
@@ -119,7 +120,7 @@ pub(crate) fn first_plans(
         let bound = proven.map_or(lb, |x| x.max(lb));
         proven = Some(bound);
         if best.as_ref().is_none_or(|b| p.objective < b.objective) {
-            record(stats, clock, progress, &p, bound);
+            record(stats, clock, progress, &p, bound, Instant::now());
             best = Some(p);
         }
     }
@@ -180,22 +181,18 @@ pub(crate) fn after_exact(
     outcome
 }
 
-/// A verified plan from prioritised routing ([`crate::routing`]) and the bound at
-/// the start, if routing finds one.
-fn routed_plan(
+/// Verified plans from prioritised routing ([`crate::routing`]), each
+/// cheaper than the one before: resting on the demands, then with robots
+/// shuttling between them; with the bound at the start.
+fn routed_plans(
     mission: &Mission,
     model: &TaskModel,
     spec: &TeamSpec<'_>,
-) -> Result<Option<(Plan, u128)>, PlanError> {
+) -> Result<Vec<(Plan, u128, Instant)>, PlanError> {
     let Some(bound) = start_bound(mission, model, spec) else {
-        return Ok(None);
+        return Ok(Vec::new());
     };
     let to_plan = |r: &crate::routing::Routed| -> Plan {
-        let ids = |cs: &[Vec<u16>]| -> Vec<Vec<RegionId>> {
-            cs.iter()
-                .map(|c| c.iter().map(|&x| RegionId(x as u32)).collect())
-                .collect()
-        };
         let last = r.configs.len() - 1;
         Plan {
             prefix: ids(&r.configs[..last]),
@@ -209,6 +206,42 @@ fn routed_plan(
     let mut accept = |r: &crate::routing::Routed| {
         crate::verify::verify(mission, &crate::to_check(mission, &to_plan(r))).is_ok()
     };
-    let routed = crate::routing::park(mission, spec, &model.automaton, &model.atoms, &mut accept);
-    Ok(routed.map(|r| (to_plan(&r), bound)))
+    let routed = crate::routing::park(mission, spec, &model.automaton, &model.atoms, &mut accept)
+        .map(|r| (to_plan(&r), Instant::now()));
+    // A robot shuttling between two demands may beat resting on all.
+    let shuttle_plan = |r: &crate::routing::Shuttled| -> Plan {
+        let last = r.configs.len() - 1;
+        Plan {
+            prefix: ids(&r.configs[..last]),
+            suffix: ids(&r.cycle),
+            suffix_cycles: 1,
+            prefix_cost: r.prefix_cost,
+            suffix_cost: r.cycle_cost,
+            objective: r.prefix_cost as u128 * COST_SCALE as u128
+                + mission.objective.suffix_weight as u128 * r.cycle_cost as u128,
+        }
+    };
+    let mut accept = |r: &crate::routing::Shuttled| {
+        crate::verify::verify(mission, &crate::to_check(mission, &shuttle_plan(r))).is_ok()
+    };
+    let better_than = routed.as_ref().map_or(u128::MAX, |(p, _)| p.objective);
+    let shuttled = crate::routing::shuttle(
+        mission,
+        spec,
+        &model.automaton,
+        &model.atoms,
+        better_than,
+        &mut accept,
+    );
+    Ok(routed
+        .into_iter()
+        .chain(shuttled.iter().map(|r| (shuttle_plan(r), r.at)))
+        .map(|(p, at)| (p, bound, at))
+        .collect())
+}
+
+fn ids(cs: &[Vec<u16>]) -> Vec<Vec<RegionId>> {
+    cs.iter()
+        .map(|c| c.iter().map(|&x| RegionId(x as u32)).collect())
+        .collect()
 }

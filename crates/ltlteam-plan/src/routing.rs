@@ -311,13 +311,276 @@ pub fn park(
     atoms: &[Atom],
     accept: &mut dyn FnMut(&Routed) -> bool,
 ) -> Option<Routed> {
-    let env = &mission.environment;
     let n = mission.robots.len();
-    let regions = env.regions.len();
     let robot_block = spec.layout.block_of_robot(n);
-    // Regions each robot may pass: those its class may occupy and that no
-    // edge of the automaton forbids for it.
-    let allowed: Vec<Vec<bool>> = (0..n)
+    let allowed = passable(mission, spec, ba, &robot_block);
+    let starts: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
+    for label in labels(ba) {
+        if let Some(routed) = park_on(
+            mission,
+            spec,
+            atoms,
+            label,
+            &allowed,
+            &starts,
+            &robot_block,
+            &[],
+        ) {
+            if accept(&routed) {
+                return Some(routed);
+            }
+        }
+    }
+    None
+}
+
+/// A routed plan whose cycle moves: the team rests on all demands but a
+/// few, and for each of those one robot shuttles from its resting region to
+/// the missing demand and back, one after the other, forever.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Shuttled {
+    /// From the start to the resting configuration, inclusive.
+    pub configs: Vec<Vec<u16>>,
+    /// The cycle, from the resting configuration, once round.
+    pub cycle: Vec<Vec<u16>>,
+    /// The cost of the moves to the resting configuration, thousandths.
+    pub prefix_cost: u64,
+    /// The cost of one round of the shuttles, thousandths.
+    pub cycle_cost: u64,
+    /// When it was found to be the best so far.
+    pub at: std::time::Instant,
+}
+
+/// At most this many pairs of demands are tried for each further shuttle.
+const MAX_PAIRS: usize = 6;
+/// At most this many shuttles.
+const MAX_SHUTTLES: usize = 4;
+
+/// Plans where robots serve two demands each, shuttling between them, each
+/// cheaper (prefix plus the suffix weight times the cycle) than the one
+/// before, the first cheaper than `better_than` (millionths). Shuttles are
+/// added greedily, the nearest pairs of demands (of one robot anywhere)
+/// tried first; `accept` is the verifier's verdict. Empty when none is
+/// cheaper.
+pub fn shuttle(
+    mission: &Mission,
+    spec: &TeamSpec<'_>,
+    ba: &Buchi,
+    atoms: &[Atom],
+    better_than: u128,
+    accept: &mut dyn FnMut(&Shuttled) -> bool,
+) -> Vec<Shuttled> {
+    let n = mission.robots.len();
+    let alpha = mission.objective.suffix_weight as u128;
+    let robot_block = spec.layout.block_of_robot(n);
+    let allowed = passable(mission, spec, ba, &robot_block);
+    let starts: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
+    let objective = |s: &Shuttled| s.prefix_cost as u128 * 1000 + alpha * s.cycle_cost as u128;
+    let mut out: Vec<Shuttled> = Vec::new();
+    // A shuttle's cycle is not entered at an accepting state.
+    if mission.objective.lasso != ltlteam_env::LassoMode::Free {
+        return out;
+    }
+    let Some(label) = labels(ba).into_iter().next() else {
+        return out;
+    };
+    // The demands, as in `park_on`.
+    let items: Vec<usize> = (0..atoms.len())
+        .filter(|&p| label.pos >> p & 1 == 1)
+        .flat_map(|p| std::iter::repeat_n(p, atoms[p].at_least))
+        .collect();
+    let single = |p: usize| atoms[p].who == Who::Anyone && atoms[p].at_least == 1;
+    // Pairs (kept, dropped) by the distance between their regions.
+    let unit = Distances::with_adjacency(&spec.classes[0].adjacency, allowed[0].clone());
+    let mut pairs: Vec<(u64, usize, usize)> = Vec::new();
+    for (ka, &a) in items.iter().enumerate() {
+        if !single(a) {
+            continue;
+        }
+        let field_a = unit.field(&atoms[a].regions);
+        for (kb, &b) in items.iter().enumerate() {
+            if ka == kb || a == b || !single(b) {
+                continue;
+            }
+            let d = atoms[b]
+                .regions
+                .iter()
+                .map(|&r| field_a[r])
+                .filter(|&d| d != UNREACHABLE)
+                .min();
+            if let Some(d) = d {
+                pairs.push((d as u64, ka, kb));
+            }
+        }
+    }
+    pairs.sort_unstable();
+    let mut chosen: Vec<(usize, usize)> = Vec::new();
+    let mut bar = better_than;
+    while chosen.len() < MAX_SHUTTLES {
+        // Pairs whose items are in no chosen pair.
+        let fresh = |&&(_, ka, kb): &&(u64, usize, usize)| {
+            chosen
+                .iter()
+                .all(|&(a, b)| a != ka && a != kb && b != ka && b != kb)
+        };
+        let mut round: Option<(Shuttled, (usize, usize))> = None;
+        for &(_, ka, kb) in pairs.iter().filter(fresh).take(MAX_PAIRS) {
+            let mut pick = chosen.clone();
+            pick.push((ka, kb));
+            let context = Context {
+                mission,
+                spec,
+                atoms,
+                label,
+                allowed: &allowed,
+                starts: &starts,
+                robot_block: &robot_block,
+                items: &items,
+            };
+            let Some(candidate) = shuttles_for(&context, &pick) else {
+                continue;
+            };
+            let c = objective(&candidate);
+            let cheaper = c < bar && round.as_ref().is_none_or(|(r, _)| c < objective(r));
+            if cheaper && accept(&candidate) {
+                round = Some((candidate, (ka, kb)));
+            }
+        }
+        let Some((best, pair)) = round else {
+            break;
+        };
+        bar = objective(&best);
+        chosen.push(pair);
+        out.push(Shuttled {
+            at: std::time::Instant::now(),
+            ..best
+        });
+    }
+    out
+}
+
+/// What [`shuttles_for`] reads.
+struct Context<'c, 's> {
+    mission: &'c Mission,
+    spec: &'c TeamSpec<'s>,
+    atoms: &'c [Atom],
+    label: ltlteam_automata::Cube,
+    allowed: &'c [Vec<bool>],
+    starts: &'c [u16],
+    robot_block: &'c [usize],
+    items: &'c [usize],
+}
+
+/// The plan with a shuttle for each (kept, dropped) pair of demand items:
+/// the team rests on the other items, then each shuttle robot in turn goes
+/// out to its dropped item and back.
+fn shuttles_for(c: &Context<'_, '_>, pairs: &[(usize, usize)]) -> Option<Shuttled> {
+    let (mission, atoms) = (c.mission, c.atoms);
+    let env = &mission.environment;
+    let dropped: Vec<usize> = pairs.iter().map(|&(_, kb)| kb).collect();
+    let rest = park_on(
+        mission,
+        c.spec,
+        atoms,
+        c.label,
+        c.allowed,
+        c.starts,
+        c.robot_block,
+        &dropped,
+    )?;
+    let last = rest.configs.last()?.clone();
+    let mut used = vec![false; last.len()];
+    let mut cycle = Vec::new();
+    let mut cycle_cost = 0;
+    for &(ka, kb) in pairs {
+        let (a, b) = (c.items[ka], c.items[kb]);
+        // A robot resting on a region of atom a, by the cheapest way
+        // through regions nobody rests on, to a region of atom b.
+        let mut found: Option<(u64, usize, Vec<usize>)> = None;
+        for (i, &at) in last.iter().enumerate() {
+            if used[i] || !atoms[a].regions.contains(&(at as usize)) {
+                continue;
+            }
+            let class = &mission.classes[mission.robots[i].class.index()];
+            let free: Vec<bool> = (0..env.regions.len())
+                .map(|r| c.allowed[i][r] && (r == at as usize || !last.contains(&(r as u16))))
+                .collect();
+            if let Some((cost, way)) = cheapest_way(class, &free, at as usize, &atoms[b].regions) {
+                if found.as_ref().is_none_or(|f| cost < f.0) {
+                    found = Some((cost, i, way));
+                }
+            }
+        }
+        let (cost, robot, way) = found?;
+        used[robot] = true;
+        cycle_cost += 2 * cost;
+        // Out along the way, then back, without the resting region twice.
+        for &r in way.iter().chain(way[1..way.len() - 1].iter().rev()) {
+            let mut config = last.clone();
+            config[robot] = r as u16;
+            cycle.push(config);
+        }
+    }
+    Some(Shuttled {
+        configs: rest.configs,
+        cycle,
+        prefix_cost: rest.cost,
+        cycle_cost,
+        at: std::time::Instant::now(),
+    })
+}
+
+/// The cheapest way for a robot of `class` from `from` to a region of
+/// `to`, through regions where `free` holds: its cost (thousandths) and
+/// regions, `from` first.
+fn cheapest_way(
+    class: &ltlteam_env::Class,
+    free: &[bool],
+    from: usize,
+    to: &[usize],
+) -> Option<(u64, Vec<usize>)> {
+    let mut dist = vec![u64::MAX; free.len()];
+    let mut parent = vec![usize::MAX; free.len()];
+    let mut heap = BinaryHeap::new();
+    dist[from] = 0;
+    heap.push(Reverse((0u64, from)));
+    while let Some(Reverse((d, v))) = heap.pop() {
+        if d > dist[v] {
+            continue;
+        }
+        if v != from && to.contains(&v) {
+            let mut path = vec![v];
+            let mut at = v;
+            while parent[at] != usize::MAX {
+                at = parent[at];
+                path.push(at);
+            }
+            path.reverse();
+            return Some((d, path));
+        }
+        for &(w, c) in &class.adjacency[v] {
+            let w = w.index();
+            if free[w] && d + c < dist[w] {
+                dist[w] = d + c;
+                parent[w] = v;
+                heap.push(Reverse((d + c, w)));
+            }
+        }
+    }
+    None
+}
+
+/// Regions each robot may pass: those its class may occupy and that no
+/// edge of the automaton forbids for it.
+fn passable(
+    mission: &Mission,
+    spec: &TeamSpec<'_>,
+    ba: &Buchi,
+    robot_block: &[usize],
+) -> Vec<Vec<bool>> {
+    let n = mission.robots.len();
+    let regions = mission.environment.regions.len();
+    (0..n)
         .map(|i| {
             let b = robot_block[i];
             let class = &mission.classes[mission.robots[i].class.index()];
@@ -332,19 +595,12 @@ pub fn park(
                 })
                 .collect()
         })
-        .collect();
-    let starts: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
-    for label in labels(ba) {
-        if let Some(routed) = park_on(mission, spec, atoms, label, &allowed, &starts, &robot_block)
-        {
-            if accept(&routed) {
-                return Some(routed);
-            }
-        }
-    }
-    None
+        .collect()
 }
 
+/// Routes the team to rest on `label`'s demands, all but the items
+/// `dropped` (indices into the demands).
+#[allow(clippy::too_many_arguments)]
 fn park_on(
     mission: &Mission,
     spec: &TeamSpec<'_>,
@@ -353,6 +609,7 @@ fn park_on(
     allowed: &[Vec<bool>],
     starts: &[u16],
     robot_block: &[usize],
+    dropped: &[usize],
 ) -> Option<Routed> {
     let env = &mission.environment;
     let n = starts.len();
@@ -370,6 +627,14 @@ fn park_on(
             items.extend(std::iter::repeat_n(p, atoms[p].at_least));
         }
     }
+    if dropped.iter().any(|&k| k >= items.len()) {
+        return None;
+    }
+    let mut k = 0;
+    items.retain(|_| {
+        k += 1;
+        !dropped.contains(&(k - 1))
+    });
     if items.len() > n {
         return None;
     }

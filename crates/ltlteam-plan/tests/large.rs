@@ -128,7 +128,8 @@ fn the_exact_search_on_wide_states_agrees_with_the_narrow_one() {
             }
         }
     }
-    assert!(wide_runs >= 4, "{wide_runs}");
+    // Where routing (resting or shuttling) meets the bound, no search runs.
+    assert!(wide_runs >= 2, "{wide_runs}");
 }
 
 #[test]
@@ -242,4 +243,27 @@ mod random_large_teams {
             prop_assert_eq!(outcome, again);
         }
     }
+}
+
+#[test]
+fn a_robot_shuttling_between_two_demands_beats_two_robots_resting() {
+    // Two neighbouring cells far from the team: one robot going back and
+    // forth costs 2 a round, a second robot's trip costs about 10.
+    let task = "G F c5_9 & G F c6_9 & G !hazard";
+    let m = parse_mission(&grid_mission(10, 12, task)).unwrap();
+    let mut options = Options::default();
+    options.limits.max_states = Some(500);
+    let (outcome, stats) = plan(&m, options).unwrap();
+    let p = match &outcome {
+        Outcome::Found(p) | Outcome::Limit { plan: Some(p), .. } => p,
+        o => panic!("{o:?}"),
+    };
+    let objectives: Vec<u128> = stats.improvements.iter().map(|i| i.objective).collect();
+    assert!(objectives.len() >= 2, "{objectives:?}");
+    assert!(objectives.windows(2).all(|w| w[1] < w[0]), "{objectives:?}");
+    assert_eq!(*objectives.last().unwrap(), p.objective);
+    // The answer's cycle moves, and it verifies (plan() checked it too).
+    assert!(p.suffix_cost > 0 && p.suffix.len() >= 2, "{p:?}");
+    ltlteam_plan::verify::verify(&m, &ltlteam_plan::to_check(&m, p)).unwrap();
+    assert!(stats.lower_bound.is_none_or(|lb| lb <= p.objective));
 }
