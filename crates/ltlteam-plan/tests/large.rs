@@ -9,8 +9,13 @@ use ltlteam_env::parse_mission;
 use ltlteam_plan::{plan, Options, Outcome};
 use std::time::{Duration, Instant};
 
-fn grid_mission(k: usize, robots: usize, task: &str) -> String {
-    let cell = |x: usize, y: usize| format!("c{x}_{y}");
+fn cell(x: usize, y: usize) -> String {
+    format!("c{x}_{y}")
+}
+
+/// The cells `cx_y` of a k x k grid, row by row, and its 4-connected edges
+/// as YAML list items.
+fn grid(k: usize) -> (Vec<String>, String) {
     let mut edges = String::new();
     for y in 0..k {
         for x in 0..k {
@@ -22,7 +27,11 @@ fn grid_mission(k: usize, robots: usize, task: &str) -> String {
             }
         }
     }
-    let regions: Vec<String> = (0..k * k).map(|c| cell(c % k, c / k)).collect();
+    ((0..k * k).map(|c| cell(c % k, c / k)).collect(), edges)
+}
+
+fn grid_mission(k: usize, robots: usize, task: &str) -> String {
+    let (regions, edges) = grid(k);
     let robots: String = (0..robots)
         .map(|i| format!("  - {{name: R{i}, start: {}}}\n", cell(i % k, i / k)))
         .collect();
@@ -66,20 +75,7 @@ fn a_team_of_twelve_gets_a_verified_plan_with_its_gap_under_a_state_limit() {
 /// each alone in a region of its own, joined to nothing: they never move
 /// and change nothing.
 fn with_parked_robots(active: &[&str], parked: usize, task: &str) -> String {
-    let k = 4;
-    let cell = |x: usize, y: usize| format!("c{x}_{y}");
-    let mut edges = String::new();
-    for y in 0..k {
-        for x in 0..k {
-            if x + 1 < k {
-                edges.push_str(&format!("    - [{}, {}]\n", cell(x, y), cell(x + 1, y)));
-            }
-            if y + 1 < k {
-                edges.push_str(&format!("    - [{}, {}]\n", cell(x, y), cell(x, y + 1)));
-            }
-        }
-    }
-    let mut regions: Vec<String> = (0..k * k).map(|c| cell(c % k, c / k)).collect();
+    let (mut regions, edges) = grid(4);
     regions.extend((0..parked).map(|i| format!("bay{i}")));
     let mut robots: String = active
         .iter()
