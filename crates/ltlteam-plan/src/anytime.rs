@@ -206,7 +206,9 @@ fn routed_plans(
     let mut accept = |r: &crate::routing::Routed| {
         crate::verify::verify(mission, &crate::to_check(mission, &to_plan(r))).is_ok()
     };
-    let routed = crate::routing::park(mission, spec, &model.automaton, &model.atoms, &mut accept)
+    let router = crate::routing::Router::new(mission, spec, &model.automaton, &model.atoms);
+    let routed = router
+        .park(&mut accept)
         .map(|r| (to_plan(&r), Instant::now()));
     // A robot shuttling between two demands may beat resting on all.
     let shuttle_plan = |r: &crate::routing::Shuttled| -> Plan {
@@ -225,14 +227,7 @@ fn routed_plans(
         crate::verify::verify(mission, &crate::to_check(mission, &shuttle_plan(r))).is_ok()
     };
     let better_than = routed.as_ref().map_or(u128::MAX, |(p, _)| p.objective);
-    let shuttled = crate::routing::shuttle(
-        mission,
-        spec,
-        &model.automaton,
-        &model.atoms,
-        better_than,
-        &mut accept,
-    );
+    let shuttled = crate::routing::shuttle(&router, better_than, &mut accept);
     Ok(routed
         .into_iter()
         .chain(shuttled.iter().map(|r| (shuttle_plan(r), r.at)))

@@ -301,37 +301,64 @@ fn labels(ba: &Buchi) -> Vec<ltlteam_automata::Cube> {
     out.into_iter().map(|x| x.2).take(MAX_LABELS).collect()
 }
 
-/// Routes the team to a configuration that repeats forever and satisfies
-/// the task, trying the automaton's labels in turn; `accept` is the
-/// verifier's verdict on a candidate. `None` when no label gives a plan.
-pub fn park(
-    mission: &Mission,
-    spec: &TeamSpec<'_>,
-    ba: &Buchi,
-    atoms: &[Atom],
-    accept: &mut dyn FnMut(&Routed) -> bool,
-) -> Option<Routed> {
-    let n = mission.robots.len();
-    let robot_block = spec.layout.block_of_robot(n);
-    let allowed = passable(mission, spec, ba, &robot_block);
-    let starts: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
-    for label in labels(ba) {
-        if let Some(routed) = park_on(
+/// What routing reads of a mission, computed once for resting plans and
+/// shuttles.
+pub struct Router<'c, 's> {
+    mission: &'c Mission,
+    spec: &'c TeamSpec<'s>,
+    atoms: &'c [Atom],
+    /// Per robot, the regions it may pass.
+    allowed: Vec<Vec<bool>>,
+    starts: Vec<u16>,
+    robot_block: Vec<usize>,
+    /// The final letters to try, in order.
+    labels: Vec<ltlteam_automata::Cube>,
+}
+
+impl<'c, 's> Router<'c, 's> {
+    /// Routing for the team `spec` of `mission`, on the task automaton `ba`
+    /// whose atoms mean `atoms`.
+    pub fn new(
+        mission: &'c Mission,
+        spec: &'c TeamSpec<'s>,
+        ba: &Buchi,
+        atoms: &'c [Atom],
+    ) -> Router<'c, 's> {
+        let robot_block = spec.layout.block_of_robot(mission.robots.len());
+        Router {
             mission,
             spec,
             atoms,
-            label,
-            &allowed,
-            &starts,
-            &robot_block,
-            &[],
-        ) {
-            if accept(&routed) {
-                return Some(routed);
-            }
+            allowed: passable(mission, spec, ba, &robot_block),
+            starts: mission.robots.iter().map(|r| r.start.0 as u16).collect(),
+            robot_block,
+            labels: labels(ba),
         }
     }
-    None
+
+    fn park_on(&self, label: ltlteam_automata::Cube, dropped: &[usize]) -> Option<Routed> {
+        park_on(
+            self.mission,
+            self.spec,
+            self.atoms,
+            label,
+            &self.allowed,
+            &self.starts,
+            &self.robot_block,
+            dropped,
+        )
+    }
+
+    /// Routes the team to a configuration that repeats forever and
+    /// satisfies the task, trying the automaton's labels in turn; `accept`
+    /// is the verifier's verdict on a candidate. `None` when no label gives
+    /// a plan.
+    pub fn park(&self, accept: &mut dyn FnMut(&Routed) -> bool) -> Option<Routed> {
+        self.labels
+            .iter()
+            .filter_map(|&label| self.park_on(label, &[]))
+            .find(|routed| accept(routed))
+    }
 }
 
 /// A routed plan whose cycle moves: the team rests on all demands but a
@@ -363,25 +390,19 @@ const MAX_SHUTTLES: usize = 4;
 /// tried first; `accept` is the verifier's verdict. Empty when none is
 /// cheaper.
 pub fn shuttle(
-    mission: &Mission,
-    spec: &TeamSpec<'_>,
-    ba: &Buchi,
-    atoms: &[Atom],
+    router: &Router<'_, '_>,
     better_than: u128,
     accept: &mut dyn FnMut(&Shuttled) -> bool,
 ) -> Vec<Shuttled> {
-    let n = mission.robots.len();
+    let (mission, spec, atoms) = (router.mission, router.spec, router.atoms);
     let alpha = mission.objective.suffix_weight as u128;
-    let robot_block = spec.layout.block_of_robot(n);
-    let allowed = passable(mission, spec, ba, &robot_block);
-    let starts: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
     let objective = |s: &Shuttled| s.prefix_cost as u128 * 1000 + alpha * s.cycle_cost as u128;
     let mut out: Vec<Shuttled> = Vec::new();
     // A shuttle's cycle is not entered at an accepting state.
     if mission.objective.lasso != ltlteam_env::LassoMode::Free {
         return out;
     }
-    let Some(label) = labels(ba).into_iter().next() else {
+    let Some(&label) = router.labels.first() else {
         return out;
     };
     // The demands, as in `park_on`.
@@ -391,7 +412,7 @@ pub fn shuttle(
         .collect();
     let single = |p: usize| atoms[p].who == Who::Anyone && atoms[p].at_least == 1;
     // Pairs (kept, dropped) by the distance between their regions.
-    let unit = Distances::with_adjacency(&spec.classes[0].adjacency, allowed[0].clone());
+    let unit = Distances::with_adjacency(&spec.classes[0].adjacency, router.allowed[0].clone());
     let mut pairs: Vec<(u64, usize, usize)> = Vec::new();
     for (ka, &a) in items.iter().enumerate() {
         if !single(a) {
@@ -427,17 +448,7 @@ pub fn shuttle(
         for &(_, ka, kb) in pairs.iter().filter(fresh).take(MAX_PAIRS) {
             let mut pick = chosen.clone();
             pick.push((ka, kb));
-            let context = Context {
-                mission,
-                spec,
-                atoms,
-                label,
-                allowed: &allowed,
-                starts: &starts,
-                robot_block: &robot_block,
-                items: &items,
-            };
-            let Some(candidate) = shuttles_for(&context, &pick) else {
+            let Some(candidate) = shuttles_for(router, label, &items, &pick) else {
                 continue;
             };
             let c = objective(&candidate);
@@ -459,41 +470,25 @@ pub fn shuttle(
     out
 }
 
-/// What [`shuttles_for`] reads.
-struct Context<'c, 's> {
-    mission: &'c Mission,
-    spec: &'c TeamSpec<'s>,
-    atoms: &'c [Atom],
+/// The plan with a shuttle for each (kept, dropped) pair of `label`'s
+/// demand items: the team rests on the other items, then each shuttle
+/// robot in turn goes out to its dropped item and back.
+fn shuttles_for(
+    router: &Router<'_, '_>,
     label: ltlteam_automata::Cube,
-    allowed: &'c [Vec<bool>],
-    starts: &'c [u16],
-    robot_block: &'c [usize],
-    items: &'c [usize],
-}
-
-/// The plan with a shuttle for each (kept, dropped) pair of demand items:
-/// the team rests on the other items, then each shuttle robot in turn goes
-/// out to its dropped item and back.
-fn shuttles_for(c: &Context<'_, '_>, pairs: &[(usize, usize)]) -> Option<Shuttled> {
-    let (mission, atoms) = (c.mission, c.atoms);
+    items: &[usize],
+    pairs: &[(usize, usize)],
+) -> Option<Shuttled> {
+    let (mission, atoms) = (router.mission, router.atoms);
     let env = &mission.environment;
     let dropped: Vec<usize> = pairs.iter().map(|&(_, kb)| kb).collect();
-    let rest = park_on(
-        mission,
-        c.spec,
-        atoms,
-        c.label,
-        c.allowed,
-        c.starts,
-        c.robot_block,
-        &dropped,
-    )?;
+    let rest = router.park_on(label, &dropped)?;
     let last = rest.configs.last()?.clone();
     let mut used = vec![false; last.len()];
     let mut cycle = Vec::new();
     let mut cycle_cost = 0;
     for &(ka, kb) in pairs {
-        let (a, b) = (c.items[ka], c.items[kb]);
+        let (a, b) = (items[ka], items[kb]);
         // A robot resting on a region of atom a, by the cheapest way
         // through regions nobody rests on, to a region of atom b.
         let mut found: Option<(u64, usize, Vec<usize>)> = None;
@@ -503,7 +498,7 @@ fn shuttles_for(c: &Context<'_, '_>, pairs: &[(usize, usize)]) -> Option<Shuttle
             }
             let class = &mission.classes[mission.robots[i].class.index()];
             let free: Vec<bool> = (0..env.regions.len())
-                .map(|r| c.allowed[i][r] && (r == at as usize || !last.contains(&(r as u16))))
+                .map(|r| router.allowed[i][r] && (r == at as usize || !last.contains(&(r as u16))))
                 .collect();
             if let Some((cost, way)) = cheapest_way(class, &free, at as usize, &atoms[b].regions) {
                 if found.as_ref().is_none_or(|f| cost < f.0) {
