@@ -117,6 +117,71 @@ fn covered_rec(target: Cube, cubes: &[Cube]) -> bool {
     })
 }
 
+/// The letters of an automaton: every assignment of the atoms its labels
+/// mention, as full letters over its atoms.
+pub(crate) struct Letters {
+    /// Each letter over the automaton's atoms, by letter index.
+    pub full: Vec<u64>,
+    /// Bit `i` of a letter index is atom `atoms[i]`.
+    atoms: Vec<usize>,
+}
+
+impl Letters {
+    /// The letters of a Büchi automaton, if its labels mention at most
+    /// `max_atoms` atoms.
+    pub fn of(ba: &crate::Buchi, max_atoms: u32) -> Option<Letters> {
+        let used = ba
+            .states
+            .iter()
+            .flat_map(|s| s.edges.iter())
+            .fold(0u64, |m, e| m | e.label.pos | e.label.neg);
+        Letters::over(used, max_atoms)
+    }
+
+    /// Every assignment of the atoms in `used`, if there are at most
+    /// `max_atoms` of them.
+    pub fn over(used: u64, max_atoms: u32) -> Option<Letters> {
+        if used.count_ones() > max_atoms {
+            return None;
+        }
+        let atoms: Vec<usize> = (0..64).filter(|i| used >> i & 1 == 1).collect();
+        let full = (0..1u64 << atoms.len())
+            .map(|l| {
+                atoms
+                    .iter()
+                    .enumerate()
+                    .filter(|(i, _)| l >> i & 1 == 1)
+                    .fold(0u64, |m, (_, &a)| m | 1 << a)
+            })
+            .collect();
+        Some(Letters { full, atoms })
+    }
+
+    /// Cubes whose union is exactly the letters `chosen` marks, by
+    /// splitting on the highest atom until a half is all in or all out.
+    pub fn cover(&self, chosen: &[bool], out: &mut Vec<Cube>) {
+        fn split(chosen: &[bool], var: usize, atoms: &[usize], cube: Cube, out: &mut Vec<Cube>) {
+            if chosen.iter().all(|&c| c) {
+                out.push(cube);
+                return;
+            }
+            if !chosen.iter().any(|&c| c) {
+                return;
+            }
+            let half = chosen.len() / 2;
+            let atom = atoms[var - 1];
+            let (low, high) = chosen.split_at(half);
+            let lit = |positive| {
+                cube.and(Cube::literal(atom, positive))
+                    .expect("atom was free")
+            };
+            split(low, var - 1, atoms, lit(false), out);
+            split(high, var - 1, atoms, lit(true), out);
+        }
+        split(chosen, self.atoms.len(), &self.atoms, Cube::TRUE, out);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -18,7 +18,8 @@
 
 use crate::buchi::{intersection_is_empty, Buchi, Edge, State, StateId};
 use crate::cube::Cube;
-use crate::{reduce, Translator};
+use crate::negation::Negation;
+use crate::reduce;
 use ltlteam_ltl::{FormulaId, Store};
 
 /// The most candidate classes tried.
@@ -31,7 +32,7 @@ const MAX_FORMULA: usize = 200;
 
 /// `ba` (for `f`, a formula of `store`), or a smaller automaton with a
 /// self-loop on its initial state.
-pub fn improve(ba: Buchi, store: &mut Store, f: FormulaId) -> Buchi {
+pub fn improve(ba: Buchi, store: &mut Store, f: FormulaId, negation: &mut Negation) -> Buchi {
     let init = ba.initial;
     if ba.state_count() > MAX_STATES
         || store.size(f) > MAX_FORMULA
@@ -68,25 +69,10 @@ pub fn improve(ba: Buchi, store: &mut Store, f: FormulaId) -> Buchi {
     candidates.dedup();
     candidates.truncate(MAX_CANDIDATES);
     // The negation is translated once; each candidate is then two products.
-    let not_f = store.nnf_negated(f);
-    let Ok(negated) = Translator::new()
-        .reduce_automaton(false)
-        .containment_checks(false)
-        .translate(store, not_f)
-    else {
+    let Some((positive, negated)) = negation.on_common_atoms(store, f, &ba) else {
         return ba;
     };
-    // Both automata over the same atoms.
-    let mut atoms = ba.atoms.clone();
-    for a in &negated.atoms {
-        if !atoms.contains(a) {
-            atoms.push(a.clone());
-        }
-    }
-    let (Some(positive), Some(negated)) = (ba.with_atoms(&atoms), negated.with_atoms(&atoms))
-    else {
-        return ba;
-    };
+    let atoms = positive.atoms.clone();
     let size = |b: &Buchi| (b.state_count(), b.edge_count());
     let mut best = ba.clone();
     for c in candidates {

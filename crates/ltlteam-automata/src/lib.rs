@@ -15,11 +15,13 @@ mod cube;
 pub mod dot;
 pub mod hoa;
 mod initial_loop;
+mod negation;
 pub mod reduce;
 pub mod scc;
 pub mod spin;
 mod tgba;
 mod translate;
+mod wdba;
 
 pub use buchi::{intersection_is_empty, Buchi, Edge, State, StateId};
 pub use cube::{covered, Cube, MAX_ATOMS};

@@ -345,7 +345,7 @@ impl Tgba {
     /// preorder, both respecting marks: `rel[p][q]` when q answers each
     /// transition out of (or into) p with transitions that cover its label,
     /// carry at least its marks, and come from or go to related states.
-    fn simulation(&self, forward: bool) -> Vec<Vec<bool>> {
+    pub(crate) fn simulation(&self, forward: bool) -> Vec<Vec<bool>> {
         let n = self.states.len();
         // For each state, its transitions as (label, marks, other end).
         let mut sides: Vec<Vec<(Cube, u64, u32)>> = vec![Vec::new(); n];

@@ -203,8 +203,9 @@ impl Translator {
         // transition-based reduction (one initial state, backward
         // simulation); the smaller result wins (the first on ties).
         // The second only for small automata, where it is cheap.
-        let reduced = (gba.trans.len() <= MAX_PIPELINE_STATES)
-            .then(|| Gba::from_tgba(&gba.to_tgba(names.clone()).reduce()));
+        let reduced =
+            (gba.trans.len() <= MAX_PIPELINE_STATES).then(|| gba.to_tgba(names.clone()).reduce());
+        let reduced = reduced.map(|t| Gba::from_tgba(&t));
         let size = |b: &Buchi| (b.state_count(), b.edge_count());
         let mut best: Option<Buchi> = None;
         for mut g in std::iter::once(gba).chain(reduced) {
@@ -214,9 +215,51 @@ impl Translator {
             }
         }
         let best = best.expect("at least one order");
-        Ok(crate::initial_loop::improve(best, &mut formulas, formula))
+        let mut negation = crate::negation::Negation::default();
+        let best = crate::initial_loop::improve(best, &mut formulas, formula, &mut negation);
+        Ok(deterministic_if_smaller(
+            best,
+            &mut formulas,
+            formula,
+            &mut negation,
+        ))
     }
 }
+
+/// `ba` (for `f`), or the minimal weak deterministic automaton of its
+/// language when that is an obligation, has fewer states and passes the
+/// equivalence check.
+fn deterministic_if_smaller(
+    ba: Buchi,
+    store: &mut Store,
+    f: FormulaId,
+    negation: &mut crate::negation::Negation,
+) -> Buchi {
+    if ba.state_count() <= 1 || store.size(f) > MAX_CHECKED_FORMULA {
+        return ba;
+    }
+    let Some(w) = crate::wdba::minimize(&ba) else {
+        return ba;
+    };
+    let size = |b: &Buchi| (b.state_count(), b.edge_count());
+    if size(&w) >= size(&ba) {
+        return ba;
+    }
+    let Some((positive, negated)) = negation.on_common_atoms(store, f, &ba) else {
+        return ba;
+    };
+    let Some(candidate) = w.with_atoms(&positive.atoms) else {
+        return ba;
+    };
+    if crate::wdba::equivalent(&candidate, &positive, &negated) {
+        w
+    } else {
+        ba
+    }
+}
+
+/// Formulas up to this size get the checks that translate their negation.
+const MAX_CHECKED_FORMULA: usize = 200;
 
 /// The generalized automaton of a formula, with the store and the
 /// simplified formula it was built from.
