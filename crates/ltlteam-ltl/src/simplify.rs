@@ -308,6 +308,24 @@ impl Store {
             let u = self.simplify_until(o, x, y);
             return self.next(u);
         }
+        // x U G x = G x, and x U (y | G x) = x W y (written y R (x | y)).
+        if matches!(self.node(b), Node::Globally(g) if *g == a) {
+            return b;
+        }
+        if let Node::Or(ds) = self.node(b).clone() {
+            if let Some(i) = ds
+                .iter()
+                .position(|&d| matches!(self.node(d), Node::Globally(g) if *g == a))
+            {
+                let mut rest = ds.to_vec();
+                rest.remove(i);
+                let y = self.or(rest);
+                let y = self.simplify_nary_if(o, false, y);
+                let either = self.or2(a, y);
+                let either = self.simplify_nary_if(o, false, either);
+                return self.simplify_release(o, y, either);
+            }
+        }
         self.until(a, b)
     }
 
@@ -324,6 +342,24 @@ impl Store {
         if let (Node::Next(x), Node::Next(y)) = (self.node(a).clone(), self.node(b).clone()) {
             let r = self.simplify_release(o, x, y);
             return self.next(r);
+        }
+        // x R F x = F x, and x R (y & F x) = x M y (written y U (x & y)).
+        if matches!(self.node(b), Node::Finally(g) if *g == a) {
+            return b;
+        }
+        if let Node::And(cs) = self.node(b).clone() {
+            if let Some(i) = cs
+                .iter()
+                .position(|&c| matches!(self.node(c), Node::Finally(g) if *g == a))
+            {
+                let mut rest = cs.to_vec();
+                rest.remove(i);
+                let y = self.and(rest);
+                let y = self.simplify_nary_if(o, true, y);
+                let both = self.and2(a, y);
+                let both = self.simplify_nary_if(o, true, both);
+                return self.simplify_until(o, y, both);
+            }
         }
         self.release(a, b)
     }
