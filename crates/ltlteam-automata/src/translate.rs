@@ -1058,6 +1058,25 @@ impl Gba {
             })
             .collect();
         let comp = |g: u32| sccs.component[g as usize] as usize;
+        // The marks that every transition into a state from inside its
+        // component carries count as seen on any arrival there (a cycle
+        // through the state sees them anyway).
+        let n = self.trans.len();
+        let mut common_in = vec![!0u64; n];
+        for (v, ts) in self.trans.iter().enumerate() {
+            if sccs.component[v] == u32::MAX {
+                continue;
+            }
+            for t in ts {
+                if comp(t.target) == comp(v as u32) {
+                    common_in[t.target as usize] &= t.acc;
+                }
+            }
+        }
+        let pulled: Vec<u64> = common_in
+            .iter()
+            .map(|&m| if m == !0 { 0 } else { m })
+            .collect();
         // The level reached by a transition from (g, level) to target h.
         let step = |g: u32, level: usize, t: &GTrans| -> usize {
             let c = comp(t.target);
@@ -1065,12 +1084,14 @@ impl Gba {
                 return 0;
             };
             let k = bits.len();
-            let mut i = if g == u32::MAX || comp(g) != c || level == k {
-                0
+            let crossing = g == u32::MAX || comp(g) != c;
+            let (mut i, acc) = if crossing {
+                (0, t.acc | pulled[t.target as usize])
             } else {
-                level
+                let from = if level == k { 0 } else { level };
+                (from, t.acc | pulled[t.target as usize])
             };
-            while i < k && t.acc >> bits[i] & 1 == 1 {
+            while i < k && acc >> bits[i] & 1 == 1 {
                 i += 1;
             }
             i

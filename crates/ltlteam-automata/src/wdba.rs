@@ -106,7 +106,9 @@ fn powerset(ba: &Buchi, letters: &Letters) -> Option<(Table, Vec<u128>)> {
     let mut next: Vec<Vec<u32>> = Vec::new();
     let mut i = 0;
     while i < sets.len() {
-        if sets.len() > MAX_SETS || sets.len() * letters.full.len() > MAX_WORK {
+        if sets.len() > MAX_SETS.min(8 * ba.states.len() + 4)
+            || sets.len() * letters.full.len() > MAX_WORK
+        {
             return None;
         }
         let set = sets[i];
