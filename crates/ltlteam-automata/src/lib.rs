@@ -15,6 +15,7 @@ mod cube;
 pub mod dot;
 pub mod hoa;
 mod initial_loop;
+mod mark_subsets;
 mod negation;
 pub mod reduce;
 pub mod scc;

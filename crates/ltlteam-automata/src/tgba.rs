@@ -469,18 +469,29 @@ impl Tgba {
     /// simulation (both respecting marks; both keep the language of
     /// generalized Büchi automata) until the size no longer changes.
     pub fn reduce(self) -> Tgba {
+        self.reduce_with_simulation().0
+    }
+
+    /// [`Tgba::reduce`], with the direct simulation of the result when the
+    /// reduction computed it (`None` above its size limit).
+    pub(crate) fn reduce_with_simulation(self) -> (Tgba, Option<Vec<Vec<bool>>>) {
         let mut a = self.single_initial().trim();
         if a.state_count() > MAX_REDUCED_STATES {
-            return a;
+            return (a, None);
         }
         loop {
-            let before = (a.state_count(), a.edge_count());
-            let rel = a.simulation(true);
-            a = a.quotient(&rel, true).trim();
+            let before = a.clone();
+            let forward = a.simulation(true);
+            a = a.quotient(&forward, true).trim();
             let rel = a.simulation(false);
             a = a.quotient(&rel, false).trim();
-            if (a.state_count(), a.edge_count()) == before {
-                return a;
+            if a == before {
+                // Nothing changed in this round: the forward relation is
+                // the result's.
+                return (a, Some(forward));
+            }
+            if (a.state_count(), a.edge_count()) == (before.state_count(), before.edge_count()) {
+                return (a, None);
             }
         }
     }

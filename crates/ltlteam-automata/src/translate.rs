@@ -203,12 +203,22 @@ impl Translator {
         // transition-based reduction (one initial state, backward
         // simulation); the smaller result wins (the first on ties).
         // The second only for small automata, where it is cheap.
-        let reduced =
-            (gba.trans.len() <= MAX_PIPELINE_STATES).then(|| gba.to_tgba(names.clone()).reduce());
-        let reduced = reduced.map(|t| Gba::from_tgba(&t));
+        let reduced = (gba.trans.len() <= MAX_PIPELINE_STATES)
+            .then(|| gba.to_tgba(names.clone()).reduce_with_simulation());
+        // A third: the reduced automaton with the successors that read one
+        // letter with the same marks merged, when that makes it smaller.
+        let merged = reduced.as_ref().and_then(|(r, rel)| {
+            let m = crate::mark_subsets::merge_by_marks(r, rel.as_ref()?)?;
+            if m.state_count() >= r.state_count() {
+                return None;
+            }
+            let m = m.reduce();
+            (m.state_count() < r.state_count()).then(|| Gba::from_tgba(&m))
+        });
+        let reduced = reduced.map(|(t, _)| Gba::from_tgba(&t));
         let size = |b: &Buchi| (b.state_count(), b.edge_count());
         let mut best: Option<Buchi> = None;
-        for mut g in std::iter::once(gba).chain(reduced) {
+        for mut g in std::iter::once(gba).chain(reduced).chain(merged) {
             let ba = g.degeneralize_smallest(&names);
             if best.as_ref().is_none_or(|b| size(&ba) < size(b)) {
                 best = Some(ba);
