@@ -183,7 +183,8 @@ mod tests {
             let mut store = Store::new();
             let f = parse(&mut store, text).unwrap();
             let t = Translator::new().translate_tgba(&store, f).unwrap();
-            let rel = t.simulation(true);
+            let mut unbounded = u64::MAX;
+            let rel = t.simulation_within(true, &mut unbounded).unwrap();
             let Some(m) = merge_by_marks(&t, &rel) else {
                 continue;
             };

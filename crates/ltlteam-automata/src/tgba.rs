@@ -345,7 +345,14 @@ impl Tgba {
     /// preorder, both respecting marks: `rel[p][q]` when q answers each
     /// transition out of (or into) p with transitions that cover its label,
     /// carry at least its marks, and come from or go to related states.
-    pub(crate) fn simulation(&self, forward: bool) -> Vec<Vec<bool>> {
+    ///
+    /// At most `budget` transition checks are spent; `None` when they run
+    /// out.
+    pub(crate) fn simulation_within(
+        &self,
+        forward: bool,
+        budget: &mut u64,
+    ) -> Option<Vec<Vec<bool>>> {
         let n = self.states.len();
         // For each state, its transitions as (label, marks, other end).
         let mut sides: Vec<Vec<(Cube, u64, u32)>> = vec![Vec::new(); n];
@@ -374,6 +381,8 @@ impl Tgba {
                     if p == q || !rel[p][q] {
                         continue;
                     }
+                    let cost = (sides[p].len() * sides[q].len()) as u64;
+                    *budget = budget.checked_sub(cost)?;
                     let ok = sides[p].iter().all(|&(label, marks, other)| {
                         Self::answered(label, marks, &sides[q], &rel[other as usize])
                     });
@@ -384,7 +393,7 @@ impl Tgba {
                 }
             }
         }
-        rel
+        Some(rel)
     }
 
     /// Merges the states related both ways by `rel`; a merged state has the
@@ -469,29 +478,33 @@ impl Tgba {
     /// simulation (both respecting marks; both keep the language of
     /// generalized Büchi automata) until the size no longer changes.
     pub fn reduce(self) -> Tgba {
-        self.reduce_with_simulation().0
+        self.reduce_within(u64::MAX)
+            .expect("an unbounded budget is never spent")
+            .0
     }
 
-    /// [`Tgba::reduce`], with the direct simulation of the result when the
-    /// reduction computed it (`None` above its size limit).
-    pub(crate) fn reduce_with_simulation(self) -> (Tgba, Option<Vec<Vec<bool>>>) {
+    /// [`Tgba::reduce`] spending at most `budget` transition checks (`None`
+    /// when they run out), with the direct simulation of the result when
+    /// the reduction computed it.
+    #[allow(clippy::type_complexity)]
+    pub(crate) fn reduce_within(self, mut budget: u64) -> Option<(Tgba, Option<Vec<Vec<bool>>>)> {
         let mut a = self.single_initial().trim();
         if a.state_count() > MAX_REDUCED_STATES {
-            return (a, None);
+            return Some((a, None));
         }
         loop {
             let before = a.clone();
-            let forward = a.simulation(true);
+            let forward = a.simulation_within(true, &mut budget)?;
             a = a.quotient(&forward, true).trim();
-            let rel = a.simulation(false);
+            let rel = a.simulation_within(false, &mut budget)?;
             a = a.quotient(&rel, false).trim();
             if a == before {
                 // Nothing changed in this round: the forward relation is
                 // the result's.
-                return (a, Some(forward));
+                return Some((a, Some(forward)));
             }
             if (a.state_count(), a.edge_count()) == (before.state_count(), before.edge_count()) {
-                return (a, None);
+                return Some((a, None));
             }
         }
     }

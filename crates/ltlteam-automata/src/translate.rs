@@ -204,7 +204,8 @@ impl Translator {
         // simulation); the smaller result wins (the first on ties).
         // The second only for small automata, where it is cheap.
         let reduced = (gba.trans.len() <= MAX_PIPELINE_STATES)
-            .then(|| gba.to_tgba(names.clone()).reduce_with_simulation());
+            .then(|| gba.to_tgba(names.clone()).reduce_within(PIPELINE_BUDGET))
+            .flatten();
         // A third: the reduced automaton with the successors that read one
         // letter with the same marks merged, when that makes it smaller.
         let merged = reduced.as_ref().and_then(|(r, rel)| {
@@ -285,8 +286,12 @@ pub const MAX_TRANSITIONS: usize = 4_096;
 /// The most states the generalized automaton may have.
 pub const MAX_GBA_STATES: usize = 200_000;
 
-/// Up to this many generalized states, both pipelines are tried.
-const MAX_PIPELINE_STATES: usize = 100;
+/// Up to this many generalized states, the transition-based pipelines are
+/// tried ...
+const MAX_PIPELINE_STATES: usize = 1000;
+/// ... as long as their reduction takes at most this many transition
+/// checks (a work budget, not a clock, so the output stays deterministic).
+const PIPELINE_BUDGET: u64 = 4_000_000;
 /// Up to this many acceptance sets, every degeneralization order is tried.
 const MAX_ORDERED_BITS: usize = 4;
 /// ... and only for generalized automata up to this size.

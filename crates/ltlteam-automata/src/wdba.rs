@@ -23,7 +23,7 @@ use rustc_hash::FxHashMap;
 /// The automaton must have at most this many states (sets are `u128`).
 const MAX_INPUT_STATES: usize = 128;
 /// ... and its labels at most this many atoms (letters are enumerated).
-const MAX_LETTER_ATOMS: u32 = 8;
+const MAX_LETTER_ATOMS: u32 = 6;
 /// The powerset construction gives up past this many sets.
 const MAX_SETS: usize = 256;
 /// ... or past this many (set, letter) pairs.
