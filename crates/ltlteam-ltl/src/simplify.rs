@@ -422,6 +422,7 @@ impl Store {
             .map(|p| p.0)
             .collect();
         let xs = self.fold_weak_and_strong(o, conj, xs);
+        let xs = self.fold_first_occurrence(o, conj, xs);
         // Merge like operators: G x & G y = G(x & y), X x & X y = X(x & y),
         // (x U z) & (y U z) = (x & y) U z, (x R y) & (x R z) = x R (y & z), and
         // the duals for disjunctions.
@@ -536,6 +537,68 @@ impl Store {
                 let either = self.or2(x, y);
                 let either = self.simplify_nary_if(o, false, either);
                 self.simplify_release(o, y, either)
+            };
+            let (lo, hi) = (i.min(j), i.max(j));
+            xs.remove(hi);
+            xs.remove(lo);
+            xs.push(folded);
+        }
+    }
+
+    /// `G x | F(!x & e) = x W (!x & e)` for a purely eventual `e` (the
+    /// first `!x` may as well be the one: `e` holds there if it holds
+    /// later), and dually `F y & G(!y | u) = y M (!y | u)` for a purely
+    /// universal `u`.
+    fn fold_first_occurrence(
+        &mut self,
+        o: &mut Oracle,
+        conj: bool,
+        mut xs: Vec<FormulaId>,
+    ) -> Vec<FormulaId> {
+        loop {
+            let mut found = None;
+            'search: for (i, &a) in xs.iter().enumerate() {
+                let x = match (conj, self.node(a)) {
+                    (false, Node::Globally(x)) | (true, Node::Finally(x)) => *x,
+                    _ => continue,
+                };
+                let not_x = self.nnf_negated(x);
+                for (j, &b) in xs.iter().enumerate() {
+                    let c = match (conj, self.node(b)) {
+                        (false, Node::Finally(c)) | (true, Node::Globally(c)) => *c,
+                        _ => continue,
+                    };
+                    let parts: Vec<FormulaId> = match (conj, self.node(c)) {
+                        (false, Node::And(ps)) | (true, Node::Or(ps)) => ps.to_vec(),
+                        _ => continue,
+                    };
+                    let matches = parts.contains(&not_x)
+                        && parts.iter().all(|&p| {
+                            p == not_x
+                                || if conj {
+                                    self.is_universal(p)
+                                } else {
+                                    self.is_eventual(p)
+                                }
+                        });
+                    if matches {
+                        found = Some((i, j, x, c));
+                        break 'search;
+                    }
+                }
+            }
+            let Some((i, j, x, c)) = found else {
+                return xs;
+            };
+            // x W c is written c R (x | c); y M c is c U (y & c).
+            let folded = if conj {
+                let both = self.and2(x, c);
+                let both = self.simplify_nary_if(o, true, both);
+                self.simplify_until(o, c, both)
+            } else {
+                let either = self.or2(x, c);
+                let either = self.simplify_nary_if(o, false, either);
+                self.simplify_release(o, c, either)
             };
             let (lo, hi) = (i.min(j), i.max(j));
             xs.remove(hi);
