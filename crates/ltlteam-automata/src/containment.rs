@@ -6,7 +6,8 @@
 //! disjunctions with complementary disjuncts, and formulas that are
 //! tautologies are rewritten away.
 //!
-//! Each check is a translation, so the pass is bounded: only And/Or nodes
+//! Each check builds a generalized automaton (no degeneralization, no
+//! reduction), so the pass is bounded: only And/Or nodes
 //! of small formulas are examined, and at most [`MAX_CHECKS`] checks are
 //! made per formula (in a fixed order, so the result is deterministic).
 
@@ -15,7 +16,7 @@ use ltlteam_ltl::{FormulaId, Node, Store};
 use rustc_hash::FxHashMap;
 
 /// The most containment checks made for one formula.
-pub const MAX_CHECKS: usize = 48;
+pub const MAX_CHECKS: usize = 10;
 /// Only subformulas up to this size are compared.
 const MAX_SIZE: usize = 40;
 /// Only And/Or nodes with up to this many operands are examined.
@@ -40,11 +41,7 @@ impl Checker {
         self.checks += 1;
         let not_b = store.nnf_negated(b);
         let both = store.and2(a, not_b);
-        let answer = self
-            .translator
-            .translate(store, both)
-            .ok()
-            .map(|ba| ba.is_empty());
+        let answer = self.translator.satisfiable(store, both).map(|sat| !sat);
         self.cache.insert((a, b), answer);
         answer
     }

@@ -232,6 +232,7 @@ impl Tgba {
     /// all its inner transitions (at least one set while some cycle must
     /// stay rejecting).
     pub(crate) fn clean_marks(mut self) -> Tgba {
+        self.saturate_implied_marks();
         let k = self.components();
         let count = k.accepting.len();
         let mut kept: Vec<u32> = (0..self.sets)
@@ -261,6 +262,68 @@ impl Tgba {
         }
         self.sets = kept.len() as u32;
         self
+    }
+
+    /// Within a component where every inner transition that carries set
+    /// `i` also carries set `j`, a cycle that visits `i` visits `j`: `j` is
+    /// put on every inner transition there, so that it no longer counts.
+    fn saturate_implied_marks(&mut self) {
+        if self.sets < 2 {
+            return;
+        }
+        let k = self.components();
+        let count = k.accepting.len();
+        let all: u64 = if self.sets >= 64 {
+            !0
+        } else {
+            (1u64 << self.sets) - 1
+        };
+        for c in 0..count {
+            if !k.accepting[c] {
+                continue;
+            }
+            let inner = |v: usize, e: &TgbaEdge| {
+                k.component[v] == c as u32 && k.component[e.target as usize] == c as u32
+            };
+            let mut full = 0u64;
+            for (v, es) in self.states.iter().enumerate() {
+                if k.component[v] == c as u32 {
+                    full |= es
+                        .iter()
+                        .filter(|e| inner(v, e))
+                        .fold(0, |m, e| m | e.marks);
+                }
+            }
+            for i in 0..self.sets {
+                for j in 0..self.sets {
+                    let common = self
+                        .states
+                        .iter()
+                        .enumerate()
+                        .flat_map(|(v, es)| es.iter().filter(move |e| inner(v, e)))
+                        .fold(all, |m, e| m & e.marks);
+                    if i == j || common >> i & 1 == 1 || common >> j & 1 == 1 {
+                        continue;
+                    }
+                    let implied = self.states.iter().enumerate().all(|(v, es)| {
+                        es.iter()
+                            .filter(|e| inner(v, e) && e.marks >> i & 1 == 1)
+                            .all(|e| e.marks >> j & 1 == 1)
+                    });
+                    if implied && full >> i & 1 == 1 {
+                        for (v, es) in self.states.iter_mut().enumerate() {
+                            for e in es.iter_mut() {
+                                if k.component[v] == c as u32
+                                    && k.component[e.target as usize] == c as u32
+                                {
+                                    e.marks |= 1 << j;
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
     }
 
     /// Keeps the states that are reachable and can reach a cycle that

@@ -68,7 +68,7 @@ impl Default for Translator {
         Translator {
             simplify: true,
             reduce: true,
-            containment: false,
+            containment: true,
         }
     }
 }
@@ -90,9 +90,10 @@ impl Translator {
         self
     }
 
-    /// Whether to simplify with language-containment checks, each a
-    /// translation of its own (default off: on the shared corpora it saves
-    /// under 1 % of the states and doubles the time; needs `simplify_formula`).
+    /// Whether to simplify with language-containment checks, each an
+    /// emptiness check of a generalized automaton, at most
+    /// 10 per formula (default on; needs
+    /// `simplify_formula`).
     pub fn containment_checks(mut self, yes: bool) -> Translator {
         self.containment = yes;
         self
@@ -182,6 +183,13 @@ impl Translator {
             store: fresh,
             formula: g,
         })
+    }
+
+    /// Whether some word satisfies `f`, decided on its generalized automaton
+    /// (no degeneralization, no reduction); `None` when it cannot be built.
+    pub(crate) fn satisfiable(&self, store: &Store, f: FormulaId) -> Option<bool> {
+        let Generalized { gba, .. } = self.generalized(store, f).ok()?;
+        Some(!gba.is_empty())
     }
 
     /// Translates `f` into a Büchi automaton that accepts exactly the words
@@ -929,6 +937,31 @@ impl Gba {
             }
         }
         best.expect("at least one order")
+    }
+
+    /// Whether no run is accepting: no reachable component has an inner
+    /// transition in every acceptance set in use.
+    fn is_empty(&self) -> bool {
+        let succ: Vec<Vec<u32>> = self
+            .trans
+            .iter()
+            .map(|ts| ts.iter().map(|t| t.target).collect())
+            .collect();
+        let sccs = crate::scc::tarjan(&succ, &self.initial);
+        let all: u64 = self.bits.iter().fold(0, |m, &b| m | 1 << b);
+        let mut seen = vec![0u64; sccs.count as usize];
+        let mut inner = vec![false; sccs.count as usize];
+        for (v, ts) in self.trans.iter().enumerate() {
+            let c = sccs.component[v];
+            if c == u32::MAX {
+                continue;
+            }
+            for t in ts.iter().filter(|t| sccs.component[t.target as usize] == c) {
+                seen[c as usize] |= t.acc;
+                inner[c as usize] = true;
+            }
+        }
+        !(0..sccs.count as usize).any(|c| inner[c] && seen[c] & all == all)
     }
 
     /// A generalized automaton with the states, transitions and acceptance

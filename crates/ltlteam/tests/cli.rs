@@ -289,12 +289,18 @@ fn translate_reports_bad_lines_and_goes_on() {
     );
     let out = ltlteam(&["translate", "-f", "G F a", "--tgba", "--dot"]);
     assert_eq!(out.status.code(), Some(2));
-    let out = ltlteam(&["translate", "-f", "F(!e | G e)", "--containment", "--stats"]);
-    assert!(
-        text(&out.stdout).contains("F(!e | G e)\t1\t1\t"),
-        "{}",
-        text(&out.stdout)
-    );
+    // A tautology the syntactic rules miss, found by the containment checks
+    // (on by default).
+    let f = "G(p0 -> F p1) & ((X p0 U p1) | !X(p0 U (p0 & p1)))";
+    let states = |out: &std::process::Output| -> String {
+        let t = text(&out.stdout);
+        let row = t.lines().nth(1).unwrap_or_default().to_owned();
+        row.split('\t').nth(1).unwrap_or_default().to_owned()
+    };
+    let out = ltlteam(&["translate", "-f", f, "--stats"]);
+    assert_eq!(states(&out), "2", "{}", text(&out.stdout));
+    let out = ltlteam(&["translate", "-f", f, "--no-containment", "--stats"]);
+    assert_eq!(states(&out), "4", "{}", text(&out.stdout));
 }
 
 #[test]

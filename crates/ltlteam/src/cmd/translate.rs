@@ -22,10 +22,10 @@ pub struct Args {
     /// (with --stats: their sizes).
     #[arg(long, conflicts_with = "dot")]
     tgba: bool,
-    /// Also simplify with language-containment checks (slower; smaller
-    /// automata for some formulas).
+    /// Skip the language-containment checks of the simplifier (at most 10
+    /// per formula; a little faster, sometimes larger automata).
     #[arg(long)]
-    containment: bool,
+    no_containment: bool,
     /// Write Graphviz DOT instead of HOA.
     #[arg(long)]
     dot: bool,
@@ -111,7 +111,7 @@ pub fn run(args: Args) -> u8 {
     if args.stats {
         let _ = writeln!(out, "formula\tstates\ttransitions\tms");
     }
-    let translator = Translator::new().containment_checks(args.containment);
+    let translator = Translator::new().containment_checks(!args.no_containment);
     for input in inputs {
         let mut store = Store::new();
         let start = Instant::now();
