@@ -83,15 +83,18 @@ impl Cube {
 /// Exact: splits `target` on an atom that some cube constrains and `target`
 /// leaves free, until one cube implies each part.
 pub fn covered(target: Cube, cubes: &[Cube]) -> bool {
-    let relevant: Vec<Cube> = cubes
+    // One buffer for the whole recursion: each level moves the cubes that
+    // meet its part to the front of its slice.
+    let mut relevant: Vec<Cube> = cubes
         .iter()
         .copied()
         .filter(|c| target.and(*c).is_some())
         .collect();
-    covered_rec(target, &relevant)
+    covered_in(target, &mut relevant)
 }
 
-fn covered_rec(target: Cube, cubes: &[Cube]) -> bool {
+/// `cubes` are the cubes that meet `target`, in any order (reordered).
+fn covered_in(target: Cube, cubes: &mut [Cube]) -> bool {
     if cubes.iter().any(|c| target.implies(*c)) {
         return true;
     }
@@ -108,12 +111,14 @@ fn covered_rec(target: Cube, cubes: &[Cube]) -> bool {
         let t = target
             .and(Cube::literal(atom, positive))
             .expect("atom was free");
-        let rest: Vec<Cube> = cubes
-            .iter()
-            .copied()
-            .filter(|c| t.and(*c).is_some())
-            .collect();
-        !rest.is_empty() && covered_rec(t, &rest)
+        let mut meeting = 0;
+        for i in 0..cubes.len() {
+            if t.and(cubes[i]).is_some() {
+                cubes.swap(i, meeting);
+                meeting += 1;
+            }
+        }
+        meeting > 0 && covered_in(t, &mut cubes[..meeting])
     })
 }
 

@@ -3,7 +3,7 @@
 //! transitions to simulated states ("little brothers").
 
 use crate::buchi::{Buchi, Edge, State, StateId};
-use crate::cube::covered;
+use crate::cube::{covered, Cube};
 use rustc_hash::FxHashMap;
 
 /// Removes the states that are unreachable or cannot reach an accepting
@@ -15,13 +15,13 @@ pub fn trim(ba: Buchi) -> Buchi {
         return Buchi::empty(ba.atoms);
     }
     let mut order: Vec<StateId> = vec![ba.initial];
-    let mut new_id: FxHashMap<StateId, u32> = FxHashMap::default();
-    new_id.insert(ba.initial, 0);
+    let mut number: Vec<u32> = vec![u32::MAX; ba.states.len()];
+    number[ba.initial.index()] = 0;
     let mut i = 0;
     while i < order.len() {
         for e in &ba.state(order[i]).edges {
-            if live[e.target.index()] && !new_id.contains_key(&e.target) {
-                new_id.insert(e.target, order.len() as u32);
+            if live[e.target.index()] && number[e.target.index()] == u32::MAX {
+                number[e.target.index()] = order.len() as u32;
                 order.push(e.target);
             }
         }
@@ -34,11 +34,10 @@ pub fn trim(ba: Buchi) -> Buchi {
             let mut edges: Vec<Edge> = old
                 .edges
                 .iter()
-                .filter_map(|e| {
-                    new_id.get(&e.target).map(|&t| Edge {
-                        label: e.label,
-                        target: StateId(t),
-                    })
+                .filter(|e| number[e.target.index()] != u32::MAX)
+                .map(|e| Edge {
+                    label: e.label,
+                    target: StateId(number[e.target.index()]),
                 })
                 .collect();
             clean_edges(&mut edges);
@@ -91,14 +90,18 @@ pub fn clean_edges(edges: &mut Vec<Edge>) {
         let mut k = keep.iter();
         edges.retain(|_| *k.next().expect("one flag per edge"));
         edges.sort_unstable();
-        // Complementary cubes: c & v and c & !v become c.
-        let cubes: rustc_hash::FxHashSet<(crate::buchi::StateId, crate::cube::Cube)> =
+        // Complementary cubes: c & v and c & !v become c. The edges are
+        // sorted by label, then target; lookups go through a copy sorted
+        // by target, then label.
+        let mut by_target: Vec<(StateId, Cube)> =
             edges.iter().map(|e| (e.target, e.label)).collect();
-        let mut used: rustc_hash::FxHashSet<(crate::buchi::StateId, crate::cube::Cube)> =
-            Default::default();
+        by_target.sort_unstable();
+        let find = |key: (StateId, Cube)| by_target.binary_search(&key).ok();
+        let mut used = vec![false; by_target.len()];
         let mut merged: Vec<Edge> = Vec::new();
         for e in edges.iter() {
-            if used.contains(&(e.target, e.label)) {
+            let me = find((e.target, e.label)).expect("every edge is listed");
+            if used[me] {
                 continue;
             }
             let mut vars = e.label.pos | e.label.neg;
@@ -106,20 +109,22 @@ pub fn clean_edges(edges: &mut Vec<Edge>) {
             while vars != 0 {
                 let bit = vars & vars.wrapping_neg();
                 vars &= vars - 1;
-                let flipped = crate::cube::Cube {
+                let flipped = Cube {
                     pos: e.label.pos ^ bit,
                     neg: e.label.neg ^ bit,
                 };
-                if cubes.contains(&(e.target, flipped)) && !used.contains(&(e.target, flipped)) {
-                    partner = Some((flipped, bit));
-                    break;
+                if let Some(other) = find((e.target, flipped)) {
+                    if !used[other] {
+                        partner = Some((other, bit));
+                        break;
+                    }
                 }
             }
-            if let Some((flipped, bit)) = partner {
-                used.insert((e.target, e.label));
-                used.insert((e.target, flipped));
+            if let Some((other, bit)) = partner {
+                used[me] = true;
+                used[other] = true;
                 merged.push(Edge {
-                    label: crate::cube::Cube {
+                    label: Cube {
                         pos: e.label.pos & !bit,
                         neg: e.label.neg & !bit,
                     },
@@ -128,7 +133,7 @@ pub fn clean_edges(edges: &mut Vec<Edge>) {
             }
         }
         if !merged.is_empty() {
-            edges.retain(|e| !used.contains(&(e.target, e.label)));
+            edges.retain(|e| !used[find((e.target, e.label)).expect("every edge is listed")]);
             edges.extend(merged);
             continue;
         }

@@ -226,11 +226,24 @@ impl Translator {
         });
         let reduced = reduced.map(|(t, _)| Gba::from_tgba(&t));
         let size = |b: &Buchi| (b.state_count(), b.edge_count());
+        // The smallest few degeneralizations of each pipeline are reduced,
+        // each automaton once (the first on ties, so the output depends
+        // only on the formula).
+        let mut tried: Vec<Buchi> = Vec::new();
         let mut best: Option<Buchi> = None;
         for mut g in std::iter::once(gba).chain(reduced).chain(merged) {
-            let ba = g.degeneralize_smallest(&names);
-            if best.as_ref().is_none_or(|b| size(&ba) < size(b)) {
-                best = Some(ba);
+            let mut candidates = g.degeneralizations(&names);
+            // Stable: among equal sizes the earlier order comes first.
+            candidates.sort_by_key(size);
+            for ba in candidates.into_iter().take(REDUCED_ORDERS) {
+                if tried.contains(&ba) {
+                    continue;
+                }
+                tried.push(ba.clone());
+                let ba = reduce::reduce(ba);
+                if best.as_ref().is_none_or(|b| size(&ba) < size(b)) {
+                    best = Some(ba);
+                }
             }
         }
         let best = best.expect("at least one order");
@@ -911,7 +924,10 @@ impl Gba {
     /// first on ties, so the result is fixed). Reduction costs far more
     /// than degeneralization, so only the smallest degeneralized automata
     /// are reduced, identical ones once.
-    fn degeneralize_smallest(&mut self, names: &[String]) -> Buchi {
+    /// The degeneralized automata (trimmed, without repeats) for every
+    /// order of the acceptance sets when there are few sets and states,
+    /// else for the order as built.
+    fn degeneralizations(&mut self, names: &[String]) -> Vec<Buchi> {
         let orders =
             if self.bits.len() <= MAX_ORDERED_BITS && self.trans.len() <= MAX_ORDERED_STATES {
                 permutations(&self.bits)
@@ -926,17 +942,7 @@ impl Gba {
                 candidates.push(ba);
             }
         }
-        let size = |b: &Buchi| (b.state_count(), b.edge_count());
-        // Stable: among equal sizes the earlier order comes first.
-        candidates.sort_by_key(size);
-        let mut best: Option<Buchi> = None;
-        for ba in candidates.into_iter().take(REDUCED_ORDERS) {
-            let ba = reduce::reduce(ba);
-            if best.as_ref().is_none_or(|b| size(&ba) < size(b)) {
-                best = Some(ba);
-            }
-        }
-        best.expect("at least one order")
+        candidates
     }
 
     /// Whether no run is accepting: no reachable component has an inner

@@ -78,6 +78,11 @@ fn benches(c: &mut Criterion) {
         let one = vec![lines[line - 1].to_owned()];
         group.bench_function(name, |b| b.iter(|| black_box(translate_all(&one))));
     }
+    // The slowest formula of the corpus.
+    let response = vec!["G((p0 -> F p1) & (p2 -> F p3) & (p4 -> F p5) & (p6 -> F p7))".to_owned()];
+    group.bench_function("response4", |b| {
+        b.iter(|| black_box(translate_all(&response)))
+    });
     let task = vec!["F(q10 & q12 & G F(q5 & q8 & F(q6 & q8))) & G !(q4 | q7 | q9)".to_owned()];
     group.bench_function("case_study_task", |b| {
         b.iter(|| black_box(translate_all(&task)))
