@@ -1,7 +1,7 @@
 //! Sizes against Spot's `ltl2tgba -B` on the shared corpus (the 420
 //! formulas every oracle finishes) and on random1000.tsv: totals, how many
 //! formulas are larger and smaller, the slowest formula, and (with `-v`)
-//! every formula that differs. `--containment` turns on the
+//! every formula that differs. `--no-containment` turns off the
 //! containment checks; `--tgba` counts the transition-based generalized
 //! automata instead (Spot's figures stay those of `ltl2tgba -B`).
 use ltlteam_automata::Translator;
@@ -17,7 +17,7 @@ fn read(name: &str) -> String {
 
 fn main() {
     let verbose = std::env::args().any(|a| a == "-v");
-    let containment = std::env::args().any(|a| a == "--containment");
+    let containment = !std::env::args().any(|a| a == "--no-containment");
     let tgba = std::env::args().any(|a| a == "--tgba");
     let oracle = read("oracle_sizes.tsv");
     let random = read("random1000.tsv");

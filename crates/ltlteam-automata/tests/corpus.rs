@@ -90,6 +90,7 @@ fn sizes_match_the_golden_table_and_beat_the_oracles() {
         .collect();
     let mut store = Store::new();
     let (mut ours_total, mut ltl3ba_total, mut worse_than_ltl2ba) = (0, 0, Vec::new());
+    let mut spot_total = 0;
     for (line, gold) in oracle.lines().skip(1).zip(&golden) {
         let c: Vec<&str> = line.split('\t').collect();
         assert_eq!(
@@ -116,8 +117,13 @@ fn sizes_match_the_golden_table_and_beat_the_oracles() {
         if c[3] != "timeout" && c[8] != "timeout" && c[12] != "timeout" {
             ours_total += states;
             ltl3ba_total += c[8].parse::<usize>().unwrap();
+            spot_total += c[12].parse::<usize>().unwrap();
         }
     }
+    assert!(
+        ours_total <= spot_total,
+        "{ours_total} states in all, Spot has {spot_total}"
+    );
     assert!(
         ours_total <= ltl3ba_total,
         "{ours_total} states in all, LTL3BA has {ltl3ba_total}"
@@ -126,6 +132,34 @@ fn sizes_match_the_golden_table_and_beat_the_oracles() {
         worse_than_ltl2ba.is_empty(),
         "larger than LTL2BA on {worse_than_ltl2ba:?}"
     );
+}
+
+/// On the random formulas, in total no larger than Spot's `ltl2tgba -B`
+/// (their sizes are in the file), and every automaton agrees with the
+/// formula on a few lasso words.
+#[test]
+fn random_formulas_total_at_most_spots() {
+    let text = testdata("formulas/random1000.tsv");
+    let (mut ours, mut spot) = (0, 0);
+    for line in text.lines().skip(1) {
+        let (formula, size) = line.split_once('\t').unwrap();
+        let mut store = Store::new();
+        let f = parse(&mut store, formula).unwrap();
+        let ba = Translator::new().translate(&store, f).unwrap();
+        ours += ba.state_count();
+        spot += size.parse::<usize>().unwrap();
+        for (prefix, cycle) in [("", "{}"), ("{a,b}", "{c} {}"), ("{}", "{a,c,e} {b,d}")] {
+            let word = store.parse_word(prefix, cycle).unwrap();
+            let (p, c) = letters(&store, &ba, &word);
+            assert_eq!(
+                ba.accepts_lasso(&p, &c),
+                store.evaluate(f, &word),
+                "{formula} on {prefix} ({cycle})^ω"
+            );
+        }
+    }
+    assert_eq!(spot, 6_748);
+    assert!(ours <= spot, "{ours} states in all, Spot has {spot}");
 }
 
 /// Inputs the fuzzer once found a panic with: each now reads cleanly (an
