@@ -945,15 +945,18 @@ impl Gba {
         candidates
     }
 
+    /// Every state's targets, labels ignored.
+    fn successors(&self) -> Vec<Vec<u32>> {
+        self.trans
+            .iter()
+            .map(|ts| ts.iter().map(|t| t.target).collect())
+            .collect()
+    }
+
     /// Whether no run is accepting: no reachable component has an inner
     /// transition in every acceptance set in use.
     fn is_empty(&self) -> bool {
-        let succ: Vec<Vec<u32>> = self
-            .trans
-            .iter()
-            .map(|ts| ts.iter().map(|t| t.target).collect())
-            .collect();
-        let sccs = crate::scc::tarjan(&succ, &self.initial);
+        let sccs = crate::scc::tarjan(&self.successors(), &self.initial);
         let all: u64 = self.bits.iter().fold(0, |m, &b| m | 1 << b);
         let mut seen = vec![0u64; sccs.count as usize];
         let mut inner = vec![false; sccs.count as usize];
@@ -1077,12 +1080,7 @@ impl Gba {
     /// entering a component is sound, since a run crosses components only
     /// finitely often.
     fn degeneralize(&self, atoms: Vec<String>) -> Buchi {
-        let succ: Vec<Vec<u32>> = self
-            .trans
-            .iter()
-            .map(|ts| ts.iter().map(|t| t.target).collect())
-            .collect();
-        let sccs = crate::scc::tarjan(&succ, &self.initial);
+        let sccs = crate::scc::tarjan(&self.successors(), &self.initial);
         let mut union = vec![0u64; sccs.count as usize];
         let mut inter = vec![!0u64; sccs.count as usize];
         let mut inner = vec![false; sccs.count as usize];

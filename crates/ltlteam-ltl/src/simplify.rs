@@ -529,19 +529,8 @@ impl Store {
             let Some((i, j, x, y)) = found else {
                 return xs;
             };
-            let folded = if conj {
-                let both = self.and2(x, y);
-                let both = self.simplify_nary_if(o, true, both);
-                self.simplify_until(o, y, both)
-            } else {
-                let either = self.or2(x, y);
-                let either = self.simplify_nary_if(o, false, either);
-                self.simplify_release(o, y, either)
-            };
-            let (lo, hi) = (i.min(j), i.max(j));
-            xs.remove(hi);
-            xs.remove(lo);
-            xs.push(folded);
+            let folded = self.weak_until_or_strong_release(o, conj, x, y);
+            replace_pair(&mut xs, i, j, folded);
         }
     }
 
@@ -590,20 +579,28 @@ impl Store {
             let Some((i, j, x, c)) = found else {
                 return xs;
             };
-            // x W c is written c R (x | c); y M c is c U (y & c).
-            let folded = if conj {
-                let both = self.and2(x, c);
-                let both = self.simplify_nary_if(o, true, both);
-                self.simplify_until(o, c, both)
-            } else {
-                let either = self.or2(x, c);
-                let either = self.simplify_nary_if(o, false, either);
-                self.simplify_release(o, c, either)
-            };
-            let (lo, hi) = (i.min(j), i.max(j));
-            xs.remove(hi);
-            xs.remove(lo);
-            xs.push(folded);
+            let folded = self.weak_until_or_strong_release(o, conj, x, c);
+            replace_pair(&mut xs, i, j, folded);
+        }
+    }
+
+    /// `x M y` (written `y U (x & y)`) when `strong`, else `x W y`
+    /// (written `y R (x | y)`), simplified.
+    fn weak_until_or_strong_release(
+        &mut self,
+        o: &mut Oracle,
+        strong: bool,
+        x: FormulaId,
+        y: FormulaId,
+    ) -> FormulaId {
+        if strong {
+            let both = self.and2(x, y);
+            let both = self.simplify_nary_if(o, true, both);
+            self.simplify_until(o, y, both)
+        } else {
+            let either = self.or2(x, y);
+            let either = self.simplify_nary_if(o, false, either);
+            self.simplify_release(o, y, either)
         }
     }
 
@@ -707,4 +704,12 @@ fn push_group(groups: &mut Vec<(FormulaId, Vec<FormulaId>)>, key: FormulaId, val
     } else {
         groups.push((key, vec![value]));
     }
+}
+
+/// Removes the operands at `i` and `j` and appends `folded` in their place.
+fn replace_pair(xs: &mut Vec<FormulaId>, i: usize, j: usize, folded: FormulaId) {
+    let (lo, hi) = (i.min(j), i.max(j));
+    xs.remove(hi);
+    xs.remove(lo);
+    xs.push(folded);
 }
