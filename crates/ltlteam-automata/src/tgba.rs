@@ -132,6 +132,9 @@ impl Tgba {
     }
 }
 
+/// A relation between the states of an automaton, `rel[p][q]`.
+pub(crate) type Relation = Vec<Vec<bool>>;
+
 /// What [`Tgba::components`] finds.
 struct Components {
     component: Vec<u32>,
@@ -294,14 +297,15 @@ impl Tgba {
                         .fold(0, |m, e| m | e.marks);
                 }
             }
+            // The sets on every inner transition (they count for nothing).
+            let mut common = self
+                .states
+                .iter()
+                .enumerate()
+                .flat_map(|(v, es)| es.iter().filter(move |e| inner(v, e)))
+                .fold(all, |m, e| m & e.marks);
             for i in 0..self.sets {
                 for j in 0..self.sets {
-                    let common = self
-                        .states
-                        .iter()
-                        .enumerate()
-                        .flat_map(|(v, es)| es.iter().filter(move |e| inner(v, e)))
-                        .fold(all, |m, e| m & e.marks);
                     if i == j || common >> i & 1 == 1 || common >> j & 1 == 1 {
                         continue;
                     }
@@ -320,6 +324,7 @@ impl Tgba {
                                 }
                             }
                         }
+                        common |= 1 << j;
                     }
                 }
             }
@@ -549,8 +554,7 @@ impl Tgba {
     /// [`Tgba::reduce`] spending at most `budget` transition checks (`None`
     /// when they run out), with the direct simulation of the result when
     /// the reduction computed it.
-    #[allow(clippy::type_complexity)]
-    pub(crate) fn reduce_within(self, mut budget: u64) -> Option<(Tgba, Option<Vec<Vec<bool>>>)> {
+    pub(crate) fn reduce_within(self, mut budget: u64) -> Option<(Tgba, Option<Relation>)> {
         let mut a = self.single_initial().trim();
         if a.state_count() > MAX_REDUCED_STATES {
             return Some((a, None));
