@@ -109,14 +109,22 @@ impl Translator {
     /// that accepts exactly the words that satisfy it: the automaton before
     /// degeneralization, reduced by direct simulation, with the states that
     /// cannot reach an accepting cycle and the acceptance sets that every
-    /// accepting cycle visits anyway removed.
+    /// accepting cycle visits anyway removed; or, when it has fewer
+    /// states, that automaton with the successors that read one letter
+    /// with the same marks merged.
     pub fn translate_tgba(&self, store: &Store, f: FormulaId) -> Result<Tgba, TranslateError> {
         let Generalized { mut gba, names, .. } = self.generalized(store, f)?;
         if !self.reduce {
             return Ok(gba.to_tgba(names));
         }
         gba.simulation_reduce();
-        Ok(gba.to_tgba(names).reduce())
+        let (reduced, rel) = gba
+            .to_tgba(names)
+            .reduce_within(u64::MAX)
+            .expect("an unbounded budget is never spent");
+        Ok(rel
+            .and_then(|rel| smaller_merged(&reduced, &rel))
+            .unwrap_or(reduced))
     }
 
     /// The generalized automaton of `f` and its atoms' names.
@@ -216,14 +224,10 @@ impl Translator {
             .flatten();
         // A third: the reduced automaton with the successors that read one
         // letter with the same marks merged, when that makes it smaller.
-        let merged = reduced.as_ref().and_then(|(r, rel)| {
-            let m = crate::mark_subsets::merge_by_marks(r, rel.as_ref()?)?;
-            if m.state_count() >= r.state_count() {
-                return None;
-            }
-            let m = m.reduce();
-            (m.state_count() < r.state_count()).then(|| Gba::from_tgba(&m))
-        });
+        let merged = reduced
+            .as_ref()
+            .and_then(|(r, rel)| smaller_merged(r, rel.as_ref()?))
+            .map(|m| Gba::from_tgba(&m));
         let reduced = reduced.map(|(t, _)| Gba::from_tgba(&t));
         let size = |b: &Buchi| (b.state_count(), b.edge_count());
         // The smallest few degeneralizations of each pipeline are reduced,
@@ -256,6 +260,18 @@ impl Translator {
             &mut negation,
         ))
     }
+}
+
+/// The reduced automaton `r` (with its direct simulation `rel`) with the
+/// successors that read one letter with the same marks merged, reduced
+/// again, when that has fewer states than `r`.
+fn smaller_merged(r: &Tgba, rel: &crate::tgba::Relation) -> Option<Tgba> {
+    let m = crate::mark_subsets::merge_by_marks(r, rel)?;
+    if m.state_count() >= r.state_count() {
+        return None;
+    }
+    let m = m.reduce();
+    (m.state_count() < r.state_count()).then_some(m)
 }
 
 /// `ba` (for `f`), or the minimal weak deterministic automaton of its
