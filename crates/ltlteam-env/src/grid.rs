@@ -220,21 +220,7 @@ pub fn environment(grid: &Grid, options: GridOptions) -> Environment {
             }
         }
     }
-    let mut adjacency = vec![Vec::new(); regions.len()];
-    for &(a, b, c) in &edges {
-        adjacency[a.index()].push((b, c));
-        adjacency[b.index()].push((a, c));
-    }
-    for adj in &mut adjacency {
-        adj.sort_unstable();
-    }
-    Environment {
-        regions,
-        edges,
-        groups: Vec::new(),
-        adjacency,
-        grid_blocks: Some((bw, bh)),
-    }
+    Environment::new(regions, edges, Some((bw, bh)))
 }
 
 /// Reads a PGM image (binary `P5` or text `P2`): width, height, maximum

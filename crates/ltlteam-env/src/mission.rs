@@ -55,6 +55,8 @@ pub struct Environment {
     /// For a grid map, its size in blocks (columns, rows), to explain names
     /// of blocked cells.
     pub grid_blocks: Option<(usize, usize)>,
+    /// The regions by name, kept by [`Environment::reindex`].
+    by_name: rustc_hash::FxHashMap<String, RegionId>,
 }
 
 impl Environment {
@@ -83,8 +85,54 @@ impl Environment {
         suggest(name, self.regions.iter().map(|r| r.name.as_str()))
     }
 
+    /// A workspace of these regions and edges (adjacency is derived), with
+    /// no groups.
+    pub fn new(
+        regions: Vec<Region>,
+        edges: Vec<(RegionId, RegionId, u64)>,
+        grid_blocks: Option<(usize, usize)>,
+    ) -> Environment {
+        let mut adjacency = vec![Vec::new(); regions.len()];
+        for &(a, b, c) in &edges {
+            adjacency[a.index()].push((b, c));
+            adjacency[b.index()].push((a, c));
+        }
+        for adj in &mut adjacency {
+            adj.sort_unstable();
+        }
+        let mut env = Environment {
+            regions,
+            edges,
+            groups: Vec::new(),
+            adjacency,
+            grid_blocks,
+            by_name: Default::default(),
+        };
+        env.reindex();
+        env
+    }
+
+    /// Rebuilds the index of regions by name; call it after renaming or
+    /// adding regions.
+    pub fn reindex(&mut self) {
+        self.by_name.clear();
+        for (i, r) in self.regions.iter().enumerate() {
+            self.by_name
+                .entry(r.name.clone())
+                .or_insert(RegionId(i as u32));
+        }
+    }
+
     /// The region named `name`.
     pub fn region(&self, name: &str) -> Option<RegionId> {
+        match self.by_name.get(name) {
+            Some(&id) if self.regions.get(id.index()).is_some_and(|r| r.name == name) => {
+                return Some(id)
+            }
+            _ if self.by_name.len() == self.regions.len() => return None,
+            _ => {}
+        }
+        // The index is stale (regions were changed without reindexing).
         self.regions
             .iter()
             .position(|r| r.name == name)
@@ -282,6 +330,25 @@ pub struct Mission {
 }
 
 impl Mission {
+    /// Whether `word` is a name the mission declares: a region, group,
+    /// robot or class. In the task such a word is that name.
+    pub fn declares(&self, word: &str) -> bool {
+        self.environment.region(word).is_some()
+            || self.environment.groups.iter().any(|g| g.name == word)
+            || self.robots.iter().any(|r| r.name == word)
+            || self.classes.iter().any(|c| c.name == word)
+    }
+
+    /// Parses the task into `store`: in the mission's syntax, with every
+    /// declared name read as that name (`G1`, `Gate` or `1` when a region
+    /// is so named).
+    pub fn parse_task(
+        &self,
+        store: &mut ltlteam_ltl::Store,
+    ) -> Result<ltlteam_ltl::FormulaId, ltlteam_ltl::ParseError> {
+        ltlteam_ltl::parse_declared(store, &self.task, self.syntax, &|w| self.declares(w))
+    }
+
     /// The class of robot `i`.
     pub fn class_of(&self, i: usize) -> &Class {
         &self.classes[self.robots[i].class.index()]
@@ -387,6 +454,22 @@ fn expect_str<'n>(node: &'n Node, what: &str) -> Result<&'n str, MissionError> {
             format!("{what} must be a name, found {}", node.kind()),
         )
     })
+}
+
+/// Names that the task could not write: a region, group, robot or class
+/// name with `@` or `>=` would read as a team atom (`R1@q5`, `q>=2`).
+fn check_name(pos: Pos, name: &str, what: &str) -> Result<(), MissionError> {
+    if name.contains('@') || name.contains(">=") {
+        return Err(MissionError::at(
+            pos,
+            format!("{what} '{name}' contains '@' or '>=', which the task reads as a team atom (R1@q5, q>=2)"),
+        )
+        .help(Some(format!(
+            "rename it, say to '{}'",
+            name.replace('@', "_at_").replace(">=", "_ge_")
+        ))));
+    }
+    Ok(())
 }
 
 /// The keys of a mapping, checked against the allowed ones (with a
@@ -560,6 +643,7 @@ pub fn parse_mission_with(
             .map(|(_, v)| *v)
             .ok_or_else(|| MissionError::at(item.pos, "a robot needs a start region"))?;
         let name = expect_str(name_node, "a robot's name")?.to_owned();
+        check_name(name_node.pos, &name, "the robot")?;
         if robots.iter().any(|r| r.name == name) {
             return Err(MissionError::at(
                 name_node.pos,
@@ -715,6 +799,7 @@ fn parse_classes(env: &Environment, node: &Node) -> Result<Vec<Class>, MissionEr
     let mut default_defined = false;
     for (k, v) in expect_map(node, "classes")? {
         let name = expect_str(k, "a class name")?.to_owned();
+        check_name(k.pos, &name, "the class")?;
         let clash = if env.region(&name).is_some() {
             Some("a region")
         } else if env.groups.iter().any(|g| g.name == name) {
@@ -896,15 +981,17 @@ fn parse_geojson(
     let features = field(&doc, "features")
         .ok_or_else(|| at(doc.pos, "the collection has no 'features'".into()))?;
     let mut named: Vec<(String, Vec<[f64; 2]>)> = Vec::new();
+    let mut seen: rustc_hash::FxHashSet<String> = Default::default();
     for f in expect_seq(&features, "features").map_err(|e| at(features.pos, e.message))? {
         let props = field(f, "properties")
             .ok_or_else(|| at(f.pos, "a feature has no 'properties'".into()))?;
         let name = field(&props, "name")
             .and_then(|n| n.as_str().map(str::to_owned))
             .ok_or_else(|| at(props.pos, "a feature has no 'name' property".into()))?;
-        if named.iter().any(|(n, _)| *n == name) {
+        if !seen.insert(name.clone()) {
             return Err(at(f.pos, format!("two features are named '{name}'")));
         }
+        check_name(props.pos, &name, "the region").map_err(|e| at(props.pos, e.message))?;
         let geometry = field(f, "geometry")
             .ok_or_else(|| at(f.pos, format!("the feature '{name}' has no geometry")))?;
         if field(&geometry, "type").as_ref().and_then(Node::as_str) != Some("Polygon") {
@@ -1128,6 +1215,7 @@ fn parse_grid(
     if let Some(names) = get("names") {
         for (k, v) in expect_map(names, "names")? {
             let new = expect_str(k, "a name")?;
+            check_name(k.pos, new, "the name")?;
             let id = region_ref(&env, v, &format!("the name '{new}'"))?;
             if env.region(new).is_some() {
                 return Err(MissionError::at(
@@ -1136,6 +1224,7 @@ fn parse_grid(
                 ));
             }
             env.regions[id.index()].name = new.to_owned();
+            env.reindex();
         }
     }
     if env.regions.is_empty() {
@@ -1253,14 +1342,20 @@ fn parse_environment(
     }
     let regions_node = get("regions")
         .ok_or_else(|| MissionError::at(node.pos, "the environment has no 'regions'"))?;
-    let mut env = Environment {
-        regions: Vec::new(),
-        edges: Vec::new(),
-        groups: Vec::new(),
-        adjacency: Vec::new(),
-        grid_blocks: None,
-    };
-    for item in expect_seq(regions_node, "regions")? {
+    let mut env = Environment::new(Vec::new(), Vec::new(), None);
+    let region_items = expect_seq(regions_node, "regions")?;
+    if region_items.len() > u16::MAX as usize {
+        return Err(MissionError::at(
+            regions_node.pos,
+            format!(
+                "the environment lists {} regions; at most {} are supported",
+                region_items.len(),
+                u16::MAX
+            ),
+        ));
+    }
+    let mut seen: rustc_hash::FxHashSet<String> = Default::default();
+    for item in region_items {
         let (name_node, region) = match &item.value {
             Value::Scalar { text, .. } => (
                 item,
@@ -1319,7 +1414,8 @@ fn parse_environment(
                 "a region name cannot be empty",
             ));
         }
-        if env.regions.iter().any(|r| r.name == region.name) {
+        check_name(name_node.pos, &region.name, "the region")?;
+        if !seen.insert(region.name.clone()) {
             return Err(MissionError::at(
                 name_node.pos,
                 format!("the region '{}' is defined twice", region.name),
@@ -1327,6 +1423,7 @@ fn parse_environment(
         }
         env.regions.push(region);
     }
+    env.reindex();
     if env.regions.is_empty() {
         return Err(MissionError::at(
             regions_node.pos,
@@ -1405,6 +1502,7 @@ fn edge_item(
 fn parse_groups(env: &mut Environment, groups: &Node) -> Result<(), MissionError> {
     for (k, v) in expect_map(groups, "groups")? {
         let name = expect_str(k, "a group name")?.to_owned();
+        check_name(k.pos, &name, "the group")?;
         if env.region(&name).is_some() {
             return Err(MissionError::at(
                 k.pos,

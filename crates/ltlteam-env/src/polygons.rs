@@ -141,21 +141,7 @@ pub fn partition(
             polygon: Some(ring),
         })
         .collect();
-    let mut adjacency = vec![Vec::new(); n];
-    for &(a, b, c) in &edges {
-        adjacency[a.index()].push((b, c));
-        adjacency[b.index()].push((a, c));
-    }
-    for adj in &mut adjacency {
-        adj.sort_unstable();
-    }
-    Ok(Environment {
-        regions,
-        edges,
-        groups: Vec::new(),
-        adjacency,
-        grid_blocks: None,
-    })
+    Ok(Environment::new(regions, edges, None))
 }
 
 /// A free-space polygon with holes, split into triangles named `t0`, `t1`,

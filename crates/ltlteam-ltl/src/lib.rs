@@ -19,5 +19,5 @@ mod simplify;
 
 pub use eval::{LassoWord, Letter};
 pub use formula::{AtomId, FormulaId, Node, Store};
-pub use parse::{parse, parse_with, Dialect, ParseError, MAX_DEPTH};
+pub use parse::{parse, parse_declared, parse_with, Dialect, ParseError, MAX_DEPTH};
 pub use print::{is_plain_atom, Syntax};

@@ -191,6 +191,10 @@ enum Token {
 struct Lexer<'a> {
     input: &'a str,
     pos: usize,
+    /// Names declared by the caller (a mission's regions, groups, robots
+    /// and classes): a whole word that is one of them is an atom, even
+    /// where it would otherwise read as operators (`G1`, `Gate`, `1`).
+    names: Option<&'a dyn Fn(&str) -> bool>,
 }
 
 fn is_ident_start(c: char) -> bool {
@@ -306,6 +310,31 @@ impl<'a> Lexer<'a> {
         if self.rest().starts_with('⊥') {
             self.pos += '⊥'.len_utf8();
             return Ok((Token::Const(false), start));
+        }
+        if let Some(declared) = self.names {
+            let len = self
+                .rest()
+                .find(|c: char| !is_ident_char(c))
+                .unwrap_or(self.rest().len());
+            let word = &self.rest()[..len];
+            let next = self.rest()[len..].as_bytes().first().copied();
+            // A declared word stands for itself unless it starts a team
+            // atom (`R1@q5`, `q>=2`), which the next rule reads whole.
+            if len > 0
+                && declared(word)
+                && next != Some(b'@')
+                && !self.rest()[len..].starts_with(">=")
+            {
+                self.pos += len;
+                return Ok((Token::Atom(word.to_owned()), start));
+            }
+            if len > 0 && next == Some(b'@') {
+                if let Some(tlen) = team_atom(self.rest()) {
+                    let atom = &self.rest()[..tlen];
+                    self.pos += tlen;
+                    return Ok((Token::Atom(atom.to_owned()), start));
+                }
+            }
         }
         if let Some(len) = team_atom(self.rest()) {
             let word = &self.rest()[..len];
@@ -541,7 +570,33 @@ pub fn parse_with(
     input: &str,
     dialect: Dialect,
 ) -> Result<FormulaId, ParseError> {
-    let mut lexer = Lexer { input, pos: 0 };
+    parse_impl(store, input, dialect, None)
+}
+
+/// Parses `input` as [`parse_with`] does, except that a whole word for which
+/// `declared` holds is an atom: in a mission, a region, group, robot or
+/// class named `G1`, `Gate`, `X2`, `U` or `1` is that name, never operators.
+/// Team atoms (`R1@q5`, `q>=2`) read as usual.
+pub fn parse_declared(
+    store: &mut Store,
+    input: &str,
+    dialect: Dialect,
+    declared: &dyn Fn(&str) -> bool,
+) -> Result<FormulaId, ParseError> {
+    parse_impl(store, input, dialect, Some(declared))
+}
+
+fn parse_impl(
+    store: &mut Store,
+    input: &str,
+    dialect: Dialect,
+    names: Option<&dyn Fn(&str) -> bool>,
+) -> Result<FormulaId, ParseError> {
+    let mut lexer = Lexer {
+        input,
+        pos: 0,
+        names,
+    };
     let mut machine = Machine {
         store,
         input,

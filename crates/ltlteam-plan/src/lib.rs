@@ -264,8 +264,7 @@ pub fn task_model(mission: &Mission, automaton: Option<Buchi>) -> Result<TaskMod
 /// (so that it may tell apart words that differ only by repeated letters).
 pub fn negated_task_model(mission: &Mission) -> Result<(TaskModel, bool), PlanError> {
     let mut store = Store::new();
-    let f = ltlteam_ltl::parse_with(&mut store, &mission.task, mission.syntax)
-        .map_err(PlanError::Task)?;
+    let f = mission.parse_task(&mut store).map_err(PlanError::Task)?;
     let uses_next = store
         .subformulas(f)
         .into_iter()
@@ -279,8 +278,7 @@ fn task_model_of(
     negate: bool,
 ) -> Result<TaskModel, PlanError> {
     let mut store = Store::new();
-    let f = ltlteam_ltl::parse_with(&mut store, &mission.task, mission.syntax)
-        .map_err(PlanError::Task)?;
+    let f = mission.parse_task(&mut store).map_err(PlanError::Task)?;
     let mut named = vec![false; mission.robots.len()];
     let mut resolve = |name: &str, offset: Option<usize>| -> Result<atoms::Atom, PlanError> {
         let atom = atoms::resolve(mission, name).map_err(|e| PlanError::UnknownAtom {

@@ -199,7 +199,8 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
     let suffix_cost = suffix_total / plan.suffix_cycles;
     // The task, on the word of occupied regions.
     let mut store = Store::new();
-    let f = ltlteam_ltl::parse_with(&mut store, &mission.task, mission.syntax)
+    let f = mission
+        .parse_task(&mut store)
         .map_err(|e| VerifyError(format!("the task does not parse: {e}")))?;
     let mut holds: Vec<(ltlteam_ltl::AtomId, AtomTest<'_>)> = Vec::new();
     for a in store.atoms_of(f) {

@@ -582,7 +582,8 @@ fn plan(
 /// stack.
 fn shallow_task(mission: &ltlteam::env::Mission) -> bool {
     let mut store = Store::new();
-    parse_with(&mut store, &mission.task, mission.syntax)
+    mission
+        .parse_task(&mut store)
         .map(|f| store.depth(f) <= INLINE_DEPTH)
         .unwrap_or(true)
 }
@@ -719,29 +720,31 @@ fn verify(py: Python<'_>, mission: &NativeMission, plan: &str) -> PyResult<Strin
     Ok(v.to_string())
 }
 
-/// What to draw of a plan document.
-fn drawing(plan: &str) -> PyResult<ltlteam::render::Drawing> {
-    read_document(plan)?
-        .to_drawing()
-        .map_err(PyValueError::new_err)
+/// What to draw of a plan document, once the verifier has passed it.
+fn drawing(mission: &NativeMission, plan: &str) -> PyResult<ltlteam::render::Drawing> {
+    let doc = read_document(plan)?;
+    session::require_valid(&mission.loaded.mission, &doc).map_err(PyValueError::new_err)?;
+    doc.to_drawing().map_err(PyValueError::new_err)
 }
 
 /// The plan drawn over its workspace, as SVG.
 #[pyfunction]
 fn render_svg(mission: &NativeMission, plan: &str) -> PyResult<String> {
-    ltlteam::render::svg(&mission.loaded.mission, &drawing(plan)?).map_err(PyValueError::new_err)
+    ltlteam::render::svg(&mission.loaded.mission, &drawing(mission, plan)?)
+        .map_err(PyValueError::new_err)
 }
 
 /// A self-contained page that animates the plan.
 #[pyfunction]
 fn render_html(mission: &NativeMission, plan: &str) -> PyResult<String> {
-    ltlteam::render::html(&mission.loaded.mission, &drawing(plan)?).map_err(PyValueError::new_err)
+    ltlteam::render::html(&mission.loaded.mission, &drawing(mission, plan)?)
+        .map_err(PyValueError::new_err)
 }
 
 /// Each robot's waypoints, as JSON text (schema `ltlteam/waypoints/v1`).
 #[pyfunction]
 fn waypoints(mission: &NativeMission, plan: &str) -> PyResult<String> {
-    let d = drawing(plan)?;
+    let d = drawing(mission, plan)?;
     let routes = ltlteam::render::waypoints::routes(&mission.loaded.mission, &d)
         .map_err(PyValueError::new_err)?;
     let mut doc = WaypointsDocument::new(&d, &routes);

@@ -58,7 +58,12 @@ fn write_fixed<S: Serializer>(x: u128, scale: u128, s: S) -> Result<S::Ok, S::Er
 fn read_fixed<'de, D: Deserializer<'de>>(d: D, scale: u128, what: &str) -> Result<u128, D::Error> {
     let x = f64::deserialize(d)?;
     let scaled = (x * scale as f64).round();
-    if !(0.0..3.4e38).contains(&scaled) {
+    // Amounts past 128 bits are written saturated (as the nearest double
+    // of 2^128 - 1, which is 2^128); they read back saturated.
+    if scaled.is_finite() && scaled >= u128::MAX as f64 {
+        return Ok(u128::MAX);
+    }
+    if !(0.0..3.5e38).contains(&scaled) {
         return Err(serde::de::Error::custom(format!(
             "{what} must be a number of at least 0, found {x}"
         )));
@@ -122,6 +127,7 @@ impl fmt::Display for Millionths {
 
 /// The costs of a plan.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Cost {
     /// The prefix's cost.
     pub prefix: Thousandths,
@@ -135,6 +141,7 @@ pub struct Cost {
 
 /// The figures of a planning run.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct StatsDocument {
     /// The ordered team's size, N!/(N−n)!.
     pub team_states: Count,
@@ -195,6 +202,7 @@ impl StatsDocument {
 
 /// From how many starts the task can be satisfied (`--all-starts`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SatisfyingStarts {
     /// Sets of occupied regions.
     pub quotient: u64,
@@ -208,6 +216,7 @@ pub struct SatisfyingStarts {
 /// (and `limit` with a plan so far) has `prefix`, `suffix`,
 /// `suffix_cycles` and `cost`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PlanDocument {
     /// Always [`PLAN_SCHEMA`].
     pub schema: String,
@@ -380,6 +389,7 @@ impl PlanDocument {
     /// The plan to hand to the verifier: refused unless the status is
     /// `found` and the plan's lists are there.
     pub fn to_check(&self) -> Result<PlanToCheck, String> {
+        self.check_fields()?;
         // A limit that carries its best plan so far has a plan to check.
         let carries_plan = self.status == Status::Limit && self.suffix.is_some();
         if self.status != Status::Found && !carries_plan {
@@ -405,8 +415,91 @@ impl PlanDocument {
         })
     }
 
+    /// Checks what the fields say of each other: the schema, a plan's
+    /// lists and costs where the status has a plan, the bound at most the
+    /// objective, `optimal` only when the bound meets it, the gap as their
+    /// difference.
+    pub fn check_fields(&self) -> Result<(), String> {
+        if self.schema != PLAN_SCHEMA {
+            return Err(format!(
+                "the schema is \"{}\"; this version of ltlteam reads \"{PLAN_SCHEMA}\"",
+                self.schema
+            ));
+        }
+        let has_plan = self.prefix.is_some() || self.suffix.is_some() || self.cost.is_some();
+        match self.status {
+            Status::Found => {
+                for (field, present) in [
+                    ("prefix", self.prefix.is_some()),
+                    ("suffix", self.suffix.is_some()),
+                    ("cost", self.cost.is_some()),
+                ] {
+                    if !present {
+                        return Err(format!("a plan with status \"found\" needs '{field}'"));
+                    }
+                }
+            }
+            Status::Infeasible if has_plan => {
+                return Err(
+                    "a plan with status \"infeasible\" has no prefix, suffix or cost".into(),
+                )
+            }
+            Status::Limit if has_plan => {
+                for (field, present) in [
+                    ("prefix", self.prefix.is_some()),
+                    ("suffix", self.suffix.is_some()),
+                    ("cost", self.cost.is_some()),
+                ] {
+                    if !present {
+                        return Err(format!(
+                            "a plan with status \"limit\" that carries a plan needs '{field}'"
+                        ));
+                    }
+                }
+            }
+            _ => {}
+        }
+        if self.optimal.is_some() && self.status != Status::Found {
+            return Err("'optimal' belongs to plans with status \"found\"".into());
+        }
+        if let Some(c) = &self.cost {
+            if c.suffix_weight.0 == 0 {
+                return Err("cost.suffix_weight must be a number above 0".into());
+            }
+            if let Some(lb) = self.lower_bound {
+                if lb > c.objective {
+                    return Err(format!(
+                        "the lower bound {lb} is above the plan's objective {}",
+                        c.objective
+                    ));
+                }
+                if self.optimal == Some(true) && lb != c.objective {
+                    return Err(format!(
+                        "'optimal' is true but the lower bound {lb} is below the objective {}",
+                        c.objective
+                    ));
+                }
+                if let Some(gap) = self.gap {
+                    if gap.0 != c.objective.0 - lb.0 {
+                        return Err(format!(
+                            "the gap {gap} is not the objective {} minus the lower bound {lb}",
+                            c.objective
+                        ));
+                    }
+                }
+            } else if self.optimal == Some(true) {
+                return Err("'optimal' is true but the plan has no lower bound".into());
+            }
+        }
+        if self.gap.is_some() && (self.cost.is_none() || self.lower_bound.is_none()) {
+            return Err("'gap' needs both 'cost' and 'lower_bound'".into());
+        }
+        Ok(())
+    }
+
     /// What `render` draws: the robots and their configurations.
     pub fn to_drawing(&self) -> Result<ltlteam_render::Drawing, String> {
+        self.check_fields()?;
         let (prefix, suffix) = self.lists()?;
         if suffix.is_empty() {
             return Err("the plan has an empty suffix: nothing to draw".into());

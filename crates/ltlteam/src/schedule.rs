@@ -306,7 +306,8 @@ pub fn simulate_runs(
 ) -> Result<SimulationSummary, String> {
     let env = &mission.environment;
     let mut store = ltlteam_ltl::Store::new();
-    let f = ltlteam_ltl::parse_with(&mut store, &mission.task, mission.syntax)
+    let f = mission
+        .parse_task(&mut store)
         .map_err(|e| format!("the task does not parse: {e}"))?;
     // The task's atoms, each evaluated on the robots' identities.
     let mut meanings = Vec::new();

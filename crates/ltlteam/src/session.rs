@@ -106,11 +106,40 @@ impl fmt::Display for InputError {
 
 impl std::error::Error for InputError {}
 
-/// Reads a UTF-8 text file.
+/// The largest input file read (missions, plans, schedules, maps,
+/// automata, formula files): 256 MiB. A larger file, or an endless one such
+/// as `/dev/zero`, is refused after reading this much.
+pub const MAX_INPUT_BYTES: u64 = 256 << 20;
+
+/// Reads at most [`MAX_INPUT_BYTES`] of a file (`-` is standard input), or
+/// says that it is larger.
+pub fn read_bytes(path: &Path) -> Result<Vec<u8>, String> {
+    use std::io::Read;
+    let file = path.display().to_string();
+    let mut bytes = Vec::new();
+    let result = if path.as_os_str() == "-" {
+        std::io::stdin()
+            .lock()
+            .take(MAX_INPUT_BYTES + 1)
+            .read_to_end(&mut bytes)
+    } else {
+        std::fs::File::open(path).and_then(|f| f.take(MAX_INPUT_BYTES + 1).read_to_end(&mut bytes))
+    };
+    result.map_err(|e| format!("cannot read {file}: {e}"))?;
+    if bytes.len() as u64 > MAX_INPUT_BYTES {
+        return Err(format!(
+            "{file} is larger than {} MiB, the largest input read",
+            MAX_INPUT_BYTES >> 20
+        ));
+    }
+    Ok(bytes)
+}
+
+/// Reads a UTF-8 text file (`-` is standard input), at most
+/// [`MAX_INPUT_BYTES`].
 pub fn read_text(path: &Path) -> Result<String, InputError> {
     let file = path.display().to_string();
-    let bytes = std::fs::read(path)
-        .map_err(|e| InputError::plain(None, format!("cannot read {file}: {e}")))?;
+    let bytes = read_bytes(path).map_err(|e| InputError::plain(None, e))?;
     String::from_utf8(bytes).map_err(|e| {
         InputError::plain(
             None,
@@ -150,10 +179,7 @@ pub fn mission_from_text(
     file: &str,
     dir: &Path,
 ) -> Result<LoadedMission, InputError> {
-    let load = |name: &str| -> Result<Vec<u8>, String> {
-        let p = dir.join(name);
-        std::fs::read(&p).map_err(|e| format!("cannot read {}: {e}", p.display()))
-    };
+    let load = |name: &str| -> Result<Vec<u8>, String> { read_bytes(&dir.join(name)) };
     let mission = parse_mission_with(&text, &load).map_err(|e| match e.pos {
         Some(p) => InputError::at(file, &text, p.line, p.column, e.message, e.help),
         None => InputError::plain(Some(file), e.to_string()),
@@ -395,4 +421,16 @@ pub fn verify_document(
     }
     let check = doc.to_check()?;
     Ok(verify::verify(&mission, &check).map_err(|e| e.0))
+}
+
+/// Verifies a plan document before a command uses it (`render`, `schedule`,
+/// `verify-schedule`, `simulate` and their Python equivalents): a plan that
+/// does not hold is refused with the verifier's reason, as bad input.
+pub fn require_valid(mission: &Mission, doc: &PlanDocument) -> Result<verify::Verified, String> {
+    match verify_document(mission, doc)? {
+        Ok(v) => Ok(v),
+        Err(why) => Err(format!(
+            "the plan does not hold for this mission: {why} (ltlteam verify checks a plan)"
+        )),
+    }
 }

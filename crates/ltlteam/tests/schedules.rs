@@ -321,7 +321,7 @@ fn word_of(
     Vec<Vec<ltlteam::ltl::AtomId>>,
 ) {
     let mut store = ltlteam::ltl::Store::new();
-    let f = ltlteam::ltl::parse_with(&mut store, &m.task, m.syntax).unwrap();
+    let f = m.parse_task(&mut store).unwrap();
     let env = &m.environment;
     let mut atoms = vec![Vec::new(); env.regions.len()];
     for a in store.atoms_of(f) {

@@ -77,6 +77,10 @@ pub fn run(args: RenderArgs) -> u8 {
         }
     };
     let mission = &loaded.mission;
+    if let Err(e) = ltlteam::session::require_valid(mission, &doc) {
+        eprintln!("error: {}: {e}", args.plan.display());
+        return 2;
+    }
     let drawing = match doc.to_drawing() {
         Ok(d) => d,
         Err(e) => {

@@ -40,6 +40,8 @@ fn load(
     plan: &std::path::Path,
 ) -> Result<(ltlteam::env::Mission, Scheduled), String> {
     let (loaded, doc) = load_mission_and_plan(mission, plan).map_err(|e| e.to_string())?;
+    session::require_valid(&loaded.mission, &doc)
+        .map_err(|e| format!("error: {}: {e}", plan.display()))?;
     let scheduled =
         execution(&loaded.mission, &doc).map_err(|e| format!("error: {}: {e}", plan.display()))?;
     Ok((loaded.mission, scheduled))

@@ -80,10 +80,10 @@ pub fn run(args: Args) -> u8 {
         });
     }
     for path in &args.files {
-        let bytes = match std::fs::read(path) {
+        let bytes = match ltlteam::session::read_bytes(path) {
             Ok(b) => b,
             Err(e) => {
-                eprintln!("error: cannot read {}: {e}", path.display());
+                eprintln!("error: {e}");
                 failed = true;
                 continue;
             }

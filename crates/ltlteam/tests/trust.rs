@@ -1,0 +1,301 @@
+//! Trust: no wrong answers, no crashes, our own outputs read back. Each
+//! test here first reproduced a defect (it failed on the version before the
+//! fix).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn ltlteam(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_ltlteam"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn root() -> PathBuf {
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("ltlteam-trust-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn write(dir: &Path, name: &str, body: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, body).unwrap();
+    p.display().to_string()
+}
+
+fn plan_json(mission: &str, extra: &[&str]) -> serde_json::Value {
+    let mut args = vec!["plan", mission, "--json"];
+    args.extend_from_slice(extra);
+    let out = ltlteam(&args);
+    serde_json::from_slice(&out.stdout)
+        .unwrap_or_else(|e| panic!("{e}: {}{}", text(&out.stdout), text(&out.stderr)))
+}
+
+/// Every command that takes a plan refuses one that `verify` rejects, with
+/// the verifier's reason (exit 2), instead of scheduling, drawing or
+/// simulating it.
+#[test]
+fn commands_that_take_a_plan_verify_it_first() {
+    let dir = scratch("verify-first");
+    let mission = root().join("examples/kloetzer-belta-2006.yaml");
+    let mission = mission.to_str().unwrap();
+    let good = plan_json(mission, &[]);
+    let mut tampered: Vec<(&str, serde_json::Value)> = Vec::new();
+    // A dropped step: the cycle no longer closes through adjacent regions.
+    let mut v = good.clone();
+    v["suffix"].as_array_mut().unwrap().pop();
+    tampered.push(("dropped-step", v));
+    // A wrong start.
+    let mut v = good.clone();
+    v["prefix"][0][0] = "q2".into();
+    tampered.push(("wrong-start", v));
+    // A jump between regions that are not adjacent.
+    let mut v = good.clone();
+    let n = v["prefix"].as_array().unwrap().len();
+    v["prefix"][n - 1][0] = "q10".into();
+    tampered.push(("jump", v));
+    for (name, v) in &tampered {
+        let plan = write(&dir, &format!("{name}.json"), &v.to_string());
+        let out = ltlteam(&["verify", mission, &plan]);
+        assert_eq!(out.status.code(), Some(1), "{name}: verify");
+        let sched = dir.join(format!("{name}-schedule.json"));
+        for args in [
+            vec!["schedule", mission, &plan, "-o", sched.to_str().unwrap()],
+            vec!["simulate", mission, &plan, "--runs", "3"],
+            vec!["render", mission, &plan, "-o", "x.svg"],
+            vec!["render", mission, &plan, "-o", "route.json"],
+        ] {
+            let out = ltlteam(&args);
+            assert_eq!(
+                out.status.code(),
+                Some(2),
+                "{name}: {args:?}: {}",
+                text(&out.stdout)
+            );
+            let err = text(&out.stderr);
+            assert!(
+                err.contains("does not hold for this mission"),
+                "{name}: {args:?}: {err}"
+            );
+            assert!(!err.contains("Err(") && !err.contains("Some("), "{err}");
+        }
+        assert!(!sched.exists(), "{name}: a schedule was written");
+    }
+    // verify-schedule: a valid schedule of the good plan, paired with a
+    // tampered plan, is refused for the plan.
+    let good_plan = write(&dir, "good.json", &good.to_string());
+    let sched = dir.join("good-schedule.json");
+    let out = ltlteam(&[
+        "schedule",
+        mission,
+        &good_plan,
+        "-o",
+        sched.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let bad_plan = dir.join("dropped-step.json");
+    let out = ltlteam(&[
+        "verify-schedule",
+        mission,
+        bad_plan.to_str().unwrap(),
+        sched.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("does not hold"));
+}
+
+/// The fields of a plan document are checked exactly: the schema, a plan's
+/// cost, the bound against the objective and `optimal`.
+#[test]
+fn plan_documents_are_checked_field_by_field() {
+    let dir = scratch("fields");
+    let mission = root().join("examples/kloetzer-belta-2006.yaml");
+    let mission = mission.to_str().unwrap();
+    let good = plan_json(mission, &[]);
+    let objective = good["cost"]["objective"].as_f64().unwrap();
+    let cases: Vec<(&str, Box<dyn Fn(&mut serde_json::Value)>, &str)> = vec![
+        (
+            "schema",
+            Box::new(|v| v["schema"] = "ltlteam/plan/v2".into()),
+            "schema",
+        ),
+        (
+            "bound",
+            Box::new(move |v| v["lower_bound"] = (objective + 5.0).into()),
+            "above the plan's objective",
+        ),
+        (
+            "optimal",
+            Box::new(move |v| v["lower_bound"] = (objective - 1.0).into()),
+            "'optimal' is true",
+        ),
+        (
+            "no-cost",
+            Box::new(|v| {
+                v.as_object_mut().unwrap().remove("cost");
+            }),
+            "needs 'cost'",
+        ),
+        (
+            "unknown-field",
+            Box::new(|v| v["costs"] = 3.into()),
+            "unknown field",
+        ),
+    ];
+    for (name, edit, says) in cases {
+        let mut v = good.clone();
+        edit(&mut v);
+        let plan = write(&dir, &format!("{name}.json"), &v.to_string());
+        let out = ltlteam(&["verify", mission, &plan]);
+        assert_eq!(out.status.code(), Some(2), "{name}: {}", text(&out.stdout));
+        assert!(
+            text(&out.stderr).contains(says),
+            "{name}: {}",
+            text(&out.stderr)
+        );
+    }
+}
+
+/// A saturated count (the ordered team of a large fleet passes 128 bits)
+/// reads back.
+#[test]
+fn saturated_counts_read_back() {
+    let dir = scratch("saturated");
+    let mission = root().join("examples/kloetzer-belta-2006.yaml");
+    let mission = mission.to_str().unwrap();
+    let mut v = plan_json(mission, &[]);
+    v["stats"]["team_states"] = serde_json::json!(3.402823669209385e38);
+    let plan = write(&dir, "p.json", &v.to_string());
+    for args in [
+        vec!["verify", mission, &plan],
+        vec!["render", mission, &plan, "-o", "/dev/null.svg"],
+    ] {
+        let out = ltlteam(&args);
+        assert!(
+            !text(&out.stderr).contains("a count must be"),
+            "{args:?}: {}",
+            text(&out.stderr)
+        );
+    }
+    let out = ltlteam(&["verify", mission, &plan]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+}
+
+/// In a mission's task, a word that is a declared name is that name, even
+/// where Spot's reading would see operators.
+#[test]
+fn declared_names_are_atoms_in_the_task() {
+    let dir = scratch("names");
+    let cases = [
+        // regions F1, G1: `G F G1` must visit G1, not read `G 1`.
+        (
+            "environment:\n  regions: [F1, G1, h]\n  edges: [[F1, G1], [G1, h]]\nrobots:\n  - {name: A, start: h}\ntask: \"G F G1 & G F h\"\n",
+            2.0,
+        ),
+        // Gate is a region, not `G ate`.
+        (
+            "environment:\n  regions: [Gate, ate, hall]\n  edges: [[Gate, hall], [hall, ate]]\nrobots:\n  - {name: A, start: ate}\ntask: \"F Gate\"\n",
+            2.0,
+        ),
+        // networkx-style integer nodes: 1 and 0 are regions, not constants.
+        (
+            "environment:\n  regions: [\"0\", \"1\", \"2\"]\n  edges: [[\"0\", \"1\"], [\"1\", \"2\"]]\nrobots:\n  - {name: A, start: \"2\"}\ntask: \"G F 1 & G F 0\"\n",
+            3.0,
+        ),
+        // X2 and U as regions.
+        (
+            "environment:\n  regions: [X2, U, w]\n  edges: [[w, X2], [X2, U]]\nrobots:\n  - {name: A, start: w}\ntask: \"F U & F X2\"\n",
+            2.0,
+        ),
+    ];
+    for (i, (mission, objective)) in cases.iter().enumerate() {
+        let path = write(&dir, &format!("m{i}.yaml"), mission);
+        let v = plan_json(&path, &[]);
+        assert_eq!(v["status"], "found", "{mission}: {v}");
+        assert_eq!(
+            v["cost"]["objective"].as_f64(),
+            Some(*objective),
+            "{mission}: {v}"
+        );
+        let plan = write(&dir, &format!("p{i}.json"), &v.to_string());
+        let out = ltlteam(&["verify", &path, &plan]);
+        assert_eq!(out.status.code(), Some(0), "{}", text(&out.stdout));
+    }
+    // Without a mission, Spot's reading stays: `G1` is `G 1`.
+    let out = ltlteam(&["translate", "-f", "G1", "--stats"]);
+    assert_eq!(out.status.code(), Some(0));
+    // Names the task could not write are refused with a suggestion.
+    let bad = write(
+        &dir,
+        "at.yaml",
+        "environment:\n  regions: [a@b, c]\n  edges: [[a@b, c]]\nrobots:\n  - {name: A, start: c}\ntask: \"F c\"\n",
+    );
+    let out = ltlteam(&["plan", &bad]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = text(&out.stderr);
+    assert!(err.contains("'a@b'") && err.contains("a_at_b"), "{err}");
+}
+
+/// Endless or huge inputs are refused after a bounded read.
+#[test]
+fn endless_inputs_are_refused() {
+    let out = ltlteam(&["plan", "/dev/zero"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        text(&out.stderr).contains("larger than"),
+        "{}",
+        text(&out.stderr)
+    );
+}
+
+/// Loading is linear in the number of regions.
+#[test]
+fn many_regions_load_quickly() {
+    let dir = scratch("many");
+    let n = 60_000;
+    let mut body = String::from("environment:\n  regions: [");
+    for i in 0..n {
+        if i > 0 {
+            body.push_str(", ");
+        }
+        body.push_str(&format!("r{i}"));
+    }
+    body.push_str("]\n  edges:\n");
+    for i in 1..n {
+        body.push_str(&format!("    - [r{}, r{i}]\n", i - 1));
+    }
+    body.push_str("robots:\n  - {name: A, start: r0}\ntask: \"F r5\"\n");
+    let path = write(&dir, "line.yaml", &body);
+    let start = std::time::Instant::now();
+    let out = ltlteam(&["plan", &path, "--json"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    // A generous budget (the quadratic scan took over 7 s); this guards
+    // against the scan coming back, not a speed target.
+    assert!(start.elapsed().as_secs() < 60);
+    // More than the supported regions: refused at once.
+    let mut body = String::from("environment:\n  regions: [");
+    for i in 0..70_000 {
+        if i > 0 {
+            body.push_str(", ");
+        }
+        body.push_str(&format!("r{i}"));
+    }
+    body.push_str("]\nrobots:\n  - {name: A, start: r0}\ntask: \"F r5\"\n");
+    let path = write(&dir, "over.yaml", &body);
+    let out = ltlteam(&["plan", &path]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        text(&out.stderr).contains("at most 65535"),
+        "{}",
+        text(&out.stderr)
+    );
+}
