@@ -317,7 +317,7 @@ impl<'a> Lexer<'a> {
                 .find(|c: char| !is_ident_char(c))
                 .unwrap_or(self.rest().len());
             let word = &self.rest()[..len];
-            let next = self.rest()[len..].as_bytes().first().copied();
+            let next = self.rest().as_bytes()[len..].first().copied();
             // A declared word stands for itself unless it starts a team
             // atom (`R1@q5`, `q>=2`), which the next rule reads whole.
             if len > 0

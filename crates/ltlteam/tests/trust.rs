@@ -122,7 +122,8 @@ fn plan_documents_are_checked_field_by_field() {
     let mission = mission.to_str().unwrap();
     let good = plan_json(mission, &[]);
     let objective = good["cost"]["objective"].as_f64().unwrap();
-    let cases: Vec<(&str, Box<dyn Fn(&mut serde_json::Value)>, &str)> = vec![
+    type Edit = Box<dyn Fn(&mut serde_json::Value)>;
+    let cases: Vec<(&str, Edit, &str)> = vec![
         (
             "schema",
             Box::new(|v| v["schema"] = "ltlteam/plan/v2".into()),
