@@ -8,6 +8,11 @@ use std::fmt;
 /// Costs are fixed-point integers in thousandths, so sums and ties are exact.
 pub const COST_SCALE: u64 = 1000;
 
+/// The dearest move supported, in thousandths (10^12): an edge's cost
+/// times its class's cost factor. Plans sum such moves in 64 bits (the
+/// explicit search in 128); a search whose sums would pass that says so.
+pub const MAX_MOVE_COST: u64 = 1_000_000_000_000_000;
+
 /// The ID of a region.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct RegionId(pub u32);
@@ -912,6 +917,21 @@ fn parse_classes(env: &Environment, node: &Node) -> Result<Vec<Class>, MissionEr
             }
         }
         class.build_adjacency(env);
+        let dearest = class
+            .adjacency
+            .iter()
+            .flatten()
+            .map(|&(_, c)| c)
+            .max()
+            .unwrap_or(0);
+        if dearest > MAX_MOVE_COST {
+            return Err(MissionError::at(
+                k.pos,
+                format!(
+                    "a move of {what} (an edge's cost times the cost_factor) costs more than 10^12, the most supported"
+                ),
+            ));
+        }
         if name == DEFAULT_CLASS {
             out[0] = class;
         } else {

@@ -330,7 +330,13 @@ pub struct Search<'a, const W: usize, const R: usize> {
     budget: usize,
     /// Scratch: one robot's moves.
     options: Vec<(u16, u64)>,
+    /// A cost passed [`COST_GUARD`]: 64-bit sums are no longer exact, and
+    /// the explicit search (128 bits) takes over.
+    saturated: bool,
 }
+
+/// Costs (millionths) from which the search's 64-bit sums could overflow.
+const COST_GUARD: u64 = u64::MAX / 8;
 
 /// What [`search`] reports besides the result.
 #[derive(Clone, Copy, Debug)]
@@ -458,6 +464,7 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
             incumbent: None,
             figures: Figures::default(),
             budget: usize::MAX,
+            saturated: false,
             options: Vec::new(),
         })
     }
@@ -551,6 +558,10 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
         parent: u32,
         bound: impl FnOnce(&mut Self) -> Option<(u64, u32)>,
     ) {
+        if g >= COST_GUARD {
+            self.saturated = true;
+            return;
+        }
         let t = tag(entry, phase);
         let id = match self.table.find(&key, t) {
             Some(slot) if g > slot.g => return,
@@ -617,12 +628,18 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
             });
         }
         let mut pops = 0usize;
+        // `--max-states` holds at every state, not only at the periodic
+        // checks.
+        let state_cap = limits.max_states.unwrap_or(usize::MAX);
         while let Some(Reverse(q)) = self.queue.pop() {
+            if self.saturated {
+                return Searched::OverBudget;
+            }
             if !self.current(&q) {
                 continue;
             }
             pops += 1;
-            if pops % 4096 == 0 {
+            if pops % 4096 == 0 || self.table.nodes.len() > state_cap {
                 let figures = self.figures();
                 progress(Progress {
                     states: figures.stored,
@@ -664,6 +681,9 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
             }
             self.figures.expanded += 1;
             self.expand(id, node);
+        }
+        if self.saturated {
+            return Searched::OverBudget;
         }
         Searched::Exhausted
     }
@@ -852,20 +872,30 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
         };
         next.sort_unstable();
         next.dedup();
-        let cost = self.phase_cost(&node) + cost;
+        let cost = self.phase_cost(&node).saturating_add(cost);
         let steps = node.steps + 1;
         for t in next {
             let key = self.codec.encode(y, t);
             match node.phase {
                 Phase::Prefix => {
-                    self.offer(key, NONE, Phase::Prefix, cost * 1000, steps, ctx.id, |s| {
-                        s.heuristic.set_config(y);
-                        s.heuristic.prefix(t)
-                    });
+                    self.offer(
+                        key,
+                        NONE,
+                        Phase::Prefix,
+                        cost.saturating_mul(1000),
+                        steps,
+                        ctx.id,
+                        |s| {
+                            s.heuristic.set_config(y);
+                            s.heuristic.prefix(t)
+                        },
+                    );
                 }
                 Phase::Open | Phase::Accepted => {
                     let accepted = node.phase == Phase::Accepted || ba.states[t as usize].accepting;
-                    let g = ctx.entry_g + self.goal.alpha * cost;
+                    let g = ctx
+                        .entry_g
+                        .saturating_add(self.goal.alpha.saturating_mul(cost));
                     if accepted && key == ctx.entry_key {
                         self.offer([0; W], node.entry, Phase::Goal, g, steps, ctx.id, |_| {
                             Some((0, 0))

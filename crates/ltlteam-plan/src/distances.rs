@@ -14,6 +14,10 @@ use std::collections::BinaryHeap;
 /// Unreachable.
 pub const UNREACHABLE: u32 = u32::MAX;
 
+/// Starts of [`Distances::field_from`] from this value on mean "never"
+/// (the bounds' infinity is `u64::MAX / 4`).
+pub const START_NEVER: u64 = u64::MAX / 4;
+
 /// Distances in thousandths, saturated below [`UNREACHABLE`] so a sum of
 /// two stays a lower bound.
 pub struct Distances {
@@ -60,7 +64,7 @@ impl Distances {
     /// The distance from every region to the nearest of `sources`, moving
     /// only through allowed regions.
     pub fn field(&self, sources: &[usize]) -> Box<[u32]> {
-        let mut start = vec![u64::MAX; self.adjacency.len()];
+        let mut start = vec![START_NEVER; self.adjacency.len()];
         for &s in sources {
             if self.allowed[s] {
                 start[s] = 0;
@@ -70,15 +74,17 @@ impl Distances {
     }
 
     /// `min over u of d(r, u) + start[u]` for every region `r`: the cost of
-    /// reaching some region and paying what it asks there.
+    /// reaching some region and paying what it asks there. A start of
+    /// [`START_NEVER`] or more is no start at all; a finite start too large
+    /// for the field saturates (a lower bound still).
     pub fn field_from(&self, start: &[u64]) -> Box<[u32]> {
         let mut dist: Box<[u32]> = start
             .iter()
             .map(|&c| {
-                if c >= UNREACHABLE as u64 {
+                if c >= START_NEVER {
                     UNREACHABLE
                 } else {
-                    c as u32
+                    saturate(c)
                 }
             })
             .collect();

@@ -51,6 +51,10 @@ fn fail<T>(msg: String) -> Result<T, VerifyError> {
     Err(VerifyError(msg))
 }
 
+fn too_dear() -> String {
+    "the plan's costs pass 2^64 thousandths, more than exact arithmetic holds here; scale the mission's costs down".into()
+}
+
 /// Checks a plan against a mission.
 pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyError> {
     let env = &mission.environment;
@@ -73,7 +77,7 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
         if c.len() != names.len() {
             return fail(format!(
                 "configuration {} lists {} regions for {} robots",
-                k + 1,
+                k,
                 c.len(),
                 names.len()
             ));
@@ -82,12 +86,7 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
         for r in c {
             match env.regions.iter().position(|x| &x.name == r) {
                 Some(i) => ids.push(i),
-                None => {
-                    return fail(format!(
-                        "configuration {} names an unknown region '{r}'",
-                        k + 1
-                    ))
-                }
+                None => return fail(format!("configuration {} names an unknown region '{r}'", k)),
             }
         }
         for i in 0..ids.len() {
@@ -95,10 +94,7 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
                 if ids[i] == ids[j] {
                     return fail(format!(
                         "configuration {}: robots {} and {} are both in {}",
-                        k + 1,
-                        names[i],
-                        names[j],
-                        env.regions[ids[i]].name
+                        k, names[i], names[j], env.regions[ids[i]].name
                     ));
                 }
             }
@@ -122,7 +118,7 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
             if !class_of[i].regions[r] {
                 return fail(format!(
                     "configuration {}: robot {} is in {}, where robots of the class '{}' may not be",
-                    k + 1,
+                    k,
                     names[i],
                     env.regions[r].name,
                     class_of[i].name
@@ -141,8 +137,13 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
             .find(joins)
             .or_else(|| env.edges.iter().find(joins))
             .map(|&(_, _, c)| c)?;
-        // The class's factor, both in thousandths, rounded halves up.
-        Some(((raw as u128 * class.cost_factor as u128 + 500) / 1000) as u64)
+        // The class's factor, both in thousandths, rounded halves up; a
+        // move too dear for 64 bits counts as the largest cost, which no
+        // sum below passes unnoticed.
+        Some(
+            u64::try_from((raw as u128 * class.cost_factor as u128 + 500) / 1000)
+                .unwrap_or(u64::MAX),
+        )
     };
     let step_cost = |k: usize, a: &[usize], b: &[usize]| -> Result<u64, VerifyError> {
         let mut total = 0;
@@ -158,7 +159,12 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
                 continue;
             }
             match edge_cost(i, x, y) {
-                Some(c) => total += c,
+                Some(c) => {
+                    total = match u64::checked_add(total, c) {
+                        Some(t) => t,
+                        None => return fail(too_dear()),
+                    }
+                }
                 None => {
                     return fail(format!(
                         "step {k}: robot {} moves from {} to {}, which are not adjacent",
@@ -183,12 +189,13 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
     let len = configs.len();
     for k in 0..len {
         let next = if k + 1 == len { p } else { k + 1 };
-        let c = step_cost(k + 1, &configs[k], &configs[next])?;
-        if k < p {
-            prefix_cost += c;
+        let c = step_cost(k, &configs[k], &configs[next])?;
+        let sum = if k < p {
+            &mut prefix_cost
         } else {
-            suffix_total += c;
-        }
+            &mut suffix_total
+        };
+        *sum = sum.checked_add(c).ok_or_else(|| VerifyError(too_dear()))?;
     }
     if suffix_total % plan.suffix_cycles != 0 {
         return fail(format!(

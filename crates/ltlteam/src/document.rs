@@ -54,21 +54,47 @@ fn write_fixed<S: Serializer>(x: u128, scale: u128, s: S) -> Result<S::Ok, S::Er
     }
 }
 
-/// Reads a JSON number as `x * scale`, rounded to the nearest integer.
+/// Reads a JSON number as `x * scale`: exact for integers, rounded to the
+/// nearest unit for fractions.
 fn read_fixed<'de, D: Deserializer<'de>>(d: D, scale: u128, what: &str) -> Result<u128, D::Error> {
-    let x = f64::deserialize(d)?;
-    let scaled = (x * scale as f64).round();
-    // Amounts past 128 bits are written saturated (as the nearest double
-    // of 2^128 - 1, which is 2^128); they read back saturated.
-    if scaled.is_finite() && scaled >= u128::MAX as f64 {
-        return Ok(u128::MAX);
+    struct Amount<'a> {
+        scale: u128,
+        what: &'a str,
     }
-    if !(0.0..3.5e38).contains(&scaled) {
-        return Err(serde::de::Error::custom(format!(
-            "{what} must be a number of at least 0, found {x}"
-        )));
+    impl<'de> serde::de::Visitor<'de> for Amount<'_> {
+        type Value = u128;
+        fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            write!(f, "{} (a number of at least 0)", self.what)
+        }
+        fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<u128, E> {
+            Ok((v as u128).saturating_mul(self.scale))
+        }
+        fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<u128, E> {
+            if v < 0 {
+                return Err(E::custom(format!(
+                    "{} must be a number of at least 0, found {v}",
+                    self.what
+                )));
+            }
+            self.visit_u64(v as u64)
+        }
+        fn visit_f64<E: serde::de::Error>(self, x: f64) -> Result<u128, E> {
+            let scaled = (x * self.scale as f64).round();
+            // Amounts past 128 bits are written saturated (as the nearest
+            // double of 2^128 - 1, which is 2^128); they read back saturated.
+            if scaled.is_finite() && scaled >= u128::MAX as f64 {
+                return Ok(u128::MAX);
+            }
+            if !(0.0..3.5e38).contains(&scaled) {
+                return Err(E::custom(format!(
+                    "{} must be a number of at least 0, found {x}",
+                    self.what
+                )));
+            }
+            Ok(scaled as u128)
+        }
     }
-    Ok(scaled as u128)
+    d.deserialize_any(Amount { scale, what })
 }
 
 /// A fixed-point amount type: `$scale` units make 1, written as a JSON

@@ -300,3 +300,55 @@ fn many_regions_load_quickly() {
         text(&out.stderr)
     );
 }
+
+/// Costs past 32 bits of thousandths: the default search used to answer
+/// "infeasible" (its tour fields took large costs for unreachable); it
+/// must give the explicit search's plan. Costs past 64 bits hand over to
+/// the explicit search; moves dearer than supported are refused.
+#[test]
+fn large_costs_give_the_exact_plan() {
+    let dir = scratch("costs");
+    let line = |cost: &str| {
+        format!(
+            "environment:\n  regions: [a, b, c, d]\n  edges: [[a, b, {cost}], [b, c, 1], [c, d, 1]]\nrobots:\n  - {{name: A, start: a}}\ntask: \"G F a & G F c\"\n"
+        )
+    };
+    for (i, cost) in ["5000000", "900000000", "1000000000000"].iter().enumerate() {
+        let m = write(&dir, &format!("line{i}.yaml"), &line(cost));
+        let astar = plan_json(&m, &[]);
+        let dijkstra = plan_json(&m, &["--search", "dijkstra"]);
+        assert_eq!(astar["status"], "found", "{cost}: {astar}");
+        assert_eq!(astar["cost"], dijkstra["cost"], "{cost}");
+        let c: f64 = cost.parse().unwrap();
+        assert_eq!(
+            astar["cost"]["objective"].as_f64(),
+            Some(2.0 * c + 2.0),
+            "{cost}"
+        );
+        let plan = write(&dir, &format!("p{i}.json"), &astar.to_string());
+        let out = ltlteam(&["verify", &m, &plan]);
+        assert_eq!(out.status.code(), Some(0), "{}", text(&out.stdout));
+    }
+    let heavy = write(
+        &dir,
+        "heavy.yaml",
+        "environment:\n  regions: [a, b]\n  edges: [[a, b, 1000000000000]]\nclasses:\n  heavy: {cost_factor: 1000000000000}\nrobots:\n  - {name: A, start: a, class: heavy}\ntask: \"F b\"\n",
+    );
+    let out = ltlteam(&["plan", &heavy]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("10^12"), "{}", text(&out.stderr));
+}
+
+/// `--max-states N` stops at N stored states (plus one expansion), not at
+/// the next periodic check.
+#[test]
+fn max_states_holds_on_small_missions() {
+    let mission = root().join("examples/kloetzer-belta-2006.yaml");
+    let mission = mission.to_str().unwrap();
+    for n in [1usize, 10, 100] {
+        let v = plan_json(mission, &["--max-states", &n.to_string()]);
+        assert_eq!(v["status"], "limit", "{n}: {v}");
+        let stored = v["stats"]["product_states"].as_u64().unwrap() as usize;
+        assert!(stored <= n + 64, "{n}: stored {stored}");
+    }
+}
