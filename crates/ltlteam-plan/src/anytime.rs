@@ -111,9 +111,17 @@ pub(crate) fn first_plans(
         weighted.limits.deadline = Some(now + deadline.saturating_duration_since(now) / 10);
         let mut scratch = stats.clone();
         // Infeasible, stopped or handed over: the exact search decides.
-        let Some(Outcome::Found(p)) =
-            plan_astar(mission, model, spec, &weighted, &mut scratch, progress)?
-        else {
+        // A candidate that fails verification is dropped and counted: the
+        // exact search still decides.
+        let found = match plan_astar(mission, model, spec, &weighted, &mut scratch, progress) {
+            Ok(found) => found,
+            Err(PlanError::Unverified(_)) => {
+                stats.dropped_candidates += 1;
+                break;
+            }
+            Err(e) => return Err(e),
+        };
+        let Some(Outcome::Found(p)) = found else {
             break;
         };
         let lb = scratch.lower_bound.unwrap_or(0);

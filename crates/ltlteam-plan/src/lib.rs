@@ -74,6 +74,9 @@ pub struct Stats {
     pub improvements: Vec<Improvement>,
     /// Wall time in milliseconds.
     pub time_ms: f64,
+    /// Anytime candidates (weighted runs) dropped because they failed
+    /// verification; each would be a bug, so this is 0 in every test.
+    pub dropped_candidates: usize,
 }
 
 /// A better plan found during a run.
@@ -355,6 +358,7 @@ pub fn plan_with_progress(
         lower_bound: None,
         improvements: Vec::new(),
         time_ms: 0.0,
+        dropped_candidates: 0,
     };
     // A team beyond the explicit search (more than MAX_TEAM robots) is
     // large: it gets a routed plan first, and only the A* search after.
@@ -673,7 +677,7 @@ fn lift_and_verify(
     };
     let objective = prefix_cost as u128 * COST_SCALE as u128
         + mission.objective.suffix_weight as u128 * cycle_cost as u128;
-    let plan = Plan {
+    let mut plan = Plan {
         prefix: to_ids(&run.prefix),
         suffix: to_ids(&run.suffix),
         suffix_cycles: run.suffix_cycles,
@@ -681,7 +685,23 @@ fn lift_and_verify(
         suffix_cost: cycle_cost,
         objective,
     };
-    verify::verify(mission, &to_check(mission, &plan)).map_err(|e| PlanError::Unverified(e.0))?;
+    // The verifier recomputes the costs. A weighted (bounded-suboptimal)
+    // search may state more than its path costs (a node reached again more
+    // cheaply keeps its descendants' older costs): the plan is then cheaper
+    // than stated, and its replayed costs are the plan's. A plan dearer
+    // than the search stated is a bug.
+    let mut check = to_check(mission, &plan);
+    check.claimed = None;
+    let replayed = verify::verify(mission, &check).map_err(|e| PlanError::Unverified(e.0))?;
+    if replayed.objective > plan.objective {
+        return Err(PlanError::Unverified(format!(
+            "the plan costs more than the search stated (objective {} against {}, in millionths)",
+            replayed.objective, plan.objective
+        )));
+    }
+    plan.prefix_cost = replayed.prefix_cost;
+    plan.suffix_cost = replayed.suffix_cost;
+    plan.objective = replayed.objective;
     Ok(plan)
 }
 

@@ -198,6 +198,14 @@ pub struct StatsDocument {
     pub interchangeable: Option<Vec<Vec<String>>>,
     /// Wall time in milliseconds.
     pub time_ms: f64,
+    /// Anytime candidates dropped because they failed verification
+    /// (written only when some were).
+    #[serde(default, skip_serializing_if = "no_drops")]
+    pub dropped_candidates: usize,
+}
+
+fn no_drops(n: &usize) -> bool {
+    *n == 0
 }
 
 impl StatsDocument {
@@ -222,6 +230,7 @@ impl StatsDocument {
                     .collect()
             }),
             time_ms: (s.time_ms * 1000.0).round() / 1000.0,
+            dropped_candidates: s.dropped_candidates,
         }
     }
 }

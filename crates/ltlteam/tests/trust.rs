@@ -352,3 +352,27 @@ fn max_states_holds_on_small_missions() {
         assert!(stored <= n + 64, "{n}: stored {stored}");
     }
 }
+
+/// A bounded-suboptimal or timed run whose search states more than its path
+/// costs (a node reached again more cheaply) gives the verified plan with
+/// its replayed costs, instead of an internal error (exit 70).
+#[test]
+fn weighted_runs_state_the_replayed_costs() {
+    let dir = scratch("weighted");
+    let m = write(
+        &dir,
+        "m.yaml",
+        "environment:\n  regions: [q0, q1, q2, q3]\n  edges:\n    - [q0, q1, 5]\n    - [q0, q2, 3]\n    - [q1, q2, 1]\n    - [q2, q3, 5]\nrobots:\n  - {name: R1, start: q1}\n  - {name: R2, start: q2}\n  - {name: R3, start: q3}\ntask: \"F(q2 & q3 & G F(q2 & F q0))\"\nobjective: {suffix_weight: 0.5}\n",
+    );
+    let exact = plan_json(&m, &[]);
+    for opts in [&["--suboptimal", "3"][..], &["--time-limit", "5"], &["--suboptimal", "1.5"]] {
+        let v = plan_json(&m, opts);
+        assert_eq!(v["status"], "found", "{opts:?}: {v}");
+        let plan = write(&dir, "p.json", &v.to_string());
+        let out = ltlteam(&["verify", &m, &plan]);
+        assert_eq!(out.status.code(), Some(0), "{opts:?}: {}", text(&out.stdout));
+        let o = v["cost"]["objective"].as_f64().unwrap();
+        let best = exact["cost"]["objective"].as_f64().unwrap();
+        assert!(o >= best, "{opts:?}: {o} below the optimum {best}");
+    }
+}
