@@ -234,3 +234,106 @@ pub fn intersection_is_empty(a: &Buchi, b: &Buchi) -> bool {
     }
     !(0..sccs.count as usize).any(|c| acc_a[c] && acc_b[c])
 }
+
+/// A word that both `a` and `b` accept, if there is one: a lasso of
+/// letters (bit sets over the shared atoms), `prefix` then `cycle`
+/// repeated. Both must read the same atoms in the same order.
+pub fn intersection_witness(a: &Buchi, b: &Buchi) -> Option<(Vec<u64>, Vec<u64>)> {
+    assert_eq!(a.atoms, b.atoms, "both automata must read the same atoms");
+    let mut index = rustc_hash::FxHashMap::default();
+    let mut pairs: Vec<(StateId, StateId)> = Vec::new();
+    let mut succ: Vec<Vec<(u32, u64)>> = Vec::new();
+    let start = (a.initial, b.initial);
+    index.insert(start, 0u32);
+    pairs.push(start);
+    succ.push(Vec::new());
+    let mut i = 0;
+    while i < pairs.len() {
+        let (p, q) = pairs[i];
+        let mut out = Vec::new();
+        for e in &a.state(p).edges {
+            for f in &b.state(q).edges {
+                if let Some(both) = e.label.and(f.label) {
+                    let next = (e.target, f.target);
+                    let id = *index.entry(next).or_insert_with(|| {
+                        pairs.push(next);
+                        succ.push(Vec::new());
+                        (pairs.len() - 1) as u32
+                    });
+                    out.push((id, both.pos));
+                }
+            }
+        }
+        succ[i] = out;
+        i += 1;
+    }
+    let plain: Vec<Vec<u32>> = succ
+        .iter()
+        .map(|s| s.iter().map(|&(t, _)| t).collect())
+        .collect();
+    let sccs = tarjan(&plain, &[0]);
+    let mut acc_a = vec![None; sccs.count as usize];
+    let mut acc_b = vec![None; sccs.count as usize];
+    for (v, &(p, q)) in pairs.iter().enumerate() {
+        let c = sccs.component[v] as usize;
+        if sccs.cyclic[c] {
+            if a.state(p).accepting && acc_a[c].is_none() {
+                acc_a[c] = Some(v as u32);
+            }
+            if b.state(q).accepting && acc_b[c].is_none() {
+                acc_b[c] = Some(v as u32);
+            }
+        }
+    }
+    let c = (0..sccs.count as usize).find(|&c| acc_a[c].is_some() && acc_b[c].is_some())?;
+    // A shortest path by letters from `from` to `to` (at least one letter),
+    // within component `inside` when given.
+    let path = |from: u32, to: u32, inside: Option<usize>| -> Option<Vec<u64>> {
+        let mut back: Vec<Option<(u32, u64)>> = vec![None; pairs.len()];
+        let mut queue = std::collections::VecDeque::from([from]);
+        while let Some(v) = queue.pop_front() {
+            for &(t, letter) in &succ[v as usize] {
+                if inside.is_some_and(|c| sccs.component[t as usize] as usize != c) {
+                    continue;
+                }
+                if back[t as usize].is_some() || (t == from && from != to) {
+                    continue;
+                }
+                back[t as usize] = Some((v, letter));
+                if t == to {
+                    let mut letters = Vec::new();
+                    let mut at = to;
+                    loop {
+                        let (u, l) = back[at as usize]?;
+                        letters.push(l);
+                        at = u;
+                        if at == from {
+                            break;
+                        }
+                    }
+                    letters.reverse();
+                    return Some(letters);
+                }
+                queue.push_back(t);
+            }
+        }
+        None
+    };
+    let (x, y) = (acc_a[c]?, acc_b[c]?);
+    let prefix = if x == 0 {
+        Vec::new()
+    } else {
+        path(0, x, None)?
+    };
+    let mut cycle = if x == y {
+        Vec::new()
+    } else {
+        path(x, y, Some(c))?
+    };
+    cycle.extend(if x == y {
+        path(x, x, Some(c))?
+    } else {
+        path(y, x, Some(c))?
+    });
+    Some((prefix, cycle))
+}

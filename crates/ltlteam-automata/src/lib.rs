@@ -24,7 +24,7 @@ mod tgba;
 mod translate;
 mod wdba;
 
-pub use buchi::{intersection_is_empty, Buchi, Edge, State, StateId};
+pub use buchi::{intersection_is_empty, intersection_witness, Buchi, Edge, State, StateId};
 pub use cube::{covered, Cube, MAX_ATOMS};
 pub use tgba::{Tgba, TgbaEdge};
 pub use translate::{translate, TranslateError, Translator};

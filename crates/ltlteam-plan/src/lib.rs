@@ -171,6 +171,12 @@ pub enum PlanError {
     Translate(TranslateError),
     /// The plan failed verification: a bug, reported rather than printed.
     Unverified(String),
+    /// The automaton given for the task (`--automaton`) accepts a word that
+    /// the task rejects: plans made with it could break the task.
+    AutomatonMismatch {
+        /// The word, as a lasso of letters `{a, b}`: prefix, then cycle.
+        word: String,
+    },
     /// Counting satisfying starts would build a product this large.
     TooManyStarts {
         /// Configurations times automaton states.
@@ -195,6 +201,10 @@ impl fmt::Display for PlanError {
             PlanError::Unverified(e) => {
                 write!(f, "internal error: the plan found failed verification: {e}")
             }
+            PlanError::AutomatonMismatch { word } => write!(
+                f,
+                "the automaton given does not match the task: it accepts {word}, which the task rejects"
+            ),
             PlanError::TooManyStarts { product } => write!(
                 f,
                 "counting satisfying starts would build a product of {product} states, more than the {} it handles",
@@ -262,6 +272,52 @@ pub fn task_model(mission: &Mission, automaton: Option<Buchi>) -> Result<TaskMod
     task_model_of(mission, automaton, false)
 }
 
+/// Checks that `given` accepts only words of the task `f`: its product
+/// with the automaton of the task's negation must be empty; otherwise the
+/// error names a word of that product.
+fn check_automaton(
+    store: &mut Store,
+    f: ltlteam_ltl::FormulaId,
+    given: &Buchi,
+) -> Result<(), PlanError> {
+    let not_f = store.not(f);
+    let negation = Translator::new()
+        .translate(store, not_f)
+        .map_err(PlanError::Translate)?;
+    let mut atoms = given.atoms.clone();
+    for a in &negation.atoms {
+        if !atoms.contains(a) {
+            atoms.push(a.clone());
+        }
+    }
+    let (Some(g), Some(n)) = (given.with_atoms(&atoms), negation.with_atoms(&atoms)) else {
+        return Err(PlanError::AutomatonMismatch {
+            word: format!(
+                "words over {} atoms, more than can be compared",
+                atoms.len()
+            ),
+        });
+    };
+    let Some((prefix, cycle)) = ltlteam_automata::intersection_witness(&g, &n) else {
+        return Ok(());
+    };
+    let letter = |bits: &u64| {
+        let names: Vec<&str> = (0..atoms.len())
+            .filter(|&i| bits >> i & 1 == 1)
+            .map(|i| atoms[i].as_str())
+            .collect();
+        format!("{{{}}}", names.join(", "))
+    };
+    let word = |ls: &[u64]| ls.iter().map(letter).collect::<Vec<_>>().join(" ");
+    Err(PlanError::AutomatonMismatch {
+        word: if prefix.is_empty() {
+            format!("the word ({})^ω", word(&cycle))
+        } else {
+            format!("the word {} ({})^ω", word(&prefix), word(&cycle))
+        },
+    })
+}
+
 /// The automaton of the task's negation (the words that violate it), with
 /// the same atom checks as [`task_model`], and whether the task uses `X`
 /// (so that it may tell apart words that differ only by repeated letters).
@@ -301,7 +357,10 @@ fn task_model_of(
         resolve(name, find_offset(&mission.task, name))?;
     }
     let automaton = match automaton {
-        Some(b) => b,
+        Some(b) => {
+            check_automaton(&mut store, f, &b)?;
+            b
+        }
         None => {
             let g = if negate { store.not(f) } else { f };
             Translator::new()

@@ -365,14 +365,52 @@ fn weighted_runs_state_the_replayed_costs() {
         "environment:\n  regions: [q0, q1, q2, q3]\n  edges:\n    - [q0, q1, 5]\n    - [q0, q2, 3]\n    - [q1, q2, 1]\n    - [q2, q3, 5]\nrobots:\n  - {name: R1, start: q1}\n  - {name: R2, start: q2}\n  - {name: R3, start: q3}\ntask: \"F(q2 & q3 & G F(q2 & F q0))\"\nobjective: {suffix_weight: 0.5}\n",
     );
     let exact = plan_json(&m, &[]);
-    for opts in [&["--suboptimal", "3"][..], &["--time-limit", "5"], &["--suboptimal", "1.5"]] {
+    for opts in [
+        &["--suboptimal", "3"][..],
+        &["--time-limit", "5"],
+        &["--suboptimal", "1.5"],
+    ] {
         let v = plan_json(&m, opts);
         assert_eq!(v["status"], "found", "{opts:?}: {v}");
         let plan = write(&dir, "p.json", &v.to_string());
         let out = ltlteam(&["verify", &m, &plan]);
-        assert_eq!(out.status.code(), Some(0), "{opts:?}: {}", text(&out.stdout));
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{opts:?}: {}",
+            text(&out.stdout)
+        );
         let o = v["cost"]["objective"].as_f64().unwrap();
         let best = exact["cost"]["objective"].as_f64().unwrap();
         assert!(o >= best, "{opts:?}: {o} below the optimum {best}");
     }
+}
+
+/// An automaton given with `--automaton` that accepts words the task
+/// rejects is bad input (exit 2) with such a word, not an internal error.
+#[test]
+fn automata_that_are_not_the_tasks_are_refused() {
+    let dir = scratch("automaton");
+    let mission = root().join("examples/kloetzer-belta-2006.yaml");
+    let mission = mission.to_str().unwrap();
+    let other = ltlteam(&["translate", "-f", "F q5"]);
+    let hoa = dir.join("other.hoa");
+    std::fs::write(&hoa, &other.stdout).unwrap();
+    let out = ltlteam(&["plan", mission, "--automaton", hoa.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("does not match the task") && err.contains("{q5}"),
+        "{err}"
+    );
+    // The task's own automaton plans as the translator's does.
+    let own = ltlteam(&[
+        "translate",
+        "-f",
+        "F(q10 & q12 & G F(q5 & q8 & F(q6 & q8))) & G !(q4 | q7 | q9)",
+    ]);
+    std::fs::write(&hoa, &own.stdout).unwrap();
+    let v = plan_json(mission, &["--automaton", hoa.to_str().unwrap()]);
+    assert_eq!(v["status"], "found");
+    assert_eq!(v["cost"]["objective"], 19);
 }
