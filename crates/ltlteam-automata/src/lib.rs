@@ -20,6 +20,7 @@ mod negation;
 pub mod reduce;
 pub mod scc;
 pub mod spin;
+pub mod stop;
 mod tgba;
 mod translate;
 mod wdba;

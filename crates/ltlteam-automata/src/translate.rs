@@ -30,6 +30,9 @@ pub enum TranslateError {
     /// The construction grew past its size budget (for example a long chain
     /// of `xor` or `<->`, whose expansion is exponential).
     TooLarge,
+    /// The caller's check (see [`crate::stop`]) said stop: a time limit or
+    /// Ctrl-C.
+    Stopped,
 }
 
 impl fmt::Display for TranslateError {
@@ -45,6 +48,7 @@ impl fmt::Display for TranslateError {
                 "the formula's automaton grew past {MAX_TRANSITIONS} transitions in one step or {MAX_GBA_STATES} states; \
                  long chains of xor or <-> expand exponentially"
             ),
+            TranslateError::Stopped => write!(f, "the translation was stopped (a limit was reached)"),
             TranslateError::TooManyEventualities(n) => write!(
                 f,
                 "the formula has {n} distinct until/eventually subformulas; at most 64 are supported"
@@ -180,7 +184,11 @@ impl Translator {
         if vwaa.bits > 64 {
             return Err(TranslateError::TooManyEventualities(vwaa.bits));
         }
-        let gba = Gba::build(&mut vwaa, init)?;
+        let gba = Gba::build(&mut vwaa, init);
+        if crate::stop::stopped() {
+            return Err(TranslateError::Stopped);
+        }
+        let gba = gba?;
         if vwaa.overflow {
             return Err(TranslateError::TooLarge);
         }
@@ -235,7 +243,13 @@ impl Translator {
         // only on the formula).
         let mut tried: Vec<Buchi> = Vec::new();
         let mut best: Option<Buchi> = None;
+        if crate::stop::stopped() {
+            return Err(TranslateError::Stopped);
+        }
         for mut g in std::iter::once(gba).chain(reduced).chain(merged) {
+            if crate::stop::poll() {
+                return Err(TranslateError::Stopped);
+            }
             let mut candidates = g.degeneralizations(&names);
             // Stable: among equal sizes the earlier order comes first.
             candidates.sort_by_key(size);
@@ -253,12 +267,13 @@ impl Translator {
         let best = best.expect("at least one order");
         let mut negation = crate::negation::Negation::default();
         let best = crate::initial_loop::improve(best, &mut formulas, formula, &mut negation);
-        Ok(deterministic_if_smaller(
-            best,
-            &mut formulas,
-            formula,
-            &mut negation,
-        ))
+        let best = deterministic_if_smaller(best, &mut formulas, formula, &mut negation);
+        // A stop during the later steps may have cut their checks short:
+        // the automaton is then not trusted.
+        if crate::stop::stopped() {
+            return Err(TranslateError::Stopped);
+        }
+        Ok(best)
     }
 }
 
@@ -454,6 +469,9 @@ fn prune(mut t: Trans) -> Trans {
     t.dedup();
     let mut kept: Vec<(Cube, Set, u64)> = Vec::with_capacity(t.len());
     for (c, e, a) in t {
+        if crate::stop::poll() {
+            break;
+        }
         let dominated = kept
             .iter()
             .any(|(d, f, b)| c.implies(*d) && is_subset(f, &e) && a & !b == 0);
@@ -600,6 +618,9 @@ impl Vwaa<'_> {
 
     /// The product of two transition sets, pruned by dominance.
     fn product(&mut self, a: &Trans, b: &Trans) -> Trans {
+        if crate::stop::poll() {
+            self.overflow = true;
+        }
         if self.overflow || a.len().saturating_mul(b.len()) > MAX_TRANSITIONS {
             self.overflow = true;
             return Vec::new();

@@ -36,7 +36,7 @@ use team::{Config, Team, TeamSpec};
 pub const MAX_TEAM: usize = 8;
 
 /// Figures of one planning run.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Stats {
     /// States of the ordered team, N!/(N-n)!.
     pub team_states: u128,
@@ -393,7 +393,34 @@ pub fn plan_with_progress(
     progress: &mut dyn FnMut(limits::Progress),
 ) -> Result<(Outcome, Stats), PlanError> {
     let clock = Instant::now();
-    let model = task_model(mission, options.automaton.clone())?;
+    // The limits hold while the task is translated too.
+    let limits = options.limits.clone();
+    let translated = ltlteam_automata::stop::with_stop(
+        move || limits.reached(0, 0).is_some(),
+        || task_model(mission, options.automaton.clone()),
+    );
+    let model = match translated {
+        Err(PlanError::Translate(ltlteam_automata::TranslateError::Stopped)) => {
+            let reason = options
+                .limits
+                .reached(0, 0)
+                .unwrap_or_else(|| "a limit was reached".into());
+            let stats = Stats {
+                engine: options.engine,
+                time_ms: clock.elapsed().as_secs_f64() * 1e3,
+                ..Stats::default()
+            };
+            return Ok((
+                Outcome::Limit {
+                    reason: format!("{reason} while the task was being translated"),
+                    plan: None,
+                    lower_bound: None,
+                },
+                stats,
+            ));
+        }
+        other => other?,
+    };
     let spec = model.team(mission);
     let ba = &model.automaton;
     let (quotient_states, team_states) = team::layout_counts(&spec);

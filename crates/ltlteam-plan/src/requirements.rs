@@ -152,6 +152,10 @@ fn insert_lasso(chain: &mut Vec<(Demand, u64)>, d: Demand, cycle: u64) {
     chain.insert(at, item);
 }
 
+/// What an automaton too large for the tables demands: nothing.
+static NO_DEMAND: [Demand; 1] = [Vec::new()];
+static NO_LASSO_DEMAND: [(Demand, u64); 1] = [(Vec::new(), 0)];
+
 /// The demands of an automaton.
 pub struct Requirements {
     states: usize,
@@ -167,11 +171,13 @@ impl Requirements {
     /// these atoms are pairwise disjoint.
     pub fn new(ba: &Buchi, disjoint: &dyn Fn(u64) -> bool) -> Requirements {
         let n = ba.states.len();
-        Self::compute(ba, disjoint).unwrap_or_else(|| Requirements {
+        // Too large: every shape demands nothing, with no table at all (a
+        // table per pair of states would grow with the square).
+        Self::compute(ba, disjoint).unwrap_or(Requirements {
             states: n,
-            lasso: vec![vec![(Vec::new(), 0)]; n],
-            cycle_open: vec![vec![Vec::new()]; n * n],
-            cycle_closing: vec![vec![Vec::new()]; n * n],
+            lasso: Vec::new(),
+            cycle_open: Vec::new(),
+            cycle_closing: Vec::new(),
             exact: false,
         })
     }
@@ -234,16 +240,25 @@ impl Requirements {
     /// Demands of a lasso from `q`, each with the atoms its cycle demands;
     /// empty when no lasso is accepting.
     pub fn lasso(&self, q: u32) -> &[(Demand, u64)] {
+        if !self.exact {
+            return &NO_LASSO_DEMAND;
+        }
         &self.lasso[q as usize]
     }
 
     /// Demands of a path `q ->+ c` through an accepting state.
     pub fn cycle_open(&self, q: u32, c: u32) -> &[Demand] {
+        if !self.exact {
+            return &NO_DEMAND;
+        }
         &self.cycle_open[q as usize * self.states + c as usize]
     }
 
     /// Demands of a path `q ->* c`.
     pub fn cycle_closing(&self, q: u32, c: u32) -> &[Demand] {
+        if !self.exact {
+            return &NO_DEMAND;
+        }
         &self.cycle_closing[q as usize * self.states + c as usize]
     }
 }

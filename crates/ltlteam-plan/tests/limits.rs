@@ -76,6 +76,13 @@ fn a_deadline_in_the_cycle_search_gives_the_best_plan_and_a_gap() {
             }
         }
         Outcome::Found(p) => assert_eq!(p.objective, optimum.objective),
+        // The limits hold while the task is translated: a deadline already
+        // passed may stop the run there, before any bound.
+        Outcome::Limit {
+            lower_bound: None,
+            plan: None,
+            reason,
+        } if reason.contains("while the task was being translated") => {}
         other => panic!("unexpected {other:?}"),
     }
 }
@@ -110,8 +117,11 @@ fn limits_stop_the_astar_search_with_a_proven_bound() {
     let mut options = Options::default();
     options.limits.deadline = Some(Instant::now());
     let (outcome, _) = plan(&m, options).unwrap();
+    // (or during the translation, before any bound).
     assert!(
-        matches!(outcome, Outcome::Limit { lower_bound: Some(lb), .. } if lb <= optimum.objective)
+        matches!(&outcome, Outcome::Limit { lower_bound: Some(lb), .. } if *lb <= optimum.objective)
+            || matches!(&outcome, Outcome::Limit { lower_bound: None, reason, .. } if reason.contains("translated")),
+        "{outcome:?}"
     );
 }
 

@@ -414,3 +414,37 @@ fn automata_that_are_not_the_tasks_are_refused() {
     assert_eq!(v["status"], "found");
     assert_eq!(v["cost"]["objective"], 19);
 }
+
+/// Limits hold while the task is translated: a task whose translation
+/// takes long (a chain of xor over `G F`) stops at the time limit with
+/// status `limit`, the reason saying it was translating.
+#[test]
+fn time_limits_hold_during_translation() {
+    let dir = scratch("translate-limit");
+    let task: Vec<String> = (1..=12).map(|i| format!("G F q{i}")).collect();
+    let original =
+        std::fs::read_to_string(root().join("examples/kloetzer-belta-2006.yaml")).unwrap();
+    let body: String = original
+        .lines()
+        .map(|l| {
+            if l.starts_with("task:") {
+                format!("task: \"{}\"", task.join(" xor "))
+            } else {
+                l.to_owned()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let m = write(&dir, "xor.yaml", &body);
+    let out = ltlteam(&["plan", &m, "--time-limit", "1", "--json"]);
+    assert_eq!(out.status.code(), Some(3), "{}", text(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["status"], "limit");
+    assert!(
+        v["reason"]
+            .as_str()
+            .unwrap()
+            .contains("while the task was being translated"),
+        "{v}"
+    );
+}
