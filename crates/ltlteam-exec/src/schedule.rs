@@ -89,15 +89,26 @@ impl Schedule {
     }
 
     /// Checks that every named move is a move of its robot, that sets join
-    /// distinct robots, and that no move is in two sets.
+    /// distinct robots, and that no move is in two sets. Robots are named
+    /// by index (`robot 0`); see [`Schedule::validate_named`].
     pub fn validate(&self, e: &Execution) -> Result<(), ScheduleError> {
+        self.validate_named(e, &|r| format!("robot {r}"))
+    }
+
+    /// [`Schedule::validate`], with robots named by `name` in messages.
+    pub fn validate_named(
+        &self,
+        e: &Execution,
+        name: &dyn Fn(u32) -> String,
+    ) -> Result<(), ScheduleError> {
         let check = |m: &Move, what: &str| -> Result<(), ScheduleError> {
             if e.is_move(m.robot as usize, m.step as usize) {
                 Ok(())
             } else {
                 Err(ScheduleError(format!(
-                    "{what}: robot {} does not move at step {} (or there is no such step)",
-                    m.robot, m.step
+                    "{what}: {} does not move at step {} (or there is no such step)",
+                    name(m.robot),
+                    m.step
                 )))
             }
         };
@@ -112,14 +123,15 @@ impl Schedule {
                 check(m, &format!("together[{i}]"))?;
                 if !robots.insert(m.robot) {
                     return Err(ScheduleError(format!(
-                        "together[{i}] joins two moves of robot {}",
-                        m.robot
+                        "together[{i}] joins two moves of {}",
+                        name(m.robot)
                     )));
                 }
                 if !seen.insert(*m) {
                     return Err(ScheduleError(format!(
-                        "together[{i}]: the move of robot {} at step {} is in two sets",
-                        m.robot, m.step
+                        "together[{i}]: the move of {} at step {} is in two sets",
+                        name(m.robot),
+                        m.step
                     )));
                 }
             }

@@ -49,6 +49,12 @@ impl Store {
     /// # Panics
     /// If the word's cycle is empty.
     pub fn evaluate(&self, f: FormulaId, word: &LassoWord) -> bool {
+        self.truth(f, word)[&f][0]
+    }
+
+    /// The truth of every subformula of `f` at every position of `word`'s
+    /// `prefix · cycle`.
+    fn truth(&self, f: FormulaId, word: &LassoWord) -> FxHashMap<FormulaId, Vec<bool>> {
         assert!(
             !word.cycle.is_empty(),
             "a lasso word needs a non-empty cycle"
@@ -85,8 +91,82 @@ impl Store {
             };
             val.insert(g, v);
         }
-        val[&f][0]
+        val
     }
+
+    /// Why `word` does not satisfy `f`: the innermost subformula that fails
+    /// and where, found by following the failure down from the top (the
+    /// first false conjunct, the first position where a `G` fails, the
+    /// operand of a `X` one position on). `None` when the word satisfies
+    /// `f`.
+    pub fn explain(&self, f: FormulaId, word: &LassoWord) -> Option<Violation> {
+        let val = self.truth(f, word);
+        if val[&f][0] {
+            return None;
+        }
+        let p = word.prefix.len();
+        let n = p + word.cycle.len();
+        let succ = |i: usize| if i + 1 == n { p } else { i + 1 };
+        // The positions from `i` on, each once, in the order the word
+        // visits them.
+        let ahead = |i: usize| -> Vec<usize> {
+            let mut out: Vec<usize> = (i..n).collect();
+            if i >= p {
+                out.extend(p..i);
+            }
+            out
+        };
+        let mut within = Vec::new();
+        let (mut g, mut i, mut negated) = (f, 0usize, false);
+        loop {
+            let is = |h: FormulaId, j: usize| val[&h][j] != negated;
+            let next = match (self.node(g), negated) {
+                (Node::Not(a), _) => Some((*a, i, !negated)),
+                (Node::And(xs), false) | (Node::Or(xs), true) => {
+                    xs.iter().find(|&&x| !is(x, i)).map(|&x| (x, i, negated))
+                }
+                (Node::Implies(a, b), false) => Some((*b, i, false)).filter(|_| val[a][i]),
+                (Node::Next(a), _) => Some((*a, succ(i), negated)),
+                (Node::Globally(a), false) => ahead(i)
+                    .into_iter()
+                    .find(|&j| !val[a][j])
+                    .map(|j| (*a, j, false)),
+                (Node::Finally(a), true) => ahead(i)
+                    .into_iter()
+                    .find(|&j| val[a][j])
+                    .map(|j| (*a, j, true)),
+                _ => None,
+            };
+            match next {
+                Some((h, j, neg)) => {
+                    within.push(g);
+                    (g, i, negated) = (h, j, neg);
+                }
+                None => {
+                    return Some(Violation {
+                        formula: g,
+                        position: i,
+                        holds: negated,
+                        within,
+                    })
+                }
+            }
+        }
+    }
+}
+
+/// Why a word does not satisfy a formula (see [`Store::explain`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Violation {
+    /// The innermost subformula found to fail.
+    pub formula: FormulaId,
+    /// Where: a position of `prefix · cycle`.
+    pub position: usize,
+    /// Whether it fails by holding (it sits under a negation, as `q4` in
+    /// `G !q4`) rather than by not holding.
+    pub holds: bool,
+    /// The formulas around it, outermost first.
+    pub within: Vec<FormulaId>,
 }
 
 /// Solves `x[i] = done(i) | (stay(i) & x[succ(i)])` on the lasso, as the
@@ -143,5 +223,33 @@ impl Store {
             rest = body[end + 1..].trim_start();
         }
         Ok(letters)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn explanations_name_the_failing_subformula_and_where() {
+        let mut store = Store::new();
+        let f = crate::parse(&mut store, "G F a & G !b").unwrap();
+        let a = store.atom_id("a");
+        let b = store.atom_id("b");
+        // a never on the cycle.
+        let w = LassoWord::new(vec![vec![a]], vec![vec![], vec![]]);
+        let v = store.explain(f, &w).unwrap();
+        assert_eq!(store.to_spot(v.formula), "Fa");
+        assert_eq!(v.position, 1);
+        assert!(!v.holds);
+        // b at position 2.
+        let w = LassoWord::new(vec![vec![a], vec![]], vec![vec![a, b]]);
+        let v = store.explain(f, &w).unwrap();
+        assert_eq!(store.to_spot(v.formula), "b");
+        assert_eq!(v.position, 2);
+        assert!(v.holds);
+        // A satisfying word has no explanation.
+        let w = LassoWord::new(vec![], vec![vec![a]]);
+        assert_eq!(store.explain(f, &w), None);
     }
 }

@@ -17,7 +17,7 @@ mod parse;
 mod print;
 mod simplify;
 
-pub use eval::{LassoWord, Letter};
+pub use eval::{LassoWord, Letter, Violation};
 pub use formula::{AtomId, FormulaId, Node, Store};
 pub use parse::{parse, parse_declared, parse_with, Dialect, ParseError, MAX_DEPTH};
 pub use print::{is_plain_atom, Syntax};

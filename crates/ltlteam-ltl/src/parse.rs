@@ -466,11 +466,12 @@ struct Machine<'s, 'i> {
 
 impl Machine<'_, '_> {
     fn check_depth(&self, f: FormulaId, at: usize) -> Result<FormulaId, ParseError> {
-        if self.store.depth(f) > MAX_DEPTH {
+        // Levels of operators: an atom is depth 1 and no level.
+        if self.store.depth(f) > MAX_DEPTH + 1 {
             return Err(ParseError::new(
                 self.input,
                 at,
-                format!("the formula is nested more than {MAX_DEPTH} levels deep here"),
+                format!("the formula nests operators more than {MAX_DEPTH} levels deep here"),
             ));
         }
         Ok(f)

@@ -197,11 +197,14 @@ fn a_million_parentheses_are_fine() {
 #[test]
 fn deep_operator_nesting_is_refused_cleanly() {
     let mut s = Store::new();
-    let ok = format!("{}a", "X".repeat(MAX_DEPTH as usize - 1));
+    // As docs/formulas.md says: at most MAX_DEPTH levels of operators.
+    let ok = format!("{}a", "X".repeat(MAX_DEPTH as usize));
     assert!(parse(&mut s, &ok).is_ok());
+    let over = format!("{}a", "X".repeat(MAX_DEPTH as usize + 1));
+    assert!(parse(&mut s, &over).is_err());
     let deep = format!("{}a", "!X".repeat(1_000_000));
     let e = parse(&mut s, &deep).unwrap_err();
-    assert!(e.message().contains("nested"), "{e}");
+    assert!(e.message().contains("nests operators"), "{e}");
     let chain = vec!["a"; 200_000].join(" U ");
     assert!(parse(&mut s, &chain).is_err());
 }

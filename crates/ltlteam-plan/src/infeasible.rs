@@ -169,6 +169,36 @@ pub fn explain(mission: &Mission, model: &TaskModel, team: &mut Team<'_, '_>) ->
             )
         };
     }
+    // The start itself breaks the task: no edge of the initial state
+    // reads its letter. Name the atoms that hold there and that every edge
+    // forbids, with the robots that make them hold.
+    let start = team.spec.start(mission);
+    let letter = team.spec.letter_of(&start);
+    let blocking = ba
+        .state(ba.initial)
+        .edges
+        .iter()
+        .fold(letter, |m, e| m & e.label.neg);
+    if ba.targets(ba.initial, letter).is_empty() && blocking != 0 {
+        let mut parts = Vec::new();
+        for i in (0..ba.atoms.len()).filter(|&i| blocking >> i & 1 == 1) {
+            let who: Vec<String> = mission
+                .robots
+                .iter()
+                .filter(|r| atom_regions[i].contains(&r.start.index()))
+                .map(|r| format!("{} starts in {}", r.name, env.regions[r.start.index()].name))
+                .collect();
+            parts.push(if who.is_empty() {
+                format!("'{}'", ba.atoms[i])
+            } else {
+                format!("'{}' ({})", ba.atoms[i], who.join(", "))
+            });
+        }
+        return format!(
+            "the start already breaks the task: {} holds at the start, where the task forbids it",
+            parts.join(" and ")
+        );
+    }
     let (quotient, _) = crate::team::layout_counts(team.spec);
     let product = quotient.saturating_mul(ba.states.len() as u128);
     if n > crate::MAX_TEAM {

@@ -51,6 +51,17 @@ fn fail<T>(msg: String) -> Result<T, VerifyError> {
     Err(VerifyError(msg))
 }
 
+/// `x / 10^digits` written exactly, without trailing zeros.
+fn decimal(x: u128, digits: u32) -> String {
+    let scale = 10u128.pow(digits);
+    let (whole, frac) = (x / scale, x % scale);
+    if frac == 0 {
+        return whole.to_string();
+    }
+    let frac = format!("{frac:0width$}", width = digits as usize);
+    format!("{whole}.{}", frac.trim_end_matches('0'))
+}
+
 fn too_dear() -> String {
     "the plan's costs pass 2^64 thousandths, more than exact arithmetic holds here; scale the mission's costs down".into()
 }
@@ -226,15 +237,21 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
     let prefix_letters: Vec<_> = configs[..p].iter().map(|c| letter(c, &mut store)).collect();
     let cycle_letters: Vec<_> = configs[p..].iter().map(|c| letter(c, &mut store)).collect();
     let word = LassoWord::new(prefix_letters, cycle_letters);
-    if !store.evaluate(f, &word) {
-        return fail("the plan does not satisfy the task".into());
+    if let Some(v) = store.explain(f, &word) {
+        return fail(explain(mission, &store, f, &v, &configs, p));
     }
     let objective = prefix_cost as u128 * COST_SCALE as u128
         + mission.objective.suffix_weight as u128 * suffix_cost as u128;
     if let Some((cp, cs, co)) = plan.claimed {
         if (cp, cs, co) != (prefix_cost, suffix_cost, objective) {
             return fail(format!(
-                "the stated costs (prefix {cp}, suffix {cs}, objective {co}) differ from the replayed ones (prefix {prefix_cost}, suffix {suffix_cost}, objective {objective}), in thousandths"
+                "the stated costs (prefix {}, suffix {}, objective {}) differ from the replayed ones (prefix {}, suffix {}, objective {})",
+                decimal(cp as u128, 3),
+                decimal(cs as u128, 3),
+                decimal(co, 6),
+                decimal(prefix_cost as u128, 3),
+                decimal(suffix_cost as u128, 3),
+                decimal(objective, 6)
             ));
         }
     }
@@ -243,6 +260,64 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
         suffix_cost,
         objective,
     })
+}
+
+/// The verifier's account of a task violation: where, which subformula,
+/// and the conjunct of the task it belongs to.
+fn explain(
+    mission: &Mission,
+    store: &Store,
+    f: ltlteam_ltl::FormulaId,
+    v: &ltlteam_ltl::Violation,
+    configs: &[Vec<usize>],
+    p: usize,
+) -> String {
+    let env = &mission.environment;
+    let show = |g| format!("`{}`", store.to_spot(g));
+    let at = |k: usize| {
+        let who: Vec<String> = configs[k]
+            .iter()
+            .zip(&mission.robots)
+            .map(|(&r, robot)| format!("{} in {}", robot.name, env.regions[r].name))
+            .collect();
+        format!("configuration {k} ({})", who.join(", "))
+    };
+    // The conjunct of the task that fails (the task itself when it is no
+    // conjunction).
+    let part = match (store.node(f), v.within.get(1)) {
+        (ltlteam_ltl::Node::And(_), Some(&g)) => g,
+        (ltlteam_ltl::Node::And(_), None) => v.formula,
+        _ => f,
+    };
+    let of_task = if part == f {
+        "the task".to_owned()
+    } else {
+        format!("the task's part {}", show(part))
+    };
+    let k = v.position;
+    let what = match (store.node(v.formula), v.holds) {
+        (ltlteam_ltl::Node::Finally(a), false) if k >= p => format!(
+            "the cycle (configurations {p} to {}) never satisfies {}, which {of_task} needs",
+            configs.len() - 1,
+            show(*a)
+        ),
+        (ltlteam_ltl::Node::Finally(a), false) => format!(
+            "from {} on, {} never holds, which {of_task} needs",
+            at(k),
+            show(*a)
+        ),
+        (_, true) => format!(
+            "at {}, {} holds, which {of_task} forbids",
+            at(k),
+            show(v.formula)
+        ),
+        (_, false) => format!(
+            "at {}, {} does not hold, which {of_task} needs",
+            at(k),
+            show(v.formula)
+        ),
+    };
+    format!("the plan breaks the task: {what}")
 }
 
 /// Whether an atom holds, given the robots' regions (robot order).

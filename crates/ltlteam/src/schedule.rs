@@ -163,7 +163,9 @@ impl Scheduled {
                 .collect::<Result<_, _>>()?;
             schedule.together.push(set);
         }
-        schedule.validate(e).map_err(|e| e.0)?;
+        schedule
+            .validate_named(e, &|r| self.robots[r as usize].clone())
+            .map_err(|e| e.0)?;
         Ok(schedule)
     }
 }

@@ -448,3 +448,59 @@ fn time_limits_hold_during_translation() {
         "{v}"
     );
 }
+
+/// Messages say what and where: a plan that breaks the task names the
+/// configuration, the robots' regions and the subformula; an infeasible
+/// start names the forbidden group it stands in; a formula file's error is
+/// FILE:LINE:COLUMN; the verifier's costs are decimals.
+#[test]
+fn messages_say_what_and_where() {
+    let dir = scratch("messages");
+    let mission = root().join("examples/kloetzer-belta-2006.yaml");
+    let mission = mission.to_str().unwrap();
+    let good = plan_json(mission, &[]);
+    // R1 steps into q9, which the task forbids, at configuration 1.
+    let mut v = good.clone();
+    v["prefix"][1][0] = "q9".into();
+    let plan = write(&dir, "q4.json", &v.to_string());
+    let out = ltlteam(&["verify", mission, &plan]);
+    assert_eq!(out.status.code(), Some(1));
+    let said = text(&out.stdout);
+    assert!(
+        said.contains("breaks the task") && said.contains("configuration 1 (R1 in q9"),
+        "{said}"
+    );
+    assert!(
+        said.contains("`q9` holds") && said.contains("forbids"),
+        "{said}"
+    );
+    // Stated costs that differ are written as decimals.
+    let mut v = good.clone();
+    v["cost"]["prefix"] = 18.into();
+    v["cost"]["objective"] = 20.into();
+    v["lower_bound"] = 20.into();
+    let plan = write(&dir, "costs.json", &v.to_string());
+    let out = ltlteam(&["verify", mission, &plan]);
+    let said = text(&out.stdout);
+    assert!(
+        said.contains("objective 20)") && said.contains("objective 19)"),
+        "{said}"
+    );
+    // An infeasible start.
+    let m = write(
+        &dir,
+        "hazard.yaml",
+        "environment:\n  regions: [a, b, c]\n  edges: [[a, b], [b, c]]\n  groups: {hazard: [a, c]}\nrobots:\n  - {name: A, start: a}\ntask: \"G !hazard & G F b\"\n",
+    );
+    let out = ltlteam(&["plan", &m]);
+    assert_eq!(out.status.code(), Some(1));
+    let said = text(&out.stdout);
+    assert!(said.contains("'hazard' (A starts in a)"), "{said}");
+    // A formula file.
+    let f = write(&dir, "f.ltl", "G F a\nF (a &\n");
+    let out = ltlteam(&["translate", "-F", &f]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = text(&out.stderr);
+    assert!(err.contains("f.ltl:2:7: expected a formula"), "{err}");
+    assert!(!err.contains("(line 1"), "{err}");
+}

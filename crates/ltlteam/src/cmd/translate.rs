@@ -67,6 +67,8 @@ struct Input {
     text: String,
     /// Where it came from, for messages: `FILE:LINE` or `-f`.
     place: String,
+    /// Whether `place` names a line of a file.
+    file_line: bool,
 }
 
 /// Runs the command; the exit code is 0, or 2 when an input was bad.
@@ -77,6 +79,7 @@ pub fn run(args: Args) -> u8 {
         inputs.push(Input {
             text: f.clone(),
             place: "-f".into(),
+            file_line: false,
         });
     }
     for path in &args.files {
@@ -98,6 +101,7 @@ pub fn run(args: Args) -> u8 {
                 inputs.push(Input {
                     text: line.to_owned(),
                     place: format!("{}:{}", path.display(), i + 1),
+                    file_line: true,
                 });
             }
         }
@@ -119,7 +123,19 @@ pub fn run(args: Args) -> u8 {
             Ok(f) => f,
             Err(e) => {
                 let _ = out.flush();
-                eprintln!("error: {}: {}", input.place, e);
+                // A file's line is one formula: FILE:LINE:COLUMN. For -f,
+                // the formula's own line and column.
+                if input.file_line {
+                    eprintln!(
+                        "error: {}:{}: {}\n{}",
+                        input.place,
+                        e.column(),
+                        e.message(),
+                        e.caret_lines()
+                    );
+                } else {
+                    eprintln!("error: {}: {}", input.place, e);
+                }
                 failed = true;
                 continue;
             }
