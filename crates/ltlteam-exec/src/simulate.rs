@@ -20,6 +20,9 @@ pub struct Run {
     pub window: usize,
     /// Whether two robots were ever in one region.
     pub collision: bool,
+    /// Whether two robots ever swapped across a border: one moved from `a`
+    /// to `b` while the other was moving from `b` to `a`.
+    pub exchange: bool,
     /// Whether the run stopped with moves left and none able to start.
     pub stuck: bool,
     /// When the last robot finished its prefix.
@@ -77,6 +80,7 @@ pub fn simulate(
         configs: vec![region.clone()],
         window: 0,
         collision: false,
+        exchange: false,
         stuck: false,
         prefix_makespan: 0.0,
         cycle_time: 0.0,
@@ -135,6 +139,23 @@ pub fn simulate(
                     continue;
                 }
                 let mut finish = now;
+                // Moves under way, and those of this start: two of them in
+                // opposite directions across one border are an exchange.
+                let ends = |rr: usize, x: &Move| {
+                    (
+                        e.paths[rr][x.step as usize],
+                        e.paths[rr][x.step as usize + 1],
+                    )
+                };
+                for (i, &(rr, x)) in members.iter().enumerate() {
+                    let (a, b) = ends(rr, &x);
+                    let opposite = |&(q, y): &(usize, Move)| q != rr && ends(q, &y) == (b, a);
+                    if flight.iter().flat_map(|(_, m)| m).any(opposite)
+                        || members[..i].iter().any(opposite)
+                    {
+                        run.exchange = true;
+                    }
+                }
                 for &(rr, x) in &members {
                     let (a, b) = (
                         e.paths[rr][x.step as usize],
@@ -198,4 +219,33 @@ pub fn simulate(
         run.window = run.configs.len().saturating_sub(1);
     }
     run
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two robots that swap across one border, one move each at the same
+    /// time: an exchange.
+    #[test]
+    fn opposite_moves_at_once_are_an_exchange() {
+        let e = Execution::new(&[vec![0, 1]], &[vec![1, 0], vec![1, 0]]).unwrap();
+        let unit = |_: u32, _: u32| 1000;
+        let run = simulate(&e, None, &unit, 0.0, 1, 0);
+        assert!(run.exchange);
+        // Moves one after another along a line are none.
+        let e = Execution::new(&[vec![0, 2], vec![1, 2]], &[vec![1, 3]]).unwrap();
+        let run = simulate(&e, None, &unit, 0.0, 1, 0);
+        assert!(!run.exchange);
+    }
+
+    /// The same seed gives the same run.
+    #[test]
+    fn runs_are_deterministic_by_seed() {
+        let e = Execution::new(&[vec![0, 2]], &[vec![1, 3], vec![0, 2]]).unwrap();
+        let unit = |_: u32, _: u32| 1000;
+        let a = simulate(&e, None, &unit, 0.5, 3, 7);
+        let b = simulate(&e, None, &unit, 0.5, 3, 7);
+        assert_eq!(a, b);
+    }
 }

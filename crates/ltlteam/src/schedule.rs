@@ -255,8 +255,18 @@ pub struct SimulationSummary {
     pub runs: usize,
     /// Runs in which two robots were in one region at once.
     pub collisions: usize,
-    /// Runs whose observed word violates the task.
+    /// Runs in which two robots swapped across a border.
+    pub exchanges: usize,
+    /// Runs whose observed configurations already violate the task: no
+    /// continuation of what was observed could satisfy it (the task's
+    /// automaton has no accepting run left), so each is a proof.
     pub violations: usize,
+    /// Runs whose observation, read as if its part after every robot's
+    /// first cycle repeated forever, does not satisfy the task. Not a
+    /// proof (a finite observation cannot show what comes later, and a
+    /// correct schedule can score here), so it does not fail the command;
+    /// a sign of where to look.
+    pub unproven: usize,
     /// Runs that stopped with moves left and none able to start.
     pub stuck: usize,
     /// When the last robot finished its prefix (seconds per thousand of
@@ -294,9 +304,11 @@ fn spread(mut xs: Vec<f64>) -> Spread {
 
 /// Simulates `runs` executions of the plan (seeds `seed`, `seed + 1`, …)
 /// over its prefix and `cycles` cycles, with log-normal delays of shape
-/// `sigma`, robots waiting only where `schedule` says. Each run's observed
-/// word is checked with the formula evaluator, read as a lasso whose cycle
-/// is the part after every robot's first cycle.
+/// `sigma`, robots waiting only where `schedule` says. A run violates the
+/// task when what it observed proves it: read by the task's automaton, the
+/// observed configurations leave no state from which an accepting run
+/// remains (a bad prefix). A finite observation cannot prove more, so no
+/// run is charged with what its window happened not to show.
 pub fn simulate_runs(
     mission: &Mission,
     scheduled: &Scheduled,
@@ -307,23 +319,53 @@ pub fn simulate_runs(
     cycles: usize,
 ) -> Result<SimulationSummary, String> {
     let env = &mission.environment;
+    let model = ltlteam_plan::task_model(mission, None).map_err(|e| e.to_string())?;
+    let ba = &model.automaton;
+    let live = ba.live_states();
+    let letter = |config: &[u32]| -> u64 {
+        model
+            .atoms
+            .iter()
+            .enumerate()
+            .filter(|(_, atom)| atom.holds(mission, config))
+            .fold(0u64, |m, (i, _)| m | 1 << i)
+    };
+    // The formula evaluator's letters, for the lasso reading.
     let mut store = ltlteam_ltl::Store::new();
     let f = mission
         .parse_task(&mut store)
         .map_err(|e| format!("the task does not parse: {e}"))?;
-    // The task's atoms, each evaluated on the robots' identities.
     let mut meanings = Vec::new();
     for a in store.atoms_of(f) {
         let name = store.atom_name(a).to_owned();
         let atom = ltlteam_plan::atoms::resolve(mission, &name).map_err(|e| e.message)?;
         meanings.push((a, atom));
     }
-    let letter = |config: &[u32]| -> Vec<ltlteam_ltl::AtomId> {
+    let observed = |config: &[u32]| -> Vec<ltlteam_ltl::AtomId> {
         meanings
             .iter()
             .filter(|(_, atom)| atom.holds(mission, config))
             .map(|(a, _)| *a)
             .collect()
+    };
+    // Whether the observed configurations are a bad prefix of the task.
+    let violated = |configs: &[Vec<u32>]| -> bool {
+        let mut states: Vec<u32> = vec![ba.initial.0];
+        for c in configs {
+            let l = letter(c);
+            let mut next: Vec<u32> = states
+                .iter()
+                .flat_map(|&q| ba.targets(ltlteam_automata::StateId(q), l))
+                .filter(|&t| live[t as usize])
+                .collect();
+            next.sort_unstable();
+            next.dedup();
+            if next.is_empty() {
+                return true;
+            }
+            states = next;
+        }
+        false
     };
     // A move's duration follows its cost for the robot's class; exec asks
     // by regions, so the cheapest class that can make the move answers.
@@ -339,7 +381,9 @@ pub fn simulate_runs(
     let mut summary = SimulationSummary {
         runs,
         collisions: 0,
+        exchanges: 0,
         violations: 0,
+        unproven: 0,
         stuck: 0,
         prefix_makespan: spread(Vec::new()),
         cycle_time: spread(Vec::new()),
@@ -356,13 +400,18 @@ pub fn simulate_runs(
         );
         summary.collisions += usize::from(run.collision);
         summary.stuck += usize::from(run.stuck);
-        let split = run.window.min(run.configs.len() - 1);
-        let word = ltlteam_ltl::LassoWord::new(
-            run.configs[..split].iter().map(|c| letter(c)).collect(),
-            run.configs[split..].iter().map(|c| letter(c)).collect(),
-        );
-        if !store.evaluate(f, &word) {
+        summary.exchanges += usize::from(run.exchange);
+        if violated(&run.configs) {
             summary.violations += 1;
+        } else {
+            let split = run.window.min(run.configs.len() - 1);
+            let word = ltlteam_ltl::LassoWord::new(
+                run.configs[..split].iter().map(|c| observed(c)).collect(),
+                run.configs[split..].iter().map(|c| observed(c)).collect(),
+            );
+            if !store.evaluate(f, &word) {
+                summary.unproven += 1;
+            }
         }
         makespans.push(run.prefix_makespan);
         cycle_times.push(run.cycle_time);

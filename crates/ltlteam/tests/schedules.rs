@@ -309,7 +309,10 @@ fn without_a_schedule_the_case_study_goes_wrong() {
     let s = planned(&m).unwrap();
     let summary = ltlteam::schedule::simulate_runs(&m, &s, None, 1000, 1, 0.5, 3).unwrap();
     assert!(summary.collisions > 500, "{summary:?}");
-    assert!(summary.violations > 500, "{summary:?}");
+    // Violations are counted only where the observed configurations prove
+    // them (a bad prefix of the task); the lasso reading of the rest still
+    // shows that most runs miss the task.
+    assert!(summary.unproven > 500, "{summary:?}");
 }
 
 /// The task's atoms made true by each region, for the formula evaluator.

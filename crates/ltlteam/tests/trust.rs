@@ -504,3 +504,41 @@ fn messages_say_what_and_where() {
     assert!(err.contains("f.ltl:2:7: expected a formula"), "{err}");
     assert!(!err.contains("(line 1"), "{err}");
 }
+
+/// `simulate` charges a run with a task violation only when what it
+/// observed proves it: the case study's minimal schedule, which
+/// `verify-schedule` proves correct, gets none (the observation window
+/// used to give about 2 in 10,000 runs), and exchanges are counted.
+#[test]
+fn simulate_reports_only_what_it_can_prove() {
+    let dir = scratch("simulate");
+    let mission = root().join("examples/kloetzer-belta-2006.yaml");
+    let mission = mission.to_str().unwrap();
+    let plan = write(&dir, "p.json", &plan_json(mission, &[]).to_string());
+    let sched = dir.join("s.json");
+    let out = ltlteam(&["schedule", mission, &plan, "-o", sched.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0));
+    let out = ltlteam(&["verify-schedule", mission, &plan, sched.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stdout));
+    let out = ltlteam(&[
+        "simulate",
+        mission,
+        &plan,
+        "--schedule",
+        sched.to_str().unwrap(),
+        "--runs",
+        "100000",
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stdout));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["violations"], 0, "{v}");
+    assert_eq!(v["exchanges"], 0, "{v}");
+    assert_eq!(v["collisions"], 0, "{v}");
+    // Without the schedule robots never wait: the runs break the plan.
+    let out = ltlteam(&["simulate", mission, &plan, "--runs", "200", "--json"]);
+    assert_eq!(out.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let bad = v["collisions"].as_u64().unwrap() + v["exchanges"].as_u64().unwrap();
+    assert!(bad > 0, "{v}");
+}

@@ -299,17 +299,19 @@ pub fn run_simulate(args: SimulateArgs) -> u8 {
         );
     } else {
         outln!(
-            "{} runs: {} with a collision, {} violating the task, {} stuck; prefix makespan mean {} (95th percentile {}), cycle time mean {}",
+            "{} runs: {} with a collision, {} with an exchange, {} violating the task, {} stuck ({} not shown to satisfy it within the observed cycles, which proves nothing); prefix makespan mean {} (95th percentile {}), cycle time mean {}",
             summary.runs,
             summary.collisions,
+            summary.exchanges,
             summary.violations,
             summary.stuck,
+            summary.unproven,
             summary.prefix_makespan.mean,
             summary.prefix_makespan.p95,
             summary.cycle_time.mean
         );
     }
-    if summary.collisions + summary.violations + summary.stuck > 0 {
+    if summary.collisions + summary.exchanges + summary.violations + summary.stuck > 0 {
         1
     } else {
         0
