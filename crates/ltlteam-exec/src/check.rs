@@ -179,6 +179,20 @@ pub fn check(
     negated: &Buchi,
     letter: &dyn Fn(&[u32]) -> u64,
 ) -> Verdict {
+    check_within(e, schedule, negated, letter, MAX_STATES, &mut 0)
+}
+
+/// [`check`], giving up with [`Verdict::TooLarge`] past `max_states`
+/// states of the graph of executions; `explored` is set to the states it
+/// stored.
+pub fn check_within(
+    e: &Execution,
+    schedule: &Schedule,
+    negated: &Buchi,
+    letter: &dyn Fn(&[u32]) -> u64,
+    max_states: usize,
+    explored: &mut usize,
+) -> Verdict {
     let n = e.robots();
     // Joined sets; a set of cycle moves joins every occurrence.
     let mut joined = FxHashMap::default();
@@ -360,7 +374,8 @@ pub fn check(
         steps
     };
     while let Some(id) = queue.pop_front() {
-        if nodes.len() > MAX_STATES {
+        *explored = nodes.len();
+        if nodes.len() > max_states {
             return Verdict::TooLarge;
         }
         let x = nodes[id as usize].clone();
@@ -437,6 +452,7 @@ pub fn check(
             }
         }
     }
+    *explored = nodes.len();
     // Fair accepting cycles.
     let plain: Vec<Vec<u32>> = succ
         .iter()

@@ -9,7 +9,7 @@
 //! confirms that no single ordering can go and that no joined set can be
 //! split, and starts over if one could.
 
-use crate::check::{check, Verdict};
+use crate::check::{check, check_within, Verdict, MAX_STATES};
 use crate::model::Execution;
 use crate::schedule::{Before, Schedule};
 use ltlteam_automata::Buchi;
@@ -33,10 +33,35 @@ pub enum Minimal {
 /// A minimal correct schedule for `e` against the task whose negation is
 /// `negated` (letters of configurations by `letter`).
 pub fn minimal(e: &Execution, negated: &Buchi, letter: &dyn Fn(&[u32]) -> u64) -> Minimal {
+    minimal_within(e, negated, letter, WORK)
+}
+
+/// The states of graphs of executions that [`minimal`] explores over all
+/// its checks, at most.
+pub const WORK: usize = 2_000_000;
+
+/// [`minimal`] within `work` states explored over all its checks: once they
+/// are spent, every remaining weakening counts as failed, so the schedule
+/// found so far (correct: each step passed the check) is the answer,
+/// possibly with more orderings than a minimal one. Deterministic: it
+/// counts states, not time.
+pub fn minimal_within(
+    e: &Execution,
+    negated: &Buchi,
+    letter: &dyn Fn(&[u32]) -> u64,
+    work: usize,
+) -> Minimal {
     let mut checks = 0;
+    let mut left = work;
     let mut correct = |s: &Schedule| {
+        if left == 0 {
+            return false;
+        }
         checks += 1;
-        matches!(check(e, s, negated, letter), Verdict::Correct { .. })
+        let mut explored = 0;
+        let v = check_within(e, s, negated, letter, left.min(MAX_STATES), &mut explored);
+        left = left.saturating_sub(explored.max(1));
+        matches!(v, Verdict::Correct { .. })
     };
     let lockstep = Schedule::lockstep(e);
     if !correct(&lockstep) {
