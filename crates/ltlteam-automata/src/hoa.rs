@@ -656,10 +656,19 @@ pub fn parse_hoa(text: &str) -> Result<Buchi, HoaError> {
     for s in &mut out {
         clean_edges(&mut s.edges);
     }
+    // One start state of a state-based automaton is the initial state
+    // itself: a written automaton reads back with its own states.
+    let initial = match starts.as_slice() {
+        [s] if !transition_based => {
+            out[0].edges.clear();
+            StateId(id(*s as usize, false) as u32)
+        }
+        _ => StateId(0),
+    };
     Ok(crate::reduce::trim(Buchi {
         atoms,
         states: out,
-        initial: StateId(0),
+        initial,
     }))
 }
 

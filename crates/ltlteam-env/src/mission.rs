@@ -748,6 +748,14 @@ pub fn parse_mission_with(
     let task_node = get("task").ok_or_else(|| missing("task"))?;
     let task = expect_str(task_node, "the task")?.to_owned();
     let task_quoted = matches!(task_node.value, Value::Scalar { quoted: true, .. });
+    // An unquoted null (`task: null`, `task: ~`, JSON's null) or nothing
+    // is no formula; quote it to mean an atom so named.
+    if !task_quoted && matches!(task.trim(), "" | "null" | "Null" | "NULL" | "~") {
+        return Err(MissionError::at(
+            task_node.pos,
+            "the task is empty (null); give a formula, such as \"G F a\"",
+        ));
+    }
     let syntax = match get("syntax") {
         None => ltlteam_ltl::Dialect::Spot,
         Some(v) => v

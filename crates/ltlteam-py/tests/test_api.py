@@ -151,8 +151,12 @@ def test_verify_accepts_plans_and_catches_tampering(case_study):
     assert not ltlteam.verify(case_study, d).valid
     with pytest.raises(ValueError, match="not a plan document"):
         ltlteam.verify(case_study, {"status": "found"})
-    with pytest.raises(ValueError, match="nothing to verify"):
+    # An infeasible document that carries a plan contradicts itself.
+    with pytest.raises(ValueError, match="has no prefix, suffix or cost"):
         ltlteam.verify(case_study, dict(d, status="infeasible"))
+    bare = {k: v for k, v in d.items() if k not in ("prefix", "suffix", "suffix_cycles", "cost", "lower_bound", "optimal")}
+    with pytest.raises(ValueError, match="nothing to verify"):
+        ltlteam.verify(case_study, dict(bare, status="infeasible"))
 
 
 def test_pictures_and_waypoints(case_study):
@@ -233,8 +237,10 @@ def test_errors_carry_their_place(root, tmp_path):
         ltlteam.Mission.from_dict(dict(TINY, robots=[{"name": "r1", "start": "z"}]))
     assert e.value.line is not None and e.value.path is None
     assert "unknown region 'z'" in str(e.value)
-    with pytest.raises(ltlteam.MissionError, match="not JSON"):
+    with pytest.raises(TypeError, match="the task must be a formula"):
         ltlteam.Mission.from_dict(dict(TINY, task=object()))
+    with pytest.raises(ltlteam.MissionError, match="not JSON"):
+        ltlteam.Mission.from_dict(dict(TINY, objective={"suffix_weight": object()}))
     with pytest.raises(ltlteam.MissionError, match="cannot read"):
         ltlteam.Mission.load(tmp_path / "missing.yaml")
     with pytest.raises(ltlteam.AutomatonError) as e:

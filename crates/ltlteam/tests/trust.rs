@@ -542,3 +542,55 @@ fn simulate_reports_only_what_it_can_prove() {
     let bad = v["collisions"].as_u64().unwrap() + v["exchanges"].as_u64().unwrap();
     assert!(bad > 0, "{v}");
 }
+
+/// `render --schedule` on an output that cannot show it says so instead of
+/// ignoring the schedule; `translate -F -` reads standard input.
+#[test]
+fn options_that_do_nothing_are_refused_or_work() {
+    let dir = scratch("options");
+    let mission = root().join("examples/kloetzer-belta-2006.yaml");
+    let mission = mission.to_str().unwrap();
+    let plan = write(&dir, "p.json", &plan_json(mission, &[]).to_string());
+    let sched = dir.join("s.json");
+    let out = ltlteam(&["schedule", mission, &plan, "-o", sched.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0));
+    for ext in ["svg", "csv"] {
+        let target = dir.join(format!("x.{ext}"));
+        let out = ltlteam(&[
+            "render",
+            mission,
+            &plan,
+            "--schedule",
+            sched.to_str().unwrap(),
+            "-o",
+            target.to_str().unwrap(),
+        ]);
+        assert_eq!(out.status.code(), Some(2), "{ext}");
+        assert!(
+            text(&out.stderr).contains("--schedule applies to"),
+            "{}",
+            text(&out.stderr)
+        );
+    }
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_ltlteam"))
+        .args(["translate", "-F", "-", "--stats"])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(b"G F a\nF b\n")
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert_eq!(
+        text(&out.stdout).lines().count(),
+        3,
+        "{}",
+        text(&out.stdout)
+    );
+}

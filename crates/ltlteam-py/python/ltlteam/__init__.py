@@ -78,6 +78,32 @@ def _plain(value: Any) -> Any:
     return value
 
 
+def _expect(value: Any, name: str, types: Any, what: str) -> None:
+    """Raises TypeError naming the argument when ``value`` is not of ``types``."""
+    allowed = types if isinstance(types, tuple) else (types,)
+    # bool is an int to isinstance; a flag is no number of states.
+    if not isinstance(value, allowed) or (isinstance(value, bool) and bool not in allowed):
+        raise TypeError(f"{name} must be {what}, not {type(value).__name__}")
+
+
+def _optional(value: Any, name: str, types: Any, what: str) -> None:
+    if value is not None:
+        _expect(value, name, types, what)
+
+
+def _nodes(nodes: Any, name: str) -> List[str]:
+    """The members of a group or a class's regions: an iterable of nodes,
+    never a string (whose letters would become regions)."""
+    if isinstance(nodes, (str, bytes)):
+        raise TypeError(
+            f"{name} must be a list of nodes, not a string; write [{nodes!r}] for one node"
+        )
+    try:
+        return [str(n) for n in nodes]
+    except TypeError:
+        raise TypeError(f"{name} must be a list of nodes, not {type(nodes).__name__}") from None
+
+
 class Mission:
     """A checked mission: workspace, robots, task and objective.
 
@@ -102,6 +128,7 @@ class Mission:
         >>> m.robots
         ['R1', 'R2']
         """
+        _expect(path, "path", (str, os.PathLike), "a path (str or os.PathLike)")
         native = _ltlteam.NativeMission.load(os.fspath(path))
         return cls(native, json.loads(native.source_json()))
 
@@ -120,6 +147,9 @@ class Mission:
         ...     "robots": [{"name": "r", "start": "a"}],
         ...     "task": "G F b"})
         """
+        _expect(d, "d", Mapping, "a mapping with the keys of a mission file")
+        if "task" in d and not isinstance(d["task"], str):
+            raise TypeError(f"the task must be a formula (str), not {type(d['task']).__name__}")
         try:
             text = json.dumps(_plain(dict(d)), indent=2, allow_nan=False)
         except (TypeError, ValueError) as e:
@@ -161,6 +191,11 @@ class Mission:
         >>> G = nx.path_graph(["a", "b", "c"])
         >>> m = ltlteam.Mission.from_networkx(G, {"r1": "a"}, "G F c")
         """
+        _expect(task, "task", str, "a formula (str)")
+        _expect(robots, "robots", Mapping, "a mapping from robot names to start nodes")
+        _optional(groups, "groups", Mapping, "a mapping from group names to lists of nodes")
+        if not hasattr(G, "is_directed") or not hasattr(G, "edges"):
+            raise TypeError(f"G must be a networkx graph, not {type(G).__name__}")
         if G.is_directed():
             raise MissionError(
                 "from_networkx takes an undirected graph (adjacency goes both "
@@ -189,7 +224,7 @@ class Mission:
         environment: Dict[str, Any] = {"regions": regions, "edges": edges}
         if groups:
             environment["groups"] = {
-                str(name): [str(n) for n in nodes] for name, nodes in groups.items()
+                str(name): _nodes(nodes, f"groups[{name!r}]") for name, nodes in groups.items()
             }
         def robot(name: Any, start: Any) -> Dict[str, Any]:
             if isinstance(start, Mapping):
@@ -208,7 +243,7 @@ class Mission:
             d["classes"] = {
                 str(c): {
                     k: ([[str(x) if j < 2 else _plain(x) for j, x in enumerate(e)] for e in v]
-                        if k == "edges" else [str(x) for x in v] if k == "regions" else _plain(v))
+                        if k == "edges" else _nodes(v, f"classes[{c!r}]['regions']") if k == "regions" else _plain(v))
                     for k, v in spec.items()
                 }
                 for c, spec in classes.items()
@@ -432,6 +467,7 @@ class Automaton:
     def from_hoa(cls, text: str) -> "Automaton":
         """Reads a state-based Büchi automaton in HOA v1; raises
         :class:`AutomatonError` with the line and column."""
+        _expect(text, "text", str, "HOA text (str)")
         return cls(_ltlteam.NativeAutomaton.from_hoa(text))
 
     @property
@@ -461,6 +497,20 @@ class Automaton:
         """The automaton in Graphviz DOT."""
         return self._native.to_dot()
 
+    def __reduce__(self):  # type: ignore[no-untyped-def]
+        # Pickled as its HOA text (for process pools and Ray).
+        return (Automaton.from_hoa, (self.to_hoa(),))
+
+    def _shape(self) -> str:
+        # The HOA text without its name line: the states, edges and atoms.
+        return "\n".join(l for l in self.to_hoa().splitlines() if not l.startswith("name:"))
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Automaton) and self._shape() == other._shape()
+
+    def __hash__(self) -> int:
+        return hash(self._shape())
+
     def __repr__(self) -> str:
         return f"<ltlteam.Automaton: {self.num_states} states, {self.num_edges} edges>"
 
@@ -474,6 +524,8 @@ def translate(formula: str, *, syntax: str = "spot") -> Automaton:
     >>> ltlteam.translate("G F a").num_states
     2
     """
+    _expect(formula, "formula", str, "a formula (str)")
+    _expect(syntax, "syntax", str, "'spot' or 'ltl2ba'")
     return Automaton(_ltlteam.translate(formula, syntax))
 
 
@@ -487,6 +539,15 @@ def _options(
     suboptimal: Optional[float],
     search: str,
 ) -> Dict[str, Any]:
+    number = (int, float)
+    _optional(suffix_weight, "suffix_weight", number, "a number")
+    _optional(lasso, "lasso", str, "'free' or 'accepting'")
+    _optional(automaton, "automaton", Automaton, "an ltlteam.Automaton")
+    _optional(max_states, "max_states", int, "an int")
+    _optional(time_limit, "time_limit", number, "a number of seconds")
+    _optional(memory_limit, "memory_limit", (int, str), "a number of bytes or a size such as '8G'")
+    _optional(suboptimal, "suboptimal", number, "a number of at least 1")
+    _expect(search, "search", str, "'astar' or 'dijkstra'")
     return {
         "suffix_weight": suffix_weight,
         "lasso": lasso,
@@ -531,6 +592,9 @@ def plan(
     >>> p.status
     'found'
     """
+    _expect(mission, "mission", Mission, "an ltlteam.Mission")
+    if progress is not None and not callable(progress):
+        raise TypeError(f"progress must be callable, not {type(progress).__name__}")
     document = _ltlteam.plan(
         mission._native,
         progress=progress,
@@ -560,6 +624,9 @@ def plan_many(
     >>> plans = ltlteam.plan_many([m1, m2, m3], workers=2)
     """
     missions = list(missions)
+    for i, m in enumerate(missions):
+        _expect(m, f"missions[{i}]", Mission, "an ltlteam.Mission")
+    _optional(workers, "workers", int, "an int")
     documents = _ltlteam.plan_many(
         [m._native for m in missions],
         workers=workers,
@@ -570,13 +637,23 @@ def plan_many(
     return [Plan(json.loads(d), m) for d, m in zip(documents, missions)]
 
 
-def _document(plan: Union[Plan, Mapping[str, Any]]) -> str:
+def _document(plan: Union[Plan, Mapping[str, Any], str], mission: Any) -> str:
+    """The plan document's JSON text, from a Plan, a dict or JSON text,
+    once ``mission`` is checked to be a Mission."""
+    _expect(mission, "mission", Mission, "an ltlteam.Mission")
     if isinstance(plan, Plan):
         return json.dumps(plan._doc)
-    return json.dumps(_plain(dict(plan)))
+    if isinstance(plan, str):
+        return plan
+    if isinstance(plan, Mapping):
+        return json.dumps(_plain(dict(plan)))
+    raise TypeError(
+        f"plan must be an ltlteam.Plan, a plan document (dict) or its JSON text, "
+        f"not {type(plan).__name__}"
+    )
 
 
-def verify(mission: Mission, plan: Union[Plan, Mapping[str, Any]]) -> Verification:
+def verify(mission: Mission, plan: Union[Plan, Mapping[str, Any], str]) -> Verification:
     """Checks a plan (a :class:`Plan` or a plan document as a dict) against
     the mission, as ``ltlteam verify`` does: the start, every step
     (adjacency, staying, collisions, swaps), the task on the lasso, and the
@@ -585,7 +662,8 @@ def verify(mission: Mission, plan: Union[Plan, Mapping[str, Any]]) -> Verificati
     >>> ltlteam.verify(m, p).valid
     True
     """
-    v = json.loads(_ltlteam.verify(mission._native, _document(plan)))
+    doc = _document(plan, mission)
+    v = json.loads(_ltlteam.verify(mission._native, doc))
     cost = None if v["cost"] is None else Cost(**v["cost"])
     return Verification(valid=v["valid"], message=v["message"], cost=cost)
 
@@ -593,16 +671,19 @@ def verify(mission: Mission, plan: Union[Plan, Mapping[str, Any]]) -> Verificati
 def render_svg(mission: Mission, plan: Union[Plan, Mapping[str, Any]]) -> str:
     """The plan drawn over its workspace as SVG text, as ``ltlteam render
     -o plan.svg`` writes it."""
-    return _ltlteam.render_svg(mission._native, _document(plan))
+    doc = _document(plan, mission)
+    return _ltlteam.render_svg(mission._native, doc)
 
 
 def render_html(mission: Mission, plan: Union[Plan, Mapping[str, Any]]) -> str:
     """A self-contained HTML page that animates the plan, as ``ltlteam
     render -o plan.html`` writes it."""
-    return _ltlteam.render_html(mission._native, _document(plan))
+    doc = _document(plan, mission)
+    return _ltlteam.render_html(mission._native, doc)
 
 
 def waypoints(mission: Mission, plan: Union[Plan, Mapping[str, Any]]) -> Dict[str, Any]:
     """Each robot's waypoints in map coordinates (schema
     ``ltlteam/waypoints/v1``, docs/waypoints.md)."""
-    return json.loads(_ltlteam.waypoints(mission._native, _document(plan)))
+    doc = _document(plan, mission)
+    return json.loads(_ltlteam.waypoints(mission._native, doc))

@@ -103,6 +103,12 @@ pub fn run(args: RenderArgs) -> u8 {
         .extension()
         .and_then(|e| e.to_str())
         .unwrap_or("");
+    if schedule.is_some() && !matches!(ext, "html" | "htm" | "json") {
+        eprintln!(
+            "error: --schedule applies to .html (an animated run) and .json (waypoints with wait_for) outputs; a .{ext} file has no time to show it in"
+        );
+        return 2;
+    }
     let picture = match ext {
         "svg" => render::svg(mission, &drawing),
         "html" | "htm" => match &schedule {
