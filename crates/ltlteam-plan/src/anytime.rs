@@ -18,6 +18,9 @@ use crate::{
 use ltlteam_env::{Mission, RegionId, COST_SCALE};
 use std::time::Instant;
 
+/// States each weighted search may store.
+const WEIGHTED_STATES: usize = 20_000;
+
 /// Weights (thousandths) of the searches between the first plan and the
 /// exact one.
 const WEIGHTS: [u64; 4] = [3000, 2000, 1500, 1200];
@@ -68,55 +71,90 @@ pub(crate) fn settled(
 }
 
 /// Before the exact search (under a time limit, or for a large team): the
-/// routed plan, then, under a time limit, the weighted searches. The best
-/// plan so far and the best proven bound.
+/// routed plans. The best plan so far and the best proven bound.
 pub(crate) fn first_plans(
     mission: &Mission,
     model: &TaskModel,
     spec: &TeamSpec<'_>,
-    options: &Options,
     stats: &mut Stats,
     clock: Instant,
     progress: &mut dyn FnMut(Progress),
 ) -> Result<Option<(Plan, u128)>, PlanError> {
-    let mut best: Option<Plan> = None;
-    let mut proven: Option<u128> = None;
+    let mut best: Option<(Plan, u128)> = None;
     for (p, bound, at) in routed_plans(mission, model, spec)? {
         record(stats, clock, progress, &p, bound, at);
-        proven = Some(bound);
-        best = Some(p);
+        best = Some((p, bound));
     }
-    let (Some(deadline), Engine::AStar, true) = (
-        options.limits.deadline,
-        options.engine,
-        options.suboptimal.is_none_or(|w| w <= 1000),
-    ) else {
-        return Ok(best.map(|p| (p, proven.unwrap_or(0))));
-    };
+    Ok(best)
+}
+
+/// Whether weighted searches run beside the exact one: under a time limit,
+/// with the A* search, when no weight was asked for.
+pub(crate) fn weighted_wanted(options: &Options) -> bool {
+    options.limits.deadline.is_some()
+        && options.engine == Engine::AStar
+        && options.suboptimal.is_none_or(|w| w <= 1000)
+}
+
+/// What the weighted searches found.
+#[derive(Default)]
+pub(crate) struct Weighted {
+    /// The best plan and the best proven bound.
+    pub best: Option<(Plan, u128)>,
+    /// Each better plan, when.
+    pub improvements: Vec<Improvement>,
+    /// Candidates that failed verification.
+    pub dropped: usize,
+}
+
+/// Bounded-suboptimal searches with decreasing weights, each a fresh
+/// search, run on a thread of their own beside the exact search (so a
+/// generous time limit never makes the exact answer come later): they stop
+/// at the deadline, when `stop` is set (the exact search has answered), or
+/// at the first that does not finish. `memory` is their share of the
+/// memory limit.
+pub(crate) fn weighted_plans(
+    mission: &Mission,
+    model: &TaskModel,
+    spec: &TeamSpec<'_>,
+    options: &Options,
+    template: &Stats,
+    clock: Instant,
+    stop: std::sync::Arc<std::sync::atomic::AtomicBool>,
+    memory: Option<u64>,
+) -> Result<Weighted, PlanError> {
+    let mut out = Weighted::default();
+    let mut proven: Option<u128> = None;
     for weight in WEIGHTS {
-        let done = best
-            .as_ref()
-            .is_some_and(|b| proven.is_some_and(|x| x >= b.objective));
-        if done || options.limits.reached(0, 0).is_some() {
+        let best = out.best.as_ref().map(|(p, _)| p.objective);
+        if best.is_some_and(|b| proven.is_some_and(|x| x >= b)) {
             break;
         }
-        // A tenth of the time left: a weighted search can take longer than
-        // the exact one (it dives, and opens cycles from many entries), so
-        // the exact search keeps most.
-        let now = Instant::now();
         let mut weighted = Options {
             suboptimal: Some(weight),
             ..options.clone()
         };
-        weighted.limits.deadline = Some(now + deadline.saturating_duration_since(now) / 10);
-        let mut scratch = stats.clone();
-        // Infeasible, stopped or handed over: the exact search decides.
-        // A candidate that fails verification is dropped and counted: the
-        // exact search still decides.
-        let found = match plan_astar(mission, model, spec, &weighted, &mut scratch, progress) {
+        weighted.limits.cancel = Some(stop.clone());
+        weighted.limits.memory_bytes = memory;
+        // A weighted search that stores many states competes with the
+        // exact one for memory bandwidth without diving to a plan: each
+        // gets a budget of states.
+        weighted.limits.max_states = Some(
+            options
+                .limits
+                .max_states
+                .map_or(WEIGHTED_STATES, |m| m.min(WEIGHTED_STATES)),
+        );
+        if weighted.limits.reached(0, 0).is_some() {
+            break;
+        }
+        let mut scratch = template.clone();
+        // Infeasible, stopped or handed over: the exact search decides. A
+        // candidate that fails verification is dropped and counted.
+        let found = match plan_astar(mission, model, spec, &weighted, &mut scratch, &mut |_| {}) {
             Ok(found) => found,
             Err(PlanError::Unverified(_)) => {
-                stats.dropped_candidates += 1;
+                out.dropped += 1;
                 break;
             }
             Err(e) => return Err(e),
@@ -127,12 +165,52 @@ pub(crate) fn first_plans(
         let lb = scratch.lower_bound.unwrap_or(0);
         let bound = proven.map_or(lb, |x| x.max(lb));
         proven = Some(bound);
-        if best.as_ref().is_none_or(|b| p.objective < b.objective) {
-            record(stats, clock, progress, &p, bound, Instant::now());
-            best = Some(p);
+        if best.is_none_or(|b| p.objective < b) {
+            out.improvements.push(Improvement {
+                time_ms: clock.elapsed().as_secs_f64() * 1e3,
+                objective: p.objective,
+                lower_bound: bound,
+            });
+            out.best = Some((p, bound));
+        } else if let Some((_, b)) = &mut out.best {
+            *b = bound;
         }
     }
-    Ok(best.map(|p| (p, proven.unwrap_or(0))))
+    Ok(out)
+}
+
+/// The routed plans and the weighted ones together: the better plan, the
+/// better bound, and the improvements in order of time, each better than
+/// the one before.
+pub(crate) fn merge(
+    routed: Option<(Plan, u128)>,
+    weighted: Weighted,
+    stats: &mut Stats,
+) -> Option<(Plan, u128)> {
+    stats.dropped_candidates += weighted.dropped;
+    let mut all: Vec<Improvement> = stats
+        .improvements
+        .drain(..)
+        .chain(weighted.improvements)
+        .collect();
+    all.sort_by(|a, b| a.time_ms.total_cmp(&b.time_ms));
+    for i in all {
+        if stats
+            .improvements
+            .last()
+            .is_none_or(|l| i.objective < l.objective)
+        {
+            stats.improvements.push(i);
+        }
+    }
+    match (routed, weighted.best) {
+        (None, w) => w,
+        (r, None) => r,
+        (Some((r, rb)), Some((w, wb))) => {
+            let bound = rb.max(wb);
+            Some((if w.objective < r.objective { w } else { r }, bound))
+        }
+    }
 }
 
 /// After the exact search under a time limit: when a limit stopped it, the

@@ -29,6 +29,8 @@ use ltlteam_automata::{Buchi, TranslateError, Translator};
 use ltlteam_env::{Mission, RegionId, COST_SCALE};
 use ltlteam_ltl::{ParseError, Store};
 use std::fmt;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 use std::time::Instant;
 use team::{Config, Team, TeamSpec};
 
@@ -464,9 +466,7 @@ pub fn plan_with_progress(
     // Under a time limit, or for a large team: first plans before the
     // exact search.
     let best = if timed || large {
-        anytime::first_plans(
-            mission, &model, &spec, &options, &mut stats, clock, progress,
-        )?
+        anytime::first_plans(mission, &model, &spec, &mut stats, clock, progress)?
     } else {
         None
     };
@@ -490,8 +490,81 @@ pub fn plan_with_progress(
         };
         return Ok((outcome, stats));
     }
+    // Under a time limit, weighted searches run on a second thread beside
+    // the exact one, and stop when it answers: they give better plans while
+    // it runs, and never make it come later. With a memory limit they get
+    // a quarter of it, the exact search the rest.
+    let weighted_on = anytime::weighted_wanted(&options);
+    let mut exact_options = options.clone();
+    let weighted_memory = options.limits.memory_bytes.map(|m| m / 4);
+    if weighted_on {
+        if let Some(m) = options.limits.memory_bytes {
+            exact_options.limits.memory_bytes = Some(m - m / 4);
+        }
+    }
+    let stop = Arc::new(AtomicBool::new(false));
+    let template = stats.clone();
+    let (exact, weighted) = std::thread::scope(|scope| {
+        let helper = weighted_on.then(|| {
+            let (model, spec, options, template, stop) =
+                (&model, &spec, &options, &template, stop.clone());
+            std::thread::Builder::new()
+                .name("ltlteam-weighted".into())
+                .stack_size(64 << 20)
+                .spawn_scoped(scope, move || {
+                    anytime::weighted_plans(
+                        mission,
+                        model,
+                        spec,
+                        options,
+                        template,
+                        clock,
+                        stop,
+                        weighted_memory,
+                    )
+                })
+                .expect("a thread for the weighted searches")
+        });
+        let exact = exact_search(
+            mission,
+            &model,
+            &spec,
+            &exact_options,
+            &mut stats,
+            progress,
+            large,
+        );
+        stop.store(true, Ordering::Relaxed);
+        let weighted = match helper.map(|h| h.join()) {
+            Some(Ok(w)) => w,
+            Some(Err(panic)) => std::panic::resume_unwind(panic),
+            None => Ok(anytime::Weighted::default()),
+        };
+        (exact, weighted)
+    });
+    let outcome = exact?;
+    let best = anytime::merge(best, weighted?, &mut stats);
+    let outcome = if timed || large {
+        anytime::after_exact(outcome, best, &mut stats, clock)
+    } else {
+        outcome
+    };
+    stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+    Ok((outcome, stats))
+}
+
+/// The exact search: A* (or, where it gives way, the explicit search).
+fn exact_search(
+    mission: &Mission,
+    model: &TaskModel,
+    spec: &TeamSpec<'_>,
+    options: &Options,
+    stats: &mut Stats,
+    progress: &mut dyn FnMut(limits::Progress),
+    large: bool,
+) -> Result<Outcome, PlanError> {
     let astar = match options.engine {
-        Engine::AStar => plan_astar(mission, &model, &spec, &options, &mut stats, progress)?,
+        Engine::AStar => plan_astar(mission, model, spec, options, stats, progress)?,
         Engine::Dijkstra => None,
     };
     let outcome = match astar {
@@ -523,16 +596,10 @@ pub fn plan_with_progress(
                 }
                 stats.partial_nodes = 0;
             }
-            plan_dijkstra(mission, &model, &spec, &options, &mut stats, progress)?
+            plan_dijkstra(mission, model, spec, options, stats, progress)?
         }
     };
-    let outcome = if timed || large {
-        anytime::after_exact(outcome, best, &mut stats, clock)
-    } else {
-        outcome
-    };
-    stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
-    Ok((outcome, stats))
+    Ok(outcome)
 }
 
 /// The A* bound at the start: no lasso costs less (millionths). For large
