@@ -110,9 +110,9 @@ pub(crate) struct Weighted {
 /// Bounded-suboptimal searches with decreasing weights, each a fresh
 /// search, run on a thread of their own beside the exact search (so a
 /// generous time limit never makes the exact answer come later): they stop
-/// at the deadline, when `stop` is set (the exact search has answered), or
-/// at the first that does not finish. `memory` is their share of the
-/// memory limit.
+/// at the deadline, when the cancel flag of `options` is set (the caller
+/// sets it once the exact search has answered), or at the first that does
+/// not finish. `options` carries their share of the memory limit.
 pub(crate) fn weighted_plans(
     mission: &Mission,
     model: &TaskModel,
@@ -120,8 +120,6 @@ pub(crate) fn weighted_plans(
     options: &Options,
     template: &Stats,
     clock: Instant,
-    stop: std::sync::Arc<std::sync::atomic::AtomicBool>,
-    memory: Option<u64>,
 ) -> Result<Weighted, PlanError> {
     let mut out = Weighted::default();
     let mut proven: Option<u128> = None;
@@ -134,8 +132,6 @@ pub(crate) fn weighted_plans(
             suboptimal: Some(weight),
             ..options.clone()
         };
-        weighted.limits.cancel = Some(stop.clone());
-        weighted.limits.memory_bytes = memory;
         // A weighted search that stores many states competes with the
         // exact one for memory bandwidth without diving to a plan: each
         // gets a budget of states.

@@ -503,25 +503,18 @@ pub fn plan_with_progress(
         }
     }
     let stop = Arc::new(AtomicBool::new(false));
+    let mut weighted_options = options.clone();
+    weighted_options.limits.cancel = Some(stop.clone());
+    weighted_options.limits.memory_bytes = weighted_memory;
     let template = stats.clone();
     let (exact, weighted) = std::thread::scope(|scope| {
         let helper = weighted_on.then(|| {
-            let (model, spec, options, template, stop) =
-                (&model, &spec, &options, &template, stop.clone());
+            let (model, spec, options, template) = (&model, &spec, &weighted_options, &template);
             std::thread::Builder::new()
                 .name("ltlteam-weighted".into())
                 .stack_size(64 << 20)
                 .spawn_scoped(scope, move || {
-                    anytime::weighted_plans(
-                        mission,
-                        model,
-                        spec,
-                        options,
-                        template,
-                        clock,
-                        stop,
-                        weighted_memory,
-                    )
+                    anytime::weighted_plans(mission, model, spec, options, template, clock)
                 })
                 .expect("a thread for the weighted searches")
         });
