@@ -639,7 +639,7 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
                 continue;
             }
             pops += 1;
-            if pops % 4096 == 0 || self.table.nodes.len() > state_cap {
+            if pops % 4096 == 1 || self.table.nodes.len() > state_cap {
                 let figures = self.figures();
                 progress(Progress {
                     states: figures.stored,

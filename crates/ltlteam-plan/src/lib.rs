@@ -492,16 +492,11 @@ pub fn plan_with_progress(
     }
     // Under a time limit, weighted searches run on a second thread beside
     // the exact one, and stop when it answers: they give better plans while
-    // it runs, and never make it come later. With a memory limit they get
-    // a quarter of it, the exact search the rest.
+    // it runs, and never make it come later. The memory limit counts the
+    // whole process (both threads), so the exact search keeps it whole and
+    // the weighted ones stop at a quarter of it.
     let weighted_on = anytime::weighted_wanted(&options);
-    let mut exact_options = options.clone();
     let weighted_memory = options.limits.memory_bytes.map(|m| m / 4);
-    if weighted_on {
-        if let Some(m) = options.limits.memory_bytes {
-            exact_options.limits.memory_bytes = Some(m - m / 4);
-        }
-    }
     let stop = Arc::new(AtomicBool::new(false));
     let mut weighted_options = options.clone();
     weighted_options.limits.cancel = Some(stop.clone());
@@ -519,13 +514,7 @@ pub fn plan_with_progress(
                 .expect("a thread for the weighted searches")
         });
         let exact = exact_search(
-            mission,
-            &model,
-            &spec,
-            &exact_options,
-            &mut stats,
-            progress,
-            large,
+            mission, &model, &spec, &options, &mut stats, progress, large,
         );
         stop.store(true, Ordering::Relaxed);
         let weighted = match helper.map(|h| h.join()) {

@@ -12,8 +12,13 @@ pub struct Limits {
     pub max_states: Option<usize>,
     /// Stop at this instant.
     pub deadline: Option<Instant>,
-    /// Stop when the product's estimated memory passes this many bytes.
+    /// Stop when the run's memory passes this many bytes: the larger of the
+    /// search's own estimate and the process's resident memory above
+    /// [`Limits::base_rss`] (where the system tells it).
     pub memory_bytes: Option<u64>,
+    /// The process's resident memory when the run began (see
+    /// [`resident_bytes`]); the memory limit counts what the run adds.
+    pub base_rss: u64,
     /// Stop when this flag is set (for example by Ctrl-C).
     pub cancel: Option<Arc<AtomicBool>>,
 }
@@ -32,7 +37,22 @@ pub struct Progress {
     pub bound: Option<u128>,
 }
 
+/// The process's resident memory in bytes, where the system says it
+/// (Linux: `/proc/self/statm`, pages of 4 KiB); `None` elsewhere.
+pub fn resident_bytes() -> Option<u64> {
+    let text = std::fs::read_to_string("/proc/self/statm").ok()?;
+    let pages: u64 = text.split_whitespace().nth(1)?.parse().ok()?;
+    Some(pages * 4096)
+}
+
 impl Limits {
+    /// `memory_bytes`, counted from the process's resident memory now.
+    pub fn with_memory(mut self, bytes: u64) -> Limits {
+        self.memory_bytes = Some(bytes);
+        self.base_rss = resident_bytes().unwrap_or(0);
+        self
+    }
+
     /// The reason to stop, if any.
     pub fn reached(&self, states: usize, bytes: u64) -> Option<String> {
         if let Some(m) = self.max_states {
@@ -41,11 +61,15 @@ impl Limits {
             }
         }
         if let Some(m) = self.memory_bytes {
-            if bytes > m {
-                return Some(format!(
-                    "the product's memory passed {} MiB (--memory-limit)",
-                    m >> 20
-                ));
+            let used =
+                resident_bytes().map_or(bytes, |r| bytes.max(r.saturating_sub(self.base_rss)));
+            if used > m {
+                let size = if m >= 1 << 20 {
+                    format!("{} MiB", m >> 20)
+                } else {
+                    format!("{m} bytes")
+                };
+                return Some(format!("the run's memory passed {size} (--memory-limit)"));
             }
         }
         if let Some(d) = self.deadline {

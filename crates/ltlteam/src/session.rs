@@ -344,7 +344,7 @@ impl Settings {
         }
         if let Some(m) = &self.memory_limit {
             match parse_size(m) {
-                Some(b) => limits.memory_bytes = Some(b),
+                Some(b) => limits = limits.with_memory(b),
                 None => {
                     return Err(format!(
                         "{} takes a size such as 8G or 512M, found '{m}'",

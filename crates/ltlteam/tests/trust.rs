@@ -594,3 +594,22 @@ fn options_that_do_nothing_are_refused_or_work() {
         text(&out.stdout)
     );
 }
+
+/// The memory limit counts the process's resident memory above its start:
+/// a limit below what any run needs stops at once with status `limit`
+/// (it used to let small missions finish, exit 0).
+#[test]
+fn a_tiny_memory_limit_stops_at_once() {
+    let mission = root().join("examples/kloetzer-belta-2006.yaml");
+    let v = plan_json(mission.to_str().unwrap(), &["--memory-limit", "1K"]);
+    assert_eq!(v["status"], "limit", "{v}");
+    assert!(
+        v["reason"].as_str().unwrap().contains("--memory-limit"),
+        "{v}"
+    );
+    let v = plan_json(
+        mission.to_str().unwrap(),
+        &["--memory-limit", "1K", "--search", "dijkstra"],
+    );
+    assert_eq!(v["status"], "limit", "{v}");
+}

@@ -36,7 +36,8 @@ pub struct PlanArgs {
     /// Stop with status "limit" after this many seconds.
     #[arg(long, value_name = "SECONDS")]
     time_limit: Option<f64>,
-    /// Stop with status "limit" when the product's memory passes this size
+    /// Stop with status "limit" when the run's memory (the process's
+    /// resident memory above what it held at the start) passes this size
     /// (for example 8G or 512M).
     #[arg(long, value_name = "SIZE")]
     memory_limit: Option<String>,
