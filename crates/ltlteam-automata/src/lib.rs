@@ -13,6 +13,7 @@ mod buchi;
 mod containment;
 mod cube;
 pub mod dot;
+mod fairness;
 pub mod hoa;
 mod initial_loop;
 mod mark_subsets;

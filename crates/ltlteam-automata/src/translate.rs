@@ -45,8 +45,10 @@ impl fmt::Display for TranslateError {
             ),
             TranslateError::TooLarge => write!(
                 f,
-                "the formula's automaton grew past {MAX_TRANSITIONS} transitions in one step or {MAX_GBA_STATES} states; \
-                 long chains of xor or <-> expand exponentially"
+                "the formula's automaton grew past {MAX_TRANSITIONS} transitions in one step or {MAX_GBA_STATES} states: \
+                 conjunctions of many F, of many responses G(a -> F b) or of many fairness conditions \
+                 (G F a -> G F b), and chains of xor or <->, need exponentially many states; \
+                 conjunctions of G F a (surveillance) and of F G a do not"
             ),
             TranslateError::Stopped => write!(f, "the translation was stopped (a limit was reached)"),
             TranslateError::TooManyEventualities(n) => write!(
@@ -210,7 +212,30 @@ impl Translator {
 
     /// Translates `f` into a Büchi automaton that accepts exactly the words
     /// that satisfy it. The atoms are listed in order of first occurrence.
+    /// A conjunction of many `G F a` whose translation grows too large is
+    /// built as the rest's automaton times a counter ([`crate::fairness`]).
     pub fn translate(&self, store: &Store, f: FormulaId) -> Result<Buchi, TranslateError> {
+        match self.translate_direct(store, f) {
+            Err(TranslateError::TooLarge) => {
+                let (mut copy, g) = store.canonical_copy(f);
+                let Some((fair, rest)) = crate::fairness::split(&copy, g) else {
+                    return Err(TranslateError::TooLarge);
+                };
+                let rest = copy.and(rest);
+                let rest = self.translate(&copy, rest)?;
+                let ba = crate::fairness::with_counter(&rest, &fair)?;
+                if crate::stop::stopped() {
+                    return Err(TranslateError::Stopped);
+                }
+                Ok(ba)
+            }
+            other => other,
+        }
+    }
+
+    /// [`Translator::translate`] without the fallback for large fairness
+    /// conjunctions.
+    fn translate_direct(&self, store: &Store, f: FormulaId) -> Result<Buchi, TranslateError> {
         let Generalized {
             gba,
             names,

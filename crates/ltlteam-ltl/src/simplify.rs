@@ -430,6 +430,7 @@ impl Store {
         let mut next_kids = Vec::new();
         let mut box_kids = Vec::new(); // G under &, F under |
         let mut gf_kids = Vec::new(); // GF under |
+        let mut fg_kids = Vec::new(); // FG under &
         let mut by_right: Vec<(FormulaId, Vec<FormulaId>)> = Vec::new(); // U under &, R under |
         let mut by_left: Vec<(FormulaId, Vec<FormulaId>)> = Vec::new(); // R under &, U under |
         for x in xs {
@@ -440,6 +441,12 @@ impl Store {
                 Node::Globally(y) if !conj && matches!(self.node(y), Node::Finally(_)) => {
                     if let Node::Finally(z) = *self.node(y) {
                         gf_kids.push(z);
+                    }
+                }
+                // F G x & F G y = F G (x & y): from some time on, both hold.
+                Node::Finally(y) if conj && matches!(self.node(y), Node::Globally(_)) => {
+                    if let Node::Globally(z) = *self.node(y) {
+                        fg_kids.push(z);
                     }
                 }
                 Node::Until(l, r) if conj => push_group(&mut by_right, r, l),
@@ -469,6 +476,15 @@ impl Store {
             let inner = self.simplify_nary_if(o, false, inner);
             let f = self.simplify_finally(o, inner);
             merged.push(self.simplify_globally(o, f));
+        }
+        if fg_kids.len() == 1 {
+            let g = self.globally(fg_kids[0]);
+            merged.push(self.finally(g));
+        } else if !fg_kids.is_empty() {
+            let inner = self.and(fg_kids);
+            let inner = self.simplify_nary_if(o, true, inner);
+            let g = self.simplify_globally(o, inner);
+            merged.push(self.simplify_finally(o, g));
         }
         for (r, ls) in by_right {
             let l = join(self, ls);

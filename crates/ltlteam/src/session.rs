@@ -237,6 +237,17 @@ impl LoadedMission {
                     suggestion.clone(),
                 )
             }
+            PlanError::Translate(e) => {
+                let (l, c) = self.task_place(0);
+                InputError::at(
+                    &self.file,
+                    &self.text,
+                    l,
+                    c,
+                    format!("the task cannot be translated: {e}"),
+                    None,
+                )
+            }
             other => InputError::plain(Some(&self.file), other.to_string()),
         }
     }

@@ -613,3 +613,67 @@ fn a_tiny_memory_limit_stops_at_once() {
     );
     assert_eq!(v["status"], "limit", "{v}");
 }
+
+/// Large conjunctions: surveillance of many regions translates (the
+/// counter construction when the direct one grows too large), F G of many
+/// folds into one, and what needs exponentially many states is refused
+/// with the task's place and an accurate reason.
+#[test]
+fn large_conjunctions_translate_or_say_why_where() {
+    for (task, states) in [
+        (
+            (1..=64)
+                .map(|i| format!("G F r{i}"))
+                .collect::<Vec<_>>()
+                .join(" & "),
+            65,
+        ),
+        (
+            (1..=64)
+                .map(|i| format!("F G r{i}"))
+                .collect::<Vec<_>>()
+                .join(" & "),
+            2,
+        ),
+        (
+            (1..=20)
+                .map(|i| format!("G F r{i}"))
+                .collect::<Vec<_>>()
+                .join(" & ")
+                + " & G !r40",
+            21,
+        ),
+    ] {
+        let out = ltlteam(&["translate", "-f", &task, "--stats"]);
+        assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+        let line = text(&out.stdout).lines().nth(1).unwrap().to_owned();
+        let got: usize = line.split('\t').nth(1).unwrap().parse().unwrap();
+        assert_eq!(got, states, "{line}");
+    }
+    let dir = scratch("large-conj");
+    let task: Vec<String> = (1..=16).map(|i| format!("F r{i}")).collect();
+    let mut body = String::from("environment:\n  regions: [");
+    body.push_str(
+        &(1..=16)
+            .map(|i| format!("r{i}"))
+            .collect::<Vec<_>>()
+            .join(", "),
+    );
+    body.push_str("]\n  edges:\n");
+    for i in 1..16 {
+        body.push_str(&format!("    - [r{i}, r{}]\n", i + 1));
+    }
+    body.push_str(&format!(
+        "robots:\n  - {{name: A, start: r1}}\ntask: \"{}\"\n",
+        task.join(" & ")
+    ));
+    let m = write(&dir, "f16.yaml", &body);
+    let out = ltlteam(&["plan", &m]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("f16.yaml:") && err.contains("cannot be translated"),
+        "{err}"
+    );
+    assert!(err.contains("conjunctions of many F"), "{err}");
+}
