@@ -194,45 +194,7 @@ impl Buchi {
 /// Whether the intersection of the languages of `a` and `b` is empty. Both
 /// must read the same atoms in the same order (see [`Buchi::with_atoms`]).
 pub fn intersection_is_empty(a: &Buchi, b: &Buchi) -> bool {
-    assert_eq!(a.atoms, b.atoms, "both automata must read the same atoms");
-    let mut index = rustc_hash::FxHashMap::default();
-    let mut pairs: Vec<(StateId, StateId)> = Vec::new();
-    let mut succ: Vec<Vec<u32>> = Vec::new();
-    let start = (a.initial, b.initial);
-    index.insert(start, 0u32);
-    pairs.push(start);
-    succ.push(Vec::new());
-    let mut i = 0;
-    while i < pairs.len() {
-        let (p, q) = pairs[i];
-        let mut out = Vec::new();
-        for e in &a.state(p).edges {
-            for f in &b.state(q).edges {
-                if e.label.and(f.label).is_some() {
-                    let next = (e.target, f.target);
-                    let id = *index.entry(next).or_insert_with(|| {
-                        pairs.push(next);
-                        succ.push(Vec::new());
-                        (pairs.len() - 1) as u32
-                    });
-                    out.push(id);
-                }
-            }
-        }
-        succ[i] = out;
-        i += 1;
-    }
-    let sccs = tarjan(&succ, &[0]);
-    let mut acc_a = vec![false; sccs.count as usize];
-    let mut acc_b = vec![false; sccs.count as usize];
-    for (v, &(p, q)) in pairs.iter().enumerate() {
-        let c = sccs.component[v] as usize;
-        if sccs.cyclic[c] {
-            acc_a[c] |= a.state(p).accepting;
-            acc_b[c] |= b.state(q).accepting;
-        }
-    }
-    !(0..sccs.count as usize).any(|c| acc_a[c] && acc_b[c])
+    intersection_witness(a, b).is_none()
 }
 
 /// A word that both `a` and `b` accept, if there is one: a lasso of

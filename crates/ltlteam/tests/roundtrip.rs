@@ -5,22 +5,9 @@
 //! crates/ltlteam-py/tests/test_roundtrip.py.)
 
 use std::path::PathBuf;
-use std::process::{Command, Output};
 
-fn ltlteam(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_ltlteam"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn root() -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+mod support;
+use support::{ltlteam, root, text};
 
 /// The missions: every example, and the ladder's large rungs (planned
 /// under a short time limit: their first plans are routed ones, with
