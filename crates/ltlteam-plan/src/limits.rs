@@ -19,6 +19,10 @@ pub struct Limits {
     /// The process's resident memory when the run began (see
     /// [`resident_bytes`]); the memory limit counts what the run adds.
     pub base_rss: u64,
+    /// Whether `memory_bytes` was not asked for but set from the machine's
+    /// memory ([`Limits::with_machine_memory`]), so that a run stops with
+    /// status `limit` before the system would end it.
+    pub memory_implicit: bool,
     /// Stop when this flag is set (for example by Ctrl-C).
     pub cancel: Option<Arc<AtomicBool>>,
 }
@@ -45,7 +49,32 @@ pub fn resident_bytes() -> Option<u64> {
     Some(pages * 4096)
 }
 
+/// The machine's memory in bytes (Linux: `MemTotal` of `/proc/meminfo`).
+pub fn machine_bytes() -> Option<u64> {
+    let text = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let line = text.lines().find(|l| l.starts_with("MemTotal:"))?;
+    let kib: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib * 1024)
+}
+
 impl Limits {
+    /// Without a memory limit: nine tenths of the machine's memory, so that
+    /// a run that would exhaust it stops with status `limit` instead of
+    /// being ended by the system. Unchanged where the machine does not say.
+    pub fn with_machine_memory(self) -> Limits {
+        if self.memory_bytes.is_some() {
+            return self;
+        }
+        match machine_bytes() {
+            Some(total) => {
+                let mut l = self.with_memory(total / 10 * 9);
+                l.memory_implicit = true;
+                l
+            }
+            None => self,
+        }
+    }
+
     /// `memory_bytes`, counted from the process's resident memory now.
     pub fn with_memory(mut self, bytes: u64) -> Limits {
         self.memory_bytes = Some(bytes);
@@ -69,6 +98,11 @@ impl Limits {
                 } else {
                     format!("{m} bytes")
                 };
+                if self.memory_implicit {
+                    return Some(format!(
+                        "the run's memory passed {size}, nine tenths of the machine's memory (--memory-limit sets another limit)"
+                    ));
+                }
                 return Some(format!("the run's memory passed {size} (--memory-limit)"));
             }
         }
@@ -83,5 +117,28 @@ impl Limits {
             }
         }
         None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn without_a_memory_limit_the_machine_gives_one() {
+        let l = Limits::default().with_machine_memory();
+        if let Some(total) = machine_bytes() {
+            assert_eq!(l.memory_bytes, Some(total / 10 * 9));
+            assert!(l.memory_implicit);
+            assert!(resident_bytes().is_some());
+            assert_eq!(l.reached(0, 0), None);
+            // An estimate past it stops the run, saying whose limit it is.
+            let reason = l.reached(0, total).unwrap();
+            assert!(reason.contains("machine's memory"), "{reason}");
+        }
+        // A limit asked for stays as asked.
+        let asked = Limits::default().with_memory(1 << 30).with_machine_memory();
+        assert_eq!(asked.memory_bytes, Some(1 << 30));
+        assert!(!asked.memory_implicit);
     }
 }

@@ -364,6 +364,7 @@ impl Settings {
                 }
             }
         }
+        let limits = limits.with_machine_memory();
         let engine = match self.search.as_deref().unwrap_or("astar") {
             "astar" => Engine::AStar,
             "dijkstra" => Engine::Dijkstra,
