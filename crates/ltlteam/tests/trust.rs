@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 mod support;
-use support::{ltlteam, root, text};
+use support::{case_study, ltlteam, text};
 
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("ltlteam-trust-{}-{name}", std::process::id()));
@@ -34,8 +34,7 @@ fn plan_json(mission: &str, extra: &[&str]) -> serde_json::Value {
 #[test]
 fn commands_that_take_a_plan_verify_it_first() {
     let dir = scratch("verify-first");
-    let mission = root().join("examples/kloetzer-belta-2006.yaml");
-    let mission = mission.to_str().unwrap();
+    let mission = &case_study();
     let good = plan_json(mission, &[]);
     let mut tampered: Vec<(&str, serde_json::Value)> = Vec::new();
     // A dropped step: the cycle no longer closes through adjacent regions.
@@ -106,8 +105,7 @@ fn commands_that_take_a_plan_verify_it_first() {
 #[test]
 fn plan_documents_are_checked_field_by_field() {
     let dir = scratch("fields");
-    let mission = root().join("examples/kloetzer-belta-2006.yaml");
-    let mission = mission.to_str().unwrap();
+    let mission = &case_study();
     let good = plan_json(mission, &[]);
     let objective = good["cost"]["objective"].as_f64().unwrap();
     type Edit = Box<dyn Fn(&mut serde_json::Value)>;
@@ -159,8 +157,7 @@ fn plan_documents_are_checked_field_by_field() {
 #[test]
 fn saturated_counts_read_back() {
     let dir = scratch("saturated");
-    let mission = root().join("examples/kloetzer-belta-2006.yaml");
-    let mission = mission.to_str().unwrap();
+    let mission = &case_study();
     let mut v = plan_json(mission, &[]);
     v["stats"]["team_states"] = serde_json::json!(3.402823669209385e38);
     let plan = write(&dir, "p.json", &v.to_string());
@@ -331,8 +328,7 @@ fn large_costs_give_the_exact_plan() {
 /// the next periodic check.
 #[test]
 fn max_states_holds_on_small_missions() {
-    let mission = root().join("examples/kloetzer-belta-2006.yaml");
-    let mission = mission.to_str().unwrap();
+    let mission = &case_study();
     for n in [1usize, 10, 100] {
         let v = plan_json(mission, &["--max-states", &n.to_string()]);
         assert_eq!(v["status"], "limit", "{n}: {v}");
@@ -379,8 +375,7 @@ fn weighted_runs_state_the_replayed_costs() {
 #[test]
 fn automata_that_are_not_the_tasks_are_refused() {
     let dir = scratch("automaton");
-    let mission = root().join("examples/kloetzer-belta-2006.yaml");
-    let mission = mission.to_str().unwrap();
+    let mission = &case_study();
     let other = ltlteam(&["translate", "-f", "F q5"]);
     let hoa = dir.join("other.hoa");
     std::fs::write(&hoa, &other.stdout).unwrap();
@@ -410,8 +405,7 @@ fn automata_that_are_not_the_tasks_are_refused() {
 fn time_limits_hold_during_translation() {
     let dir = scratch("translate-limit");
     let task: Vec<String> = (1..=12).map(|i| format!("G F q{i}")).collect();
-    let original =
-        std::fs::read_to_string(root().join("examples/kloetzer-belta-2006.yaml")).unwrap();
+    let original = std::fs::read_to_string(case_study()).unwrap();
     let body: String = original
         .lines()
         .map(|l| {
@@ -444,8 +438,7 @@ fn time_limits_hold_during_translation() {
 #[test]
 fn messages_say_what_and_where() {
     let dir = scratch("messages");
-    let mission = root().join("examples/kloetzer-belta-2006.yaml");
-    let mission = mission.to_str().unwrap();
+    let mission = &case_study();
     let good = plan_json(mission, &[]);
     // R1 steps into q9, which the task forbids, at configuration 1.
     let mut v = good.clone();
@@ -500,8 +493,7 @@ fn messages_say_what_and_where() {
 #[test]
 fn simulate_reports_only_what_it_can_prove() {
     let dir = scratch("simulate");
-    let mission = root().join("examples/kloetzer-belta-2006.yaml");
-    let mission = mission.to_str().unwrap();
+    let mission = &case_study();
     let plan = write(&dir, "p.json", &plan_json(mission, &[]).to_string());
     let sched = dir.join("s.json");
     let out = ltlteam(&["schedule", mission, &plan, "-o", sched.to_str().unwrap()]);
@@ -536,8 +528,7 @@ fn simulate_reports_only_what_it_can_prove() {
 #[test]
 fn options_that_do_nothing_are_refused_or_work() {
     let dir = scratch("options");
-    let mission = root().join("examples/kloetzer-belta-2006.yaml");
-    let mission = mission.to_str().unwrap();
+    let mission = &case_study();
     let plan = write(&dir, "p.json", &plan_json(mission, &[]).to_string());
     let sched = dir.join("s.json");
     let out = ltlteam(&["schedule", mission, &plan, "-o", sched.to_str().unwrap()]);
@@ -588,17 +579,14 @@ fn options_that_do_nothing_are_refused_or_work() {
 /// (it used to let small missions finish, exit 0).
 #[test]
 fn a_tiny_memory_limit_stops_at_once() {
-    let mission = root().join("examples/kloetzer-belta-2006.yaml");
-    let v = plan_json(mission.to_str().unwrap(), &["--memory-limit", "1K"]);
+    let mission = case_study();
+    let v = plan_json(&mission, &["--memory-limit", "1K"]);
     assert_eq!(v["status"], "limit", "{v}");
     assert!(
         v["reason"].as_str().unwrap().contains("--memory-limit"),
         "{v}"
     );
-    let v = plan_json(
-        mission.to_str().unwrap(),
-        &["--memory-limit", "1K", "--search", "dijkstra"],
-    );
+    let v = plan_json(&mission, &["--memory-limit", "1K", "--search", "dijkstra"]);
     assert_eq!(v["status"], "limit", "{v}");
 }
 

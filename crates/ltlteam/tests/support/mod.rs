@@ -22,3 +22,11 @@ pub fn root() -> PathBuf {
 pub fn text(b: &[u8]) -> String {
     String::from_utf8_lossy(b).into_owned()
 }
+
+/// The case study's mission file.
+pub fn case_study() -> String {
+    root()
+        .join("examples/kloetzer-belta-2006.yaml")
+        .display()
+        .to_string()
+}
