@@ -1,7 +1,7 @@
 //! Grid maps: MovingAI `.map` files, turned into regions cell by cell or in
 //! blocks of k×k cells, 4- or 8-connected.
 
-use crate::mission::{Environment, Region, RegionId, COST_SCALE};
+use crate::model::{Environment, Region, RegionId, COST_SCALE};
 use std::fmt;
 
 /// An occupancy grid; row 0 is the top row (MovingAI's origin).

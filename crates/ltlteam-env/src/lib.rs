@@ -8,13 +8,16 @@
 
 #![allow(clippy::needless_range_loop)] // index loops read best in the matrix code
 
+mod error;
 pub mod grid;
-mod mission;
+mod model;
+mod parse;
 pub mod polygons;
 pub mod yaml;
 
-pub use mission::{
-    parse_mission, parse_mission_with, scaled_cost, suggest, Class, ClassId, Environment, Group,
-    LassoMode, Mission, MissionError, Objective, Region, RegionId, Robot, COST_SCALE,
-    DEFAULT_CLASS,
+pub use error::{suggest, MissionError};
+pub use model::{
+    scaled_cost, Class, ClassId, Environment, Group, LassoMode, Mission, Objective, Region,
+    RegionId, Robot, COST_SCALE, DEFAULT_CLASS, MAX_MOVE_COST,
 };
+pub use parse::{parse_mission, parse_mission_with};

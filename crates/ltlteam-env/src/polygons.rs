@@ -2,7 +2,7 @@
 //! with holes split into triangles. Adjacency is a shared boundary longer
 //! than a tolerance.
 
-use crate::mission::{Environment, Region, RegionId, COST_SCALE};
+use crate::model::{Environment, Region, RegionId, COST_SCALE};
 use geo::{Area, BooleanOps, Coord, LineString, Polygon, TriangulateEarcut};
 
 /// How moves between polygons cost.
