@@ -304,7 +304,7 @@ mod tests {
     }
 
     fn message(section: &str) -> String {
-        env(section).err().expect("an error").message
+        env(section).expect_err("an error").message
     }
 
     #[test]

@@ -268,7 +268,7 @@ mod tests {
     }
 
     fn error(rest: &str) -> (String, Option<String>, usize) {
-        let e = mission(rest).err().expect("an error");
+        let e = mission(rest).expect_err("an error");
         (e.message, e.help, e.pos.map_or(0, |p| p.line))
     }
 
