@@ -18,8 +18,9 @@ use ltlteam::document::{Millionths, PlanDocument, Thousandths, WaypointsDocument
 use ltlteam::env::yaml::{self, Node, Value};
 use ltlteam::ltl::{parse_with, Dialect, Store, Syntax};
 use ltlteam::plan::{limits::Progress, Outcome, PlanError, Stats};
-use ltlteam::session::{self, Caller, InputError, LoadedMission, Settings};
-use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use ltlteam::session::{self, InputError, LoadedMission};
+use ltlteam::settings::{self as table, Caller, Kind, Settings, SETTINGS};
+use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::path::PathBuf;
@@ -407,37 +408,69 @@ fn translate(py: Python<'_>, formula: String, syntax: &str) -> PyResult<NativeAu
     }
 }
 
-/// The planning settings, as Python gives them.
-#[allow(clippy::too_many_arguments)]
-fn settings(
-    suffix_weight: Option<f64>,
-    lasso: Option<String>,
-    automaton: Option<&NativeAutomaton>,
-    max_states: Option<usize>,
-    time_limit: Option<f64>,
-    memory_limit: Option<&Bound<'_, PyAny>>,
-    suboptimal: Option<f64>,
-    search: Option<String>,
-) -> PyResult<Settings> {
-    let memory_limit = match memory_limit {
-        None => None,
-        Some(m) => Some(match m.extract::<u64>() {
-            Ok(bytes) => bytes.to_string(),
-            Err(_) => m.extract::<String>().map_err(|_| {
-                PyValueError::new_err("memory_limit takes a number of bytes or a size such as '8G'")
-            })?,
-        }),
+/// The planning settings, as Python gives them: keyword arguments named
+/// as in [`SETTINGS`] (`None` leaves a setting unset).
+fn settings(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Settings> {
+    let mut out = Settings::default();
+    let Some(kwargs) = kwargs else {
+        return Ok(out);
     };
-    Ok(Settings {
-        suffix_weight,
-        lasso,
-        automaton: automaton.map(|a| a.ba.clone()),
-        max_states,
-        time_limit,
-        memory_limit,
-        suboptimal,
-        search,
-    })
+    for (k, v) in kwargs.iter() {
+        let name: String = k.extract()?;
+        let s = table::setting(&name)
+            .ok_or_else(|| PyTypeError::new_err(format!("unexpected keyword argument '{name}'")))?;
+        if v.is_none() {
+            continue;
+        }
+        let wrong = || PyTypeError::new_err(format!("{name} must be {}", s.what));
+        let value = match s.kind {
+            Kind::Number => table::Value::Number(v.extract::<f64>().map_err(|_| wrong())?),
+            Kind::Count => table::Value::Count(v.extract::<usize>().map_err(|_| wrong())?),
+            Kind::Choice(_) => table::Value::Text(v.extract::<String>().map_err(|_| wrong())?),
+            Kind::Size => table::Value::Text(match v.extract::<u64>() {
+                Ok(bytes) => bytes.to_string(),
+                Err(_) => v.extract::<String>().map_err(|_| {
+                    PyValueError::new_err(
+                        "memory_limit takes a number of bytes or a size such as '8G'",
+                    )
+                })?,
+            }),
+            Kind::Automaton => table::Value::Automaton(
+                v.extract::<PyRef<'_, NativeAutomaton>>()
+                    .map_err(|_| wrong())?
+                    .ba
+                    .clone(),
+            ),
+        };
+        out.set(s, value).map_err(|_| wrong())?;
+    }
+    Ok(out)
+}
+
+/// The settings table for the Python side: `(name, kind, default, help,
+/// what)`.
+type SettingRow = (
+    &'static str,
+    String,
+    Option<&'static str>,
+    &'static str,
+    &'static str,
+);
+
+fn settings_table() -> Vec<SettingRow> {
+    SETTINGS
+        .iter()
+        .map(|s| {
+            let kind = match s.kind {
+                Kind::Number => "number".to_string(),
+                Kind::Count => "count".to_string(),
+                Kind::Choice(words) => format!("choice:{}", words.join(",")),
+                Kind::Size => "size".to_string(),
+                Kind::Automaton => "automaton".to_string(),
+            };
+            (s.name, kind, s.default, s.help, s.what)
+        })
+        .collect()
 }
 
 /// A planning run's figures, as the progress callback gets them.
@@ -491,32 +524,14 @@ fn document_json(planned: (Outcome, Stats, ltlteam::env::Mission)) -> String {
 
 /// Plans a mission; gives the plan document as JSON text.
 #[pyfunction]
-#[pyo3(signature = (mission, suffix_weight=None, lasso=None, automaton=None, max_states=None,
-    time_limit=None, memory_limit=None, suboptimal=None, search=None, progress=None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (mission, progress=None, **settings))]
 fn plan(
     py: Python<'_>,
     mission: &NativeMission,
-    suffix_weight: Option<f64>,
-    lasso: Option<String>,
-    automaton: Option<PyRef<'_, NativeAutomaton>>,
-    max_states: Option<usize>,
-    time_limit: Option<f64>,
-    memory_limit: Option<Bound<'_, PyAny>>,
-    suboptimal: Option<f64>,
-    search: Option<String>,
     progress: Option<Py<PyAny>>,
+    settings: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<String> {
-    let settings = settings(
-        suffix_weight,
-        lasso,
-        automaton.as_deref(),
-        max_states,
-        time_limit,
-        memory_limit.as_ref(),
-        suboptimal,
-        search,
-    )?;
+    let settings = self::settings(settings)?;
     let cancel = Arc::new(AtomicBool::new(false));
     let clock = Instant::now();
     let mut last_report = clock;
@@ -591,32 +606,14 @@ fn shallow_task(mission: &ltlteam::env::Mission) -> bool {
 /// Plans many missions with the same settings on `workers` threads; gives
 /// the plan documents as JSON text, in order.
 #[pyfunction]
-#[pyo3(signature = (missions, workers=None, suffix_weight=None, lasso=None, automaton=None,
-    max_states=None, time_limit=None, memory_limit=None, suboptimal=None, search=None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (missions, workers=None, **settings))]
 fn plan_many(
     py: Python<'_>,
     missions: Vec<PyRef<'_, NativeMission>>,
     workers: Option<usize>,
-    suffix_weight: Option<f64>,
-    lasso: Option<String>,
-    automaton: Option<PyRef<'_, NativeAutomaton>>,
-    max_states: Option<usize>,
-    time_limit: Option<f64>,
-    memory_limit: Option<Bound<'_, PyAny>>,
-    suboptimal: Option<f64>,
-    search: Option<String>,
+    settings: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<Vec<String>> {
-    let settings = settings(
-        suffix_weight,
-        lasso,
-        automaton.as_deref(),
-        max_states,
-        time_limit,
-        memory_limit.as_ref(),
-        suboptimal,
-        search,
-    )?;
+    let settings = self::settings(settings)?;
     if let Some(m) = missions.first() {
         // Bad settings are refused before any work starts.
         settings
@@ -765,5 +762,6 @@ fn _ltlteam(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(render_html, m)?)?;
     m.add_function(wrap_pyfunction!(waypoints, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("SETTINGS", settings_table())?;
     Ok(())
 }

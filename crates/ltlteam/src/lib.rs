@@ -9,8 +9,10 @@
 //! - [`plan`]: the team model, the product search, lifting and verification;
 //! - [`render`]: pictures and waypoints;
 //! - [`document`]: the plan and waypoint documents (serde types);
-//! - [`session`]: missions read from files with located errors, planning
-//!   settings, verification of plan documents;
+//! - [`session`]: missions read from files with located errors,
+//!   verification of plan documents;
+//! - [`settings`]: the planning settings, one table for the command line
+//!   and Python;
 //! - [`message`]: error messages with a caret, and fixed-point decimals;
 //! - [`schedule`]: schedules for execution without lockstep, and their
 //!   exact check ([`exec`]).
@@ -19,6 +21,7 @@ pub mod document;
 pub mod message;
 pub mod schedule;
 pub mod session;
+pub mod settings;
 
 pub use ltlteam_automata as automata;
 pub use ltlteam_env as env;

@@ -1,13 +1,12 @@
 //! What the command line and the Python package share, so that both say
 //! the same things: missions read from files or text with errors that point
-//! into the text, planning settings checked with one set of messages, and
-//! plan documents verified against their mission.
+//! into the text, and plan documents verified against their mission. The
+//! planning settings have a module of their own, [`crate::settings`].
 
 use crate::document::PlanDocument;
 use crate::message;
-use ltlteam_automata::Buchi;
-use ltlteam_env::{parse_mission_with, LassoMode, Mission, COST_SCALE};
-use ltlteam_plan::{limits::Limits, verify, Engine, Options, PlanError};
+use ltlteam_env::{parse_mission_with, Mission};
+use ltlteam_plan::{verify, PlanError};
 use std::fmt;
 use std::path::{Path, PathBuf};
 
@@ -250,160 +249,6 @@ impl LoadedMission {
             }
             other => InputError::plain(Some(&self.file), other.to_string()),
         }
-    }
-}
-
-/// Who asks: option names are spelled as the caller spells them in
-/// messages (`--suffix-weight` on the command line, `suffix_weight` in
-/// Python).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Caller {
-    /// The `ltlteam` command.
-    Cli,
-    /// The Python package.
-    Python,
-}
-
-impl Caller {
-    fn option(self, name: &str) -> String {
-        match self {
-            Caller::Cli => format!("--{name}"),
-            Caller::Python => name.replace('-', "_"),
-        }
-    }
-}
-
-/// The settings of a planning run, as given (not yet checked).
-#[derive(Clone, Debug, Default)]
-pub struct Settings {
-    /// Overrides the mission's suffix weight.
-    pub suffix_weight: Option<f64>,
-    /// Overrides the mission's lasso mode: `free` or `accepting`.
-    pub lasso: Option<String>,
-    /// Plan with this automaton instead of translating the task.
-    pub automaton: Option<Buchi>,
-    /// Stop beyond this many product states.
-    pub max_states: Option<usize>,
-    /// Stop after this many seconds.
-    pub time_limit: Option<f64>,
-    /// Stop when the search's memory passes this size (`8G`, `512M`, bytes).
-    pub memory_limit: Option<String>,
-    /// Accept a plan proven within this factor of the optimum.
-    pub suboptimal: Option<f64>,
-    /// `astar` (the default) or `dijkstra`.
-    pub search: Option<String>,
-}
-
-/// Parses sizes such as `8G`, `512M`, `100K` or a number of bytes.
-pub fn parse_size(text: &str) -> Option<u64> {
-    let t = text.trim();
-    let (digits, unit) = match t.char_indices().find(|(_, c)| c.is_ascii_alphabetic()) {
-        Some((i, _)) => (&t[..i], t[i..].to_ascii_uppercase()),
-        None => (t, String::new()),
-    };
-    let x: f64 = digits.trim().parse().ok()?;
-    let scale: f64 = match unit.trim_end_matches("IB").trim_end_matches('B') {
-        "" => 1.0,
-        "K" => 1024.0,
-        "M" => 1024.0 * 1024.0,
-        "G" => 1024.0 * 1024.0 * 1024.0,
-        "T" => 1024.0f64.powi(4),
-        _ => return None,
-    };
-    (x.is_finite() && x > 0.0).then_some((x * scale) as u64)
-}
-
-impl Settings {
-    /// Checks the settings, applies the objective overrides to `mission`
-    /// and gives the planner's options. The limits start counting now.
-    pub fn apply(&self, mission: &mut Mission, caller: Caller) -> Result<Options, String> {
-        let opt = |name: &str| caller.option(name);
-        if let Some(w) = self.suffix_weight {
-            if !(w.is_finite() && w > 0.0 && w <= 1e9) || (w * COST_SCALE as f64).round() < 1.0 {
-                return Err(format!(
-                    "{} must be a number above 0 (at least 0.001), found {w}",
-                    opt("suffix-weight")
-                ));
-            }
-            mission.objective.suffix_weight = (w * COST_SCALE as f64).round() as u64;
-        }
-        if let Some(l) = &self.lasso {
-            mission.objective.lasso = match l.as_str() {
-                "free" => LassoMode::Free,
-                "accepting" => LassoMode::Accepting,
-                _ => {
-                    return Err(format!(
-                        "{} takes 'free' or 'accepting', found '{l}'",
-                        opt("lasso")
-                    ))
-                }
-            };
-        }
-        let mut limits = Limits {
-            max_states: self.max_states,
-            ..Default::default()
-        };
-        if let Some(t) = self.time_limit {
-            if !(t.is_finite() && t > 0.0) {
-                return Err(format!(
-                    "{} takes a number of seconds above 0, found {t}",
-                    opt("time-limit")
-                ));
-            }
-            limits.deadline =
-                Some(std::time::Instant::now() + std::time::Duration::from_secs_f64(t.min(1e9)));
-        }
-        if let Some(m) = &self.memory_limit {
-            match parse_size(m) {
-                Some(b) => limits = limits.with_memory(b),
-                None => {
-                    return Err(format!(
-                        "{} takes a size such as 8G or 512M, found '{m}'",
-                        opt("memory-limit")
-                    ))
-                }
-            }
-        }
-        let limits = limits.with_machine_memory();
-        let engine = match self.search.as_deref().unwrap_or("astar") {
-            "astar" => Engine::AStar,
-            "dijkstra" => Engine::Dijkstra,
-            other => {
-                return Err(format!(
-                    "{} takes 'astar' or 'dijkstra', found '{other}'",
-                    opt("search")
-                ))
-            }
-        };
-        let suboptimal = match self.suboptimal {
-            None => None,
-            Some(w) if w.is_finite() && (1.0..=1e6).contains(&w) => {
-                let w = (w * 1000.0).round() as u64;
-                (w > 1000).then_some(w)
-            }
-            Some(w) => {
-                return Err(format!(
-                    "{} takes a factor of at least 1 (such as 1.5), found {w}",
-                    opt("suboptimal")
-                ))
-            }
-        };
-        if suboptimal.is_some() && engine == Engine::Dijkstra {
-            return Err(format!(
-                "{} needs {}",
-                opt("suboptimal"),
-                match caller {
-                    Caller::Cli => "--search astar",
-                    Caller::Python => "search=\"astar\"",
-                }
-            ));
-        }
-        Ok(Options {
-            automaton: self.automaton.clone(),
-            limits,
-            engine,
-            suboptimal,
-        })
     }
 }
 

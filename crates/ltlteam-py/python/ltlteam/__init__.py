@@ -529,43 +529,39 @@ def translate(formula: str, *, syntax: str = "spot") -> Automaton:
     return Automaton(_ltlteam.translate(formula, syntax))
 
 
-def _options(
-    suffix_weight: Optional[float],
-    lasso: Optional[str],
-    automaton: Optional[Automaton],
-    max_states: Optional[int],
-    time_limit: Optional[float],
-    memory_limit: Union[int, str, None],
-    suboptimal: Optional[float],
-    search: str,
-) -> Dict[str, Any]:
-    number = (int, float)
-    _optional(suffix_weight, "suffix_weight", number, "a number")
-    _optional(lasso, "lasso", str, "'free' or 'accepting'")
-    _optional(automaton, "automaton", Automaton, "an ltlteam.Automaton")
-    _optional(max_states, "max_states", int, "an int")
-    _optional(time_limit, "time_limit", number, "a number of seconds")
-    _optional(memory_limit, "memory_limit", (int, str), "a number of bytes or a size such as '8G'")
-    _optional(suboptimal, "suboptimal", number, "a number of at least 1")
-    _expect(search, "search", str, "'astar' or 'dijkstra'")
-    return {
-        "suffix_weight": suffix_weight,
-        "lasso": lasso,
-        "automaton": automaton._native if automaton is not None else None,
-        "max_states": max_states,
-        "time_limit": time_limit,
-        "memory_limit": memory_limit,
-        "suboptimal": suboptimal,
-        "search": search,
-    }
+# The planning settings, one table shared with ``ltlteam plan``'s flags:
+# (name, kind, default, help, what). The signatures of ``plan`` and
+# ``plan_many`` list them in this order; a test holds them to it.
+_SETTINGS = _ltlteam.SETTINGS
+_KIND_TYPES: Dict[str, Any] = {
+    "number": (int, float),
+    "count": int,
+    "size": (int, str),
+    "automaton": Automaton,
+}
+
+
+def _options(given: Dict[str, Any]) -> Dict[str, Any]:
+    """The planning settings among ``given`` (a function's arguments),
+    their types checked as the table says, for the native functions."""
+    out: Dict[str, Any] = {}
+    for name, kind, default, _help, what in _SETTINGS:
+        value = given[name]
+        types = str if kind.startswith("choice:") else _KIND_TYPES[kind]
+        if default is None:
+            _optional(value, name, types, what)
+        else:
+            _expect(value, name, types, what)
+        out[name] = value._native if isinstance(value, Automaton) else value
+    return out
 
 
 def plan(
     mission: Mission,
     *,
+    automaton: Optional[Automaton] = None,
     suffix_weight: Optional[float] = None,
     lasso: Optional[str] = None,
-    automaton: Optional[Automaton] = None,
     max_states: Optional[int] = None,
     time_limit: Optional[float] = None,
     memory_limit: Union[int, str, None] = None,
@@ -592,16 +588,12 @@ def plan(
     >>> p.status
     'found'
     """
+    given = dict(locals())
     _expect(mission, "mission", Mission, "an ltlteam.Mission")
     if progress is not None and not callable(progress):
         raise TypeError(f"progress must be callable, not {type(progress).__name__}")
-    document = _ltlteam.plan(
-        mission._native,
-        progress=progress,
-        **_options(
-            suffix_weight, lasso, automaton, max_states, time_limit, memory_limit, suboptimal, search
-        ),
-    )
+    settings = _options(given)
+    document = _ltlteam.plan(mission._native, progress=progress, **settings)
     return Plan(json.loads(document), mission)
 
 
@@ -609,9 +601,9 @@ def plan_many(
     missions: Sequence[Mission],
     *,
     workers: Optional[int] = None,
+    automaton: Optional[Automaton] = None,
     suffix_weight: Optional[float] = None,
     lasso: Optional[str] = None,
-    automaton: Optional[Automaton] = None,
     max_states: Optional[int] = None,
     time_limit: Optional[float] = None,
     memory_limit: Union[int, str, None] = None,
@@ -623,17 +615,13 @@ def plan_many(
 
     >>> plans = ltlteam.plan_many([m1, m2, m3], workers=2)
     """
+    given = dict(locals())
     missions = list(missions)
     for i, m in enumerate(missions):
         _expect(m, f"missions[{i}]", Mission, "an ltlteam.Mission")
     _optional(workers, "workers", int, "an int")
-    documents = _ltlteam.plan_many(
-        [m._native for m in missions],
-        workers=workers,
-        **_options(
-            suffix_weight, lasso, automaton, max_states, time_limit, memory_limit, suboptimal, search
-        ),
-    )
+    settings = _options(given)
+    documents = _ltlteam.plan_many([m._native for m in missions], workers=workers, **settings)
     return [Plan(json.loads(d), m) for d, m in zip(documents, missions)]
 
 

@@ -1,6 +1,6 @@
 """Type stubs of the native module. Use the package ``ltlteam`` instead."""
 
-from typing import Any, Callable, Dict, List, Optional, Union
+from typing import Any, Callable, Dict, List, Optional, Tuple, Union
 
 __version__: str
 
@@ -35,24 +35,30 @@ class NativeAutomaton:
     def to_dot(self) -> str: ...
 
 def translate(formula: str, syntax: str = "spot") -> NativeAutomaton: ...
+# The planning settings: (name, kind, default, help, what), one row each,
+# in the order of the keyword arguments below.
+SETTINGS: List[Tuple[str, str, Optional[str], str, str]]
+
 def plan(
     mission: NativeMission,
+    progress: Optional[Callable[[Dict[str, Any]], Any]] = None,
+    *,
+    automaton: Optional[NativeAutomaton] = None,
     suffix_weight: Optional[float] = None,
     lasso: Optional[str] = None,
-    automaton: Optional[NativeAutomaton] = None,
     max_states: Optional[int] = None,
     time_limit: Optional[float] = None,
     memory_limit: Union[int, str, None] = None,
     suboptimal: Optional[float] = None,
     search: Optional[str] = None,
-    progress: Optional[Callable[[Dict[str, Any]], Any]] = None,
 ) -> str: ...
 def plan_many(
     missions: List[NativeMission],
     workers: Optional[int] = None,
+    *,
+    automaton: Optional[NativeAutomaton] = None,
     suffix_weight: Optional[float] = None,
     lasso: Optional[str] = None,
-    automaton: Optional[NativeAutomaton] = None,
     max_states: Optional[int] = None,
     time_limit: Optional[float] = None,
     memory_limit: Union[int, str, None] = None,

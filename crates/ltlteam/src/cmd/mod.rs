@@ -3,5 +3,6 @@
 pub mod plan;
 pub mod render;
 pub mod schedule;
+pub mod settings;
 pub mod translate;
 pub mod verify;

@@ -3,7 +3,8 @@
 use ltlteam::document::{region_names, PlanDocument};
 use ltlteam::message;
 use ltlteam::plan::{satisfying_starts, Outcome, Plan, PlanError, Stats};
-use ltlteam::session::{self, Caller, Settings};
+use ltlteam::session;
+use ltlteam::settings::{Caller, Settings};
 use ltlteam::{automata::hoa, env::Mission};
 use std::path::PathBuf;
 
@@ -18,37 +19,12 @@ pub struct PlanArgs {
     /// Also write the JSON plan to this file.
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     output: Option<PathBuf>,
-    /// Plan with this automaton (HOA) instead of translating the task.
-    #[arg(long, value_name = "FILE.hoa")]
-    automaton: Option<PathBuf>,
-    /// alpha in: prefix cost + alpha × suffix cost (overrides the mission).
-    #[arg(long, value_name = "ALPHA")]
-    suffix_weight: Option<f64>,
-    /// Where the cycle may be entered: free or accepting (overrides the mission).
-    #[arg(long, value_name = "MODE")]
-    lasso: Option<String>,
     /// Also report from how many starts the task can be satisfied.
     #[arg(long)]
     all_starts: bool,
-    /// Stop with status "limit" beyond this many product states.
-    #[arg(long, value_name = "N")]
-    max_states: Option<usize>,
-    /// Stop with status "limit" after this many seconds.
-    #[arg(long, value_name = "SECONDS")]
-    time_limit: Option<f64>,
-    /// Stop with status "limit" when the run's memory (the process's
-    /// resident memory above what it held at the start) passes this size
-    /// (for example 8G or 512M).
-    #[arg(long, value_name = "SIZE")]
-    memory_limit: Option<String>,
-    /// Accept a plan proven within this factor of the optimum (at least 1;
-    /// 1 is exact), found faster.
-    #[arg(long, value_name = "W")]
-    suboptimal: Option<f64>,
-    /// The search: astar (guided by lower bounds) or dijkstra (the whole
-    /// product, the reference).
-    #[arg(long, value_name = "ENGINE", default_value = "astar")]
-    search: String,
+    /// The planning settings (one table: `ltlteam::settings`).
+    #[command(flatten)]
+    settings: super::settings::SettingArgs,
     /// No progress display on stderr.
     #[arg(short, long)]
     quiet: bool,
@@ -163,7 +139,7 @@ pub fn run(args: PlanArgs) -> u8 {
             return 2;
         }
     };
-    let automaton = match &args.automaton {
+    let automaton = match &args.settings.automaton {
         Some(path) => {
             let t = match session::read_text(path) {
                 Ok(t) => t,
@@ -193,14 +169,8 @@ pub fn run(args: PlanArgs) -> u8 {
         None => None,
     };
     let settings = Settings {
-        suffix_weight: args.suffix_weight,
-        lasso: args.lasso.clone(),
         automaton,
-        max_states: args.max_states,
-        time_limit: args.time_limit,
-        memory_limit: args.memory_limit.clone(),
-        suboptimal: args.suboptimal,
-        search: Some(args.search.clone()),
+        ..args.settings.settings.clone()
     };
     let mut mission = loaded.mission.clone();
     let mut options = match settings.apply(&mut mission, Caller::Cli) {
