@@ -2,7 +2,8 @@
 //! product over all quotient configurations is built, and a start counts
 //! when one of its initial product states can reach an accepting cycle.
 
-use crate::team::{Config, Team, TeamSpec};
+use crate::quotient::Team;
+use crate::team::{Config, TeamSpec};
 use ltlteam_automata::scc::{can_reach, tarjan};
 use ltlteam_automata::Buchi;
 use rustc_hash::FxHashMap;

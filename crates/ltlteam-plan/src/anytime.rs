@@ -9,13 +9,12 @@
 //! search runs with the rest. When a limit stops it, the best plan so far
 //! stands.
 
+use crate::engines::{plan_astar, start_bound};
 use crate::limits::Progress;
+use crate::outcome::{Engine, Improvement, Options, Outcome, Plan, PlanError, Stats};
+use crate::task::TaskModel;
 use crate::team::TeamSpec;
-use crate::{
-    plan_astar, start_bound, Engine, Improvement, Options, Outcome, Plan, PlanError, Stats,
-    TaskModel,
-};
-use ltlteam_env::{Mission, RegionId, COST_SCALE};
+use ltlteam_env::{Mission, RegionId};
 use std::time::Instant;
 
 /// States each weighted search may store.
@@ -282,7 +281,7 @@ fn routed_plans(
             suffix_cycles: 1,
             prefix_cost: r.cost,
             suffix_cost: 0,
-            objective: r.cost as u128 * COST_SCALE as u128,
+            objective: Plan::objective_of(r.cost, 0, mission.objective.suffix_weight),
         }
     };
     let mut accept = |r: &crate::routing::Routed| {
@@ -301,8 +300,11 @@ fn routed_plans(
             suffix_cycles: 1,
             prefix_cost: r.prefix_cost,
             suffix_cost: r.cycle_cost,
-            objective: r.prefix_cost as u128 * COST_SCALE as u128
-                + mission.objective.suffix_weight as u128 * r.cycle_cost as u128,
+            objective: Plan::objective_of(
+                r.prefix_cost,
+                r.cycle_cost,
+                mission.objective.suffix_weight,
+            ),
         }
     };
     let mut accept = |r: &crate::routing::Shuttled| {

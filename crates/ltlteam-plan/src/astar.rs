@@ -245,10 +245,27 @@ pub enum Searched {
     OverBudget,
 }
 
-/// A queue entry: the (objective, steps) estimate, then the deeper entry
-/// first (smaller bound), then the older; the id has [`PARTIAL`] set for
-/// partial nodes.
-type Queued = (u64, u32, u64, u32);
+/// A queue entry, ordered by its fields in turn: the estimate of the
+/// objective, then of the steps, then the deeper entry first (smaller
+/// bound), then the older.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+struct Queued {
+    /// The estimate of the lasso's objective through this entry.
+    f: u64,
+    /// The estimate of its synchronous steps.
+    steps: u32,
+    /// The bound on the rest.
+    h: u64,
+    /// The node, or with [`PARTIAL`] set, the partial node.
+    id: u32,
+}
+
+impl Queued {
+    /// The partial node's index, when the entry is one.
+    fn partial(&self) -> Option<usize> {
+        (self.id & PARTIAL != 0).then_some((self.id & !PARTIAL) as usize)
+    }
+}
 
 struct Table<const W: usize> {
     nodes: Vec<Node<W>>,
@@ -308,7 +325,9 @@ struct StepContext<const W: usize, const R: usize> {
     node: Node<W>,
     b: u32,
     x: [u16; R],
-    /// For a cycle node: its entry's words, objective and automaton state.
+    /// For a cycle node: its entry's configuration, words, objective and
+    /// automaton state.
+    entry: [u16; R],
     entry_key: [u64; W],
     entry_g: u64,
     entry_state: u32,
@@ -356,23 +375,42 @@ fn run_at<const W: usize, const R: usize>(
     env: &Environment,
     ba: &Buchi,
     spec: &TeamSpec<'_>,
-    heuristic: Heuristic,
-    goal: Goal,
-    budget: Option<usize>,
-    start: &[u16],
+    config: SearchConfig<'_>,
     limits: &Limits,
     progress: &mut dyn FnMut(Progress),
 ) -> Option<(Searched, Run)> {
-    let mut s = Search::<W, R>::new(env, ba, spec, heuristic, goal)?;
-    if let Some(b) = budget {
+    let mut s = Search::<W, R>::new(env, ba, spec, config.heuristic, config.goal)?;
+    if let Some(b) = config.budget {
         s.set_budget(b);
     }
-    let searched = s.run(start, limits, progress);
+    let searched = s.run(config.start, limits, progress);
     let run = Run {
         figures: s.figures(),
         bytes_per_state: bytes_per_state::<W>(),
     };
     Some((searched, run))
+}
+
+/// What one A* search is asked: its bounds, its goal, where it starts, and
+/// how much it may store.
+pub struct SearchConfig<'a> {
+    /// The bounds, prepared for the team and the automaton.
+    pub heuristic: Heuristic,
+    /// The objective, the lasso mode and the weight on the bounds.
+    pub goal: Goal,
+    /// Give up with [`Searched::OverBudget`] past this many states.
+    pub budget: Option<usize>,
+    /// The fewest 64-bit words a state takes: [`SearchConfig::NARROWEST`]
+    /// unless a wider layout is wanted (a test runs one search at every
+    /// width).
+    pub min_words: usize,
+    /// The start configuration, canonical.
+    pub start: &'a [u16],
+}
+
+impl SearchConfig<'_> {
+    /// The narrowest state layout: two 64-bit words.
+    pub const NARROWEST: usize = 2;
 }
 
 /// The widths the search comes in: words a state, and robots.
@@ -396,32 +434,26 @@ pub fn words(n: usize, regions: usize, states: usize) -> Option<usize> {
         .map(|&(w, _)| w)
 }
 
-/// Searches from `start` (canonical) with the narrowest state words that
-/// hold the team, but at least `min_words`: two words (eight robots of
-/// 16-bit regions) as the fast path, then 4, 8, 16, 32 or 64. `None` when
-/// even the widest does not hold it. `budget` as in [`Search::set_budget`].
-#[allow(clippy::too_many_arguments)]
+/// Searches as `config` says, with the narrowest state words that hold the
+/// team, but at least `config.min_words`: two words (eight robots of 16-bit
+/// regions) as the fast path, then 4, 8, 16, 32 or 64. `None` when even the
+/// widest does not hold it.
 pub fn search(
     env: &Environment,
     ba: &Buchi,
     spec: &TeamSpec<'_>,
-    heuristic: Heuristic,
-    goal: Goal,
-    budget: Option<usize>,
-    min_words: usize,
-    start: &[u16],
+    config: SearchConfig<'_>,
     limits: &Limits,
     progress: &mut dyn FnMut(Progress),
 ) -> Option<(Searched, Run)> {
-    let w = words(spec.n(), env.regions.len(), ba.states.len())?.max(min_words);
-    let h = heuristic;
+    let w = words(spec.n(), env.regions.len(), ba.states.len())?.max(config.min_words);
     match w {
-        2 => run_at::<2, 8>(env, ba, spec, h, goal, budget, start, limits, progress),
-        3..=4 => run_at::<4, 16>(env, ba, spec, h, goal, budget, start, limits, progress),
-        5..=8 => run_at::<8, 32>(env, ba, spec, h, goal, budget, start, limits, progress),
-        9..=16 => run_at::<16, 64>(env, ba, spec, h, goal, budget, start, limits, progress),
-        17..=32 => run_at::<32, 128>(env, ba, spec, h, goal, budget, start, limits, progress),
-        _ => run_at::<64, MAX_ROBOTS>(env, ba, spec, h, goal, budget, start, limits, progress),
+        2 => run_at::<2, 8>(env, ba, spec, config, limits, progress),
+        3..=4 => run_at::<4, 16>(env, ba, spec, config, limits, progress),
+        5..=8 => run_at::<8, 32>(env, ba, spec, config, limits, progress),
+        9..=16 => run_at::<16, 64>(env, ba, spec, config, limits, progress),
+        17..=32 => run_at::<32, 128>(env, ba, spec, config, limits, progress),
+        _ => run_at::<64, MAX_ROBOTS>(env, ba, spec, config, limits, progress),
     }
 }
 
@@ -501,22 +533,32 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
             let p = &self.partials[(id & !PARTIAL) as usize];
             let n = &self.table.nodes[p.node as usize];
             let (f, fs) = self.estimate(self.partial_g(p), p.h, n.steps, p.hs);
-            (f, fs, p.h, id)
+            Queued {
+                f,
+                steps: fs,
+                h: p.h,
+                id,
+            }
         } else {
             let n = &self.table.nodes[id as usize];
             let (f, fs) = self.estimate(n.g, n.h, n.steps, n.hs);
-            (f, fs, n.h, id)
+            Queued {
+                f,
+                steps: fs,
+                h: n.h,
+                id,
+            }
         }
     }
 
     /// Whether a queue entry still describes its node.
     fn current(&self, q: &Queued) -> bool {
-        if q.3 & PARTIAL != 0 {
-            let p = &self.partials[(q.3 & !PARTIAL) as usize];
+        if let Some(pid) = q.partial() {
+            let p = &self.partials[pid];
             !p.closed && self.table.nodes[p.node as usize].g == p.base
         } else {
-            let n = &self.table.nodes[q.3 as usize];
-            !n.closed && (q.0, q.1) == self.estimate(n.g, n.h, n.steps, n.hs)
+            let n = &self.table.nodes[q.id as usize];
+            !n.closed && (q.f, q.steps) == self.estimate(n.g, n.h, n.steps, n.hs)
         }
     }
 
@@ -623,8 +665,7 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
         for b in ba.targets(ba.initial, letter) {
             let key = self.codec.encode(start, b);
             self.offer(key, NONE, Phase::Prefix, 0, 0, NONE, |s| {
-                s.heuristic.set_config(start);
-                s.heuristic.prefix(b)
+                s.heuristic.at(start).prefix(b)
             });
         }
         let mut pops = 0usize;
@@ -647,7 +688,7 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
                     best: self
                         .incumbent
                         .map(|i| self.table.nodes[i as usize].g as u128),
-                    bound: Some(q.0 as u128 * 1000 / self.goal.weight as u128),
+                    bound: Some(q.f as u128 * 1000 / self.goal.weight as u128),
                 });
                 if figures.stored + figures.partial / self.n > self.budget {
                     return Searched::OverBudget;
@@ -662,13 +703,12 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
                     return Searched::Stopped(best, bound, reason);
                 }
             }
-            let id = q.3;
-            if id & PARTIAL != 0 {
-                let pid = id & !PARTIAL;
-                self.partials[pid as usize].closed = true;
-                self.expand_partial(pid);
+            if let Some(pid) = q.partial() {
+                self.partials[pid].closed = true;
+                self.expand_partial(pid as u32);
                 continue;
             }
+            let id = q.id;
             let node = self.table.nodes[id as usize];
             self.table.nodes[id as usize].closed = true;
             if node.phase == Phase::Goal {
@@ -698,11 +738,11 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
             if !self.current(q) {
                 continue;
             }
-            let (g, h) = if q.3 & PARTIAL != 0 {
-                let p = &self.partials[(q.3 & !PARTIAL) as usize];
+            let (g, h) = if let Some(pid) = q.partial() {
+                let p = &self.partials[pid];
                 (self.partial_g(p), p.h)
             } else {
-                let n = &self.table.nodes[q.3 as usize];
+                let n = &self.table.nodes[q.id as usize];
                 (n.g, n.h)
             };
             best = best.min(g.saturating_add(h));
@@ -713,13 +753,12 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
     fn context(&mut self, id: u32, node: Node<W>) -> StepContext<W, R> {
         let mut x = [0u16; R];
         let b = self.codec.decode(&node.key, &mut x[..self.n]);
+        let mut entry = [0u16; R];
         let (entry_key, entry_g, entry_state) = if node.phase == Phase::Prefix {
             ([0; W], 0, 0)
         } else {
             let e = self.table.nodes[node.entry as usize];
-            let mut v = [0u16; R];
-            let bv = self.codec.decode(&e.key, &mut v[..self.n]);
-            self.heuristic.set_entry(&v[..self.n]);
+            let bv = self.codec.decode(&e.key, &mut entry[..self.n]);
             (e.key, e.g, bv)
         };
         self.moves
@@ -729,6 +768,7 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
             node,
             b,
             x,
+            entry,
             entry_key,
             entry_g,
             entry_state,
@@ -747,9 +787,7 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
             };
             let x = &ctx.x[..self.n];
             self.offer(node.key, id, phase, node.g, node.steps, id, |s| {
-                s.heuristic.set_entry(x);
-                s.heuristic.set_config(x);
-                s.heuristic.cycle(b, b, accepting)
+                s.heuristic.in_cycle(x, x).cycle(b, b, accepting)
             });
         }
         if self.ba.states[b as usize].edges.is_empty() {
@@ -817,12 +855,13 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
             mixed[..=i].copy_from_slice(&t[..=i]);
             let node = ctx.node;
             let bound = if node.phase == Phase::Prefix {
-                self.heuristic.set_config(&mixed[..n]);
-                self.heuristic.prefix(ctx.b)
+                self.heuristic.at(&mixed[..n]).prefix(ctx.b)
             } else {
-                self.heuristic.set_config(&mixed[..n]);
-                self.heuristic
-                    .cycle(ctx.b, ctx.entry_state, node.phase == Phase::Accepted)
+                self.heuristic.in_cycle(&mixed[..n], &ctx.entry[..n]).cycle(
+                    ctx.b,
+                    ctx.entry_state,
+                    node.phase == Phase::Accepted,
+                )
             };
             let Some((h, hs)) = bound else { continue };
             let pid = self.partials.len() as u32;
@@ -885,10 +924,7 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
                         cost.saturating_mul(1000),
                         steps,
                         ctx.id,
-                        |s| {
-                            s.heuristic.set_config(y);
-                            s.heuristic.prefix(t)
-                        },
+                        |s| s.heuristic.at(y).prefix(t),
                     );
                 }
                 Phase::Open | Phase::Accepted => {
@@ -908,9 +944,11 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
                         Phase::Open
                     };
                     let entry_state = ctx.entry_state;
+                    let entry = &ctx.entry[..self.n];
                     self.offer(key, node.entry, phase, g, steps, ctx.id, |s| {
-                        s.heuristic.set_config(y);
-                        s.heuristic.cycle(t, entry_state, accepted)
+                        s.heuristic
+                            .in_cycle(y, entry)
+                            .cycle(t, entry_state, accepted)
                     });
                 }
                 Phase::Goal => unreachable!("goals are not expanded"),
@@ -1008,19 +1046,15 @@ mod tests {
             let h = || Heuristic::new(&spec, ba, &model.atom_regions, alpha);
             let env = &m.environment;
             let run = |words: usize| {
-                let (s, run) = search(
-                    env,
-                    ba,
-                    &spec,
-                    h(),
+                let config = SearchConfig {
+                    heuristic: h(),
                     goal,
-                    None,
-                    words,
-                    &start,
-                    &limits,
-                    &mut |_| {},
-                )
-                .expect("the team fits");
+                    budget: None,
+                    min_words: words,
+                    start: &start,
+                };
+                let (s, run) =
+                    search(env, ba, &spec, config, &limits, &mut |_| {}).expect("the team fits");
                 (
                     s,
                     run.figures.expanded,

@@ -207,6 +207,39 @@ fn atom_sites(spec: &TeamSpec<'_>, b: usize, p: usize, atom_regions: &[Vec<usize
         .collect()
 }
 
+/// The heuristic prepared for one configuration before the cycle: the only
+/// way to ask for prefix bounds, so that they are never asked for another
+/// configuration than the one they were prepared for.
+pub struct AtConfig<'h> {
+    h: &'h mut Heuristic,
+}
+
+impl AtConfig<'_> {
+    /// Lower bounds on the rest of a lasso from this configuration in
+    /// automaton state `b`, before the cycle: on its objective (millionths)
+    /// and on its synchronous steps. `None` when there is no accepting
+    /// lasso.
+    pub fn prefix(&mut self, b: u32) -> Option<(u64, u32)> {
+        self.h.prefix(b)
+    }
+}
+
+/// The heuristic prepared for one configuration inside a cycle and that
+/// cycle's entry: the only way to ask for cycle bounds.
+pub struct InCycle<'h> {
+    h: &'h mut Heuristic,
+}
+
+impl InCycle<'_> {
+    /// A lower bound (millionths) on the rest of the cycle from this
+    /// configuration in automaton state `b` back to the entry, in state
+    /// `entry_state`; `accepted` says whether the cycle has already passed
+    /// an accepting state.
+    pub fn cycle(&mut self, b: u32, entry_state: u32, accepted: bool) -> Option<(u64, u32)> {
+        self.h.cycle(b, entry_state, accepted)
+    }
+}
+
 impl Heuristic {
     /// Bounds for the team `spec`; `alpha` is the suffix weight in
     /// thousandths.
@@ -323,8 +356,23 @@ impl Heuristic {
         self.prefix_memo.clear();
     }
 
+    /// The bounds for the configuration `x` (canonical slots) before the
+    /// cycle.
+    pub fn at(&mut self, x: &[u16]) -> AtConfig<'_> {
+        self.set_config(x);
+        AtConfig { h: self }
+    }
+
+    /// The bounds for the configuration `x` inside a cycle entered at the
+    /// configuration `entry`.
+    pub fn in_cycle(&mut self, x: &[u16], entry: &[u16]) -> InCycle<'_> {
+        self.set_entry(entry);
+        self.set_config(x);
+        InCycle { h: self }
+    }
+
     /// Sets the configuration the next bounds are for.
-    pub fn set_config(&mut self, x: &[u16]) {
+    fn set_config(&mut self, x: &[u16]) {
         if self.config == x {
             return;
         }
@@ -356,7 +404,7 @@ impl Heuristic {
     }
 
     /// Sets the cycle entry the next cycle bounds are for.
-    pub fn set_entry(&mut self, v: &[u16]) {
+    fn set_entry(&mut self, v: &[u16]) {
         if self.entry == v {
             return;
         }
@@ -385,7 +433,7 @@ impl Heuristic {
     /// in automaton state `b`, before the cycle: on its objective
     /// (millionths) and on its synchronous steps. `None` when there is no
     /// accepting lasso.
-    pub fn prefix(&mut self, b: u32) -> Option<(u64, u32)> {
+    fn prefix(&mut self, b: u32) -> Option<(u64, u32)> {
         let key = self.memo_key(b);
         if let Some(&v) = key.and_then(|k| self.prefix_memo.get(&k)) {
             return v;
@@ -647,7 +695,7 @@ impl Heuristic {
     /// configuration in automaton state `b` back to the entry, in state
     /// `entry_state`; `accepted` says whether the cycle has already passed
     /// an accepting state.
-    pub fn cycle(&mut self, b: u32, entry_state: u32, accepted: bool) -> Option<(u64, u32)> {
+    fn cycle(&mut self, b: u32, entry_state: u32, accepted: bool) -> Option<(u64, u32)> {
         let requirements = self.requirements.clone();
         let sets = if accepted {
             requirements.cycle_closing(b, entry_state)

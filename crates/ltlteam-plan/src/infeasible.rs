@@ -4,7 +4,7 @@
 //! robot can reach; it can be satisfied, but not from this start.
 
 use crate::atoms::Who;
-use crate::team::Team;
+use crate::quotient::Team;
 use crate::TaskModel;
 use ltlteam_automata::{Buchi, Cube};
 use ltlteam_env::Mission;

@@ -85,14 +85,14 @@ fn by_matching(spec: &TeamSpec<'_>, from: &[u16], to: &[u16]) -> Option<Vec<u16>
                                 ltlteam_env::RegionId(p as u32),
                                 ltlteam_env::RegionId(q as u32),
                             )
-                            .map_or(crate::routing::INF, |c| c * movers + u64::from(p != q))
+                            .map_or(crate::assignment::INF, |c| c * movers + u64::from(p != q))
                     })
                     .collect()
             })
             .collect();
-        let chosen = crate::routing::assignment(&cost)?;
+        let chosen = crate::assignment::assignment(&cost)?;
         for (r, &j) in chosen.iter().enumerate() {
-            if cost[r][j] >= crate::routing::INF {
+            if cost[r][j] >= crate::assignment::INF {
                 return None;
             }
             by_slot[slots.start + r] = to[slots.start + j];

@@ -213,7 +213,7 @@ impl<'s> Moves<'s> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::team::Team;
+    use crate::quotient::Team;
     use ltlteam_automata::Translator;
     use ltlteam_ltl::Store;
 

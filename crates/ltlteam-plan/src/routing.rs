@@ -20,6 +20,7 @@
 //! This is a heuristic: it finds a plan or gives up, never proves one
 //! optimal. The caller reports its gap to the A* bound.
 
+use crate::assignment::assignment;
 use crate::atoms::{Atom, Who};
 use crate::distances::{Distances, UNREACHABLE};
 use crate::team::TeamSpec;
@@ -42,7 +43,7 @@ pub struct Routed {
 /// At most this many labels are tried.
 const MAX_LABELS: usize = 8;
 
-pub(crate) const INF: u64 = u64::MAX / 4;
+pub(crate) use crate::assignment::INF;
 
 /// The cost from every region to the nearest of `sources` for robots of
 /// class `class` (the search's distance fields), [`INF`] where unreachable.
@@ -53,86 +54,6 @@ fn field(spec: &TeamSpec<'_>, class: usize, allowed: &[bool], sources: &[usize])
         .iter()
         .map(|&d| if d == UNREACHABLE { INF } else { d as u64 })
         .collect()
-}
-
-/// The minimum-cost assignment of rows to distinct columns (rows ≤
-/// columns), by the Hungarian method with potentials; `None` when some row
-/// has no finite column left.
-pub(crate) fn assignment(cost: &[Vec<u64>]) -> Option<Vec<usize>> {
-    let rows = cost.len();
-    if rows == 0 {
-        return Some(Vec::new());
-    }
-    let cols = cost[0].len();
-    if cols < rows {
-        return None;
-    }
-    // 1-based arrays, column 0 a sentinel; costs as i128 so potentials fit.
-    let big = INF as i128;
-    let mut u = vec![0i128; rows + 1];
-    let mut v = vec![0i128; cols + 1];
-    let mut owner = vec![0usize; cols + 1];
-    let mut way = vec![0usize; cols + 1];
-    for i in 1..=rows {
-        owner[0] = i;
-        let mut j0 = 0;
-        let mut minv = vec![i128::MAX; cols + 1];
-        let mut used = vec![false; cols + 1];
-        loop {
-            used[j0] = true;
-            let i0 = owner[j0];
-            let mut delta = i128::MAX;
-            let mut j1 = 0;
-            for j in 1..=cols {
-                if used[j] {
-                    continue;
-                }
-                let c = (cost[i0 - 1][j - 1] as i128).min(big) - u[i0] - v[j];
-                if c < minv[j] {
-                    minv[j] = c;
-                    way[j] = j0;
-                }
-                if minv[j] < delta {
-                    delta = minv[j];
-                    j1 = j;
-                }
-            }
-            for j in 0..=cols {
-                if used[j] {
-                    u[owner[j]] += delta;
-                    v[j] -= delta;
-                } else {
-                    minv[j] -= delta;
-                }
-            }
-            j0 = j1;
-            if owner[j0] == 0 {
-                break;
-            }
-        }
-        loop {
-            let j1 = way[j0];
-            owner[j0] = owner[j1];
-            j0 = j1;
-            if j0 == 0 {
-                break;
-            }
-        }
-    }
-    let mut out = vec![usize::MAX; rows];
-    for j in 1..=cols {
-        if owner[j] != 0 {
-            out[owner[j] - 1] = j - 1;
-        }
-    }
-    if out
-        .iter()
-        .enumerate()
-        .any(|(i, &j)| j == usize::MAX || cost[i][j] >= INF)
-    {
-        return None;
-    }
-    Some(out)
 }
 
 /// Space-time reservations of the robots routed so far.
@@ -769,20 +690,4 @@ fn park_on(
         configs,
         cost: total,
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn assignment_is_the_cheapest() {
-        let cost = vec![vec![4, 1, 3], vec![2, 0, 5], vec![3, 2, 2]];
-        let a = assignment(&cost).unwrap();
-        let total: u64 = a.iter().enumerate().map(|(i, &j)| cost[i][j]).sum();
-        assert_eq!(total, 5);
-        assert!(assignment(&[vec![INF, INF]]).is_none());
-        let wide = vec![vec![5, 9, 1, 7]];
-        assert_eq!(assignment(&wide), Some(vec![2]));
-    }
 }

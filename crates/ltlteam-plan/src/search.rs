@@ -6,7 +6,8 @@
 //! IDs, which are given in a deterministic breadth-first order.
 
 use crate::limits::{Limits, Progress};
-use crate::team::{Config, Team};
+use crate::quotient::Team;
+use crate::team::Config;
 use ltlteam_automata::scc::tarjan;
 use ltlteam_automata::Buchi;
 use ltlteam_env::LassoMode;

@@ -1,0 +1,283 @@
+//! The searches as the pipeline runs them: A* with its bounds, the explicit
+//! (Dijkstra) search, and the lifting and verification of what they find,
+//! shared by the exact search and the anytime searches.
+
+use crate::outcome::{Options, Outcome, Plan, PlanError, Stats, MAX_TEAM};
+use crate::quotient::Team;
+use crate::task::TaskModel;
+use crate::team::{self, Config, TeamSpec};
+use crate::{astar, heuristic, infeasible, lift, limits, search, verify};
+use ltlteam_env::{Mission, RegionId};
+
+/// The A* bound at the start: no lasso costs less (millionths). For large
+/// teams (beyond the explicit search), demand sets are split exactly up to
+/// 12 atoms.
+pub(crate) fn start_bound(
+    mission: &Mission,
+    model: &TaskModel,
+    spec: &TeamSpec<'_>,
+) -> Option<u128> {
+    let ba = &model.automaton;
+    let mut h = heuristic::Heuristic::new(
+        spec,
+        ba,
+        &model.atom_regions,
+        mission.objective.suffix_weight,
+    );
+    if mission.robots.len() > MAX_TEAM {
+        h.set_exhaustive();
+    }
+    let start = spec.start(mission);
+    let letter = spec.letter_of(&start);
+    let mut at_start = h.at(&start);
+    let mut best: Option<u128> = None;
+    for b in ba.targets(ba.initial, letter) {
+        if let Some((bound, _)) = at_start.prefix(b) {
+            best = Some(best.map_or(bound as u128, |x| x.min(bound as u128)));
+        }
+    }
+    best
+}
+
+pub(crate) fn plan_astar(
+    mission: &Mission,
+    model: &TaskModel,
+    spec: &TeamSpec<'_>,
+    options: &Options,
+    stats: &mut Stats,
+    progress: &mut dyn FnMut(limits::Progress),
+) -> Result<Option<Outcome>, PlanError> {
+    let env = &mission.environment;
+    let ba = &model.automaton;
+    let alpha = mission.objective.suffix_weight;
+    // Objectives are u64 millionths here; past a suffix weight of 1000 they
+    // could overflow, and the explicit search (u128) takes over.
+    if alpha == 0 || alpha > 1_000_000 {
+        return Ok(None);
+    }
+    let weight = options.suboptimal.unwrap_or(1000).max(1000);
+    let heuristic = heuristic::Heuristic::new(spec, ba, &model.atom_regions, alpha);
+    let goal = astar::Goal {
+        alpha,
+        mode: mission.objective.lasso,
+        weight,
+    };
+    // The A* search stores (state, cycle entry) pairs: once it holds more
+    // than the whole product could, exploring the product is cheaper.
+    // Only the exact search switches, and only where the explicit search
+    // holds the team; the bound keeps the result the same.
+    let budget = (weight == 1000 && spec.n() <= MAX_TEAM).then(|| {
+        let occupiable = heuristic::allowed_regions(ba, spec);
+        let (configs, _) = team::layout_counts_within(spec, &occupiable);
+        let product = configs.saturating_mul(ba.state_count().max(1) as u128);
+        usize::try_from(product).unwrap_or(usize::MAX)
+    });
+    let start = spec.start(mission);
+    let config = astar::SearchConfig {
+        heuristic,
+        goal,
+        budget,
+        min_words: astar::SearchConfig::NARROWEST,
+        start: &start,
+    };
+    let Some((searched, run)) = astar::search(env, ba, spec, config, &options.limits, progress)
+    else {
+        return Ok(None);
+    };
+    let figures = run.figures;
+    stats.product_states = figures.stored;
+    stats.expanded = figures.expanded;
+    stats.partial_nodes = figures.partial;
+    stats.bytes = figures.bytes;
+    stats.bytes_per_state = run.bytes_per_state;
+    Ok(Some(match searched {
+        astar::Searched::Found(lasso, bound) => {
+            let plan = lift_and_verify(
+                mission,
+                spec,
+                &lasso.prefix,
+                &lasso.cycle,
+                lasso.prefix_cost,
+                lasso.cycle_cost,
+            )?;
+            stats.lower_bound = Some(bound as u128);
+            Outcome::Found(plan)
+        }
+        astar::Searched::OverBudget => return Ok(None),
+        astar::Searched::Exhausted => {
+            let mut team = Team::new(spec);
+            Outcome::Infeasible(infeasible::explain(mission, model, &mut team))
+        }
+        astar::Searched::Stopped(lasso, bound, reason) => {
+            let plan = match lasso {
+                Some(l) => Some(lift_and_verify(
+                    mission,
+                    spec,
+                    &l.prefix,
+                    &l.cycle,
+                    l.prefix_cost,
+                    l.cycle_cost,
+                )?),
+                None => None,
+            };
+            Outcome::Limit {
+                reason,
+                lower_bound: Some(
+                    plan.as_ref()
+                        .map_or(bound as u128, |p| p.objective.min(bound as u128)),
+                ),
+                plan,
+            }
+        }
+    }))
+}
+
+pub(crate) fn plan_dijkstra(
+    mission: &Mission,
+    model: &TaskModel,
+    spec: &TeamSpec<'_>,
+    options: &Options,
+    stats: &mut Stats,
+    progress: &mut dyn FnMut(limits::Progress),
+) -> Result<Outcome, PlanError> {
+    let n = mission.robots.len();
+    let mut team = Team::new(spec);
+    let ba = &model.automaton;
+    let start = Config::pack(&spec.start(mission));
+    let product = match search::explore(&mut team, ba, start, &options.limits, progress) {
+        Ok(p) => p,
+        Err((reached, reason)) => {
+            stats.product_states = reached;
+            stats.expanded = reached;
+            return Ok(Outcome::Limit {
+                reason,
+                plan: None,
+                lower_bound: None,
+            });
+        }
+    };
+    stats.product_states = product.states.len();
+    stats.expanded = product.states.len();
+    stats.bytes = search::bytes_estimate(
+        product.states.len(),
+        product.succ.iter().map(Vec::len).sum(),
+    );
+    stats.bytes_per_state = search::BYTES_PER_STATE;
+    let alpha = mission.objective.suffix_weight;
+    let (lasso, stopped) = match search::best_lasso(
+        &product,
+        ba,
+        alpha,
+        mission.objective.lasso,
+        &options.limits,
+        progress,
+    ) {
+        search::Found::Optimal(l) => (l, None),
+        search::Found::Stopped(l, bound, reason) => (l, Some((bound, reason))),
+    };
+    let Some(lasso) = lasso else {
+        if let Some((bound, reason)) = stopped {
+            return Ok(Outcome::Limit {
+                reason,
+                plan: None,
+                lower_bound: Some(bound),
+            });
+        }
+        let reason = infeasible::explain(mission, model, &mut team);
+        return Ok(Outcome::Infeasible(reason));
+    };
+    let sets = |ids: &[u32]| -> Vec<Vec<u16>> {
+        ids.iter()
+            .map(|&v| product.states[v as usize].0.regions(n))
+            .collect()
+    };
+    let plan = lift_and_verify(
+        mission,
+        spec,
+        &sets(&lasso.prefix),
+        &sets(&lasso.cycle),
+        lasso.prefix_cost.0,
+        lasso.cycle_cost.0,
+    )?;
+    Ok(match stopped {
+        None => {
+            stats.lower_bound = Some(plan.objective);
+            Outcome::Found(plan)
+        }
+        Some((bound, reason)) => {
+            let lower_bound = Some(bound.min(plan.objective));
+            Outcome::Limit {
+                reason,
+                plan: Some(plan),
+                lower_bound,
+            }
+        }
+    })
+}
+
+pub(crate) fn lift_and_verify(
+    mission: &Mission,
+    spec: &TeamSpec<'_>,
+    prefix: &[Vec<u16>],
+    cycle: &[Vec<u16>],
+    prefix_cost: u64,
+    cycle_cost: u64,
+) -> Result<Plan, PlanError> {
+    let starts: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
+    let run = lift::lift(spec, &starts, prefix, cycle).ok_or_else(|| {
+        PlanError::Unverified("the quotient run could not be lifted to the robots".into())
+    })?;
+    let to_ids = |cs: &[Vec<u16>]| -> Vec<Vec<RegionId>> {
+        cs.iter()
+            .map(|c| c.iter().map(|&r| RegionId(r as u32)).collect())
+            .collect()
+    };
+    let objective = Plan::objective_of(prefix_cost, cycle_cost, mission.objective.suffix_weight);
+    let mut plan = Plan {
+        prefix: to_ids(&run.prefix),
+        suffix: to_ids(&run.suffix),
+        suffix_cycles: run.suffix_cycles,
+        prefix_cost,
+        suffix_cost: cycle_cost,
+        objective,
+    };
+    // The verifier recomputes the costs. A weighted (bounded-suboptimal)
+    // search may state more than its path costs (a node reached again more
+    // cheaply keeps its descendants' older costs): the plan is then cheaper
+    // than stated, and its replayed costs are the plan's. A plan dearer
+    // than the search stated is a bug.
+    let mut check = to_check(mission, &plan);
+    check.claimed = None;
+    let replayed = verify::verify(mission, &check).map_err(|e| PlanError::Unverified(e.0))?;
+    if replayed.objective > plan.objective {
+        return Err(PlanError::Unverified(format!(
+            "the plan costs more than the search stated (objective {} against {}, in millionths)",
+            replayed.objective, plan.objective
+        )));
+    }
+    plan.prefix_cost = replayed.prefix_cost;
+    plan.suffix_cost = replayed.suffix_cost;
+    plan.objective = replayed.objective;
+    Ok(plan)
+}
+
+/// The plan in the verifier's terms (names, claimed costs).
+pub fn to_check(mission: &Mission, plan: &Plan) -> verify::PlanToCheck {
+    let env = &mission.environment;
+    let names = |cs: &[Vec<RegionId>]| -> Vec<Vec<String>> {
+        cs.iter()
+            .map(|c| {
+                c.iter()
+                    .map(|r| env.regions[r.index()].name.clone())
+                    .collect()
+            })
+            .collect()
+    };
+    verify::PlanToCheck {
+        robots: mission.robots.iter().map(|r| r.name.clone()).collect(),
+        prefix: names(&plan.prefix),
+        suffix: names(&plan.suffix),
+        suffix_cycles: plan.suffix_cycles as u64,
+        claimed: Some((plan.prefix_cost, plan.suffix_cost, plan.objective)),
+    }
+}

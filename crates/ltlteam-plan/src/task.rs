@@ -1,0 +1,159 @@
+//! The task prepared for the search: the automaton (translated, or given and
+//! checked against the task) and what each of its atoms means for the team.
+
+use crate::atoms;
+use crate::outcome::PlanError;
+use crate::team::TeamSpec;
+use ltlteam_automata::{Buchi, Translator};
+use ltlteam_env::Mission;
+use ltlteam_ltl::Store;
+
+/// The task's automaton and what each of its atoms means.
+pub struct TaskModel {
+    /// The automaton.
+    pub automaton: Buchi,
+    /// `atom_regions[i]`: the regions atom `i` is about.
+    pub atom_regions: Vec<Vec<usize>>,
+    /// `atoms[i]`: the meaning of atom `i`.
+    pub atoms: Vec<atoms::Atom>,
+    /// For each robot, whether the task (or the automaton) names it.
+    pub named: Vec<bool>,
+}
+
+impl TaskModel {
+    /// The team the task is planned on: robots the task names in blocks of
+    /// their own.
+    pub fn team<'m>(&self, mission: &'m Mission) -> TeamSpec<'m> {
+        TeamSpec::new(mission, &self.atoms, &self.named)
+    }
+}
+
+fn find_offset(task: &str, name: &str) -> Option<usize> {
+    let bytes = task.as_bytes();
+    let mut from = 0;
+    while let Some(i) = task[from..].find(name) {
+        let at = from + i;
+        let before = at.checked_sub(1).map(|j| bytes[j] as char);
+        let after = bytes.get(at + name.len()).map(|&b| b as char);
+        let word = |c: Option<char>| c.is_some_and(|c| c.is_ascii_alphanumeric() || c == '_');
+        if !word(before) && !word(after) {
+            return Some(at);
+        }
+        from = at + name.len();
+    }
+    None
+}
+
+/// Parses the task, checks its atoms and builds (or takes) its automaton.
+pub fn task_model(mission: &Mission, automaton: Option<Buchi>) -> Result<TaskModel, PlanError> {
+    task_model_of(mission, automaton, false)
+}
+
+/// Checks that `given` accepts only words of the task `f`: its product
+/// with the automaton of the task's negation must be empty; otherwise the
+/// error names a word of that product.
+fn check_automaton(
+    store: &mut Store,
+    f: ltlteam_ltl::FormulaId,
+    given: &Buchi,
+) -> Result<(), PlanError> {
+    let not_f = store.not(f);
+    let negation = Translator::new()
+        .translate(store, not_f)
+        .map_err(PlanError::Translate)?;
+    let mut atoms = given.atoms.clone();
+    for a in &negation.atoms {
+        if !atoms.contains(a) {
+            atoms.push(a.clone());
+        }
+    }
+    let (Some(g), Some(n)) = (given.with_atoms(&atoms), negation.with_atoms(&atoms)) else {
+        return Err(PlanError::AutomatonMismatch {
+            word: format!(
+                "words over {} atoms, more than can be compared",
+                atoms.len()
+            ),
+        });
+    };
+    let Some((prefix, cycle)) = ltlteam_automata::intersection_witness(&g, &n) else {
+        return Ok(());
+    };
+    let letter = |bits: &u64| {
+        let names: Vec<&str> = (0..atoms.len())
+            .filter(|&i| bits >> i & 1 == 1)
+            .map(|i| atoms[i].as_str())
+            .collect();
+        format!("{{{}}}", names.join(", "))
+    };
+    let word = |ls: &[u64]| ls.iter().map(letter).collect::<Vec<_>>().join(" ");
+    Err(PlanError::AutomatonMismatch {
+        word: if prefix.is_empty() {
+            format!("the word ({})^ω", word(&cycle))
+        } else {
+            format!("the word {} ({})^ω", word(&prefix), word(&cycle))
+        },
+    })
+}
+
+/// The automaton of the task's negation (the words that violate it), with
+/// the same atom checks as [`task_model`], and whether the task uses `X`
+/// (so that it may tell apart words that differ only by repeated letters).
+pub fn negated_task_model(mission: &Mission) -> Result<(TaskModel, bool), PlanError> {
+    let mut store = Store::new();
+    let f = mission.parse_task(&mut store).map_err(PlanError::Task)?;
+    let uses_next = store
+        .subformulas(f)
+        .into_iter()
+        .any(|g| matches!(store.node(g), ltlteam_ltl::Node::Next(_)));
+    Ok((task_model_of(mission, None, true)?, uses_next))
+}
+
+fn task_model_of(
+    mission: &Mission,
+    automaton: Option<Buchi>,
+    negate: bool,
+) -> Result<TaskModel, PlanError> {
+    let mut store = Store::new();
+    let f = mission.parse_task(&mut store).map_err(PlanError::Task)?;
+    let mut named = vec![false; mission.robots.len()];
+    let mut resolve = |name: &str, offset: Option<usize>| -> Result<atoms::Atom, PlanError> {
+        let atom = atoms::resolve(mission, name).map_err(|e| PlanError::UnknownAtom {
+            name: name.to_owned(),
+            message: e.message,
+            offset,
+            suggestion: e.suggestion,
+        })?;
+        if let atoms::Who::Robot(r) = atom.who {
+            named[r] = true;
+        }
+        Ok(atom)
+    };
+    // Every atom the task's text holds, also those the parser's
+    // simplifications removed (`G (R1@q | !R1@q)` still names R1).
+    for name in store.atom_names() {
+        resolve(name, find_offset(&mission.task, name))?;
+    }
+    let automaton = match automaton {
+        Some(b) => {
+            check_automaton(&mut store, f, &b)?;
+            b
+        }
+        None => {
+            let g = if negate { store.not(f) } else { f };
+            Translator::new()
+                .translate(&store, g)
+                .map_err(PlanError::Translate)?
+        }
+    };
+    let mut meanings = Vec::new();
+    for a in &automaton.atoms {
+        meanings.push(resolve(a, None)?);
+    }
+    let atom_regions = meanings.iter().map(|a| a.regions.clone()).collect();
+    Ok(TaskModel {
+        automaton,
+        atom_regions,
+        atoms: meanings,
+        named,
+    })
+}
