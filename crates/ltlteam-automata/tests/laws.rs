@@ -3,7 +3,7 @@
 //! reduction, and after a HOA round trip.
 
 use ltlteam_automata::{hoa, Buchi, Translator};
-use ltlteam_ltl::arbitrary::{tree, word, word_bits, ATOMS};
+use ltlteam_arbitrary::{tree, word, word_bits, ATOMS};
 use ltlteam_ltl::Store;
 use proptest::prelude::*;
 

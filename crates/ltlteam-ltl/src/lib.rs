@@ -8,8 +8,6 @@
 
 #![allow(clippy::needless_range_loop)] // index loops read best in the matrix code
 
-#[cfg(feature = "arbitrary")]
-pub mod arbitrary;
 mod eval;
 mod formula;
 mod nnf;

@@ -1,6 +1,6 @@
 //! Laws of the formula crate, on random formulas and words.
 
-use ltlteam_ltl::arbitrary::{tree, word, word_bits};
+use ltlteam_arbitrary::{tree, word, word_bits};
 use ltlteam_ltl::{parse, Store, Syntax};
 use proptest::prelude::*;
 

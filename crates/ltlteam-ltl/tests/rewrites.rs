@@ -3,7 +3,7 @@
 //! the meaning on every lasso word of up to two prefix and two cycle
 //! letters over the atoms a, b, c.
 
-use ltlteam_ltl::arbitrary::word;
+use ltlteam_arbitrary::word;
 use ltlteam_ltl::{parse, Store};
 
 fn all_words() -> Vec<(Vec<u8>, Vec<u8>)> {

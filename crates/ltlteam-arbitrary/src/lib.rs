@@ -1,7 +1,8 @@
-//! Random formulas and lasso words for property tests (feature
-//! `arbitrary`).
+//! Random formulas and lasso words for ltlteam's property tests: the
+//! formula laws, the rewrites, and automaton acceptance against the
+//! semantics.
 
-use crate::{FormulaId, LassoWord, Store};
+use ltlteam_ltl::{FormulaId, LassoWord, Store};
 use proptest::prelude::*;
 
 /// A formula as a tree, to be built into a [`Store`].
@@ -104,7 +105,7 @@ pub fn word_bits() -> impl Strategy<Value = (Vec<u8>, Vec<u8>)> {
 
 /// The word in `store`'s atoms.
 pub fn word(store: &mut Store, prefix: &[u8], cycle: &[u8]) -> LassoWord {
-    let mut letter = |bits: u8| -> Vec<crate::AtomId> {
+    let mut letter = |bits: u8| -> Vec<ltlteam_ltl::AtomId> {
         (0..ATOMS.len())
             .filter(|i| bits >> i & 1 == 1)
             .map(|i| store.atom_id(ATOMS[i]))
