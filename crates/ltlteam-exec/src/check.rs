@@ -649,3 +649,145 @@ fn static_deadlock(e: &Execution, schedule: &Schedule) -> Option<Vec<Move>> {
     }
     None
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Before, Move};
+    use ltlteam_automata::{Buchi, Translator};
+    use ltlteam_ltl::{parse, Store};
+
+    /// The automaton of the negation of `task`, and the letter of a
+    /// configuration: atom `qK` holds when some robot is in region K.
+    fn negated(task: &str) -> (Buchi, impl Fn(&[u32]) -> u64) {
+        let mut store = Store::new();
+        let f = parse(&mut store, &format!("!({task})")).unwrap();
+        let ba = Translator::new().translate(&store, f).unwrap();
+        let atoms: Vec<u32> = ba.atoms.iter().map(|a| a[1..].parse().unwrap()).collect();
+        let letter = move |c: &[u32]| {
+            atoms
+                .iter()
+                .enumerate()
+                .filter(|(_, r)| c.contains(r))
+                .fold(0u64, |l, (i, _)| l | 1 << i)
+        };
+        (ba, letter)
+    }
+
+    fn mv(robot: u32, step: u32) -> Move {
+        Move { robot, step }
+    }
+
+    /// Two robots on a line 0-1-2-3: R0 from 1 to 0 and back, R1 from 2
+    /// to 3 and back, forever.
+    fn apart() -> Execution {
+        Execution::new(&[], &[vec![1, 2], vec![0, 3]]).unwrap()
+    }
+
+    #[test]
+    fn independent_robots_need_no_ordering() {
+        let e = apart();
+        let (ba, letter) = negated("G F q0 & G F q3");
+        let free = Schedule {
+            before: vec![],
+            together: vec![],
+        };
+        assert!(matches!(check(&e, &free, &ba, &letter), Verdict::Correct { .. }));
+        assert!(matches!(
+            check(&e, &Schedule::lockstep(&e), &ba, &letter),
+            Verdict::Correct { .. }
+        ));
+    }
+
+    #[test]
+    fn a_follower_without_an_ordering_collides() {
+        // R0 leaves 1 for 2 while R1 enters 1 from 0, then both come back.
+        let e = Execution::new(&[], &[vec![1, 0], vec![2, 1]]).unwrap();
+        let (ba, letter) = negated("true");
+        let free = Schedule {
+            before: vec![],
+            together: vec![],
+        };
+        let Verdict::Incorrect(v) = check(&e, &free, &ba, &letter) else {
+            panic!("a collision is possible");
+        };
+        assert_eq!(v.kind, ViolationKind::Collision);
+        // R1 enters 1 only after R0 left it, and R0 goes back only after
+        // R1 left again.
+        let ordered = Schedule {
+            before: vec![
+                Before {
+                    first: mv(0, 0),
+                    then: mv(1, 0),
+                    lag: 0,
+                },
+                Before {
+                    first: mv(1, 1),
+                    then: mv(0, 1),
+                    lag: 0,
+                },
+            ],
+            together: vec![],
+        };
+        assert!(ordered.validate(&e).is_ok());
+        assert!(matches!(check(&e, &ordered, &ba, &letter), Verdict::Correct { .. }));
+    }
+
+    #[test]
+    fn a_task_that_needs_a_meeting_is_violated_without_one() {
+        // Both must be away from their homes (1 and 2) at once, infinitely
+        // often: in 0 and 3 together.
+        let e = apart();
+        let (ba, letter) = negated("G F (q0 & q3)");
+        let free = Schedule {
+            before: vec![],
+            together: vec![],
+        };
+        let Verdict::Incorrect(v) = check(&e, &free, &ba, &letter) else {
+            panic!("a run that never meets exists");
+        };
+        assert_eq!(v.kind, ViolationKind::Task);
+        assert!(matches!(
+            check(&e, &Schedule::lockstep(&e), &ba, &letter),
+            Verdict::Correct { .. }
+        ));
+    }
+
+    #[test]
+    fn orderings_waiting_on_each_other_deadlock() {
+        let e = Execution::new(&[vec![0, 2]], &[vec![1, 3]]).unwrap();
+        let (ba, letter) = negated("true");
+        let circular = Schedule {
+            before: vec![
+                Before {
+                    first: mv(0, 0),
+                    then: mv(1, 0),
+                    lag: 0,
+                },
+                Before {
+                    first: mv(1, 0),
+                    then: mv(0, 0),
+                    lag: 0,
+                },
+            ],
+            together: vec![],
+        };
+        let Verdict::Incorrect(v) = check(&e, &circular, &ba, &letter) else {
+            panic!("the moves wait on each other");
+        };
+        assert_eq!(v.kind, ViolationKind::Deadlock);
+        assert_eq!(v.waiting.len(), 2);
+    }
+
+    #[test]
+    fn a_small_budget_says_too_large() {
+        let e = apart();
+        let (ba, letter) = negated("G F q0 & G F q3");
+        let free = Schedule {
+            before: vec![],
+            together: vec![],
+        };
+        let mut explored = 0;
+        assert_eq!(check_within(&e, &free, &ba, &letter, 1, &mut explored), Verdict::TooLarge);
+    }
+}

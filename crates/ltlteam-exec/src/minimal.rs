@@ -124,3 +124,69 @@ pub fn minimal_within(
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{check, Verdict};
+    use ltlteam_automata::Translator;
+    use ltlteam_ltl::{parse, Store};
+
+    fn negated(task: &str) -> Buchi {
+        let mut store = Store::new();
+        let f = parse(&mut store, &format!("!({task})")).unwrap();
+        Translator::new().translate(&store, f).unwrap()
+    }
+
+    #[test]
+    fn independent_robots_get_an_empty_schedule() {
+        // Two robots on a line 0-1-2-3, each patrolling its own end.
+        let e = Execution::new(&[], &[vec![1, 2], vec![0, 3]]).unwrap();
+        let ba = negated("G F q0 & G F q3");
+        let letter = |c: &[u32]| {
+            ba.atoms
+                .iter()
+                .enumerate()
+                .filter(|(_, a)| c.contains(&a[1..].parse::<u32>().unwrap()))
+                .fold(0u64, |l, (i, _)| l | 1 << i)
+        };
+        let Minimal::Found { schedule, checks } = minimal(&e, &ba, &letter) else {
+            panic!("the lockstep schedule is correct");
+        };
+        assert!(schedule.before.is_empty() && schedule.together.is_empty(), "{schedule:?}");
+        assert!(checks >= 1);
+        assert!(matches!(check(&e, &schedule, &ba, &letter), Verdict::Correct { .. }));
+    }
+
+    #[test]
+    fn a_meeting_keeps_what_it_needs_and_is_minimal() {
+        let e = Execution::new(&[], &[vec![1, 2], vec![0, 3]]).unwrap();
+        let ba = negated("G F (q0 & q3)");
+        let letter = |c: &[u32]| {
+            ba.atoms
+                .iter()
+                .enumerate()
+                .filter(|(_, a)| c.contains(&a[1..].parse::<u32>().unwrap()))
+                .fold(0u64, |l, (i, _)| l | 1 << i)
+        };
+        let Minimal::Found { schedule, .. } = minimal(&e, &ba, &letter) else {
+            panic!("the lockstep schedule is correct");
+        };
+        assert!(matches!(check(&e, &schedule, &ba, &letter), Verdict::Correct { .. }));
+        assert!(!schedule.before.is_empty() || !schedule.together.is_empty());
+        // Dropping any one ordering breaks it.
+        for i in 0..schedule.before.len() {
+            let mut weaker = schedule.clone();
+            weaker.before.remove(i);
+            assert!(
+                !matches!(check(&e, &weaker, &ba, &letter), Verdict::Correct { .. }),
+                "ordering {i} of {schedule:?} is not needed"
+            );
+        }
+        // The same input, the same schedule.
+        let Minimal::Found { schedule: again, .. } = minimal(&e, &ba, &letter) else {
+            unreachable!()
+        };
+        assert_eq!(format!("{schedule:?}"), format!("{again:?}"));
+    }
+}

@@ -139,3 +139,76 @@ impl Schedule {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// R0 goes 0 → 1 → 2 in the prefix; R1 waits in 3, then both cycle.
+    fn execution() -> Execution {
+        Execution::new(&[vec![0, 3], vec![1, 3]], &[vec![2, 3], vec![2, 4]]).unwrap()
+    }
+
+    fn mv(robot: u32, step: u32) -> Move {
+        Move { robot, step }
+    }
+
+    #[test]
+    fn lockstep_joins_each_step_and_orders_the_steps() {
+        let e = execution();
+        let s = Schedule::lockstep(&e);
+        assert!(s.validate(&e).is_ok());
+        // Moves: R0 at 0 and 1; R1 at 3 (4 → 3 back across the cycle's end).
+        assert_eq!(e.prefix_moves, vec![vec![0, 1], vec![]]);
+        assert_eq!(e.cycle_moves, vec![vec![], vec![2, 3]]);
+        // One move a step: nothing to join; each step's move before the
+        // next one's, and the last before the first of the next lap.
+        assert!(s.together.is_empty());
+        let chain: Vec<(Move, Move, u32)> =
+            s.before.iter().map(|b| (b.first, b.then, b.lag)).collect();
+        assert_eq!(
+            chain,
+            vec![
+                (mv(0, 0), mv(0, 1), 0),
+                (mv(0, 1), mv(1, 2), 0),
+                (mv(1, 2), mv(1, 3), 0),
+                (mv(1, 3), mv(1, 2), 1),
+            ]
+        );
+        // Two moves at one step are joined.
+        let e = Execution::new(&[vec![0, 2]], &[vec![1, 3]]).unwrap();
+        let s = Schedule::lockstep(&e);
+        assert!(s.together.contains(&vec![mv(0, 0), mv(1, 0)]), "{s:?}");
+    }
+
+    #[test]
+    fn validation_names_what_is_wrong() {
+        let e = execution();
+        let bad = Schedule {
+            before: vec![Before {
+                first: mv(0, 0),
+                then: mv(1, 0),
+                lag: 0,
+            }],
+            together: vec![],
+        };
+        assert_eq!(
+            bad.validate(&e).unwrap_err().0,
+            "before[0].then: robot 1 does not move at step 0 (or there is no such step)"
+        );
+        let twice = Schedule {
+            before: vec![],
+            together: vec![vec![mv(0, 0), mv(0, 1)]],
+        };
+        assert_eq!(twice.validate(&e).unwrap_err().0, "together[0] joins two moves of robot 0");
+        let shared = Schedule {
+            before: vec![],
+            together: vec![vec![mv(0, 0)], vec![mv(0, 0), mv(1, 2)]],
+        };
+        let named = shared.validate_named(&e, &|r| ["R1", "R2"][r as usize].to_string());
+        assert_eq!(
+            named.unwrap_err().0,
+            "together[1]: the move of R1 at step 0 is in two sets"
+        );
+    }
+}
