@@ -2,8 +2,8 @@
 //! lasso word exactly when the formula holds on it, with and without
 //! reduction, and after a HOA round trip.
 
-use ltlteam_automata::{hoa, Buchi, Translator};
 use ltlteam_arbitrary::{tree, word, word_bits, ATOMS};
+use ltlteam_automata::{hoa, Buchi, Translator};
 use ltlteam_ltl::Store;
 use proptest::prelude::*;
 

@@ -692,7 +692,10 @@ mod tests {
             before: vec![],
             together: vec![],
         };
-        assert!(matches!(check(&e, &free, &ba, &letter), Verdict::Correct { .. }));
+        assert!(matches!(
+            check(&e, &free, &ba, &letter),
+            Verdict::Correct { .. }
+        ));
         assert!(matches!(
             check(&e, &Schedule::lockstep(&e), &ba, &letter),
             Verdict::Correct { .. }
@@ -730,7 +733,10 @@ mod tests {
             together: vec![],
         };
         assert!(ordered.validate(&e).is_ok());
-        assert!(matches!(check(&e, &ordered, &ba, &letter), Verdict::Correct { .. }));
+        assert!(matches!(
+            check(&e, &ordered, &ba, &letter),
+            Verdict::Correct { .. }
+        ));
     }
 
     #[test]
@@ -788,6 +794,9 @@ mod tests {
             together: vec![],
         };
         let mut explored = 0;
-        assert_eq!(check_within(&e, &free, &ba, &letter, 1, &mut explored), Verdict::TooLarge);
+        assert_eq!(
+            check_within(&e, &free, &ba, &letter, 1, &mut explored),
+            Verdict::TooLarge
+        );
     }
 }

@@ -153,9 +153,15 @@ mod tests {
         let Minimal::Found { schedule, checks } = minimal(&e, &ba, &letter) else {
             panic!("the lockstep schedule is correct");
         };
-        assert!(schedule.before.is_empty() && schedule.together.is_empty(), "{schedule:?}");
+        assert!(
+            schedule.before.is_empty() && schedule.together.is_empty(),
+            "{schedule:?}"
+        );
         assert!(checks >= 1);
-        assert!(matches!(check(&e, &schedule, &ba, &letter), Verdict::Correct { .. }));
+        assert!(matches!(
+            check(&e, &schedule, &ba, &letter),
+            Verdict::Correct { .. }
+        ));
     }
 
     #[test]
@@ -172,7 +178,10 @@ mod tests {
         let Minimal::Found { schedule, .. } = minimal(&e, &ba, &letter) else {
             panic!("the lockstep schedule is correct");
         };
-        assert!(matches!(check(&e, &schedule, &ba, &letter), Verdict::Correct { .. }));
+        assert!(matches!(
+            check(&e, &schedule, &ba, &letter),
+            Verdict::Correct { .. }
+        ));
         assert!(!schedule.before.is_empty() || !schedule.together.is_empty());
         // Dropping any one ordering breaks it.
         for i in 0..schedule.before.len() {
@@ -184,7 +193,10 @@ mod tests {
             );
         }
         // The same input, the same schedule.
-        let Minimal::Found { schedule: again, .. } = minimal(&e, &ba, &letter) else {
+        let Minimal::Found {
+            schedule: again, ..
+        } = minimal(&e, &ba, &letter)
+        else {
             unreachable!()
         };
         assert_eq!(format!("{schedule:?}"), format!("{again:?}"));

@@ -200,7 +200,10 @@ mod tests {
             before: vec![],
             together: vec![vec![mv(0, 0), mv(0, 1)]],
         };
-        assert_eq!(twice.validate(&e).unwrap_err().0, "together[0] joins two moves of robot 0");
+        assert_eq!(
+            twice.validate(&e).unwrap_err().0,
+            "together[0] joins two moves of robot 0"
+        );
         let shared = Schedule {
             before: vec![],
             together: vec![vec![mv(0, 0)], vec![mv(0, 0), mv(1, 2)]],
