@@ -508,7 +508,9 @@ fn plan_one(
     progress: &mut dyn FnMut(Progress),
 ) -> Result<Planned, String> {
     let mut mission = loaded.mission.clone();
-    let mut options = settings.apply(&mut mission, Caller::Python)?;
+    let mut options = settings
+        .apply(&mut mission, Caller::Python)
+        .map_err(|e| e.to_string())?;
     options.limits.cancel = Some(cancel.clone());
     Ok(
         ltlteam::plan::plan_with_progress(&mission, options, progress)
@@ -618,7 +620,7 @@ fn plan_many(
         // Bad settings are refused before any work starts.
         settings
             .apply(&mut m.loaded.mission.clone(), Caller::Python)
-            .map_err(PyValueError::new_err)?;
+            .map_err(value_error)?;
     }
     if workers == Some(0) {
         return Err(PyValueError::new_err("workers must be at least 1"));
@@ -675,6 +677,11 @@ fn plan_many(
     Ok(out)
 }
 
+/// A facade error as Python's `ValueError`, with its message.
+fn value_error(e: ltlteam::Error) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
 fn read_document(text: &str) -> PyResult<PlanDocument> {
     PlanDocument::from_json(text).map_err(|e| PyValueError::new_err(format!("the plan: {e}")))
 }
@@ -695,9 +702,9 @@ fn verify(py: Python<'_>, mission: &NativeMission, plan: &str) -> PyResult<Strin
         |_| Ok(()),
         move || session::verify_document(&loaded.mission, &doc),
     )?
-    .map_err(PyValueError::new_err)?;
+    .map_err(value_error)?;
     let v = match verdict {
-        Ok(r) => serde_json::json!({
+        session::Verdict::Holds(r) => serde_json::json!({
             "valid": true,
             "message": format!(
                 "valid: prefix cost {}, suffix cost {}, objective {}",
@@ -712,7 +719,9 @@ fn verify(py: Python<'_>, mission: &NativeMission, plan: &str) -> PyResult<Strin
                 "objective": Millionths(r.objective),
             },
         }),
-        Err(why) => serde_json::json!({"valid": false, "message": why, "cost": null}),
+        session::Verdict::Fails(why) => {
+            serde_json::json!({"valid": false, "message": why, "cost": null})
+        }
     };
     Ok(v.to_string())
 }
@@ -720,7 +729,7 @@ fn verify(py: Python<'_>, mission: &NativeMission, plan: &str) -> PyResult<Strin
 /// What to draw of a plan document, once the verifier has passed it.
 fn drawing(mission: &NativeMission, plan: &str) -> PyResult<ltlteam::render::Drawing> {
     let doc = read_document(plan)?;
-    session::require_valid(&mission.loaded.mission, &doc).map_err(PyValueError::new_err)?;
+    session::require_valid(&mission.loaded.mission, &doc).map_err(value_error)?;
     doc.to_drawing().map_err(PyValueError::new_err)
 }
 

@@ -418,7 +418,7 @@ impl PlanDocument {
 
     /// Reads a plan document from JSON text; errors carry a line and column.
     pub fn from_json(text: &str) -> Result<PlanDocument, DocumentError> {
-        serde_json::from_str(text).map_err(DocumentError::from_json)
+        serde_json::from_str(text).map_err(|e| DocumentError::from_json(e, "a plan document"))
     }
 
     /// The plan to hand to the verifier: refused unless the status is
@@ -565,14 +565,14 @@ pub struct DocumentError {
 }
 
 impl DocumentError {
-    pub(crate) fn from_json(e: serde_json::Error) -> DocumentError {
+    pub(crate) fn from_json(e: serde_json::Error, what: &str) -> DocumentError {
         let mut message = e.to_string();
         // serde_json appends " at line L column C"; the location is kept apart.
         if let Some(i) = message.rfind(" at line ") {
             message.truncate(i);
         }
         let message = match e.classify() {
-            serde_json::error::Category::Data => format!("not a plan document: {message}"),
+            serde_json::error::Category::Data => format!("not {what}: {message}"),
             _ => format!("not valid JSON: {message}"),
         };
         DocumentError {
@@ -888,11 +888,7 @@ impl ScheduleDocument {
     /// Reads a schedule document from JSON text; errors carry a line and
     /// column.
     pub fn from_json(text: &str) -> Result<ScheduleDocument, DocumentError> {
-        serde_json::from_str(text).map_err(|e| {
-            let mut d = DocumentError::from_json(e);
-            d.message = d.message.replace("a plan document", "a schedule document");
-            d
-        })
+        serde_json::from_str(text).map_err(|e| DocumentError::from_json(e, "a schedule document"))
     }
 }
 

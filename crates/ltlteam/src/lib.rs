@@ -13,16 +13,20 @@
 //!   verification of plan documents;
 //! - [`settings`]: the planning settings, one table for the command line
 //!   and Python;
+//! - [`error`]: the facade's error type ([`Error`]: a kind, a message,
+//!   a source);
 //! - [`message`]: error messages with a caret, and fixed-point decimals;
 //! - [`schedule`]: schedules for execution without lockstep, and their
 //!   exact check ([`exec`]).
 
 pub mod document;
+pub mod error;
 pub mod message;
 pub mod schedule;
 pub mod session;
 pub mod settings;
 
+pub use error::{Error, ErrorKind};
 pub use ltlteam_automata as automata;
 pub use ltlteam_env as env;
 pub use ltlteam_exec as exec;

@@ -3,6 +3,7 @@
 //! names, and the exact check against the mission's task.
 
 use crate::document::{BeforeRef, MoveRef, PlanDocument, ScheduleDocument, SCHEDULE_SCHEMA};
+use crate::{Error, ErrorKind};
 use ltlteam_env::Mission;
 use ltlteam_exec::{check, minimal, Before, Execution, Minimal, Move, Schedule, Verdict};
 use ltlteam_plan::atoms::{robots_letter, Atom};
@@ -18,7 +19,11 @@ pub struct Scheduled {
 }
 
 /// The execution of a plan document (status `found`) in its mission.
-pub fn execution(mission: &Mission, plan: &PlanDocument) -> Result<Scheduled, String> {
+pub fn execution(mission: &Mission, plan: &PlanDocument) -> Result<Scheduled, Error> {
+    execution_text(mission, plan).map_err(|m| Error::new(ErrorKind::Document, m))
+}
+
+fn execution_text(mission: &Mission, plan: &PlanDocument) -> Result<Scheduled, String> {
     let check = plan.to_check()?;
     let env = &mission.environment;
     let ids = |configs: &[Vec<String>], what: &str| -> Result<Vec<Vec<u32>>, String> {
@@ -86,7 +91,12 @@ impl Scheduled {
 
     /// The schedule a document describes, checked against this plan: the
     /// same robots, steps and paths, and moves that exist.
-    pub fn schedule(&self, doc: &ScheduleDocument) -> Result<Schedule, String> {
+    pub fn schedule(&self, doc: &ScheduleDocument) -> Result<Schedule, Error> {
+        self.schedule_text(doc)
+            .map_err(|m| Error::new(ErrorKind::Document, m))
+    }
+
+    fn schedule_text(&self, doc: &ScheduleDocument) -> Result<Schedule, String> {
         if doc.schema != SCHEDULE_SCHEMA {
             return Err(format!(
                 "the schema is '{}', not '{SCHEDULE_SCHEMA}'",
@@ -202,7 +212,11 @@ pub struct Made {
 
 /// A minimal correct schedule for the plan (see [`ltlteam_exec::minimal`]),
 /// or the lockstep schedule when the task uses `X`.
-pub fn schedule_for(mission: &Mission, scheduled: &Scheduled) -> Result<Made, String> {
+pub fn schedule_for(mission: &Mission, scheduled: &Scheduled) -> Result<Made, Error> {
+    schedule_for_text(mission, scheduled).map_err(|m| Error::new(ErrorKind::Schedule, m))
+}
+
+fn schedule_for_text(mission: &Mission, scheduled: &Scheduled) -> Result<Made, String> {
     let Some((automaton, atoms)) = negated_task(mission)? else {
         return Ok(Made {
             schedule: Schedule::lockstep(&scheduled.execution),
@@ -232,6 +246,15 @@ pub fn schedule_for(mission: &Mission, scheduled: &Scheduled) -> Result<Made, St
 
 /// Checks a schedule against the mission's task.
 pub fn check_schedule(
+    mission: &Mission,
+    scheduled: &Scheduled,
+    schedule: &Schedule,
+) -> Result<Checked, Error> {
+    check_schedule_text(mission, scheduled, schedule)
+        .map_err(|m| Error::new(ErrorKind::Schedule, m))
+}
+
+fn check_schedule_text(
     mission: &Mission,
     scheduled: &Scheduled,
     schedule: &Schedule,
@@ -310,6 +333,19 @@ fn spread(mut xs: Vec<f64>) -> Spread {
 /// remains (a bad prefix). A finite observation cannot prove more, so no
 /// run is charged with what its window happened not to show.
 pub fn simulate_runs(
+    mission: &Mission,
+    scheduled: &Scheduled,
+    schedule: Option<&Schedule>,
+    runs: usize,
+    seed: u64,
+    sigma: f64,
+    cycles: usize,
+) -> Result<SimulationSummary, Error> {
+    simulate_runs_text(mission, scheduled, schedule, runs, seed, sigma, cycles)
+        .map_err(|m| Error::new(ErrorKind::Schedule, m))
+}
+
+fn simulate_runs_text(
     mission: &Mission,
     scheduled: &Scheduled,
     schedule: Option<&Schedule>,

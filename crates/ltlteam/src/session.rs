@@ -5,6 +5,7 @@
 
 use crate::document::PlanDocument;
 use crate::message;
+use crate::{Error, ErrorKind};
 use ltlteam_env::{parse_mission_with, Mission};
 use ltlteam_plan::{verify, PlanError};
 use std::fmt;
@@ -112,7 +113,7 @@ pub const MAX_INPUT_BYTES: u64 = 256 << 20;
 
 /// Reads at most [`MAX_INPUT_BYTES`] of a file (`-` is standard input), or
 /// says that it is larger.
-pub fn read_bytes(path: &Path) -> Result<Vec<u8>, String> {
+pub fn read_bytes(path: &Path) -> Result<Vec<u8>, Error> {
     use std::io::Read;
     let file = path.display().to_string();
     let mut bytes = Vec::new();
@@ -124,11 +125,16 @@ pub fn read_bytes(path: &Path) -> Result<Vec<u8>, String> {
     } else {
         std::fs::File::open(path).and_then(|f| f.take(MAX_INPUT_BYTES + 1).read_to_end(&mut bytes))
     };
-    result.map_err(|e| format!("cannot read {file}: {e}"))?;
+    result.map_err(|e| {
+        Error::new(ErrorKind::Io, format!("cannot read {file}: {e}")).with_source(e)
+    })?;
     if bytes.len() as u64 > MAX_INPUT_BYTES {
-        return Err(format!(
-            "{file} is larger than {} MiB, the largest input read",
-            MAX_INPUT_BYTES >> 20
+        return Err(Error::new(
+            ErrorKind::Io,
+            format!(
+                "{file} is larger than {} MiB, the largest input read",
+                MAX_INPUT_BYTES >> 20
+            ),
         ));
     }
     Ok(bytes)
@@ -138,7 +144,7 @@ pub fn read_bytes(path: &Path) -> Result<Vec<u8>, String> {
 /// [`MAX_INPUT_BYTES`].
 pub fn read_text(path: &Path) -> Result<String, InputError> {
     let file = path.display().to_string();
-    let bytes = read_bytes(path).map_err(|e| InputError::plain(None, e))?;
+    let bytes = read_bytes(path).map_err(|e| InputError::plain(None, e.message()))?;
     String::from_utf8(bytes).map_err(|e| {
         InputError::plain(
             None,
@@ -178,7 +184,9 @@ pub fn mission_from_text(
     file: &str,
     dir: &Path,
 ) -> Result<LoadedMission, InputError> {
-    let load = |name: &str| -> Result<Vec<u8>, String> { read_bytes(&dir.join(name)) };
+    let load = |name: &str| -> Result<Vec<u8>, String> {
+        read_bytes(&dir.join(name)).map_err(|e| e.to_string())
+    };
     let mission = parse_mission_with(&text, &load).map_err(|e| match e.pos {
         Some(p) => InputError::at(file, &text, p.line, p.column, e.message, e.help),
         None => InputError::plain(Some(file), e.to_string()),
@@ -252,18 +260,30 @@ impl LoadedMission {
     }
 }
 
+/// What the verifier says of a plan document.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Verdict {
+    /// The plan holds; its replayed costs.
+    Holds(verify::Verified),
+    /// The plan does not hold, and why.
+    Fails(String),
+}
+
 /// Verifies a plan document against its mission, with the suffix weight the
 /// plan was made with (it may come from an override rather than the
-/// mission). `Err` is bad input; `Ok(Err(why))` a plan that does not hold.
-pub fn verify_document(
-    mission: &Mission,
-    doc: &PlanDocument,
-) -> Result<Result<verify::Verified, String>, String> {
+/// mission). `Err` is a document that does not fit the mission (bad
+/// input); [`Verdict::Fails`] a plan that does not hold.
+pub fn verify_document(mission: &Mission, doc: &PlanDocument) -> Result<Verdict, Error> {
     let mut mission = mission.clone();
     if let Some(c) = &doc.cost {
         match u64::try_from(c.suffix_weight.0) {
             Ok(w) if w > 0 => mission.objective.suffix_weight = w,
-            _ => return Err("cost.suffix_weight must be a number above 0".into()),
+            _ => {
+                return Err(Error::new(
+                    ErrorKind::Document,
+                    "cost.suffix_weight must be a number above 0",
+                ))
+            }
         }
     }
     if let Some(classes) = &doc.classes {
@@ -271,23 +291,31 @@ pub fn verify_document(
             .map(|i| mission.class_of(i).name.as_str())
             .collect();
         if classes.iter().map(String::as_str).ne(want.iter().copied()) {
-            return Ok(Err(format!(
+            return Ok(Verdict::Fails(format!(
                 "the plan's classes {classes:?} are not the mission's {want:?}"
             )));
         }
     }
-    let check = doc.to_check()?;
-    Ok(verify::verify(&mission, &check).map_err(|e| e.0))
+    let check = doc
+        .to_check()
+        .map_err(|e| Error::new(ErrorKind::Document, e))?;
+    Ok(match verify::verify(&mission, &check) {
+        Ok(v) => Verdict::Holds(v),
+        Err(e) => Verdict::Fails(e.0),
+    })
 }
 
 /// Verifies a plan document before a command uses it (`render`, `schedule`,
 /// `verify-schedule`, `simulate` and their Python equivalents): a plan that
 /// does not hold is refused with the verifier's reason, as bad input.
-pub fn require_valid(mission: &Mission, doc: &PlanDocument) -> Result<verify::Verified, String> {
+pub fn require_valid(mission: &Mission, doc: &PlanDocument) -> Result<verify::Verified, Error> {
     match verify_document(mission, doc)? {
-        Ok(v) => Ok(v),
-        Err(why) => Err(format!(
-            "the plan does not hold for this mission: {why} (ltlteam verify checks a plan)"
+        Verdict::Holds(v) => Ok(v),
+        Verdict::Fails(why) => Err(Error::new(
+            ErrorKind::InvalidPlan,
+            format!(
+                "the plan does not hold for this mission: {why} (ltlteam verify checks a plan)"
+            ),
         )),
     }
 }

@@ -8,6 +8,7 @@
 //! A new setting is a row of [`SETTINGS`], a field of [`Settings`] with its
 //! arm in [`Settings::set`], and its use in [`Settings::apply`].
 
+use crate::{Error, ErrorKind};
 use ltlteam_automata::Buchi;
 use ltlteam_env::{LassoMode, Mission, COST_SCALE};
 use ltlteam_plan::{limits::Limits, Engine, Options};
@@ -236,7 +237,12 @@ pub fn parse_size(text: &str) -> Option<u64> {
 impl Settings {
     /// Checks the settings, applies the objective overrides to `mission`
     /// and gives the planner's options. The limits start counting now.
-    pub fn apply(&self, mission: &mut Mission, caller: Caller) -> Result<Options, String> {
+    pub fn apply(&self, mission: &mut Mission, caller: Caller) -> Result<Options, Error> {
+        self.check(mission, caller)
+            .map_err(|m| Error::new(ErrorKind::Settings, m))
+    }
+
+    fn check(&self, mission: &mut Mission, caller: Caller) -> Result<Options, String> {
         let opt = |name: &str| caller.option(name);
         if let Some(w) = self.suffix_weight {
             if !(w.is_finite() && w > 0.0 && w <= 1e9) || (w * COST_SCALE as f64).round() < 1.0 {

@@ -48,7 +48,7 @@ pub fn run(args: VerifyArgs) -> u8 {
             eprintln!("error: {}: {e}", args.plan.display());
             2
         }
-        Ok(Ok(r)) => {
+        Ok(session::Verdict::Holds(r)) => {
             outln!(
                 "valid: prefix cost {}, suffix cost {}, objective {}",
                 message::thousandths(r.prefix_cost as u128),
@@ -57,7 +57,7 @@ pub fn run(args: VerifyArgs) -> u8 {
             );
             0
         }
-        Ok(Err(e)) => {
+        Ok(session::Verdict::Fails(e)) => {
             outln!("invalid: {e}");
             1
         }
