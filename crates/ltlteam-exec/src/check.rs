@@ -678,6 +678,29 @@ mod tests {
         Move { robot, step }
     }
 
+    /// No orderings, no joined moves.
+    fn free() -> Schedule {
+        Schedule {
+            before: vec![],
+            together: vec![],
+        }
+    }
+
+    /// Orderings with no lag, (first, then) each.
+    fn orders(pairs: &[(Move, Move)]) -> Schedule {
+        Schedule {
+            before: pairs
+                .iter()
+                .map(|&(first, then)| Before {
+                    first,
+                    then,
+                    lag: 0,
+                })
+                .collect(),
+            together: vec![],
+        }
+    }
+
     /// Two robots on a line 0-1-2-3: R0 from 1 to 0 and back, R1 from 2
     /// to 3 and back, forever.
     fn apart() -> Execution {
@@ -688,10 +711,7 @@ mod tests {
     fn independent_robots_need_no_ordering() {
         let e = apart();
         let (ba, letter) = negated("G F q0 & G F q3");
-        let free = Schedule {
-            before: vec![],
-            together: vec![],
-        };
+        let free = free();
         assert!(matches!(
             check(&e, &free, &ba, &letter),
             Verdict::Correct { .. }
@@ -707,31 +727,14 @@ mod tests {
         // R0 leaves 1 for 2 while R1 enters 1 from 0, then both come back.
         let e = Execution::new(&[], &[vec![1, 0], vec![2, 1]]).unwrap();
         let (ba, letter) = negated("true");
-        let free = Schedule {
-            before: vec![],
-            together: vec![],
-        };
+        let free = free();
         let Verdict::Incorrect(v) = check(&e, &free, &ba, &letter) else {
             panic!("a collision is possible");
         };
         assert_eq!(v.kind, ViolationKind::Collision);
         // R1 enters 1 only after R0 left it, and R0 goes back only after
         // R1 left again.
-        let ordered = Schedule {
-            before: vec![
-                Before {
-                    first: mv(0, 0),
-                    then: mv(1, 0),
-                    lag: 0,
-                },
-                Before {
-                    first: mv(1, 1),
-                    then: mv(0, 1),
-                    lag: 0,
-                },
-            ],
-            together: vec![],
-        };
+        let ordered = orders(&[(mv(0, 0), mv(1, 0)), (mv(1, 1), mv(0, 1))]);
         assert!(ordered.validate(&e).is_ok());
         assert!(matches!(
             check(&e, &ordered, &ba, &letter),
@@ -745,10 +748,7 @@ mod tests {
         // often: in 0 and 3 together.
         let e = apart();
         let (ba, letter) = negated("G F (q0 & q3)");
-        let free = Schedule {
-            before: vec![],
-            together: vec![],
-        };
+        let free = free();
         let Verdict::Incorrect(v) = check(&e, &free, &ba, &letter) else {
             panic!("a run that never meets exists");
         };
@@ -763,21 +763,7 @@ mod tests {
     fn orderings_waiting_on_each_other_deadlock() {
         let e = Execution::new(&[vec![0, 2]], &[vec![1, 3]]).unwrap();
         let (ba, letter) = negated("true");
-        let circular = Schedule {
-            before: vec![
-                Before {
-                    first: mv(0, 0),
-                    then: mv(1, 0),
-                    lag: 0,
-                },
-                Before {
-                    first: mv(1, 0),
-                    then: mv(0, 0),
-                    lag: 0,
-                },
-            ],
-            together: vec![],
-        };
+        let circular = orders(&[(mv(0, 0), mv(1, 0)), (mv(1, 0), mv(0, 0))]);
         let Verdict::Incorrect(v) = check(&e, &circular, &ba, &letter) else {
             panic!("the moves wait on each other");
         };
@@ -789,10 +775,7 @@ mod tests {
     fn a_small_budget_says_too_large() {
         let e = apart();
         let (ba, letter) = negated("G F q0 & G F q3");
-        let free = Schedule {
-            before: vec![],
-            together: vec![],
-        };
+        let free = free();
         let mut explored = 0;
         assert_eq!(
             check_within(&e, &free, &ba, &letter, 1, &mut explored),

@@ -138,18 +138,22 @@ mod tests {
         Translator::new().translate(&store, f).unwrap()
     }
 
+    /// The letter of a configuration: atom `qK` holds when some robot is in
+    /// region K.
+    fn letter(ba: &Buchi, c: &[u32]) -> u64 {
+        ba.atoms
+            .iter()
+            .enumerate()
+            .filter(|(_, a)| c.contains(&a[1..].parse::<u32>().unwrap()))
+            .fold(0u64, |l, (i, _)| l | 1 << i)
+    }
+
     #[test]
     fn independent_robots_get_an_empty_schedule() {
         // Two robots on a line 0-1-2-3, each patrolling its own end.
         let e = Execution::new(&[], &[vec![1, 2], vec![0, 3]]).unwrap();
         let ba = negated("G F q0 & G F q3");
-        let letter = |c: &[u32]| {
-            ba.atoms
-                .iter()
-                .enumerate()
-                .filter(|(_, a)| c.contains(&a[1..].parse::<u32>().unwrap()))
-                .fold(0u64, |l, (i, _)| l | 1 << i)
-        };
+        let letter = |c: &[u32]| letter(&ba, c);
         let Minimal::Found { schedule, checks } = minimal(&e, &ba, &letter) else {
             panic!("the lockstep schedule is correct");
         };
@@ -168,13 +172,7 @@ mod tests {
     fn a_meeting_keeps_what_it_needs_and_is_minimal() {
         let e = Execution::new(&[], &[vec![1, 2], vec![0, 3]]).unwrap();
         let ba = negated("G F (q0 & q3)");
-        let letter = |c: &[u32]| {
-            ba.atoms
-                .iter()
-                .enumerate()
-                .filter(|(_, a)| c.contains(&a[1..].parse::<u32>().unwrap()))
-                .fold(0u64, |l, (i, _)| l | 1 << i)
-        };
+        let letter = |c: &[u32]| letter(&ba, c);
         let Minimal::Found { schedule, .. } = minimal(&e, &ba, &letter) else {
             panic!("the lockstep schedule is correct");
         };

@@ -341,21 +341,9 @@ pub fn simulate_runs(
     sigma: f64,
     cycles: usize,
 ) -> Result<SimulationSummary, Error> {
-    simulate_runs_text(mission, scheduled, schedule, runs, seed, sigma, cycles)
-        .map_err(|m| Error::new(ErrorKind::Schedule, m))
-}
-
-fn simulate_runs_text(
-    mission: &Mission,
-    scheduled: &Scheduled,
-    schedule: Option<&Schedule>,
-    runs: usize,
-    seed: u64,
-    sigma: f64,
-    cycles: usize,
-) -> Result<SimulationSummary, String> {
+    let fail = |m: String| Error::new(ErrorKind::Schedule, m);
     let env = &mission.environment;
-    let model = ltlteam_plan::task_model(mission, None).map_err(|e| e.to_string())?;
+    let model = ltlteam_plan::task_model(mission, None).map_err(|e| fail(e.to_string()))?;
     let ba = &model.automaton;
     let live = ba.live_states();
     let letter = |config: &[u32]| -> u64 {
@@ -370,11 +358,11 @@ fn simulate_runs_text(
     let mut store = ltlteam_ltl::Store::new();
     let f = mission
         .parse_task(&mut store)
-        .map_err(|e| format!("the task does not parse: {e}"))?;
+        .map_err(|e| fail(format!("the task does not parse: {e}")))?;
     let mut meanings = Vec::new();
     for a in store.atoms_of(f) {
         let name = store.atom_name(a).to_owned();
-        let atom = ltlteam_plan::atoms::resolve(mission, &name).map_err(|e| e.message)?;
+        let atom = ltlteam_plan::atoms::resolve(mission, &name).map_err(|e| fail(e.message))?;
         meanings.push((a, atom));
     }
     let observed = |config: &[u32]| -> Vec<ltlteam_ltl::AtomId> {
