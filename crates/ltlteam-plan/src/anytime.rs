@@ -157,7 +157,13 @@ pub(crate) fn weighted_plans(
         let Some(Outcome::Found(p)) = found else {
             break;
         };
-        let lb = scratch.lower_bound.unwrap_or(0);
+        // A product's bound holds for team runs only where the product is
+        // exact (`TaskModel::exact`).
+        let lb = if model.exact {
+            scratch.lower_bound.unwrap_or(0)
+        } else {
+            0
+        };
         let bound = proven.map_or(lb, |x| x.max(lb));
         proven = Some(bound);
         if best.is_none_or(|b| p.objective < b) {

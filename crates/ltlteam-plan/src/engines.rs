@@ -6,8 +6,8 @@ use crate::outcome::{Options, Outcome, Plan, PlanError, Stats, MAX_TEAM};
 use crate::quotient::Team;
 use crate::task::TaskModel;
 use crate::team::{self, Config, TeamSpec};
-use crate::{astar, heuristic, infeasible, lift, limits, search, verify};
-use ltlteam_env::{Mission, RegionId};
+use crate::{astar, heuristic, infeasible, lift, limits, search, teamrun, verify};
+use ltlteam_env::{LassoMode, Mission, RegionId};
 
 /// The A* bound at the start: no lasso costs less (millionths). For large
 /// teams (beyond the explicit search), demand sets are split exactly up to
@@ -36,7 +36,9 @@ pub(crate) fn start_bound(
             best = Some(best.map_or(bound as u128, |x| x.min(bound as u128)));
         }
     }
-    best
+    // The product's bound is one on team runs only where the product is
+    // exact; elsewhere it still proves that no lasso exists.
+    best.map(|b| if model.exact { b } else { 0 })
 }
 
 pub(crate) fn plan_astar(
@@ -215,6 +217,9 @@ pub(crate) fn plan_dijkstra(
     })
 }
 
+/// A lasso in its cheapest shape: prefix, cycle and their costs.
+type Shaped = (Vec<Vec<u16>>, Vec<Vec<u16>>, u64, u64);
+
 pub(crate) fn lift_and_verify(
     mission: &Mission,
     spec: &TeamSpec<'_>,
@@ -223,6 +228,26 @@ pub(crate) fn lift_and_verify(
     prefix_cost: u64,
     cycle_cost: u64,
 ) -> Result<Plan, PlanError> {
+    // The same word as cheaply as its shape allows: a cycle that repeats a
+    // shorter one is cut to it, a prefix that ends like the cycle gives
+    // those steps to it.
+    let mut normal: Option<Shaped> = None;
+    if spec.n() <= MAX_TEAM && !cycle.is_empty() {
+        let mut team = Team::new(spec);
+        let mut p: Vec<Config> = prefix.iter().map(|c| Config::pack(c)).collect();
+        let mut c: Vec<Config> = cycle.iter().map(|c| Config::pack(c)).collect();
+        let rotate = mission.objective.lasso == LassoMode::Free;
+        if let Some((pc, cc)) = teamrun::normalize(&mut team, &mut p, &mut c, rotate) {
+            let n = spec.n();
+            let sets =
+                |cs: &[Config]| -> Vec<Vec<u16>> { cs.iter().map(|x| x.regions(n)).collect() };
+            normal = Some((sets(&p), sets(&c), pc, cc));
+        }
+    }
+    let (prefix, cycle, prefix_cost, cycle_cost) = match &normal {
+        Some((p, c, pc, cc)) => (&p[..], &c[..], *pc, *cc),
+        None => (prefix, cycle, prefix_cost, cycle_cost),
+    };
     let starts: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
     let run = lift::lift(spec, &starts, prefix, cycle).ok_or_else(|| {
         PlanError::Unverified("the quotient run could not be lifted to the robots".into())
@@ -280,4 +305,110 @@ pub fn to_check(mission: &Mission, plan: &Plan) -> verify::PlanToCheck {
         suffix_cycles: plan.suffix_cycles as u64,
         claimed: Some((plan.prefix_cost, plan.suffix_cost, plan.objective)),
     }
+}
+
+/// The work the team-run search may do to improve or prove a product plan:
+/// stored nodes, at least this many.
+const TEAM_RUN_BUDGET: usize = 200_000;
+/// And at most this many.
+const TEAM_RUN_MAX: usize = 2_000_000;
+
+/// The team-run optimum where the product's may be dearer: the product
+/// with an automaton that counts a cycle's passes (any but those of
+/// [`crate::marks`] and one-state automata) is searched again as team
+/// lassos ([`teamrun`]), within a budget. A cheaper lasso replaces the
+/// product's plan; otherwise the team-run search's bound is the plan's
+/// (the product's is no bound on team runs), so `optimal` holds only when
+/// it is proven.
+pub(crate) fn team_run(
+    mission: &Mission,
+    model: &TaskModel,
+    spec: &TeamSpec<'_>,
+    options: &Options,
+    stats: &mut Stats,
+    progress: &mut dyn FnMut(limits::Progress),
+    outcome: Outcome,
+) -> Result<Outcome, PlanError> {
+    if model.exact {
+        return Ok(outcome);
+    }
+    let best = match &outcome {
+        Outcome::Infeasible(_) => return Ok(outcome),
+        Outcome::Found(p) => Some(p.objective),
+        Outcome::Limit { plan, .. } => plan.as_ref().map(|p| p.objective),
+    };
+    let ba = &model.automaton;
+    // Where the prefix layer alone (configurations × automaton states)
+    // would crowd the budget, the search could not finish: it is not run.
+    let fits = stats
+        .quotient_states
+        .saturating_mul(ba.states.len() as u128)
+        <= (TEAM_RUN_MAX / 8) as u128;
+    let searched = if fits && spec.n() <= MAX_TEAM && ba.states.len() <= teamrun::MAX_STATES {
+        let mut team = Team::new(spec);
+        let start = Config::pack(&spec.start(mission));
+        let budget = TEAM_RUN_BUDGET
+            .max(stats.product_states.saturating_mul(8))
+            .min(TEAM_RUN_MAX);
+        teamrun::search(
+            &mut team,
+            ba,
+            start,
+            mission.objective.suffix_weight,
+            mission.objective.lasso,
+            budget,
+            &options.limits,
+            progress,
+        )
+    } else {
+        teamrun::Searched::Stopped(0, None)
+    };
+    Ok(match searched {
+        teamrun::Searched::Found(l, objective) => {
+            let n = spec.n();
+            let sets =
+                |cs: &[Config]| -> Vec<Vec<u16>> { cs.iter().map(|x| x.regions(n)).collect() };
+            match best {
+                Some(b) if b <= objective => {
+                    stats.lower_bound = Some(b);
+                    match outcome {
+                        Outcome::Limit { plan: Some(p), .. } => Outcome::Found(p),
+                        other => other,
+                    }
+                }
+                _ => {
+                    let plan = lift_and_verify(
+                        mission,
+                        spec,
+                        &sets(&l.prefix),
+                        &sets(&l.cycle),
+                        l.prefix_cost,
+                        l.cycle_cost,
+                    )?;
+                    stats.lower_bound = Some(plan.objective.min(objective));
+                    Outcome::Found(plan)
+                }
+            }
+        }
+        // The product found a lasso, so some team lasso exists: the
+        // search cannot say infeasible; keep the product's outcome.
+        teamrun::Searched::Infeasible => outcome,
+        teamrun::Searched::Stopped(bound, reason) => match (outcome, reason) {
+            (Outcome::Found(p), None) => {
+                stats.lower_bound = Some(bound.min(p.objective));
+                Outcome::Found(p)
+            }
+            (Outcome::Found(p), Some(reason)) => Outcome::Limit {
+                reason,
+                lower_bound: Some(bound.min(p.objective)),
+                plan: Some(p),
+            },
+            (Outcome::Limit { reason, plan, .. }, _) => Outcome::Limit {
+                lower_bound: Some(plan.as_ref().map_or(bound, |p| bound.min(p.objective))),
+                reason,
+                plan,
+            },
+            (other, _) => other,
+        },
+    })
 }

@@ -19,12 +19,14 @@ pub mod heuristic;
 mod infeasible;
 pub mod lift;
 pub mod limits;
+pub mod marks;
 pub mod moves;
 pub mod quotient;
 pub mod requirements;
 pub mod routing;
 pub mod search;
 pub mod team;
+pub mod teamrun;
 pub mod verify;
 
 mod engines;

@@ -2,7 +2,7 @@
 //! (routed and weighted, [`crate::anytime`]), the exact search, and the
 //! figures; and the counts that share its preparation.
 
-use crate::engines::{plan_astar, plan_dijkstra, start_bound};
+use crate::engines::{plan_astar, plan_dijkstra, start_bound, team_run};
 use crate::outcome::{Engine, Options, Outcome, PlanError, Stats, MAX_TEAM};
 use crate::quotient::Team;
 use crate::task::{task_model, TaskModel};
@@ -212,7 +212,7 @@ fn exact_search(
             plan_dijkstra(mission, model, spec, options, stats, progress)?
         }
     };
-    Ok(outcome)
+    team_run(mission, model, spec, options, stats, progress, outcome)
 }
 
 /// The A* search's lower bound on the optimal objective (millionths) at

@@ -5,7 +5,7 @@ use crate::atoms;
 use crate::outcome::PlanError;
 use crate::team::TeamSpec;
 use ltlteam_automata::{Buchi, Translator};
-use ltlteam_env::Mission;
+use ltlteam_env::{LassoMode, Mission};
 use ltlteam_ltl::Store;
 
 /// The task's automaton and what each of its atoms means.
@@ -18,6 +18,10 @@ pub struct TaskModel {
     pub atoms: Vec<atoms::Atom>,
     /// For each robot, whether the task (or the automaton) names it.
     pub named: Vec<bool>,
+    /// Whether the cheapest lasso of the product with this automaton is
+    /// the cheapest team lasso (the objective of docs/plan-format.md):
+    /// the automaton of [`crate::marks`], or one of a single state.
+    pub exact: bool,
 }
 
 impl TaskModel {
@@ -133,6 +137,7 @@ fn task_model_of(
     for name in store.atom_names() {
         resolve(name, find_offset(&mission.task, name))?;
     }
+    let mut exact = false;
     let automaton = match automaton {
         Some(b) => {
             check_automaton(&mut store, f, &b)?;
@@ -140,11 +145,23 @@ fn task_model_of(
         }
         None => {
             let g = if negate { store.not(f) } else { f };
-            Translator::new()
-                .translate(&store, g)
-                .map_err(PlanError::Translate)?
+            let translator = Translator::new();
+            let any_order = (!negate && mission.objective.lasso == LassoMode::Free)
+                .then(|| translator.translate_tgba(&store, g).ok())
+                .flatten()
+                .and_then(|t| crate::marks::any_order(&t));
+            match any_order {
+                Some(b) => {
+                    exact = true;
+                    b
+                }
+                None => translator
+                    .translate(&store, g)
+                    .map_err(PlanError::Translate)?,
+            }
         }
     };
+    exact |= automaton.states.len() == 1;
     let mut meanings = Vec::new();
     for a in &automaton.atoms {
         meanings.push(resolve(a, None)?);
@@ -155,5 +172,6 @@ fn task_model_of(
         atom_regions,
         atoms: meanings,
         named,
+        exact,
     })
 }

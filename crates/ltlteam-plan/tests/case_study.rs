@@ -1,5 +1,7 @@
 //! The paper's case study (section VII), on the reconstructed partition.
 
+mod support;
+
 use ltlteam_automata::hoa::parse_hoa;
 use ltlteam_env::{parse_mission, LassoMode, Mission};
 use ltlteam_plan::{plan, satisfying_starts, Options, Outcome, Plan};
@@ -92,7 +94,18 @@ fn our_automaton_and_a_free_lasso() {
     let (outcome, stats) = plan(&m, Options::default()).unwrap();
     assert!(stats.automaton_states <= 6);
     let p = found(outcome);
-    assert_eq!(p.objective, 19_000_000);
+    // The cheapest team lasso costs 18: a prefix of 6, then a cycle of 12
+    // that reaches q10 and q12 together inside it. The product's cheapest
+    // lasso (19) reaches them in the prefix, because the automaton must
+    // pass that state before its accepting part.
+    assert_eq!(p.objective, 18_000_000);
+    assert_eq!((p.prefix_cost, p.suffix_cost), (6_000, 12_000));
+    let mut store = ltlteam_ltl::Store::new();
+    let f = ltlteam_ltl::parse(&mut store, &m.task).unwrap();
+    let ba = ltlteam_automata::Translator::new()
+        .translate(&store, f)
+        .unwrap();
+    assert_eq!(support::team_run_optimum(&m, &ba), Some(18_000_000));
     // The same plan on every run.
     for _ in 0..3 {
         let (again, _) = plan(&m, Options::default()).unwrap();

@@ -1,5 +1,5 @@
 //! The A* search equals the explicit Dijkstra search on random missions:
-//! same outcome, same objective, same number of steps; its bound at the
+//! same outcome and objective (the steps break ties within each); its bound at the
 //! start never exceeds the optimum; and a bounded-suboptimal plan stays
 //! within its factor.
 
@@ -94,14 +94,15 @@ proptest! {
         };
         let (a, sa) = run(Engine::AStar, None);
         let (d, _) = run(Engine::Dijkstra, None);
-        let steps = |p: &ltlteam_plan::Plan| p.prefix.len() + p.suffix.len() / p.suffix_cycles;
         let bound = start_lower_bound(&m, None).unwrap();
         if let Outcome::Found(p) = &d {
             prop_assert!(bound.is_some_and(|b| b <= p.objective), "bound {:?} above {}\n{}", bound, p.objective, text);
         }
         match (&a, &d) {
             (Outcome::Found(pa), Outcome::Found(pd)) => {
-                prop_assert_eq!((pa.objective, steps(pa)), (pd.objective, steps(pd)), "{}", text);
+                // The same objective; the steps only break ties within each
+                // search, and lassos of equal cost may differ in length.
+                prop_assert_eq!(pa.objective, pd.objective, "{}", text);
                 prop_assert_eq!(sa.lower_bound, Some(pa.objective));
                 let (s, ss) = run(Engine::AStar, Some(2000));
                 let Outcome::Found(ps) = s else { panic!("suboptimal found nothing\n{text}") };

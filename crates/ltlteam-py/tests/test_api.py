@@ -27,18 +27,19 @@ def test_load_and_plan_the_case_study(case_study):
     assert p.status == "found"
     assert p.reason is None
     assert p.robots == ["R1", "R2"]
-    assert p.cost == ltlteam.Cost(prefix=17, suffix=2, suffix_weight=1, objective=19)
+    # The cheapest team lasso: the meeting at q10 and q12 inside the cycle.
+    assert p.cost == ltlteam.Cost(prefix=6, suffix=12, suffix_weight=1, objective=18)
     assert p.optimal is True
-    assert p.lower_bound == 19
+    assert p.lower_bound == 18
     assert p.suffix_cycles == 1
     assert p.prefix[0] == ["q1", "q3"]
-    assert len(p.prefix) == 9 and len(p.suffix) == 2
+    assert len(p.prefix) == 3 and len(p.suffix) == 7
     assert p.stats["quotient_states"] == 66
     assert p.stats["team_states"] == 132
     assert p.stats["search"] == "astar"
     assert p.to_dict()["schema"] == "ltlteam/plan/v1"
     assert json.loads(p.to_json()) == p.to_dict()
-    assert "objective 19" in repr(p)
+    assert "objective 18" in repr(p)
 
 
 def test_options_match_the_command_line(case_study):
@@ -170,7 +171,7 @@ def test_pictures_and_waypoints(case_study):
     assert w["schema"] == "ltlteam/waypoints/v1"
     assert [r["name"] for r in w["robots"]] == ["R1", "R2"]
     assert w["robots"][0]["prefix"][0]["region"] == "q1"
-    assert len(w["robots"][1]["suffix"]) == 2
+    assert len(w["robots"][1]["suffix"]) == 7
 
 
 def test_translate_and_automata(root, case_study):

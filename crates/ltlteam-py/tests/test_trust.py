@@ -78,7 +78,7 @@ def test_plans_are_accepted_as_plan_dict_or_json_text(case_study):
     for given in (p, p.to_dict(), p.to_json()):
         v = ltlteam.verify(case_study, given)
         assert v.valid, v.message
-        assert v.cost.objective == 19
+        assert v.cost.objective == 18
 
 
 def test_drawing_a_plan_that_does_not_hold_is_refused(case_study):

@@ -41,13 +41,13 @@ fn plan_prints_a_table_and_json() {
     let out = ltlteam(&["plan", &case_study()]);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let table = text(&out.stdout);
-    assert!(table.contains("objective 19"), "{table}");
+    assert!(table.contains("objective 18"), "{table}");
     assert!(table.contains("quotient states 66"), "{table}");
     let out = ltlteam(&["plan", &case_study(), "--json", "--all-starts"]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["schema"], "ltlteam/plan/v1");
     assert_eq!(v["status"], "found");
-    assert_eq!(v["cost"]["objective"], 19);
+    assert_eq!(v["cost"]["objective"], 18);
     assert_eq!(v["stats"]["team_states"], 132);
     assert_eq!(v["satisfying_starts"]["quotient"], 36);
     assert_eq!(v["satisfying_starts"]["robots"], 72);
@@ -586,13 +586,13 @@ fn schedules_are_written_checked_and_refused_when_bad() {
     let mut robot = good.clone();
     robot["before"][0]["first"][0] = "R3".into();
     let mut step = good.clone();
-    step["before"][0]["first"] = serde_json::json!(["R2", 10]);
+    step["before"][0]["first"] = serde_json::json!(["R2", 3]);
     let mut key = good.clone();
     key["befor"] = serde_json::json!([]);
     for (name, v, needle) in [
         ("schema.json", schema, "not 'ltlteam/schedule/v1'"),
         ("robot.json", robot, "unknown robot 'R3'"),
-        ("step.json", step, "R2 does not move at step 10"),
+        ("step.json", step, "R2 does not move at step 3"),
         ("key.json", key, "unknown field `befor`"),
     ] {
         let out = ltlteam(&["verify-schedule", &case_study(), p, &write(name, &v)]);

@@ -311,8 +311,9 @@ fn without_a_schedule_the_case_study_goes_wrong() {
     assert!(summary.collisions > 500, "{summary:?}");
     // Violations are counted only where the observed configurations prove
     // them (a bad prefix of the task); the lasso reading of the rest still
-    // shows that most runs miss the task.
-    assert!(summary.unproven > 500, "{summary:?}");
+    // shows that many runs miss the task (a quarter of them with this plan,
+    // whose cycle holds the meeting at q10 and q12).
+    assert!(summary.unproven > 200, "{summary:?}");
 }
 
 /// The task's atoms made true by each region, for the formula evaluator.

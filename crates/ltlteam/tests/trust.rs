@@ -395,7 +395,8 @@ fn automata_that_are_not_the_tasks_are_refused() {
     std::fs::write(&hoa, &own.stdout).unwrap();
     let v = plan_json(mission, &["--automaton", hoa.to_str().unwrap()]);
     assert_eq!(v["status"], "found");
-    assert_eq!(v["cost"]["objective"], 19);
+    // The objective does not depend on the automaton (docs/plan-format.md).
+    assert_eq!(v["cost"]["objective"], 18);
 }
 
 /// Limits hold while the task is translated: a task whose translation
@@ -464,7 +465,7 @@ fn messages_say_what_and_where() {
     let out = ltlteam(&["verify", mission, &plan]);
     let said = text(&out.stdout);
     assert!(
-        said.contains("objective 20)") && said.contains("objective 19)"),
+        said.contains("objective 20)") && said.contains("objective 18)"),
         "{said}"
     );
     // An infeasible start.

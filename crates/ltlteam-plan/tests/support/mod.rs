@@ -292,10 +292,149 @@ pub fn brute_force(m: &Mission, ba: &Buchi) -> Option<(u128, u64)> {
     best
 }
 
-/// Plans `m` with both searches and checks each against the brute force:
-/// equal (objective, steps), the proven bound equal to the optimum, the
-/// bound at the start never above it, infeasible when the brute force
-/// finds nothing. Returns the brute force's answer and the A* run's stats.
+/// The team-run optimum (docs/plan-format.md, "The objective"), by brute
+/// force over the ordered team: lassos of configurations (robot tuples up
+/// to permutations of interchangeable robots) whose word the automaton
+/// accepts, found by Dijkstra over prefix nodes (configuration, automaton
+/// state) and cycle nodes (entry, entry state, configuration, the effect of
+/// the cycle's word on the automaton: for each state, the states reached
+/// and those reached through an accepting state). The objective in
+/// millionths, or None.
+pub fn team_run_optimum(m: &Mission, ba: &Buchi) -> Option<u128> {
+    let n = ba.states.len();
+    assert!(n <= 64, "the reference keeps a state set in a u64");
+    let alpha = m.objective.suffix_weight as u128;
+    let reps = interchangeable(m);
+    let key = |t: &[usize]| -> Vec<(usize, usize)> {
+        let mut k: Vec<(usize, usize)> = (0..t.len()).map(|i| (reps[i], t[i])).collect();
+        k.sort();
+        k
+    };
+    let accepting = (0..n)
+        .filter(|&q| ba.states[q].accepting)
+        .fold(0u64, |a, q| a | 1 << q);
+    let image = |q: usize, l: u64| -> u64 {
+        ba.states[q]
+            .edges
+            .iter()
+            .filter(|e| e.label.matches(l))
+            .fold(0u64, |a, e| a | 1 << e.target.0)
+    };
+    let over = |set: u64, l: u64| {
+        (0..n)
+            .filter(|&q| set >> q & 1 == 1)
+            .fold(0u64, |a, q| a | image(q, l))
+    };
+    let closes = |reach: &[u64], through: &[u64], p: usize| -> bool {
+        let mut closure: Vec<u64> = (0..n).map(|q| reach[q] | 1 << q).collect();
+        for _ in 0..n {
+            for q in 0..n {
+                let row = closure[q];
+                closure[q] = (0..n)
+                    .filter(|&s| row >> s & 1 == 1)
+                    .fold(row, |a, s| a | closure[s]);
+            }
+        }
+        if m.objective.lasso == ltlteam_env::LassoMode::Accepting {
+            return accepting >> p & 1 == 1
+                && (0..n).any(|s| reach[p] >> s & 1 == 1 && closure[s] >> p & 1 == 1);
+        }
+        (0..n).any(|a| {
+            closure[p] >> a & 1 == 1
+                && (0..n).any(|b| through[a] >> b & 1 == 1 && closure[b] >> a & 1 == 1)
+        })
+    };
+    #[derive(Clone, PartialEq, Eq, Hash, PartialOrd, Ord)]
+    enum Node {
+        Prefix(Vec<(usize, usize)>, usize),
+        Cycle(
+            Vec<(usize, usize)>,
+            usize,
+            Vec<(usize, usize)>,
+            Vec<u64>,
+            Vec<u64>,
+            bool,
+        ),
+    }
+    // A tuple for each configuration key, to take its moves from.
+    let mut tuple: HashMap<Vec<(usize, usize)>, Vec<usize>> = HashMap::new();
+    let start: Vec<usize> = m.robots.iter().map(|r| r.start.index()).collect();
+    tuple.insert(key(&start), start.clone());
+    let mut dist: HashMap<Node, u128> = HashMap::new();
+    let mut heap = BinaryHeap::new();
+    let l0 = letter(m, ba, &start);
+    let s0 = image(ba.initial.0 as usize, l0);
+    for q in (0..n).filter(|&q| s0 >> q & 1 == 1) {
+        let v = Node::Prefix(key(&start), q);
+        dist.insert(v.clone(), 0);
+        heap.push(Reverse((0u128, v)));
+    }
+    while let Some(Reverse((d, v))) = heap.pop() {
+        if dist.get(&v).is_some_and(|&x| x < d) {
+            continue;
+        }
+        let mut offer = |w: Node, nd: u128, heap: &mut BinaryHeap<Reverse<(u128, Node)>>| {
+            if dist.get(&w).is_none_or(|&x| nd < x) {
+                dist.insert(w.clone(), nd);
+                heap.push(Reverse((nd, w)));
+            }
+        };
+        match &v {
+            Node::Cycle(.., true) => return Some(d),
+            Node::Prefix(c, q) => {
+                let identity: Vec<u64> = (0..n).map(|i| 1u64 << i).collect();
+                offer(
+                    Node::Cycle(c.clone(), *q, c.clone(), identity, vec![0; n], false),
+                    d,
+                    &mut heap,
+                );
+                let t = tuple[c].clone();
+                for (u, cost) in moves(m, &t) {
+                    let l = letter(m, ba, &u);
+                    let k = key(&u);
+                    tuple.entry(k.clone()).or_insert(u);
+                    let next = image(*q, l);
+                    for r in (0..n).filter(|&r| next >> r & 1 == 1) {
+                        offer(
+                            Node::Prefix(k.clone(), r),
+                            d + cost as u128 * 1000,
+                            &mut heap,
+                        );
+                    }
+                }
+            }
+            Node::Cycle(e, p, c, reach, through, false) => {
+                let t = tuple[c].clone();
+                for (u, cost) in moves(m, &t) {
+                    let l = letter(m, ba, &u);
+                    let k = key(&u);
+                    tuple.entry(k.clone()).or_insert(u);
+                    let r: Vec<u64> = (0..n).map(|q| over(reach[q], l)).collect();
+                    let th: Vec<u64> = (0..n)
+                        .map(|q| over(through[q], l) | (r[q] & accepting))
+                        .collect();
+                    let nd = d + alpha * cost as u128;
+                    if k == *e && closes(&r, &th, *p) {
+                        offer(
+                            Node::Cycle(e.clone(), *p, k.clone(), r.clone(), th.clone(), true),
+                            nd,
+                            &mut heap,
+                        );
+                    }
+                    offer(Node::Cycle(e.clone(), *p, k, r, th, false), nd, &mut heap);
+                }
+            }
+        }
+    }
+    None
+}
+
+/// Plans `m` with both searches and checks each against the references:
+/// the objective equal to the team-run optimum and never above the
+/// product's optimum (the brute force over product lassos), the proven
+/// bound equal to the optimum, the bound at the start never above it,
+/// infeasible when the brute force finds nothing. Returns the product brute
+/// force's answer and the A* run's stats.
 pub fn check_both_searches(name: &str, m: &Mission) -> (Option<(u128, u64)>, ltlteam_plan::Stats) {
     use ltlteam_plan::{plan, start_lower_bound, Engine, Options, Outcome};
     let mut store = ltlteam_ltl::Store::new();
@@ -304,8 +443,14 @@ pub fn check_both_searches(name: &str, m: &Mission) -> (Option<(u128, u64)>, ltl
         .translate(&store, f)
         .unwrap();
     let expected = brute_force(m, &ba);
+    let optimum = team_run_optimum(m, &ba);
+    assert_eq!(
+        optimum.is_some(),
+        expected.is_some(),
+        "{name}: team lassos exist exactly when product lassos do"
+    );
     let bound = start_lower_bound(m, None).unwrap();
-    if let Some((obj, _)) = expected {
+    if let Some(obj) = optimum {
         assert!(
             bound.is_some_and(|b| b <= obj),
             "{name}: the bound at the start, {bound:?}, is above the optimum {obj}"
@@ -320,12 +465,12 @@ pub fn check_both_searches(name: &str, m: &Mission) -> (Option<(u128, u64)>, ltl
         };
         let (outcome, stats) = plan(m, options).unwrap_or_else(|e| panic!("{name}: {e}"));
         match (&outcome, expected) {
-            (Outcome::Found(p), Some((obj, steps))) => {
-                let our_steps = (p.prefix.len() + p.suffix.len() / p.suffix_cycles) as u64;
+            (Outcome::Found(p), Some((product, _))) => {
+                let obj = optimum.expect("a team lasso");
+                assert!(obj <= product, "{name}: a product lasso is a team lasso");
                 assert_eq!(
-                    (p.objective, our_steps),
-                    (obj, steps),
-                    "{name}: {engine:?} vs brute force"
+                    p.objective, obj,
+                    "{name}: {engine:?} vs the team-run optimum"
                 );
                 assert_eq!(stats.lower_bound, Some(obj), "{name}: {engine:?}");
             }

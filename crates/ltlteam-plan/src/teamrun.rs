@@ -1,0 +1,490 @@
+//! The exact search for the team-run objective: over lassos u v^ω of team
+//! configurations whose word the automaton accepts, the least
+//! cost(u) + α · cost(v), v one traversal of the cycle, however many passes
+//! through the automaton the cycle's word needs and wherever the prefix
+//! ends (docs/plan-format.md, "The objective").
+//!
+//! The automaton is used only as an acceptor, through the effect of the
+//! cycle's word on it: a relation between its states, each pair with a
+//! flag for "an accepting state was passed" (the transition monoid of the
+//! automaton, as in Büchi's complementation and in the emptiness checks of
+//! lasso-shaped words). Relations compose letter by letter, so the search
+//! is a shortest-path problem:
+//!
+//! - prefix nodes (configuration, automaton state after reading it), as in
+//!   the product;
+//! - cycle nodes (entry configuration, entry state, configuration, the
+//!   relation of the cycle's word read so far), entered at any prefix node
+//!   at no cost;
+//! - a cycle closes when it steps back onto its entry configuration with a
+//!   relation under which the entry state reaches a cycle of the relation's
+//!   graph that passes an accepting state (any number of passes of the
+//!   team cycle, charged once). With `lasso: accepting` the entry state
+//!   must itself be accepting and lie on such a cycle.
+//!
+//! Dijkstra over (objective, steps), ties by discovery order, so the result
+//! is deterministic. The least key left in the queue when a budget or a
+//! limit stops the search is a lower bound on the optimum.
+
+use crate::limits::{Limits, Progress};
+use crate::quotient::Team;
+use crate::team::Config;
+use ltlteam_automata::{Buchi, StateId};
+use ltlteam_env::LassoMode;
+use rustc_hash::FxHashMap;
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+/// The most automaton states the relations are kept for (one bit each).
+pub const MAX_STATES: usize = 64;
+
+/// An optimal team lasso: canonical configurations of the prefix (up to,
+/// not including, the cycle's first) and of one traversal of the cycle.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TeamLasso {
+    /// The prefix's configurations.
+    pub prefix: Vec<Config>,
+    /// The cycle's configurations, from its first.
+    pub cycle: Vec<Config>,
+    /// The prefix's move cost, thousandths.
+    pub prefix_cost: u64,
+    /// One traversal's move cost, thousandths.
+    pub cycle_cost: u64,
+}
+
+/// What the search found.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Searched {
+    /// An optimal lasso and its objective (millionths).
+    Found(TeamLasso, u128),
+    /// No team lasso satisfies the task.
+    Infeasible,
+    /// The search stored more nodes than its budget, or a limit stopped
+    /// it: a proven lower bound on the optimum (millionths), and the
+    /// limit's reason if a limit it was.
+    Stopped(u128, Option<String>),
+}
+
+/// A relation of automaton states: for each state, the states a word leads
+/// it to, and those among them reached through an accepting state.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+struct Relation {
+    reach: Box<[u64]>,
+    through: Box<[u64]>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+enum Key {
+    Prefix {
+        config: Config,
+        state: u32,
+    },
+    Cycle {
+        entry: Config,
+        state: u32,
+        config: Config,
+        relation: u32,
+    },
+}
+
+struct Node {
+    key: Key,
+    parent: u32,
+    cost: (u128, u32),
+    /// Move cost of the prefix and of the cycle so far (thousandths).
+    prefix_cost: u64,
+    cycle_cost: u64,
+}
+
+const NONE: u32 = u32::MAX;
+
+struct Relations<'a> {
+    ba: &'a Buchi,
+    accepting: u64,
+    list: Vec<Relation>,
+    index: FxHashMap<Relation, u32>,
+    step: FxHashMap<(u32, u64), u32>,
+    accepted: FxHashMap<(u32, u32), bool>,
+}
+
+impl<'a> Relations<'a> {
+    fn new(ba: &'a Buchi) -> Relations<'a> {
+        let n = ba.states.len();
+        let accepting = (0..n)
+            .filter(|&q| ba.states[q].accepting)
+            .fold(0u64, |m, q| m | 1 << q);
+        let identity = Relation {
+            reach: (0..n).map(|q| 1u64 << q).collect(),
+            through: vec![0u64; n].into_boxed_slice(),
+        };
+        let mut r = Relations {
+            ba,
+            accepting,
+            list: Vec::new(),
+            index: FxHashMap::default(),
+            step: FxHashMap::default(),
+            accepted: FxHashMap::default(),
+        };
+        r.intern(identity);
+        r
+    }
+
+    fn intern(&mut self, rel: Relation) -> u32 {
+        if let Some(&id) = self.index.get(&rel) {
+            return id;
+        }
+        let id = self.list.len() as u32;
+        self.list.push(rel.clone());
+        self.index.insert(rel, id);
+        id
+    }
+
+    /// The states `q` goes to on `letter`.
+    fn image(&self, q: usize, letter: u64) -> u64 {
+        self.ba.states[q]
+            .edges
+            .iter()
+            .filter(|e| e.label.matches(letter))
+            .fold(0u64, |m, e| m | 1 << e.target.0)
+    }
+
+    /// The relation `id` followed by one letter.
+    fn then(&mut self, id: u32, letter: u64) -> u32 {
+        if let Some(&out) = self.step.get(&(id, letter)) {
+            return out;
+        }
+        let n = self.ba.states.len();
+        let images: Vec<u64> = (0..n).map(|q| self.image(q, letter)).collect();
+        let over = |set: u64| -> u64 {
+            (0..n)
+                .filter(|&q| set >> q & 1 == 1)
+                .fold(0u64, |m, q| m | images[q])
+        };
+        let rel = &self.list[id as usize];
+        let mut reach = vec![0u64; n];
+        let mut through = vec![0u64; n];
+        for q in 0..n {
+            let next = over(rel.reach[q]);
+            reach[q] = next;
+            through[q] = over(rel.through[q]) | (next & self.accepting);
+        }
+        let out = self.intern(Relation {
+            reach: reach.into_boxed_slice(),
+            through: through.into_boxed_slice(),
+        });
+        self.step.insert((id, letter), out);
+        out
+    }
+
+    /// Whether the lasso whose cycle has relation `id`, entered in
+    /// automaton state `p`, is accepted: `p` reaches, through the
+    /// relation's graph, an edge passing an accepting state that lies on a
+    /// cycle of the graph. With `accepting_entry`, `p` must be accepting
+    /// and lie on such a cycle itself.
+    fn accepts(&mut self, id: u32, p: u32, accepting_entry: bool) -> bool {
+        if let Some(&a) = self.accepted.get(&(id, p)) {
+            return a;
+        }
+        let a = self.accepts_uncached(id, p, accepting_entry);
+        self.accepted.insert((id, p), a);
+        a
+    }
+
+    fn accepts_uncached(&self, id: u32, p: u32, accepting_entry: bool) -> bool {
+        let rel = &self.list[id as usize];
+        let n = rel.reach.len();
+        // Reflexive-transitive closure of the graph, row by row.
+        let mut closure: Vec<u64> = (0..n).map(|q| rel.reach[q] | 1 << q).collect();
+        loop {
+            let mut changed = false;
+            for q in 0..n {
+                let mut row = closure[q];
+                let mut rest = row;
+                while rest != 0 {
+                    let s = rest.trailing_zeros() as usize;
+                    rest &= rest - 1;
+                    row |= closure[s];
+                }
+                if row != closure[q] {
+                    closure[q] = row;
+                    changed = true;
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+        let p = p as usize;
+        if accepting_entry {
+            // An accepting entry state on a cycle of the graph: each pass
+            // around it ends in that state.
+            if self.accepting >> p & 1 == 0 {
+                return false;
+            }
+            let mut next = rel.reach[p];
+            while next != 0 {
+                let s = next.trailing_zeros() as usize;
+                next &= next - 1;
+                if closure[s] >> p & 1 == 1 {
+                    return true;
+                }
+            }
+            return false;
+        }
+        (0..n).filter(|&a| closure[p] >> a & 1 == 1).any(|a| {
+            let mut flagged = rel.through[a];
+            while flagged != 0 {
+                let b = flagged.trailing_zeros() as usize;
+                flagged &= flagged - 1;
+                if closure[b] >> a & 1 == 1 {
+                    return true;
+                }
+            }
+            false
+        })
+    }
+}
+
+type Cost = (u128, u32);
+
+/// The nodes stored, their best costs and the queue.
+struct Nodes {
+    nodes: Vec<Node>,
+    index: FxHashMap<Key, u32>,
+    closed: Vec<bool>,
+    heap: BinaryHeap<Reverse<(Cost, u32)>>,
+}
+
+impl Nodes {
+    fn offer(&mut self, key: Key, parent: u32, cost: Cost, prefix_cost: u64, cycle_cost: u64) {
+        let node = Node {
+            key,
+            parent,
+            cost,
+            prefix_cost,
+            cycle_cost,
+        };
+        match self.index.get(&key) {
+            Some(&id) => {
+                let i = id as usize;
+                if cost < self.nodes[i].cost && !self.closed[i] {
+                    self.nodes[i] = node;
+                    self.heap.push(Reverse((cost, id)));
+                }
+            }
+            None => {
+                let id = self.nodes.len() as u32;
+                self.index.insert(key, id);
+                self.nodes.push(node);
+                self.closed.push(false);
+                self.heap.push(Reverse((cost, id)));
+            }
+        }
+    }
+}
+
+/// The exact search from `start`; `alpha` is the suffix weight
+/// (thousandths). Gives up past `budget` stored nodes.
+#[allow(clippy::too_many_arguments)]
+pub fn search(
+    team: &mut Team<'_, '_>,
+    ba: &Buchi,
+    start: Config,
+    alpha: u64,
+    mode: LassoMode,
+    budget: usize,
+    limits: &Limits,
+    progress: &mut dyn FnMut(Progress),
+) -> Searched {
+    if ba.states.len() > MAX_STATES {
+        return Searched::Stopped(0, None);
+    }
+    let mut relations = Relations::new(ba);
+    let mut s = Nodes {
+        nodes: Vec::new(),
+        index: FxHashMap::default(),
+        closed: Vec::new(),
+        heap: BinaryHeap::new(),
+    };
+    let accepting_entry = mode == LassoMode::Accepting;
+    let alpha = alpha as u128;
+    for q in ba.targets(ba.initial, team.letter(start)) {
+        let key = Key::Prefix {
+            config: start,
+            state: q,
+        };
+        s.offer(key, NONE, (0, 0), 0, 0);
+    }
+    let mut pops = 0usize;
+    while let Some(Reverse((cost, id))) = s.heap.pop() {
+        let i = id as usize;
+        if s.closed[i] || cost > s.nodes[i].cost {
+            continue;
+        }
+        s.closed[i] = true;
+        pops += 1;
+        if pops % 4096 == 1 {
+            let bytes = (s.nodes.len() * (std::mem::size_of::<Node>() + 48)) as u64;
+            progress(Progress {
+                states: s.nodes.len(),
+                bytes,
+                best: None,
+                bound: Some(cost.0),
+            });
+            if let Some(reason) = limits.reached(s.nodes.len(), bytes) {
+                return Searched::Stopped(cost.0, Some(reason));
+            }
+        }
+        if s.nodes.len() > budget {
+            return Searched::Stopped(cost.0, None);
+        }
+        let (pc, cc) = (s.nodes[i].prefix_cost, s.nodes[i].cycle_cost);
+        match s.nodes[i].key {
+            Key::Prefix { config, state } => {
+                // The cycle may start here, at no cost.
+                let key = Key::Cycle {
+                    entry: config,
+                    state,
+                    config,
+                    relation: 0,
+                };
+                s.offer(key, id, cost, pc, 0);
+                for &(next, step, l) in team.successors(config).iter() {
+                    let c = (cost.0 + step as u128 * 1000, cost.1 + 1);
+                    for t in ba.targets(StateId(state), l) {
+                        let key = Key::Prefix {
+                            config: next,
+                            state: t,
+                        };
+                        s.offer(key, id, c, pc + step, 0);
+                    }
+                }
+            }
+            Key::Cycle {
+                entry,
+                state,
+                config,
+                relation,
+            } => {
+                if relation & GOAL != 0 {
+                    return Searched::Found(rebuild(&s.nodes, id), cost.0);
+                }
+                for &(next, step, l) in team.successors(config).iter() {
+                    let r = relations.then(relation, l);
+                    let c = (cost.0 + alpha * step as u128, cost.1 + 1);
+                    if next == entry && relations.accepts(r, state, accepting_entry) {
+                        // Closing the cycle: a goal, kept apart from the
+                        // open node at the entry.
+                        let key = Key::Cycle {
+                            entry,
+                            state,
+                            config: next,
+                            relation: r | GOAL,
+                        };
+                        s.offer(key, id, c, pc, cc + step);
+                    }
+                    let key = Key::Cycle {
+                        entry,
+                        state,
+                        config: next,
+                        relation: r,
+                    };
+                    s.offer(key, id, c, pc, cc + step);
+                }
+            }
+        }
+    }
+    Searched::Infeasible
+}
+
+/// Marks a cycle node that closed its cycle (its relation id with this bit
+/// set): the goal.
+const GOAL: u32 = 1 << 31;
+
+/// The lasso that ends at the goal node `goal`.
+fn rebuild(nodes: &[Node], goal: u32) -> TeamLasso {
+    let mut path = Vec::new();
+    let mut v = goal;
+    while v != NONE {
+        path.push(v);
+        v = nodes[v as usize].parent;
+    }
+    path.reverse();
+    let mut prefix = Vec::new();
+    let mut cycle = Vec::new();
+    for (i, &v) in path.iter().enumerate() {
+        match nodes[v as usize].key {
+            Key::Prefix { config, .. } => {
+                // The last prefix node's configuration opens the cycle.
+                let next_is_cycle = path
+                    .get(i + 1)
+                    .is_some_and(|&w| matches!(nodes[w as usize].key, Key::Cycle { .. }));
+                if !next_is_cycle {
+                    prefix.push(config);
+                }
+            }
+            Key::Cycle { config, .. } => {
+                if v != goal {
+                    cycle.push(config);
+                }
+            }
+        }
+    }
+    let g = &nodes[goal as usize];
+    TeamLasso {
+        prefix,
+        cycle,
+        prefix_cost: g.prefix_cost,
+        cycle_cost: g.cycle_cost,
+    }
+}
+
+/// The cheapest move from `from` to `to` in the quotient (thousandths), if
+/// `to` is a successor.
+fn step_cost(team: &mut Team<'_, '_>, from: Config, to: Config) -> Option<u64> {
+    team.successors(from)
+        .iter()
+        .find(|s| s.0 == to)
+        .map(|s| s.1)
+}
+
+/// The same word as the lasso `prefix` `cycle`, as cheaply as its shape
+/// allows: a cycle that repeats a shorter one is cut to it, and, with
+/// `rotate` (a free lasso: the cycle may start anywhere), the prefix gives
+/// up its last configurations while they equal the cycle's last (the cycle
+/// is rotated to start one step earlier). Gives the new costs, or `None`
+/// when a step is not a move of the team.
+pub fn normalize(
+    team: &mut Team<'_, '_>,
+    prefix: &mut Vec<Config>,
+    cycle: &mut Vec<Config>,
+    rotate: bool,
+) -> Option<(u64, u64)> {
+    let l = cycle.len();
+    if l == 0 {
+        return None;
+    }
+    if let Some(d) = (1..l).find(|&d| l % d == 0 && (0..l).all(|i| cycle[i] == cycle[i % d])) {
+        cycle.truncate(d);
+    }
+    while let (true, Some(&last), Some(&end)) = (rotate, prefix.last(), cycle.last()) {
+        if last != end {
+            break;
+        }
+        prefix.pop();
+        cycle.rotate_right(1);
+    }
+    let mut prefix_cost = 0u64;
+    for w in prefix.windows(2) {
+        prefix_cost = prefix_cost.checked_add(step_cost(team, w[0], w[1])?)?;
+    }
+    if let Some(&last) = prefix.last() {
+        prefix_cost = prefix_cost.checked_add(step_cost(team, last, cycle[0])?)?;
+    }
+    let mut cycle_cost = 0u64;
+    for i in 0..cycle.len() {
+        let next = cycle[(i + 1) % cycle.len()];
+        cycle_cost = cycle_cost.checked_add(step_cost(team, cycle[i], next)?)?;
+    }
+    Some((prefix_cost, cycle_cost))
+}
