@@ -1,7 +1,7 @@
 //! The `classes:` section: each class's regions, extra edges and cost factor.
 
-use super::environment::edge_item;
 use super::fields::{check_name, expect_map, expect_seq, expect_str, positive_fixed, Fields};
+use super::graph::edge_item;
 use crate::error::{suggest, MissionError};
 use crate::model::{Class, Environment, RegionId, DEFAULT_CLASS, MAX_MOVE_COST};
 use crate::yaml::Node;

@@ -1,6 +1,7 @@
 //! Reading a mission file: the top level and the robots (`mission`), the
 //! classes, the environment with one module per kind (`grid`, `geojson`,
-//! `free_space`; the region graph in `environment`), and the field readers
+//! `free_space`, `graph`; `environment` picks the kind and reads groups),
+//! and the field readers
 //! they share (`fields`). Every problem is a [`MissionError`] at its node.
 //!
 //! [`MissionError`]: crate::MissionError
@@ -10,6 +11,7 @@ mod environment;
 mod fields;
 mod free_space;
 mod geojson;
+mod graph;
 mod grid;
 mod mission;
 
