@@ -9,7 +9,7 @@
 //! search runs with the rest. When a limit stops it, the best plan so far
 //! stands.
 
-use crate::engines::{plan_astar, start_bound};
+use crate::engines::{plan_astar, start_bound, Run};
 use crate::limits::Progress;
 use crate::outcome::{Engine, Improvement, Options, Outcome, Plan, PlanError, Stats};
 use crate::task::TaskModel;
@@ -146,7 +146,13 @@ pub(crate) fn weighted_plans(
         let mut scratch = template.clone();
         // Infeasible, stopped or handed over: the exact search decides. A
         // candidate that fails verification is dropped and counted.
-        let found = match plan_astar(mission, model, spec, &weighted, &mut scratch, &mut |_| {}) {
+        let run = Run {
+            mission,
+            model,
+            spec,
+            options: &weighted,
+        };
+        let found = match plan_astar(run, &mut scratch, &mut |_| {}) {
             Ok(found) => found,
             Err(PlanError::Unverified(_)) => {
                 out.dropped += 1;

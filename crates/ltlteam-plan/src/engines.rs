@@ -9,6 +9,16 @@ use crate::team::{self, Config, TeamSpec};
 use crate::{astar, heuristic, infeasible, lift, limits, search, teamrun, verify};
 use ltlteam_env::{LassoMode, Mission, RegionId};
 
+/// One planning run as the engines see it: the mission, its task model and
+/// team, and the options.
+#[derive(Clone, Copy)]
+pub(crate) struct Run<'a> {
+    pub mission: &'a Mission,
+    pub model: &'a TaskModel,
+    pub spec: &'a TeamSpec<'a>,
+    pub options: &'a Options,
+}
+
 /// The A* bound at the start: no lasso costs less (millionths). For large
 /// teams (beyond the explicit search), demand sets are split exactly up to
 /// 12 atoms.
@@ -42,13 +52,16 @@ pub(crate) fn start_bound(
 }
 
 pub(crate) fn plan_astar(
-    mission: &Mission,
-    model: &TaskModel,
-    spec: &TeamSpec<'_>,
-    options: &Options,
+    run: Run<'_>,
     stats: &mut Stats,
     progress: &mut dyn FnMut(limits::Progress),
 ) -> Result<Option<Outcome>, PlanError> {
+    let Run {
+        mission,
+        model,
+        spec,
+        options,
+    } = run;
     let env = &mission.environment;
     let ba = &model.automaton;
     let alpha = mission.objective.suffix_weight;
@@ -135,13 +148,16 @@ pub(crate) fn plan_astar(
 }
 
 pub(crate) fn plan_dijkstra(
-    mission: &Mission,
-    model: &TaskModel,
-    spec: &TeamSpec<'_>,
-    options: &Options,
+    run: Run<'_>,
     stats: &mut Stats,
     progress: &mut dyn FnMut(limits::Progress),
 ) -> Result<Outcome, PlanError> {
+    let Run {
+        mission,
+        model,
+        spec,
+        options,
+    } = run;
     let n = mission.robots.len();
     let mut team = Team::new(spec);
     let ba = &model.automaton;
@@ -232,12 +248,13 @@ pub(crate) fn lift_and_verify(
     // shorter one is cut to it, a prefix that ends like the cycle gives
     // those steps to it.
     let mut normal: Option<Shaped> = None;
-    if spec.n() <= MAX_TEAM && !cycle.is_empty() {
+    // With `lasso: accepting` the cut is the automaton's, as the search
+    // found it: the lasso stays as it is.
+    if spec.n() <= MAX_TEAM && !cycle.is_empty() && mission.objective.lasso == LassoMode::Free {
         let mut team = Team::new(spec);
         let mut p: Vec<Config> = prefix.iter().map(|c| Config::pack(c)).collect();
         let mut c: Vec<Config> = cycle.iter().map(|c| Config::pack(c)).collect();
-        let rotate = mission.objective.lasso == LassoMode::Free;
-        if let Some((pc, cc)) = teamrun::normalize(&mut team, &mut p, &mut c, rotate) {
+        if let Some((pc, cc)) = teamrun::normalize(&mut team, &mut p, &mut c) {
             let n = spec.n();
             let sets =
                 |cs: &[Config]| -> Vec<Vec<u16>> { cs.iter().map(|x| x.regions(n)).collect() };
@@ -321,14 +338,17 @@ const TEAM_RUN_MAX: usize = 2_000_000;
 /// (the product's is no bound on team runs), so `optimal` holds only when
 /// it is proven.
 pub(crate) fn team_run(
-    mission: &Mission,
-    model: &TaskModel,
-    spec: &TeamSpec<'_>,
-    options: &Options,
+    run: Run<'_>,
     stats: &mut Stats,
     progress: &mut dyn FnMut(limits::Progress),
     outcome: Outcome,
 ) -> Result<Outcome, PlanError> {
+    let Run {
+        mission,
+        model,
+        spec,
+        options,
+    } = run;
     if model.exact {
         return Ok(outcome);
     }
@@ -355,7 +375,6 @@ pub(crate) fn team_run(
             ba,
             start,
             mission.objective.suffix_weight,
-            mission.objective.lasso,
             budget,
             &options.limits,
             progress,

@@ -2,11 +2,11 @@
 //! (routed and weighted, [`crate::anytime`]), the exact search, and the
 //! figures; and the counts that share its preparation.
 
-use crate::engines::{plan_astar, plan_dijkstra, start_bound, team_run};
+use crate::engines::{plan_astar, plan_dijkstra, start_bound, team_run, Run};
 use crate::outcome::{Engine, Options, Outcome, PlanError, Stats, MAX_TEAM};
 use crate::quotient::Team;
-use crate::task::{task_model, TaskModel};
-use crate::team::{self, TeamSpec};
+use crate::task::task_model;
+use crate::team;
 use crate::{all_starts, anytime, astar, limits};
 use ltlteam_automata::Buchi;
 use ltlteam_env::Mission;
@@ -144,9 +144,13 @@ pub fn plan_with_progress(
                 })
                 .expect("a thread for the weighted searches")
         });
-        let exact = exact_search(
-            mission, &model, &spec, &options, &mut stats, progress, large,
-        );
+        let run = Run {
+            mission,
+            model: &model,
+            spec: &spec,
+            options: &options,
+        };
+        let exact = exact_search(run, &mut stats, progress, large);
         stop.store(true, Ordering::Relaxed);
         let weighted = match helper.map(|h| h.join()) {
             Some(Ok(w)) => w,
@@ -168,16 +172,16 @@ pub fn plan_with_progress(
 
 /// The exact search: A* (or, where it gives way, the explicit search).
 fn exact_search(
-    mission: &Mission,
-    model: &TaskModel,
-    spec: &TeamSpec<'_>,
-    options: &Options,
+    run: Run<'_>,
     stats: &mut Stats,
     progress: &mut dyn FnMut(limits::Progress),
     large: bool,
 ) -> Result<Outcome, PlanError> {
+    let Run {
+        mission, options, ..
+    } = run;
     let astar = match options.engine {
-        Engine::AStar => plan_astar(mission, model, spec, options, stats, progress)?,
+        Engine::AStar => plan_astar(run, stats, progress)?,
         Engine::Dijkstra => None,
     };
     let outcome = match astar {
@@ -209,10 +213,10 @@ fn exact_search(
                 }
                 stats.partial_nodes = 0;
             }
-            plan_dijkstra(mission, model, spec, options, stats, progress)?
+            plan_dijkstra(run, stats, progress)?
         }
     };
-    team_run(mission, model, spec, options, stats, progress, outcome)
+    team_run(run, stats, progress, outcome)
 }
 
 /// The A* search's lower bound on the optimal objective (millionths) at

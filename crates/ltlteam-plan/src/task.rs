@@ -19,8 +19,9 @@ pub struct TaskModel {
     /// For each robot, whether the task (or the automaton) names it.
     pub named: Vec<bool>,
     /// Whether the cheapest lasso of the product with this automaton is
-    /// the cheapest team lasso (the objective of docs/plan-format.md):
-    /// the automaton of [`crate::marks`], or one of a single state.
+    /// the objective (docs/plan-format.md): the automaton of
+    /// [`crate::marks`], one of a single state, or any with `lasso:
+    /// accepting` (the paper's cut, defined on the product).
     pub exact: bool,
 }
 
@@ -161,7 +162,9 @@ fn task_model_of(
             }
         }
     };
-    exact |= automaton.states.len() == 1;
+    // One state, or the paper's cut (`lasso: accepting`), whose objective
+    // is the product's by definition.
+    exact |= automaton.states.len() == 1 || mission.objective.lasso == LassoMode::Accepting;
     let mut meanings = Vec::new();
     for a in &automaton.atoms {
         meanings.push(resolve(a, None)?);

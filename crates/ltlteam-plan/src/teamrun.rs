@@ -19,8 +19,10 @@
 //! - a cycle closes when it steps back onto its entry configuration with a
 //!   relation under which the entry state reaches a cycle of the relation's
 //!   graph that passes an accepting state (any number of passes of the
-//!   team cycle, charged once). With `lasso: accepting` the entry state
-//!   must itself be accepting and lie on such a cycle.
+//!   team cycle, charged once).
+//!
+//! Free lassos only: with `lasso: accepting` the objective is the paper's
+//! cut, the product's (docs/plan-format.md).
 //!
 //! Dijkstra over (objective, steps), ties by discovery order, so the result
 //! is deterministic. The least key left in the queue when a budget or a
@@ -30,7 +32,6 @@ use crate::limits::{Limits, Progress};
 use crate::quotient::Team;
 use crate::team::Config;
 use ltlteam_automata::{Buchi, StateId};
-use ltlteam_env::LassoMode;
 use rustc_hash::FxHashMap;
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
@@ -179,18 +180,17 @@ impl<'a> Relations<'a> {
     /// Whether the lasso whose cycle has relation `id`, entered in
     /// automaton state `p`, is accepted: `p` reaches, through the
     /// relation's graph, an edge passing an accepting state that lies on a
-    /// cycle of the graph. With `accepting_entry`, `p` must be accepting
-    /// and lie on such a cycle itself.
-    fn accepts(&mut self, id: u32, p: u32, accepting_entry: bool) -> bool {
+    /// cycle of the graph.
+    fn accepts(&mut self, id: u32, p: u32) -> bool {
         if let Some(&a) = self.accepted.get(&(id, p)) {
             return a;
         }
-        let a = self.accepts_uncached(id, p, accepting_entry);
+        let a = self.accepts_uncached(id, p);
         self.accepted.insert((id, p), a);
         a
     }
 
-    fn accepts_uncached(&self, id: u32, p: u32, accepting_entry: bool) -> bool {
+    fn accepts_uncached(&self, id: u32, p: u32) -> bool {
         let rel = &self.list[id as usize];
         let n = rel.reach.len();
         // Reflexive-transitive closure of the graph, row by row.
@@ -215,22 +215,6 @@ impl<'a> Relations<'a> {
             }
         }
         let p = p as usize;
-        if accepting_entry {
-            // An accepting entry state on a cycle of the graph: each pass
-            // around it ends in that state.
-            if self.accepting >> p & 1 == 0 {
-                return false;
-            }
-            let mut next = rel.reach[p];
-            while next != 0 {
-                let s = next.trailing_zeros() as usize;
-                next &= next - 1;
-                if closure[s] >> p & 1 == 1 {
-                    return true;
-                }
-            }
-            return false;
-        }
         (0..n).filter(|&a| closure[p] >> a & 1 == 1).any(|a| {
             let mut flagged = rel.through[a];
             while flagged != 0 {
@@ -283,15 +267,13 @@ impl Nodes {
     }
 }
 
-/// The exact search from `start`; `alpha` is the suffix weight
-/// (thousandths). Gives up past `budget` stored nodes.
-#[allow(clippy::too_many_arguments)]
+/// The exact search from `start` for a free lasso; `alpha` is the suffix
+/// weight (thousandths). Gives up past `budget` stored nodes.
 pub fn search(
     team: &mut Team<'_, '_>,
     ba: &Buchi,
     start: Config,
     alpha: u64,
-    mode: LassoMode,
     budget: usize,
     limits: &Limits,
     progress: &mut dyn FnMut(Progress),
@@ -306,7 +288,6 @@ pub fn search(
         closed: Vec::new(),
         heap: BinaryHeap::new(),
     };
-    let accepting_entry = mode == LassoMode::Accepting;
     let alpha = alpha as u128;
     for q in ba.targets(ba.initial, team.letter(start)) {
         let key = Key::Prefix {
@@ -372,7 +353,7 @@ pub fn search(
                 for &(next, step, l) in team.successors(config).iter() {
                     let r = relations.then(relation, l);
                     let c = (cost.0 + alpha * step as u128, cost.1 + 1);
-                    if next == entry && relations.accepts(r, state, accepting_entry) {
+                    if next == entry && relations.accepts(r, state) {
                         // Closing the cycle: a goal, kept apart from the
                         // open node at the entry.
                         let key = Key::Cycle {
@@ -448,17 +429,15 @@ fn step_cost(team: &mut Team<'_, '_>, from: Config, to: Config) -> Option<u64> {
         .map(|s| s.1)
 }
 
-/// The same word as the lasso `prefix` `cycle`, as cheaply as its shape
-/// allows: a cycle that repeats a shorter one is cut to it, and, with
-/// `rotate` (a free lasso: the cycle may start anywhere), the prefix gives
-/// up its last configurations while they equal the cycle's last (the cycle
-/// is rotated to start one step earlier). Gives the new costs, or `None`
-/// when a step is not a move of the team.
+/// The same word as the free lasso `prefix` `cycle`, as cheaply as its
+/// shape allows: a cycle that repeats a shorter one is cut to it, and the
+/// prefix gives up its last configurations while they equal the cycle's
+/// last (the cycle is rotated to start one step earlier). Gives the new
+/// costs, or `None` when a step is not a move of the team.
 pub fn normalize(
     team: &mut Team<'_, '_>,
     prefix: &mut Vec<Config>,
     cycle: &mut Vec<Config>,
-    rotate: bool,
 ) -> Option<(u64, u64)> {
     let l = cycle.len();
     if l == 0 {
@@ -467,7 +446,7 @@ pub fn normalize(
     if let Some(d) = (1..l).find(|&d| l % d == 0 && (0..l).all(|i| cycle[i] == cycle[i % d])) {
         cycle.truncate(d);
     }
-    while let (true, Some(&last), Some(&end)) = (rotate, prefix.last(), cycle.last()) {
+    while let (Some(&last), Some(&end)) = (prefix.last(), cycle.last()) {
         if last != end {
             break;
         }

@@ -103,7 +103,7 @@ proptest! {
                 // The same objective; the steps only break ties within each
                 // search, and lassos of equal cost may differ in length.
                 prop_assert_eq!(pa.objective, pd.objective, "{}", text);
-                prop_assert_eq!(sa.lower_bound, Some(pa.objective));
+                prop_assert_eq!(sa.lower_bound, Some(pa.objective), "{}", text);
                 let (s, ss) = run(Engine::AStar, Some(2000));
                 let Outcome::Found(ps) = s else { panic!("suboptimal found nothing\n{text}") };
                 let lb = ss.lower_bound.unwrap();
