@@ -19,6 +19,46 @@
 //! collect whatever several passes could.
 
 use ltlteam_automata::{Buchi, Edge, State, StateId, Tgba};
+use ltlteam_ltl::{FormulaId, Node, Store};
+
+/// Whether `f` has the shape whose generalized automaton has one state: a
+/// conjunction of `G F p` and `G p`, `p` without temporal operators, with at
+/// least one `G F p`. A cheap test before the generalized automaton is
+/// built.
+pub fn surveillance_shape(store: &Store, f: FormulaId) -> bool {
+    let conjuncts: Vec<FormulaId> = match store.node(f) {
+        Node::And(items) => items.to_vec(),
+        _ => vec![f],
+    };
+    let propositional = |g: FormulaId| -> bool {
+        let mut stack = vec![g];
+        while let Some(h) = stack.pop() {
+            match store.node(h) {
+                Node::True | Node::False | Node::Atom(_) => {}
+                Node::Not(x) => stack.push(*x),
+                Node::And(xs) | Node::Or(xs) => stack.extend(xs.iter().copied()),
+                Node::Implies(a, b) | Node::Equiv(a, b) | Node::Xor(a, b) => {
+                    stack.push(*a);
+                    stack.push(*b);
+                }
+                _ => return false,
+            }
+        }
+        true
+    };
+    let mut recurrent = 0;
+    for c in conjuncts {
+        let Node::Globally(x) = store.node(c) else {
+            return false;
+        };
+        match store.node(*x) {
+            Node::Finally(p) if propositional(*p) => recurrent += 1,
+            _ if propositional(*x) => {}
+            _ => return false,
+        }
+    }
+    recurrent > 0
+}
 
 /// The most acceptance marks the construction takes (2^6 states).
 pub const MAX_MARKS: u32 = 6;
@@ -126,6 +166,20 @@ mod tests {
             assert_eq!(ba.accepts_lasso(&[], &cycle), accepted, "{cycle:?}");
             assert_eq!(t.accepts_lasso(&[], &cycle), accepted, "{cycle:?}");
         }
+    }
+
+    #[test]
+    fn the_shape_is_recognised() {
+        let shape = |task: &str| {
+            let mut store = Store::new();
+            let f = parse(&mut store, task).unwrap();
+            surveillance_shape(&store, f)
+        };
+        assert!(shape("G F a & G F (b | c) & G !(d & e)"));
+        assert!(shape("G F a"));
+        assert!(!shape("G !a"));
+        assert!(!shape("F a & G F b"));
+        assert!(!shape("G F a & G (b -> F c)"));
     }
 
     #[test]

@@ -147,10 +147,12 @@ fn task_model_of(
         None => {
             let g = if negate { store.not(f) } else { f };
             let translator = Translator::new();
-            let any_order = (!negate && mission.objective.lasso == LassoMode::Free)
-                .then(|| translator.translate_tgba(&store, g).ok())
-                .flatten()
-                .and_then(|t| crate::marks::any_order(&t));
+            let any_order = (!negate
+                && mission.objective.lasso == LassoMode::Free
+                && crate::marks::surveillance_shape(&store, g))
+            .then(|| translator.translate_tgba(&store, g).ok())
+            .flatten()
+            .and_then(|t| crate::marks::any_order(&t));
             match any_order {
                 Some(b) => {
                     exact = true;

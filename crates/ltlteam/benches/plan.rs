@@ -7,7 +7,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use ltlteam::env::parse_mission_with;
-use ltlteam::plan::{plan, Engine, Options, Outcome};
+use ltlteam::plan::{plan, plan_with_progress, Engine, Options, Outcome};
 use std::hint::black_box;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
@@ -97,7 +97,7 @@ fn exact_targets(c: &mut Criterion) {
 }
 
 /// Large teams: the first plan (prioritised routing, verified, with the
-/// bound), the run interrupted from the start so that it stops there; then
+/// bound), the run interrupted when it is reported so that it stops there; then
 /// the exact search on wide states, its first 20,000 stored states.
 fn large(c: &mut Criterion) {
     let mut group = c.benchmark_group("large");
@@ -112,10 +112,18 @@ fn large(c: &mut Criterion) {
         let m = mission(path);
         group.bench_function(format!("{path}/first-plan"), |b| {
             b.iter(|| {
+                // Interrupted as soon as the first plan is reported (an
+                // interruption from the start would stop the translation).
+                let cancel = Arc::new(AtomicBool::new(false));
                 let mut options = Options::default();
-                options.limits.cancel = Some(Arc::new(AtomicBool::new(true)));
+                options.limits.cancel = Some(cancel.clone());
                 options.limits.deadline = Some(Instant::now() + Duration::from_secs(600));
-                let (outcome, _) = plan(&m, options).unwrap();
+                let mut on_progress = |p: ltlteam::plan::limits::Progress| {
+                    if p.best.is_some() {
+                        cancel.store(true, std::sync::atomic::Ordering::Relaxed);
+                    }
+                };
+                let (outcome, _) = plan_with_progress(&m, options, &mut on_progress).unwrap();
                 assert!(matches!(outcome, Outcome::Limit { plan: Some(_), .. }));
             })
         });
