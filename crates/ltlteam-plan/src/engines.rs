@@ -56,12 +56,7 @@ pub(crate) fn plan_astar(
     stats: &mut Stats,
     progress: &mut dyn FnMut(limits::Progress),
 ) -> Result<Option<Outcome>, PlanError> {
-    let Run {
-        mission,
-        model,
-        spec,
-        options,
-    } = run;
+    let (mission, model, spec, options) = (run.mission, run.model, run.spec, run.options);
     let env = &mission.environment;
     let ba = &model.automaton;
     let alpha = mission.objective.suffix_weight;
@@ -152,12 +147,7 @@ pub(crate) fn plan_dijkstra(
     stats: &mut Stats,
     progress: &mut dyn FnMut(limits::Progress),
 ) -> Result<Outcome, PlanError> {
-    let Run {
-        mission,
-        model,
-        spec,
-        options,
-    } = run;
+    let (mission, model, spec, options) = (run.mission, run.model, run.spec, run.options);
     let n = mission.robots.len();
     let mut team = Team::new(spec);
     let ba = &model.automaton;
@@ -343,12 +333,7 @@ pub(crate) fn team_run(
     progress: &mut dyn FnMut(limits::Progress),
     outcome: Outcome,
 ) -> Result<Outcome, PlanError> {
-    let Run {
-        mission,
-        model,
-        spec,
-        options,
-    } = run;
+    let (mission, model, spec, options) = (run.mission, run.model, run.spec, run.options);
     if model.exact {
         return Ok(outcome);
     }
