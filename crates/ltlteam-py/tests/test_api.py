@@ -112,7 +112,10 @@ def test_infeasible_and_limit_are_statuses(root, case_study):
     p = ltlteam.plan(big, max_states=2000)
     assert p.status == "limit"
     assert "2000 states" in p.reason
-    assert p.lower_bound is not None and p.lower_bound > 0
+    # The paper's pattern: the product's bound is no bound on team runs,
+    # and this map is beyond the team-run search, so the proven bound is 0
+    # (docs/plan-format.md, "The objective").
+    assert p.lower_bound == 0
     p = ltlteam.plan(big, time_limit=0.3)
     assert p.status == "limit"
     assert "time limit" in p.reason
