@@ -2,6 +2,7 @@
 interrupts a long plan promptly and leaves the interpreter usable."""
 
 import _thread
+import signal
 import threading
 import time
 
@@ -63,7 +64,14 @@ def test_two_threads_plan_in_parallel():
     assert any(first[0] < k < first[-1] for k in second), events
 
 
+def _sigint_raises():
+    """Python's own SIGINT handler, also where the tests were started in the
+    background (which ignores SIGINT, and interrupt_main then does nothing)."""
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+
+
 def test_ctrl_c_interrupts_a_long_plan_within_200_ms():
+    _sigint_raises()
     m = ltlteam.Mission.load(LADDER / ENDLESS)
     sent = {}
 
@@ -87,6 +95,7 @@ def test_ctrl_c_interrupts_a_long_plan_within_200_ms():
 
 
 def test_ctrl_c_interrupts_plan_many():
+    _sigint_raises()
     m = ltlteam.Mission.load(LADDER / ENDLESS)
     sent = {}
 
