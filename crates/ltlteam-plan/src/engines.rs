@@ -223,9 +223,6 @@ pub(crate) fn plan_dijkstra(
     })
 }
 
-/// A lasso in its cheapest shape: prefix, cycle and their costs.
-type Shaped = (Vec<Vec<u16>>, Vec<Vec<u16>>, u64, u64);
-
 pub(crate) fn lift_and_verify(
     mission: &Mission,
     spec: &TeamSpec<'_>,
@@ -234,27 +231,15 @@ pub(crate) fn lift_and_verify(
     prefix_cost: u64,
     cycle_cost: u64,
 ) -> Result<Plan, PlanError> {
-    // The same word as cheaply as its shape allows: a cycle that repeats a
-    // shorter one is cut to it, a prefix that ends like the cycle gives
-    // those steps to it.
-    let mut normal: Option<Shaped> = None;
-    // With `lasso: accepting` the cut is the automaton's, as the search
-    // found it: the lasso stays as it is.
-    if spec.n() <= MAX_TEAM && !cycle.is_empty() && mission.objective.lasso == LassoMode::Free {
-        let mut team = Team::new(spec);
-        let mut p: Vec<Config> = prefix.iter().map(|c| Config::pack(c)).collect();
-        let mut c: Vec<Config> = cycle.iter().map(|c| Config::pack(c)).collect();
-        if let Some((pc, cc)) = teamrun::normalize(&mut team, &mut p, &mut c) {
-            let n = spec.n();
-            let sets =
-                |cs: &[Config]| -> Vec<Vec<u16>> { cs.iter().map(|x| x.regions(n)).collect() };
-            normal = Some((sets(&p), sets(&c), pc, cc));
-        }
+    // The same word as cheaply as its shape allows (`teamrun::normalize`);
+    // the stated costs stay upper bounds, and the verifier's replay below
+    // gives the plan its costs. With `lasso: accepting` the cut is the
+    // automaton's, as the search found it: the lasso stays as it is.
+    let (mut prefix, mut cycle) = (prefix.to_vec(), cycle.to_vec());
+    if mission.objective.lasso == LassoMode::Free {
+        teamrun::normalize(&mut prefix, &mut cycle);
     }
-    let (prefix, cycle, prefix_cost, cycle_cost) = match &normal {
-        Some((p, c, pc, cc)) => (&p[..], &c[..], *pc, *cc),
-        None => (prefix, cycle, prefix_cost, cycle_cost),
-    };
+    let (prefix, cycle) = (&prefix[..], &cycle[..]);
     let starts: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
     let run = lift::lift(spec, &starts, prefix, cycle).ok_or_else(|| {
         PlanError::Unverified("the quotient run could not be lifted to the robots".into())

@@ -420,50 +420,18 @@ fn rebuild(nodes: &[Node], goal: u32) -> TeamLasso {
     }
 }
 
-/// The cheapest move from `from` to `to` in the quotient (thousandths), if
-/// `to` is a successor.
-fn step_cost(team: &mut Team<'_, '_>, from: Config, to: Config) -> Option<u64> {
-    team.successors(from)
-        .iter()
-        .find(|s| s.0 == to)
-        .map(|s| s.1)
-}
-
-/// The same word as the free lasso `prefix` `cycle`, as cheaply as its
-/// shape allows: a cycle that repeats a shorter one is cut to it, and the
-/// prefix gives up its last configurations while they equal the cycle's
-/// last (the cycle is rotated to start one step earlier). Gives the new
-/// costs, or `None` when a step is not a move of the team.
-pub fn normalize(
-    team: &mut Team<'_, '_>,
-    prefix: &mut Vec<Config>,
-    cycle: &mut Vec<Config>,
-) -> Option<(u64, u64)> {
+/// The same word as the free lasso `prefix` `cycle`, in its cheapest
+/// shape: a cycle that repeats a shorter one is cut to it, and the prefix
+/// gives up its last configurations while they equal the cycle's last (the
+/// cycle is rotated to start one step earlier). Neither makes a cost
+/// larger: the old costs stay upper bounds of the new ones.
+pub fn normalize<T: PartialEq>(prefix: &mut Vec<T>, cycle: &mut Vec<T>) {
     let l = cycle.len();
-    if l == 0 {
-        return None;
-    }
     if let Some(d) = (1..l).find(|&d| l % d == 0 && (0..l).all(|i| cycle[i] == cycle[i % d])) {
         cycle.truncate(d);
     }
-    while let (Some(&last), Some(&end)) = (prefix.last(), cycle.last()) {
-        if last != end {
-            break;
-        }
+    while !cycle.is_empty() && prefix.last().is_some() && prefix.last() == cycle.last() {
         prefix.pop();
         cycle.rotate_right(1);
     }
-    let mut prefix_cost = 0u64;
-    for w in prefix.windows(2) {
-        prefix_cost = prefix_cost.checked_add(step_cost(team, w[0], w[1])?)?;
-    }
-    if let Some(&last) = prefix.last() {
-        prefix_cost = prefix_cost.checked_add(step_cost(team, last, cycle[0])?)?;
-    }
-    let mut cycle_cost = 0u64;
-    for i in 0..cycle.len() {
-        let next = cycle[(i + 1) % cycle.len()];
-        cycle_cost = cycle_cost.checked_add(step_cost(team, cycle[i], next)?)?;
-    }
-    Some((prefix_cost, cycle_cost))
 }
