@@ -1,7 +1,7 @@
 //! The `classes:` section: each class's regions, extra edges and cost factor.
 
 use super::fields::{check_name, expect_map, expect_seq, expect_str, positive_fixed, Fields};
-use super::graph::edge_item;
+use super::graph::{edge_item, given_twice};
 use crate::error::{suggest, MissionError};
 use crate::model::{Class, Environment, RegionId, DEFAULT_CLASS, MAX_MOVE_COST};
 use crate::yaml::Node;
@@ -102,14 +102,7 @@ pub(super) fn parse_classes(env: &Environment, node: &Node) -> Result<Vec<Class>
                     .iter()
                     .any(|&(x, y, _)| (x, y) == (a, b) || (x, y) == (b, a))
                 {
-                    return Err(MissionError::at(
-                        item.pos,
-                        format!(
-                            "the edge between '{}' and '{}' is given twice in {what}",
-                            env.regions[a.index()].name,
-                            env.regions[b.index()].name
-                        ),
-                    ));
+                    return Err(given_twice(env, item, a, b, &format!(" in {what}")));
                 }
                 class.edges.push((a, b, cost));
             }

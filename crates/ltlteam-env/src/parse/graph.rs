@@ -108,14 +108,7 @@ pub(super) fn parse_graph(
         for item in expect_seq(edges, "edges")? {
             let (a, b, cost) = edge_item(&env, item, "an edge", &|_, _| Ok(()))?;
             if env.adjacency[a.index()].iter().any(|(r, _)| *r == b) {
-                return Err(MissionError::at(
-                    item.pos,
-                    format!(
-                        "the edge between '{}' and '{}' is given twice",
-                        env.regions[a.index()].name,
-                        env.regions[b.index()].name
-                    ),
-                ));
+                return Err(given_twice(&env, item, a, b, ""));
             }
             env.adjacency[a.index()].push((b, cost));
             env.adjacency[b.index()].push((a, cost));
@@ -161,4 +154,23 @@ pub(super) fn edge_item(
         None => COST_SCALE,
     };
     Ok((a, b, cost))
+}
+
+/// The error for an edge between `a` and `b` listed twice (`whose`: where,
+/// such as " in the class 'drone'", or empty).
+pub(super) fn given_twice(
+    env: &Environment,
+    item: &Node,
+    a: RegionId,
+    b: RegionId,
+    whose: &str,
+) -> MissionError {
+    MissionError::at(
+        item.pos,
+        format!(
+            "the edge between '{}' and '{}' is given twice{whose}",
+            env.regions[a.index()].name,
+            env.regions[b.index()].name
+        ),
+    )
 }
