@@ -70,6 +70,36 @@ impl Buchi {
         &self.states[s.index()]
     }
 
+    /// The automaton of what may follow the word `letters`: a fresh
+    /// initial state (not accepting, never entered again) with the
+    /// transitions of every state the word leads to; no transitions when
+    /// it leads nowhere.
+    pub fn after(&self, letters: impl IntoIterator<Item = u64>) -> Buchi {
+        let mut states = vec![self.initial.0];
+        for l in letters {
+            let mut next: Vec<u32> = states
+                .iter()
+                .flat_map(|&s| self.targets(StateId(s), l))
+                .collect();
+            next.sort_unstable();
+            next.dedup();
+            states = next;
+        }
+        let mut edges: Vec<Edge> = states
+            .iter()
+            .flat_map(|&s| self.states[s as usize].edges.iter().copied())
+            .collect();
+        edges.sort_unstable();
+        edges.dedup();
+        let mut out = self.clone();
+        out.states.push(State {
+            accepting: false,
+            edges,
+        });
+        out.initial = StateId(out.states.len() as u32 - 1);
+        out
+    }
+
     /// The states `s` moves to on `letter`, sorted, without repeats.
     pub fn targets(&self, s: StateId, letter: u64) -> Vec<u32> {
         let mut out: Vec<u32> = self

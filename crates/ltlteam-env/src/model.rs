@@ -351,7 +351,17 @@ impl Mission {
         &self,
         store: &mut ltlteam_ltl::Store,
     ) -> Result<ltlteam_ltl::FormulaId, ltlteam_ltl::ParseError> {
-        ltlteam_ltl::parse_declared(store, &self.task, self.syntax, &|w| self.declares(w))
+        self.parse_formula(store, &self.task)
+    }
+
+    /// Parses a formula over this mission's names (a task given later, as
+    /// a plan revision's) as [`Mission::parse_task`] reads the task.
+    pub fn parse_formula(
+        &self,
+        store: &mut ltlteam_ltl::Store,
+        text: &str,
+    ) -> Result<ltlteam_ltl::FormulaId, ltlteam_ltl::ParseError> {
+        ltlteam_ltl::parse_declared(store, text, self.syntax, &|w| self.declares(w))
     }
 
     /// The class of robot `i`.

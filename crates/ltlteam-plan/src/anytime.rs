@@ -297,7 +297,7 @@ fn routed_plans(
         }
     };
     let mut accept = |r: &crate::routing::Routed| {
-        crate::verify::verify(mission, &crate::to_check(mission, &to_plan(r))).is_ok()
+        crate::engines::verify_plan(mission, model, &to_plan(r), true).is_ok()
     };
     let router = crate::routing::Router::new(mission, spec, &model.automaton, &model.atoms);
     let routed = router
@@ -320,7 +320,7 @@ fn routed_plans(
         }
     };
     let mut accept = |r: &crate::routing::Shuttled| {
-        crate::verify::verify(mission, &crate::to_check(mission, &shuttle_plan(r))).is_ok()
+        crate::engines::verify_plan(mission, model, &shuttle_plan(r), true).is_ok()
     };
     let better_than = routed.as_ref().map_or(u128::MAX, |(p, _)| p.objective);
     let shuttled = crate::routing::shuttle(&router, better_than, &mut accept);

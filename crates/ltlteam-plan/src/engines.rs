@@ -104,6 +104,7 @@ pub(crate) fn plan_astar(
         astar::Searched::Found(lasso, bound) => {
             let plan = lift_and_verify(
                 mission,
+                model,
                 spec,
                 &lasso.prefix,
                 &lasso.cycle,
@@ -122,6 +123,7 @@ pub(crate) fn plan_astar(
             let plan = match lasso {
                 Some(l) => Some(lift_and_verify(
                     mission,
+                    model,
                     spec,
                     &l.prefix,
                     &l.cycle,
@@ -201,6 +203,7 @@ pub(crate) fn plan_dijkstra(
     };
     let plan = lift_and_verify(
         mission,
+        model,
         spec,
         &sets(&lasso.prefix),
         &sets(&lasso.cycle),
@@ -225,6 +228,7 @@ pub(crate) fn plan_dijkstra(
 
 pub(crate) fn lift_and_verify(
     mission: &Mission,
+    model: &TaskModel,
     spec: &TeamSpec<'_>,
     prefix: &[Vec<u16>],
     cycle: &[Vec<u16>],
@@ -263,9 +267,8 @@ pub(crate) fn lift_and_verify(
     // cheaply keeps its descendants' older costs): the plan is then cheaper
     // than stated, and its replayed costs are the plan's. A plan dearer
     // than the search stated is a bug.
-    let mut check = to_check(mission, &plan);
-    check.claimed = None;
-    let replayed = verify::verify(mission, &check).map_err(|e| PlanError::Unverified(e.0))?;
+    let replayed =
+        verify_plan(mission, model, &plan, false).map_err(|e| PlanError::Unverified(e.0))?;
     if replayed.objective > plan.objective {
         return Err(PlanError::Unverified(format!(
             "the plan costs more than the search stated (objective {} against {}, in millionths)",
@@ -276,6 +279,27 @@ pub(crate) fn lift_and_verify(
     plan.suffix_cost = replayed.suffix_cost;
     plan.objective = replayed.objective;
     Ok(plan)
+}
+
+/// Verifies a plan of `model` for `mission` (with its claimed costs when
+/// `claimed`): against the mission, or for a revision's model with the
+/// history and changes before it.
+pub(crate) fn verify_plan(
+    mission: &Mission,
+    model: &TaskModel,
+    plan: &Plan,
+    claimed: bool,
+) -> Result<verify::Verified, verify::VerifyError> {
+    match &model.revision {
+        Some(check) => check.verify(plan, claimed),
+        None => {
+            let mut check = to_check(mission, plan);
+            if !claimed {
+                check.claimed = None;
+            }
+            verify::verify(mission, &check)
+        }
+    }
 }
 
 /// The plan in the verifier's terms (names, claimed costs).
@@ -296,6 +320,7 @@ pub fn to_check(mission: &Mission, plan: &Plan) -> verify::PlanToCheck {
         suffix: names(&plan.suffix),
         suffix_cycles: plan.suffix_cycles as u64,
         claimed: Some((plan.prefix_cost, plan.suffix_cost, plan.objective)),
+        revision: None,
     }
 }
 
@@ -368,6 +393,7 @@ pub(crate) fn team_run(
                 _ => {
                     let plan = lift_and_verify(
                         mission,
+                        model,
                         spec,
                         &sets(&l.prefix),
                         &sets(&l.cycle),

@@ -5,7 +5,7 @@
 use crate::engines::{plan_astar, plan_dijkstra, start_bound, team_run, Run};
 use crate::outcome::{Engine, Options, Outcome, PlanError, Stats, MAX_TEAM};
 use crate::quotient::Team;
-use crate::task::task_model;
+use crate::task::{task_model, TaskModel};
 use crate::team;
 use crate::{all_starts, anytime, astar, limits};
 use ltlteam_automata::Buchi;
@@ -54,6 +54,19 @@ pub fn plan_with_progress(
         }
         other => other?,
     };
+    plan_model(mission, &model, options, progress, clock)
+}
+
+/// Plans the mission on a prepared task model (a revision's, or the
+/// task's own): the first plans, the exact search and the figures; every
+/// plan checked as the model says.
+pub(crate) fn plan_model(
+    mission: &Mission,
+    model: &TaskModel,
+    options: Options,
+    progress: &mut dyn FnMut(limits::Progress),
+    clock: Instant,
+) -> Result<(Outcome, Stats), PlanError> {
     let spec = model.team(mission);
     let ba = &model.automaton;
     let (quotient_states, team_states) = team::layout_counts(&spec);
@@ -97,12 +110,12 @@ pub fn plan_with_progress(
     // Under a time limit, or for a large team: first plans before the
     // exact search.
     let best = if timed || large {
-        anytime::first_plans(mission, &model, &spec, &mut stats, clock, progress)?
+        anytime::first_plans(mission, model, &spec, &mut stats, clock, progress)?
     } else {
         None
     };
     if large {
-        if let Some(outcome) = anytime::settled(mission, &model, &spec, &best, &mut stats) {
+        if let Some(outcome) = anytime::settled(mission, model, &spec, &best, &mut stats) {
             stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
             return Ok((outcome, stats));
         }
@@ -135,7 +148,7 @@ pub fn plan_with_progress(
     let template = stats.clone();
     let (exact, weighted) = std::thread::scope(|scope| {
         let helper = weighted_on.then(|| {
-            let (model, spec, options, template) = (&model, &spec, &weighted_options, &template);
+            let (model, spec, options, template) = (model, &spec, &weighted_options, &template);
             std::thread::Builder::new()
                 .name("ltlteam-weighted".into())
                 .stack_size(64 << 20)
@@ -146,7 +159,7 @@ pub fn plan_with_progress(
         });
         let run = Run {
             mission,
-            model: &model,
+            model,
             spec: &spec,
             options: &options,
         };

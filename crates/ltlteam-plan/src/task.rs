@@ -23,6 +23,9 @@ pub struct TaskModel {
     /// [`crate::marks`], one of a single state, or any with `lasso:
     /// accepting` (the paper's cut, defined on the product).
     pub exact: bool,
+    /// How plans of this model are checked, when not against the mission
+    /// alone: a revision's plans with the history and changes before them.
+    pub(crate) revision: Option<std::sync::Arc<crate::revise::Check>>,
 }
 
 impl TaskModel {
@@ -178,5 +181,6 @@ fn task_model_of(
         atoms: meanings,
         named,
         exact,
+        revision: None,
     })
 }

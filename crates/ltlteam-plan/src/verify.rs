@@ -22,6 +22,45 @@ pub struct PlanToCheck {
     /// Claimed costs, in thousandths: prefix, suffix, objective (in
     /// millionths), if the plan states them.
     pub claimed: Option<(u64, u64, u128)>,
+    /// For a revised plan, what the team did before it and what changed.
+    pub revision: Option<RevisionToCheck>,
+}
+
+/// What came before a revised plan: the configurations the team went
+/// through (the first the robots' start; the plan's first configuration
+/// follows the last), and the changes, each from the step it was made at.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct RevisionToCheck {
+    /// Configurations 0 … H−1 of the team's run, regions by name.
+    pub history: Vec<Vec<String>>,
+    /// The changes, in the order they were made.
+    pub changes: Vec<ChangeToCheck>,
+}
+
+/// A change to the mission, from configuration `at` of the team's run on
+/// (counted from the start of the history).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ChangeToCheck {
+    /// The configuration it holds from.
+    pub at: usize,
+    /// What changed.
+    pub kind: ChangeKind,
+}
+
+/// What a change of a revision says, by name.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ChangeKind {
+    /// Nobody may be in the region after configuration `at`.
+    Block(String),
+    /// Nobody may move between the two regions from `at` on.
+    BlockEdge(String, String),
+    /// The robot stays where it is at `at`, for good.
+    Lose(String),
+    /// The robot is in the region at `at`, wherever it was before.
+    AtRegion(String, String),
+    /// From `at` on the run satisfies this task (the earlier one no
+    /// longer counts).
+    Task(String),
 }
 
 /// What the verifier computed for a valid plan.
@@ -66,7 +105,74 @@ fn too_dear() -> String {
     "the plan's costs pass 2^64 thousandths, more than exact arithmetic holds here; scale the mission's costs down".into()
 }
 
-/// Checks a plan against a mission.
+/// What a revision's changes say, resolved against the mission: from
+/// which configuration each holds.
+struct Rules {
+    /// `blocked[r]`: nobody is in `r` after this configuration.
+    blocked: Vec<Option<usize>>,
+    /// Passages closed from this configuration on.
+    closed: Vec<(usize, usize, usize)>,
+    /// `lost[i]`: robot `i` stays put from this configuration on.
+    lost: Vec<Option<usize>>,
+    /// Robots placed by hand: (configuration, robot, region).
+    placed: Vec<(usize, usize, usize)>,
+    /// The task's text and the configuration it counts from.
+    task: Option<(usize, String)>,
+}
+
+fn rules(mission: &Mission, rev: &RevisionToCheck) -> Result<Rules, VerifyError> {
+    let env = &mission.environment;
+    let region = |name: &str| {
+        env.regions
+            .iter()
+            .position(|x| x.name == name)
+            .ok_or_else(|| VerifyError(format!("a change names an unknown region '{name}'")))
+    };
+    let robot = |name: &str| {
+        mission
+            .robots
+            .iter()
+            .position(|x| x.name == name)
+            .ok_or_else(|| VerifyError(format!("a change names an unknown robot '{name}'")))
+    };
+    let h = rev.history.len();
+    let mut r = Rules {
+        blocked: vec![None; env.regions.len()],
+        closed: Vec::new(),
+        lost: vec![None; mission.robots.len()],
+        placed: Vec::new(),
+        task: None,
+    };
+    let earliest =
+        |slot: &mut Option<usize>, at: usize| *slot = Some(slot.map_or(at, |s| s.min(at)));
+    for c in &rev.changes {
+        if c.at > h {
+            return fail(format!(
+                "a change is dated configuration {}, after the history's {h} configurations",
+                c.at
+            ));
+        }
+        match &c.kind {
+            ChangeKind::Block(q) => earliest(&mut r.blocked[region(q)?], c.at),
+            ChangeKind::BlockEdge(a, b) => {
+                let (x, y) = (region(a)?, region(b)?);
+                r.closed.push((x.min(y), x.max(y), c.at));
+            }
+            ChangeKind::Lose(who) => earliest(&mut r.lost[robot(who)?], c.at),
+            ChangeKind::AtRegion(who, q) => r.placed.push((c.at, robot(who)?, region(q)?)),
+            ChangeKind::Task(t) => {
+                if r.task.as_ref().is_none_or(|(at, _)| *at <= c.at) {
+                    r.task = Some((c.at, t.clone()));
+                }
+            }
+        }
+    }
+    Ok(r)
+}
+
+/// Checks a plan against a mission: for a revised plan, the history and
+/// the plan together, each step under the changes made by then, the task
+/// (or the last task given) on the word from where it counts.
 pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyError> {
     let env = &mission.environment;
     let names: Vec<&str> = mission.robots.iter().map(|r| r.name.as_str()).collect();
@@ -82,13 +188,39 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
     if plan.suffix_cycles == 0 {
         return fail("suffix_cycles must be at least 1".into());
     }
+    let none = RevisionToCheck::default();
+    let rev = plan.revision.as_ref().unwrap_or(&none);
+    let h = rev.history.len();
+    let rules = rules(mission, rev)?;
+    // Configurations are numbered from the plan's first; the history's
+    // have names of their own.
+    let label = |g: usize| {
+        if g < h {
+            format!("history configuration {g}")
+        } else {
+            format!("configuration {}", g - h)
+        }
+    };
+    let step_label = |g: usize| {
+        if g < h {
+            format!("history step {g}")
+        } else {
+            format!("step {}", g - h)
+        }
+    };
     // Resolve names.
     let mut configs: Vec<Vec<usize>> = Vec::new();
-    for (k, c) in plan.prefix.iter().chain(&plan.suffix).enumerate() {
+    for (g, c) in rev
+        .history
+        .iter()
+        .chain(&plan.prefix)
+        .chain(&plan.suffix)
+        .enumerate()
+    {
+        let k = label(g);
         if c.len() != names.len() {
             return fail(format!(
-                "configuration {} lists {} regions for {} robots",
-                k,
+                "{k} lists {} regions for {} robots",
                 c.len(),
                 names.len()
             ));
@@ -97,24 +229,40 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
         for r in c {
             match env.regions.iter().position(|x| &x.name == r) {
                 Some(i) => ids.push(i),
-                None => return fail(format!("configuration {} names an unknown region '{r}'", k)),
+                None => return fail(format!("{k} names an unknown region '{r}'")),
             }
         }
         for i in 0..ids.len() {
             for j in i + 1..ids.len() {
                 if ids[i] == ids[j] {
                     return fail(format!(
-                        "configuration {}: robots {} and {} are both in {}",
-                        k, names[i], names[j], env.regions[ids[i]].name
+                        "{k}: robots {} and {} are both in {}",
+                        names[i], names[j], env.regions[ids[i]].name
                     ));
                 }
             }
         }
         configs.push(ids);
     }
+    let placed = |g: usize, i: usize| rules.placed.iter().find(|&&(at, j, _)| at == g && j == i);
+    for &(at, i, r) in &rules.placed {
+        if configs[at][i] != r {
+            return fail(format!(
+                "{}: robot {} is in {}, not in {} where a change placed it",
+                label(at),
+                names[i],
+                env.regions[configs[at][i]].name,
+                env.regions[r].name
+            ));
+        }
+    }
     let starts: Vec<usize> = mission.robots.iter().map(|r| r.start.index()).collect();
-    if configs[0] != starts {
-        return fail("the first configuration is not the robots' start".into());
+    if (0..starts.len()).any(|i| configs[0][i] != starts[i] && placed(0, i).is_none()) {
+        return fail(if h == 0 {
+            "the first configuration is not the robots' start".into()
+        } else {
+            "the history's first configuration is not the robots' start".into()
+        });
     }
     // Replay every step, the wrap from the last suffix configuration back to
     // the first included.
@@ -124,15 +272,24 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
         .iter()
         .map(|r| &mission.classes[r.class.index()])
         .collect();
-    for (k, c) in configs.iter().enumerate() {
+    for (g, c) in configs.iter().enumerate() {
         for (i, &r) in c.iter().enumerate() {
             if !class_of[i].regions[r] {
                 return fail(format!(
-                    "configuration {}: robot {} is in {}, where robots of the class '{}' may not be",
-                    k,
+                    "{}: robot {} is in {}, where robots of the class '{}' may not be",
+                    label(g),
                     names[i],
                     env.regions[r].name,
                     class_of[i].name
+                ));
+            }
+            if let Some(at) = rules.blocked[r].filter(|&at| g > at) {
+                return fail(format!(
+                    "{}: robot {} is in {}, blocked from {} on",
+                    label(g),
+                    names[i],
+                    env.regions[r].name,
+                    label(at)
                 ));
             }
         }
@@ -156,14 +313,34 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
                 .unwrap_or(u64::MAX),
         )
     };
-    let step_cost = |k: usize, a: &[usize], b: &[usize]| -> Result<u64, VerifyError> {
+    // The step from configuration `g` to `next` (`wrap`: the cycle's
+    // closing step).
+    let step_cost = |g: usize, next: usize, wrap: bool| -> Result<u64, VerifyError> {
+        let (a, b) = (&configs[g], &configs[next]);
+        let k = step_label(g);
         let mut total = 0;
         for i in 0..a.len() {
             let (x, y) = (a[i], b[i]);
+            if !wrap && placed(next, i).is_some() {
+                // Put there by hand: how it got there is not the plan's.
+                continue;
+            }
+            if let Some(at) = rules.lost[i].filter(|&at| g >= at) {
+                if x != y {
+                    return fail(format!(
+                        "{k}: robot {} moves from {} to {}, but it is lost from {} on",
+                        names[i],
+                        env.regions[x].name,
+                        env.regions[y].name,
+                        label(at)
+                    ));
+                }
+                continue;
+            }
             if x == y {
                 if !env.regions[x].stay {
                     return fail(format!(
-                        "step {k}: robot {} stays in {}, which does not allow staying",
+                        "{k}: robot {} stays in {}, which does not allow staying",
                         names[i], env.regions[x].name
                     ));
                 }
@@ -178,15 +355,28 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
                 }
                 None => {
                     return fail(format!(
-                        "step {k}: robot {} moves from {} to {}, which are not adjacent",
+                        "{k}: robot {} moves from {} to {}, which are not adjacent",
                         names[i], env.regions[x].name, env.regions[y].name
                     ))
                 }
             }
+            if let Some(&(_, _, at)) = rules
+                .closed
+                .iter()
+                .find(|&&(p, q, at)| (p, q) == (x.min(y), x.max(y)) && g >= at)
+            {
+                return fail(format!(
+                    "{k}: robot {} moves from {} to {}, a passage closed from {} on",
+                    names[i],
+                    env.regions[x].name,
+                    env.regions[y].name,
+                    label(at)
+                ));
+            }
             for j in 0..a.len() {
                 if j != i && a[j] == y && b[j] == x {
                     return fail(format!(
-                        "step {k}: robots {} and {} swap regions",
+                        "{k}: robots {} and {} swap regions",
                         names[i], names[j]
                     ));
                 }
@@ -194,14 +384,18 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
         }
         Ok(total)
     };
-    let p = plan.prefix.len();
+    let p = h + plan.prefix.len();
     let mut prefix_cost = 0u64;
     let mut suffix_total = 0u64;
     let len = configs.len();
-    for k in 0..len {
-        let next = if k + 1 == len { p } else { k + 1 };
-        let c = step_cost(k, &configs[k], &configs[next])?;
-        let sum = if k < p {
+    for g in 0..len {
+        let wrap = g + 1 == len;
+        let next = if wrap { p } else { g + 1 };
+        let c = step_cost(g, next, wrap)?;
+        if g < h {
+            continue;
+        }
+        let sum = if g < p {
             &mut prefix_cost
         } else {
             &mut suffix_total
@@ -215,11 +409,25 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
         ));
     }
     let suffix_cost = suffix_total / plan.suffix_cycles;
-    // The task, on the word of occupied regions.
+    // The task, on the word of occupied regions from where it counts.
     let mut store = Store::new();
-    let f = mission
-        .parse_task(&mut store)
-        .map_err(|e| VerifyError(format!("the task does not parse: {e}")))?;
+    let (from, f) = match &rules.task {
+        None => (
+            0,
+            mission
+                .parse_task(&mut store)
+                .map_err(|e| VerifyError(format!("the task does not parse: {e}")))?,
+        ),
+        Some((at, text)) => (
+            *at,
+            mission.parse_formula(&mut store, text).map_err(|e| {
+                VerifyError(format!(
+                    "the task given at {} does not parse: {e}",
+                    label(*at)
+                ))
+            })?,
+        ),
+    };
     let mut holds: Vec<(ltlteam_ltl::AtomId, AtomTest<'_>)> = Vec::new();
     for a in store.atoms_of(f) {
         let name = store.atom_name(a).to_owned();
@@ -234,11 +442,14 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
             .map(|(a, _)| *a)
             .collect::<Vec<_>>()
     };
-    let prefix_letters: Vec<_> = configs[..p].iter().map(|c| letter(c, &mut store)).collect();
+    let prefix_letters: Vec<_> = configs[from..p]
+        .iter()
+        .map(|c| letter(c, &mut store))
+        .collect();
     let cycle_letters: Vec<_> = configs[p..].iter().map(|c| letter(c, &mut store)).collect();
     let word = LassoWord::new(prefix_letters, cycle_letters);
     if let Some(v) = store.explain(f, &word) {
-        return fail(explain(mission, &store, f, &v, &configs, p));
+        return fail(explain(mission, &store, f, &v, &configs, from, p, &label));
     }
     let objective = prefix_cost as u128 * COST_SCALE as u128
         + mission.objective.suffix_weight as u128 * suffix_cost as u128;
@@ -270,17 +481,20 @@ fn explain(
     f: ltlteam_ltl::FormulaId,
     v: &ltlteam_ltl::Violation,
     configs: &[Vec<usize>],
+    from: usize,
     p: usize,
+    label: &dyn Fn(usize) -> String,
 ) -> String {
     let env = &mission.environment;
     let show = |g| format!("`{}`", store.to_spot(g));
     let at = |k: usize| {
+        let k = from + k;
         let who: Vec<String> = configs[k]
             .iter()
             .zip(&mission.robots)
             .map(|(&r, robot)| format!("{} in {}", robot.name, env.regions[r].name))
             .collect();
-        format!("configuration {k} ({})", who.join(", "))
+        format!("{} ({})", label(k), who.join(", "))
     };
     // The conjunct of the task that fails (the task itself when it is no
     // conjunction).
@@ -296,9 +510,10 @@ fn explain(
     };
     let k = v.position;
     let what = match (store.node(v.formula), v.holds) {
-        (ltlteam_ltl::Node::Finally(a), false) if k >= p => format!(
-            "the cycle (configurations {p} to {}) never satisfies {}, which {of_task} needs",
-            configs.len() - 1,
+        (ltlteam_ltl::Node::Finally(a), false) if from + k >= p => format!(
+            "the cycle ({} to {}) never satisfies {}, which {of_task} needs",
+            label(p).replacen("configuration", "configurations", 1),
+            label(configs.len() - 1).replace("configuration ", ""),
             show(*a)
         ),
         (ltlteam_ltl::Node::Finally(a), false) => format!(

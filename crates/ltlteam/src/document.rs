@@ -295,6 +295,96 @@ pub struct PlanDocument {
     /// From how many starts the task can be satisfied, when counted.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub satisfying_starts: Option<SatisfyingStarts>,
+    /// For a revised plan (`ltlteam revise`): what the team did before it
+    /// and what changed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub revision: Option<RevisionDocument>,
+}
+
+/// What came before a revised plan (docs/plan-format.md, "Revised plans").
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RevisionDocument {
+    /// The plan file revised, if it was a file.
+    pub of: Option<String>,
+    /// The configuration of the revised plan's run the team had reached.
+    pub at: usize,
+    /// The configurations the team went through before this plan (region
+    /// names in robot order), from the robots' start.
+    pub history: Configurations,
+    /// Every change so far, in the order made.
+    pub changes: Vec<ChangeDocument>,
+    /// How the plan was found: `repair` or `replan`.
+    pub method: String,
+    /// Milliseconds the revision took.
+    pub time_ms: f64,
+}
+
+/// A change of a revision; `from` is the configuration of the whole run
+/// (an index into the history, or its length: the plan's first
+/// configuration) it holds from.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ChangeDocument {
+    /// Nobody may enter or stay in the region any more.
+    Block {
+        /// The region.
+        region: String,
+        /// From which configuration.
+        from: usize,
+    },
+    /// The passage is closed both ways.
+    BlockEdge {
+        /// Its two regions.
+        between: [String; 2],
+        /// From which configuration.
+        from: usize,
+    },
+    /// The robot stopped for good where it was.
+    Lose {
+        /// The robot.
+        robot: String,
+        /// From which configuration.
+        from: usize,
+    },
+    /// The robot was found in the region.
+    AtRegion {
+        /// The robot.
+        robot: String,
+        /// Its region.
+        region: String,
+        /// At which configuration.
+        from: usize,
+    },
+    /// A new task; the run before `from` does not count for it.
+    Task {
+        /// The formula.
+        task: String,
+        /// From which configuration.
+        from: usize,
+    },
+}
+
+impl ChangeDocument {
+    /// The change in the verifier's terms.
+    pub fn to_check(&self) -> ltlteam_plan::verify::ChangeToCheck {
+        use ltlteam_plan::verify::{ChangeKind, ChangeToCheck};
+        let (at, kind) = match self {
+            ChangeDocument::Block { region, from } => (*from, ChangeKind::Block(region.clone())),
+            ChangeDocument::BlockEdge { between, from } => (
+                *from,
+                ChangeKind::BlockEdge(between[0].clone(), between[1].clone()),
+            ),
+            ChangeDocument::Lose { robot, from } => (*from, ChangeKind::Lose(robot.clone())),
+            ChangeDocument::AtRegion {
+                robot,
+                region,
+                from,
+            } => (*from, ChangeKind::AtRegion(robot.clone(), region.clone())),
+            ChangeDocument::Task { task, from } => (*from, ChangeKind::Task(task.clone())),
+        };
+        ChangeToCheck { at, kind }
+    }
 }
 
 /// A better plan found during a run: when, its objective, the bound then.
@@ -363,6 +453,7 @@ impl PlanDocument {
                 quotient: q,
                 robots: Count(r),
             }),
+            revision: None,
         };
         let weight = mission.objective.suffix_weight;
         match outcome {
@@ -447,6 +538,13 @@ impl PlanDocument {
                 )),
                 None => None,
             },
+            revision: self
+                .revision
+                .as_ref()
+                .map(|r| ltlteam_plan::verify::RevisionToCheck {
+                    history: r.history.clone(),
+                    changes: r.changes.iter().map(ChangeDocument::to_check).collect(),
+                }),
         })
     }
 

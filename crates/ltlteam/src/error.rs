@@ -18,6 +18,9 @@ pub enum ErrorKind {
     InvalidPlan,
     /// A schedule could not be made or checked.
     Schedule,
+    /// A revision names what the mission or plan does not have, or asks
+    /// for what cannot be (`ltlteam revise`).
+    Revision,
 }
 
 /// An error of the facade: a kind, a message, and its source.

@@ -16,12 +16,14 @@
 //! - [`error`]: the facade's error type ([`Error`]: a kind, a message,
 //!   a source);
 //! - [`message`]: error messages with a caret, and fixed-point decimals;
+//! - [`revision`]: revising a plan document while the team runs;
 //! - [`schedule`]: schedules for execution without lockstep, and their
 //!   exact check ([`exec`]).
 
 pub mod document;
 pub mod error;
 pub mod message;
+pub mod revision;
 pub mod schedule;
 pub mod session;
 pub mod settings;

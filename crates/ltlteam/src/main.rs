@@ -23,6 +23,9 @@ enum Command {
     Plan(cmd::plan::PlanArgs),
     /// Check a plan file against a mission file.
     Verify(cmd::verify::VerifyArgs),
+    /// Revise a plan while the team runs: blocked regions or passages,
+    /// lost or displaced robots, a new task.
+    Revise(cmd::revise::ReviseArgs),
     /// Draw a plan over its workspace (SVG, animated HTML, waypoints).
     Render(cmd::render::RenderArgs),
     /// Write a schedule that makes a plan safe to execute without lockstep.
@@ -44,6 +47,7 @@ fn main() -> ExitCode {
             Command::Translate(args) => cmd::translate::run(args),
             Command::Plan(args) => cmd::plan::run(args),
             Command::Verify(args) => cmd::verify::run(args),
+            Command::Revise(args) => cmd::revise::run(args),
             Command::Render(args) => cmd::render::run(args),
             Command::Schedule(args) => cmd::schedule::run_schedule(args),
             Command::VerifySchedule(args) => cmd::schedule::run_verify_schedule(args),

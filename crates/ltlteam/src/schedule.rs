@@ -16,6 +16,11 @@ pub struct Scheduled {
     pub regions: Vec<String>,
     /// The execution.
     pub execution: Execution,
+    /// For a revised plan: the task in force, if a revision gave one.
+    pub task: Option<String>,
+    /// For a revised plan: the configurations before it that count for
+    /// the task (the history since the task was given).
+    pub since: Vec<Vec<u32>>,
 }
 
 /// The execution of a plan document (status `found`) in its mission.
@@ -46,10 +51,25 @@ fn execution_text(mission: &Mission, plan: &PlanDocument) -> Result<Scheduled, S
     if execution.robots() != check.robots.len() {
         return Err("the plan's configurations do not have one region per robot".into());
     }
+    let (mut task, mut since) = (None, Vec::new());
+    if let Some(rev) = &check.revision {
+        let mut from = 0;
+        for c in &rev.changes {
+            if let ltlteam_plan::verify::ChangeKind::Task(t) = &c.kind {
+                if c.at >= from {
+                    from = c.at;
+                    task = Some(t.clone());
+                }
+            }
+        }
+        since = ids(&rev.history[from.min(rev.history.len())..], "history")?;
+    }
     Ok(Scheduled {
         robots: check.robots,
         regions: env.regions.iter().map(|r| r.name.clone()).collect(),
         execution,
+        task,
+        since,
     })
 }
 
@@ -188,16 +208,39 @@ pub enum Checked {
     NotCheckable,
 }
 
+/// The mission with the task in force for a plan (a revision's new task,
+/// if it gave one).
+fn tasked(mission: &Mission, scheduled: &Scheduled) -> Mission {
+    let mut m = mission.clone();
+    if let Some(t) = &scheduled.task {
+        m.task = t.clone();
+    }
+    m
+}
+
 /// The automaton of the task's negation and the meaning of its atoms (the
-/// letter of a configuration is evaluated on the robots' identities);
-/// `None` when the task uses `X`.
-fn negated_task(mission: &Mission) -> Result<Option<(ltlteam_automata::Buchi, Vec<Atom>)>, String> {
+/// letter of a configuration is evaluated on the robots' identities),
+/// after what a revised plan's history did for the task; `None` when the
+/// task uses `X`.
+fn negated_task(
+    mission: &Mission,
+    scheduled: &Scheduled,
+) -> Result<Option<(ltlteam_automata::Buchi, Vec<Atom>)>, String> {
     let (model, uses_next) =
         ltlteam_plan::negated_task_model(mission).map_err(|e| e.to_string())?;
     if uses_next {
         return Ok(None);
     }
-    Ok(Some((model.automaton, model.atoms)))
+    let automaton = if scheduled.since.is_empty() {
+        model.automaton
+    } else {
+        let letters = scheduled
+            .since
+            .iter()
+            .map(|c| robots_letter(mission, &model.atoms, c));
+        model.automaton.after(letters)
+    };
+    Ok(Some((automaton, model.atoms)))
 }
 
 /// What [`schedule_for`] made.
@@ -217,7 +260,8 @@ pub fn schedule_for(mission: &Mission, scheduled: &Scheduled) -> Result<Made, Er
 }
 
 fn schedule_for_text(mission: &Mission, scheduled: &Scheduled) -> Result<Made, String> {
-    let Some((automaton, atoms)) = negated_task(mission)? else {
+    let mission = &tasked(mission, scheduled);
+    let Some((automaton, atoms)) = negated_task(mission, scheduled)? else {
         return Ok(Made {
             schedule: Schedule::lockstep(&scheduled.execution),
             lockstep_because: Some(
@@ -259,7 +303,8 @@ fn check_schedule_text(
     scheduled: &Scheduled,
     schedule: &Schedule,
 ) -> Result<Checked, String> {
-    let Some((automaton, atoms)) = negated_task(mission)? else {
+    let mission = &tasked(mission, scheduled);
+    let Some((automaton, atoms)) = negated_task(mission, scheduled)? else {
         return Ok(Checked::NotCheckable);
     };
     let letter = |config: &[u32]| robots_letter(mission, &atoms, config);
@@ -342,9 +387,16 @@ pub fn simulate_runs(
     cycles: usize,
 ) -> Result<SimulationSummary, Error> {
     let fail = |m: String| Error::new(ErrorKind::Schedule, m);
+    let mission = &tasked(mission, scheduled);
     let env = &mission.environment;
     let model = ltlteam_plan::task_model(mission, None).map_err(|e| fail(e.to_string()))?;
-    let ba = &model.automaton;
+    let before = |c: &Vec<u32>| robots_letter(mission, &model.atoms, c);
+    let after = model.automaton.after(scheduled.since.iter().map(before));
+    let ba = if scheduled.since.is_empty() {
+        &model.automaton
+    } else {
+        &after
+    };
     let live = ba.live_states();
     let letter = |config: &[u32]| -> u64 {
         model
@@ -430,7 +482,12 @@ pub fn simulate_runs(
         } else {
             let split = run.window.min(run.configs.len() - 1);
             let word = ltlteam_ltl::LassoWord::new(
-                run.configs[..split].iter().map(|c| observed(c)).collect(),
+                scheduled
+                    .since
+                    .iter()
+                    .chain(&run.configs[..split])
+                    .map(|c| observed(c))
+                    .collect(),
                 run.configs[split..].iter().map(|c| observed(c)).collect(),
             );
             if !store.evaluate(f, &word) {

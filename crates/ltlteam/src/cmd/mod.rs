@@ -2,6 +2,7 @@
 
 pub mod plan;
 pub mod render;
+pub mod revise;
 pub mod schedule;
 pub mod settings;
 pub mod translate;

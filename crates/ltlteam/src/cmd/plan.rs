@@ -180,42 +180,11 @@ pub fn run(args: PlanArgs) -> u8 {
             return 2;
         }
     };
-    let cancel = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
-    {
-        let flag = cancel.clone();
-        // If a handler cannot be installed, Ctrl-C simply ends the process.
-        let _ = ctrlc::set_handler(move || flag.store(true, std::sync::atomic::Ordering::Relaxed));
-    }
-    options.limits.cancel = Some(cancel);
+    options.limits.cancel = Some(on_ctrl_c());
     let suboptimal = options.suboptimal;
-    let bar = (!args.quiet && std::io::IsTerminal::is_terminal(&std::io::stderr())).then(|| {
-        let bar = indicatif::ProgressBar::new_spinner();
-        bar.set_style(
-            indicatif::ProgressStyle::with_template("{spinner} {elapsed} {msg}")
-                .expect("a valid template"),
-        );
-        bar
-    });
+    let bar = spinner(args.quiet);
     let clock = std::time::Instant::now();
-    let mut report = |p: ltlteam_plan::limits::Progress| {
-        if let Some(bar) = &bar {
-            let secs = clock.elapsed().as_secs_f64().max(1e-3);
-            let mut msg = format!(
-                "{} product states, {:.0}/s, {} MiB",
-                p.states,
-                p.states as f64 / secs,
-                p.bytes >> 20
-            );
-            if let Some(b) = p.bound {
-                msg.push_str(&format!(", bound {}", message::millionths(b)));
-            }
-            if let Some(b) = p.best {
-                msg.push_str(&format!(", best {}", message::millionths(b)));
-            }
-            bar.set_message(msg);
-            bar.tick();
-        }
-    };
+    let mut report = |p: ltlteam_plan::limits::Progress| show_progress(&bar, clock, p);
     // Counted first: when the count cannot be made, nothing is planned.
     let starts = if args.all_starts {
         match satisfying_starts(&mission, options.automaton.clone()) {
@@ -253,42 +222,7 @@ pub fn run(args: PlanArgs) -> u8 {
     if args.json {
         out!("{pretty}");
     } else {
-        match &outcome {
-            Outcome::Found(p) => {
-                out!("{}", table(&mission, p));
-                if let (Some(w), Some(lb)) = (suboptimal, stats.lower_bound) {
-                    outln!(
-                        "bounded-suboptimal (--suboptimal {}): proven within a factor {} of the optimum, which is at least {}",
-                        message::thousandths(w as u128),
-                        message::thousandths(w as u128),
-                        message::millionths(lb)
-                    );
-                }
-            }
-            Outcome::Infeasible(r) => outln!("infeasible: {r}"),
-            Outcome::Limit {
-                reason,
-                plan,
-                lower_bound,
-            } => {
-                outln!("limit: {reason}");
-                if let Some(p) = plan {
-                    out!("best plan so far:\n{}", table(&mission, p));
-                    if let Some(lb) = lower_bound {
-                        outln!(
-                            "proven: the optimum is at least {}, so this plan is within {} of it",
-                            message::millionths(*lb),
-                            message::millionths(p.objective - lb)
-                        );
-                    }
-                } else if let Some(lb) = lower_bound {
-                    outln!(
-                        "proven: the optimum, if any, is at least {}",
-                        message::millionths(*lb)
-                    );
-                }
-            }
-        }
+        print_outcome(&mission, &outcome, &stats, suboptimal);
         if let Some((q, r)) = starts {
             outln!(
                 "satisfying starts: {q} quotient configurations, {r} robot-specific configurations"
@@ -296,10 +230,106 @@ pub fn run(args: PlanArgs) -> u8 {
         }
         out!("{}", stats_line(&stats, &mission));
     }
+    exit_code(&outcome)
+}
+
+/// The exit code of an outcome: 0 found, 1 infeasible, 3 limit.
+pub(super) fn exit_code(outcome: &Outcome) -> u8 {
     match outcome {
         Outcome::Found(_) => 0,
         Outcome::Infeasible(_) => 1,
         Outcome::Limit { .. } => 3,
+    }
+}
+
+/// A flag that Ctrl-C sets, for the limits.
+pub(super) fn on_ctrl_c() -> std::sync::Arc<std::sync::atomic::AtomicBool> {
+    let cancel = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let flag = cancel.clone();
+    // If a handler cannot be installed, Ctrl-C simply ends the process.
+    let _ = ctrlc::set_handler(move || flag.store(true, std::sync::atomic::Ordering::Relaxed));
+    cancel
+}
+
+/// The progress display on a terminal's stderr, unless `quiet`.
+pub(super) fn spinner(quiet: bool) -> Option<indicatif::ProgressBar> {
+    (!quiet && std::io::IsTerminal::is_terminal(&std::io::stderr())).then(|| {
+        let bar = indicatif::ProgressBar::new_spinner();
+        bar.set_style(
+            indicatif::ProgressStyle::with_template("{spinner} {elapsed} {msg}")
+                .expect("a valid template"),
+        );
+        bar
+    })
+}
+
+/// Shows a search's progress on the spinner.
+pub(super) fn show_progress(
+    bar: &Option<indicatif::ProgressBar>,
+    clock: std::time::Instant,
+    p: ltlteam_plan::limits::Progress,
+) {
+    if let Some(bar) = bar {
+        let secs = clock.elapsed().as_secs_f64().max(1e-3);
+        let mut msg = format!(
+            "{} product states, {:.0}/s, {} MiB",
+            p.states,
+            p.states as f64 / secs,
+            p.bytes >> 20
+        );
+        if let Some(b) = p.bound {
+            msg.push_str(&format!(", bound {}", message::millionths(b)));
+        }
+        if let Some(b) = p.best {
+            msg.push_str(&format!(", best {}", message::millionths(b)));
+        }
+        bar.set_message(msg);
+        bar.tick();
+    }
+}
+
+/// Prints an outcome as a table (plan, bound, limit).
+pub(super) fn print_outcome(
+    mission: &Mission,
+    outcome: &Outcome,
+    stats: &Stats,
+    suboptimal: Option<u64>,
+) {
+    match outcome {
+        Outcome::Found(p) => {
+            out!("{}", table(mission, p));
+            if let (Some(w), Some(lb)) = (suboptimal, stats.lower_bound) {
+                outln!(
+                        "bounded-suboptimal (--suboptimal {}): proven within a factor {} of the optimum, which is at least {}",
+                        message::thousandths(w as u128),
+                        message::thousandths(w as u128),
+                        message::millionths(lb)
+                    );
+            }
+        }
+        Outcome::Infeasible(r) => outln!("infeasible: {r}"),
+        Outcome::Limit {
+            reason,
+            plan,
+            lower_bound,
+        } => {
+            outln!("limit: {reason}");
+            if let Some(p) = plan {
+                out!("best plan so far:\n{}", table(mission, p));
+                if let Some(lb) = lower_bound {
+                    outln!(
+                        "proven: the optimum is at least {}, so this plan is within {} of it",
+                        message::millionths(*lb),
+                        message::millionths(p.objective - lb)
+                    );
+                }
+            } else if let Some(lb) = lower_bound {
+                outln!(
+                    "proven: the optimum, if any, is at least {}",
+                    message::millionths(*lb)
+                );
+            }
+        }
     }
 }
 
