@@ -174,7 +174,7 @@ mod tests {
     use super::*;
 
     fn corridor() -> Mission {
-        let text = "environment:\n  regions: [a, b, c, d]\n  edges: [[a, b], [b, c], [c, d]]\nrobots:\n  R1: a\n  R2: d\ntask: G F a\n";
+        let text = "environment:\n  regions: [a, b, c, d]\n  edges: [[a, b], [b, c], [c, d]]\nrobots:\n  - {name: R1, start: a}\n  - {name: R2, start: d}\ntask: G F a\n";
         ltlteam_env::parse_mission(text).expect("a mission")
     }
 

@@ -21,7 +21,7 @@ use ltlteam_env::Mission;
 
 /// A plan to draw: regions by name, one list per configuration in robot
 /// order.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Drawing {
     /// Robot names.
     pub robots: Vec<String>,
@@ -29,6 +29,13 @@ pub struct Drawing {
     pub prefix: Vec<Vec<String>>,
     /// The cycle.
     pub suffix: Vec<Vec<String>>,
+    /// For a revised plan, the configurations the team went through
+    /// before it (drawn grey).
+    pub history: Vec<Vec<String>>,
+    /// Regions blocked by a revision (crossed out).
+    pub blocked: Vec<String>,
+    /// Passages closed by a revision (crossed out).
+    pub closed: Vec<[String; 2]>,
 }
 
 /// The Okabe–Ito palette, safe for colour-blind readers.

@@ -85,6 +85,54 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
         );
     }
     let _ = writeln!(out, "</g>");
+    // What a revision closed: blocked regions and passages, crossed out.
+    let cross = |out: &mut String, (x, y): (f64, f64), r: f64| {
+        let _ = writeln!(
+            out,
+            r##"<path d="M{:.1},{:.1} L{:.1},{:.1} M{:.1},{:.1} L{:.1},{:.1}" stroke="#cc0000" stroke-width="3"/>"##,
+            x - r,
+            y - r,
+            x + r,
+            y + r,
+            x - r,
+            y + r,
+            x + r,
+            y - r
+        );
+    };
+    if !drawing.blocked.is_empty() || !drawing.closed.is_empty() {
+        let _ = writeln!(out, r#"<g id="blocked">"#);
+        for q in &drawing.blocked {
+            let i = index(q)?;
+            cross(&mut out, px(shapes[i].centre), 16.0);
+        }
+        for [a, b] in &drawing.closed {
+            let (i, j) = (index(a)?, index(b)?);
+            let ((x1, y1), (x2, y2)) = (px(shapes[i].centre), px(shapes[j].centre));
+            cross(&mut out, ((x1 + x2) / 2.0, (y1 + y2) / 2.0), 7.0);
+        }
+        let _ = writeln!(out, "</g>");
+    }
+    // The history before a revised plan, grey, up to the plan's start.
+    if !drawing.history.is_empty() {
+        let _ = writeln!(out, r#"<g id="history" opacity="0.6">"#);
+        let first = drawing.prefix.first().or(drawing.suffix.first());
+        for r in 0..drawing.robots.len() {
+            let off = (r as f64 - (drawing.robots.len() as f64 - 1.0) / 2.0) * 4.0;
+            let mut pts = Vec::new();
+            for c in drawing.history.iter().chain(first) {
+                let i = index(c.get(r).ok_or("a configuration lists too few regions")?)?;
+                let (x, y) = px(shapes[i].centre);
+                pts.push(format!("{:.1},{:.1}", x + off, y + off));
+            }
+            let _ = writeln!(
+                out,
+                r##"<polyline points="{}" fill="none" stroke="#999999" stroke-width="2" stroke-linejoin="round"/>"##,
+                pts.join(" ")
+            );
+        }
+        let _ = writeln!(out, "</g>");
+    }
     // Paths: prefix solid, suffix dashed, and back to the suffix's start.
     let configs: Vec<&Vec<String>> = drawing.prefix.iter().chain(&drawing.suffix).collect();
     let p = drawing.prefix.len();
@@ -146,7 +194,12 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
     }
     let _ = writeln!(
         out,
-        r##"<text x="{x:.1}" y="{y:.1}" font-size="13" fill="#222222">solid: prefix, dashed: suffix (repeated); numbers are steps</text>"##
+        r##"<text x="{x:.1}" y="{y:.1}" font-size="13" fill="#222222">solid: prefix, dashed: suffix (repeated); numbers are steps{}</text>"##,
+        if drawing.history.is_empty() {
+            ""
+        } else {
+            "; grey: before the revision; red: blocked"
+        }
     );
     out.push_str("</svg>\n");
     Ok(out)

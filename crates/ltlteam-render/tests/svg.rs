@@ -25,6 +25,7 @@ fn case_study_picture() {
         robots: vec!["R1".into(), "R2".into()],
         prefix: names(&[&["q1", "q3"], &["q2", "q5"], &["q3", "q6"], &["q5", "q8"]]),
         suffix: names(&[&["q6", "q8"], &["q5", "q8"]]),
+        ..Default::default()
     };
     let a = svg(&m, &d).unwrap();
     assert_eq!(a.matches("<polygon").count(), 12);
@@ -50,6 +51,7 @@ fn graphs_without_geometry_get_a_layout() {
         robots: vec!["r".into()],
         prefix: names(&[&["a"], &["b"], &["c"]]),
         suffix: names(&[&["d"]]),
+        ..Default::default()
     };
     let s = svg(&m, &d).unwrap();
     assert_eq!(
@@ -68,6 +70,7 @@ fn the_page_is_self_contained_and_has_its_controls() {
         robots: vec!["R1".into(), "R2".into()],
         prefix: names(&[&["q1", "q3"], &["q2", "q5"]]),
         suffix: names(&[&["q5", "q8"], &["q6", "q8"]]),
+        ..Default::default()
     };
     let page = ltlteam_render::html(&m, &d).unwrap();
     for needle in [
@@ -128,6 +131,7 @@ fn golden_picture_of_the_papers_plan() {
             &["q6", "q12"],
         ]),
         suffix: names(&[&["q5", "q8"], &["q6", "q8"]]),
+        ..Default::default()
     };
     let picture = svg(&m, &d).unwrap();
     let path = format!("{root}/testdata/render/case-study-paper-plan.svg");

@@ -637,11 +637,25 @@ impl PlanDocument {
         if suffix.is_empty() {
             return Err("the plan has an empty suffix: nothing to draw".into());
         }
-        Ok(ltlteam_render::Drawing {
+        let mut drawing = ltlteam_render::Drawing {
             robots: self.robots.clone(),
             prefix,
             suffix,
-        })
+            ..Default::default()
+        };
+        if let Some(r) = &self.revision {
+            drawing.history = r.history.clone();
+            for c in &r.changes {
+                match c {
+                    ChangeDocument::Block { region, .. } => drawing.blocked.push(region.clone()),
+                    ChangeDocument::BlockEdge { between, .. } => {
+                        drawing.closed.push(between.clone())
+                    }
+                    _ => {}
+                }
+            }
+        }
+        Ok(drawing)
     }
 
     fn lists(&self) -> Result<(Configurations, Configurations), String> {
@@ -908,6 +922,7 @@ mod tests {
             improvements: Vec::new(),
             stats: None,
             satisfying_starts: None,
+            revision: None,
         };
         assert!(doc.to_check().unwrap_err().contains("infeasible"));
         let text = serde_json::to_string(&doc).unwrap();

@@ -64,6 +64,7 @@ fn simulated_drawing(
         robots: drawing.robots.clone(),
         prefix: names(&run.configs[..split]),
         suffix: names(&run.configs[split..]),
+        ..drawing.clone()
     }
 }
 
