@@ -449,7 +449,13 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
     let cycle_letters: Vec<_> = configs[p..].iter().map(|c| letter(c, &mut store)).collect();
     let word = LassoWord::new(prefix_letters, cycle_letters);
     if let Some(v) = store.explain(f, &word) {
-        return fail(explain(mission, &store, f, &v, &configs, from, p, &label));
+        let run = Run {
+            configs: &configs,
+            from,
+            p,
+            label: &label,
+        };
+        return fail(explain(mission, &store, f, &v, run));
     }
     let objective = prefix_cost as u128 * COST_SCALE as u128
         + mission.objective.suffix_weight as u128 * suffix_cost as u128;
@@ -473,6 +479,16 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
     })
 }
 
+/// The run a task was evaluated on: its configurations, where the task
+/// counts from, where the cycle starts, and how configurations are named.
+#[derive(Clone, Copy)]
+struct Run<'a> {
+    configs: &'a [Vec<usize>],
+    from: usize,
+    p: usize,
+    label: &'a dyn Fn(usize) -> String,
+}
+
 /// The verifier's account of a task violation: where, which subformula,
 /// and the conjunct of the task it belongs to.
 fn explain(
@@ -480,11 +496,14 @@ fn explain(
     store: &Store,
     f: ltlteam_ltl::FormulaId,
     v: &ltlteam_ltl::Violation,
-    configs: &[Vec<usize>],
-    from: usize,
-    p: usize,
-    label: &dyn Fn(usize) -> String,
+    run: Run<'_>,
 ) -> String {
+    let Run {
+        configs,
+        from,
+        p,
+        label,
+    } = run;
     let env = &mission.environment;
     let show = |g| format!("`{}`", store.to_spot(g));
     let at = |k: usize| {

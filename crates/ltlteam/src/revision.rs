@@ -379,8 +379,8 @@ pub struct Revised {
     pub document: PlanDocument,
 }
 
-/// Revises a plan document; on failure, the error and, when planning
-/// failed, the planner's error (a plan that did not verify is a bug).
+/// Revises a plan document; when planning failed, the error's source is
+/// the planner's error (a plan that did not verify is a bug).
 pub fn revise(
     mission: &Mission,
     doc: &PlanDocument,
@@ -388,13 +388,13 @@ pub fn revise(
     options: Options,
     spelling: Spelling,
     progress: &mut dyn FnMut(limits::Progress),
-) -> Result<Revised, (Error, Option<PlanError>)> {
+) -> Result<Revised, Error> {
     let clock = std::time::Instant::now();
-    let (rev, future) = prepare(mission, doc, req, spelling).map_err(|e| (e, None))?;
+    let (rev, future) = prepare(mission, doc, req, spelling)?;
     let result = revise::revise(&rev, options, req.repair.then_some(&future), progress);
     let (outcome, stats, method) = match result {
         Ok(r) => r,
-        Err(e) => return Err((plan_error(&e, req, spelling), Some(e))),
+        Err(e) => return Err(plan_error(&e, req, spelling).with_source(e)),
     };
     let mut out = PlanDocument::new(mission, &outcome, &stats, None);
     if method == Method::Repair {

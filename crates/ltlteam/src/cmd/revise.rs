@@ -119,9 +119,10 @@ pub fn run(args: ReviseArgs) -> u8 {
     }
     let revised = match result {
         Ok(d) => d,
-        Err((e, plan_error)) => {
+        Err(e) => {
             eprintln!("error: {e}");
-            return if matches!(plan_error, Some(PlanError::Unverified(_))) {
+            let source = std::error::Error::source(&e).and_then(|s| s.downcast_ref::<PlanError>());
+            return if matches!(source, Some(PlanError::Unverified(_))) {
                 70
             } else {
                 2
