@@ -384,6 +384,34 @@ pub fn revise(
             return Ok((Outcome::Infeasible(why), stats, Method::Replan));
         }
     };
+    if p.kept.is_empty() {
+        // Every robot is lost: the team stands still, which holds or not.
+        let still = Plan {
+            prefix: Vec::new(),
+            suffix: vec![Vec::new()],
+            suffix_cycles: 1,
+            prefix_cost: 0,
+            suffix_cost: 0,
+            objective: 0,
+        };
+        let stats = Stats {
+            engine: options.engine,
+            automaton_states: p.model.automaton.state_count(),
+            lower_bound: Some(0),
+            time_ms: clock.elapsed().as_secs_f64() * 1e3,
+            ..Stats::default()
+        };
+        let outcome = match p.check.verify(&still, true) {
+            Ok(_) => Outcome::Found(p.check.widen(&still)),
+            Err(e) => Outcome::Infeasible(format!(
+                "every robot is lost, and standing still breaks the task: {e}"
+            )),
+        };
+        return Ok((outcome, stats, Method::Replan));
+    }
+    // The paper's cut (`lasso: accepting`) is the automaton's: a rejoined
+    // old cycle need not be one, so such plans are planned afresh.
+    let repair = repair.filter(|_| rev.mission.objective.lasso == LassoMode::Free);
     if let Some(future) = repair {
         if let Some(plan) = rejoin(rev, &p, future, &options) {
             let spec = p.model.team(&p.changed);

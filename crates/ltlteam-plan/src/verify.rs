@@ -283,7 +283,10 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
                     class_of[i].name
                 ));
             }
-            if let Some(at) = rules.blocked[r].filter(|&at| g > at) {
+            // A configuration of the cycle comes again later, after any
+            // change.
+            let again = g >= h + plan.prefix.len();
+            if let Some(at) = rules.blocked[r].filter(|&at| g > at || again) {
                 return fail(format!(
                     "{}: robot {} is in {}, blocked from {} on",
                     label(g),

@@ -678,6 +678,79 @@ fn plan_many(
 }
 
 /// A facade error as Python's `ValueError`, with its message.
+/// Revises a plan while the team runs; gives the revised plan document as
+/// JSON text.
+#[pyfunction]
+#[pyo3(signature = (mission, plan, at, block, block_edges, lose, at_region, task, repair, **settings))]
+#[allow(clippy::too_many_arguments)] // Python's keywords, one each
+fn revise(
+    py: Python<'_>,
+    mission: &NativeMission,
+    plan: &str,
+    at: usize,
+    block: Vec<String>,
+    block_edges: Vec<(String, String)>,
+    lose: Vec<String>,
+    at_region: Vec<(String, String)>,
+    task: Option<String>,
+    repair: bool,
+    settings: Option<&Bound<'_, PyDict>>,
+) -> PyResult<String> {
+    let settings = self::settings(settings)?;
+    let doc = read_document(plan)?;
+    let loaded = mission.loaded.clone();
+    let mut planned = loaded.mission.clone();
+    let mut options = settings
+        .apply(&mut planned, Caller::Python)
+        .map_err(value_error)?;
+    if settings.suffix_weight.is_none() {
+        if let Some(w) = doc
+            .cost
+            .as_ref()
+            .and_then(|c| u64::try_from(c.suffix_weight.0).ok())
+            .filter(|&w| w > 0)
+        {
+            planned.objective.suffix_weight = w;
+        }
+    }
+    let cancel = Arc::new(AtomicBool::new(false));
+    options.limits.cancel = Some(cancel.clone());
+    let req = ltlteam::revision::Request {
+        at,
+        block,
+        block_edges,
+        lose,
+        at_region,
+        task,
+        repair,
+        of: None,
+    };
+    let result = run_detached(
+        py,
+        Some(&cancel),
+        |_| Ok(()),
+        move || {
+            ltlteam::revision::revise(
+                &planned,
+                &doc,
+                &req,
+                options,
+                ltlteam::revision::Spelling::Python,
+                &mut |_| {},
+            )
+            .map(|r| serde_json::to_string(&r.document).expect("plan documents serialize"))
+        },
+    )?;
+    result.map_err(|e| {
+        let source = std::error::Error::source(&e).and_then(|s| s.downcast_ref::<PlanError>());
+        match (e.kind(), source) {
+            (_, Some(PlanError::Unverified(_))) => PyRuntimeError::new_err(e.to_string()),
+            (ltlteam::ErrorKind::Revision, _) => raise(py, "RevisionError", (e.to_string(),)),
+            _ => value_error(e),
+        }
+    })
+}
+
 fn value_error(e: ltlteam::Error) -> PyErr {
     PyValueError::new_err(e.to_string())
 }
@@ -767,6 +840,7 @@ fn _ltlteam(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(plan, m)?)?;
     m.add_function(wrap_pyfunction!(plan_many, m)?)?;
     m.add_function(wrap_pyfunction!(verify, m)?)?;
+    m.add_function(wrap_pyfunction!(revise, m)?)?;
     m.add_function(wrap_pyfunction!(render_svg, m)?)?;
     m.add_function(wrap_pyfunction!(render_html, m)?)?;
     m.add_function(wrap_pyfunction!(waypoints, m)?)?;

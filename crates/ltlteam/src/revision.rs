@@ -29,6 +29,7 @@ impl Spelling {
     fn name(self, option: &str) -> String {
         match self {
             Spelling::Cli => format!("--{}", option.replace('_', "-")),
+            Spelling::Python if option == "block_edge" => "block_edges=".to_owned(),
             Spelling::Python => format!("{option}="),
         }
     }

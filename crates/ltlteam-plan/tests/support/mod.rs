@@ -32,7 +32,7 @@ pub fn missions(folder: &str) -> Vec<(String, String)> {
 }
 
 /// Whether atom `name` holds with the robots at `tuple` (robot order).
-fn holds(m: &Mission, name: &str, tuple: &[usize]) -> bool {
+pub fn holds(m: &Mission, name: &str, tuple: &[usize]) -> bool {
     let env = &m.environment;
     let (head, n) = match name.split_once(">=") {
         Some((h, n)) => (h, n.parse::<usize>().unwrap()),
@@ -301,10 +301,119 @@ pub fn brute_force(m: &Mission, ba: &Buchi) -> Option<(u128, u64)> {
 /// and those reached through an accepting state). The objective in
 /// millionths, or None.
 pub fn team_run_optimum(m: &Mission, ba: &Buchi) -> Option<u128> {
+    let start: Vec<usize> = m.robots.iter().map(|r| r.start.index()).collect();
+    let init = image(ba, ba.initial.0 as usize, letter(m, ba, &start));
+    continuation_optimum(m, ba, &start, init, &Rules::none(m))
+}
+
+/// What a revision changed, as the reference reads it: robots that stand
+/// still (allowed even where staying is not), regions nobody may be in
+/// after the first configuration, passages closed.
+pub struct Rules {
+    pub lost: Vec<bool>,
+    pub blocked: Vec<bool>,
+    pub closed: Vec<(usize, usize)>,
+}
+
+impl Rules {
+    pub fn none(m: &Mission) -> Rules {
+        Rules {
+            lost: vec![false; m.robots.len()],
+            blocked: vec![false; m.environment.regions.len()],
+            closed: Vec::new(),
+        }
+    }
+}
+
+fn image(ba: &Buchi, q: usize, l: u64) -> u64 {
+    ba.states[q]
+        .edges
+        .iter()
+        .filter(|e| e.label.matches(l))
+        .fold(0u64, |a, e| a | 1 << e.target.0)
+}
+
+/// The automaton states (a set) after reading the configurations `word`
+/// from the initial state.
+pub fn states_after(m: &Mission, ba: &Buchi, word: &[Vec<usize>]) -> u64 {
+    let mut set = 1u64 << ba.initial.0;
+    for t in word {
+        let l = letter(m, ba, t);
+        set = (0..ba.states.len())
+            .filter(|&q| set >> q & 1 == 1)
+            .fold(0, |a, q| a | image(ba, q, l));
+    }
+    set
+}
+
+/// The joint moves under a revision's rules: a lost robot only stays
+/// (where staying is not allowed too); nobody enters a blocked region or
+/// crosses a closed passage.
+fn moves_under(m: &Mission, t: &[usize], rules: &Rules) -> Vec<(Vec<usize>, u64)> {
+    let mut out = vec![(Vec::new(), 0u64)];
+    for (i, &p) in t.iter().enumerate() {
+        let options: Vec<(usize, u64)> = if rules.lost[i] {
+            vec![(p, 0)]
+        } else {
+            robot_moves(m, i, p)
+                .into_iter()
+                .filter(|&(q, _)| {
+                    !rules.blocked[q]
+                        && !rules
+                            .closed
+                            .iter()
+                            .any(|&(a, b)| (a, b) == (p, q) || (a, b) == (q, p))
+                })
+                .collect()
+        };
+        let mut next = Vec::new();
+        for (partial, cost) in &out {
+            for &(q, c) in &options {
+                let mut v: Vec<usize> = partial.clone();
+                v.push(q);
+                next.push((v, cost + c));
+            }
+        }
+        out = next;
+    }
+    out.retain(|(u, _)| {
+        (0..u.len()).all(|i| {
+            (0..u.len()).all(|j| i == j || (u[i] != u[j] && !(u[i] == t[j] && u[j] == t[i])))
+        })
+    });
+    out
+}
+
+/// The team-run optimum of a continuation: lassos from the configuration
+/// `start` whose word the automaton accepts from the states `init` (the
+/// states after the start's letter), every move under `rules`.
+pub fn continuation_optimum(
+    m: &Mission,
+    ba: &Buchi,
+    start: &[usize],
+    init: u64,
+    rules: &Rules,
+) -> Option<u128> {
     let n = ba.states.len();
     assert!(n <= 64, "the reference keeps a state set in a u64");
     let alpha = m.objective.suffix_weight as u128;
-    let reps = interchangeable(m);
+    // Lost robots are nobody's stand-ins.
+    let reps: Vec<usize> = interchangeable(m)
+        .into_iter()
+        .enumerate()
+        .map(|(i, r)| if rules.lost[i] || rules.lost[r] { i } else { r })
+        .collect();
+    let reps: Vec<usize> = (0..reps.len())
+        .map(|i| {
+            if rules.lost[i] {
+                i
+            } else {
+                (0..i)
+                    .find(|&j| !rules.lost[j] && reps[j] == j && reps[i] == reps[j])
+                    .unwrap_or(reps[i])
+            }
+        })
+        .collect();
     let key = |t: &[usize]| -> Vec<(usize, usize)> {
         let mut k: Vec<(usize, usize)> = (0..t.len()).map(|i| (reps[i], t[i])).collect();
         k.sort();
@@ -358,12 +467,11 @@ pub fn team_run_optimum(m: &Mission, ba: &Buchi) -> Option<u128> {
     }
     // A tuple for each configuration key, to take its moves from.
     let mut tuple: HashMap<Vec<(usize, usize)>, Vec<usize>> = HashMap::new();
-    let start: Vec<usize> = m.robots.iter().map(|r| r.start.index()).collect();
+    let start = start.to_vec();
     tuple.insert(key(&start), start.clone());
     let mut dist: HashMap<Node, u128> = HashMap::new();
     let mut heap = BinaryHeap::new();
-    let l0 = letter(m, ba, &start);
-    let s0 = image(ba.initial.0 as usize, l0);
+    let s0 = init;
     for q in (0..n).filter(|&q| s0 >> q & 1 == 1) {
         let v = Node::Prefix(key(&start), q);
         dist.insert(v.clone(), 0);
@@ -389,7 +497,7 @@ pub fn team_run_optimum(m: &Mission, ba: &Buchi) -> Option<u128> {
                     &mut heap,
                 );
                 let t = tuple[c].clone();
-                for (u, cost) in moves(m, &t) {
+                for (u, cost) in moves_under(m, &t, rules) {
                     let l = letter(m, ba, &u);
                     let k = key(&u);
                     tuple.entry(k.clone()).or_insert(u);
@@ -405,7 +513,7 @@ pub fn team_run_optimum(m: &Mission, ba: &Buchi) -> Option<u128> {
             }
             Node::Cycle(e, p, c, reach, through, false) => {
                 let t = tuple[c].clone();
-                for (u, cost) in moves(m, &t) {
+                for (u, cost) in moves_under(m, &t, rules) {
                     let l = letter(m, ba, &u);
                     let k = key(&u);
                     tuple.entry(k.clone()).or_insert(u);

@@ -31,11 +31,12 @@ from typing import (
     Mapping,
     Optional,
     Sequence,
+    Tuple,
     Union,
 )
 
 from . import _ltlteam
-from ._errors import AutomatonError, FormulaError, MissionError
+from ._errors import AutomatonError, FormulaError, MissionError, RevisionError
 
 __version__: str = _ltlteam.__version__
 
@@ -47,6 +48,7 @@ __all__ = [
     "Mission",
     "MissionError",
     "Plan",
+    "RevisionError",
     "Verification",
     "plan",
     "plan_many",
@@ -405,6 +407,83 @@ class Plan:
         """With status ``"limit"`` and a plan: its objective minus the lower
         bound."""
         return self._doc.get("gap")
+
+    @property
+    def revision(self) -> Optional[Dict[str, Any]]:
+        """For a revised plan (:meth:`revise`): ``of``, ``at``, ``history``
+        (the configurations before this plan), ``changes`` (each with its
+        ``kind`` and the configuration ``from`` which it holds), ``method``
+        (``"repair"`` or ``"replan"``) and ``time_ms``; ``None`` otherwise."""
+        return self._doc.get("revision")
+
+    def revise(
+        self,
+        mission: Mission,
+        *,
+        at: int,
+        block: Sequence[str] = (),
+        block_edges: Sequence[Tuple[str, str]] = (),
+        lose: Sequence[str] = (),
+        at_region: Optional[Mapping[str, str]] = None,
+        task: Optional[str] = None,
+        repair: bool = False,
+        time_limit: Optional[float] = None,
+        max_states: Optional[int] = None,
+        memory_limit: Union[int, str, None] = None,
+        suffix_weight: Optional[float] = None,
+        search: str = "astar",
+    ) -> "Plan":
+        """Revises this plan while the team runs, as ``ltlteam revise``
+        does: the team has reached configuration ``at`` of the plan's run
+        (prefix, then the cycle repeated); from then on the regions of
+        ``block`` are closed, the passages of ``block_edges`` too, the
+        robots of ``lose`` stand still for good, the robots of
+        ``at_region`` are in the regions given, and ``task``, if given,
+        replaces the task (the history does not count for it). The answer
+        is the cheapest continuation (or, with ``repair``, the old plan
+        kept or rejoined by a detour where that holds), verified with the
+        history before it; ``status`` ``"infeasible"`` says why none
+        exists. Bad input raises :class:`RevisionError`.
+
+        >>> q = p.revise(m, at=4, block=["q7"], lose=["R2"])
+        >>> q.revision["changes"][0]["kind"]
+        'block'
+        """
+        _expect(mission, "mission", Mission, "an ltlteam.Mission")
+        _expect(at, "at", int, "a configuration number (an int, 0 or more)")
+        if isinstance(at, bool) or at < 0:
+            raise RevisionError(f"at= must be a configuration number, 0 or more; found {at!r}")
+        block = [str(_plain(q)) for q in block]
+        lose = [str(_plain(r)) for r in lose]
+        edges = []
+        for e in block_edges:
+            pair = list(e)
+            if len(pair) != 2:
+                raise RevisionError(f"block_edges= takes pairs of regions (a, b); found {e!r}")
+            edges.append((str(pair[0]), str(pair[1])))
+        placed = [(str(r), str(q)) for r, q in (at_region or {}).items()]
+        _optional(task, "task", str, "a formula (a str)")
+        _expect(repair, "repair", bool, "a bool")
+        settings = {
+            "time_limit": time_limit,
+            "max_states": max_states,
+            "memory_limit": memory_limit,
+            "suffix_weight": suffix_weight,
+            "search": search,
+        }
+        document = _ltlteam.revise(
+            mission._native,
+            json.dumps(self._doc),
+            at,
+            block,
+            edges,
+            lose,
+            placed,
+            task,
+            repair,
+            **settings,
+        )
+        return Plan(json.loads(document), mission)
 
     @property
     def stats(self) -> Dict[str, Any]:

@@ -78,3 +78,10 @@ class AutomatonError(_TextError):
         line: the 1-based line in the HOA text.
         column: the 1-based column.
     """
+
+
+class RevisionError(ValueError):
+    """A revision that names what the mission or the plan does not have
+    (an unknown robot or region, a passage that is not an edge), places a
+    robot where it cannot be, or gives a task that does not parse; the
+    text says which keyword and, for a task, shows a caret under it."""
