@@ -1,0 +1,265 @@
+//! `ltlteam revise` on the command line: the paper's case study under the
+//! four revisions of the issue, bad input, revised plans read back by every
+//! command that takes a plan, and a revision of a revision.
+
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn ltlteam(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_ltlteam"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn root() -> PathBuf {
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+fn dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("ltlteam-revise-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn s(p: &Path) -> String {
+    p.display().to_string()
+}
+
+/// Plans `mission` into `out` (JSON).
+fn planned(mission: &str, out: &Path) {
+    let o = ltlteam(&["plan", mission, "-q", "-o", &s(out)]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+}
+
+fn json(p: &Path) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
+}
+
+fn case_study() -> String {
+    s(&root().join("examples/kloetzer-belta-2006.yaml"))
+}
+
+#[test]
+fn the_case_study_under_the_four_revisions() {
+    let d = dir("case");
+    let m = case_study();
+    let plan = d.join("plan.json");
+    planned(&m, &plan);
+    let revise = |extra: &[&str], out: &str| -> (Option<i32>, Value, String) {
+        let out = d.join(out);
+        let mut args = vec!["revise", &m, plan.to_str().unwrap(), "-q", "-o"];
+        let o = s(&out);
+        args.push(&o);
+        args.extend_from_slice(extra);
+        let r = ltlteam(&args);
+        (r.status.code(), json(&out), text(&r.stdout))
+    };
+    // Block q3 at step 0: R2 stands in q3 and must leave; R1 can then
+    // never leave q1 and q2 without crossing q4, q7 or q9, which the task
+    // forbids: infeasible, and said so.
+    let (code, doc, out) = revise(&["--at", "0", "--block", "q3"], "a.json");
+    assert_eq!(code, Some(1), "{out}");
+    assert_eq!(doc["status"], "infeasible");
+    assert!(
+        doc["reason"].as_str().unwrap().contains("q3 blocked"),
+        "{doc}"
+    );
+    // Lose R2 at step 9 (it stands in q12): the meetings in q5 and q8 need
+    // two robots, and one is left.
+    let (code, doc, _) = revise(&["--at", "9", "--lose", "R2"], "b.json");
+    assert_eq!(code, Some(1));
+    let why = doc["reason"].as_str().unwrap();
+    assert!(
+        why.contains("at least 2 robots") && why.contains("R2 lost in q12"),
+        "{why}"
+    );
+    // A new task at step 3: planned from where the team stands, optimal.
+    let task = "G F (q2 & q11) & G F q6 & G !(q4 | q7 | q9)";
+    let (code, doc, _) = revise(&["--at", "3", "--task", task], "c.json");
+    assert_eq!(code, Some(0));
+    assert_eq!(doc["optimal"], true);
+    assert_eq!(doc["cost"]["objective"], 8);
+    assert_eq!(doc["prefix"][0], serde_json::json!(["q5", "q8"]));
+    let r = &doc["revision"];
+    assert_eq!(r["at"], 3);
+    assert_eq!(r["method"], "replan");
+    assert_eq!(r["history"].as_array().unwrap().len(), 3);
+    assert_eq!(r["changes"][0]["kind"], "task");
+    assert_eq!(r["changes"][0]["from"], 3);
+    let v = ltlteam(&["verify", &m, &s(&d.join("c.json"))]);
+    assert_eq!(v.status.code(), Some(0), "{}", text(&v.stdout));
+    // Block q8 at step 5: the task needs q8 forever.
+    let (code, doc, _) = revise(&["--at", "5", "--block", "q8"], "d.json");
+    assert_eq!(code, Some(1));
+    assert!(
+        doc["reason"].as_str().unwrap().contains("'q8' never holds"),
+        "{doc}"
+    );
+}
+
+#[test]
+fn bad_input_is_exit_2_with_where_and_a_suggestion() {
+    let d = dir("bad");
+    let m = case_study();
+    let plan = d.join("plan.json");
+    planned(&m, &plan);
+    let p = s(&plan);
+    let err = |args: &[&str]| -> String {
+        let mut all = vec!["revise", m.as_str(), p.as_str()];
+        all.extend_from_slice(args);
+        let o = ltlteam(&all);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", text(&o.stdout));
+        text(&o.stderr)
+    };
+    assert!(err(&["--at", "2", "--block", "q13"]).contains("--block: no region 'q13'"));
+    assert!(err(&["--at", "2", "--block", "q1O"]).contains("did you mean"));
+    assert!(err(&["--at", "2", "--lose", "R3"]).contains("--lose: no robot 'R3'"));
+    assert!(err(&["--at", "2", "--block-edge", "q1,q12"]).contains("not adjacent"));
+    assert!(err(&["--at", "2", "--block-edge", "q1"]).contains("write its two regions as A,B"));
+    assert!(err(&["--at", "2", "--at-region", "R1"]).contains("ROBOT=REGION"));
+    // q3 is where R1 is at step 2.
+    assert!(err(&["--at", "2", "--at-region", "R2=q3"]).contains("would both be in q3"));
+    assert!(err(&["--at", "-1"]).contains("--at"));
+    let e = err(&["--at", "2", "--task", "G F (q2 & "]);
+    assert!(
+        e.contains("--task: the task does not parse") && e.contains('^'),
+        "{e}"
+    );
+    let e = err(&["--at", "2", "--task", "G F q22"]);
+    assert!(
+        e.contains("--task") && e.contains("q22") && e.contains('^'),
+        "{e}"
+    );
+    // A plan that does not hold is refused before anything is planned.
+    let mut doc = json(&plan);
+    doc["prefix"][1][0] = "q12".into();
+    let bad = d.join("bad.json");
+    std::fs::write(&bad, doc.to_string()).unwrap();
+    let o = ltlteam(&["revise", &m, &s(&bad), "--at", "1", "--block", "q6"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("does not hold"),
+        "{}",
+        text(&o.stderr)
+    );
+}
+
+#[test]
+fn revised_plans_are_read_back_by_every_command() {
+    let d = dir("read");
+    let m = s(&root().join("examples/grid4x4-3robots.yaml"));
+    let plan = d.join("plan.json");
+    planned(&m, &plan);
+    let first = d.join("first.json");
+    let o = ltlteam(&[
+        "revise",
+        &m,
+        &s(&plan),
+        "--at",
+        "4",
+        "--lose",
+        "R2",
+        "--at-region",
+        "R1=r5",
+        "-q",
+        "-o",
+        &s(&first),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    // A revision of the revision appends to the history and the changes.
+    let second = d.join("second.json");
+    let o = ltlteam(&[
+        "revise",
+        &m,
+        &s(&first),
+        "--at",
+        "2",
+        "--block-edge",
+        "r14,r15",
+        "--repair",
+        "-q",
+        "-o",
+        &s(&second),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let doc = json(&second);
+    let r = &doc["revision"];
+    assert_eq!(r["history"].as_array().unwrap().len(), 6);
+    let kinds: Vec<&str> = r["changes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["kind"].as_str().unwrap())
+        .collect();
+    assert_eq!(kinds, ["at_region", "lose", "block_edge"]);
+    assert_eq!(r["changes"][2]["from"], 6);
+    let sched = d.join("schedule.json");
+    let svg = d.join("second.svg");
+    for args in [
+        vec!["verify", &m, second.to_str().unwrap()],
+        vec![
+            "render",
+            &m,
+            second.to_str().unwrap(),
+            "-o",
+            svg.to_str().unwrap(),
+        ],
+        vec![
+            "schedule",
+            &m,
+            second.to_str().unwrap(),
+            "-o",
+            sched.to_str().unwrap(),
+        ],
+        vec![
+            "verify-schedule",
+            &m,
+            second.to_str().unwrap(),
+            sched.to_str().unwrap(),
+        ],
+        vec!["simulate", &m, second.to_str().unwrap(), "--runs", "5"],
+    ] {
+        let o = ltlteam(&args);
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{args:?}: {} {}",
+            text(&o.stdout),
+            text(&o.stderr)
+        );
+        if args[0] == "render" {
+            let svg = std::fs::read_to_string(&svg).unwrap();
+            assert!(svg.contains(r#"id="history""#) && svg.contains(r#"id="blocked""#));
+        }
+        if args[0] == "simulate" {
+            assert!(
+                text(&o.stdout).contains("0 violating the task"),
+                "{}",
+                text(&o.stdout)
+            );
+        }
+    }
+    // A tampered history is caught: the lost robot moves.
+    let mut bad = doc.clone();
+    let last = bad["prefix"].as_array().map_or(0, |p| p.len());
+    let target = if last > 0 { "prefix" } else { "suffix" };
+    bad[target][0][1] = "r8".into();
+    let path = d.join("tampered.json");
+    std::fs::write(&path, bad.to_string()).unwrap();
+    let o = ltlteam(&["verify", &m, &s(&path)]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o.stdout));
+    // A blocked passage used by the plan is caught.
+    let mut bad = doc;
+    bad["revision"]["changes"][2] =
+        serde_json::json!({"kind": "block", "region": bad[target][0][0], "from": 5});
+    std::fs::write(&path, bad.to_string()).unwrap();
+    let o = ltlteam(&["verify", &m, &s(&path)]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o.stdout));
+    assert!(text(&o.stdout).contains("blocked"), "{}", text(&o.stdout));
+}
