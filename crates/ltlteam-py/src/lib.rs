@@ -831,6 +831,49 @@ fn waypoints(mission: &NativeMission, plan: &str) -> PyResult<String> {
     Ok(serde_json::to_string(&doc).expect("waypoint documents serialize"))
 }
 
+/// A schedule for the plan (schema `ltlteam/schedule/v1`): the minimal
+/// one, or the lockstep one.
+#[pyfunction]
+#[pyo3(signature = (mission, plan, lockstep=false))]
+fn schedule(py: Python<'_>, mission: &NativeMission, plan: &str, lockstep: bool) -> PyResult<String> {
+    let doc = read_document(plan)?;
+    let m = mission.loaded.mission.clone();
+    run_detached(py, None, |_| Ok(()), move || {
+        session::require_valid(&m, &doc)?;
+        let scheduled = ltlteam::schedule::execution(&m, &doc)?;
+        let schedule = if lockstep {
+            ltlteam::exec::Schedule::lockstep(&scheduled.execution)
+        } else {
+            ltlteam::schedule::schedule_for(&m, &scheduled)?.schedule
+        };
+        Ok(scheduled.document(&schedule).to_json_pretty())
+    })?
+    .map_err(value_error)
+}
+
+/// The workspace's geometry: each region's point (`at`, else its polygon's
+/// centroid, else none) and polygon, and the edges.
+#[pyfunction]
+fn geometry(mission: &NativeMission) -> String {
+    let env = &mission.loaded.mission.environment;
+    let regions: Vec<serde_json::Value> = env
+        .regions
+        .iter()
+        .map(|r| {
+            let point = r
+                .at
+                .or_else(|| r.polygon.as_ref().map(|p| ltlteam::env::polygons::centroid(p)));
+            serde_json::json!({"name": r.name, "point": point, "polygon": r.polygon})
+        })
+        .collect();
+    let edges: Vec<[&str; 2]> = env
+        .edges
+        .iter()
+        .map(|&(a, b, _)| [env.regions[a.index()].name.as_str(), env.regions[b.index()].name.as_str()])
+        .collect();
+    serde_json::json!({"regions": regions, "edges": edges}).to_string()
+}
+
 /// The native module.
 #[pymodule]
 fn _ltlteam(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -844,6 +887,8 @@ fn _ltlteam(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(render_svg, m)?)?;
     m.add_function(wrap_pyfunction!(render_html, m)?)?;
     m.add_function(wrap_pyfunction!(waypoints, m)?)?;
+    m.add_function(wrap_pyfunction!(schedule, m)?)?;
+    m.add_function(wrap_pyfunction!(geometry, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("SETTINGS", settings_table())?;
     Ok(())

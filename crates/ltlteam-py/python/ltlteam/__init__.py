@@ -54,6 +54,7 @@ __all__ = [
     "plan_many",
     "render_html",
     "render_svg",
+    "schedule",
     "translate",
     "verify",
     "waypoints",
@@ -286,6 +287,12 @@ class Mission:
     def base_dir(self) -> str:
         """The folder the mission's maps are read from."""
         return self._native.base_dir
+
+    def geometry(self) -> Dict[str, Any]:
+        """The workspace's geometry: ``regions``, each ``{"name", "point",
+        "polygon"}`` (the point is the region's ``at``, else its polygon's
+        centroid, else ``None``), and ``edges`` as pairs of names."""
+        return json.loads(_ltlteam.geometry(self._native))
 
     def __reduce__(self):  # type: ignore[no-untyped-def]
         # Missions cross process boundaries (multiprocessing, Ray) as their
@@ -718,6 +725,22 @@ def _document(plan: Union[Plan, Mapping[str, Any], str], mission: Any) -> str:
         f"plan must be an ltlteam.Plan, a plan document (dict) or its JSON text, "
         f"not {type(plan).__name__}"
     )
+
+
+def schedule(
+    mission: Mission, plan: Union[Plan, Mapping[str, Any], str], *, lockstep: bool = False
+) -> Dict[str, Any]:
+    """A schedule for executing the plan without lockstep, as ``ltlteam
+    schedule`` writes it (schema ``ltlteam/schedule/v1``): the minimal one,
+    or with ``lockstep=True`` the full barrier. The plan is verified first.
+
+    >>> s = ltlteam.schedule(m, p)
+    >>> s["before"][0]
+    {'first': ['R2', 0], 'then': ['R1', 1], 'lag': 0}
+    """
+    doc = _document(plan, mission)
+    _expect(lockstep, "lockstep", bool, "a bool")
+    return json.loads(_ltlteam.schedule(mission._native, doc, lockstep))
 
 
 def verify(mission: Mission, plan: Union[Plan, Mapping[str, Any], str]) -> Verification:
