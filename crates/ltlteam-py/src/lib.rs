@@ -852,7 +852,7 @@ fn schedule(py: Python<'_>, mission: &NativeMission, plan: &str, lockstep: bool)
 }
 
 /// The workspace's geometry: each region's point (`at`, else its polygon's
-/// centroid, else none) and polygon, and the edges.
+/// centroid, else none) and polygon, the edges, and the robots' starts.
 #[pyfunction]
 fn geometry(mission: &NativeMission) -> String {
     let env = &mission.loaded.mission.environment;
@@ -871,7 +871,13 @@ fn geometry(mission: &NativeMission) -> String {
         .iter()
         .map(|&(a, b, _)| [env.regions[a.index()].name.as_str(), env.regions[b.index()].name.as_str()])
         .collect();
-    serde_json::json!({"regions": regions, "edges": edges}).to_string()
+    let m = &mission.loaded.mission;
+    let robots: Vec<serde_json::Value> = m
+        .robots
+        .iter()
+        .map(|r| serde_json::json!({"name": r.name, "start": env.regions[r.start.index()].name}))
+        .collect();
+    serde_json::json!({"regions": regions, "edges": edges, "robots": robots}).to_string()
 }
 
 /// The native module.

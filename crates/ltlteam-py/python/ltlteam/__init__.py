@@ -291,7 +291,8 @@ class Mission:
     def geometry(self) -> Dict[str, Any]:
         """The workspace's geometry: ``regions``, each ``{"name", "point",
         "polygon"}`` (the point is the region's ``at``, else its polygon's
-        centroid, else ``None``), and ``edges`` as pairs of names."""
+        centroid, else ``None``), ``edges`` as pairs of names, and
+        ``robots``, each ``{"name", "start"}``."""
         return json.loads(_ltlteam.geometry(self._native))
 
     def __reduce__(self):  # type: ignore[no-untyped-def]

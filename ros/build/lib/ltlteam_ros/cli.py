@@ -1,0 +1,100 @@
+"""The ``ltlteam-ros`` command: ``sim``, ``execute`` and ``demo``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import tempfile
+import time
+from typing import Dict, List, Optional
+
+
+def _fail(items: List[str]) -> Dict[str, float]:
+    out = {}
+    for item in items:
+        robot, _, at = item.partition(":")
+        try:
+            out[robot] = float(at)
+        except ValueError:
+            raise SystemExit(f"error: --fail takes ROBOT:SECONDS, found '{item}'")
+    return out
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    parser = argparse.ArgumentParser(prog="ltlteam-ros", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    sim = sub.add_parser("sim", help="a kinematic simulator of the team")
+    sim.add_argument("mission")
+    sim.add_argument("--speed", type=float, default=1.0, metavar="M_PER_S")
+    sim.add_argument("--jitter", type=float, default=0.0, metavar="SIGMA")
+    sim.add_argument("--seed", type=int, default=0)
+    sim.add_argument("--rate", type=float, default=20.0, metavar="HZ")
+    sim.add_argument("--fail", action="append", default=[], metavar="ROBOT:SECONDS",
+                     help="stop a robot for good after this many seconds (repeatable)")
+    ex = sub.add_parser("execute", help="execute a plan on the team")
+    ex.add_argument("mission")
+    ex.add_argument("plan")
+    ex.add_argument("--schedule", metavar="SCHEDULE.json")
+    ex.add_argument("--lockstep", action="store_true")
+    ex.add_argument("--cycles", type=int, metavar="N")
+    ex.add_argument("--tolerance", type=float, metavar="M")
+    ex.add_argument("--lost-after", type=float, metavar="SECONDS")
+    demo = sub.add_parser("demo", help="plan, schedule, simulate and execute")
+    demo.add_argument("mission")
+    demo.add_argument("--cycles", type=int, default=2, metavar="N")
+    demo.add_argument("--speed", type=float, default=1.0, metavar="M_PER_S")
+    demo.add_argument("--jitter", type=float, default=0.3, metavar="SIGMA")
+    args = parser.parse_args(argv)
+    if args.command == "sim":
+        from . import sim as s
+
+        return s.run(args.mission, args.speed, args.jitter, args.seed, args.rate, _fail(args.fail))
+    if args.command == "execute":
+        from . import executor as e
+
+        if args.cycles is not None and args.cycles < 1:
+            raise SystemExit("error: --cycles takes a number of cycles, 1 or more")
+        return e.run(args.mission, args.plan, args.schedule, args.lockstep, args.cycles,
+                     args.tolerance, args.lost_after)
+    return _demo(args)
+
+
+def _demo(args) -> int:
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+
+    import ltlteam
+
+    from .executor import Executor
+    from .sim import Simulator
+
+    mission = ltlteam.Mission.load(args.mission)
+    plan = ltlteam.plan(mission, time_limit=30)
+    if plan.suffix is None:
+        print(f"no plan: {plan.status}: {plan.reason}", file=sys.stderr)
+        return 1
+    print(f"plan: objective {plan.cost.objective}, {len(plan.prefix or [])} prefix and "
+          f"{len(plan.suffix)} cycle configurations")
+    rclpy.init()
+    sim = Simulator(mission, speed=args.speed, jitter=args.jitter)
+    node = Executor(mission, plan, None, False, args.cycles, None, None)
+    spin = SingleThreadedExecutor()
+    spin.add_node(sim)
+    spin.add_node(node)
+    started = time.monotonic()
+    try:
+        while node.exit_code is None:
+            spin.spin_once(timeout_sec=0.05)
+    except KeyboardInterrupt:
+        node.exit_code = 130
+    print(f"{node.events} arrivals in {time.monotonic() - started:.1f} s; exit {node.exit_code}")
+    spin.shutdown()
+    sim.destroy_node()
+    node.destroy_node()
+    rclpy.shutdown()
+    return node.exit_code or 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

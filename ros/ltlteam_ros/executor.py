@@ -1,0 +1,549 @@
+"""``ltlteam-ros execute``: the executor. It sends each robot its next
+waypoint on ``/<robot>/goal_pose`` as soon as the schedule allows (its
+``before`` orderings and ``together`` sets; the minimal schedule when none
+is given, the lockstep one with ``lockstep``) and the region is free (no
+other robot is in it or on its way there); between two regions with
+polygons it goes through a point of their shared border. A robot has
+arrived when its pose lies in the region it was sent to (polygons) or
+within the tolerance of its point. It publishes the plan, each robot's path
+and markers for RViz (transient-local QoS, again after every revision) and
+the progress at each arrival. A robot whose pose does not change for
+``lost_after`` seconds while it has a goal, or a region name on
+``/ltlteam/blocked``, makes it revise the plan from the team's state
+(``Plan.revise``); an infeasible revision stops every robot where it is."""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+import time
+from typing import Dict, List, Optional, Set, Tuple
+
+import rclpy
+from geometry_msgs.msg import Point as PointMsg
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Path
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from std_msgs.msg import String
+from visualization_msgs.msg import Marker, MarkerArray
+
+import ltlteam
+
+from .geometry import Workspace
+
+LATCHED = QoSProfile(
+    depth=1,
+    durability=DurabilityPolicy.TRANSIENT_LOCAL,
+    reliability=ReliabilityPolicy.RELIABLE,
+)
+RELIABLE = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+
+
+class Schedule:
+    """A schedule document (``ltlteam/schedule/v1``) as the executor reads
+    it: each robot's path through the plan's steps, the orderings and the
+    joined sets, by robot index."""
+
+    def __init__(self, doc: dict) -> None:
+        self.robots: List[str] = doc["robots"]
+        index = {r: i for i, r in enumerate(self.robots)}
+        self.P: int = doc["prefix_steps"]
+        self.C: int = doc["cycle_steps"]
+        self.paths: List[List[str]] = doc["paths"]
+        self.before: Dict[Tuple[int, int], List[Tuple[int, int, int]]] = {}
+        for b in doc.get("before", []):
+            a, s = index[b["first"][0]], b["first"][1]
+            r, t = index[b["then"][0]], b["then"][1]
+            self.before.setdefault((r, t), []).append((a, s, b.get("lag", 0)))
+        self.together: Dict[Tuple[int, int], List[Tuple[int, int]]] = {}
+        for group in doc.get("together", []):
+            members = [(index[m[0]], m[1]) for m in group]
+            for m in members:
+                self.together[m] = members
+
+    def step(self, g: int) -> int:
+        """The plan step of a robot's g-th configuration."""
+        return g if g < self.P else self.P + (g - self.P) % self.C
+
+    def occurrence(self, g: int) -> int:
+        return 0 if g < self.P else (g - self.P) // self.C
+
+    def region(self, r: int, g: int) -> str:
+        return self.paths[r][self.step(g)]
+
+    def moves(self, r: int, g: int) -> bool:
+        return self.region(r, g) != self.region(r, g + 1)
+
+    def cycle_moves(self, r: int) -> bool:
+        return any(self.moves(r, g) for g in range(self.P, self.P + self.C))
+
+
+class RobotState:
+    def __init__(self, name: str, region: str) -> None:
+        self.name = name
+        self.region = region
+        self.g = 0
+        self.target: Optional[str] = None
+        self.via: Optional[Tuple[float, float]] = None
+        self.goal: Optional[Tuple[float, float]] = None
+        self.pose: Optional[Tuple[float, float]] = None
+        self.moved_at = time.monotonic()
+        self.lost = False
+        self.finished = False
+
+
+class Executor(Node):
+    def __init__(
+        self,
+        mission: ltlteam.Mission,
+        plan: ltlteam.Plan,
+        schedule: Optional[dict] = None,
+        lockstep: bool = False,
+        cycles: Optional[int] = None,
+        tolerance: Optional[float] = None,
+        lost_after: Optional[float] = None,
+        revise_time_limit: float = 30.0,
+    ) -> None:
+        super().__init__("ltlteam_executor")
+        self.mission = mission
+        self.workspace = Workspace(mission.geometry())
+        self.lockstep = lockstep
+        self.cycles = cycles
+        self.tolerance = tolerance if tolerance is not None else self.workspace.spacing / 10
+        self.lost_after = lost_after
+        self.revise_time_limit = revise_time_limit
+        self.exit_code: Optional[int] = None
+        self.reason = ""
+        self.events = 0
+        self.revisions: List[dict] = []
+        self.pending_blocks: List[str] = []
+        self.pending_lost: Set[str] = set()
+        self.revising = False
+        self.resent = time.monotonic()
+        names = mission.robots
+        self.goal_pub = {n: self.create_publisher(PoseStamped, f"/{n}/goal_pose", 10) for n in names}
+        self.path_pub = {n: self.create_publisher(Path, f"/{n}/plan", LATCHED) for n in names}
+        self.plan_pub = self.create_publisher(String, "/ltlteam/plan", LATCHED)
+        self.marker_pub = self.create_publisher(MarkerArray, "/ltlteam/markers", LATCHED)
+        self.progress_pub = self.create_publisher(String, "/ltlteam/progress", RELIABLE)
+        for n in names:
+            self.create_subscription(PoseStamped, f"/{n}/pose", lambda m, n=n: self._pose(n, m), 10)
+        self.create_subscription(String, "/ltlteam/blocked", self._blocked, RELIABLE)
+        self.robots: List[RobotState] = []
+        self._start(plan, schedule)
+        self.create_timer(0.02, self._tick)
+
+    # The plan in force.
+
+    def _start(self, plan: ltlteam.Plan, schedule: Optional[dict]) -> None:
+        if plan.status not in ("found", "limit") or plan.suffix is None:
+            raise ValueError(f"the plan has no configurations to execute (status {plan.status})")
+        self.plan = plan
+        if schedule is None:
+            schedule = ltlteam.schedule(self.mission, plan, lockstep=self.lockstep)
+        self.schedule = Schedule(schedule)
+        if self.schedule.robots != self.mission.robots:
+            raise ValueError("the schedule's robots are not the mission's")
+        self.done: Dict[Tuple[int, int], int] = {}
+        old = {r.name: r for r in self.robots}
+        self.robots = []
+        for i, name in enumerate(self.mission.robots):
+            r = RobotState(name, self.schedule.region(i, 0))
+            if name in old:
+                r.pose, r.lost, r.moved_at = old[name].pose, old[name].lost, time.monotonic()
+            self.robots.append(r)
+            self._skip_stays(i)
+        self._publish_plan()
+
+    def _end(self) -> Optional[int]:
+        if self.cycles is None:
+            return None
+        return self.schedule.P + self.cycles * self.schedule.C
+
+    def _skip_stays(self, i: int) -> None:
+        """Moves robot i's counter past steps where it stays (no event)."""
+        s, r = self.schedule, self.robots[i]
+        end = self._end()
+        if r.g >= s.P and not s.cycle_moves(i):
+            r.finished = True
+            return
+        while not s.moves(i, r.g) and (end is None or r.g < end):
+            r.g += 1
+            if r.g >= s.P and not s.cycle_moves(i):
+                r.finished = True
+                return
+        if end is not None and r.g >= end:
+            r.finished = True
+
+    # Inputs.
+
+    def _pose(self, name: str, msg: PoseStamped) -> None:
+        r = self.robots[self.mission.robots.index(name)]
+        p = (msg.pose.position.x, msg.pose.position.y)
+        if r.pose is None or math.dist(p, r.pose) > 1e-4:
+            r.moved_at = time.monotonic()
+        r.pose = p
+
+    def _blocked(self, msg: String) -> None:
+        region = msg.data.strip()
+        if region not in self.mission.regions:
+            self.get_logger().error(f"/ltlteam/blocked: no region '{region}' in the mission; ignored")
+            return
+        self.pending_blocks.append(region)
+
+    # The loop.
+
+    def _tick(self) -> None:
+        if self.exit_code is not None:
+            return
+        now = time.monotonic()
+        for i, r in enumerate(self.robots):
+            if r.target is not None and r.pose is not None:
+                self._follow(i, r)
+            if (
+                self.lost_after is not None
+                and r.target is not None
+                and not r.lost
+                and now - r.moved_at > self.lost_after
+            ):
+                self.get_logger().warn(f"{r.name} has not moved for {self.lost_after} s: lost")
+                r.lost = True
+                self.pending_lost.add(r.name)
+        if self.pending_blocks or self.pending_lost:
+            # Revise once every robot still moving has arrived.
+            if all(r.target is None or r.lost for r in self.robots):
+                self._revise()
+            return
+        if all(r.finished or r.lost for r in self.robots):
+            self.exit_code = 0
+            return
+        # Goals go out again now and then: one published before a robot's
+        # driver was listening would be lost.
+        if now - self.resent > 0.5:
+            self.resent = now
+            for r in self.robots:
+                if r.target is not None and r.goal is not None and not r.lost:
+                    self._send(r, r.goal)
+        # Nothing starts before every robot's pose is known.
+        if any(r.pose is None for r in self.robots):
+            return
+        self._dispatch()
+
+    def _follow(self, i: int, r: RobotState) -> None:
+        assert r.target is not None and r.pose is not None
+        poly = self.workspace.polygons.get(r.target)
+        if r.via is not None:
+            if math.dist(r.pose, r.via) <= self.tolerance or (poly and _inside(r.pose, poly)):
+                r.via = None
+                self._send(r, self.workspace.point(r.target))
+        # Arrived at the region's point: a pose on the border would count as
+        # inside both regions, and a robot that turned back there would
+        # never have been in the region.
+        arrived = math.dist(r.pose, self.workspace.point(r.target)) <= self.tolerance and (
+            not poly or _inside(r.pose, poly)
+        )
+        if not arrived:
+            return
+        if r.via is not None:
+            r.via = None
+            self._send(r, self.workspace.point(r.target))
+        s = self.schedule
+        step = s.step(r.g)
+        self.done[(i, step)] = self.done.get((i, step), 0) + 1
+        r.region, r.target = r.target, None
+        r.g += 1
+        self.events += 1
+        self._skip_stays(i)
+        self._progress(r, i)
+
+    def _ready(self, i: int) -> bool:
+        """Whether robot i's next move may start, by the schedule."""
+        s, r = self.schedule, self.robots[i]
+        if r.finished or r.lost or r.target is not None:
+            return False
+        t, k = s.step(r.g), s.occurrence(r.g)
+        for a, s1, lag in s.before.get((i, t), []):
+            need = 1
+            if s1 >= s.P and t >= s.P:
+                if k - lag < 0:
+                    continue
+                need = k - lag + 1
+            elif t >= s.P and k > 0:
+                continue
+            if self.done.get((a, s1), 0) < need:
+                return False
+        return True
+
+    def _dispatch(self) -> None:
+        s = self.schedule
+        started: Set[int] = set()
+        for i, r in enumerate(self.robots):
+            if i in started or not self._ready(i):
+                continue
+            t, k = s.step(r.g), s.occurrence(r.g)
+            members = s.together.get((i, t))
+            batch = [i]
+            if members is not None:
+                mixed = any(m[1] < s.P for m in members) and any(m[1] >= s.P for m in members)
+                if not (mixed and k > 0):
+                    batch = []
+                    for j, step in members:
+                        rj = self.robots[j]
+                        if not self._ready(j) or s.step(rj.g) != step or s.occurrence(rj.g) != k:
+                            batch = []
+                            break
+                        batch.append(j)
+                    if not batch:
+                        continue
+            if not self._free(batch):
+                continue
+            for j in batch:
+                self._go(j)
+                started.add(j)
+
+    def _free(self, batch: List[int]) -> bool:
+        s = self.schedule
+        targets = {s.region(j, self.robots[j].g + 1) for j in batch}
+        for j, r in enumerate(self.robots):
+            if j in batch:
+                continue
+            if r.region in targets or (r.target is not None and r.target in targets):
+                return False
+        return True
+
+    def _go(self, i: int) -> None:
+        r = self.robots[i]
+        r.target = self.schedule.region(i, r.g + 1)
+        r.moved_at = time.monotonic()
+        r.via = self.workspace.border(r.region, r.target)
+        self._send(r, r.via if r.via is not None else self.workspace.point(r.target))
+
+    def _send(self, r: RobotState, p: Tuple[float, float]) -> None:
+        r.goal = p
+        msg = PoseStamped()
+        msg.header.frame_id = "map"
+        msg.header.stamp = self.get_clock().now().to_msg()
+        msg.pose.position.x, msg.pose.position.y = float(p[0]), float(p[1])
+        msg.pose.orientation.w = 1.0
+        self.goal_pub[r.name].publish(msg)
+
+    def _progress(self, r: RobotState, i: int) -> None:
+        s = self.schedule
+        robots = {}
+        for j, x in enumerate(self.robots):
+            g = x.g
+            robots[x.name] = {
+                "step": s.step(g),
+                "cycle": max(0, (g - s.P) // s.C) if g >= s.P else 0,
+                "region": x.region,
+            }
+        last_g = r.g
+        done_step = None
+        # The step of the move just completed.
+        for g in range(last_g - 1, -1, -1):
+            if s.moves(i, g):
+                done_step = (s.step(g), s.occurrence(g))
+                break
+        doc = {
+            "robots": robots,
+            "events": self.events,
+            "last": {
+                "robot": r.name,
+                "region": r.region,
+                "move": None if done_step is None else {"step": done_step[0], "occurrence": done_step[1]},
+            },
+            "revisions": len(self.revisions),
+        }
+        self.progress_pub.publish(String(data=json.dumps(doc)))
+
+    # Revision.
+
+    def _revise(self) -> None:
+        s = self.schedule
+        lost = sorted(self.pending_lost)
+        blocks = list(dict.fromkeys(self.pending_blocks))
+        self.pending_lost.clear()
+        self.pending_blocks.clear()
+        # Where each robot is: its region, or for a lost robot caught
+        # between two, the region its pose lies in.
+        where = []
+        for r in self.robots:
+            region = r.region
+            if r.target is not None and r.pose is not None:
+                found = self.workspace.region_of(r.pose, hint=[r.region, r.target])
+                region = found if found is not None else r.region
+                r.target = None
+            where.append(region)
+        step = min(r.g for r in self.robots)
+        planned = self._configuration(step)
+        placed = {r.name: where[i] for i, r in enumerate(self.robots) if where[i] != planned[i]}
+        started = time.monotonic()
+        try:
+            revised = self.plan.revise(
+                self.mission,
+                at=step,
+                block=blocks,
+                lose=lost,
+                at_region=placed,
+                time_limit=self.revise_time_limit,
+            )
+        except ValueError as e:
+            self._stop(f"the revision was refused: {e}")
+            return
+        record = {
+            "at": step,
+            "block": blocks,
+            "lose": lost,
+            "at_region": placed,
+            "status": revised.status,
+            "ms": round((time.monotonic() - started) * 1e3, 3),
+        }
+        self.revisions.append(record)
+        self.get_logger().info(f"revised: {json.dumps(record)}")
+        if revised.suffix is None:
+            self._stop(f"the revision is {revised.status}: {revised.reason}")
+            return
+        for r in self.robots:
+            r.region = where[self.robots.index(r)]
+            r.g = 0
+            r.finished = False
+            r.target = None
+        self._start(revised, None)
+
+    def _configuration(self, g: int) -> List[str]:
+        p = self.plan
+        k = g if g < len(p.prefix or []) else None
+        if k is not None:
+            return list(p.prefix[k])
+        suffix = p.suffix or []
+        return list(suffix[(g - len(p.prefix or [])) % len(suffix)])
+
+    def _stop(self, why: str) -> None:
+        for r in self.robots:
+            if r.pose is not None:
+                self._send(r, r.pose)
+        self.reason = why
+        self.get_logger().error(why)
+        self.exit_code = 1
+
+    # Outputs for RViz and late subscribers.
+
+    def _publish_plan(self) -> None:
+        p = self.plan
+        self.plan_pub.publish(String(data=p.to_json(indent=None)))
+        s = self.schedule
+        stamp = self.get_clock().now().to_msg()
+        markers = MarkerArray()
+        clear = Marker()
+        clear.action = Marker.DELETEALL
+        markers.markers.append(clear)
+        mid = 0
+        for name, poly in self.workspace.polygons.items():
+            m = _marker(mid, "regions", Marker.LINE_STRIP, stamp, (0.5, 0.5, 0.5))
+            m.scale.x = self.workspace.spacing / 40
+            m.points = [_point(x, y) for x, y in poly + [poly[0]]]
+            markers.markers.append(m)
+            mid += 1
+        if not self.workspace.polygons:
+            for name, (x, y) in self.workspace.points.items():
+                m = _marker(mid, "regions", Marker.SPHERE, stamp, (0.6, 0.6, 0.6))
+                m.pose.position.x, m.pose.position.y = x, y
+                m.scale.x = m.scale.y = m.scale.z = self.workspace.spacing / 4
+                markers.markers.append(m)
+                mid += 1
+        palette = [(0.0, 0.45, 0.7), (0.84, 0.37, 0.0), (0.0, 0.62, 0.45), (0.8, 0.47, 0.65), (0.9, 0.62, 0.0)]
+        for i, name in enumerate(s.robots):
+            path = Path()
+            path.header.frame_id = "map"
+            path.header.stamp = stamp
+            points = [self.workspace.point(q) for q in s.paths[i]]
+            for x, y in points:
+                pose = PoseStamped()
+                pose.header.frame_id = "map"
+                pose.header.stamp = stamp
+                pose.pose.position.x, pose.pose.position.y = x, y
+                pose.pose.orientation.w = 1.0
+                path.poses.append(pose)
+            self.path_pub[name].publish(path)
+            colour = palette[i % len(palette)]
+            line = _marker(mid, "paths", Marker.LINE_STRIP, stamp, colour)
+            line.scale.x = self.workspace.spacing / 15
+            line.points = [_point(x, y) for x, y in points]
+            markers.markers.append(line)
+            mid += 1
+            robot = _marker(mid, "robots", Marker.SPHERE, stamp, colour)
+            x, y = points[0]
+            robot.pose.position.x, robot.pose.position.y = x, y
+            robot.scale.x = robot.scale.y = robot.scale.z = self.workspace.spacing / 2
+            markers.markers.append(robot)
+            mid += 1
+        self.marker_pub.publish(markers)
+
+
+def _inside(p, poly) -> bool:
+    from .geometry import inside
+
+    return inside(p, poly)
+
+
+def _point(x: float, y: float) -> PointMsg:
+    q = PointMsg()
+    q.x, q.y = float(x), float(y)
+    return q
+
+
+def _marker(mid: int, ns: str, kind: int, stamp, colour) -> Marker:
+    m = Marker()
+    m.header.frame_id = "map"
+    m.header.stamp = stamp
+    m.ns = ns
+    m.id = mid
+    m.type = kind
+    m.action = Marker.ADD
+    m.pose.orientation.w = 1.0
+    m.color.r, m.color.g, m.color.b = colour
+    m.color.a = 1.0
+    return m
+
+
+def run(
+    mission_path: str,
+    plan_path: str,
+    schedule_path: Optional[str],
+    lockstep: bool,
+    cycles: Optional[int],
+    tolerance: Optional[float],
+    lost_after: Optional[float],
+) -> int:
+    mission = ltlteam.Mission.load(mission_path)
+    with open(plan_path, encoding="utf-8") as f:
+        doc = json.load(f)
+    check = ltlteam.verify(mission, doc)
+    if not check.valid:
+        print(f"error: {plan_path}: the plan does not hold for this mission: {check.message}", file=sys.stderr)
+        return 2
+    plan = ltlteam.Plan(doc, mission)
+    schedule = None
+    if schedule_path is not None:
+        with open(schedule_path, encoding="utf-8") as f:
+            schedule = json.load(f)
+    rclpy.init()
+    node = Executor(mission, plan, schedule, lockstep, cycles, tolerance, lost_after)
+    try:
+        while rclpy.ok() and node.exit_code is None:
+            rclpy.spin_once(node, timeout_sec=0.05)
+    except KeyboardInterrupt:
+        node.exit_code = 130
+    code = node.exit_code if node.exit_code is not None else 0
+    if code == 1:
+        print(f"error: {node.reason}", file=sys.stderr)
+    # Let the last messages go out.
+    end = time.monotonic() + 0.3
+    while rclpy.ok() and time.monotonic() < end:
+        rclpy.spin_once(node, timeout_sec=0.05)
+    node.destroy_node()
+    if rclpy.ok():
+        rclpy.shutdown()
+    return code

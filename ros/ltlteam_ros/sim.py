@@ -1,0 +1,111 @@
+"""``ltlteam-ros sim``: a kinematic simulator of the whole team in one
+node. Each robot starts at its start region's point, publishes
+``/<robot>/pose`` (``geometry_msgs/PoseStamped``, frame ``map``) at the
+rate given, takes goals on ``/<robot>/goal_pose`` and drives straight to
+the latest one at the speed given times a factor drawn for each leg
+(log-normal with the jitter as sigma, seeded), then stops. ``fail``
+stops robots for good at given times (a broken robot, for tests and
+demos)."""
+
+from __future__ import annotations
+
+import math
+import random
+import time
+from typing import Dict, List, Optional, Tuple
+
+import rclpy
+from geometry_msgs.msg import PoseStamped
+from rclpy.node import Node
+
+import ltlteam
+
+from .geometry import Workspace
+
+
+class Robot:
+    def __init__(self, name: str, at: Tuple[float, float]) -> None:
+        self.name = name
+        self.x, self.y = at
+        self.goal: Optional[Tuple[float, float]] = None
+        self.factor = 1.0
+        self.failed = False
+
+
+class Simulator(Node):
+    def __init__(
+        self,
+        mission: ltlteam.Mission,
+        speed: float = 1.0,
+        jitter: float = 0.0,
+        seed: int = 0,
+        rate: float = 20.0,
+        fail: Optional[Dict[str, float]] = None,
+    ) -> None:
+        super().__init__("ltlteam_sim")
+        geometry = mission.geometry()
+        self.workspace = Workspace(geometry)
+        self.speed = speed
+        self.jitter = jitter
+        self.random = random.Random(seed)
+        self.fail = dict(fail or {})
+        start_of = {r["name"]: r["start"] for r in geometry["robots"]}
+        self.robots: List[Robot] = []
+        self.publishers_: Dict[str, object] = {}
+        for name in mission.robots:
+            robot = Robot(name, self.workspace.point(start_of[name]))
+            self.robots.append(robot)
+            self.publishers_[name] = self.create_publisher(PoseStamped, f"/{name}/pose", 10)
+            self.create_subscription(
+                PoseStamped, f"/{name}/goal_pose", lambda msg, r=robot: self._goal(r, msg), 10
+            )
+        self.started = time.monotonic()
+        self.last = self.started
+        self.create_timer(1.0 / rate, self._step)
+
+    def _goal(self, robot: Robot, msg: PoseStamped) -> None:
+        goal = (msg.pose.position.x, msg.pose.position.y)
+        if goal != robot.goal:
+            robot.goal = goal
+            robot.factor = math.exp(self.random.gauss(0.0, self.jitter)) if self.jitter > 0 else 1.0
+
+    def _step(self) -> None:
+        now = time.monotonic()
+        dt = now - self.last
+        self.last = now
+        stamp = self.get_clock().now().to_msg()
+        for r in self.robots:
+            if r.name in self.fail and now - self.started >= self.fail[r.name]:
+                r.failed = True
+            if r.goal is not None and not r.failed:
+                gx, gy = r.goal
+                d = math.hypot(gx - r.x, gy - r.y)
+                step = self.speed * r.factor * dt
+                if d <= step:
+                    r.x, r.y = gx, gy
+                    r.goal = None
+                else:
+                    r.x += (gx - r.x) * step / d
+                    r.y += (gy - r.y) * step / d
+            msg = PoseStamped()
+            msg.header.frame_id = "map"
+            msg.header.stamp = stamp
+            msg.pose.position.x = float(r.x)
+            msg.pose.position.y = float(r.y)
+            msg.pose.orientation.w = 1.0
+            self.publishers_[r.name].publish(msg)
+
+
+def run(mission_path: str, speed: float, jitter: float, seed: int, rate: float, fail: Dict[str, float]) -> int:
+    mission = ltlteam.Mission.load(mission_path)
+    rclpy.init()
+    node = Simulator(mission, speed=speed, jitter=jitter, seed=seed, rate=rate, fail=fail)
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+    return 0

@@ -1,0 +1,241 @@
+"""The nodes on real DDS (Fast DDS on the loopback): the simulator, the
+executor and a recorder run as three processes on a domain of their own.
+Checked from the recording: every robot's observed regions (its arrivals)
+are its plan's (prefix, then the cycles asked for); no robot's pose lies in
+a region other than the two of its move (the observed sequence has no
+other); the arrivals respect every ordering of the schedule; robots keep a
+safety distance (docs/ros2.md); a blocked region and a lost robot mid-run
+make the executor revise, and the team finishes the revised plan.
+
+``LTLTEAM_ROS_REPORT=1`` prints the figures of the closing note."""
+
+import json
+import math
+import os
+import random
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+import ltlteam
+from ltlteam_ros.executor import Schedule
+from ltlteam_ros.geometry import Workspace
+
+ROOT = Path(__file__).resolve().parents[2]
+CASE_STUDY = ROOT / "examples" / "kloetzer-belta-2006.yaml"
+WAREHOUSE = ROOT / "examples" / "ros" / "warehouse10.yaml"
+PATROL = ROOT / "examples" / "ros" / "warehouse2-patrol.yaml"
+HERE = Path(__file__).resolve().parent
+
+
+def report(**figures):
+    if os.environ.get("LTLTEAM_ROS_REPORT"):
+        print("ROS-FIGURES " + json.dumps(figures), file=sys.stderr)
+
+
+@pytest.fixture
+def bus(monkeypatch):
+    """A DDS domain of its own, on the loopback only."""
+    env = dict(os.environ)
+    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    env["ROS_DOMAIN_ID"] = str(random.Random(os.getpid() ^ time.time_ns()).randrange(1, 200))
+    env["RMW_IMPLEMENTATION"] = "rmw_fastrtps_cpp"
+    return env
+
+
+def start(env, *args):
+    return subprocess.Popen(
+        [sys.executable, "-m", "ltlteam_ros.cli", *map(str, args)],
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+
+
+def run_team(env, tmp, mission, plan, cycles, sim_args=(), exec_args=(), during=None, timeout=240):
+    """Sim, recorder and executor as three processes; returns the
+    executor's exit code and stderr, the seconds it ran and the
+    recording."""
+    plan_file = tmp / "plan.json"
+    plan_file.write_text(plan.to_json())
+    record = tmp / "record.jsonl"
+    recorder = subprocess.Popen(
+        [sys.executable, str(HERE / "recorder.py"), str(mission), str(record)], env=env
+    )
+    sim = start(env, "sim", mission, *sim_args)
+    try:
+        deadline = time.time() + 30
+        while time.time() < deadline and not (record.exists() and '"pose"' in record.read_text()):
+            time.sleep(0.1)
+        began = time.monotonic()
+        ex = start(env, "execute", mission, plan_file, "--cycles", cycles, *exec_args)
+        if during is not None:
+            during(env)
+        _, err = ex.communicate(timeout=timeout)
+        seconds = time.monotonic() - began
+        time.sleep(0.3)
+    finally:
+        for p in (sim, recorder):
+            p.terminate()
+            p.wait(timeout=10)
+    lines = [json.loads(l) for l in record.read_text().splitlines() if l.strip()]
+    return ex.returncode, err, seconds, lines
+
+
+def observed(lines, workspace, robots):
+    """Each robot's sequence of regions, repeats collapsed."""
+    seq = {r: [] for r in robots}
+    for l in lines:
+        if "pose" not in l:
+            continue
+        region = workspace.region_of((l["x"], l["y"]), hint=seq[l["pose"]][-1:])
+        if region is not None and (not seq[l["pose"]] or seq[l["pose"]][-1] != region):
+            seq[l["pose"]].append(region)
+    return seq
+
+
+def expected(schedule, cycles):
+    out = []
+    for i in range(len(schedule.robots)):
+        regions = [schedule.region(i, g) for g in range(schedule.P + cycles * schedule.C + 1)]
+        collapsed = [regions[0]]
+        for q in regions[1:]:
+            if q != collapsed[-1]:
+                collapsed.append(q)
+        out.append(collapsed)
+    return out
+
+
+def min_distance(lines):
+    by_stamp = {}
+    for l in lines:
+        if "pose" in l:
+            by_stamp.setdefault(l["stamp"], {})[l["pose"]] = (l["x"], l["y"])
+    best = math.inf
+    for poses in by_stamp.values():
+        ps = list(poses.values())
+        for i in range(len(ps)):
+            for j in range(i + 1, len(ps)):
+                best = min(best, math.dist(ps[i], ps[j]))
+    return best
+
+
+def check_orderings(lines, schedule):
+    """Every `before` of the schedule holds among the arrivals, in the order
+    the progress messages reported them."""
+    index = {r: i for i, r in enumerate(schedule.robots)}
+    events = []
+    for l in lines:
+        if "progress" in l and l["progress"]["last"]["move"] is not None:
+            last = l["progress"]["last"]
+            events.append((index[last["robot"]], last["move"]["step"], last["move"]["occurrence"]))
+    position = {e: k for k, e in enumerate(events)}
+    checked = 0
+    for (b, t), firsts in schedule.before.items():
+        for a, s, lag in firsts:
+            for (rb, tb, k), at in position.items():
+                if (rb, tb) != (b, t):
+                    continue
+                if s >= schedule.P and t >= schedule.P:
+                    need = (a, s, k - lag)
+                    if k - lag < 0:
+                        continue
+                elif t >= schedule.P and k > 0:
+                    continue
+                else:
+                    need = (a, s, 0)
+                assert need in position and position[need] < at, f"{need} before {(rb, tb, k)}"
+                checked += 1
+    return len(events), checked
+
+
+def check_run(tmp, env, mission_path, cycles, sim_args=(), exec_args=(), lockstep=False, name=""):
+    mission = ltlteam.Mission.load(mission_path)
+    plan = ltlteam.plan(mission, time_limit=20)
+    assert plan.suffix is not None
+    schedule = Schedule(ltlteam.schedule(mission, plan, lockstep=lockstep))
+    workspace = Workspace(mission.geometry())
+    code, err, seconds, lines = run_team(
+        env, tmp, mission_path, plan, cycles, sim_args,
+        list(exec_args) + (["--lockstep"] if lockstep else []),
+    )
+    assert code == 0, err
+    seq = observed(lines, workspace, mission.robots)
+    want = expected(schedule, cycles)
+    for i, r in enumerate(mission.robots):
+        assert seq[r] == want[i], f"{r}: observed {seq[r]}, planned {want[i]}"
+    events, checked = check_orderings(lines, schedule)
+    distance = min_distance(lines)
+    cost = plan.cost.prefix + cycles * plan.cost.suffix
+    report(run=name, robots=len(mission.robots), cycles=cycles, events=events,
+           orderings_checked=checked, min_distance=round(distance, 4),
+           spacing=round(workspace.spacing, 4), seconds=round(seconds, 2), cost=cost,
+           seconds_per_cost=round(seconds / cost, 3) if cost else None)
+    return distance, workspace, seconds
+
+
+def test_the_case_study_with_the_minimal_schedule_and_jitter(tmp_path, bus):
+    distance, ws, _ = check_run(
+        tmp_path, bus, CASE_STUDY, 2, ["--jitter", "0.5", "--seed", "3"], name="case study, minimal"
+    )
+    # The safety distance of docs/ros2.md: a fifth of the smallest distance
+    # between two region points.
+    assert distance >= ws.spacing / 5, distance
+
+
+def test_the_case_study_in_lockstep(tmp_path, bus):
+    check_run(tmp_path, bus, CASE_STUDY, 2, ["--jitter", "0.5", "--seed", "3"], lockstep=True,
+              name="case study, lockstep")
+
+
+def test_ten_robots_in_the_warehouse(tmp_path, bus):
+    distance, ws, _ = check_run(
+        tmp_path, bus, WAREHOUSE, 2, ["--jitter", "0.5", "--seed", "5", "--speed", "4"],
+        name="warehouse, 10 robots",
+    )
+    assert distance >= ws.spacing / 5, distance
+
+
+def test_a_blocked_region_and_a_lost_robot_are_revised(tmp_path, bus):
+    mission = ltlteam.Mission.load(PATROL)
+    plan = ltlteam.plan(mission, time_limit=20)
+    blocked = "c3_3"
+
+    def block(env):
+        time.sleep(1.5)
+        code = (
+            "import rclpy, time\n"
+            "from std_msgs.msg import String\n"
+            "from rclpy.qos import QoSProfile, ReliabilityPolicy\n"
+            "rclpy.init(); n = rclpy.create_node('blocker')\n"
+            "p = n.create_publisher(String, '/ltlteam/blocked', QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))\n"
+            "end = time.time() + 5\n"
+            "while time.time() < end and p.get_subscription_count() == 0: rclpy.spin_once(n, timeout_sec=0.05)\n"
+            f"p.publish(String(data='{blocked}')); time.sleep(0.5)\n"
+        )
+        subprocess.run([sys.executable, "-c", code], env=env, check=True, timeout=30)
+
+    code, err, seconds, lines = run_team(
+        bus, tmp_path, PATROL, plan, 1,
+        sim_args=["--speed", "2", "--fail", "R1:5"],
+        exec_args=["--lost-after", "1.0"],
+        during=block,
+    )
+    assert code == 0, err
+    progress = [l["progress"] for l in lines if "progress" in l]
+    assert progress[-1]["revisions"] == 2, progress[-1]
+    # After the block, nobody is in the blocked region (but a robot that
+    # stood in it and left at once); the lost robot stays where it stopped.
+    ws = Workspace(mission.geometry())
+    first_revision = next(k for k, p in enumerate(progress) if p["revisions"] >= 1)
+    later = [p for p in progress[first_revision + 1 :]]
+    assert all(blocked not in [r["region"] for r in p["robots"].values()] for p in later)
+    stops = [(l["x"], l["y"]) for l in lines if l.get("pose") == "R1"][-20:]
+    assert max(math.dist(stops[0], p) for p in stops) < 1e-9
+    report(run="revision", robots=2, revisions=progress[-1]["revisions"],
+           events=progress[-1]["events"], seconds=round(seconds, 2),
+           final={r: ws.region_of(p) for r, p in [("R1", stops[-1])]})
