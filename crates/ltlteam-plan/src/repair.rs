@@ -53,11 +53,13 @@ pub(crate) fn detour_bound(mission: &Mission, from: &[RegionId], to: &[RegionId]
 }
 
 /// A collision-free team path from `from` to `to`, robots planned in
-/// order, each at most `horizon` steps; `None` when the order finds none.
+/// order, each at most `horizon` steps, entering only regions `open` (the
+/// task tolerates someone there); `None` when the order finds none.
 pub(crate) fn detour(
     mission: &Mission,
     from: &[RegionId],
     to: &[RegionId],
+    open: &[bool],
     horizon: usize,
 ) -> Option<Detour> {
     let n = from.len();
@@ -113,7 +115,7 @@ pub(crate) fn detour(
                 .chain(class.adjacency[r as usize].iter().copied())
             {
                 let nt = t + 1;
-                if held[nt][q.index()] || !free_from(nt, q.0) {
+                if (q.0 != r && !open[q.index()]) || held[nt][q.index()] || !free_from(nt, q.0) {
                     continue;
                 }
                 if q.0 != r && moves[t].contains(&(q.0, r)) {
@@ -183,9 +185,9 @@ mod tests {
         let m = corridor();
         let r = |n: &str| m.environment.region(n).expect("a region");
         // In a corridor they cannot swap ends.
-        assert!(detour(&m, &[r("a"), r("d")], &[r("d"), r("a")], 12).is_none());
+        assert!(detour(&m, &[r("a"), r("d")], &[r("d"), r("a")], &[true; 4], 12).is_none());
         // One steps aside for the other.
-        let d = detour(&m, &[r("a"), r("d")], &[r("b"), r("c")], 12).expect("a detour");
+        let d = detour(&m, &[r("a"), r("d")], &[r("b"), r("c")], &[true; 4], 12).expect("a detour");
         assert_eq!(d.configs.len(), 2);
         assert_eq!(d.configs.last().expect("a last"), &vec![r("b"), r("c")]);
         assert_eq!(

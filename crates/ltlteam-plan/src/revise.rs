@@ -369,7 +369,8 @@ fn prepare(rev: &Revision<'_>, options: &Options) -> Result<Result<Prepared, Str
 pub fn revise(
     rev: &Revision<'_>,
     options: Options,
-    repair: Option<&Future>,
+    old: Option<&Future>,
+    repair: bool,
     progress: &mut dyn FnMut(limits::Progress),
 ) -> Result<(Outcome, Stats, Method), PlanError> {
     let clock = Instant::now();
@@ -411,8 +412,8 @@ pub fn revise(
     }
     // The paper's cut (`lasso: accepting`) is the automaton's: a rejoined
     // old cycle need not be one, so such plans are planned afresh.
-    let repair = repair.filter(|_| rev.mission.objective.lasso == LassoMode::Free);
-    if let Some(future) = repair {
+    let old = old.filter(|_| rev.mission.objective.lasso == LassoMode::Free);
+    if let Some(future) = old.filter(|_| repair) {
         if let Some(plan) = rejoin(rev, &p, future, &options) {
             let spec = p.model.team(&p.changed);
             let mut stats = Stats {
@@ -429,8 +430,42 @@ pub fn revise(
             return Ok((Outcome::Found(plan), stats, Method::Repair));
         }
     }
+    let rejoin_after = old.map(|f| (f, options.clone()));
     let (outcome, mut stats) =
         pipeline::plan_model(&p.changed, &p.model, options, progress, clock)?;
+    // Stopped by a limit: the old plan rejoined stands in when it is
+    // better than what the search had.
+    let outcome = match (outcome, rejoin_after) {
+        (
+            Outcome::Limit {
+                reason,
+                plan,
+                lower_bound,
+            },
+            Some((future, mut options)),
+        ) => {
+            // A short grace past the limit, Ctrl-C still heard.
+            options.limits = crate::limits::Limits {
+                deadline: Some(Instant::now() + std::time::Duration::from_millis(200)),
+                cancel: options.limits.cancel.clone(),
+                ..crate::limits::Limits::default()
+            };
+            let rejoined = rejoin(rev, &p, future, &options)
+                .map(|r| narrow(&p, &r))
+                .filter(|r| plan.as_ref().is_none_or(|q| r.objective < q.objective));
+            let plan = rejoined.or(plan);
+            let lower_bound = match (&plan, lower_bound) {
+                (Some(q), Some(b)) => Some(b.min(q.objective)),
+                (_, b) => b,
+            };
+            Outcome::Limit {
+                reason,
+                plan,
+                lower_bound,
+            }
+        }
+        (other, _) => other,
+    };
     let (check, kept) = (&p.check, &p.kept);
     // Back to the whole team.
     stats.interchangeable = stats
@@ -452,6 +487,21 @@ pub fn revise(
         Outcome::Infeasible(why) => Outcome::Infeasible(cut_off(rev, &p, why)),
     };
     Ok((outcome, stats, Method::Replan))
+}
+
+/// A plan of the whole team narrowed to the robots left (the search's
+/// terms, before [`Check::widen`]).
+fn narrow(p: &Prepared, plan: &Plan) -> Plan {
+    let keep = |cs: &[Vec<RegionId>]| -> Vec<Vec<RegionId>> {
+        cs.iter()
+            .map(|c| p.kept.iter().map(|&i| c[i]).collect())
+            .collect()
+    };
+    Plan {
+        prefix: keep(&plan.prefix),
+        suffix: keep(&plan.suffix),
+        ..plan.clone()
+    }
 }
 
 /// The old plan's future from the team's step, whole team: the rest of
@@ -478,9 +528,37 @@ fn rejoin(rev: &Revision<'_>, p: &Prepared, future: &Future, options: &Options) 
     let current = keep(&rev.current);
     let regions = p.changed.environment.regions.len();
     let horizon = (2 * regions).clamp(16, 256) + current.len();
+    // Where the old future still holds from on: every later configuration
+    // and move (the cycle's closing one too) under the changes. A target
+    // from which it does not cannot be rejoined.
+    let blocked = rev.in_force().blocked;
+    let env = &p.changed.environment;
+    // The prefix's first configuration is the team's now: a blocked region
+    // may still be held there.
+    let fits = |c: &Vec<RegionId>, now: bool| {
+        lost_stay(c)
+            && p.kept.iter().enumerate().all(|(j, &i)| {
+                (now || !blocked[c[i].index()]) && p.changed.class_of(j).regions[c[i].index()]
+            })
+    };
+    let step_ok = |a: &Vec<RegionId>, b: &Vec<RegionId>| {
+        p.kept
+            .iter()
+            .enumerate()
+            .all(|(j, &i)| p.changed.class_of(j).move_cost(env, a[i], b[i]).is_some())
+    };
+    let n = all.len();
+    let cycle_ok = (pr..n)
+        .all(|k| fits(all[k], false) && step_ok(all[k], all[if k + 1 == n { pr } else { k + 1 }]));
+    let mut holds = vec![cycle_ok; n];
+    for k in (0..pr).rev() {
+        holds[k] = holds[k + 1] && fits(all[k], k == 0) && step_ok(all[k], all[k + 1]);
+    }
+    // Regions the task tolerates someone in, for the detours.
+    let open = crate::heuristic::allowed_regions(&p.model.automaton, &p.model.team(&p.changed));
     // Targets in order of their bound; the old future itself first.
     let mut targets: Vec<(u64, usize)> = (0..all.len())
-        .filter(|&k| lost_stay(all[k]))
+        .filter(|&k| holds[k])
         .filter_map(|k| {
             crate::repair::detour_bound(&p.changed, &current, &keep(all[k])).map(|b| (b, k))
         })
@@ -502,7 +580,7 @@ fn rejoin(rev: &Revision<'_>, p: &Prepared, future: &Future, options: &Options) 
                 configs: vec![current.clone()],
             }
         } else {
-            match crate::repair::detour(&p.changed, &current, &keep(all[k]), horizon) {
+            match crate::repair::detour(&p.changed, &current, &keep(all[k]), &open, horizon) {
                 Some(d) => d,
                 None => continue,
             }

@@ -324,7 +324,7 @@ fn check_mission(name: &str, m: &Mission, per_mission: u64, figures: &mut Figure
             s.step, s.changes
         );
         let clock = Instant::now();
-        let (outcome, stats, method) = revise(&rev, Options::default(), None, &mut |_| {})
+        let (outcome, stats, method) = revise(&rev, Options::default(), None, false, &mut |_| {})
             .unwrap_or_else(|e| panic!("{what}: {e}"));
         let replan_time = clock.elapsed().as_secs_f64();
         assert_eq!(method, Method::Replan);
@@ -429,8 +429,9 @@ fn check_mission(name: &str, m: &Mission, per_mission: u64, figures: &mut Figure
             suffix_cycles: p.suffix_cycles,
         };
         let clock = Instant::now();
-        let (repaired, _, method) = revise(&rev, Options::default(), Some(&future), &mut |_| {})
-            .unwrap_or_else(|e| panic!("{what}: {e}"));
+        let (repaired, _, method) =
+            revise(&rev, Options::default(), Some(&future), true, &mut |_| {})
+                .unwrap_or_else(|e| panic!("{what}: {e}"));
         let repair_time = clock.elapsed().as_secs_f64();
         match (&repaired, &found) {
             (Outcome::Found(r), Some(best)) => {

@@ -835,19 +835,29 @@ fn waypoints(mission: &NativeMission, plan: &str) -> PyResult<String> {
 /// one, or the lockstep one.
 #[pyfunction]
 #[pyo3(signature = (mission, plan, lockstep=false))]
-fn schedule(py: Python<'_>, mission: &NativeMission, plan: &str, lockstep: bool) -> PyResult<String> {
+fn schedule(
+    py: Python<'_>,
+    mission: &NativeMission,
+    plan: &str,
+    lockstep: bool,
+) -> PyResult<String> {
     let doc = read_document(plan)?;
     let m = mission.loaded.mission.clone();
-    run_detached(py, None, |_| Ok(()), move || {
-        session::require_valid(&m, &doc)?;
-        let scheduled = ltlteam::schedule::execution(&m, &doc)?;
-        let schedule = if lockstep {
-            ltlteam::exec::Schedule::lockstep(&scheduled.execution)
-        } else {
-            ltlteam::schedule::schedule_for(&m, &scheduled)?.schedule
-        };
-        Ok(scheduled.document(&schedule).to_json_pretty())
-    })?
+    run_detached(
+        py,
+        None,
+        |_| Ok(()),
+        move || {
+            session::require_valid(&m, &doc)?;
+            let scheduled = ltlteam::schedule::execution(&m, &doc)?;
+            let schedule = if lockstep {
+                ltlteam::exec::Schedule::lockstep(&scheduled.execution)
+            } else {
+                ltlteam::schedule::schedule_for(&m, &scheduled)?.schedule
+            };
+            Ok(scheduled.document(&schedule).to_json_pretty())
+        },
+    )?
     .map_err(value_error)
 }
 
@@ -860,16 +870,23 @@ fn geometry(mission: &NativeMission) -> String {
         .regions
         .iter()
         .map(|r| {
-            let point = r
-                .at
-                .or_else(|| r.polygon.as_ref().map(|p| ltlteam::env::polygons::centroid(p)));
+            let point = r.at.or_else(|| {
+                r.polygon
+                    .as_ref()
+                    .map(|p| ltlteam::env::polygons::centroid(p))
+            });
             serde_json::json!({"name": r.name, "point": point, "polygon": r.polygon})
         })
         .collect();
     let edges: Vec<[&str; 2]> = env
         .edges
         .iter()
-        .map(|&(a, b, _)| [env.regions[a.index()].name.as_str(), env.regions[b.index()].name.as_str()])
+        .map(|&(a, b, _)| {
+            [
+                env.regions[a.index()].name.as_str(),
+                env.regions[b.index()].name.as_str(),
+            ]
+        })
         .collect();
     let m = &mission.loaded.mission;
     let robots: Vec<serde_json::Value> = m

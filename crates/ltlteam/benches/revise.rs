@@ -40,7 +40,9 @@ fn scenario<'a>(m: &'a Mission, p: &Plan) -> Option<(Revision<'a>, Future, Strin
         }
     }
     let future = Future {
-        prefix: (step..p.prefix.len()).map(|k| p.prefix[k].clone()).collect(),
+        prefix: (step..p.prefix.len())
+            .map(|k| p.prefix[k].clone())
+            .collect(),
         cycle: p.suffix.clone(),
         suffix_cycles: p.suffix_cycles,
     };
@@ -54,7 +56,9 @@ fn scenario<'a>(m: &'a Mission, p: &Plan) -> Option<(Revision<'a>, Future, Strin
                 change: Change::Block(q),
             }],
         };
-        if let Ok((Outcome::Found(_), _, _)) = revise(&rev, Options::default(), None, &mut |_| {}) {
+        if let Ok((Outcome::Found(_), _, _)) =
+            revise(&rev, Options::default(), None, false, &mut |_| {})
+        {
             let name = m.environment.regions[q.index()].name.clone();
             return Some((rev, future, name));
         }
@@ -104,11 +108,27 @@ fn rungs(c: &mut Criterion) {
             b.iter(|| plan(black_box(&m), Options::default()).unwrap())
         });
         group.bench_function(format!("{short}/revise-block-{blocked}"), |b| {
-            b.iter(|| revise(black_box(&rev), Options::default(), None, &mut |_| {}).unwrap())
+            b.iter(|| {
+                revise(
+                    black_box(&rev),
+                    Options::default(),
+                    Some(&future),
+                    false,
+                    &mut |_| {},
+                )
+                .unwrap()
+            })
         });
         group.bench_function(format!("{short}/repair-block-{blocked}"), |b| {
             b.iter(|| {
-                revise(black_box(&rev), Options::default(), Some(&future), &mut |_| {}).unwrap()
+                revise(
+                    black_box(&rev),
+                    Options::default(),
+                    Some(&future),
+                    true,
+                    &mut |_| {},
+                )
+                .unwrap()
             })
         });
     }

@@ -392,7 +392,7 @@ pub fn revise(
 ) -> Result<Revised, Error> {
     let clock = std::time::Instant::now();
     let (rev, future) = prepare(mission, doc, req, spelling)?;
-    let result = revise::revise(&rev, options, req.repair.then_some(&future), progress);
+    let result = revise::revise(&rev, options, Some(&future), req.repair, progress);
     let (outcome, stats, method) = match result {
         Ok(r) => r,
         Err(e) => return Err(plan_error(&e, req, spelling).with_source(e)),

@@ -263,3 +263,53 @@ fn revised_plans_are_read_back_by_every_command() {
     assert_eq!(o.status.code(), Some(1), "{}", text(&o.stdout));
     assert!(text(&o.stdout).contains("blocked"), "{}", text(&o.stdout));
 }
+
+#[test]
+fn the_old_plan_rejoined_is_the_repair_and_stands_in_at_a_limit() {
+    let d = dir("rejoin");
+    let m = s(&root().join("testdata/ladder/grid9x9-3robots-surveil3.yaml"));
+    let plan = d.join("plan.json");
+    planned(&m, &plan);
+    // R2 passes r15 at step 5; the detour keeps clear of the obstacles the
+    // task forbids, and the old plan follows.
+    let out = d.join("repair.json");
+    let o = ltlteam(&[
+        "revise",
+        &m,
+        &s(&plan),
+        "--at",
+        "2",
+        "--block",
+        "r15",
+        "--repair",
+        "-q",
+        "-o",
+        &s(&out),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let doc = json(&out);
+    assert_eq!(doc["revision"]["method"], "repair");
+    assert!(ltlteam(&["verify", &m, &s(&out)]).status.success());
+    // Without --repair but with a state limit too small for the search, the
+    // rejoined old plan is the best plan so far.
+    let out = d.join("limit.json");
+    let o = ltlteam(&[
+        "revise",
+        &m,
+        &s(&plan),
+        "--at",
+        "2",
+        "--block",
+        "r15",
+        "--max-states",
+        "30",
+        "-q",
+        "-o",
+        &s(&out),
+    ]);
+    assert_eq!(o.status.code(), Some(3), "{}", text(&o.stderr));
+    let doc = json(&out);
+    assert_eq!(doc["status"], "limit");
+    assert!(doc["cost"]["objective"].as_f64().unwrap() >= doc["lower_bound"].as_f64().unwrap());
+    assert!(ltlteam(&["verify", &m, &s(&out)]).status.success());
+}
