@@ -16,6 +16,7 @@ pub mod astar;
 pub mod atoms;
 pub mod distances;
 pub mod heuristic;
+pub mod hold_bound;
 mod infeasible;
 pub mod lift;
 pub mod limits;

@@ -132,10 +132,18 @@ impl<'s> Moves<'s> {
         let mut letter2 = letter | atoms;
         let last = i + 1 == from.len();
         if last && self.spec.counting_mask != 0 {
-            let mut x = [0u16; crate::MAX_TEAM];
-            x[..i].copy_from_slice(&targets[..i]);
-            x[i] = q;
-            letter2 |= self.spec.counting_letter(&x[..=i]);
+            // On the stack for the teams the explicit search holds; larger
+            // teams (the A* search's wide states) take the heap.
+            if i < crate::MAX_TEAM {
+                let mut x = [0u16; crate::MAX_TEAM];
+                x[..i].copy_from_slice(&targets[..i]);
+                x[i] = q;
+                letter2 |= self.spec.counting_letter(&x[..=i]);
+            } else {
+                let mut x = targets[..i].to_vec();
+                x.push(q);
+                letter2 |= self.spec.counting_letter(&x);
+            }
         }
         if self.wide() {
             return Some((letter2, alive));

@@ -54,7 +54,51 @@ pub fn plan_with_progress(
         }
         other => other?,
     };
-    plan_model(mission, &model, options, progress, clock)
+    let (outcome, mut stats) = plan_model(mission, &model, options, progress, clock)?;
+    let outcome = match crate::hold_bound::hold_bound(mission) {
+        Some(bound) => with_bound(outcome, &mut stats, bound),
+        None => outcome,
+    };
+    Ok((outcome, stats))
+}
+
+/// The outcome with a further lower bound (millionths) taken in: a plan
+/// that meets it is optimal.
+fn with_bound(outcome: Outcome, stats: &mut Stats, bound: u128) -> Outcome {
+    match outcome {
+        Outcome::Found(p) => {
+            let lb = stats.lower_bound.unwrap_or(p.objective).max(bound);
+            stats.lower_bound = Some(lb.min(p.objective));
+            Outcome::Found(p)
+        }
+        Outcome::Limit {
+            plan: Some(p),
+            lower_bound,
+            reason,
+        } => {
+            let lb = lower_bound.unwrap_or(0).max(bound);
+            if lb >= p.objective {
+                stats.lower_bound = Some(p.objective);
+                Outcome::Found(p)
+            } else {
+                Outcome::Limit {
+                    plan: Some(p),
+                    lower_bound: Some(lb),
+                    reason,
+                }
+            }
+        }
+        Outcome::Limit {
+            plan: None,
+            lower_bound,
+            reason,
+        } => Outcome::Limit {
+            plan: None,
+            lower_bound: Some(lower_bound.unwrap_or(0).max(bound)),
+            reason,
+        },
+        other => other,
+    }
 }
 
 /// Plans the mission on a prepared task model (a revision's, or the

@@ -116,6 +116,36 @@ pub fn negated_task_model(mission: &Mission) -> Result<(TaskModel, bool), PlanEr
     Ok((task_model_of(mission, None, true)?, uses_next))
 }
 
+/// The task with its parts `F G a`, `F G b`, … merged into one
+/// `F G (a & b & …)`, the same words: goals held together (per robot, as
+/// users write them) translate to two states instead of one state a
+/// subset of goals reached.
+pub(crate) fn merge_holds(store: &mut Store, f: ltlteam_ltl::FormulaId) -> ltlteam_ltl::FormulaId {
+    use ltlteam_ltl::Node;
+    let Node::And(parts) = store.node(f).clone() else {
+        return f;
+    };
+    let mut held = Vec::new();
+    let mut rest = Vec::new();
+    for &p in parts.iter() {
+        match store.node(p) {
+            Node::Finally(g) => match store.node(*g) {
+                Node::Globally(x) => held.push(*x),
+                _ => rest.push(p),
+            },
+            _ => rest.push(p),
+        }
+    }
+    if held.len() < 2 {
+        return f;
+    }
+    let all = store.and(held);
+    let fg = store.globally(all);
+    let fg = store.finally(fg);
+    rest.push(fg);
+    store.and(rest)
+}
+
 fn task_model_of(
     mission: &Mission,
     automaton: Option<Buchi>,
@@ -123,6 +153,7 @@ fn task_model_of(
 ) -> Result<TaskModel, PlanError> {
     let mut store = Store::new();
     let f = mission.parse_task(&mut store).map_err(PlanError::Task)?;
+    let f = merge_holds(&mut store, f);
     let mut named = vec![false; mission.robots.len()];
     let mut resolve = |name: &str, offset: Option<usize>| -> Result<atoms::Atom, PlanError> {
         let atom = atoms::resolve(mission, name).map_err(|e| PlanError::UnknownAtom {

@@ -371,13 +371,33 @@ pub fn layout_counts_within(spec: &TeamSpec<'_>, within: &[bool]) -> (u128, u128
         .iter()
         .map(|&k| (1..=k as u128).fold(1u128, |a, b| a.saturating_mul(b)))
         .fold(1u128, |a, b| a.saturating_mul(b));
-    let states = sizes
+    // Where a block may be depends on its class only: the count is that of
+    // the classes' robots placed on disjoint sets of regions, times, for
+    // each class, the ways to split its robots' regions among its blocks
+    // (a multinomial). The counting runs over classes, not blocks, so
+    // named robots (a block each) cost nothing more.
+    let mut classes: Vec<ClassId> = blocks.iter().map(|b| b.class).collect();
+    classes.sort_unstable();
+    classes.dedup();
+    let mut split = 1u128;
+    let class_sizes: Vec<usize> = classes
+        .iter()
+        .map(|&c| {
+            let mut left = 0;
+            for b in blocks.iter().filter(|b| b.class == c) {
+                left += b.robots.len();
+                split = split.saturating_mul(quotient_count(left, b.robots.len()));
+            }
+            left
+        })
+        .collect();
+    let states = class_sizes
         .iter()
         .try_fold(1usize, |a, &k| a.checked_mul(k + 1))
         .filter(|&s| s <= 1 << 20);
     let Some(states) = states else {
-        // Too many blocks to count exactly: the count without the classes'
-        // restrictions, an upper bound.
+        // Too many classes to count exactly: the count without the
+        // classes' restrictions, an upper bound.
         let r = within.iter().filter(|&&x| x).count().max(spec.n());
         let ordered = ordered_count(r, spec.n());
         let quotient = if ordered == u128::MAX {
@@ -387,47 +407,56 @@ pub fn layout_counts_within(spec: &TeamSpec<'_>, within: &[bool]) -> (u128, u128
         };
         return (quotient, ordered);
     };
-    let index = |counts: &[usize]| -> usize {
-        counts
-            .iter()
-            .zip(&sizes)
-            .fold(0, |acc, (&c, &k)| acc * (k + 1) + c)
-    };
-    let decode = |mut s: usize| -> Vec<usize> {
-        let mut out = vec![0; sizes.len()];
-        for j in (0..sizes.len()).rev() {
-            out[j] = s % (sizes[j] + 1);
-            s /= sizes[j] + 1;
-        }
-        out
-    };
+    let may = |c: ClassId, r: usize| within[r] && spec.classes[c.index()].regions[r];
+    // State: how many robots of each class are placed, as mixed-radix
+    // digits (the last class the lowest digit).
+    let mut radix = vec![1usize; classes.len()];
+    for j in (0..classes.len().saturating_sub(1)).rev() {
+        radix[j] = radix[j + 1] * (class_sizes[j + 1] + 1);
+    }
     let mut ways = vec![0u128; states];
     ways[0] = 1;
     for r in 0..spec.env.regions.len() {
+        let open: Vec<usize> = (0..classes.len()).filter(|&j| may(classes[j], r)).collect();
+        if open.is_empty() {
+            continue;
+        }
         let mut next = ways.clone();
-        for s in 0..states {
-            if ways[s] == 0 {
+        for st in 0..states {
+            if ways[st] == 0 {
                 continue;
             }
-            let counts = decode(s);
-            for (bi, b) in blocks.iter().enumerate() {
-                if counts[bi] < sizes[bi] && may(b, r) {
-                    let mut c = counts.clone();
-                    c[bi] += 1;
-                    let t = index(&c);
-                    next[t] = next[t].saturating_add(ways[s]);
+            for &j in &open {
+                if (st / radix[j]) % (class_sizes[j] + 1) < class_sizes[j] {
+                    let t = st + radix[j];
+                    next[t] = next[t].saturating_add(ways[st]);
                 }
             }
         }
         ways = next;
     }
-    let quotient = ways[states - 1];
+    let quotient = ways[states - 1].saturating_mul(split);
     (quotient, quotient.saturating_mul(perms))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn counting_by_class_equals_counting_by_block() {
+        // Two classes on 5 regions, a named robot in each: enumerate.
+        let text = "environment:\n  regions: [a, b, c, d, e]\n  edges: [[a, b], [b, c], [c, d], [d, e]]\nclasses:\n  air: {regions: [a, b, c]}\nrobots:\n  - {name: R1, start: a}\n  - {name: R2, start: b, class: air}\n  - {name: R3, start: d}\n  - {name: R4, start: c, class: air}\ntask: G F R1@e & G F R2@a\n";
+        let m = ltlteam_env::parse_mission(text).expect("a mission");
+        let named = vec![true, true, false, false];
+        let spec = TeamSpec::new(&m, &[], &named);
+        let (quotient, ordered) = layout_counts(&spec);
+        // By hand: the two air robots on distinct regions of {a, b, c}
+        // (R2 named, R4 not: 3 x 2 ordered), the two ground robots on two
+        // of the three left (R1 named: 3 x 2).
+        assert_eq!(ordered, 36);
+        assert_eq!(quotient, 36);
+    }
 
     #[test]
     fn counts_are_exact_while_they_fit_and_saturate_for_good() {

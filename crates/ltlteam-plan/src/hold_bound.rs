@@ -1,0 +1,182 @@
+//! A lower bound for tasks that hold goals together: where the task is a
+//! conjunction with parts `F G φ`, φ a conjunction of atoms (`g`, `R@g`,
+//! `C@g`, `g>=n`, the per-robot form `F G R1@g1 & F G R2@g2 & …` too),
+//! every lasso's cycle satisfies φ in each of its configurations, so the
+//! prefix alone reaches a configuration that satisfies it: a placement of
+//! distinct robots on the goals. The cheapest such placement, each robot
+//! going its own shortest way, is a minimum-cost assignment of robots to
+//! goal regions (one Hungarian call), and no plan costs less. The other
+//! parts of the task only constrain the runs more, so they are left out.
+//!
+//! Exact when the goals are single regions (or one counted set); with
+//! several counted sets the assignment may fill one set beyond its count
+//! and another below it, which only lowers the bound. Goals whose regions
+//! overlap give no bound (one robot could serve two).
+
+use crate::assignment::{assignment, INF};
+use crate::atoms::{self, Atom, Who};
+use ltlteam_env::{Mission, COST_SCALE};
+use ltlteam_ltl::{FormulaId, Node, Store};
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+/// The most robots, and robot × goal-region pairs, the bound is computed
+/// for: beyond, it would cost more than it is worth before a search.
+const MAX_ROBOTS: usize = 1000;
+const MAX_PAIRS: usize = 2_000_000;
+
+/// The atoms φ of the task's parts `F G φ`, if every φ is a conjunction of
+/// atoms.
+fn held_atoms(store: &Store, f: FormulaId) -> Vec<String> {
+    let parts: Vec<FormulaId> = match store.node(f) {
+        Node::And(xs) => xs.to_vec(),
+        _ => vec![f],
+    };
+    let mut out = Vec::new();
+    for part in parts {
+        let Node::Finally(g) = store.node(part) else {
+            continue;
+        };
+        let Node::Globally(phi) = store.node(*g) else {
+            continue;
+        };
+        let conj: Vec<FormulaId> = match store.node(*phi) {
+            Node::And(xs) => xs.to_vec(),
+            _ => vec![*phi],
+        };
+        let mut names = Vec::new();
+        for c in conj {
+            match store.node(c) {
+                Node::Atom(a) => names.push(store.atom_name(*a).to_owned()),
+                // A part with more than atoms: left out whole.
+                _ => {
+                    names.clear();
+                    break;
+                }
+            }
+        }
+        out.extend(names);
+    }
+    out.sort();
+    out.dedup();
+    out
+}
+
+/// Each robot's cheapest cost from its start to every region (its class's
+/// moves), `INF` where it cannot get.
+fn costs_from(mission: &Mission, i: usize) -> Vec<u64> {
+    let class = mission.class_of(i);
+    let n = mission.environment.regions.len();
+    let mut dist = vec![INF; n];
+    let s = mission.robots[i].start.index();
+    dist[s] = 0;
+    let mut heap = BinaryHeap::new();
+    heap.push(Reverse((0u64, s)));
+    while let Some(Reverse((d, r))) = heap.pop() {
+        if d != dist[r] {
+            continue;
+        }
+        for &(q, c) in &class.adjacency[r] {
+            let nd = d.saturating_add(c);
+            if nd < dist[q.index()] {
+                dist[q.index()] = nd;
+                heap.push(Reverse((nd, q.index())));
+            }
+        }
+    }
+    dist
+}
+
+/// The bound (millionths) for the mission's task, when it has parts
+/// `F G φ` with goals that do not overlap and the team is not too large.
+pub fn hold_bound(mission: &Mission) -> Option<u128> {
+    let n = mission.robots.len();
+    if n > MAX_ROBOTS {
+        return None;
+    }
+    let mut store = Store::new();
+    let f = mission.parse_task(&mut store).ok()?;
+    let names = held_atoms(&store, f);
+    if names.is_empty() {
+        return None;
+    }
+    let goals: Vec<Atom> = names
+        .iter()
+        .map(|a| atoms::resolve(mission, a).ok())
+        .collect::<Option<_>>()?;
+    // Goals that share a region could be served by one robot.
+    let mut owner = vec![usize::MAX; mission.environment.regions.len()];
+    for (k, g) in goals.iter().enumerate() {
+        for &r in &g.regions {
+            if owner[r] != usize::MAX {
+                return None;
+            }
+            owner[r] = k;
+        }
+    }
+    let needed: usize = goals.iter().map(|g| g.at_least).sum();
+    if needed > n {
+        return None;
+    }
+    let columns: Vec<(usize, usize)> = goals
+        .iter()
+        .enumerate()
+        .flat_map(|(k, g)| g.regions.iter().map(move |&r| (k, r)))
+        .collect();
+    let dummies = n - needed;
+    if columns.len() + dummies < n || n * (columns.len() + dummies) > MAX_PAIRS {
+        return None;
+    }
+    let counts = |g: &Atom, i: usize| match g.who {
+        Who::Anyone => true,
+        Who::Robot(x) => x == i,
+        Who::Class(c) => mission.robots[i].class == c,
+    };
+    let cost: Vec<Vec<u64>> = (0..n)
+        .map(|i| {
+            let from = costs_from(mission, i);
+            columns
+                .iter()
+                .map(|&(k, r)| if counts(&goals[k], i) { from[r] } else { INF })
+                .chain(std::iter::repeat_n(0, dummies))
+                .collect()
+        })
+        .collect();
+    let picked = assignment(&cost)?;
+    let mut total = 0u128;
+    for (i, &c) in picked.iter().enumerate() {
+        let x = cost[i][c];
+        if x >= INF {
+            return None;
+        }
+        total += x as u128;
+    }
+    Some(total * COST_SCALE as u128)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn mission(task: &str) -> Mission {
+        let text = format!(
+            "environment:\n  regions: [a, b, c, d, e]\n  edges: [[a, b], [b, c], [c, d], [d, e]]\n  groups:\n    ends: [a, e]\nrobots:\n  - {{name: R1, start: a}}\n  - {{name: R2, start: b}}\n  - {{name: R3, start: c}}\ntask: \"{task}\"\n"
+        );
+        ltlteam_env::parse_mission(&text).expect("a mission")
+    }
+
+    #[test]
+    fn goals_held_together_cost_at_least_their_assignment() {
+        // d and e: R2 and R3 go there (2 + 2), or R3 to d and R2 to e (1 + 3).
+        assert_eq!(hold_bound(&mission("F G (d & e)")), Some(4_000_000));
+        // The per-robot form.
+        assert_eq!(hold_bound(&mission("F G R1@e & F G R3@a")), Some(6_000_000));
+        // A count over a group: both ends, nearest robots R1 (0) and R3 (2).
+        assert_eq!(hold_bound(&mission("F G ends>=2")), Some(2_000_000));
+        // Other parts are left out; overlapping goals give none.
+        assert_eq!(hold_bound(&mission("F G d & G F a")), Some(1_000_000));
+        assert_eq!(hold_bound(&mission("F G (a & ends)")), None);
+        assert_eq!(hold_bound(&mission("G F d")), None);
+        assert_eq!(hold_bound(&mission("F G (d | e)")), None);
+    }
+}

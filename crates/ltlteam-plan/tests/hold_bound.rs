@@ -1,0 +1,95 @@
+//! The bound for goals held together (`hold_bound`) never exceeds the
+//! team-run optimum of the brute-force reference, on seeded small missions
+//! of every form it reads: anonymous goals, the per-robot form, a count
+//! over a group, and those beside other parts of a task.
+
+mod support;
+
+use ltlteam_automata::Translator;
+use ltlteam_env::parse_mission;
+use ltlteam_plan::hold_bound::hold_bound;
+
+struct Rng(u64);
+
+impl Rng {
+    fn below(&mut self, n: usize) -> usize {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 % n as u64) as usize
+    }
+}
+
+#[test]
+fn the_hold_bound_is_a_lower_bound() {
+    let mut rng = Rng(0x401d_b0d5);
+    let (mut checked, mut tight) = (0, 0);
+    for case in 0..240 {
+        let n = 5 + rng.below(4);
+        let robots = 2 + rng.below(2);
+        let mut edges = Vec::new();
+        for i in 1..n {
+            edges.push((rng.below(i), i, 1 + rng.below(3)));
+        }
+        for _ in 0..rng.below(3) {
+            let (a, b) = (rng.below(n), rng.below(n));
+            if a != b
+                && !edges
+                    .iter()
+                    .any(|&(x, y, _)| (x, y) == (a, b) || (x, y) == (b, a))
+            {
+                edges.push((a, b, 1 + rng.below(3)));
+            }
+        }
+        let mut regions: Vec<usize> = (0..n).collect();
+        for i in (1..n).rev() {
+            regions.swap(i, rng.below(i + 1));
+        }
+        let q = |i: usize| format!("q{}", regions[i]);
+        let task = match case % 5 {
+            0 => format!("F G ({} & {})", q(0), q(1)),
+            1 => format!("F G R1@{} & F G R2@{}", q(0), q(1)),
+            2 => "F G grp>=2".to_owned(),
+            3 => format!("F G {} & G F {}", q(0), q(2)),
+            _ => format!("F G ({} & {}) & G !{}", q(0), q(1), q(3)),
+        };
+        let starts: Vec<String> = (0..robots).map(|i| q(n - 1 - i)).collect();
+        let text = format!(
+            "environment:\n  regions: [{}]\n  edges: [{}]\n  groups:\n    grp: [{}, {}, {}]\nrobots:\n{}task: \"{task}\"\n",
+            (0..n).map(|i| format!("q{i}")).collect::<Vec<_>>().join(", "),
+            edges
+                .iter()
+                .map(|(a, b, c)| format!("[q{a}, q{b}, {c}]"))
+                .collect::<Vec<_>>()
+                .join(", "),
+            q(0),
+            q(1),
+            q(2),
+            starts
+                .iter()
+                .enumerate()
+                .map(|(i, s)| format!("  - {{name: R{}, start: {s}}}\n", i + 1))
+                .collect::<String>(),
+        );
+        let m = parse_mission(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
+        let Some(bound) = hold_bound(&m) else {
+            continue;
+        };
+        let mut store = ltlteam_ltl::Store::new();
+        let f = m.parse_task(&mut store).unwrap();
+        let ba = Translator::new().translate(&store, f).unwrap();
+        if let Some(optimum) = support::team_run_optimum(&m, &ba) {
+            assert!(
+                bound <= optimum,
+                "case {case}: bound {bound} above the optimum {optimum}\n{text}"
+            );
+            checked += 1;
+            tight += usize::from(bound == optimum);
+        }
+    }
+    if std::env::var_os("LTLTEAM_REPORT").is_some() {
+        eprintln!("hold bound: {checked} missions checked, {tight} tight");
+    }
+    assert!(checked >= 150, "{checked} checked");
+    assert!(tight * 2 >= checked, "{tight} of {checked} tight");
+}
