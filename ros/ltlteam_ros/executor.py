@@ -39,6 +39,12 @@ LATCHED = QoSProfile(
     reliability=ReliabilityPolicy.RELIABLE,
 )
 RELIABLE = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+# Progress is kept for late subscribers too: the last 1000 messages.
+PROGRESS = QoSProfile(
+    depth=1000,
+    durability=DurabilityPolicy.TRANSIENT_LOCAL,
+    reliability=ReliabilityPolicy.RELIABLE,
+)
 
 
 class Schedule:
@@ -121,13 +127,13 @@ class Executor(Node):
         self.pending_blocks: List[str] = []
         self.pending_lost: Set[str] = set()
         self.revising = False
-        self.resent = time.monotonic()
+        self.listening = False
         names = mission.robots
         self.goal_pub = {n: self.create_publisher(PoseStamped, f"/{n}/goal_pose", 10) for n in names}
         self.path_pub = {n: self.create_publisher(Path, f"/{n}/plan", LATCHED) for n in names}
         self.plan_pub = self.create_publisher(String, "/ltlteam/plan", LATCHED)
         self.marker_pub = self.create_publisher(MarkerArray, "/ltlteam/markers", LATCHED)
-        self.progress_pub = self.create_publisher(String, "/ltlteam/progress", RELIABLE)
+        self.progress_pub = self.create_publisher(String, "/ltlteam/progress", PROGRESS)
         for n in names:
             self.create_subscription(PoseStamped, f"/{n}/pose", lambda m, n=n: self._pose(n, m), 10)
         self.create_subscription(String, "/ltlteam/blocked", self._blocked, RELIABLE)
@@ -219,16 +225,14 @@ class Executor(Node):
         if all(r.finished or r.lost for r in self.robots):
             self.exit_code = 0
             return
-        # Goals go out again now and then: one published before a robot's
-        # driver was listening would be lost.
-        if now - self.resent > 0.5:
-            self.resent = now
-            for r in self.robots:
-                if r.target is not None and r.goal is not None and not r.lost:
-                    self._send(r, r.goal)
-        # Nothing starts before every robot's pose is known.
+        # Nothing starts before every robot's pose is known and its driver
+        # listens for goals (a goal published before would be lost).
         if any(r.pose is None for r in self.robots):
             return
+        if not self.listening:
+            self.listening = all(p.get_subscription_count() > 0 for p in self.goal_pub.values())
+            if not self.listening:
+                return
         self._dispatch()
 
     def _follow(self, i: int, r: RobotState) -> None:

@@ -10,7 +10,7 @@ import time
 import rclpy
 from geometry_msgs.msg import PoseStamped
 from rclpy.node import Node
-from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import String
 
 import ltlteam
@@ -32,7 +32,11 @@ def main() -> None:
         String,
         "/ltlteam/progress",
         lambda m: out.write(json.dumps({"progress": json.loads(m.data), "t": time.time()}) + "\n"),
-        QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE),
+        QoSProfile(
+            depth=1000,
+            durability=DurabilityPolicy.TRANSIENT_LOCAL,
+            reliability=ReliabilityPolicy.RELIABLE,
+        ),
     )
     stop = []
     signal.signal(signal.SIGTERM, lambda *_: stop.append(1))
