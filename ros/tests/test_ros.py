@@ -239,3 +239,38 @@ def test_a_blocked_region_and_a_lost_robot_are_revised(tmp_path, bus):
     report(run="revision", robots=2, revisions=progress[-1]["revisions"],
            events=progress[-1]["events"], seconds=round(seconds, 2),
            final={r: ws.region_of(p) for r, p in [("R1", stops[-1])]})
+
+
+def test_twenty_robots_on_the_32x32_rung_complete_three_cycles(tmp_path, bus):
+    """The ladder's 32x32 rung with 20 robots, its regions placed on a 1 m
+    grid (cell r(32 y + x + 1) at (x, y)): the routed plan, 3 cycles."""
+    rung = ROOT / "testdata" / "ladder" / "grid32x32-20robots-surveil6-pair.yaml"
+    text = rung.read_text()
+    head, rest = text.split("  regions: [", 1)
+    names, rest = rest.split("]\n", 1)
+    placed = "".join(
+        f"    - {{name: {n}, at: [{(int(n[1:]) - 1) % 32}, {(int(n[1:]) - 1) // 32}]}}\n"
+        for n in names.split(", ")
+    )
+    mission_path = tmp_path / "rung.yaml"
+    mission_path.write_text(head + "  regions:\n" + placed + rest)
+    mission = ltlteam.Mission.load(mission_path)
+    plan = ltlteam.plan(mission, time_limit=10)
+    assert plan.suffix is not None
+    schedule = Schedule(ltlteam.schedule(mission, plan))
+    workspace = Workspace(mission.geometry())
+    code, err, seconds, lines = run_team(
+        bus, tmp_path, mission_path, plan, 3, ["--jitter", "0.5", "--seed", "9", "--speed", "4"]
+    )
+    assert code == 0, err
+    seq = observed(lines, workspace, mission.robots)
+    want = expected(schedule, 3)
+    for i, r in enumerate(mission.robots):
+        assert seq[r] == want[i], f"{r}: observed {seq[r]}, planned {want[i]}"
+    events, checked = check_orderings(lines, schedule)
+    distance = min_distance(lines)
+    assert distance >= workspace.spacing / 5, distance
+    cost = plan.cost.prefix + 3 * plan.cost.suffix
+    report(run="32x32 rung, 20 robots", robots=20, cycles=3, events=events,
+           orderings_checked=checked, min_distance=round(distance, 4), seconds=round(seconds, 2),
+           cost=cost, seconds_per_cost=round(seconds / cost, 3), status=plan.status)
