@@ -22,7 +22,7 @@ use std::collections::BinaryHeap;
 
 /// The most robots, and robot × goal-region pairs, the bound is computed
 /// for: beyond, it would cost more than it is worth before a search.
-const MAX_ROBOTS: usize = 1000;
+const MAX_ROBOTS: usize = 300;
 const MAX_PAIRS: usize = 2_000_000;
 
 /// The atoms φ of the task's parts `F G φ`, if every φ is a conjunction of

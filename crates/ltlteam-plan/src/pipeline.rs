@@ -54,8 +54,10 @@ pub fn plan_with_progress(
         }
         other => other?,
     };
+    let mut model = model;
+    model.hold_bound = crate::hold_bound::hold_bound(mission);
     let (outcome, mut stats) = plan_model(mission, &model, options, progress, clock)?;
-    let outcome = match crate::hold_bound::hold_bound(mission) {
+    let outcome = match model.hold_bound {
         Some(bound) => with_bound(outcome, &mut stats, bound),
         None => outcome,
     };
@@ -158,6 +160,14 @@ pub(crate) fn plan_model(
     } else {
         None
     };
+    // A first plan that meets the bound known before the search is optimal.
+    if let (Some(bound), Some((p, _))) = (model.hold_bound, &best) {
+        if bound >= p.objective {
+            stats.lower_bound = Some(p.objective);
+            stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+            return Ok((Outcome::Found(p.clone()), stats));
+        }
+    }
     if large {
         if let Some(outcome) = anytime::settled(mission, model, &spec, &best, &mut stats) {
             stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;

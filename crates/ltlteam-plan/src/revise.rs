@@ -351,6 +351,7 @@ fn prepare(rev: &Revision<'_>, options: &Options) -> Result<Result<Prepared, Str
         exact: model.exact,
         automaton,
         revision: Some(check.clone()),
+        hold_bound: None,
     };
     Ok(Ok(Prepared {
         changed,

@@ -26,6 +26,9 @@ pub struct TaskModel {
     /// How plans of this model are checked, when not against the mission
     /// alone: a revision's plans with the history and changes before them.
     pub(crate) revision: Option<std::sync::Arc<crate::revise::Check>>,
+    /// A lower bound (millionths) known before the search
+    /// ([`crate::hold_bound`]): a first plan that meets it ends the run.
+    pub(crate) hold_bound: Option<u128>,
 }
 
 impl TaskModel {
@@ -213,5 +216,6 @@ fn task_model_of(
         named,
         exact,
         revision: None,
+        hold_bound: None,
     })
 }
