@@ -42,6 +42,27 @@ fn distances_to(mission: &Mission, robot: usize, goal: RegionId) -> Vec<Option<u
     dist
 }
 
+/// The fewest moves robot `i` needs from `a` to `b`, `None` when it cannot
+/// get there.
+fn hops(mission: &Mission, i: usize, a: RegionId, b: RegionId) -> Option<usize> {
+    let class = mission.class_of(i);
+    let mut seen = vec![usize::MAX; mission.environment.regions.len()];
+    let mut queue = std::collections::VecDeque::from([a]);
+    seen[a.index()] = 0;
+    while let Some(r) = queue.pop_front() {
+        if r == b {
+            return Some(seen[r.index()]);
+        }
+        for &(q, _) in &class.adjacency[r.index()] {
+            if seen[q.index()] == usize::MAX {
+                seen[q.index()] = seen[r.index()] + 1;
+                queue.push_back(q);
+            }
+        }
+    }
+    None
+}
+
 /// A lower bound on any detour from `from` to `to`: the sum of each
 /// robot's own shortest cost, `None` when some robot cannot get there.
 pub(crate) fn detour_bound(mission: &Mission, from: &[RegionId], to: &[RegionId]) -> Option<u64> {
@@ -64,6 +85,13 @@ pub(crate) fn detour(
 ) -> Option<Detour> {
     let n = from.len();
     let regions = mission.environment.regions.len();
+    // Time enough for twice the longest robot's own way and a wait for
+    // each other robot, within the cap given.
+    let mut longest = 0;
+    for i in 0..n {
+        longest = longest.max(hops(mission, i, from[i], to[i])?);
+    }
+    let horizon = horizon.min(2 * longest + n + 8);
     // held[t][r]: region r is held at step t by a robot planned before.
     let mut held: Vec<Vec<bool>> = vec![vec![false; regions]; horizon + 1];
     // Moves made at step t (from, to), against swaps.

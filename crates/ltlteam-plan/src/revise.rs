@@ -518,6 +518,10 @@ pub struct Future {
     pub suffix_cycles: usize,
 }
 
+/// The most detours a repair tries (speed first: each is a space-time
+/// search per robot).
+const MAX_DETOURS: usize = 12;
+
 /// The cheapest verified plan that keeps the old future or rejoins it by
 /// a detour, if one is found.
 fn rejoin(rev: &Revision<'_>, p: &Prepared, future: &Future, options: &Options) -> Option<Plan> {
@@ -567,7 +571,7 @@ fn rejoin(rev: &Revision<'_>, p: &Prepared, future: &Future, options: &Options) 
     targets.sort_unstable();
     let mut best: Option<Plan> = None;
     let alpha = p.changed.objective.suffix_weight;
-    for &(bound, k) in targets.iter().take(64) {
+    for &(bound, k) in targets.iter().take(MAX_DETOURS) {
         if options.limits.reached(0, 0).is_some() {
             break;
         }
