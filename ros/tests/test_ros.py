@@ -153,11 +153,19 @@ def check_orderings(lines, schedule):
     return len(events), checked
 
 
-def check_run(tmp, env, mission_path, cycles, sim_args=(), exec_args=(), lockstep=False, name=""):
+def check_run(tmp, env, mission_path, cycles, sim_args=(), exec_args=(), lockstep=False, name="",
+              schedule_file=False):
     mission = ltlteam.Mission.load(mission_path)
     plan = ltlteam.plan(mission, time_limit=20)
     assert plan.suffix is not None
-    schedule = Schedule(ltlteam.schedule(mission, plan, lockstep=lockstep))
+    doc = ltlteam.schedule(mission, plan, lockstep=lockstep)
+    schedule = Schedule(doc)
+    if schedule_file:
+        # The schedule given to the executor (`--schedule`), not computed
+        # by it.
+        path = tmp / "schedule.json"
+        path.write_text(json.dumps(doc))
+        exec_args = list(exec_args) + ["--schedule", str(path)]
     workspace = Workspace(mission.geometry())
     code, err, seconds, lines = run_team(
         env, tmp, mission_path, plan, cycles, sim_args,
@@ -180,7 +188,8 @@ def check_run(tmp, env, mission_path, cycles, sim_args=(), exec_args=(), lockste
 
 def test_the_case_study_with_the_minimal_schedule_and_jitter(tmp_path, bus):
     distance, ws, _ = check_run(
-        tmp_path, bus, CASE_STUDY, 2, ["--jitter", "0.5", "--seed", "3"], name="case study, minimal"
+        tmp_path, bus, CASE_STUDY, 2, ["--jitter", "0.5", "--seed", "3"], name="case study, minimal",
+        schedule_file=True,
     )
     # The safety distance of docs/ros2.md: a fifth of the smallest distance
     # between two region points.
