@@ -5,20 +5,11 @@
 
 mod support;
 
+use support::Rng;
+
 use ltlteam_automata::Translator;
 use ltlteam_env::parse_mission;
 use ltlteam_plan::hold_bound::hold_bound;
-
-struct Rng(u64);
-
-impl Rng {
-    fn below(&mut self, n: usize) -> usize {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 % n as u64) as usize
-    }
-}
 
 #[test]
 fn the_hold_bound_is_a_lower_bound() {

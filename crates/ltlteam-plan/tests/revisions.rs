@@ -21,26 +21,14 @@
 
 mod support;
 
+use support::Rng;
+
 use ltlteam_automata::{Buchi, Translator};
 use ltlteam_env::{parse_mission, Mission, RegionId};
 use ltlteam_ltl::{LassoWord, Store};
 use ltlteam_plan::revise::{revise, Change, Dated, Future, Method, Revision};
 use ltlteam_plan::{plan, Options, Outcome, Plan};
 use std::time::Instant;
-
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-}
 
 fn seed(name: &str, k: u64) -> Rng {
     let mut h = 0xcbf2_9ce4_8422_2325u64 ^ k.wrapping_mul(0x9e37_79b9_7f4a_7c15);

@@ -13,30 +13,12 @@
 
 mod support;
 
+use support::Rng;
+
 use ltlteam_automata::Translator;
 use ltlteam_env::{parse_mission, Mission};
 use ltlteam_ltl::{parse, Store};
 use ltlteam_plan::{plan, Options, Outcome};
-
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-    fn shuffle<T>(&mut self, v: &mut [T]) {
-        for i in (1..v.len()).rev() {
-            let j = self.below(i + 1);
-            v.swap(i, j);
-        }
-    }
-}
 
 /// A connected random graph on `n` regions with a few extra edges.
 fn graph(rng: &mut Rng, n: usize) -> Vec<(usize, usize)> {

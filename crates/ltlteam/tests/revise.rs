@@ -2,24 +2,11 @@
 //! four revisions of the issue, bad input, revised plans read back by every
 //! command that takes a plan, and a revision of a revision.
 
+mod support;
+
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn ltlteam(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_ltlteam"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn root() -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+use support::{case_study, ltlteam, root, text};
 
 fn dir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("ltlteam-revise-{}-{name}", std::process::id()));
@@ -39,10 +26,6 @@ fn planned(mission: &str, out: &Path) {
 
 fn json(p: &Path) -> Value {
     serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
-}
-
-fn case_study() -> String {
-    s(&root().join("examples/kloetzer-belta-2006.yaml"))
 }
 
 #[test]

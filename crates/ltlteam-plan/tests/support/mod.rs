@@ -100,25 +100,28 @@ fn robot_moves(m: &Mission, i: usize, p: usize) -> Vec<(usize, u64)> {
 
 /// Every joint move of the ordered team, written from the rules directly.
 fn moves(m: &Mission, t: &[usize]) -> Vec<(Vec<usize>, u64)> {
-    let mut out = vec![(Vec::new(), 0u64)];
-    for (i, &p) in t.iter().enumerate() {
-        let options = robot_moves(m, i, p);
-        let mut next = Vec::new();
-        for (partial, cost) in &out {
-            for &(q, c) in &options {
-                let mut v: Vec<usize> = partial.clone();
-                v.push(q);
-                next.push((v, cost + c));
-            }
-        }
-        out = next;
+    moves_under(m, t, &Rules::none(m))
+}
+
+/// A seeded xorshift generator for the tests' families.
+pub struct Rng(pub u64);
+
+impl Rng {
+    pub fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
     }
-    out.retain(|(u, _)| {
-        (0..u.len()).all(|i| {
-            (0..u.len()).all(|j| i == j || (u[i] != u[j] && !(u[i] == t[j] && u[j] == t[i])))
-        })
-    });
-    out
+    pub fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+    pub fn shuffle<T>(&mut self, v: &mut [T]) {
+        for i in (1..v.len()).rev() {
+            let j = self.below(i + 1);
+            v.swap(i, j);
+        }
+    }
 }
 
 /// The ordered team's product, explicitly: nodes are (robot tuple,
