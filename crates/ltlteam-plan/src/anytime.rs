@@ -84,6 +84,23 @@ pub(crate) fn first_plans(
         record(stats, clock, progress, &p, bound, at);
         best = Some((p, bound));
     }
+    // A count held: the router plans the assignment's placement as single
+    // goals (a stronger task), and the plan is checked against the task.
+    if let Some(task) = crate::hold_bound::placement_task(mission) {
+        let mut placed = mission.clone();
+        placed.task = task;
+        if let Ok(model2) = crate::task::task_model(&placed, None) {
+            let spec2 = model2.team(&placed);
+            let bound = best.as_ref().map_or(0, |(_, b)| *b);
+            for (p, _, at) in routed_plans(&placed, &model2, &spec2).unwrap_or_default() {
+                let better = best.as_ref().is_none_or(|(b, _)| p.objective < b.objective);
+                if better && crate::engines::verify_plan(mission, model, &p, true).is_ok() {
+                    record(stats, clock, progress, &p, bound, at);
+                    best = Some((p, bound));
+                }
+            }
+        }
+    }
     Ok(best)
 }
 

@@ -90,6 +90,42 @@ fn costs_from(mission: &Mission, i: usize) -> Vec<u64> {
 /// The bound (millionths) for the mission's task, when it has parts
 /// `F G φ` with goals that do not overlap and the team is not too large.
 pub fn hold_bound(mission: &Mission) -> Option<u128> {
+    placed(mission).map(|(bound, _)| bound)
+}
+
+/// For a task that holds a count (`F G goals>=n`, `F G C@g>=n`), the task
+/// with the assignment's placement held too (`… & F G (g3 & g7 & …)`,
+/// `C@g3` for a class's count): a stronger task, whose plans are plans of
+/// the task, and one the router plans as single goals. `None` when no part
+/// counts or the bound does not apply.
+pub fn placement_task(mission: &Mission) -> Option<String> {
+    let (_, places) = placed(mission)?;
+    if places.iter().all(|(counted, _)| !counted) {
+        return None;
+    }
+    let atoms: Vec<&str> = places.iter().map(|(_, a)| a.as_str()).collect();
+    let held = format!("F G ({})", atoms.join(" & "));
+    // The placement implies every count it fills; when the task holds
+    // nothing else, it is the task to route.
+    let mut store = Store::new();
+    let f = mission.parse_task(&mut store).ok()?;
+    let parts: Vec<FormulaId> = match store.node(f) {
+        Node::And(xs) => xs.to_vec(),
+        _ => vec![f],
+    };
+    let only_holds = parts.iter().all(|&p| {
+        matches!(store.node(p), Node::Finally(g) if matches!(store.node(*g), Node::Globally(_)))
+    });
+    Some(if only_holds {
+        held
+    } else {
+        format!("({}) & {held}", mission.task)
+    })
+}
+
+/// The bound and the goal atoms of the assignment's placement (with
+/// whether the goal was a count).
+fn placed(mission: &Mission) -> Option<(u128, Vec<(bool, String)>)> {
     let n = mission.robots.len();
     if n > MAX_ROBOTS {
         return None;
@@ -144,14 +180,26 @@ pub fn hold_bound(mission: &Mission) -> Option<u128> {
         .collect();
     let picked = assignment(&cost)?;
     let mut total = 0u128;
+    let mut places = Vec::new();
+    let env = &mission.environment;
     for (i, &c) in picked.iter().enumerate() {
         let x = cost[i][c];
         if x >= INF {
             return None;
         }
         total += x as u128;
+        if let Some(&(k, r)) = columns.get(c) {
+            let g = &goals[k];
+            let region = &env.regions[r].name;
+            let atom = match g.who {
+                Who::Anyone => region.clone(),
+                Who::Robot(x) => format!("{}@{region}", mission.robots[x].name),
+                Who::Class(cl) => format!("{}@{region}", mission.classes[cl.index()].name),
+            };
+            places.push((g.at_least > 1 || g.regions.len() > 1, atom));
+        }
     }
-    Some(total * COST_SCALE as u128)
+    Some((total * COST_SCALE as u128, places))
 }
 
 #[cfg(test)]
@@ -177,6 +225,12 @@ mod tests {
         assert_eq!(hold_bound(&mission("F G d & G F a")), Some(1_000_000));
         assert_eq!(hold_bound(&mission("F G (a & ends)")), None);
         assert_eq!(hold_bound(&mission("G F d")), None);
+        // A count's placement: the ends, by R1 and R3.
+        assert_eq!(
+            placement_task(&mission("F G ends>=2")).as_deref(),
+            Some("F G (a & e)")
+        );
+        assert_eq!(placement_task(&mission("F G (d & e)")), None);
         assert_eq!(hold_bound(&mission("F G (d | e)")), None);
     }
 }
