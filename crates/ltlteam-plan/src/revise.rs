@@ -670,12 +670,22 @@ fn cut_off(rev: &Revision<'_>, p: &Prepared, why: String) -> String {
     if changes.is_empty() {
         return why;
     }
-    let blocked = rev.in_force().blocked;
-    let open = vec![false; blocked.len()];
+    // Regions the task lets nobody into (its `G !` parts) are closed
+    // before the changes as after.
+    let tolerated =
+        crate::heuristic::allowed_regions(&p.model.automaton, &p.model.team(&p.changed));
+    let forbidden: Vec<bool> = tolerated.iter().map(|&ok| !ok).collect();
+    let blocked: Vec<bool> = rev
+        .in_force()
+        .blocked
+        .iter()
+        .zip(&forbidden)
+        .map(|(&b, &f)| b || f)
+        .collect();
     let mut cut = Vec::new();
     for (j, &i) in p.kept.iter().enumerate() {
         let now = reach(&p.changed, j, rev.current[i], &blocked);
-        let before = reach(m, i, rev.current[i], &open);
+        let before = reach(m, i, rev.current[i], &forbidden);
         let lost = (0..now.len()).filter(|&r| before[r] && !now[r]).count();
         if lost == 0 {
             continue;

@@ -49,9 +49,10 @@ fn the_case_study_under_the_four_revisions() {
     let (code, doc, out) = revise(&["--at", "0", "--block", "q3"], "a.json");
     assert_eq!(code, Some(1), "{out}");
     assert_eq!(doc["status"], "infeasible");
+    let why = doc["reason"].as_str().unwrap();
     assert!(
-        doc["reason"].as_str().unwrap().contains("q3 blocked"),
-        "{doc}"
+        why.contains("(q3 blocked), R1 reaches only q1, q2"),
+        "{why}"
     );
     // Lose R2 at step 9 (it stands in q12): the meetings in q5 and q8 need
     // two robots, and one is left.
