@@ -77,13 +77,7 @@ impl Buchi {
     pub fn after(&self, letters: impl IntoIterator<Item = u64>) -> Buchi {
         let mut states = vec![self.initial.0];
         for l in letters {
-            let mut next: Vec<u32> = states
-                .iter()
-                .flat_map(|&s| self.targets(StateId(s), l))
-                .collect();
-            next.sort_unstable();
-            next.dedup();
-            states = next;
+            states = self.image(&states, l);
         }
         let mut edges: Vec<Edge> = states
             .iter()
@@ -98,6 +92,18 @@ impl Buchi {
         });
         out.initial = StateId(out.states.len() as u32 - 1);
         out
+    }
+
+    /// The states a set of states moves to on `letter`, sorted, without
+    /// repeats.
+    pub fn image(&self, states: &[u32], letter: u64) -> Vec<u32> {
+        let mut next: Vec<u32> = states
+            .iter()
+            .flat_map(|&s| self.targets(StateId(s), letter))
+            .collect();
+        next.sort_unstable();
+        next.dedup();
+        next
     }
 
     /// The states `s` moves to on `letter`, sorted, without repeats.

@@ -150,6 +150,36 @@ impl Distances {
     }
 }
 
+/// Robot `i`'s cheapest costs (thousandths) from `from` to every region,
+/// by its class's moves and their costs; [`crate::assignment::INF`] where
+/// it cannot get.
+pub(crate) fn class_costs(
+    mission: &ltlteam_env::Mission,
+    i: usize,
+    from: ltlteam_env::RegionId,
+) -> Vec<u64> {
+    use std::cmp::Reverse;
+    let class = mission.class_of(i);
+    let inf = crate::assignment::INF;
+    let mut dist = vec![inf; mission.environment.regions.len()];
+    dist[from.index()] = 0;
+    let mut heap = std::collections::BinaryHeap::new();
+    heap.push(Reverse((0u64, from.index())));
+    while let Some(Reverse((d, r))) = heap.pop() {
+        if d != dist[r] {
+            continue;
+        }
+        for &(q, c) in &class.adjacency[r] {
+            let nd = d.saturating_add(c);
+            if nd < dist[q.index()] {
+                dist[q.index()] = nd;
+                heap.push(Reverse((nd, q.index())));
+            }
+        }
+    }
+    dist
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

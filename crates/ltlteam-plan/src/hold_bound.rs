@@ -17,8 +17,6 @@ use crate::assignment::{assignment, INF};
 use crate::atoms::{self, Atom, Who};
 use ltlteam_env::{Mission, COST_SCALE};
 use ltlteam_ltl::{FormulaId, Node, Store};
-use std::cmp::Reverse;
-use std::collections::BinaryHeap;
 
 /// The most robots, and robot × goal-region pairs, the bound is computed
 /// for: beyond, it would cost more than it is worth before a search.
@@ -60,31 +58,6 @@ fn held_atoms(store: &Store, f: FormulaId) -> Vec<String> {
     out.sort();
     out.dedup();
     out
-}
-
-/// Each robot's cheapest cost from its start to every region (its class's
-/// moves), `INF` where it cannot get.
-fn costs_from(mission: &Mission, i: usize) -> Vec<u64> {
-    let class = mission.class_of(i);
-    let n = mission.environment.regions.len();
-    let mut dist = vec![INF; n];
-    let s = mission.robots[i].start.index();
-    dist[s] = 0;
-    let mut heap = BinaryHeap::new();
-    heap.push(Reverse((0u64, s)));
-    while let Some(Reverse((d, r))) = heap.pop() {
-        if d != dist[r] {
-            continue;
-        }
-        for &(q, c) in &class.adjacency[r] {
-            let nd = d.saturating_add(c);
-            if nd < dist[q.index()] {
-                dist[q.index()] = nd;
-                heap.push(Reverse((nd, q.index())));
-            }
-        }
-    }
-    dist
 }
 
 /// The bound (millionths) for the mission's task, when it has parts
@@ -170,7 +143,7 @@ fn placed(mission: &Mission) -> Option<(u128, Vec<(bool, String)>)> {
     };
     let cost: Vec<Vec<u64>> = (0..n)
         .map(|i| {
-            let from = costs_from(mission, i);
+            let from = crate::distances::class_costs(mission, i, mission.robots[i].start);
             columns
                 .iter()
                 .map(|&(k, r)| if counts(&goals[k], i) { from[r] } else { INF })

@@ -18,28 +18,13 @@ pub(crate) struct Detour {
     pub configs: Vec<Vec<RegionId>>,
 }
 
-/// Robots' shortest move costs to `goal` (the reverse search over each
-/// class's adjacency, which is symmetric), `None` where unreachable.
+/// Robot `i`'s cheapest costs to `goal` from every region (its class's
+/// moves are symmetric), `None` where it cannot get there.
 fn distances_to(mission: &Mission, robot: usize, goal: RegionId) -> Vec<Option<u64>> {
-    let class = mission.class_of(robot);
-    let n = mission.environment.regions.len();
-    let mut dist = vec![None; n];
-    let mut heap = BinaryHeap::new();
-    dist[goal.index()] = Some(0);
-    heap.push(Reverse((0u64, goal.0)));
-    while let Some(Reverse((d, r))) = heap.pop() {
-        if dist[r as usize] != Some(d) {
-            continue;
-        }
-        for &(q, c) in &class.adjacency[r as usize] {
-            let nd = d.saturating_add(c);
-            if dist[q.index()].is_none_or(|x| nd < x) {
-                dist[q.index()] = Some(nd);
-                heap.push(Reverse((nd, q.0)));
-            }
-        }
-    }
-    dist
+    crate::distances::class_costs(mission, robot, goal)
+        .into_iter()
+        .map(|d| (d < crate::assignment::INF).then_some(d))
+        .collect()
 }
 
 /// The fewest moves robot `i` needs from `a` to `b`, `None` when it cannot

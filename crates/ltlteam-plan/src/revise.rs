@@ -266,12 +266,7 @@ fn prepare(rev: &Revision<'_>, options: &Options) -> Result<Result<Prepared, Str
     for (k, c) in rev.history.iter().enumerate().skip(from) {
         let regions: Vec<u32> = c.iter().map(|r| r.0).collect();
         let letter = atoms::robots_letter(&tasked, &model.atoms, &regions);
-        let mut next: Vec<u32> = states
-            .iter()
-            .flat_map(|&s| ba.targets(StateId(s), letter))
-            .collect();
-        next.sort_unstable();
-        next.dedup();
+        let next = ba.image(&states, letter);
         if next.is_empty() {
             return none(format!(
                 "the history already breaks the task at its configuration {k}"
