@@ -159,7 +159,12 @@ fn rules(mission: &Mission, rev: &RevisionToCheck) -> Result<Rules, VerifyError>
                 r.closed.push((x.min(y), x.max(y), c.at));
             }
             ChangeKind::Lose(who) => earliest(&mut r.lost[robot(who)?], c.at),
-            ChangeKind::AtRegion(who, q) => r.placed.push((c.at, robot(who)?, region(q)?)),
+            ChangeKind::AtRegion(who, q) => {
+                // The last placement of a robot at a configuration counts.
+                let i = robot(who)?;
+                r.placed.retain(|&(at, j, _)| (at, j) != (c.at, i));
+                r.placed.push((c.at, i, region(q)?));
+            }
             ChangeKind::Task(t) => {
                 if r.task.as_ref().is_none_or(|(at, _)| *at <= c.at) {
                     r.task = Some((c.at, t.clone()));

@@ -245,6 +245,9 @@ pub fn prepare<'m>(
             )));
         }
         current[i] = r;
+        // A placement made at this configuration before (a revision at
+        // step 0 of a revised plan) is superseded.
+        changes.retain(|d| !(d.at == h && matches!(d.change, Change::AtRegion(j, _) if j == i)));
         changes.push(Dated {
             at: h,
             change: Change::AtRegion(i, r),

@@ -297,3 +297,58 @@ fn the_old_plan_rejoined_is_the_repair_and_stands_in_at_a_limit() {
     assert!(doc["cost"]["objective"].as_f64().unwrap() >= doc["lower_bound"].as_f64().unwrap());
     assert!(ltlteam(&["verify", &m, &s(&out)]).status.success());
 }
+
+#[test]
+fn a_robot_placed_again_at_the_same_step_is_where_the_last_placement_says() {
+    let d = dir("again");
+    let m = s(&root().join("examples/grid4x4-3robots.yaml"));
+    let plan = d.join("plan.json");
+    planned(&m, &plan);
+    let first = d.join("first.json");
+    let o = ltlteam(&[
+        "revise",
+        &m,
+        &s(&plan),
+        "--at",
+        "4",
+        "--at-region",
+        "R1=r5",
+        "-q",
+        "-o",
+        &s(&first),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    // Revised again at its own step 0: R1 is found elsewhere once more.
+    let second = d.join("second.json");
+    let o = ltlteam(&[
+        "revise",
+        &m,
+        &s(&first),
+        "--at",
+        "0",
+        "--at-region",
+        "R1=r9",
+        "--lose",
+        "R1",
+        "-q",
+        "-o",
+        &s(&second),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{} {}",
+        text(&o.stdout),
+        text(&o.stderr)
+    );
+    let doc = json(&second);
+    let placed: Vec<&Value> = doc["revision"]["changes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["kind"] == "at_region")
+        .collect();
+    assert_eq!(placed.len(), 1);
+    assert_eq!(placed[0]["region"], "r9");
+    assert!(ltlteam(&["verify", &m, &s(&second)]).status.success());
+}
