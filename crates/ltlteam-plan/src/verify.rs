@@ -215,6 +215,7 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
     };
     // Resolve names.
     let mut configs: Vec<Vec<usize>> = Vec::new();
+    let mut holder = vec![usize::MAX; env.regions.len()];
     for (g, c) in rev
         .history
         .iter()
@@ -232,20 +233,23 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
         }
         let mut ids = Vec::new();
         for r in c {
-            match env.regions.iter().position(|x| &x.name == r) {
-                Some(i) => ids.push(i),
+            match env.region(r) {
+                Some(i) => ids.push(i.index()),
                 None => return fail(format!("{k} names an unknown region '{r}'")),
             }
         }
-        for i in 0..ids.len() {
-            for j in i + 1..ids.len() {
-                if ids[i] == ids[j] {
-                    return fail(format!(
-                        "{k}: robots {} and {} are both in {}",
-                        names[i], names[j], env.regions[ids[i]].name
-                    ));
-                }
+        for (j, &r) in ids.iter().enumerate() {
+            let i = holder[r];
+            if i != usize::MAX {
+                return fail(format!(
+                    "{k}: robots {} and {} are both in {}",
+                    names[i], names[j], env.regions[r].name
+                ));
             }
+            holder[r] = j;
+        }
+        for &r in &ids {
+            holder[r] = usize::MAX;
         }
         configs.push(ids);
     }
@@ -302,17 +306,25 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
             }
         }
     }
+    // Each border's cost, by its two regions (the first listing counts):
+    // the workspace's, and each class's own.
+    let borders = |edges: &[(ltlteam_env::RegionId, ltlteam_env::RegionId, u64)]| {
+        let mut m: rustc_hash::FxHashMap<(usize, usize), u64> = rustc_hash::FxHashMap::default();
+        for &(p, q, c) in edges {
+            let (p, q) = (p.index(), q.index());
+            m.entry((p.min(q), p.max(q))).or_insert(c);
+        }
+        m
+    };
+    let env_borders = borders(&env.edges);
+    let class_borders: Vec<_> = mission.classes.iter().map(|c| borders(&c.edges)).collect();
     let edge_cost = |i: usize, x: usize, y: usize| -> Option<u64> {
-        let joins = |&&(p, q, _): &&(ltlteam_env::RegionId, ltlteam_env::RegionId, u64)| {
-            (p.index() == x && q.index() == y) || (p.index() == y && q.index() == x)
-        };
         let class = class_of[i];
-        let raw = class
-            .edges
-            .iter()
-            .find(joins)
-            .or_else(|| env.edges.iter().find(joins))
-            .map(|&(_, _, c)| c)?;
+        let key = (x.min(y), x.max(y));
+        let raw = class_borders[mission.robots[i].class.index()]
+            .get(&key)
+            .or_else(|| env_borders.get(&key))
+            .copied()?;
         // The class's factor, both in thousandths, rounded halves up; a
         // move too dear for 64 bits counts as the largest cost, which no
         // sum below passes unnoticed.
@@ -327,6 +339,9 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
         let (a, b) = (&configs[g], &configs[next]);
         let k = step_label(g);
         let mut total = 0;
+        // Who was where before the step.
+        let before: rustc_hash::FxHashMap<usize, usize> =
+            a.iter().enumerate().map(|(i, &r)| (r, i)).collect();
         for i in 0..a.len() {
             let (x, y) = (a[i], b[i]);
             if !wrap && placed(next, i).is_some() {
@@ -381,12 +396,14 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
                     label(at)
                 ));
             }
-            for j in 0..a.len() {
-                if j != i && a[j] == y && b[j] == x {
-                    return fail(format!(
-                        "{k}: robots {} and {} swap regions",
-                        names[i], names[j]
-                    ));
+            if x != y {
+                if let Some(&j) = before.get(&y) {
+                    if j != i && b[j] == x {
+                        return fail(format!(
+                            "{k}: robots {} and {} swap regions",
+                            names[i], names[j]
+                        ));
+                    }
                 }
             }
         }
