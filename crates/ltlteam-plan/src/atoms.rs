@@ -1,6 +1,10 @@
 //! What the task's atoms mean: a region or a group (`q`: some robot is
 //! there), a robot's place (`R@q`), a class's place (`C@q`), and counts
 //! (`q>=n`, `C@q>=n`: at least n distinct robots there).
+//!
+//! A task with more atoms than an automaton holds has its conjunctions of
+//! atoms taken as single atoms ([`crate::relabel`]): such a compound atom
+//! is named `(a ∧ b ∧ …)` after its parts and holds when all of them do.
 
 use ltlteam_env::{suggest, ClassId, Mission};
 
@@ -25,6 +29,21 @@ pub struct Atom {
     pub regions: Vec<usize>,
     /// How many robots, at least 1.
     pub at_least: usize,
+    /// For a compound atom, its parts (each a plain atom), all of which
+    /// must hold; then `who` is anyone, `regions` the parts' regions and
+    /// `at_least` 1. Empty for a plain atom.
+    pub parts: Vec<Atom>,
+}
+
+/// The name of the compound atom of the plain atoms `names`.
+pub fn compound_name(names: &[&str]) -> String {
+    format!("({})", names.join(" ∧ "))
+}
+
+/// The parts of a compound atom's name, if it is one.
+pub fn compound_parts(name: &str) -> Option<Vec<&str>> {
+    let inner = name.strip_prefix('(')?.strip_suffix(')')?;
+    inner.contains(" ∧ ").then(|| inner.split(" ∧ ").collect())
 }
 
 /// Why an atom means nothing in this mission: a sentence and a hint.
@@ -57,6 +76,28 @@ fn place_names(mission: &Mission) -> impl Iterator<Item = &str> {
 
 /// Reads an atom's name.
 pub fn resolve(mission: &Mission, name: &str) -> Result<Atom, AtomError> {
+    if let Some(names) = compound_parts(name).filter(|_| places(mission, name).is_none()) {
+        let parts = names
+            .iter()
+            .map(|n| resolve_plain(mission, n))
+            .collect::<Result<Vec<Atom>, AtomError>>()?;
+        let mut regions: Vec<usize> = parts
+            .iter()
+            .flat_map(|a| a.regions.iter().copied())
+            .collect();
+        regions.sort_unstable();
+        regions.dedup();
+        return Ok(Atom {
+            who: Who::Anyone,
+            regions,
+            at_least: 1,
+            parts,
+        });
+    }
+    resolve_plain(mission, name)
+}
+
+fn resolve_plain(mission: &Mission, name: &str) -> Result<Atom, AtomError> {
     let err = |message: String, suggestion: Option<String>| AtomError {
         message,
         suggestion,
@@ -132,12 +173,19 @@ pub fn resolve(mission: &Mission, name: &str) -> Result<Atom, AtomError> {
         who,
         regions,
         at_least,
+        parts: Vec::new(),
     })
 }
 
 /// Whether the atom can ever hold in this mission, and if not why (a
 /// phrase naming it).
 pub fn never_holds(mission: &Mission, name: &str, atom: &Atom) -> Option<String> {
+    if let Some(names) = compound_parts(name) {
+        return names
+            .iter()
+            .zip(&atom.parts)
+            .find_map(|(n, a)| never_holds(mission, n, a));
+    }
     let eligible: Vec<usize> = (0..mission.robots.len())
         .filter(|&i| match atom.who {
             Who::Anyone => true,
@@ -181,8 +229,26 @@ pub fn never_holds(mission: &Mission, name: &str, atom: &Atom) -> Option<String>
 }
 
 impl Atom {
+    /// The plain atoms whose robots this one asks for: its parts, or
+    /// itself.
+    pub fn demands(&self) -> &[Atom] {
+        if self.parts.is_empty() {
+            std::slice::from_ref(self)
+        } else {
+            &self.parts
+        }
+    }
+
+    /// Whether it is a compound atom.
+    pub fn is_compound(&self) -> bool {
+        !self.parts.is_empty()
+    }
+
     /// Whether the atom holds with the robots at `regions` (robot order).
     pub fn holds(&self, mission: &Mission, regions: &[u32]) -> bool {
+        if !self.parts.is_empty() {
+            return self.parts.iter().all(|a| a.holds(mission, regions));
+        }
         let count = regions
             .iter()
             .enumerate()

@@ -193,6 +193,16 @@ pub fn allowed_regions(ba: &Buchi, spec: &TeamSpec<'_>) -> Vec<bool> {
 /// Where a robot of block `b` makes atom `p` true (for a counting atom:
 /// where it counts).
 fn atom_sites(spec: &TeamSpec<'_>, b: usize, p: usize, atom_regions: &[Vec<usize>]) -> Vec<usize> {
+    if let Some(c) = spec.compounds.iter().find(|c| c.bit == 1 << p) {
+        // Some robot is in one of the regions of a part it counts for.
+        let mut sites: Vec<usize> = (0..c.need.len())
+            .filter(|&k| c.counts(k, b))
+            .flat_map(|k| c.regions[k].iter().copied())
+            .collect();
+        sites.sort_unstable();
+        sites.dedup();
+        return sites;
+    }
     if let Some(c) = spec.counting.iter().find(|c| c.bit == 1 << p) {
         return if c.counts[b] {
             atom_regions[p].clone()

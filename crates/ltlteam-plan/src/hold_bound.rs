@@ -20,8 +20,8 @@ use ltlteam_ltl::{FormulaId, Node, Store};
 
 /// The most robots, and robot × goal-region pairs, the bound is computed
 /// for: beyond, it would cost more than it is worth before a search.
-const MAX_ROBOTS: usize = 300;
-const MAX_PAIRS: usize = 2_000_000;
+const MAX_ROBOTS: usize = 2000;
+const MAX_PAIRS: usize = 4_000_000;
 
 /// The atoms φ of the task's parts `F G φ`, if every φ is a conjunction of
 /// atoms.
@@ -132,6 +132,31 @@ fn placed(mission: &Mission) -> Option<(u128, Vec<(bool, String)>)> {
         .enumerate()
         .flat_map(|(k, g)| g.regions.iter().map(move |&r| (k, r)))
         .collect();
+    // Every goal one robot's single region: no choice to make, the bound
+    // is the sum of their distances.
+    let named = goals
+        .iter()
+        .all(|g| matches!(g.who, Who::Robot(_)) && g.regions.len() == 1 && g.at_least == 1);
+    if named {
+        let env = &mission.environment;
+        let mut total = 0u128;
+        let mut places = Vec::new();
+        for g in &goals {
+            let (Who::Robot(x), &[r]) = (g.who, &g.regions[..]) else {
+                unreachable!("checked above");
+            };
+            let d = crate::distances::class_costs(mission, x, mission.robots[x].start)[r];
+            if d >= INF {
+                return None;
+            }
+            total += d as u128;
+            places.push((
+                false,
+                format!("{}@{}", mission.robots[x].name, env.regions[r].name),
+            ));
+        }
+        return Some((total * COST_SCALE as u128, places));
+    }
     let dummies = n - needed;
     if columns.len() + dummies < n || n * (columns.len() + dummies) > MAX_PAIRS {
         return None;

@@ -74,17 +74,10 @@ fn restricted(
     b
 }
 
-/// A sentence saying why no plan exists. `satisfying` is how many quotient
-/// starts could satisfy the task, computed only if the cheaper checks pass.
-pub fn explain(mission: &Mission, model: &TaskModel, team: &mut Team<'_, '_>) -> String {
+/// When the task needs atoms that never hold (without the edges that need
+/// them the automaton is empty): a sentence naming them.
+pub(crate) fn never_holding(mission: &Mission, model: &TaskModel) -> Option<String> {
     let ba = &model.automaton;
-    let atom_regions = &model.atom_regions;
-    let env = &mission.environment;
-    let n = mission.robots.len();
-    let regions = env.regions.len();
-    if ba.is_empty() {
-        return "the task is unsatisfiable: no sequence of configurations satisfies it".into();
-    }
     // Atoms that never hold: without the edges that need them, is the
     // automaton empty?
     let mut never = 0u64;
@@ -111,8 +104,28 @@ pub fn explain(mission: &Mission, model: &TaskModel, team: &mut Team<'_, '_>) ->
                 })
                 .map(|(_, r)| r)
                 .collect();
-            return format!("the task needs atoms that never hold: {}", used.join("; "));
+            return Some(format!(
+                "the task needs atoms that never hold: {}",
+                used.join("; ")
+            ));
         }
+    }
+    None
+}
+
+/// A sentence saying why no plan exists. `satisfying` is how many quotient
+/// starts could satisfy the task, computed only if the cheaper checks pass.
+pub fn explain(mission: &Mission, model: &TaskModel, team: &mut Team<'_, '_>) -> String {
+    let ba = &model.automaton;
+    let atom_regions = &model.atom_regions;
+    let env = &mission.environment;
+    let n = mission.robots.len();
+    let regions = env.regions.len();
+    if ba.is_empty() {
+        return "the task is unsatisfiable: no sequence of configurations satisfies it".into();
+    }
+    if let Some(reason) = never_holding(mission, model) {
+        return reason;
     }
     let places = model
         .atoms

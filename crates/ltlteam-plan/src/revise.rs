@@ -788,6 +788,32 @@ fn becomes(
     lost: &[bool],
     at: &[RegionId],
 ) -> Becomes {
+    if let (true, Some(names)) = (atom.is_compound(), atoms::compound_parts(name)) {
+        // Part by part: a part made false makes it false, parts made true
+        // drop out.
+        let mut kept: Vec<String> = Vec::new();
+        let mut changed = false;
+        for (n, a) in names.iter().zip(&atom.parts) {
+            match becomes(n, a, mission, lost, at) {
+                Becomes::Same => kept.push((*n).to_owned()),
+                Becomes::Constant(false) => return Becomes::Constant(false),
+                Becomes::Constant(true) => changed = true,
+                Becomes::Renamed(x) => {
+                    changed = true;
+                    kept.push(x);
+                }
+            }
+        }
+        return match (changed, kept.len()) {
+            (false, _) => Becomes::Same,
+            (true, 0) => Becomes::Constant(true),
+            (true, 1) => Becomes::Renamed(kept.remove(0)),
+            (true, _) => {
+                let refs: Vec<&str> = kept.iter().map(String::as_str).collect();
+                Becomes::Renamed(atoms::compound_name(&refs))
+            }
+        };
+    }
     let counted = |i: usize| match atom.who {
         Who::Anyone => true,
         Who::Robot(x) => x == i,

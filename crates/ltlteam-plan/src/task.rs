@@ -165,8 +165,10 @@ fn task_model_of(
             offset,
             suggestion: e.suggestion,
         })?;
-        if let atoms::Who::Robot(r) = atom.who {
-            named[r] = true;
+        for part in atom.demands() {
+            if let atoms::Who::Robot(r) = part.who {
+                named[r] = true;
+            }
         }
         Ok(atom)
     };
@@ -175,6 +177,15 @@ fn task_model_of(
     for name in store.atom_names() {
         resolve(name, find_offset(&mission.task, name))?;
     }
+    // More atoms than letters hold: conjunctions of atoms become single
+    // atoms (not for a given automaton, which is over the task's own).
+    let f = if automaton.is_none()
+        && crate::relabel::atom_count(&store, f) > ltlteam_automata::MAX_ATOMS
+    {
+        crate::relabel::relabel(&mut store, f)
+    } else {
+        f
+    };
     let mut exact = false;
     let automaton = match automaton {
         Some(b) => {

@@ -162,6 +162,74 @@ pub struct Counting {
     pub at_least: usize,
 }
 
+/// A compound atom ([`crate::relabel`]): it holds when each of its parts
+/// (plain atoms) does.
+#[derive(Clone, Debug)]
+pub struct Compound {
+    /// Its bit in letters.
+    pub bit: u64,
+    /// Per part: the blocks whose robots count (`None`: every block).
+    pub blocks: Vec<Option<Vec<usize>>>,
+    /// Per part: how many robots it needs.
+    pub need: Vec<usize>,
+    /// Per part: its regions.
+    pub regions: Vec<Vec<usize>>,
+    /// `by_region[r]`: the parts region `r` is a region of.
+    by_region: Vec<Vec<u32>>,
+}
+
+impl Compound {
+    fn new(
+        atom: &Atom,
+        bit: u64,
+        layout: &Layout,
+        robot_block: &[usize],
+        regions: usize,
+    ) -> Compound {
+        let mut by_region: Vec<Vec<u32>> = vec![Vec::new(); regions];
+        let mut blocks = Vec::new();
+        for (k, part) in atom.parts.iter().enumerate() {
+            for &r in &part.regions {
+                by_region[r].push(k as u32);
+            }
+            blocks.push(match part.who {
+                Who::Anyone => None,
+                Who::Robot(r) => Some(vec![robot_block[r]]),
+                Who::Class(c) => Some(
+                    (0..layout.blocks.len())
+                        .filter(|&b| layout.blocks[b].class == c)
+                        .collect(),
+                ),
+            });
+        }
+        Compound {
+            bit,
+            blocks,
+            need: atom.parts.iter().map(|a| a.at_least).collect(),
+            regions: atom.parts.iter().map(|a| a.regions.clone()).collect(),
+            by_region,
+        }
+    }
+
+    /// Whether a robot of block `b` counts for part `k`.
+    pub fn counts(&self, k: usize, b: usize) -> bool {
+        self.blocks[k].as_ref().is_none_or(|bs| bs.contains(&b))
+    }
+
+    /// Whether it holds with the robots of blocks `block_of` at `x`.
+    fn holds(&self, x: &[u16], block_of: &[usize]) -> bool {
+        let mut counts = vec![0usize; self.need.len()];
+        for (i, &r) in x.iter().enumerate() {
+            for &k in &self.by_region[r as usize] {
+                if self.counts(k as usize, block_of[i]) {
+                    counts[k as usize] += 1;
+                }
+            }
+        }
+        counts.iter().zip(&self.need).all(|(c, n)| c >= n)
+    }
+}
+
 /// What the team is and what its configurations make true: the layout,
 /// each class's motion, and the letter of every configuration.
 pub struct TeamSpec<'e> {
@@ -176,7 +244,10 @@ pub struct TeamSpec<'e> {
     pub block_atoms: Vec<Vec<u64>>,
     /// The counting atoms.
     pub counting: Vec<Counting>,
-    /// The bits of the counting atoms.
+    /// The compound atoms.
+    pub compounds: Vec<Compound>,
+    /// The bits of the counting and compound atoms (those read on the
+    /// whole configuration).
     pub counting_mask: u64,
     /// The hot path's copies, flat: `flat_atoms[slot_base[i] + r]` is
     /// `block_atoms[block of slot i][r]`.
@@ -198,8 +269,14 @@ impl<'e> TeamSpec<'e> {
         let robot_block = layout.block_of_robot(mission.robots.len());
         let mut block_atoms = vec![vec![0u64; regions]; layout.blocks.len()];
         let mut counting = Vec::new();
+        let mut compounds = Vec::new();
         let mut counting_mask = 0;
         for (p, atom) in atoms.iter().enumerate() {
+            if atom.is_compound() {
+                compounds.push(Compound::new(atom, 1 << p, &layout, &robot_block, regions));
+                counting_mask |= 1 << p;
+                continue;
+            }
             let counts: Vec<bool> = layout
                 .blocks
                 .iter()
@@ -250,6 +327,7 @@ impl<'e> TeamSpec<'e> {
             layout,
             block_atoms,
             counting,
+            compounds,
             counting_mask,
             flat_atoms,
             slot_base,
@@ -286,6 +364,11 @@ impl<'e> TeamSpec<'e> {
                 .filter(|&(i, &r)| c.counts[self.layout.block_of[i]] && c.inside[r as usize])
                 .count();
             if k >= c.at_least {
+                l |= c.bit;
+            }
+        }
+        for c in &self.compounds {
+            if c.holds(x, &self.layout.block_of) {
                 l |= c.bit;
             }
         }
