@@ -7,10 +7,11 @@ N distinct goal cells (seeded), and a task in one of four forms:
   anonymous   F G (g1 & ... & gN)
   counting    F G goals>=N   (a group of the N goal cells)
 
-Usage: movingai_mission.py MAP N SEED FORM > mission.yaml
+Usage: movingai_mission.py MAP N SEED FORM [--scen OUT.scen] > mission.yaml
 The mission names the map by its path relative to the output's folder
 (give --map-name to override); cells are named cX_Y as the grid reader
-names them.
+names them. --scen also writes the same starts and goals (robot i to
+goal i) as a MovingAI scenario, for MAPF solvers such as LaCAM3.
 """
 import argparse
 import os
@@ -32,12 +33,20 @@ def main():
     ap.add_argument("seed", type=int)
     ap.add_argument("form", choices=["labeled", "per-robot", "anonymous", "counting"])
     ap.add_argument("--map-name", help="the map's path as the mission names it")
+    ap.add_argument("--scen", help="also write the starts and goals as a MovingAI scenario")
     a = ap.parse_args()
     cells = free_cells(a.map)
     rnd = random.Random(a.seed)
     picked = rnd.sample(cells, 2 * a.n)
     starts, goals = picked[: a.n], picked[a.n :]
     name = lambda c: f"c{c[0]}_{c[1]}"
+    if a.scen:
+        with open(a.map) as f:
+            head = dict(l.split() for l in f.read().split("map")[0].strip().split("\n")[1:])
+        with open(a.scen, "w") as f:
+            f.write("version 1\n")
+            for s, g in zip(starts, goals):
+                f.write(f"0\t{os.path.basename(a.map)}\t{head['width']}\t{head['height']}\t{s[0]}\t{s[1]}\t{g[0]}\t{g[1]}\t0\n")
     robots = [f"R{i + 1}" for i in range(a.n)]
     if a.form == "labeled":
         task = "F G (" + " & ".join(f"{r}@{name(g)}" for r, g in zip(robots, goals)) + ")"

@@ -55,6 +55,11 @@ pub(crate) fn settled(
     best: &Option<(Plan, u128)>,
     stats: &mut Stats,
 ) -> Option<Outcome> {
+    if best.is_none() {
+        if let Some(reason) = crate::infeasible::never_holding(mission, model) {
+            return Some(Outcome::Infeasible(reason));
+        }
+    }
     match best {
         Some((p, bound)) if *bound >= p.objective => {
             stats.lower_bound = Some(p.objective);
@@ -77,10 +82,11 @@ pub(crate) fn first_plans(
     spec: &TeamSpec<'_>,
     stats: &mut Stats,
     clock: Instant,
+    limits: &crate::limits::Limits,
     progress: &mut dyn FnMut(Progress),
 ) -> Result<Option<(Plan, u128)>, PlanError> {
     let mut best: Option<(Plan, u128)> = None;
-    for (p, bound, at) in routed_plans(mission, model, spec)? {
+    for (p, bound, at) in routed_plans(mission, model, spec, limits)? {
         record(stats, clock, progress, &p, bound, at);
         best = Some((p, bound));
     }
@@ -92,7 +98,7 @@ pub(crate) fn first_plans(
         if let Ok(model2) = crate::task::task_model(&placed, None) {
             let spec2 = model2.team(&placed);
             let bound = best.as_ref().map_or(0, |(_, b)| *b);
-            for (p, _, at) in routed_plans(&placed, &model2, &spec2).unwrap_or_default() {
+            for (p, _, at) in routed_plans(&placed, &model2, &spec2, limits).unwrap_or_default() {
                 let better = best.as_ref().is_none_or(|(b, _)| p.objective < b.objective);
                 if better && crate::engines::verify_plan(mission, model, &p, true).is_ok() {
                     record(stats, clock, progress, &p, bound, at);
@@ -298,6 +304,7 @@ fn routed_plans(
     mission: &Mission,
     model: &TaskModel,
     spec: &TeamSpec<'_>,
+    limits: &crate::limits::Limits,
 ) -> Result<Vec<(Plan, u128, Instant)>, PlanError> {
     let Some(bound) = start_bound(mission, model, spec) else {
         return Ok(Vec::new());
@@ -316,10 +323,12 @@ fn routed_plans(
     let mut accept = |r: &crate::routing::Routed| {
         crate::engines::verify_plan(mission, model, &to_plan(r), true).is_ok()
     };
-    let router = crate::routing::Router::new(mission, spec, &model.automaton, &model.atoms);
-    let routed = router
+    let router = crate::routing::Router::new(mission, spec, &model.automaton, &model.atoms, limits);
+    let routed: Vec<(Plan, Instant)> = router
         .park(&mut accept)
-        .map(|r| (to_plan(&r), Instant::now()));
+        .into_iter()
+        .map(|(r, at)| (to_plan(&r), at))
+        .collect();
     // A robot shuttling between two demands may beat resting on all.
     let shuttle_plan = |r: &crate::routing::Shuttled| -> Plan {
         let last = r.configs.len() - 1;
@@ -339,7 +348,7 @@ fn routed_plans(
     let mut accept = |r: &crate::routing::Shuttled| {
         crate::engines::verify_plan(mission, model, &shuttle_plan(r), true).is_ok()
     };
-    let better_than = routed.as_ref().map_or(u128::MAX, |(p, _)| p.objective);
+    let better_than = routed.last().map_or(u128::MAX, |(p, _)| p.objective);
     let shuttled = crate::routing::shuttle(&router, better_than, &mut accept);
     Ok(routed
         .into_iter()

@@ -156,7 +156,15 @@ pub(crate) fn plan_model(
     // Under a time limit, or for a large team: first plans before the
     // exact search.
     let best = if timed || large {
-        anytime::first_plans(mission, model, &spec, &mut stats, clock, progress)?
+        anytime::first_plans(
+            mission,
+            model,
+            &spec,
+            &mut stats,
+            clock,
+            &options.limits,
+            progress,
+        )?
     } else {
         None
     };

@@ -10,15 +10,19 @@
 //! robots keep their start (or step to a region the label tolerates), and
 //! the robots are routed by prioritised planning (Silver, "Cooperative
 //! Pathfinding", AIIDE 2005): each robot in turn finds a cheapest path in
-//! space and time that avoids the regions and border crossings of the
-//! robots routed before it, waits where it must, and stays at its goal once
-//! it arrives. The plan is then the route as a prefix and the final
-//! configuration as a cycle of one step, and it goes to the independent
-//! verifier like every other plan; when the verifier refuses it (the
-//! transit broke the task), the next label is tried.
+//! space and time (by safe intervals, [`route`]) that avoids the regions
+//! and border crossings of the robots routed before it, waits where it
+//! must, and stays at its goal once it arrives; a robot that finds no way
+//! goes first in the next attempt. Where that fails, PIBT inside LaCAM
+//! ([`crate::pibt`]) moves all robots at once. The plan is then the route
+//! as a prefix and the final configuration as a cycle of one step, and it
+//! goes to the independent verifier like every other plan; when the
+//! verifier refuses it (the transit broke the task), the next label is
+//! tried. A verified plan is then improved by a large-neighbourhood search
+//! ([`crate::lns`]) and verified again.
 //!
 //! This is a heuristic: it finds a plan or gives up, never proves one
-//! optimal. The caller reports its gap to the A* bound.
+//! optimal. The caller reports its gap to the bounds.
 
 use crate::assignment::assignment;
 use crate::atoms::{Atom, Who};
@@ -45,55 +49,130 @@ const MAX_LABELS: usize = 8;
 
 pub(crate) use crate::assignment::INF;
 
-/// The cost from every region to the nearest of `sources` for robots of
-/// class `class` (the search's distance fields), [`INF`] where unreachable.
-fn field(spec: &TeamSpec<'_>, class: usize, allowed: &[bool], sources: &[usize]) -> Vec<u64> {
-    let distances = Distances::with_adjacency(&spec.classes[class].adjacency, allowed.to_vec());
-    distances
-        .field(sources)
-        .iter()
-        .map(|&d| if d == UNREACHABLE { INF } else { d as u64 })
-        .collect()
-}
-
-/// Space-time reservations of the robots routed so far.
+/// Space-time reservations of the robots routed so far; a robot's path
+/// may be taken out again (the large-neighbourhood search does).
 #[derive(Default)]
-struct Reservations {
-    /// (region, time) taken.
-    at: FxHashSet<(u16, u32)>,
+pub(crate) struct Reservations {
+    /// Per region, the times it is taken, sorted (twice when claimed
+    /// twice).
+    times: FxHashMap<u16, Vec<u32>>,
     /// (from, to, time of arrival): a robot crossed that border then.
-    crossing: FxHashSet<(u16, u16, u32)>,
+    crossing: FxHashMap<(u16, u16, u32), u32>,
     /// Regions taken for good from a time on (a parked robot).
     parked: FxHashMap<u16, u32>,
-    /// The last time each region is taken by a moving robot.
-    last_use: FxHashMap<u16, u32>,
 }
 
 impl Reservations {
+    #[cfg(test)]
     fn free(&self, r: u16, t: u32) -> bool {
-        !self.at.contains(&(r, t)) && self.parked.get(&r).is_none_or(|&from| t < from)
+        self.times
+            .get(&r)
+            .is_none_or(|ts| ts.binary_search(&t).is_err())
+            && self.parked.get(&r).is_none_or(|&from| t < from)
     }
 
-    fn add(&mut self, path: &[u16]) {
+    fn crossed(&self, from: u16, to: u16, t: u32) -> bool {
+        self.crossing.contains_key(&(from, to, t))
+    }
+
+    /// The free stretches of time of region `r`, in order: `(from, to)`
+    /// inclusive, the last one open (`to` is `u32::MAX`) unless a robot
+    /// parks there.
+    fn intervals(&self, r: u16, out: &mut Vec<(u32, u32)>) {
+        out.clear();
+        let end = self.parked.get(&r).copied().unwrap_or(u32::MAX);
+        let mut from = 0u32;
+        if let Some(ts) = self.times.get(&r) {
+            for &t in ts {
+                if t >= end {
+                    break;
+                }
+                if t > from {
+                    out.push((from, t - 1));
+                }
+                from = from.max(t + 1);
+            }
+        }
+        if from < end {
+            out.push((from, if end == u32::MAX { u32::MAX } else { end - 1 }));
+        }
+    }
+
+    fn claim(&mut self, r: u16, t: u32) {
+        let ts = self.times.entry(r).or_default();
+        let k = ts.partition_point(|&x| x <= t);
+        ts.insert(k, t);
+    }
+
+    fn release(&mut self, r: u16, t: u32) {
+        if let Some(ts) = self.times.get_mut(&r) {
+            if let Ok(k) = ts.binary_search(&t) {
+                ts.remove(k);
+            }
+        }
+    }
+
+    /// Robot start `r` held for the first two instants (a robot not yet
+    /// routed sits there).
+    pub(crate) fn claim_start(&mut self, r: u16) {
+        self.claim(r, 0);
+        self.claim(r, 1);
+    }
+
+    /// Takes back [`Reservations::claim_start`].
+    pub(crate) fn release_start(&mut self, r: u16) {
+        self.release(r, 0);
+        self.release(r, 1);
+    }
+
+    /// A path that ends parked at its last region.
+    pub(crate) fn add(&mut self, path: &[u16]) {
         let last = path.len() as u32 - 1;
         for (t, &r) in path.iter().enumerate() {
             let t = t as u32;
-            self.at.insert((r, t));
-            let e = self.last_use.entry(r).or_insert(0);
-            *e = (*e).max(t);
+            self.claim(r, t);
             if t > 0 && path[t as usize - 1] != r {
-                self.crossing.insert((path[t as usize - 1], r, t));
+                *self
+                    .crossing
+                    .entry((path[t as usize - 1], r, t))
+                    .or_insert(0) += 1;
             }
         }
         self.parked.insert(path[last as usize], last);
+    }
+
+    /// Takes out a path given to [`Reservations::add`].
+    pub(crate) fn remove(&mut self, path: &[u16]) {
+        for (t, &r) in path.iter().enumerate() {
+            let t = t as u32;
+            self.release(r, t);
+            if t > 0 && path[t as usize - 1] != r {
+                let key = (path[t as usize - 1], r, t);
+                if let Some(c) = self.crossing.get_mut(&key) {
+                    *c -= 1;
+                    if *c == 0 {
+                        self.crossing.remove(&key);
+                    }
+                }
+            }
+        }
+        self.parked.remove(&path[path.len() - 1]);
     }
 }
 
 /// The cheapest path in space and time for the robot of class `class` from
 /// `start` to `goal`, waiting allowed where the region allows it, avoiding
-/// the reservations, and arriving when nobody will pass the goal later.
+/// the reservations, and arriving when nobody will pass the goal later;
+/// among the cheapest, the earliest to arrive. `None` past `horizon`
+/// instants, `max_expanded` nodes, or when `stop` says so.
+///
+/// Safe-interval path planning (Phillips and Likhachev, "SIPP: Safe
+/// Interval Path Planning for Dynamic Environments", ICRA 2011): a node is
+/// a region and one of its stretches of free time, reached at some
+/// instant; waiting is free, so a node keeps every label (cost, arrival)
+/// that no other beats in both.
 #[allow(clippy::too_many_arguments)]
-fn route(
+pub(crate) fn route(
     spec: &TeamSpec<'_>,
     class: usize,
     allowed: &[bool],
@@ -102,67 +181,128 @@ fn route(
     to_goal: &[u64],
     taken: &Reservations,
     horizon: u32,
+    max_expanded: usize,
+    stop: &dyn Fn() -> bool,
 ) -> Option<(Vec<u16>, u64)> {
     let env = spec.env;
     let c = &spec.classes[class];
-    let settle = taken.last_use.get(&goal).map_or(0, |&t| t + 1);
-    // Nodes: (region, time); g = (cost, time); h = remaining cost along the
-    // static field.
-    type Key = (u16, u32);
-    let mut best: FxHashMap<Key, (u64, Key)> = FxHashMap::default();
-    // Ordered by (f, h, t): along equal bounds, progress before waiting.
-    type Entry = (u64, u64, u32, u64, u16);
-    let mut heap: BinaryHeap<Reverse<Entry>> = BinaryHeap::new();
-    if !taken.free(start, 0) {
+    let mut intervals: FxHashMap<u16, Vec<(u32, u32)>> = FxHashMap::default();
+    let mut scratch = Vec::new();
+    let mut interval_of = |r: u16, intervals: &mut FxHashMap<u16, Vec<(u32, u32)>>| {
+        if let std::collections::hash_map::Entry::Vacant(e) = intervals.entry(r) {
+            taken.intervals(r, &mut scratch);
+            e.insert(scratch.clone());
+        }
+    };
+    interval_of(start, &mut intervals);
+    let first = intervals[&start].first().copied();
+    if first.is_none_or(|(a, _)| a > 0) {
         return None;
     }
-    best.insert((start, 0), (0, (u16::MAX, 0)));
+    // Labels: (region, interval, arrival, cost, parent label).
+    struct Label {
+        region: u16,
+        interval: u32,
+        at: u32,
+        cost: u64,
+        parent: u32,
+    }
+    let mut labels: Vec<Label> = vec![Label {
+        region: start,
+        interval: 0,
+        at: 0,
+        cost: 0,
+        parent: u32::MAX,
+    }];
+    // Per (region, interval): the labels kept, as (cost, arrival).
+    let mut kept: FxHashMap<(u16, u32), Vec<(u64, u32)>> = FxHashMap::default();
+    kept.insert((start, 0), vec![(0, 0)]);
+    // Ordered by (f, h, arrival, label): along equal bounds, progress first.
+    type Entry = (u64, u64, u32, u32);
+    let mut heap: BinaryHeap<Reverse<Entry>> = BinaryHeap::new();
     let h0 = to_goal[start as usize];
-    heap.push(Reverse((h0, h0, 0, 0, start)));
+    if h0 >= INF {
+        return None;
+    }
+    heap.push(Reverse((h0, h0, 0, 0)));
     let mut expanded = 0usize;
-    while let Some(Reverse((_, _, t, g, r))) = heap.pop() {
-        if best.get(&(r, t)).is_some_and(|&(b, _)| b < g) {
+    while let Some(Reverse((_, _, _, id))) = heap.pop() {
+        let (r, k, t, g) = {
+            let l = &labels[id as usize];
+            (l.region, l.interval, l.at, l.cost)
+        };
+        // Beaten since it was pushed?
+        if kept[&(r, k)]
+            .iter()
+            .any(|&(c2, t2)| (c2, t2) != (g, t) && c2 <= g && t2 <= t)
+        {
             continue;
         }
-        if r == goal && t >= settle {
-            let mut path = vec![r];
-            let mut key = (r, t);
-            while let Some(&(_, prev)) = best.get(&key) {
-                if prev.0 == u16::MAX {
-                    break;
-                }
-                path.push(prev.0);
-                key = prev;
+        let (_, end) = intervals[&r][k as usize];
+        if r == goal && end == u32::MAX {
+            // Parked for good: unfold the waits.
+            let mut stops = Vec::new();
+            let mut at = id;
+            while at != u32::MAX {
+                let l = &labels[at as usize];
+                stops.push((l.region, l.at));
+                at = l.parent;
             }
-            path.reverse();
+            stops.reverse();
+            let mut path = Vec::with_capacity(t as usize + 1);
+            for w in stops.windows(2) {
+                let ((r0, t0), (_, t1)) = (w[0], w[1]);
+                path.extend(std::iter::repeat_n(r0, (t1 - t0) as usize));
+            }
+            path.push(r);
             return Some((path, g));
         }
         expanded += 1;
-        if t >= horizon || expanded > 4_000_000 {
-            continue;
+        if expanded % 1024 == 0 && stop() {
+            return None;
         }
-        let stay = c
-            .may_stay(env, ltlteam_env::RegionId(r as u32))
-            .then_some((r, 0u64));
-        let moves = c.adjacency[r as usize]
-            .iter()
-            .map(|&(q, cost)| (q.0 as u16, cost));
-        for (q, cost) in stay.into_iter().chain(moves) {
+        if expanded > max_expanded {
+            return None;
+        }
+        let may_wait = c.may_stay(env, ltlteam_env::RegionId(r as u32));
+        let last_leave = if may_wait { end } else { t };
+        for &(q, cost) in &c.adjacency[r as usize] {
+            let q = q.0 as u16;
             if !allowed[q as usize] || to_goal[q as usize] >= INF {
                 continue;
             }
-            let t2 = t + 1;
-            if !taken.free(q, t2) || (q != r && taken.crossing.contains(&(q, r, t2))) {
-                continue;
+            interval_of(q, &mut intervals);
+            let qs = &intervals[&q];
+            let lo = qs.partition_point(|&(_, b)| b < t + 1);
+            for (qk, &(a, b)) in qs.iter().enumerate().skip(lo) {
+                if a > last_leave.saturating_add(1) {
+                    break;
+                }
+                let mut t2 = a.max(t + 1);
+                // Not across a border another robot crosses the other way.
+                while t2 <= b && t2 <= last_leave.saturating_add(1) && taken.crossed(q, r, t2) {
+                    t2 += 1;
+                }
+                if t2 > b || t2 > last_leave.saturating_add(1) || t2 > horizon {
+                    continue;
+                }
+                let g2 = g + cost;
+                let list = kept.entry((q, qk as u32)).or_default();
+                if list.iter().any(|&(c2, ta)| c2 <= g2 && ta <= t2) {
+                    continue;
+                }
+                list.retain(|&(c2, ta)| !(g2 <= c2 && t2 <= ta));
+                list.push((g2, t2));
+                labels.push(Label {
+                    region: q,
+                    interval: qk as u32,
+                    at: t2,
+                    cost: g2,
+                    parent: id,
+                });
+                let h = to_goal[q as usize];
+                heap.push(Reverse((g2 + h, h, t2, labels.len() as u32 - 1)));
             }
-            let g2 = g + cost;
-            let key = (q, t2);
-            if best.get(&key).is_some_and(|&(b, _)| b <= g2) {
-                continue;
-            }
-            best.insert(key, (g2, (r, t)));
-            let h = to_goal[q as usize];
-            heap.push(Reverse((g2 + h, h, t2, g2, q)));
         }
     }
     None
@@ -234,6 +374,13 @@ pub struct Router<'c, 's> {
     robot_block: Vec<usize>,
     /// The final letters to try, in order.
     labels: Vec<ltlteam_automata::Cube>,
+    /// Distances per (class, passable regions), and each robot's.
+    metrics: Vec<(usize, Vec<bool>, Distances)>,
+    metric_of: Vec<usize>,
+    /// Per class, whether its robots may stay in each region.
+    may_stay: Vec<Vec<bool>>,
+    /// The run's limits: routing stops with them.
+    limits: crate::limits::Limits,
 }
 
 impl<'c, 's> Router<'c, 's> {
@@ -244,41 +391,94 @@ impl<'c, 's> Router<'c, 's> {
         spec: &'c TeamSpec<'s>,
         ba: &Buchi,
         atoms: &'c [Atom],
+        limits: &crate::limits::Limits,
     ) -> Router<'c, 's> {
         let robot_block = spec.layout.block_of_robot(mission.robots.len());
+        let allowed = passable(mission, spec, ba, &robot_block);
+        let env = &mission.environment;
+        let mut metrics: Vec<(usize, Vec<bool>, Distances)> = Vec::new();
+        let mut metric_of = Vec::with_capacity(allowed.len());
+        for (i, a) in allowed.iter().enumerate() {
+            let class = mission.robots[i].class.index();
+            let k = match metrics.iter().position(|(c, b, _)| *c == class && b == a) {
+                Some(k) => k,
+                None => {
+                    let d = Distances::with_adjacency(&spec.classes[class].adjacency, a.clone());
+                    metrics.push((class, a.clone(), d));
+                    metrics.len() - 1
+                }
+            };
+            metric_of.push(k);
+        }
+        let may_stay = mission
+            .classes
+            .iter()
+            .map(|c| {
+                (0..env.regions.len())
+                    .map(|r| c.may_stay(env, ltlteam_env::RegionId(r as u32)))
+                    .collect()
+            })
+            .collect();
         Router {
             mission,
             spec,
             atoms,
-            allowed: passable(mission, spec, ba, &robot_block),
+            allowed,
             starts: mission.robots.iter().map(|r| r.start.0 as u16).collect(),
             robot_block,
             labels: labels(ba),
+            metrics,
+            metric_of,
+            may_stay,
+            limits: limits.clone(),
         }
     }
 
-    fn park_on(&self, label: ltlteam_automata::Cube, dropped: &[usize]) -> Option<Routed> {
-        park_on(
-            self.mission,
-            self.spec,
-            self.atoms,
-            label,
-            &self.allowed,
-            &self.starts,
-            &self.robot_block,
-            dropped,
-        )
+    /// Whether a limit of the run was reached.
+    fn stopped(&self) -> bool {
+        self.limits.reached(0, 0).is_some()
+    }
+
+    /// The cost from every region to the nearest of `sources` for robot
+    /// `i`, [`INF`] where unreachable.
+    fn field(&self, i: usize, sources: &[usize]) -> Vec<u64> {
+        self.metrics[self.metric_of[i]]
+            .2
+            .field(sources)
+            .iter()
+            .map(|&d| if d == UNREACHABLE { INF } else { d as u64 })
+            .collect()
     }
 
     /// Routes the team to a configuration that repeats forever and
     /// satisfies the task, trying the automaton's labels in turn; `accept`
     /// is the verifier's verdict on a candidate. `None` when no label gives
     /// a plan.
-    pub fn park(&self, accept: &mut dyn FnMut(&Routed) -> bool) -> Option<Routed> {
-        self.labels
-            .iter()
-            .filter_map(|&label| self.park_on(label, &[]))
-            .find(|routed| accept(routed))
+    /// The first plan that passes, then (when it beats it) the same after
+    /// the large-neighbourhood search, each with when it was found.
+    pub fn park(
+        &self,
+        accept: &mut dyn FnMut(&Routed) -> bool,
+    ) -> Vec<(Routed, std::time::Instant)> {
+        for &label in &self.labels {
+            if self.stopped() {
+                break;
+            }
+            let Some((routed, goal, to_goal)) = self.park_on(label, &[]) else {
+                continue;
+            };
+            if !accept(&routed) {
+                continue;
+            }
+            let mut out = vec![(routed, std::time::Instant::now())];
+            if let Some(better) = self.improve(&out[0].0, &goal, &to_goal) {
+                if accept(&better) {
+                    out.push((better, std::time::Instant::now()));
+                }
+            }
+            return out;
+        }
+        Vec::new()
     }
 }
 
@@ -303,6 +503,21 @@ pub struct Shuttled {
 const MAX_PAIRS: usize = 6;
 /// At most this many shuttles.
 const MAX_SHUTTLES: usize = 4;
+/// Shuttles are tried only for labels of at most this many demands.
+const MAX_SHUTTLE_DEMANDS: usize = 64;
+
+/// The plain atoms `label` demands, one item per robot each needs.
+fn demands(atoms: &[Atom], label: ltlteam_automata::Cube) -> Vec<&Atom> {
+    let mut items = Vec::new();
+    for (p, atom) in atoms.iter().enumerate() {
+        if label.pos >> p & 1 == 1 {
+            for part in atom.demands() {
+                items.extend(std::iter::repeat_n(part, part.at_least));
+            }
+        }
+    }
+    items
+}
 
 /// Plans where robots serve two demands each, shuttling between them, each
 /// cheaper (prefix plus the suffix weight times the cycle) than the one
@@ -326,12 +541,13 @@ pub fn shuttle(
     let Some(&label) = router.labels.first() else {
         return out;
     };
-    // The demands, as in `park_on`.
-    let items: Vec<usize> = (0..atoms.len())
-        .filter(|&p| label.pos >> p & 1 == 1)
-        .flat_map(|p| std::iter::repeat_n(p, atoms[p].at_least))
-        .collect();
-    let single = |p: usize| atoms[p].who == Who::Anyone && atoms[p].at_least == 1;
+    // The demands, as in `park_on`; pairs of them are tried only for a
+    // few.
+    let items = demands(atoms, label);
+    if items.len() > MAX_SHUTTLE_DEMANDS {
+        return out;
+    }
+    let single = |p: &Atom| p.who == Who::Anyone && p.at_least == 1;
     // Pairs (kept, dropped) by the distance between their regions.
     let unit = Distances::with_adjacency(&spec.classes[0].adjacency, router.allowed[0].clone());
     let mut pairs: Vec<(u64, usize, usize)> = Vec::new();
@@ -339,12 +555,12 @@ pub fn shuttle(
         if !single(a) {
             continue;
         }
-        let field_a = unit.field(&atoms[a].regions);
+        let field_a = unit.field(&a.regions);
         for (kb, &b) in items.iter().enumerate() {
-            if ka == kb || a == b || !single(b) {
+            if ka == kb || std::ptr::eq(a, b) || !single(b) {
                 continue;
             }
-            let d = atoms[b]
+            let d = b
                 .regions
                 .iter()
                 .map(|&r| field_a[r])
@@ -397,13 +613,13 @@ pub fn shuttle(
 fn shuttles_for(
     router: &Router<'_, '_>,
     label: ltlteam_automata::Cube,
-    items: &[usize],
+    items: &[&Atom],
     pairs: &[(usize, usize)],
 ) -> Option<Shuttled> {
-    let (mission, atoms) = (router.mission, router.atoms);
+    let mission = router.mission;
     let env = &mission.environment;
     let dropped: Vec<usize> = pairs.iter().map(|&(_, kb)| kb).collect();
-    let rest = router.park_on(label, &dropped)?;
+    let (rest, _, _) = router.park_on(label, &dropped)?;
     let last = rest.configs.last()?.clone();
     let mut used = vec![false; last.len()];
     let mut cycle = Vec::new();
@@ -414,14 +630,14 @@ fn shuttles_for(
         // through regions nobody rests on, to a region of atom b.
         let mut found: Option<(u64, usize, Vec<usize>)> = None;
         for (i, &at) in last.iter().enumerate() {
-            if used[i] || !atoms[a].regions.contains(&(at as usize)) {
+            if used[i] || !a.regions.contains(&(at as usize)) {
                 continue;
             }
             let class = &mission.classes[mission.robots[i].class.index()];
             let free: Vec<bool> = (0..env.regions.len())
                 .map(|r| router.allowed[i][r] && (r == at as usize || !last.contains(&(r as u16))))
                 .collect();
-            if let Some((cost, way)) = cheapest_way(class, &free, at as usize, &atoms[b].regions) {
+            if let Some((cost, way)) = cheapest_way(class, &free, at as usize, &b.regions) {
                 if found.as_ref().is_none_or(|f| cost < f.0) {
                     found = Some((cost, i, way));
                 }
@@ -514,180 +730,341 @@ fn passable(
         .collect()
 }
 
-/// Routes the team to rest on `label`'s demands, all but the items
-/// `dropped` (indices into the demands).
-#[allow(clippy::too_many_arguments)]
-fn park_on(
-    mission: &Mission,
-    spec: &TeamSpec<'_>,
-    atoms: &[Atom],
-    label: ltlteam_automata::Cube,
-    allowed: &[Vec<bool>],
-    starts: &[u16],
-    robot_block: &[usize],
-    dropped: &[usize],
-) -> Option<Routed> {
-    let env = &mission.environment;
-    let n = starts.len();
-    let regions = env.regions.len();
-    let class_of = |i: usize| mission.robots[i].class.index();
-    // Where robot i may rest in the final configuration: it makes no atom
-    // true that the label negates, and it may stay.
-    let rest_ok = |i: usize, r: usize| {
-        allowed[i][r] && env.regions[r].stay && spec.block_atoms[robot_block[i]][r] & label.neg == 0
-    };
-    // Demands: one item per robot an atom needs.
-    let mut items: Vec<usize> = Vec::new();
-    for p in 0..atoms.len() {
-        if label.pos >> p & 1 == 1 {
-            items.extend(std::iter::repeat_n(p, atoms[p].at_least));
-        }
-    }
-    if dropped.iter().any(|&k| k >= items.len()) {
-        return None;
-    }
-    let mut k = 0;
-    items.retain(|_| {
-        k += 1;
-        !dropped.contains(&(k - 1))
-    });
-    if items.len() > n {
-        return None;
-    }
-    let eligible = |i: usize, p: usize| match atoms[p].who {
-        Who::Anyone => true,
-        Who::Robot(r) => r == i,
-        Who::Class(c) => mission.robots[i].class == c,
-    };
-    // Each robot's distance to each demanded atom's resting regions.
-    let mut from_robot: Vec<Vec<u64>> = Vec::with_capacity(n);
-    for i in 0..n {
-        from_robot.push(field(spec, class_of(i), &allowed[i], &[starts[i] as usize]));
-    }
-    let sites = |i: usize, p: usize| -> Vec<usize> {
-        atoms[p]
-            .regions
-            .iter()
-            .copied()
-            .filter(|&r| rest_ok(i, r))
-            .collect()
-    };
-    let cost: Vec<Vec<u64>> = items
-        .iter()
-        .map(|&p| {
-            (0..n)
-                .map(|i| {
-                    if !eligible(i, p) {
-                        return INF;
-                    }
-                    sites(i, p)
-                        .iter()
-                        .map(|&r| from_robot[i][r])
-                        .min()
-                        .unwrap_or(INF)
-                })
-                .collect()
-        })
-        .collect();
-    let chosen = assignment(&cost)?;
-    // Goals: items in order of their cost, each at its nearest free site.
-    let mut goal: Vec<Option<u16>> = vec![None; n];
-    let mut taken = vec![false; regions];
-    let mut order: Vec<usize> = (0..items.len()).collect();
-    order.sort_by_key(|&k| (cost[k][chosen[k]], k));
-    for k in order {
-        let (p, i) = (items[k], chosen[k]);
-        let site = sites(i, p)
-            .into_iter()
-            .filter(|&r| !taken[r] && from_robot[i][r] < INF)
-            .min_by_key(|&r| (from_robot[i][r], r))?;
-        taken[site] = true;
-        goal[i] = Some(site as u16);
-    }
-    // The others stay where they are when they may, else step to the
-    // nearest region they may rest in.
-    for i in 0..n {
-        if goal[i].is_some() {
-            continue;
-        }
-        let s = starts[i] as usize;
-        let site = if rest_ok(i, s) && !taken[s] {
-            s
-        } else {
-            (0..regions)
-                .filter(|&r| rest_ok(i, r) && !taken[r] && from_robot[i][r] < INF)
-                .min_by_key(|&r| (from_robot[i][r], r))?
+/// Attempts of prioritised routing, each with the robot that failed the
+/// one before moved first.
+const PRIORITISED_ATTEMPTS: usize = 16;
+/// A robot's route in prioritised routing gives up after this many nodes.
+const PRIORITISED_EXPANDED: usize = 1_000_000;
+
+/// Without a time limit: at most this many neighbourhoods of the
+/// large-neighbourhood search, fewer when this many in a row gain nothing.
+const LNS_ITERATIONS: usize = 400;
+const LNS_STALL: usize = 100;
+/// Robots per neighbourhood.
+const LNS_SIZE: usize = 8;
+
+impl Router<'_, '_> {
+    /// Routes the team to rest on `label`'s demands, all but the items
+    /// `dropped` (indices into the demands).
+    /// The plan, the robots' goals and their distance fields.
+    #[allow(clippy::type_complexity)]
+    fn park_on(
+        &self,
+        label: ltlteam_automata::Cube,
+        dropped: &[usize],
+    ) -> Option<(Routed, Vec<u16>, Vec<Vec<u64>>)> {
+        let (mission, spec, atoms) = (self.mission, self.spec, self.atoms);
+        let (allowed, starts, robot_block) = (&self.allowed, &self.starts, &self.robot_block);
+        let env = &mission.environment;
+        let n = starts.len();
+        let regions = env.regions.len();
+        // Where robot i may rest in the final configuration: it makes no
+        // atom true that the label negates, and it may stay.
+        let rest_ok = |i: usize, r: usize| {
+            allowed[i][r]
+                && env.regions[r].stay
+                && spec.block_atoms[robot_block[i]][r] & label.neg == 0
         };
-        taken[site] = true;
-        goal[i] = Some(site as u16);
+        // Demands: one item per robot an atom needs.
+        let mut items = demands(atoms, label);
+        if dropped.iter().any(|&k| k >= items.len()) {
+            return None;
+        }
+        let mut k = 0;
+        items.retain(|_| {
+            k += 1;
+            !dropped.contains(&(k - 1))
+        });
+        if items.len() > n {
+            return None;
+        }
+        let eligible = |i: usize, p: &Atom| match p.who {
+            Who::Anyone => true,
+            Who::Robot(r) => r == i,
+            Who::Class(c) => mission.robots[i].class == c,
+        };
+        // Each robot's distance to each demanded atom's resting regions.
+        let mut from_robot: Vec<Vec<u64>> = Vec::with_capacity(n);
+        for i in 0..n {
+            from_robot.push(self.field(i, &[starts[i] as usize]));
+        }
+        if self.stopped() {
+            return None;
+        }
+        let sites = |i: usize, p: &Atom| -> Vec<usize> {
+            p.regions
+                .iter()
+                .copied()
+                .filter(|&r| rest_ok(i, r))
+                .collect()
+        };
+        let cost: Vec<Vec<u64>> = items
+            .iter()
+            .map(|&p| {
+                (0..n)
+                    .map(|i| {
+                        if !eligible(i, p) {
+                            return INF;
+                        }
+                        sites(i, p)
+                            .iter()
+                            .map(|&r| from_robot[i][r])
+                            .min()
+                            .unwrap_or(INF)
+                    })
+                    .collect()
+            })
+            .collect();
+        let chosen = assignment(&cost)?;
+        // Goals: items in order of their cost, each at its nearest free site.
+        let mut goal: Vec<Option<u16>> = vec![None; n];
+        let mut taken = vec![false; regions];
+        let mut order: Vec<usize> = (0..items.len()).collect();
+        order.sort_by_key(|&k| (cost[k][chosen[k]], k));
+        for k in order {
+            let (p, i) = (items[k], chosen[k]);
+            let site = sites(i, p)
+                .into_iter()
+                .filter(|&r| !taken[r] && from_robot[i][r] < INF)
+                .min_by_key(|&r| (from_robot[i][r], r))?;
+            taken[site] = true;
+            goal[i] = Some(site as u16);
+        }
+        // The others stay where they are when they may, else step to the
+        // nearest region they may rest in.
+        for i in 0..n {
+            if goal[i].is_some() {
+                continue;
+            }
+            let s = starts[i] as usize;
+            let site = if rest_ok(i, s) && !taken[s] {
+                s
+            } else {
+                (0..regions)
+                    .filter(|&r| rest_ok(i, r) && !taken[r] && from_robot[i][r] < INF)
+                    .min_by_key(|&r| (from_robot[i][r], r))?
+            };
+            taken[site] = true;
+            goal[i] = Some(site as u16);
+        }
+        let goal: Vec<u16> = goal
+            .into_iter()
+            .map(|g| g.expect("every robot has a goal"))
+            .collect();
+        drop(from_robot);
+        let to_goal: Vec<Vec<u64>> = (0..n).map(|i| self.field(i, &[goal[i] as usize])).collect();
+        if self.stopped() {
+            return None;
+        }
+        // One robot at a time first (its plans are cheaper), then, where
+        // that fails, all at once ([`crate::pibt`]).
+        let routed = self
+            .prioritised(&goal, &to_goal)
+            .or_else(|| self.pibt(&goal, &to_goal))?;
+        Some((routed, goal, to_goal))
     }
-    let goal: Vec<u16> = goal
-        .into_iter()
-        .map(|g| g.expect("every robot has a goal"))
-        .collect();
-    // A goal that is another robot's start: that robot has to leave first,
-    // so the robots whose start is nobody's goal go first; then the
-    // farthest first.
-    let is_goal = |r: u16| goal.contains(&r);
-    let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by_key(|&i| {
-        (
-            Reverse(!is_goal(starts[i]) && goal[i] == starts[i]),
-            Reverse(from_robot[i][goal[i] as usize]),
-            i,
-        )
-    });
-    let horizon = (regions as u32)
-        .saturating_mul(2)
-        .saturating_add(4 * n as u32 + 64);
-    let mut reservations = Reservations::default();
-    let mut paths: Vec<Vec<u16>> = vec![Vec::new(); n];
-    let mut total = 0u64;
-    for (k, &i) in order.iter().enumerate() {
-        let to_goal = field(spec, class_of(i), &allowed[i], &[goal[i] as usize]);
+
+    /// The routed plan after the large-neighbourhood search ([`crate::lns`])
+    /// on its paths: without a time limit a fixed number of neighbourhoods
+    /// (the same plan on every machine); under one, until half the time
+    /// left (the search, and for a count its placement, have the rest);
+    /// either way until it stalls.
+    fn improve(&self, routed: &Routed, goal: &[u16], to_goal: &[Vec<u64>]) -> Option<Routed> {
+        let mission = self.mission;
+        let n = goal.len();
+        let paths = crate::lns::paths_of(&routed.configs, goal);
+        let fleet = crate::lns::Fleet {
+            spec: self.spec,
+            class: (0..n).map(|i| mission.robots[i].class.index()).collect(),
+            allowed: &self.allowed,
+            to_goal,
+            starts: &self.starts,
+            goals: goal,
+        };
+        let until = self.limits.deadline.map(|d| {
+            let now = std::time::Instant::now();
+            now + d.saturating_duration_since(now) / 2
+        });
+        let stop = || self.stopped() || until.is_some_and(|u| std::time::Instant::now() >= u);
+        let budget = crate::lns::Budget {
+            iterations: if until.is_some() {
+                usize::MAX
+            } else {
+                LNS_ITERATIONS
+            },
+            stall: if until.is_some() {
+                20 * n + 200
+            } else {
+                LNS_STALL
+            },
+            size: LNS_SIZE,
+            stop: &stop,
+        };
+        let (paths, _) = crate::lns::improve(&fleet, paths, &budget);
+        let cost: u64 = (0..n)
+            .map(|i| crate::lns::path_cost(self.spec, fleet.class[i], &paths[i]))
+            .sum();
+        (cost < routed.cost).then(|| Routed {
+            configs: crate::lns::configs_of(&paths),
+            cost,
+        })
+    }
+
+    /// Every robot routed in turn through space and time to its goal,
+    /// keeping clear of those routed before it.
+    fn prioritised(&self, goal: &[u16], to_goal: &[Vec<u64>]) -> Option<Routed> {
+        let starts = &self.starts;
+        let n = starts.len();
+        // A goal that is another robot's start: that robot has to leave
+        // first, so the robots whose start is nobody's goal go first; then
+        // the farthest first.
+        let goals: FxHashSet<u16> = goal.iter().copied().collect();
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by_key(|&i| {
+            (
+                Reverse(!goals.contains(&starts[i]) && goal[i] == starts[i]),
+                Reverse(to_goal[i][starts[i] as usize]),
+                i,
+            )
+        });
+        // A robot that finds no way (others parked across it) goes first
+        // in the next attempt.
+        for _ in 0..PRIORITISED_ATTEMPTS {
+            match self.prioritised_in(&order, goal, to_goal) {
+                Ok(routed) => return Some(routed),
+                Err(k) => {
+                    if k == 0 || self.stopped() {
+                        return None;
+                    }
+                    let i = order.remove(k);
+                    order.insert(0, i);
+                }
+            }
+        }
+        None
+    }
+
+    /// Prioritised routing in `order`; `Err(k)` when the `k`-th robot of
+    /// the order finds no way.
+    fn prioritised_in(
+        &self,
+        order: &[usize],
+        goal: &[u16],
+        to_goal: &[Vec<u64>],
+    ) -> Result<Routed, usize> {
+        let (mission, spec, starts) = (self.mission, self.spec, &self.starts);
+        let n = starts.len();
+        let regions = mission.environment.regions.len();
+        let class_of = |i: usize| mission.robots[i].class.index();
+        let horizon = (regions as u32)
+            .saturating_mul(2)
+            .saturating_add(4 * n as u32 + 64);
         // The robots still to route sit on their starts at the first two
         // instants; after that the later robot's own route keeps clear.
-        let mut taken_now = std::mem::take(&mut reservations);
-        let waiting: Vec<u16> = order[k + 1..].iter().map(|&j| starts[j]).collect();
-        for &r in &waiting {
-            taken_now.at.insert((r, 0));
-            taken_now.at.insert((r, 1));
+        let mut reservations = Reservations::default();
+        for &i in order {
+            reservations.claim_start(starts[i]);
         }
-        let found = route(
-            spec,
-            class_of(i),
-            &allowed[i],
-            starts[i],
-            goal[i],
-            &to_goal,
-            &taken_now,
-            horizon,
-        );
-        for &r in &waiting {
-            taken_now.at.remove(&(r, 0));
-            taken_now.at.remove(&(r, 1));
+        let mut paths: Vec<Vec<u16>> = vec![Vec::new(); n];
+        let mut total = 0u64;
+        let stop = || self.stopped();
+        for (k, &i) in order.iter().enumerate() {
+            reservations.release_start(starts[i]);
+            let found = route(
+                spec,
+                class_of(i),
+                &self.allowed[i],
+                starts[i],
+                goal[i],
+                &to_goal[i],
+                &reservations,
+                horizon,
+                PRIORITISED_EXPANDED,
+                &stop,
+            );
+            let Some((path, c)) = found else {
+                return Err(k);
+            };
+            reservations.add(&path);
+            total += c;
+            paths[i] = path;
         }
-        reservations = taken_now;
-        let (path, c) = found?;
-        reservations.add(&path);
-        total += c;
-        paths[i] = path;
+        // Every conflict was checked by the later robot of each pair
+        // against the earlier one's reservations (the earlier one kept off
+        // the later one's start for the first two instants).
+        Ok(Routed {
+            configs: crate::lns::configs_of(&paths),
+            cost: total,
+        })
     }
-    // Every conflict was checked by the later robot of each pair against
-    // the earlier one's reservations (the earlier one kept off the later
-    // one's start for the first two instants).
-    let steps = paths.iter().map(Vec::len).max().unwrap_or(1);
-    let mut configs = Vec::with_capacity(steps);
-    for t in 0..steps {
-        configs.push(
-            paths
-                .iter()
-                .map(|p| p[t.min(p.len() - 1)])
-                .collect::<Vec<u16>>(),
-        );
+
+    /// Every robot to its goal at once, step by step ([`crate::pibt`]).
+    fn pibt(&self, goal: &[u16], to_goal: &[Vec<u64>]) -> Option<Routed> {
+        let mission = self.mission;
+        let n = self.starts.len();
+        let regions = mission.environment.regions.len();
+        let class_of = |i: usize| mission.robots[i].class.index();
+        let problem = crate::pibt::Problem {
+            adjacency: (0..n)
+                .map(|i| &mission.classes[class_of(i)].adjacency[..])
+                .collect(),
+            may_stay: (0..n).map(|i| &self.may_stay[class_of(i)][..]).collect(),
+            allowed: self.allowed.iter().map(|a| &a[..]).collect(),
+            to_goal: to_goal.iter().map(|f| &f[..]).collect(),
+            starts: self.starts.clone(),
+            goals: goal.to_vec(),
+        };
+        // Configurations of the search, at most about 20 million entries.
+        let max_nodes = (100_000_000 / n.max(1)).max(1000);
+        let configs = crate::pibt::solve(&problem, regions, max_nodes, &|| self.stopped())?;
+        let mut cost = 0;
+        for w in configs.windows(2) {
+            for i in 0..n {
+                let (a, b) = (w[0][i], w[1][i]);
+                if a != b {
+                    let class = &mission.classes[class_of(i)];
+                    cost += class.adjacency[a as usize]
+                        .iter()
+                        .find(|&&(q, _)| q.0 as u16 == b)
+                        .map(|&(_, c)| c)?;
+                }
+            }
+        }
+        Some(Routed { configs, cost })
     }
-    Some(Routed {
-        configs,
-        cost: total,
-    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The free stretches agree with the instant-by-instant test, after
+    /// paths and start claims come and go.
+    #[test]
+    fn intervals_agree_with_free() {
+        let mut taken = Reservations::default();
+        let a: Vec<u16> = vec![0, 1, 1, 2, 3];
+        let b: Vec<u16> = vec![5, 2, 1, 0];
+        taken.add(&a);
+        taken.add(&b);
+        taken.claim_start(4);
+        taken.remove(&a);
+        taken.add(&a);
+        taken.release_start(4);
+        taken.claim_start(2);
+        let mut out = Vec::new();
+        for r in 0..6u16 {
+            taken.intervals(r, &mut out);
+            for t in 0..12u32 {
+                let inside = out.iter().any(|&(x, y)| x <= t && t <= y);
+                assert_eq!(inside, taken.free(r, t), "region {r} at {t}: {out:?}");
+            }
+            // Open to the end unless a robot parks there.
+            assert_eq!(
+                out.last().is_some_and(|&(_, y)| y == u32::MAX),
+                r != 3 && r != 0
+            );
+        }
+        assert!(taken.crossed(0, 1, 1) && taken.crossed(1, 0, 3) && !taken.crossed(1, 0, 1));
+    }
 }
