@@ -6,6 +6,14 @@ N distinct goal cells (seeded), and a task in one of four forms:
   per-robot   F G R1@g1 & ... & F G RN@gN
   anonymous   F G (g1 & ... & gN)
   counting    F G goals>=N   (a group of the N goal cells)
+  ltl         what MAPF solvers cannot express: surveillance of four
+              aisles (groups of the longest horizontal runs of free
+              cells, spread over the map), a pair of neighbouring cells
+              that must be taken together again and again, R1 patrolling
+              the free cells nearest two opposite corners, and a zone
+              (a block of cells near the middle) avoided:
+              G F aisle1 & ... & G F aisle4 & G F (p & q)
+              & G F R1@corner1 & G F R1@corner2 & G !zone
 
 Usage: movingai_mission.py MAP N SEED FORM [--scen OUT.scen] > mission.yaml
 The mission names the map by its path relative to the output's folder
@@ -31,12 +39,43 @@ def main():
     ap.add_argument("map")
     ap.add_argument("n", type=int)
     ap.add_argument("seed", type=int)
-    ap.add_argument("form", choices=["labeled", "per-robot", "anonymous", "counting"])
+    ap.add_argument("form", choices=["labeled", "per-robot", "anonymous", "counting", "ltl"])
     ap.add_argument("--map-name", help="the map's path as the mission names it")
     ap.add_argument("--scen", help="also write the starts and goals as a MovingAI scenario")
     a = ap.parse_args()
     cells = free_cells(a.map)
     rnd = random.Random(a.seed)
+    groups = {}
+    if a.form == "ltl":
+        free = set(cells)
+        w = max(x for x, _ in cells) + 1
+        h = max(y for _, y in cells) + 1
+        runs = []
+        for y in range(h):
+            x = 0
+            while x < w:
+                if (x, y) in free:
+                    x0 = x
+                    while (x, y) in free:
+                        x += 1
+                    if x - x0 >= 6:
+                        runs.append([(c, y) for c in range(x0, x)])
+                x += 1
+        runs.sort(key=lambda r: (-len(r), r[0][1], r[0][0]))
+        longest = runs[: max(4, len(runs) // 3)]
+        longest.sort(key=lambda r: (r[0][1], r[0][0]))
+        step = len(longest) / 4
+        for k in range(4):
+            groups[f"aisle{k + 1}"] = longest[int(k * step + step / 2)][:10]
+        mx, my = w // 2, h // 2
+        zone = sorted((c for c in cells if abs(c[0] - mx) <= 2 and abs(c[1] - my) <= 2))
+        groups["zone"] = zone
+        taken = set(zone)
+        pairs = [(c, (c[0] + 1, c[1])) for c in cells if (c[0] + 1, c[1]) in free and c not in taken and (c[0] + 1, c[1]) not in taken]
+        pq = rnd.choice(pairs)
+        corner1 = min(cells, key=lambda c: (c[0] + c[1], c))
+        corner2 = max(cells, key=lambda c: (c[0] + c[1], c))
+        cells = [c for c in cells if c not in taken]
     picked = rnd.sample(cells, 2 * a.n)
     starts, goals = picked[: a.n], picked[a.n :]
     name = lambda c: f"c{c[0]}_{c[1]}"
@@ -54,8 +93,13 @@ def main():
         task = " & ".join(f"F G {r}@{name(g)}" for r, g in zip(robots, goals))
     elif a.form == "anonymous":
         task = "F G (" + " & ".join(name(g) for g in goals) + ")"
-    else:
+    elif a.form == "counting":
         task = f"F G goals>={a.n}"
+    else:
+        task = (
+            " & ".join(f"G F aisle{k + 1}" for k in range(4))
+            + f" & G F ({name(pq[0])} & {name(pq[1])}) & G F R1@{name(corner1)} & G F R1@{name(corner2)} & G !zone"
+        )
     print(f"# {a.n} robots on {os.path.basename(a.map)}, seed {a.seed}, {a.form} goals")
     print("environment:")
     print("  grid:")
@@ -63,6 +107,10 @@ def main():
     if a.form == "counting":
         print("  groups:")
         print("    goals: [" + ", ".join(name(g) for g in goals) + "]")
+    if groups:
+        print("  groups:")
+        for g, cs in groups.items():
+            print(f"    {g}: [" + ", ".join(name(c) for c in cs) + "]")
     print("robots:")
     for r, s in zip(robots, starts):
         print(f"  - {{name: {r}, start: {name(s)}}}")

@@ -86,18 +86,16 @@ pub(crate) fn first_plans(
     progress: &mut dyn FnMut(Progress),
 ) -> Result<Option<(Plan, u128)>, PlanError> {
     let mut best: Option<(Plan, u128)> = None;
-    for (p, bound, at) in routed_plans(mission, model, spec, limits)? {
-        record(stats, clock, progress, &p, bound, at);
-        best = Some((p, bound));
-    }
     // A count held: the router plans the assignment's placement as single
-    // goals (a stronger task), and the plan is checked against the task.
+    // goals (a stronger task, whose goals are the assignment's), and the
+    // plan is checked against the task; the count itself only when that
+    // gives nothing.
     if let Some(task) = crate::hold_bound::placement_task(mission) {
         let mut placed = mission.clone();
         placed.task = task;
         if let Ok(model2) = crate::task::task_model(&placed, None) {
             let spec2 = model2.team(&placed);
-            let bound = best.as_ref().map_or(0, |(_, b)| *b);
+            let bound = start_bound(mission, model, spec).unwrap_or(0);
             for (p, _, at) in routed_plans(&placed, &model2, &spec2, limits).unwrap_or_default() {
                 let better = best.as_ref().is_none_or(|(b, _)| p.objective < b.objective);
                 if better && crate::engines::verify_plan(mission, model, &p, true).is_ok() {
@@ -105,6 +103,12 @@ pub(crate) fn first_plans(
                     best = Some((p, bound));
                 }
             }
+        }
+    }
+    if best.is_none() {
+        for (p, bound, at) in routed_plans(mission, model, spec, limits)? {
+            record(stats, clock, progress, &p, bound, at);
+            best = Some((p, bound));
         }
     }
     Ok(best)

@@ -61,9 +61,89 @@ fn held_atoms(store: &Store, f: FormulaId) -> Vec<String> {
 }
 
 /// The bound (millionths) for the mission's task, when it has parts
-/// `F G φ` with goals that do not overlap and the team is not too large.
+/// `F G φ` with goals that do not overlap and the team is not too large,
+/// or parts `G F R@a`, `G F R@b` that send one robot round ([`patrol_bound`]):
+/// the larger.
 pub fn hold_bound(mission: &Mission) -> Option<u128> {
-    placed(mission).map(|(bound, _)| bound)
+    let held = placed(mission).map(|(bound, _)| bound);
+    let patrols = patrol_bound(mission);
+    match (held, patrols) {
+        (Some(a), Some(b)) => Some(a.max(b)),
+        (a, b) => a.or(b),
+    }
+}
+
+/// The most regions a patrolled atom may have for [`patrol_bound`].
+const MAX_PATROL_REGIONS: usize = 8;
+
+/// For parts `G F R@a`, `G F R@b`, … of the task (one robot's own atoms,
+/// at least two): every cycle of a lasso takes the robot to a region of
+/// each and back, so its moves in the cycle cost at least the farthest
+/// such round trip between two of them; the robots' moves add up, so the
+/// sum over the robots, times the suffix weight, bounds the objective
+/// (millionths).
+pub fn patrol_bound(mission: &Mission) -> Option<u128> {
+    let mut store = Store::new();
+    let f = mission.parse_task(&mut store).ok()?;
+    let parts: Vec<FormulaId> = match store.node(f) {
+        Node::And(xs) => xs.to_vec(),
+        _ => vec![f],
+    };
+    let mut visits: Vec<Vec<Vec<usize>>> = vec![Vec::new(); mission.robots.len()];
+    for part in parts {
+        let Node::Globally(g) = store.node(part) else {
+            continue;
+        };
+        let Node::Finally(x) = store.node(*g) else {
+            continue;
+        };
+        let Node::Atom(a) = store.node(*x) else {
+            continue;
+        };
+        let Ok(atom) = atoms::resolve(mission, store.atom_name(*a)) else {
+            continue;
+        };
+        if let (Who::Robot(r), 1, false) = (atom.who, atom.at_least, atom.is_compound()) {
+            if atom.regions.len() <= MAX_PATROL_REGIONS && !visits[r].contains(&atom.regions) {
+                visits[r].push(atom.regions);
+            }
+        }
+    }
+    let mut total = 0u128;
+    for (r, sets) in visits.iter().enumerate() {
+        if sets.len() < 2 {
+            continue;
+        }
+        // From each set to every region.
+        let from: Vec<Vec<u64>> = sets
+            .iter()
+            .map(|set| {
+                let mut best = vec![INF; mission.environment.regions.len()];
+                for &q in set {
+                    let d =
+                        crate::distances::class_costs(mission, r, ltlteam_env::RegionId(q as u32));
+                    for (b, x) in best.iter_mut().zip(d) {
+                        *b = (*b).min(x);
+                    }
+                }
+                best
+            })
+            .collect();
+        let apart = |i: usize, j: usize| sets[j].iter().map(|&q| from[i][q]).min().unwrap_or(INF);
+        let mut round = 0u64;
+        for i in 0..sets.len() {
+            for j in i + 1..sets.len() {
+                let (a, b) = (apart(i, j), apart(j, i));
+                if a >= INF || b >= INF {
+                    // Never both: no plan, which the search says.
+                    return None;
+                }
+                round = round.max(a + b);
+            }
+        }
+        total += round as u128;
+    }
+    (total > 0).then(|| total * mission.objective.suffix_weight as u128)
 }
 
 /// For a task that holds a count (`F G goals>=n`, `F G C@g>=n`), the task

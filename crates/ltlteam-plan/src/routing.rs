@@ -506,6 +506,15 @@ const MAX_SHUTTLES: usize = 4;
 /// Shuttles are tried only for labels of at most this many demands.
 const MAX_SHUTTLE_DEMANDS: usize = 64;
 
+/// Whether robot `i` counts for the plain atom `p`.
+fn eligible(mission: &Mission, i: usize, p: &Atom) -> bool {
+    match p.who {
+        Who::Anyone => true,
+        Who::Robot(r) => r == i,
+        Who::Class(c) => mission.robots[i].class == c,
+    }
+}
+
 /// The plain atoms `label` demands, one item per robot each needs.
 fn demands(atoms: &[Atom], label: ltlteam_automata::Cube) -> Vec<&Atom> {
     let mut items = Vec::new();
@@ -522,9 +531,9 @@ fn demands(atoms: &[Atom], label: ltlteam_automata::Cube) -> Vec<&Atom> {
 /// Plans where robots serve two demands each, shuttling between them, each
 /// cheaper (prefix plus the suffix weight times the cycle) than the one
 /// before, the first cheaper than `better_than` (millionths). Shuttles are
-/// added greedily, the nearest pairs of demands (of one robot anywhere)
-/// tried first; `accept` is the verifier's verdict. Empty when none is
-/// cheaper.
+/// added greedily, the nearest pairs of demands tried first (each of one
+/// robot, some robot eligible for both: a named robot patrols two of its
+/// own); `accept` is the verifier's verdict. Empty when none is cheaper.
 pub fn shuttle(
     router: &Router<'_, '_>,
     better_than: u128,
@@ -547,7 +556,11 @@ pub fn shuttle(
     if items.len() > MAX_SHUTTLE_DEMANDS {
         return out;
     }
-    let single = |p: &Atom| p.who == Who::Anyone && p.at_least == 1;
+    // Demands of one robot, and pairs of them one robot may serve both.
+    let single = |p: &Atom| p.at_least == 1;
+    let n = mission.robots.len();
+    let shared =
+        |a: &Atom, b: &Atom| (0..n).any(|i| eligible(mission, i, a) && eligible(mission, i, b));
     // Pairs (kept, dropped) by the distance between their regions.
     let unit = Distances::with_adjacency(&spec.classes[0].adjacency, router.allowed[0].clone());
     let mut pairs: Vec<(u64, usize, usize)> = Vec::new();
@@ -557,7 +570,7 @@ pub fn shuttle(
         }
         let field_a = unit.field(&a.regions);
         for (kb, &b) in items.iter().enumerate() {
-            if ka == kb || std::ptr::eq(a, b) || !single(b) {
+            if ka == kb || std::ptr::eq(a, b) || !single(b) || !shared(a, b) {
                 continue;
             }
             let d = b
@@ -571,7 +584,9 @@ pub fn shuttle(
             }
         }
     }
-    pairs.sort_unstable();
+    // Two demands of one named robot first: no resting plan serves both.
+    let forced = |ka: usize, kb: usize| matches!((items[ka].who, items[kb].who), (Who::Robot(x), Who::Robot(y)) if x == y);
+    pairs.sort_unstable_by_key(|&(d, ka, kb)| (!forced(ka, kb), d, ka, kb));
     let mut chosen: Vec<(usize, usize)> = Vec::new();
     let mut bar = better_than;
     while chosen.len() < MAX_SHUTTLES {
@@ -630,7 +645,11 @@ fn shuttles_for(
         // through regions nobody rests on, to a region of atom b.
         let mut found: Option<(u64, usize, Vec<usize>)> = None;
         for (i, &at) in last.iter().enumerate() {
-            if used[i] || !a.regions.contains(&(at as usize)) {
+            if used[i]
+                || !a.regions.contains(&(at as usize))
+                || !eligible(mission, i, a)
+                || !eligible(mission, i, b)
+            {
                 continue;
             }
             let class = &mission.classes[mission.robots[i].class.index()];
@@ -778,11 +797,7 @@ impl Router<'_, '_> {
         if items.len() > n {
             return None;
         }
-        let eligible = |i: usize, p: &Atom| match p.who {
-            Who::Anyone => true,
-            Who::Robot(r) => r == i,
-            Who::Class(c) => mission.robots[i].class == c,
-        };
+        let eligible = |i: usize, p: &Atom| eligible(mission, i, p);
         // Each robot's distance to each demanded atom's resting regions.
         let mut from_robot: Vec<Vec<u64>> = Vec::with_capacity(n);
         for i in 0..n {
@@ -927,8 +942,9 @@ impl Router<'_, '_> {
                 i,
             )
         });
-        // A robot that finds no way (others parked across it) goes first
-        // in the next attempt.
+        // A robot that finds no way (others parked across it) goes, in the
+        // next attempt, before the first robot whose goal lies on its
+        // shortest way (or first of all).
         for _ in 0..PRIORITISED_ATTEMPTS {
             match self.prioritised_in(&order, goal, to_goal) {
                 Ok(routed) => return Some(routed),
@@ -936,12 +952,45 @@ impl Router<'_, '_> {
                     if k == 0 || self.stopped() {
                         return None;
                     }
-                    let i = order.remove(k);
-                    order.insert(0, i);
+                    let i = order[k];
+                    let on_way = self.shortest_way(i, to_goal);
+                    let before = order[..k]
+                        .iter()
+                        .position(|&j| on_way.contains(&goal[j]))
+                        .unwrap_or(0);
+                    order.remove(k);
+                    order.insert(before, i);
                 }
             }
         }
         None
+    }
+
+    /// The regions of a shortest way of robot `i` to its goal (down its
+    /// distance field, the first neighbour in the class's order).
+    fn shortest_way(&self, i: usize, to_goal: &[Vec<u64>]) -> FxHashSet<u16> {
+        let class = &self.mission.classes[self.mission.robots[i].class.index()];
+        let field = &to_goal[i];
+        let mut at = self.starts[i];
+        let mut way = FxHashSet::default();
+        way.insert(at);
+        while field[at as usize] > 0 && way.len() <= field.len() {
+            let next = class.adjacency[at as usize]
+                .iter()
+                .find(|&&(q, c)| {
+                    let q = q.index();
+                    self.allowed[i][q] && field[q].saturating_add(c) == field[at as usize]
+                })
+                .map(|&(q, _)| q.0 as u16);
+            match next {
+                Some(q) => {
+                    way.insert(q);
+                    at = q;
+                }
+                None => break,
+            }
+        }
+        way
     }
 
     /// Prioritised routing in `order`; `Err(k)` when the `k`-th robot of

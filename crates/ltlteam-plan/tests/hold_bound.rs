@@ -1,7 +1,8 @@
 //! The bound for goals held together (`hold_bound`) never exceeds the
 //! team-run optimum of the brute-force reference, on seeded small missions
 //! of every form it reads: anonymous goals, the per-robot form, a count
-//! over a group, and those beside other parts of a task.
+//! over a group, and those beside other parts of a task; and the patrol
+//! bound of one robot sent round its own regions (`G F R1@a & G F R1@b`).
 
 mod support;
 
@@ -14,8 +15,8 @@ use ltlteam_plan::hold_bound::hold_bound;
 #[test]
 fn the_hold_bound_is_a_lower_bound() {
     let mut rng = Rng(0x401d_b0d5);
-    let (mut checked, mut tight) = (0, 0);
-    for case in 0..240 {
+    let (mut checked, mut tight, mut patrols) = (0, 0, 0);
+    for case in 0..336 {
         let n = 5 + rng.below(4);
         let robots = 2 + rng.below(2);
         let mut edges = Vec::new();
@@ -37,7 +38,15 @@ fn the_hold_bound_is_a_lower_bound() {
             regions.swap(i, rng.below(i + 1));
         }
         let q = |i: usize| format!("q{}", regions[i]);
-        let task = match case % 5 {
+        let task = match case % 7 {
+            5 => format!("G F R1@{} & G F R1@{}", q(0), q(1)),
+            6 => format!(
+                "G F R1@{} & G F R2@{} & G F R1@{} & G F {}",
+                q(0),
+                q(1),
+                q(2),
+                q(3)
+            ),
             0 => format!("F G ({} & {})", q(0), q(1)),
             1 => format!("F G R1@{} & F G R2@{}", q(0), q(1)),
             2 => "F G grp>=2".to_owned(),
@@ -76,11 +85,13 @@ fn the_hold_bound_is_a_lower_bound() {
             );
             checked += 1;
             tight += usize::from(bound == optimum);
+            patrols += usize::from(case % 7 >= 5);
         }
     }
     if std::env::var_os("LTLTEAM_REPORT").is_some() {
-        eprintln!("hold bound: {checked} missions checked, {tight} tight");
+        eprintln!("hold bound: {checked} missions checked, {tight} tight, {patrols} patrols");
     }
+    assert!(patrols >= 60, "{patrols} patrols checked");
     assert!(checked >= 150, "{checked} checked");
     assert!(tight * 2 >= checked, "{tight} of {checked} tight");
 }
