@@ -96,20 +96,21 @@ pub(crate) fn first_plans(
         if let Ok(model2) = crate::task::task_model(&placed, None) {
             let spec2 = model2.team(&placed);
             let bound = start_bound(mission, model, spec).unwrap_or(0);
-            for (p, _, at) in routed_plans(&placed, &model2, &spec2, limits).unwrap_or_default() {
+            let mut emit = |p: Plan, _: u128, at: Instant| {
                 let better = best.as_ref().is_none_or(|(b, _)| p.objective < b.objective);
                 if better && crate::engines::verify_plan(mission, model, &p, true).is_ok() {
                     record(stats, clock, progress, &p, bound, at);
                     best = Some((p, bound));
                 }
-            }
+            };
+            let _ = routed_plans(&placed, &model2, &spec2, limits, &mut emit);
         }
     }
     if best.is_none() {
-        for (p, bound, at) in routed_plans(mission, model, spec, limits)? {
+        routed_plans(mission, model, spec, limits, &mut |p, bound, at| {
             record(stats, clock, progress, &p, bound, at);
             best = Some((p, bound));
-        }
+        })?;
     }
     Ok(best)
 }
@@ -302,16 +303,18 @@ pub(crate) fn after_exact(
 }
 
 /// Verified plans from prioritised routing ([`crate::routing`]), each
-/// cheaper than the one before: resting on the demands, then with robots
-/// shuttling between them; with the bound at the start.
+/// cheaper than the one before, given to `emit` as they come: resting on
+/// the demands, then with robots shuttling between them; with the bound
+/// at the start.
 fn routed_plans(
     mission: &Mission,
     model: &TaskModel,
     spec: &TeamSpec<'_>,
     limits: &crate::limits::Limits,
-) -> Result<Vec<(Plan, u128, Instant)>, PlanError> {
+    emit: &mut dyn FnMut(Plan, u128, Instant),
+) -> Result<(), PlanError> {
     let Some(bound) = start_bound(mission, model, spec) else {
-        return Ok(Vec::new());
+        return Ok(());
     };
     let to_plan = |r: &crate::routing::Routed| -> Plan {
         let last = r.configs.len() - 1;
@@ -328,11 +331,14 @@ fn routed_plans(
         crate::engines::verify_plan(mission, model, &to_plan(r), true).is_ok()
     };
     let router = crate::routing::Router::new(mission, spec, &model.automaton, &model.atoms, limits);
-    let routed: Vec<(Plan, Instant)> = router
-        .park(&mut accept)
-        .into_iter()
-        .map(|(r, at)| (to_plan(&r), at))
-        .collect();
+    // Each plan goes out as soon as it is verified (the first before the
+    // large-neighbourhood search improves on it).
+    let mut better_than = u128::MAX;
+    router.park(&mut accept, &mut |r, at| {
+        let p = to_plan(r);
+        better_than = p.objective;
+        emit(p, bound, at);
+    });
     // A robot shuttling between two demands may beat resting on all.
     let shuttle_plan = |r: &crate::routing::Shuttled| -> Plan {
         let last = r.configs.len() - 1;
@@ -352,13 +358,10 @@ fn routed_plans(
     let mut accept = |r: &crate::routing::Shuttled| {
         crate::engines::verify_plan(mission, model, &shuttle_plan(r), true).is_ok()
     };
-    let better_than = routed.last().map_or(u128::MAX, |(p, _)| p.objective);
-    let shuttled = crate::routing::shuttle(&router, better_than, &mut accept);
-    Ok(routed
-        .into_iter()
-        .chain(shuttled.iter().map(|r| (shuttle_plan(r), r.at)))
-        .map(|(p, at)| (p, bound, at))
-        .collect())
+    for r in crate::routing::shuttle(&router, better_than, &mut accept) {
+        emit(shuttle_plan(&r), bound, r.at);
+    }
+    Ok(())
 }
 
 fn ids(cs: &[Vec<u16>]) -> Vec<Vec<RegionId>> {

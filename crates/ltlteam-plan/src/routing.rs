@@ -455,11 +455,13 @@ impl<'c, 's> Router<'c, 's> {
     /// is the verifier's verdict on a candidate. `None` when no label gives
     /// a plan.
     /// The first plan that passes, then (when it beats it) the same after
-    /// the large-neighbourhood search, each with when it was found.
+    /// the large-neighbourhood search, each given to `found` with when it
+    /// was found, the first before the search starts.
     pub fn park(
         &self,
         accept: &mut dyn FnMut(&Routed) -> bool,
-    ) -> Vec<(Routed, std::time::Instant)> {
+        found: &mut dyn FnMut(&Routed, std::time::Instant),
+    ) {
         for &label in &self.labels {
             if self.stopped() {
                 break;
@@ -470,15 +472,14 @@ impl<'c, 's> Router<'c, 's> {
             if !accept(&routed) {
                 continue;
             }
-            let mut out = vec![(routed, std::time::Instant::now())];
-            if let Some(better) = self.improve(&out[0].0, &goal, &to_goal) {
+            found(&routed, std::time::Instant::now());
+            if let Some(better) = self.improve(&routed, &goal, &to_goal) {
                 if accept(&better) {
-                    out.push((better, std::time::Instant::now()));
+                    found(&better, std::time::Instant::now());
                 }
             }
-            return out;
+            return;
         }
-        Vec::new()
     }
 }
 
