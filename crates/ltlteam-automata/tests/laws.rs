@@ -37,7 +37,11 @@ proptest! {
     fn acceptance_equals_the_direct_semantics(t in tree(), words in proptest::collection::vec(word_bits(), 4)) {
         let mut store = Store::new();
         let f = t.build(&mut store);
-        let ba = Translator::new().translate(&store, f).unwrap();
+        // A random nest of xor and <-> may pass the translator's size
+        // budget (an error it reports, `TooLarge`): nothing to compare.
+        let translated = Translator::new().translate(&store, f);
+        prop_assume!(!matches!(translated, Err(ltlteam_automata::TranslateError::TooLarge)));
+        let ba = translated.unwrap();
         for (p, c) in &words {
             let w = word(&mut store, p, c);
             let expected = store.evaluate(f, &w);
@@ -53,7 +57,9 @@ proptest! {
     fn reduction_and_hoa_keep_the_language(t in tree(), words in proptest::collection::vec(word_bits(), 4)) {
         let mut store = Store::new();
         let f = t.build(&mut store);
-        let reduced = Translator::new().translate(&store, f).unwrap();
+        let reduced = Translator::new().translate(&store, f);
+        prop_assume!(!matches!(reduced, Err(ltlteam_automata::TranslateError::TooLarge)));
+        let reduced = reduced.unwrap();
         // Without simplification, a random xor/<-> nest may pass the size
         // budget: then there is nothing to compare.
         let plain = Translator::new().reduce_automaton(false).simplify_formula(false).translate(&store, f);
@@ -75,7 +81,9 @@ proptest! {
     fn containment_checks_keep_the_language(t in tree(), words in proptest::collection::vec(word_bits(), 6)) {
         let mut store = Store::new();
         let f = t.build(&mut store);
-        let ba = Translator::new().containment_checks(true).translate(&store, f).unwrap();
+        let ba = Translator::new().containment_checks(true).translate(&store, f);
+        prop_assume!(!matches!(ba, Err(ltlteam_automata::TranslateError::TooLarge)));
+        let ba = ba.unwrap();
         for (p, c) in &words {
             let w = word(&mut store, p, c);
             let expected = store.evaluate(f, &w);
@@ -91,8 +99,12 @@ proptest! {
     fn tgba_acceptance_equals_the_direct_semantics(t in tree(), words in proptest::collection::vec(word_bits(), 6)) {
         let mut store = Store::new();
         let f = t.build(&mut store);
-        let tgba = Translator::new().translate_tgba(&store, f).unwrap();
-        let plain = Translator::new().reduce_automaton(false).translate_tgba(&store, f).unwrap();
+        let tgba = Translator::new().translate_tgba(&store, f);
+        prop_assume!(!matches!(tgba, Err(ltlteam_automata::TranslateError::TooLarge)));
+        let tgba = tgba.unwrap();
+        let plain = Translator::new().reduce_automaton(false).translate_tgba(&store, f);
+        prop_assume!(!matches!(plain, Err(ltlteam_automata::TranslateError::TooLarge)));
+        let plain = plain.unwrap();
         for (p, c) in &words {
             let w = word(&mut store, p, c);
             let expected = store.evaluate(f, &w);

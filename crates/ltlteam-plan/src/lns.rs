@@ -263,3 +263,80 @@ pub(crate) fn improve(
     }
     (paths, figures)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::atoms::resolve;
+
+    /// A 5 x 3 grid: robot R0 takes the long way round to its goal while
+    /// R1 sits still; the search finds the short way and keeps R1 put.
+    #[test]
+    fn a_detour_is_routed_again() {
+        let cell = |x: usize, y: usize| format!("c{x}_{y}");
+        let mut regions = Vec::new();
+        let mut edges = Vec::new();
+        for y in 0..3 {
+            for x in 0..5 {
+                regions.push(cell(x, y));
+                if x + 1 < 5 {
+                    edges.push(format!("[{}, {}]", cell(x, y), cell(x + 1, y)));
+                }
+                if y + 1 < 3 {
+                    edges.push(format!("[{}, {}]", cell(x, y), cell(x, y + 1)));
+                }
+            }
+        }
+        let text = format!(
+            "environment:\n  regions: [{}]\n  edges: [{}]\nrobots:\n  - {{name: R0, start: c0_0}}\n  - {{name: R1, start: c4_2}}\ntask: \"F G (R0@c4_0 & R1@c4_2)\"\n",
+            regions.join(", "),
+            edges.join(", ")
+        );
+        let m = ltlteam_env::parse_mission(&text).unwrap();
+        let atoms = vec![resolve(&m, "R0@c4_0").unwrap()];
+        let spec = TeamSpec::new(&m, &atoms, &[true, true]);
+        let id = |x: usize, y: usize| m.environment.region(&cell(x, y)).unwrap().0 as u16;
+        let field = |g: u16| -> Vec<u64> {
+            let d = crate::distances::class_costs(&m, 0, ltlteam_env::RegionId(g as u32));
+            d.into_iter().collect()
+        };
+        let (g0, g1) = (id(4, 0), id(4, 2));
+        let to_goal = vec![field(g0), field(g1)];
+        let allowed = vec![vec![true; regions.len()]; 2];
+        let starts = [id(0, 0), id(4, 2)];
+        let goals = [g0, g1];
+        // Down, along the middle row and up: 6 moves where 4 do.
+        let long: Vec<u16> = vec![
+            id(0, 0),
+            id(0, 1),
+            id(1, 1),
+            id(2, 1),
+            id(3, 1),
+            id(3, 0),
+            id(4, 0),
+        ];
+        let paths = vec![long.clone(), vec![g1]];
+        let configs = configs_of(&paths);
+        assert_eq!(paths_of(&configs, &goals), paths);
+        let fleet = Fleet {
+            spec: &spec,
+            class: vec![0, 0],
+            allowed: &allowed,
+            to_goal: &to_goal,
+            starts: &starts,
+            goals: &goals,
+        };
+        let budget = Budget {
+            iterations: 20,
+            stall: 10,
+            size: 2,
+            stop: &|| false,
+        };
+        let (better, figures) = improve(&fleet, paths.clone(), &budget);
+        assert!(figures.improved >= 1, "{figures:?}");
+        assert_eq!(path_cost(&spec, 0, &long), 6 * ltlteam_env::COST_SCALE);
+        assert_eq!(path_cost(&spec, 0, &better[0]), 4 * ltlteam_env::COST_SCALE);
+        assert_eq!(better[1], vec![g1]);
+        assert_eq!(better[0].last(), Some(&g0));
+    }
+}
