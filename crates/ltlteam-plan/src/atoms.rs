@@ -187,11 +187,7 @@ pub fn never_holds(mission: &Mission, name: &str, atom: &Atom) -> Option<String>
             .find_map(|(n, a)| never_holds(mission, n, a));
     }
     let eligible: Vec<usize> = (0..mission.robots.len())
-        .filter(|&i| match atom.who {
-            Who::Anyone => true,
-            Who::Robot(r) => r == i,
-            Who::Class(c) => mission.robots[i].class == c,
-        })
+        .filter(|&i| atom.counts(mission, i))
         .collect();
     if eligible.is_empty() {
         if let Who::Class(c) = atom.who {
@@ -229,6 +225,16 @@ pub fn never_holds(mission: &Mission, name: &str, atom: &Atom) -> Option<String>
 }
 
 impl Atom {
+    /// Whether robot `i` (an index into the mission's robots) is one whose
+    /// presence this atom counts.
+    pub fn counts(&self, mission: &Mission, i: usize) -> bool {
+        match self.who {
+            Who::Anyone => true,
+            Who::Robot(r) => r == i,
+            Who::Class(c) => mission.robots[i].class == c,
+        }
+    }
+
     /// The plain atoms whose robots this one asks for: its parts, or
     /// itself.
     pub fn demands(&self) -> &[Atom] {
@@ -253,12 +259,7 @@ impl Atom {
             .iter()
             .enumerate()
             .filter(|&(i, &r)| {
-                let whose = match self.who {
-                    Who::Anyone => true,
-                    Who::Robot(x) => x == i,
-                    Who::Class(c) => mission.robots[i].class == c,
-                };
-                whose && self.regions.binary_search(&(r as usize)).is_ok()
+                self.counts(mission, i) && self.regions.binary_search(&(r as usize)).is_ok()
             })
             .count();
         count >= self.at_least

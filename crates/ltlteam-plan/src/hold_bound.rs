@@ -241,11 +241,7 @@ fn placed(mission: &Mission) -> Option<(u128, Vec<(bool, String)>)> {
     if columns.len() + dummies < n || n * (columns.len() + dummies) > MAX_PAIRS {
         return None;
     }
-    let counts = |g: &Atom, i: usize| match g.who {
-        Who::Anyone => true,
-        Who::Robot(x) => x == i,
-        Who::Class(c) => mission.robots[i].class == c,
-    };
+    let counts = |g: &Atom, i: usize| g.counts(mission, i);
     let cost: Vec<Vec<u64>> = (0..n)
         .map(|i| {
             let from = crate::distances::class_costs(mission, i, mission.robots[i].start);

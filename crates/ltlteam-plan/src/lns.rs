@@ -90,6 +90,32 @@ pub(crate) fn configs_of(paths: &[Vec<u16>]) -> Vec<Vec<u16>> {
         .collect()
 }
 
+/// A shortest way from `start` down the distance `field` (to 0), through
+/// the `allowed` regions of `adjacency`, the first fitting neighbour taken
+/// at each step: its regions, `start` first.
+pub(crate) fn shortest_way(
+    adjacency: &[Vec<(ltlteam_env::RegionId, u64)>],
+    allowed: &[bool],
+    field: &[u64],
+    start: u16,
+) -> Vec<u16> {
+    let mut way = vec![start];
+    let mut at = start as usize;
+    while field[at] > 0 && way.len() <= field.len() {
+        let next = adjacency[at]
+            .iter()
+            .find(|&&(q, c)| allowed[q.index()] && field[q.index()].saturating_add(c) == field[at]);
+        match next {
+            Some(&(q, _)) => {
+                at = q.index();
+                way.push(q.0 as u16);
+            }
+            None => break,
+        }
+    }
+    way
+}
+
 /// The cost of the moves along `path` for a robot of `class`.
 pub(crate) fn path_cost(spec: &TeamSpec<'_>, class: usize, path: &[u16]) -> u64 {
     let adjacency = &spec.classes[class].adjacency;
@@ -167,32 +193,18 @@ pub(crate) fn improve(
                     }
                 }
             }
-            let field = &fleet.to_goal[a];
-            let mut at = fleet.starts[a];
-            let mut guard = 0;
-            while hood.len() < size && guard < regions {
+            let way = shortest_way(
+                &spec.classes[fleet.class[a]].adjacency,
+                &fleet.allowed[a],
+                &fleet.to_goal[a],
+                fleet.starts[a],
+            );
+            for &at in &way {
                 for &j in &visitors[at as usize] {
                     if hood.len() < size && !hood.contains(&(j as usize)) {
                         hood.push(j as usize);
                     }
                 }
-                if field[at as usize] == 0 {
-                    break;
-                }
-                let next = spec.classes[fleet.class[a]].adjacency[at as usize]
-                    .iter()
-                    .map(|&(q, c)| (q.0 as u16, c))
-                    .filter(|&(q, c)| {
-                        fleet.allowed[a][q as usize]
-                            && field[q as usize].saturating_add(c) == field[at as usize]
-                    })
-                    .map(|(q, _)| q)
-                    .next();
-                match next {
-                    Some(q) => at = q,
-                    None => break,
-                }
-                guard += 1;
             }
         }
         while hood.len() < size {

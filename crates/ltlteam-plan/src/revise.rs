@@ -814,11 +814,7 @@ fn becomes(
             }
         };
     }
-    let counted = |i: usize| match atom.who {
-        Who::Anyone => true,
-        Who::Robot(x) => x == i,
-        Who::Class(c) => mission.robots[i].class == c,
-    };
+    let counted = |i: usize| atom.counts(mission, i);
     let inside = (0..lost.len())
         .filter(|&i| lost[i] && counted(i) && atom.regions.binary_search(&at[i].index()).is_ok())
         .count();

@@ -507,15 +507,6 @@ const MAX_SHUTTLES: usize = 4;
 /// Shuttles are tried only for labels of at most this many demands.
 const MAX_SHUTTLE_DEMANDS: usize = 64;
 
-/// Whether robot `i` counts for the plain atom `p`.
-fn eligible(mission: &Mission, i: usize, p: &Atom) -> bool {
-    match p.who {
-        Who::Anyone => true,
-        Who::Robot(r) => r == i,
-        Who::Class(c) => mission.robots[i].class == c,
-    }
-}
-
 /// The plain atoms `label` demands, one item per robot each needs.
 fn demands(atoms: &[Atom], label: ltlteam_automata::Cube) -> Vec<&Atom> {
     let mut items = Vec::new();
@@ -560,8 +551,7 @@ pub fn shuttle(
     // Demands of one robot, and pairs of them one robot may serve both.
     let single = |p: &Atom| p.at_least == 1;
     let n = mission.robots.len();
-    let shared =
-        |a: &Atom, b: &Atom| (0..n).any(|i| eligible(mission, i, a) && eligible(mission, i, b));
+    let shared = |a: &Atom, b: &Atom| (0..n).any(|i| a.counts(mission, i) && b.counts(mission, i));
     // Pairs (kept, dropped) by the distance between their regions.
     let unit = Distances::with_adjacency(&spec.classes[0].adjacency, router.allowed[0].clone());
     let mut pairs: Vec<(u64, usize, usize)> = Vec::new();
@@ -648,8 +638,8 @@ fn shuttles_for(
         for (i, &at) in last.iter().enumerate() {
             if used[i]
                 || !a.regions.contains(&(at as usize))
-                || !eligible(mission, i, a)
-                || !eligible(mission, i, b)
+                || !a.counts(mission, i)
+                || !b.counts(mission, i)
             {
                 continue;
             }
@@ -798,7 +788,7 @@ impl Router<'_, '_> {
         if items.len() > n {
             return None;
         }
-        let eligible = |i: usize, p: &Atom| eligible(mission, i, p);
+        let eligible = |i: usize, p: &Atom| p.counts(mission, i);
         // Each robot's distance to each demanded atom's resting regions.
         let mut from_robot: Vec<Vec<u64>> = Vec::with_capacity(n);
         for i in 0..n {
@@ -971,27 +961,14 @@ impl Router<'_, '_> {
     /// distance field, the first neighbour in the class's order).
     fn shortest_way(&self, i: usize, to_goal: &[Vec<u64>]) -> FxHashSet<u16> {
         let class = &self.mission.classes[self.mission.robots[i].class.index()];
-        let field = &to_goal[i];
-        let mut at = self.starts[i];
-        let mut way = FxHashSet::default();
-        way.insert(at);
-        while field[at as usize] > 0 && way.len() <= field.len() {
-            let next = class.adjacency[at as usize]
-                .iter()
-                .find(|&&(q, c)| {
-                    let q = q.index();
-                    self.allowed[i][q] && field[q].saturating_add(c) == field[at as usize]
-                })
-                .map(|&(q, _)| q.0 as u16);
-            match next {
-                Some(q) => {
-                    way.insert(q);
-                    at = q;
-                }
-                None => break,
-            }
-        }
-        way
+        crate::lns::shortest_way(
+            &class.adjacency,
+            &self.allowed[i],
+            &to_goal[i],
+            self.starts[i],
+        )
+        .into_iter()
+        .collect()
     }
 
     /// Prioritised routing in `order`; `Err(k)` when the `k`-th robot of
@@ -1067,19 +1044,12 @@ impl Router<'_, '_> {
         // Configurations of the search, at most about 20 million entries.
         let max_nodes = (100_000_000 / n.max(1)).max(1000);
         let configs = crate::pibt::solve(&problem, regions, max_nodes, &|| self.stopped())?;
-        let mut cost = 0;
-        for w in configs.windows(2) {
-            for i in 0..n {
-                let (a, b) = (w[0][i], w[1][i]);
-                if a != b {
-                    let class = &mission.classes[class_of(i)];
-                    cost += class.adjacency[a as usize]
-                        .iter()
-                        .find(|&&(q, _)| q.0 as u16 == b)
-                        .map(|&(_, c)| c)?;
-                }
-            }
-        }
+        let cost = (0..n)
+            .map(|i| {
+                let path: Vec<u16> = configs.iter().map(|c| c[i]).collect();
+                crate::lns::path_cost(self.spec, class_of(i), &path)
+            })
+            .sum();
         Some(Routed { configs, cost })
     }
 }
