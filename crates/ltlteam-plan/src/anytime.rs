@@ -150,6 +150,7 @@ pub(crate) fn weighted_plans(
 ) -> Result<Weighted, PlanError> {
     let mut out = Weighted::default();
     let mut proven: Option<u128> = None;
+    let mut team_bound: Option<u128> = None;
     for weight in WEIGHTS {
         let best = out.best.as_ref().map(|(p, _)| p.objective);
         if best.is_some_and(|b| proven.is_some_and(|x| x >= b)) {
@@ -192,11 +193,13 @@ pub(crate) fn weighted_plans(
             break;
         };
         // A product's bound holds for team runs only where the product is
-        // exact (`TaskModel::exact`).
+        // exact (`TaskModel::exact`); elsewhere the team runs' own bound
+        // at the start.
         let lb = if model.exact {
             scratch.lower_bound.unwrap_or(0)
         } else {
-            0
+            *team_bound
+                .get_or_insert_with(|| crate::engines::team_run_start_bound(mission, model, spec))
         };
         let bound = proven.map_or(lb, |x| x.max(lb));
         proven = Some(bound);

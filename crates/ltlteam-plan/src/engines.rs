@@ -47,8 +47,40 @@ pub(crate) fn start_bound(
         }
     }
     // The product's bound is one on team runs only where the product is
-    // exact; elsewhere it still proves that no lasso exists.
-    best.map(|b| if model.exact { b } else { 0 })
+    // exact; elsewhere it still proves that no lasso exists, and the team
+    // runs' own bound stands in.
+    best.map(|b| {
+        if model.exact {
+            b
+        } else {
+            team_run_start_bound(mission, model, spec)
+        }
+    })
+}
+
+/// A lower bound (millionths) on every team run's objective, before any
+/// search: the team-run bounds ([`heuristic::Heuristic::set_team_runs`])
+/// at the start.
+pub(crate) fn team_run_start_bound(
+    mission: &Mission,
+    model: &TaskModel,
+    spec: &TeamSpec<'_>,
+) -> u128 {
+    let ba = &model.automaton;
+    let alpha = mission.objective.suffix_weight;
+    if spec.n() > MAX_TEAM || alpha > 1_000_000 {
+        return 0;
+    }
+    let mut h = heuristic::Heuristic::new(spec, ba, &model.atom_regions, alpha);
+    h.set_team_runs();
+    let start = spec.start(mission);
+    let letter = spec.letter_of(&start);
+    let mut at_start = h.at(&start);
+    ba.targets(ba.initial, letter)
+        .into_iter()
+        .filter_map(|b| at_start.prefix(b).map(|(bound, _)| bound as u128))
+        .min()
+        .unwrap_or(0)
 }
 
 pub(crate) fn plan_astar(
@@ -330,6 +362,41 @@ const TEAM_RUN_BUDGET: usize = 200_000;
 /// And at most this many.
 const TEAM_RUN_MAX: usize = 2_000_000;
 
+/// The team-run search ([`teamrun`], A* with the team-run bounds) for a
+/// run cheaper than `upper`; `None` where it does not apply (teams past
+/// the explicit search, automata past its relations).
+fn team_search(
+    run: Run<'_>,
+    upper: Option<u128>,
+    budget: usize,
+    progress: &mut dyn FnMut(limits::Progress),
+) -> Option<teamrun::Searched> {
+    let (mission, model, spec, options) = (run.mission, run.model, run.spec, run.options);
+    let ba = &model.automaton;
+    let alpha = mission.objective.suffix_weight;
+    if spec.n() > MAX_TEAM || ba.states.len() > teamrun::MAX_STATES || alpha > 1_000_000 {
+        return None;
+    }
+    let mut team = Team::new(spec);
+    let start = Config::pack(&spec.start(mission));
+    let mut heuristic = heuristic::Heuristic::new(spec, ba, &model.atom_regions, alpha);
+    heuristic.set_team_runs();
+    let settings = teamrun::Settings {
+        alpha,
+        budget,
+        heuristic: Some(&mut heuristic),
+        upper,
+    };
+    Some(teamrun::search(
+        &mut team,
+        ba,
+        start,
+        settings,
+        &options.limits,
+        progress,
+    ))
+}
+
 /// The team-run optimum where the product's may be dearer: the product
 /// with an automaton that counts a cycle's passes (any but those of
 /// [`crate::marks`] and one-state automata) is searched again as team
@@ -343,7 +410,7 @@ pub(crate) fn team_run(
     progress: &mut dyn FnMut(limits::Progress),
     outcome: Outcome,
 ) -> Result<Outcome, PlanError> {
-    let (mission, model, spec, options) = (run.mission, run.model, run.spec, run.options);
+    let (mission, model, spec) = (run.mission, run.model, run.spec);
     if model.exact {
         return Ok(outcome);
     }
@@ -354,29 +421,24 @@ pub(crate) fn team_run(
     };
     let ba = &model.automaton;
     // Where the prefix layer alone (configurations × automaton states)
-    // would crowd the budget, the search could not finish: it is not run.
-    let fits = stats
-        .quotient_states
-        .saturating_mul(ba.states.len() as u128)
-        <= (TEAM_RUN_MAX / 8) as u128;
-    let searched = if fits && spec.n() <= MAX_TEAM && ba.states.len() <= teamrun::MAX_STATES {
-        let mut team = Team::new(spec);
-        let start = Config::pack(&spec.start(mission));
+    // would crowd the budget, a search without a known run to beat could
+    // not finish: it is not run.
+    let fits = best.is_some()
+        || stats
+            .quotient_states
+            .saturating_mul(ba.states.len() as u128)
+            <= (TEAM_RUN_MAX / 8) as u128;
+    let searched = if fits {
         let budget = TEAM_RUN_BUDGET
             .max(stats.product_states.saturating_mul(8))
             .min(TEAM_RUN_MAX);
-        teamrun::search(
-            &mut team,
-            ba,
-            start,
-            mission.objective.suffix_weight,
-            budget,
-            &options.limits,
-            progress,
-        )
+        team_search(run, best, budget, progress)
     } else {
-        teamrun::Searched::Stopped(0, None)
+        None
     };
+    let searched = searched.unwrap_or_else(|| {
+        teamrun::Searched::Stopped(team_run_start_bound(mission, model, spec), None)
+    });
     Ok(match searched {
         teamrun::Searched::Found(l, objective) => {
             let n = spec.n();
@@ -408,6 +470,18 @@ pub(crate) fn team_run(
         // The product found a lasso, so some team lasso exists: the
         // search cannot say infeasible; keep the product's outcome.
         teamrun::Searched::Infeasible => outcome,
+        // Nothing cheaper than the product's plan: it is optimal.
+        teamrun::Searched::NoneCheaper => match outcome {
+            Outcome::Found(p) => {
+                stats.lower_bound = Some(p.objective);
+                Outcome::Found(p)
+            }
+            Outcome::Limit { plan: Some(p), .. } => {
+                stats.lower_bound = Some(p.objective);
+                Outcome::Found(p)
+            }
+            other => other,
+        },
         teamrun::Searched::Stopped(bound, reason) => match (outcome, reason) {
             (Outcome::Found(p), None) => {
                 stats.lower_bound = Some(bound.min(p.objective));

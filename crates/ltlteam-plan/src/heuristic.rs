@@ -143,6 +143,8 @@ pub struct Heuristic {
     /// Skip the bounds for cycles that a robot walks alone (too many
     /// regions to keep their fields).
     tours_off: bool,
+    /// Bounds on team runs ([`Heuristic::set_team_runs`]).
+    team_runs: bool,
     /// From the last matching: the largest distance of a robot to the
     /// entry's nearest region.
     farthest_back: u64,
@@ -247,6 +249,34 @@ impl InCycle<'_> {
     /// an accepting state.
     pub fn cycle(&mut self, b: u32, entry_state: u32, accepted: bool) -> Option<(u64, u32)> {
         self.h.cycle(b, entry_state, accepted)
+    }
+
+    /// For team runs ([`crate::teamrun`]), at a cycle's entry in
+    /// automaton state `b`: a lower bound (millionths) on one traversal of
+    /// the team cycle. The prefix is over, so the whole rest of an
+    /// accepting run from `b`, an automaton lasso, reads letters of the
+    /// team cycle only: its demands are met during one traversal, each by
+    /// a robot that then returns to the entry. `None` when no automaton
+    /// lasso can be met.
+    pub fn team_cycle(&mut self, b: u32) -> Option<u64> {
+        let requirements = self.h.requirements.clone();
+        let mut best = INF;
+        for (demand, _) in requirements.lasso(b) {
+            best = best.min(self.h.phi(demand, true));
+            if best == 0 {
+                break;
+            }
+        }
+        (best < INF).then(|| best * self.h.cycle_weight)
+    }
+
+    /// For team runs: a lower bound (millionths) on the rest of a cycle
+    /// back to the entry, whatever it must still read: every robot returns
+    /// to a slot of its own block (the cheapest matching). `None` when some
+    /// robot cannot.
+    pub fn team_back(&mut self) -> Option<u64> {
+        let m = self.h.matching();
+        (m < INF).then(|| m * self.h.cycle_weight)
     }
 }
 
@@ -353,7 +383,22 @@ impl Heuristic {
             // Closed tours are bounded for teams that fit one state word
             // (and, with `set_exhaustive`, for a bound computed once).
             tours_off: env.regions.len() > 1 << 20 || n > crate::MAX_TEAM,
+            team_runs: false,
         }
+    }
+
+    /// Bounds on team runs ([`crate::teamrun`]) rather than on the
+    /// product's lassos. The prefix bound keeps the split of a lasso's
+    /// demands among the robots, each walking through its atoms in the best
+    /// order: the robot's prefix and one traversal of its cycle pass all of
+    /// them, whichever traversal of the team cycle the automaton meets
+    /// them in. The closed tours are left out: they charge a robot for
+    /// meeting the lasso's prefix before its cycle, which a team run need
+    /// not do.
+    pub fn set_team_runs(&mut self) {
+        self.team_runs = true;
+        self.tours_off = true;
+        self.prefix_memo.clear();
     }
 
     /// Splits demand sets of up to 12 atoms exactly (the default is 6): a
@@ -362,7 +407,7 @@ impl Heuristic {
     pub fn set_exhaustive(&mut self) {
         self.dp_atoms = MAX_EXHAUSTIVE;
         self.dp_items = MAX_EXHAUSTIVE;
-        self.tours_off = self.region_count > 1 << 20;
+        self.tours_off = self.team_runs || self.region_count > 1 << 20;
         self.prefix_memo.clear();
     }
 

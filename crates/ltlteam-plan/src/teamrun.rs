@@ -24,10 +24,16 @@
 //! Free lassos only: with `lasso: accepting` the objective is the paper's
 //! cut, the product's (docs/plan-format.md).
 //!
-//! Dijkstra over (objective, steps), ties by discovery order, so the result
-//! is deterministic. The least key left in the queue when a budget or a
-//! limit stops the search is a lower bound on the optimum.
+//! A* over (objective so far plus a bound on the rest, steps), ties by
+//! discovery order, so the result is deterministic; without bounds it is
+//! Dijkstra's search. The bounds ([`Heuristic::set_team_runs`]) hold for
+//! team runs, not only for the product's lassos, and need not be
+//! consistent: a node found cheaper is opened again. Given the objective
+//! of a known run, only cheaper nodes are kept, and running out of them
+//! proves that run optimal. The least key left in the queue when a budget
+//! or a limit stops the search is a lower bound on the optimum.
 
+use crate::heuristic::Heuristic;
 use crate::limits::{Limits, Progress};
 use crate::quotient::Team;
 use crate::team::Config;
@@ -60,6 +66,9 @@ pub enum Searched {
     Found(TeamLasso, u128),
     /// No team lasso satisfies the task.
     Infeasible,
+    /// No team lasso costs less than the objective given as
+    /// [`Settings::upper`]: a run of that objective is optimal.
+    NoneCheaper,
     /// The search stored more nodes than its budget, or a limit stopped
     /// it: a proven lower bound on the optimum (millionths), and the
     /// limit's reason if a limit it was.
@@ -91,7 +100,13 @@ enum Key {
 struct Node {
     key: Key,
     parent: u32,
+    /// Objective so far (millionths) and steps.
     cost: (u128, u32),
+    /// The objective so far plus the bound on the rest.
+    f: u128,
+    /// For a cycle node: the bound (millionths) on its whole cycle, from
+    /// its entry.
+    floor: u64,
     /// Move cost of the prefix and of the cycle so far (thousandths).
     prefix_cost: u64,
     cycle_cost: u64,
@@ -231,113 +246,169 @@ impl<'a> Relations<'a> {
 
 type Cost = (u128, u32);
 
+/// What a search may use beyond the team and the automaton.
+pub struct Settings<'h> {
+    /// The suffix weight (thousandths).
+    pub alpha: u64,
+    /// Nodes stored at most; past it the search gives up with its bound.
+    pub budget: usize,
+    /// Lower bounds on what a team run still costs
+    /// ([`Heuristic::set_team_runs`]): A* instead of Dijkstra's search.
+    pub heuristic: Option<&'h mut Heuristic>,
+    /// The objective (millionths) of a team run already known: only
+    /// cheaper ones are searched for, and a search that runs out of nodes
+    /// below it proves it optimal.
+    pub upper: Option<u128>,
+}
+
 /// The nodes stored, their best costs and the queue.
 struct Nodes {
     nodes: Vec<Node>,
     index: FxHashMap<Key, u32>,
     closed: Vec<bool>,
-    heap: BinaryHeap<Reverse<(Cost, u32)>>,
+    /// (objective so far plus bound, steps, node): least first, ties by
+    /// discovery order.
+    heap: BinaryHeap<Reverse<(u128, u32, u32)>>,
+    upper: Option<u128>,
 }
 
 impl Nodes {
-    fn offer(&mut self, key: Key, parent: u32, cost: Cost, prefix_cost: u64, cycle_cost: u64) {
-        let node = Node {
-            key,
-            parent,
-            cost,
-            prefix_cost,
-            cycle_cost,
-        };
-        match self.index.get(&key) {
+    /// Offers `node` with the lower bound `h` on the rest: kept if it could
+    /// beat the known run and is cheaper than the same key seen before (a
+    /// closed node reopens: the bounds need not be consistent).
+    fn offer(&mut self, node: Node, h: u128, at_least: u128) {
+        let f = (node.cost.0 + h).max(at_least);
+        if self.upper.is_some_and(|u| f >= u) {
+            return;
+        }
+        let steps = node.cost.1;
+        match self.index.get(&node.key) {
             Some(&id) => {
                 let i = id as usize;
-                if cost < self.nodes[i].cost && !self.closed[i] {
-                    self.nodes[i] = node;
-                    self.heap.push(Reverse((cost, id)));
+                if node.cost < self.nodes[i].cost {
+                    self.nodes[i] = Node { f, ..node };
+                    self.closed[i] = false;
+                    self.heap.push(Reverse((f, steps, id)));
                 }
             }
             None => {
                 let id = self.nodes.len() as u32;
-                self.index.insert(key, id);
-                self.nodes.push(node);
+                self.index.insert(node.key, id);
+                self.nodes.push(Node { f, ..node });
                 self.closed.push(false);
-                self.heap.push(Reverse((cost, id)));
+                self.heap.push(Reverse((f, steps, id)));
             }
         }
     }
 }
 
-/// The exact search from `start` for a free lasso; `alpha` is the suffix
-/// weight (thousandths). Gives up past `budget` stored nodes.
+/// The exact search from `start` for a free lasso, below
+/// `settings.upper` if given. With a heuristic it is A*: a prefix node is
+/// bounded by the demands of the automaton's lassos from its state, a
+/// cycle by the demands of an accepting automaton cycle it must pass
+/// (once, at its entry) and by the robots' way back to the entry.
 pub fn search(
     team: &mut Team<'_, '_>,
     ba: &Buchi,
     start: Config,
-    alpha: u64,
-    budget: usize,
+    settings: Settings<'_>,
     limits: &Limits,
     progress: &mut dyn FnMut(Progress),
 ) -> Searched {
     if ba.states.len() > MAX_STATES {
         return Searched::Stopped(0, None);
     }
+    let Settings {
+        alpha,
+        budget,
+        mut heuristic,
+        upper,
+    } = settings;
+    let n = team.n;
     let mut relations = Relations::new(ba);
     let mut s = Nodes {
         nodes: Vec::new(),
         index: FxHashMap::default(),
         closed: Vec::new(),
         heap: BinaryHeap::new(),
+        upper,
     };
     let alpha = alpha as u128;
+    // The bound on the rest of a prefix from `config` in `state`.
+    let prefix_bound = |h: &mut Option<&mut Heuristic>, config: Config, state: u32| match h {
+        Some(h) => h
+            .at(&config.regions(n))
+            .prefix(state)
+            .map(|(b, _)| b as u128),
+        None => Some(0),
+    };
     for q in ba.targets(ba.initial, team.letter(start)) {
-        let key = Key::Prefix {
-            config: start,
-            state: q,
-        };
-        s.offer(key, NONE, (0, 0), 0, 0);
+        if let Some(h) = prefix_bound(&mut heuristic, start, q) {
+            let key = Key::Prefix {
+                config: start,
+                state: q,
+            };
+            s.offer(node(key, NONE, (0, 0), 0, 0, 0), h, 0);
+        }
     }
     let mut pops = 0usize;
-    while let Some(Reverse((cost, id))) = s.heap.pop() {
+    while let Some(Reverse((f, _, id))) = s.heap.pop() {
         let i = id as usize;
-        if s.closed[i] || cost > s.nodes[i].cost {
+        if s.closed[i] || f != s.nodes[i].f {
             continue;
         }
         s.closed[i] = true;
         pops += 1;
         if pops % 4096 == 1 {
-            let bytes = (s.nodes.len() * (std::mem::size_of::<Node>() + 48)) as u64;
+            let bytes = (s.nodes.len() * (std::mem::size_of::<Node>() + 48)) as u64
+                + heuristic.as_ref().map_or(0, |h| h.memo_bytes());
             progress(Progress {
                 states: s.nodes.len(),
                 bytes,
                 best: None,
-                bound: Some(cost.0),
+                bound: Some(f),
             });
             if let Some(reason) = limits.reached(s.nodes.len(), bytes) {
-                return Searched::Stopped(cost.0, Some(reason));
+                return Searched::Stopped(f, Some(reason));
             }
         }
         if s.nodes.len() > budget {
-            return Searched::Stopped(cost.0, None);
+            return Searched::Stopped(f, None);
         }
-        let (pc, cc) = (s.nodes[i].prefix_cost, s.nodes[i].cycle_cost);
+        let (cost, pc, cc, floor) = {
+            let x = &s.nodes[i];
+            (x.cost, x.prefix_cost, x.cycle_cost, x.floor)
+        };
         match s.nodes[i].key {
             Key::Prefix { config, state } => {
                 // The cycle may start here, at no cost.
-                let key = Key::Cycle {
-                    entry: config,
-                    state,
-                    config,
-                    relation: 0,
+                let open = match &mut heuristic {
+                    Some(h) => {
+                        let x = config.regions(n);
+                        h.in_cycle(&x, &x).team_cycle(state)
+                    }
+                    None => Some(0),
                 };
-                s.offer(key, id, cost, pc, 0);
+                if let Some(open) = open {
+                    let key = Key::Cycle {
+                        entry: config,
+                        state,
+                        config,
+                        relation: 0,
+                    };
+                    s.offer(node(key, id, cost, open, pc, 0), open as u128, f);
+                }
                 for &(next, step, l) in team.successors(config).iter() {
                     let c = (cost.0 + step as u128 * 1000, cost.1 + 1);
                     for t in ba.targets(StateId(state), l) {
+                        let Some(h) = prefix_bound(&mut heuristic, next, t) else {
+                            continue;
+                        };
                         let key = Key::Prefix {
                             config: next,
                             state: t,
                         };
-                        s.offer(key, id, c, pc + step, 0);
+                        s.offer(node(key, id, c, 0, pc + step, 0), h, f);
                     }
                 }
             }
@@ -353,6 +424,17 @@ pub fn search(
                 for &(next, step, l) in team.successors(config).iter() {
                     let r = relations.then(relation, l);
                     let c = (cost.0 + alpha * step as u128, cost.1 + 1);
+                    let spent = alpha * (cc + step) as u128;
+                    let back = match &mut heuristic {
+                        Some(h) if next != entry => {
+                            match h.in_cycle(&next.regions(n), &entry.regions(n)).team_back() {
+                                Some(b) => b as u128,
+                                None => continue,
+                            }
+                        }
+                        _ => 0,
+                    };
+                    let h = back.max((floor as u128).saturating_sub(spent));
                     if next == entry && relations.accepts(r, state) {
                         // Closing the cycle: a goal, kept apart from the
                         // open node at the entry.
@@ -362,7 +444,7 @@ pub fn search(
                             config: next,
                             relation: r | GOAL,
                         };
-                        s.offer(key, id, c, pc, cc + step);
+                        s.offer(node(key, id, c, floor, pc, cc + step), 0, 0);
                     }
                     let key = Key::Cycle {
                         entry,
@@ -370,12 +452,28 @@ pub fn search(
                         config: next,
                         relation: r,
                     };
-                    s.offer(key, id, c, pc, cc + step);
+                    s.offer(node(key, id, c, floor, pc, cc + step), h, f);
                 }
             }
         }
     }
-    Searched::Infeasible
+    match upper {
+        Some(_) => Searched::NoneCheaper,
+        None => Searched::Infeasible,
+    }
+}
+
+/// A node before it is offered (its `f` is set then).
+fn node(key: Key, parent: u32, cost: Cost, floor: u64, prefix_cost: u64, cycle_cost: u64) -> Node {
+    Node {
+        key,
+        parent,
+        cost,
+        f: 0,
+        floor,
+        prefix_cost,
+        cycle_cost,
+    }
 }
 
 /// Marks a cycle node that closed its cycle (its relation id with this bit

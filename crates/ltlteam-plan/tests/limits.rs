@@ -146,17 +146,13 @@ fn a_bounded_suboptimal_plan_is_within_its_factor() {
         };
         let lb = stats.lower_bound.unwrap();
         assert!(lb <= p.objective, "{name}: {lb} {}", p.objective);
-        if name.contains("surveil") {
-            // Planned exactly on the product: the factor is proven.
-            assert!(p.objective <= 2 * lb, "{name}: {lb} {}", p.objective);
-            if let Some(opt) = exact {
-                assert!(lb <= opt && opt <= p.objective && p.objective <= 2 * opt);
-            }
-        } else {
-            // The paper's pattern on 81 regions: the product's bound is no
-            // bound on team runs and the team-run search does not fit, so
-            // no factor is claimed.
-            assert_eq!(lb, 0, "{name}");
+        // The surveillance task is planned exactly on the product; the
+        // paper's pattern (81 regions, a product that is no bound on team
+        // runs) has its bound from the team-run search, which the weighted
+        // plan's objective prunes. Either way the factor is proven.
+        assert!(p.objective <= 2 * lb, "{name}: {lb} {}", p.objective);
+        if let Some(opt) = exact {
+            assert!(lb <= opt && opt <= p.objective && p.objective <= 2 * opt);
         }
     }
 }

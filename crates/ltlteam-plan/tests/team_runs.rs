@@ -19,6 +19,7 @@ use ltlteam_automata::Translator;
 use ltlteam_env::{parse_mission, Mission};
 use ltlteam_ltl::{parse, Store};
 use ltlteam_plan::{plan, Options, Outcome};
+use std::time::{Duration, Instant};
 
 /// A connected random graph on `n` regions with a few extra edges.
 fn graph(rng: &mut Rng, n: usize) -> Vec<(usize, usize)> {
@@ -128,6 +129,75 @@ fn planned(m: &Mission) -> (Option<u128>, bool) {
         Outcome::Infeasible(_) => (None, true),
         Outcome::Limit { .. } => panic!("no limit was set"),
     }
+}
+
+/// Seeded missions of the families above: (regions, edges, starts,
+/// conjuncts, suffix weight).
+type Family = (
+    usize,
+    Vec<(usize, usize)>,
+    Vec<usize>,
+    Vec<String>,
+    &'static str,
+);
+
+fn family_missions(seed: u64, count: usize) -> Vec<Family> {
+    let mut rng = Rng(seed);
+    let weights = ["0.5", "1", "2"];
+    let mut out = Vec::new();
+    while out.len() < count {
+        let n = 4 + rng.below(5);
+        let robots = 2 + rng.below(2);
+        let family = rng.below(6);
+        let needed = [3, 4, 3, 3, 5, 3][family];
+        if needed + robots > n + 2 || needed > n {
+            continue;
+        }
+        let edges = graph(&mut rng, n);
+        let mut regions: Vec<usize> = (0..n).collect();
+        rng.shuffle(&mut regions);
+        let conjuncts = task(family, &regions[..needed]);
+        let mut starts: Vec<usize> = (0..n).collect();
+        rng.shuffle(&mut starts);
+        starts.truncate(robots);
+        out.push((n, edges, starts, conjuncts, weights[out.len() % 3]));
+    }
+    out
+}
+
+/// Under a time limit a first plan comes before the exact search, and the
+/// team-run search (A*, its bounds for team runs) runs first with that
+/// plan to beat: the same optimum, proven, and every bound reported on the
+/// way at most the optimum.
+#[test]
+fn a_time_limit_gives_the_same_team_run_optimum_and_sound_bounds() {
+    let mut compared = 0;
+    let mut below = 0;
+    for (n, edges, starts, conjuncts, weight) in family_missions(0x7eed_2026_1217, 150) {
+        let names: Vec<String> = (0..n).map(|i| format!("q{i}")).collect();
+        let text = mission_text(n, &edges, &starts, &conjuncts, weight, &names);
+        let m = parse_mission(&text).unwrap_or_else(|e| panic!("{e}\n{text}"));
+        let want = reference(&m);
+        let mut options = Options::default();
+        options.limits.deadline = Some(Instant::now() + Duration::from_secs(600));
+        let (outcome, stats) = plan(&m, options).unwrap();
+        match (outcome, want) {
+            (Outcome::Found(p), Some(w)) => {
+                assert_eq!(p.objective, w, "objective against the reference\n{text}");
+                assert_eq!(stats.lower_bound, Some(w), "proven\n{text}");
+                for i in &stats.improvements {
+                    assert!(i.lower_bound <= w, "a bound above the optimum\n{text}");
+                    below += usize::from(i.lower_bound > 0 && i.lower_bound < w);
+                }
+            }
+            (Outcome::Infeasible(_), None) => {}
+            (o, w) => panic!("{o:?} against {w:?}\n{text}"),
+        }
+        compared += 1;
+    }
+    assert_eq!(compared, 150);
+    // The bounds are not all trivial.
+    assert!(below > 0);
 }
 
 #[test]
