@@ -193,13 +193,12 @@ pub(crate) fn weighted_plans(
             break;
         };
         // A product's bound holds for team runs only where the product is
-        // exact (`TaskModel::exact`); elsewhere the team runs' own bound
-        // at the start.
+        // exact (`TaskModel::exact`); elsewhere the bound at the start
+        // (`engines::start_bound`), which holds for team runs.
         let lb = if model.exact {
             scratch.lower_bound.unwrap_or(0)
         } else {
-            *team_bound
-                .get_or_insert_with(|| crate::engines::team_run_start_bound(mission, model, spec))
+            *team_bound.get_or_insert_with(|| start_bound(mission, model, spec).unwrap_or(0))
         };
         let bound = proven.map_or(lb, |x| x.max(lb));
         proven = Some(bound);

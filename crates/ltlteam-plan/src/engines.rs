@@ -46,41 +46,11 @@ pub(crate) fn start_bound(
             best = Some(best.map_or(bound as u128, |x| x.min(bound as u128)));
         }
     }
-    // The product's bound is one on team runs only where the product is
-    // exact; elsewhere it still proves that no lasso exists, and the team
-    // runs' own bound stands in.
-    best.map(|b| {
-        if model.exact {
-            b
-        } else {
-            team_run_start_bound(mission, model, spec)
-        }
-    })
-}
-
-/// A lower bound (millionths) on every team run's objective, before any
-/// search: the team-run bounds ([`heuristic::Heuristic::set_team_runs`])
-/// at the start.
-pub(crate) fn team_run_start_bound(
-    mission: &Mission,
-    model: &TaskModel,
-    spec: &TeamSpec<'_>,
-) -> u128 {
-    let ba = &model.automaton;
-    let alpha = mission.objective.suffix_weight;
-    if spec.n() > MAX_TEAM || alpha > 1_000_000 {
-        return 0;
-    }
-    let mut h = heuristic::Heuristic::new(spec, ba, &model.atom_regions, alpha);
-    h.set_team_runs();
-    let start = spec.start(mission);
-    let letter = spec.letter_of(&start);
-    let mut at_start = h.at(&start);
-    ba.targets(ba.initial, letter)
-        .into_iter()
-        .filter_map(|b| at_start.prefix(b).map(|(bound, _)| bound as u128))
-        .min()
-        .unwrap_or(0)
+    // A relaxation in which robots walk independently: its terms (the
+    // demands of the automaton's lassos split among the robots, closed
+    // tours through a cycle's atoms) hold for every team run, not only for
+    // the product's lassos, so it bounds the team-run objective too.
+    best
 }
 
 pub(crate) fn plan_astar(
@@ -380,7 +350,6 @@ fn team_search(
     let mut team = Team::new(spec);
     let start = Config::pack(&spec.start(mission));
     let mut heuristic = heuristic::Heuristic::new(spec, ba, &model.atom_regions, alpha);
-    heuristic.set_team_runs();
     let settings = teamrun::Settings {
         alpha,
         budget,
@@ -437,7 +406,7 @@ pub(crate) fn team_run(
         None
     };
     let searched = searched.unwrap_or_else(|| {
-        teamrun::Searched::Stopped(team_run_start_bound(mission, model, spec), None)
+        teamrun::Searched::Stopped(start_bound(mission, model, spec).unwrap_or(0), None)
     });
     Ok(match searched {
         teamrun::Searched::Found(l, objective) => {

@@ -143,8 +143,6 @@ pub struct Heuristic {
     /// Skip the bounds for cycles that a robot walks alone (too many
     /// regions to keep their fields).
     tours_off: bool,
-    /// Bounds on team runs ([`Heuristic::set_team_runs`]).
-    team_runs: bool,
     /// From the last matching: the largest distance of a robot to the
     /// entry's nearest region.
     farthest_back: u64,
@@ -383,22 +381,7 @@ impl Heuristic {
             // Closed tours are bounded for teams that fit one state word
             // (and, with `set_exhaustive`, for a bound computed once).
             tours_off: env.regions.len() > 1 << 20 || n > crate::MAX_TEAM,
-            team_runs: false,
         }
-    }
-
-    /// Bounds on team runs ([`crate::teamrun`]) rather than on the
-    /// product's lassos. The prefix bound keeps the split of a lasso's
-    /// demands among the robots, each walking through its atoms in the best
-    /// order: the robot's prefix and one traversal of its cycle pass all of
-    /// them, whichever traversal of the team cycle the automaton meets
-    /// them in. The closed tours are left out: they charge a robot for
-    /// meeting the lasso's prefix before its cycle, which a team run need
-    /// not do.
-    pub fn set_team_runs(&mut self) {
-        self.team_runs = true;
-        self.tours_off = true;
-        self.prefix_memo.clear();
     }
 
     /// Splits demand sets of up to 12 atoms exactly (the default is 6): a
@@ -407,7 +390,7 @@ impl Heuristic {
     pub fn set_exhaustive(&mut self) {
         self.dp_atoms = MAX_EXHAUSTIVE;
         self.dp_items = MAX_EXHAUSTIVE;
-        self.tours_off = self.team_runs || self.region_count > 1 << 20;
+        self.tours_off = self.region_count > 1 << 20;
         self.prefix_memo.clear();
     }
 

@@ -26,9 +26,9 @@
 //!
 //! A* over (objective so far plus a bound on the rest, steps), ties by
 //! discovery order, so the result is deterministic; without bounds it is
-//! Dijkstra's search. The bounds ([`Heuristic::set_team_runs`]) hold for
-//! team runs, not only for the product's lassos, and need not be
-//! consistent: a node found cheaper is opened again. Given the objective
+//! Dijkstra's search. The bounds ([`crate::heuristic`]: the robots walk
+//! independently) hold for team runs, not only for the product's lassos,
+//! and need not be consistent: a node found cheaper is opened again. Given the objective
 //! of a known run, only cheaper nodes are kept, and running out of them
 //! proves that run optimal. The least key left in the queue when a budget
 //! or a limit stops the search is a lower bound on the optimum.
@@ -252,8 +252,8 @@ pub struct Settings<'h> {
     pub alpha: u64,
     /// Nodes stored at most; past it the search gives up with its bound.
     pub budget: usize,
-    /// Lower bounds on what a team run still costs
-    /// ([`Heuristic::set_team_runs`]): A* instead of Dijkstra's search.
+    /// Lower bounds on what a team run still costs: A* instead of
+    /// Dijkstra's search.
     pub heuristic: Option<&'h mut Heuristic>,
     /// The objective (millionths) of a team run already known: only
     /// cheaper ones are searched for, and a search that runs out of nodes
@@ -531,5 +531,114 @@ pub fn normalize<T: PartialEq>(prefix: &mut Vec<T>, cycle: &mut Vec<T>) {
     while !cycle.is_empty() && prefix.last().is_some() && prefix.last() == cycle.last() {
         prefix.pop();
         cycle.rotate_right(1);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ltlteam_env::Mission;
+
+    /// A `w` x `h` grid mission with `task` and the starts given.
+    fn grid(w: usize, h: usize, starts: &[(usize, usize)], task: &str, alpha: &str) -> Mission {
+        let cell = |x: usize, y: usize| format!("c{x}_{y}");
+        let mut regions = Vec::new();
+        let mut edges = Vec::new();
+        for y in 0..h {
+            for x in 0..w {
+                regions.push(cell(x, y));
+                if x + 1 < w {
+                    edges.push(format!("[{}, {}]", cell(x, y), cell(x + 1, y)));
+                }
+                if y + 1 < h {
+                    edges.push(format!("[{}, {}]", cell(x, y), cell(x, y + 1)));
+                }
+            }
+        }
+        let robots: String = starts
+            .iter()
+            .enumerate()
+            .map(|(i, &(x, y))| format!("  - {{name: R{i}, start: {}}}\n", cell(x, y)))
+            .collect();
+        let text = format!(
+            "environment:\n  regions: [{}]\n  edges: [{}]\nrobots:\n{robots}task: \"{task}\"\nobjective: {{suffix_weight: {alpha}}}\n",
+            regions.join(", "),
+            edges.join(", ")
+        );
+        ltlteam_env::parse_mission(&text).unwrap()
+    }
+
+    fn run(m: &Mission, bounded: bool, upper: Option<u128>) -> Searched {
+        let model = crate::task_model(m, None).unwrap();
+        let spec = model.team(m);
+        let ba = &model.automaton;
+        let alpha = m.objective.suffix_weight;
+        let mut h = Heuristic::new(&spec, ba, &model.atom_regions, alpha);
+        let mut team = Team::new(&spec);
+        let start = Config::pack(&spec.start(m));
+        let settings = Settings {
+            alpha,
+            budget: 5_000_000,
+            heuristic: bounded.then_some(&mut h),
+            upper,
+        };
+        search(
+            &mut team,
+            ba,
+            start,
+            settings,
+            &Limits::default(),
+            &mut |_| {},
+        )
+    }
+
+    /// A* with the bounds finds the objective Dijkstra's search finds; below
+    /// a known objective it finds the optimum if it is cheaper and proves
+    /// the known one otherwise. Seeded tasks of the families the team-run
+    /// objective matters for (the paper's pattern, sequences, response).
+    #[test]
+    fn astar_equals_dijkstra_and_respects_the_known_objective() {
+        let tasks = [
+            "F (c2_0 & c0_1 & G F (c2_2 & c1_1 & F (c0_2 & c1_1)))",
+            "F (c2_1 & F (c0_2 & F c2_2)) & G F c0_0",
+            "G F c2_0 & G F c0_2 & G F c2_2 & G !c1_1",
+            "G (c0_2 -> F c2_0) & G F c0_2 & G !c1_0",
+            "F (c1_2 & c2_0) & G F c0_0 & G F c2_2",
+        ];
+        let mut state = 0x2026_1217u64;
+        let mut next = |m: usize| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 33) as usize % m
+        };
+        let mut compared = 0;
+        for round in 0..15 {
+            let task = tasks[round % tasks.len()];
+            let alpha = ["0.5", "1", "2"][round % 3];
+            let robots = 2 + next(2);
+            let mut starts: Vec<(usize, usize)> = Vec::new();
+            while starts.len() < robots {
+                let c = (next(3), next(3));
+                if !starts.contains(&c) && c != (1, 1) {
+                    starts.push(c);
+                }
+            }
+            let m = grid(3, 3, &starts, task, alpha);
+            let plain = run(&m, false, None);
+            let bounded = run(&m, true, None);
+            let (Searched::Found(_, want), Searched::Found(_, got)) = (&plain, &bounded) else {
+                assert_eq!(plain, bounded, "{task} {starts:?}");
+                continue;
+            };
+            assert_eq!(got, want, "{task} {starts:?} {alpha}");
+            assert_eq!(run(&m, true, Some(*want)), Searched::NoneCheaper);
+            match run(&m, true, Some(want + 1)) {
+                Searched::Found(_, o) => assert_eq!(o, *want),
+                other => panic!("{other:?}"),
+            }
+            compared += 1;
+        }
+        assert!(compared >= 10, "{compared}");
     }
 }
