@@ -21,7 +21,8 @@ pub const START_NEVER: u64 = u64::MAX / 4;
 /// Distances in thousandths, saturated below [`UNREACHABLE`] so a sum of
 /// two stays a lower bound.
 pub struct Distances {
-    adjacency: Vec<Vec<(u32, u32)>>,
+    /// Shared between the distances of one class's moves.
+    adjacency: std::rc::Rc<Vec<Vec<(u32, u32)>>>,
     /// Regions a robot may occupy.
     allowed: Vec<bool>,
     /// Fields from single regions, computed on demand.
@@ -29,6 +30,9 @@ pub struct Distances {
     /// Rows are dropped (all at once, so results do not depend on an order
     /// of eviction) when they pass this many entries.
     max_row_entries: usize,
+    /// The cost of every move, when all cost the same (grid maps): fields
+    /// from equal starts are then breadth-first searches.
+    uniform: Option<u32>,
 }
 
 fn saturate(c: u64) -> u32 {
@@ -44,15 +48,33 @@ impl Distances {
     /// Distances over `adjacency` (a class's moves), through the regions
     /// where `allowed` holds.
     pub fn with_adjacency(adjacency: &[Vec<(RegionId, u64)>], allowed: Vec<bool>) -> Distances {
-        let adjacency = adjacency
+        let adjacency: Vec<Vec<(u32, u32)>> = adjacency
             .iter()
             .map(|a| a.iter().map(|&(r, c)| (r.0, saturate(c))).collect())
             .collect();
+        let mut costs = adjacency.iter().flatten().map(|&(_, c)| c);
+        let uniform = costs
+            .next()
+            .filter(|&c| c > 0 && c < UNREACHABLE - 1)
+            .filter(|&c| costs.all(|d| d == c));
         Distances {
-            adjacency,
+            adjacency: std::rc::Rc::new(adjacency),
             allowed,
             rows: FxHashMap::default(),
             max_row_entries: 1 << 25,
+            uniform,
+        }
+    }
+
+    /// Distances over the same moves through other allowed regions (the
+    /// moves shared, not copied).
+    pub fn with_allowed(&self, allowed: Vec<bool>) -> Distances {
+        Distances {
+            adjacency: self.adjacency.clone(),
+            allowed,
+            rows: FxHashMap::default(),
+            max_row_entries: self.max_row_entries,
+            uniform: self.uniform,
         }
     }
 
@@ -88,6 +110,14 @@ impl Distances {
                 }
             })
             .collect();
+        if let Some(c) = self.uniform {
+            let mut finite = dist.iter().filter(|&&d| d != UNREACHABLE);
+            if let Some(&first) = finite.next() {
+                if finite.all(|&d| d == first) {
+                    return self.breadth_first(dist, c);
+                }
+            }
+        }
         let mut heap: BinaryHeap<Reverse<(u32, u32)>> = dist
             .iter()
             .enumerate()
@@ -105,6 +135,28 @@ impl Distances {
                 if nd < dist[w as usize] {
                     dist[w as usize] = nd;
                     heap.push(Reverse((nd, w)));
+                }
+            }
+        }
+        dist
+    }
+
+    /// [`Distances::field_from`] when every move costs `c` and every start
+    /// is the same: regions in the order they are reached, each `c` more
+    /// than the one it is reached from.
+    fn breadth_first(&self, mut dist: Box<[u32]>, c: u32) -> Box<[u32]> {
+        let mut queue: std::collections::VecDeque<u32> = (0..dist.len() as u32)
+            .filter(|&v| dist[v as usize] != UNREACHABLE)
+            .collect();
+        while let Some(v) = queue.pop_front() {
+            if !self.allowed[v as usize] {
+                continue;
+            }
+            let nd = saturate(dist[v as usize] as u64 + c as u64);
+            for &(w, _) in &self.adjacency[v as usize] {
+                if nd < dist[w as usize] {
+                    dist[w as usize] = nd;
+                    queue.push_back(w);
                 }
             }
         }
@@ -163,6 +215,21 @@ pub(crate) fn class_costs(
     let inf = crate::assignment::INF;
     let mut dist = vec![inf; mission.environment.regions.len()];
     dist[from.index()] = 0;
+    // Every move the same cost (grid maps): breadth first.
+    let mut costs = class.adjacency.iter().flatten().map(|&(_, c)| c);
+    if let Some(c) = costs.next().filter(|&c| c > 0 && costs.all(|d| d == c)) {
+        let mut queue = std::collections::VecDeque::from([from.index()]);
+        while let Some(r) = queue.pop_front() {
+            let nd = dist[r].saturating_add(c);
+            for &(q, _) in &class.adjacency[r] {
+                if nd < dist[q.index()] {
+                    dist[q.index()] = nd;
+                    queue.push_back(q.index());
+                }
+            }
+        }
+        return dist;
+    }
     let mut heap = std::collections::BinaryHeap::new();
     heap.push(Reverse((0u64, from.index())));
     while let Some(Reverse((d, r))) = heap.pop() {
@@ -219,5 +286,46 @@ mod tests {
         assert_eq!(d.rows.len(), 2);
         assert_eq!(d.row(1), &[1000, 0, 1000, 2000]);
         assert_eq!(d.rows.len(), 1);
+    }
+
+    /// On a uniform-cost graph (a grid with walls and forbidden cells),
+    /// the breadth-first fields equal Dijkstra's, for single sources and
+    /// for several sources with the same start.
+    #[test]
+    fn breadth_first_fields_equal_dijkstra() {
+        let (w, h) = (9usize, 7usize);
+        let mut state = 0x2026_1217u64;
+        let mut next = |m: usize| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 33) as usize % m
+        };
+        let mut adjacency: Vec<Vec<(RegionId, u64)>> = vec![Vec::new(); w * h];
+        for y in 0..h {
+            for x in 0..w {
+                let v = y * w + x;
+                for (dx, dy) in [(1, 0), (0, 1)] {
+                    let (nx, ny) = (x + dx, y + dy);
+                    if nx < w && ny < h && next(5) > 0 {
+                        let u = ny * w + nx;
+                        adjacency[v].push((RegionId(u as u32), 1000));
+                        adjacency[u].push((RegionId(v as u32), 1000));
+                    }
+                }
+            }
+        }
+        let allowed: Vec<bool> = (0..w * h).map(|_| next(6) > 0).collect();
+        let fast = Distances::with_adjacency(&adjacency, allowed.clone());
+        assert_eq!(fast.uniform, Some(1000));
+        let mut slow = Distances::with_adjacency(&adjacency, allowed);
+        slow.uniform = None;
+        for round in 0..20 {
+            let sources: Vec<usize> = (0..1 + round % 3).map(|_| next(w * h)).collect();
+            assert_eq!(fast.field(&sources), slow.field(&sources), "{sources:?}");
+        }
+        // Unequal starts take Dijkstra's way either way.
+        let start: Vec<u64> = (0..w * h).map(|v| (v % 4) as u64 * 700).collect();
+        assert_eq!(fast.field_from(&start), slow.field_from(&start));
     }
 }

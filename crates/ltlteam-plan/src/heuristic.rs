@@ -295,11 +295,21 @@ impl Heuristic {
             .flat_map(|s| s.edges.iter().map(|e| e.label.pos))
             .fold(0u64, |a, b| a | b);
         let negs = edge_negs(ba);
+        // One copy of each class's moves, shared by its blocks.
+        let mut moves: Vec<Option<Distances>> = (0..spec.classes.len()).map(|_| None).collect();
         let blocks: Vec<BlockMetric> = (0..spec.layout.blocks.len())
             .map(|b| {
-                let class = &spec.classes[spec.layout.blocks[b].class.index()];
-                let distances =
-                    Distances::with_adjacency(&class.adjacency, block_allowed(spec, &negs, b));
+                let c = spec.layout.blocks[b].class.index();
+                let class = &spec.classes[c];
+                let allowed = block_allowed(spec, &negs, b);
+                let distances = match &moves[c] {
+                    Some(d) => d.with_allowed(allowed),
+                    None => {
+                        let d = Distances::with_adjacency(&class.adjacency, allowed);
+                        moves[c] = Some(d.with_allowed(Vec::new()));
+                        d
+                    }
+                };
                 let sites: Vec<Vec<usize>> = (0..atom_regions.len())
                     .map(|p| atom_sites(spec, b, p, atom_regions))
                     .collect();

@@ -45,7 +45,9 @@ struct Step<'p, 'a> {
     occupied_now: Vec<u32>,
     occupied_next: Vec<u32>,
     /// Reused candidate lists, one per recursion depth.
-    scratch: Vec<Vec<(u64, u32, u16)>>,
+    scratch: Vec<Vec<(u64, u32, u64, u16)>>,
+    /// Breaks ties between equally good moves, differently in each step.
+    salt: u64,
 }
 
 impl Step<'_, '_> {
@@ -58,28 +60,28 @@ impl Step<'_, '_> {
         cands.clear();
         let field = self.p.to_goal[i];
         if self.p.may_stay[i][here as usize] {
-            cands.push((field[here as usize], 1, here));
+            cands.push((field[here as usize], 1, self.tie(i, here), here));
         }
         for &(q, _) in &self.p.adjacency[i][here as usize] {
             let q = q.0 as u16;
             if self.p.allowed[i][q as usize] && field[q as usize] != u64::MAX {
                 // Among equally near regions, an empty one first.
                 let busy = (self.occupied_now[q as usize] != NONE) as u32;
-                cands.push((field[q as usize], busy, q));
+                cands.push((field[q as usize], busy, self.tie(i, q), q));
             }
         }
         cands.sort_unstable();
         // Head on in a corridor: back off and pull the other along, to
         // the next branch where the two can pass.
         let swap = match cands.first() {
-            Some(&(_, _, v0)) => self.swap_partner(i, v0),
+            Some(&(_, _, _, v0)) => self.swap_partner(i, v0),
             None => NONE,
         };
         if swap != NONE {
             cands.reverse();
         }
         let mut ok = false;
-        for (k, &(_, _, v)) in cands.iter().enumerate() {
+        for (k, &(_, _, _, v)) in cands.iter().enumerate() {
             if self.occupied_next[v as usize] != NONE {
                 continue;
             }
@@ -123,6 +125,20 @@ impl Step<'_, '_> {
             self.decided[i] = true;
         }
         ok
+    }
+
+    /// A pseudo-random key for robot `i` moving to `v` in this step
+    /// (splitmix64 of the three): among equally near regions the choice
+    /// varies from step to step, which keeps robots from going round in
+    /// the same circles, and stays the same on every run.
+    fn tie(&self, i: usize, v: u16) -> u64 {
+        let mut z = self
+            .salt
+            .wrapping_add((i as u64) << 20 | v as u64)
+            .wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
     }
 
     /// The passable neighbours of `v` for robot `i`.
@@ -236,7 +252,7 @@ impl Step<'_, '_> {
 struct Buffers {
     occupied_now: Vec<u32>,
     occupied_next: Vec<u32>,
-    scratch: Vec<Vec<(u64, u32, u16)>>,
+    scratch: Vec<Vec<(u64, u32, u64, u16)>>,
 }
 
 /// One PIBT step from `now`: the robots of `fixed` go where it says (in
@@ -247,6 +263,7 @@ fn step(
     now: &[u16],
     fixed: &[(u32, u16)],
     order: &[u32],
+    salt: u64,
     buf: &mut Buffers,
 ) -> Option<Vec<u16>> {
     let n = now.len();
@@ -261,6 +278,7 @@ fn step(
         occupied_now: std::mem::take(&mut buf.occupied_now),
         occupied_next: std::mem::take(&mut buf.occupied_next),
         scratch: std::mem::take(&mut buf.scratch),
+        salt,
     };
     let mut ok = true;
     for &(i, v) in fixed {
@@ -442,7 +460,8 @@ pub(crate) fn solve(
         }
         fixed.reverse();
         let node = &nodes[top as usize];
-        let Some(next) = step(p, &node.config, &fixed, &node.order, &mut buf) else {
+        let salt = (top as u64) << 32 | c as u64;
+        let Some(next) = step(p, &node.config, &fixed, &node.order, salt, &mut buf) else {
             continue;
         };
         if let Some(&old) = seen.get(&next) {

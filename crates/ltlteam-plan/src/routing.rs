@@ -456,7 +456,8 @@ impl<'c, 's> Router<'c, 's> {
     /// a plan.
     /// The first plan that passes, then (when it beats it) the same after
     /// the large-neighbourhood search, each given to `found` with when it
-    /// was found, the first before the search starts.
+    /// was found, the first before the search starts. For large teams the
+    /// first is LaCAM's, then prioritised routing's if cheaper.
     pub fn park(
         &self,
         accept: &mut dyn FnMut(&Routed) -> bool,
@@ -466,17 +467,24 @@ impl<'c, 's> Router<'c, 's> {
             if self.stopped() {
                 break;
             }
-            let Some((routed, goal, to_goal)) = self.park_on(label, &[]) else {
+            // The cost of the last plan shown, if one was.
+            let mut shown: Option<u64> = None;
+            let mut show = |r: &Routed, shown: &mut Option<u64>| {
+                if shown.is_none_or(|c| r.cost < c) && accept(r) {
+                    found(r, std::time::Instant::now());
+                    *shown = Some(r.cost);
+                }
+            };
+            let parked = self.park_on(label, &[], &mut |r| show(r, &mut shown));
+            let Some((routed, goal, to_goal)) = parked else {
                 continue;
             };
-            if !accept(&routed) {
+            show(&routed, &mut shown);
+            if shown.is_none() {
                 continue;
             }
-            found(&routed, std::time::Instant::now());
             if let Some(better) = self.improve(&routed, &goal, &to_goal) {
-                if accept(&better) {
-                    found(&better, std::time::Instant::now());
-                }
+                show(&better, &mut shown);
             }
             return;
         }
@@ -625,7 +633,7 @@ fn shuttles_for(
     let mission = router.mission;
     let env = &mission.environment;
     let dropped: Vec<usize> = pairs.iter().map(|&(_, kb)| kb).collect();
-    let (rest, _, _) = router.park_on(label, &dropped)?;
+    let (rest, _, _) = router.park_on(label, &dropped, &mut |_| {})?;
     let last = rest.configs.last()?.clone();
     let mut used = vec![false; last.len()];
     let mut cycle = Vec::new();
@@ -752,16 +760,22 @@ const LNS_ITERATIONS: usize = 400;
 const LNS_STALL: usize = 100;
 /// Robots per neighbourhood.
 const LNS_SIZE: usize = 8;
+/// Teams of at least this many robots are routed by LaCAM first, then by
+/// prioritised routing.
+const PIBT_FIRST: usize = 250;
 
 impl Router<'_, '_> {
     /// Routes the team to rest on `label`'s demands, all but the items
     /// `dropped` (indices into the demands).
-    /// The plan, the robots' goals and their distance fields.
+    /// The plan, the robots' goals and their distance fields. For large
+    /// teams, `first` is shown LaCAM's plan before prioritised routing
+    /// runs.
     #[allow(clippy::type_complexity)]
     fn park_on(
         &self,
         label: ltlteam_automata::Cube,
         dropped: &[usize],
+        first: &mut dyn FnMut(&Routed),
     ) -> Option<(Routed, Vec<u16>, Vec<Vec<u64>>)> {
         let (mission, spec, atoms) = (self.mission, self.spec, self.atoms);
         let (allowed, starts, robot_block) = (&self.allowed, &self.starts, &self.robot_block);
@@ -863,10 +877,22 @@ impl Router<'_, '_> {
             return None;
         }
         // One robot at a time first (its plans are cheaper), then, where
-        // that fails, all at once ([`crate::pibt`]).
-        let routed = self
-            .prioritised(&goal, &to_goal)
-            .or_else(|| self.pibt(&goal, &to_goal))?;
+        // that fails, all at once ([`crate::pibt`]). Large teams go all at
+        // once first: prioritised routing may fail only after many
+        // attempts, and LaCAM is quick; the cheaper of the two goes on.
+        let routed = if n >= PIBT_FIRST {
+            let quick = self.pibt(&goal, &to_goal);
+            if let Some(q) = &quick {
+                first(q);
+            }
+            match (quick, self.prioritised(&goal, &to_goal)) {
+                (Some(q), Some(p)) => Some(if p.cost < q.cost { p } else { q }),
+                (q, p) => q.or(p),
+            }
+        } else {
+            self.prioritised(&goal, &to_goal)
+                .or_else(|| self.pibt(&goal, &to_goal))
+        }?;
         Some((routed, goal, to_goal))
     }
 

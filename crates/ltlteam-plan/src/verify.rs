@@ -453,25 +453,31 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
             })?,
         ),
     };
-    let mut holds: Vec<(ltlteam_ltl::AtomId, AtomTest<'_>)> = Vec::new();
+    let mut holds: Vec<(ltlteam_ltl::AtomId, AtomTest)> = Vec::new();
     for a in store.atoms_of(f) {
         let name = store.atom_name(a).to_owned();
         let test = atom_test(mission, &name)
             .ok_or_else(|| VerifyError(format!("the task's atom '{name}' means nothing here")))?;
         holds.push((a, test));
     }
-    let letter = |ids: &Vec<usize>, _: &mut Store| {
-        holds
+    // Robots per region, for the configuration being read.
+    let mut occupancy = vec![0u32; mission.environment.regions.len()];
+    let mut letter = |ids: &Vec<usize>| {
+        for &r in ids {
+            occupancy[r] += 1;
+        }
+        let l = holds
             .iter()
-            .filter(|(_, t)| t(ids))
+            .filter(|(_, t)| t.holds(ids, &occupancy))
             .map(|(a, _)| *a)
-            .collect::<Vec<_>>()
+            .collect::<Vec<_>>();
+        for &r in ids {
+            occupancy[r] = 0;
+        }
+        l
     };
-    let prefix_letters: Vec<_> = configs[from..p]
-        .iter()
-        .map(|c| letter(c, &mut store))
-        .collect();
-    let cycle_letters: Vec<_> = configs[p..].iter().map(|c| letter(c, &mut store)).collect();
+    let prefix_letters: Vec<_> = configs[from..p].iter().map(&mut letter).collect();
+    let cycle_letters: Vec<_> = configs[p..].iter().map(&mut letter).collect();
     let word = LassoWord::new(prefix_letters, cycle_letters);
     if let Some(v) = store.explain(f, &word) {
         let run = Run {
@@ -580,12 +586,41 @@ fn explain(
 }
 
 /// Whether an atom holds, given the robots' regions (robot order).
-type AtomTest<'m> = Box<dyn Fn(&[usize]) -> bool + 'm>;
+/// An atom as a test on a configuration: at least `at_least` of the
+/// robots that count stand in its regions.
+struct AtomTest {
+    /// The robots that count (by index), or `None` for every robot.
+    members: Option<Vec<usize>>,
+    /// The atom's regions, as a list and as a mask.
+    places: Vec<usize>,
+    inside: Vec<bool>,
+    at_least: usize,
+}
+
+impl AtomTest {
+    /// Whether it holds where the robots are (`regions`, robot order), with
+    /// `occupancy[r]` the number of robots in region `r`.
+    fn holds(&self, regions: &[usize], occupancy: &[u32]) -> bool {
+        match &self.members {
+            None => {
+                let mut here = 0usize;
+                for &r in &self.places {
+                    here += occupancy[r] as usize;
+                    if here >= self.at_least {
+                        return true;
+                    }
+                }
+                false
+            }
+            Some(m) => m.iter().filter(|&&i| self.inside[regions[i]]).count() >= self.at_least,
+        }
+    }
+}
 
 /// The atom `name` as a test on the robots' regions (robot order): `q`,
 /// `R@q`, `C@q`, `q>=n`, `C@q>=n`, with `q` a region or a group. `None`
 /// when it names nothing of the mission.
-fn atom_test<'m>(mission: &'m Mission, name: &str) -> Option<AtomTest<'m>> {
+fn atom_test(mission: &Mission, name: &str) -> Option<AtomTest> {
     let env = &mission.environment;
     let (head, at_least) = match name.split_once(">=") {
         Some((h, n)) => (h, n.parse::<usize>().ok().filter(|&n| n > 0)?),
@@ -605,30 +640,36 @@ fn atom_test<'m>(mission: &'m Mission, name: &str) -> Option<AtomTest<'m>> {
         }
     }
     // Which robots count, by identity.
-    let counts: Vec<bool> = match who {
-        None => vec![true; mission.robots.len()],
+    let members: Option<Vec<usize>> = match who {
+        None => None,
         Some(w) => {
+            let robots = mission.robots.iter().enumerate();
             if mission.robots.iter().any(|r| r.name == w) {
                 if at_least != 1 {
                     return None;
                 }
-                mission.robots.iter().map(|r| r.name == w).collect()
+                Some(
+                    robots
+                        .filter(|(_, r)| r.name == w)
+                        .map(|(i, _)| i)
+                        .collect(),
+                )
             } else {
                 let c = mission.classes.iter().position(|c| c.name == w)?;
-                mission
-                    .robots
-                    .iter()
-                    .map(|r| r.class.index() == c)
-                    .collect()
+                Some(
+                    robots
+                        .filter(|(_, r)| r.class.index() == c)
+                        .map(|(i, _)| i)
+                        .collect(),
+                )
             }
         }
     };
-    Some(Box::new(move |regions: &[usize]| {
-        regions
-            .iter()
-            .zip(&counts)
-            .filter(|&(&r, &c)| c && inside[r])
-            .count()
-            >= at_least
-    }))
+    let places = (0..inside.len()).filter(|&r| inside[r]).collect();
+    Some(AtomTest {
+        members,
+        places,
+        inside,
+        at_least,
+    })
 }

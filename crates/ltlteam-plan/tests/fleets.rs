@@ -123,6 +123,36 @@ fn goals_of_more_robots_than_a_letter_holds_get_verified_plans() {
     assert_eq!(runs, 9);
 }
 
+/// Teams of 250 robots and more are routed by LaCAM first, then by
+/// prioritised routing, the cheaper kept: a dense grid (three in ten cells
+/// taken) in each form, verified, at least the bound, within a fifth of
+/// it, and the same plan on a second run.
+#[test]
+fn large_teams_routed_by_lacam_first_get_verified_deterministic_plans() {
+    for form in 0..3 {
+        let text = mission(30, 260, form, 0x5eed_0250);
+        let m = parse_mission(&text).unwrap();
+        let bound = hold_bound(&m).expect("goals held together have the assignment bound");
+        let mut options = Options::default();
+        options.limits.max_states = Some(2000);
+        let (outcome, _) = plan(&m, options.clone()).unwrap();
+        let p = match &outcome {
+            Outcome::Found(p) => p,
+            Outcome::Limit { plan: Some(p), .. } => p,
+            other => panic!("form {form}: {other:?}"),
+        };
+        ltlteam_plan::verify::verify(&m, &ltlteam_plan::to_check(&m, p)).unwrap();
+        assert!(p.objective >= bound, "form {form}: {} < {bound}", p.objective);
+        assert!(
+            p.objective * 100 <= bound * 120,
+            "form {form}: {} against the bound {bound}",
+            p.objective
+        );
+        let (again, _) = plan(&m, options).unwrap();
+        assert_eq!(outcome, again, "form {form}: not deterministic");
+    }
+}
+
 #[test]
 fn a_compound_atom_that_never_holds_is_named() {
     // 70 goals, one of them a cell no robot may enter (a class without it).
