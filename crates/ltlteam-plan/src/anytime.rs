@@ -304,6 +304,10 @@ pub(crate) fn after_exact(
     outcome
 }
 
+/// The share (percent) of the time left that the large-neighbourhood
+/// search takes for goals held by a large team.
+const LNS_SHARE_HELD: u32 = 85;
+
 /// Verified plans from prioritised routing ([`crate::routing`]), each
 /// cheaper than the one before, given to `emit` as they come: resting on
 /// the demands, then with robots shuttling between them; with the bound
@@ -332,7 +336,14 @@ fn routed_plans(
     let mut accept = |r: &crate::routing::Routed| {
         crate::engines::verify_plan(mission, model, &to_plan(r), true).is_ok()
     };
-    let router = crate::routing::Router::new(mission, spec, &model.automaton, &model.atoms, limits);
+    let mut router =
+        crate::routing::Router::new(mission, spec, &model.automaton, &model.atoms, limits);
+    // Goals held by a team past the explicit search: the routed plan is
+    // the answer (no search after routing improves it), so the
+    // large-neighbourhood search takes most of the time.
+    if model.hold_bound.is_some() && spec.n() > crate::MAX_TEAM {
+        router.set_lns_share(LNS_SHARE_HELD);
+    }
     // Each plan goes out as soon as it is verified (the first before the
     // large-neighbourhood search improves on it).
     let mut better_than = u128::MAX;

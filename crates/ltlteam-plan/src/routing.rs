@@ -381,9 +381,19 @@ pub struct Router<'c, 's> {
     may_stay: Vec<Vec<bool>>,
     /// The run's limits: routing stops with them.
     limits: crate::limits::Limits,
+    /// Under a time limit, the share (percent) of the time left that the
+    /// large-neighbourhood search may take.
+    lns_share: u32,
 }
 
 impl<'c, 's> Router<'c, 's> {
+    /// Lets the large-neighbourhood search take `percent` of the time left
+    /// under a time limit (the default is half, leaving the rest to the
+    /// searches after routing).
+    pub fn set_lns_share(&mut self, percent: u32) {
+        self.lns_share = percent.min(100);
+    }
+
     /// Routing for the team `spec` of `mission`, on the task automaton `ba`
     /// whose atoms mean `atoms`.
     pub fn new(
@@ -431,6 +441,7 @@ impl<'c, 's> Router<'c, 's> {
             metric_of,
             may_stay,
             limits: limits.clone(),
+            lns_share: 50,
         }
     }
 
@@ -915,7 +926,7 @@ impl Router<'_, '_> {
         };
         let until = self.limits.deadline.map(|d| {
             let now = std::time::Instant::now();
-            now + d.saturating_duration_since(now) / 2
+            now + d.saturating_duration_since(now) * self.lns_share / 100
         });
         let stop = || self.stopped() || until.is_some_and(|u| std::time::Instant::now() >= u);
         let budget = crate::lns::Budget {

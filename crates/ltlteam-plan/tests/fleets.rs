@@ -142,7 +142,11 @@ fn large_teams_routed_by_lacam_first_get_verified_deterministic_plans() {
             other => panic!("form {form}: {other:?}"),
         };
         ltlteam_plan::verify::verify(&m, &ltlteam_plan::to_check(&m, p)).unwrap();
-        assert!(p.objective >= bound, "form {form}: {} < {bound}", p.objective);
+        assert!(
+            p.objective >= bound,
+            "form {form}: {} < {bound}",
+            p.objective
+        );
         assert!(
             p.objective * 100 <= bound * 120,
             "form {form}: {} against the bound {bound}",
