@@ -93,9 +93,15 @@ pub(crate) fn first_plans(
     if let Some(task) = crate::hold_bound::placement_task(mission) {
         let mut placed = mission.clone();
         placed.task = task;
-        if let Ok(model2) = crate::task::task_model(&placed, None) {
+        if let Ok(mut model2) = crate::task::task_model(&placed, None) {
+            // The placement is a stronger task: the count's bound holds
+            // for it.
+            model2.hold_bound = model.hold_bound;
             let spec2 = model2.team(&placed);
-            let bound = start_bound(mission, model, spec).unwrap_or(0);
+            let bound = match model.hold_bound {
+                Some(b) if spec.n() > crate::MAX_TEAM => b,
+                _ => start_bound(mission, model, spec).unwrap_or(0),
+            };
             let mut emit = |p: Plan, _: u128, at: Instant| {
                 let better = best.as_ref().is_none_or(|(b, _)| p.objective < b.objective);
                 if better && crate::engines::verify_plan(mission, model, &p, true).is_ok() {
@@ -319,8 +325,16 @@ fn routed_plans(
     limits: &crate::limits::Limits,
     emit: &mut dyn FnMut(Plan, u128, Instant),
 ) -> Result<(), PlanError> {
-    let Some(bound) = start_bound(mission, model, spec) else {
-        return Ok(());
+    // For goals held by a team past the explicit search, the assignment
+    // bound (known already) stands for the bound at the start, whose
+    // distance fields would delay the first plan; where no plan comes,
+    // `settled` asks the bound at the start whether one exists.
+    let bound = match model.hold_bound {
+        Some(b) if spec.n() > crate::MAX_TEAM => b,
+        _ => match start_bound(mission, model, spec) {
+            Some(b) => b,
+            None => return Ok(()),
+        },
     };
     let to_plan = |r: &crate::routing::Routed| -> Plan {
         let last = r.configs.len() - 1;

@@ -152,6 +152,20 @@ pub fn patrol_bound(mission: &Mission) -> Option<u128> {
 /// the task, and one the router plans as single goals. `None` when no part
 /// counts or the bound does not apply.
 pub fn placement_task(mission: &Mission) -> Option<String> {
+    let mut store = Store::new();
+    let f = mission.parse_task(&mut store).ok()?;
+    // Only counts (`q>=n`, or a group: any of its regions) have a
+    // placement to route; the assignment is dear for large teams.
+    let env = &mission.environment;
+    let counts = store.atoms_of(f).iter().any(|&a| {
+        let name = store.atom_name(a);
+        let head = name.split_once(">=").map_or(name, |(h, _)| h);
+        let place = head.split_once('@').map_or(head, |(_, p)| p);
+        name.contains(">=") || env.region(place).is_none()
+    });
+    if !counts {
+        return None;
+    }
     let (_, places) = placed(mission)?;
     if places.iter().all(|(counted, _)| !counted) {
         return None;
@@ -160,8 +174,6 @@ pub fn placement_task(mission: &Mission) -> Option<String> {
     let held = format!("F G ({})", atoms.join(" & "));
     // The placement implies every count it fills; when the task holds
     // nothing else, it is the task to route.
-    let mut store = Store::new();
-    let f = mission.parse_task(&mut store).ok()?;
     let parts: Vec<FormulaId> = match store.node(f) {
         Node::And(xs) => xs.to_vec(),
         _ => vec![f],

@@ -359,6 +359,12 @@ pub fn search(
         }
         s.closed[i] = true;
         pops += 1;
+        // A state limit holds exactly; the others are checked now and then.
+        if limits.max_states.is_some_and(|m| s.nodes.len() > m) {
+            if let Some(reason) = limits.reached(s.nodes.len(), 0) {
+                return Searched::Stopped(f, Some(reason));
+            }
+        }
         if pops % 4096 == 1 {
             let bytes = (s.nodes.len() * (std::mem::size_of::<Node>() + 48)) as u64
                 + heuristic.as_ref().map_or(0, |h| h.memo_bytes());
