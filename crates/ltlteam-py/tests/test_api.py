@@ -112,10 +112,12 @@ def test_infeasible_and_limit_are_statuses(root, case_study):
     p = ltlteam.plan(big, max_states=2000)
     assert p.status == "limit"
     assert "2000 states" in p.reason
-    # The paper's pattern: the product's bound is no bound on team runs,
-    # and this map is beyond the team-run search, so the proven bound is 0
-    # (docs/plan-format.md, "The objective").
-    assert p.lower_bound == 0
+    # The paper's pattern: the product search's bound is no bound on team
+    # runs, but the bound at the start is (the robots walking independently;
+    # docs/plan-format.md, "The objective"): above 0, at most any plan.
+    assert p.lower_bound > 0
+    if p.cost is not None:
+        assert p.lower_bound <= p.cost.objective
     p = ltlteam.plan(big, time_limit=0.3)
     assert p.status == "limit"
     assert "time limit" in p.reason
