@@ -294,13 +294,8 @@ mod tests {
     #[test]
     fn breadth_first_fields_equal_dijkstra() {
         let (w, h) = (9usize, 7usize);
-        let mut state = 0x2026_1217u64;
-        let mut next = |m: usize| {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (state >> 33) as usize % m
-        };
+        let mut draws = crate::lns::Draws(0x2026_1217);
+        let mut next = |m: usize| draws.below(m);
         let mut adjacency: Vec<Vec<(RegionId, u64)>> = vec![Vec::new(); w * h];
         for y in 0..h {
             for x in 0..w {

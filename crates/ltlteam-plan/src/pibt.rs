@@ -132,13 +132,11 @@ impl Step<'_, '_> {
     /// varies from step to step, which keeps robots from going round in
     /// the same circles, and stays the same on every run.
     fn tie(&self, i: usize, v: u16) -> u64 {
-        let mut z = self
-            .salt
-            .wrapping_add((i as u64) << 20 | v as u64)
-            .wrapping_mul(0x9e37_79b9_7f4a_7c15);
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
+        crate::lns::mix(
+            self.salt
+                .wrapping_add((i as u64) << 20 | v as u64)
+                .wrapping_mul(0x9e37_79b9_7f4a_7c15),
+        )
     }
 
     /// The passable neighbours of `v` for robot `i`.

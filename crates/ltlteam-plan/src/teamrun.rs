@@ -611,13 +611,8 @@ mod tests {
             "G (c0_2 -> F c2_0) & G F c0_2 & G !c1_0",
             "F (c1_2 & c2_0) & G F c0_0 & G F c2_2",
         ];
-        let mut state = 0x2026_1217u64;
-        let mut next = |m: usize| {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (state >> 33) as usize % m
-        };
+        let mut draws = crate::lns::Draws(0x2026_1217);
+        let mut next = |m: usize| draws.below(m);
         let mut compared = 0;
         for round in 0..15 {
             let task = tasks[round % tasks.len()];

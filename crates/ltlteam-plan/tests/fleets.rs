@@ -81,42 +81,46 @@ fn mission(k: usize, n: usize, form: usize, seed: u64) -> String {
     )
 }
 
+/// Plans `text` under a state limit and checks the plan: verified once
+/// more, at least the assignment bound and at most `percent` % of it, the
+/// same on a second run. The outcome and the bound.
+fn checked(text: &str, percent: u128, what: &str) -> (Outcome, u128) {
+    let m = parse_mission(text).unwrap();
+    let bound = hold_bound(&m).expect("goals held together have the assignment bound");
+    let mut options = Options::default();
+    options.limits.max_states = Some(2000);
+    let (outcome, _) = plan(&m, options.clone()).unwrap();
+    let p = match &outcome {
+        Outcome::Found(p) => p,
+        Outcome::Limit { plan: Some(p), .. } => p,
+        other => panic!("{what}: {other:?}"),
+    };
+    // plan() verified it; the verifier reads the task's formula, not the
+    // automaton of compound atoms, and agrees once more.
+    ltlteam_plan::verify::verify(&m, &ltlteam_plan::to_check(&m, p)).unwrap();
+    assert!(p.objective >= bound, "{what}: {} < {bound}", p.objective);
+    assert!(
+        p.objective * 100 <= bound * percent,
+        "{what}: {} against the bound {bound}",
+        p.objective
+    );
+    let (again, _) = plan(&m, options).unwrap();
+    assert_eq!(outcome, again, "{what}: not deterministic");
+    (outcome, bound)
+}
+
 #[test]
 fn goals_of_more_robots_than_a_letter_holds_get_verified_plans() {
     let mut runs = 0;
     for (case, &(k, n)) in [(16, 70), (18, 90), (20, 120)].iter().enumerate() {
         for form in 0..3 {
             let text = mission(k, n, form, 0x5eed_0000 + case as u64);
-            let m = parse_mission(&text).unwrap();
-            let bound = hold_bound(&m).expect("goals held together have the assignment bound");
-            let mut options = Options::default();
-            options.limits.max_states = Some(2000);
-            let (outcome, _) = plan(&m, options.clone()).unwrap();
-            let p = match &outcome {
-                Outcome::Found(p) => p,
-                Outcome::Limit { plan: Some(p), .. } => p,
-                other => panic!("case {case} form {form}: {other:?}"),
-            };
-            // plan() verified it; the verifier reads the task's formula,
-            // not the automaton of compound atoms, and agrees once more.
-            ltlteam_plan::verify::verify(&m, &ltlteam_plan::to_check(&m, p)).unwrap();
-            assert!(
-                p.objective >= bound,
-                "case {case} form {form}: {} < {bound}",
-                p.objective
-            );
             // Dense grids (a third of the cells taken): within a tenth of
             // the bound (measured: 1.03 to 1.10).
-            assert!(
-                p.objective * 100 <= bound * 112,
-                "case {case} form {form}: {} against the bound {bound}",
-                p.objective
-            );
+            let (outcome, bound) = checked(&text, 112, &format!("case {case} form {form}"));
             if let Outcome::Found(p) = &outcome {
                 assert_eq!(p.objective, bound, "a plan is proven optimal by the bound");
             }
-            let (again, _) = plan(&m, options).unwrap();
-            assert_eq!(outcome, again, "case {case} form {form}: not deterministic");
             runs += 1;
         }
     }
@@ -130,30 +134,11 @@ fn goals_of_more_robots_than_a_letter_holds_get_verified_plans() {
 #[test]
 fn large_teams_routed_by_lacam_first_get_verified_deterministic_plans() {
     for form in 0..3 {
-        let text = mission(30, 260, form, 0x5eed_0250);
-        let m = parse_mission(&text).unwrap();
-        let bound = hold_bound(&m).expect("goals held together have the assignment bound");
-        let mut options = Options::default();
-        options.limits.max_states = Some(2000);
-        let (outcome, _) = plan(&m, options.clone()).unwrap();
-        let p = match &outcome {
-            Outcome::Found(p) => p,
-            Outcome::Limit { plan: Some(p), .. } => p,
-            other => panic!("form {form}: {other:?}"),
-        };
-        ltlteam_plan::verify::verify(&m, &ltlteam_plan::to_check(&m, p)).unwrap();
-        assert!(
-            p.objective >= bound,
-            "form {form}: {} < {bound}",
-            p.objective
+        checked(
+            &mission(30, 260, form, 0x5eed_0250),
+            120,
+            &format!("form {form}"),
         );
-        assert!(
-            p.objective * 100 <= bound * 120,
-            "form {form}: {} against the bound {bound}",
-            p.objective
-        );
-        let (again, _) = plan(&m, options).unwrap();
-        assert_eq!(outcome, again, "form {form}: not deterministic");
     }
 }
 

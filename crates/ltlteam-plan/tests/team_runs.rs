@@ -141,11 +141,11 @@ type Family = (
     &'static str,
 );
 
-fn family_missions(seed: u64, count: usize) -> Vec<Family> {
-    let mut rng = Rng(seed);
+/// The next seeded mission of the families from `rng`; `index` picks its
+/// suffix weight.
+fn family_mission(rng: &mut Rng, index: usize) -> Family {
     let weights = ["0.5", "1", "2"];
-    let mut out = Vec::new();
-    while out.len() < count {
+    loop {
         let n = 4 + rng.below(5);
         let robots = 2 + rng.below(2);
         let family = rng.below(6);
@@ -153,16 +153,20 @@ fn family_missions(seed: u64, count: usize) -> Vec<Family> {
         if needed + robots > n + 2 || needed > n {
             continue;
         }
-        let edges = graph(&mut rng, n);
+        let edges = graph(rng, n);
         let mut regions: Vec<usize> = (0..n).collect();
         rng.shuffle(&mut regions);
         let conjuncts = task(family, &regions[..needed]);
         let mut starts: Vec<usize> = (0..n).collect();
         rng.shuffle(&mut starts);
         starts.truncate(robots);
-        out.push((n, edges, starts, conjuncts, weights[out.len() % 3]));
+        return (n, edges, starts, conjuncts, weights[index % 3]);
     }
-    out
+}
+
+fn family_missions(seed: u64, count: usize) -> Vec<Family> {
+    let mut rng = Rng(seed);
+    (0..count).map(|i| family_mission(&mut rng, i)).collect()
 }
 
 /// Under a time limit a first plan comes before the exact search, and the
@@ -203,25 +207,10 @@ fn a_time_limit_gives_the_same_team_run_optimum_and_sound_bounds() {
 #[test]
 fn objectives_equal_the_cheapest_team_lasso_under_renamings() {
     let mut rng = Rng(0x5eed_2026_1217);
-    let weights = ["0.5", "1", "2"];
     let mut missions = 0;
     let mut compared = 0;
     while missions < 300 {
-        let n = 4 + rng.below(5);
-        let robots = 2 + rng.below(2);
-        let family = rng.below(6);
-        let needed = [3, 4, 3, 3, 5, 3][family];
-        if needed + robots > n + 2 || needed > n {
-            continue;
-        }
-        let edges = graph(&mut rng, n);
-        let mut regions: Vec<usize> = (0..n).collect();
-        rng.shuffle(&mut regions);
-        let conjuncts = task(family, &regions[..needed]);
-        let mut starts: Vec<usize> = (0..n).collect();
-        rng.shuffle(&mut starts);
-        starts.truncate(robots);
-        let weight = weights[missions % 3];
+        let (n, edges, starts, conjuncts, weight) = family_mission(&mut rng, missions);
         missions += 1;
         let mut seen: Option<Option<u128>> = None;
         for renaming in 0..3 {
