@@ -62,15 +62,18 @@ fn held_atoms(store: &Store, f: FormulaId) -> Vec<String> {
 
 /// The bound (millionths) for the mission's task, when it has parts
 /// `F G φ` with goals that do not overlap and the team is not too large,
-/// or parts `G F R@a`, `G F R@b` that send one robot round ([`patrol_bound`]):
-/// the larger.
+/// or parts `G F R@a`, `G F R@b` that send one robot round ([`patrol_bound`]),
+/// or parts `G F ψ` that send robots round ([`crate::visit_bound`]): the
+/// largest.
 pub fn hold_bound(mission: &Mission) -> Option<u128> {
-    let held = placed(mission).map(|(bound, _)| bound);
-    let patrols = patrol_bound(mission);
-    match (held, patrols) {
-        (Some(a), Some(b)) => Some(a.max(b)),
-        (a, b) => a.or(b),
-    }
+    [
+        placed(mission).map(|(bound, _)| bound),
+        patrol_bound(mission),
+        crate::visit_bound::visit_bound(mission),
+    ]
+    .into_iter()
+    .flatten()
+    .max()
 }
 
 /// The most regions a patrolled atom may have for [`patrol_bound`].
@@ -310,7 +313,8 @@ mod tests {
         // Other parts are left out; overlapping goals give none.
         assert_eq!(hold_bound(&mission("F G d & G F a")), Some(1_000_000));
         assert_eq!(hold_bound(&mission("F G (a & ends)")), None);
-        assert_eq!(hold_bound(&mission("G F d")), None);
+        // A visit forever: R3 one move to d (`visit_bound`).
+        assert_eq!(hold_bound(&mission("G F d")), Some(1_000_000));
         // A count's placement: the ends, by R1 and R3.
         assert_eq!(
             placement_task(&mission("F G ends>=2")).as_deref(),

@@ -34,6 +34,7 @@ pub mod search;
 pub mod team;
 pub mod teamrun;
 pub mod verify;
+pub mod visit_bound;
 
 mod engines;
 mod outcome;

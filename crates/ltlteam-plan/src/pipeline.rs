@@ -168,8 +168,11 @@ pub(crate) fn plan_model(
     } else {
         None
     };
-    // A first plan that meets the bound known before the search is optimal.
-    if let (Some(bound), Some((p, _))) = (model.hold_bound, &best) {
+    // A first plan of a large team that meets the bound known before the
+    // search is optimal. (A small team's search runs, so that a time
+    // limit never changes an exact answer; it takes the bound in at the
+    // end.)
+    if let (true, Some(bound), Some((p, _))) = (large, model.hold_bound, &best) {
         if bound >= p.objective {
             stats.lower_bound = Some(p.objective);
             stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;

@@ -2,7 +2,8 @@
 //! team-run optimum of the brute-force reference, on seeded small missions
 //! of every form it reads: anonymous goals, the per-robot form, a count
 //! over a group, and those beside other parts of a task; and the patrol
-//! bound of one robot sent round its own regions (`G F R1@a & G F R1@b`).
+//! bound of one robot sent round its own regions (`G F R1@a & G F R1@b`),
+//! and the visit bound of robots sent round (`G F q & G F (R2@p & r)`).
 
 mod support;
 
@@ -15,8 +16,8 @@ use ltlteam_plan::hold_bound::hold_bound;
 #[test]
 fn the_hold_bound_is_a_lower_bound() {
     let mut rng = Rng(0x401d_b0d5);
-    let (mut checked, mut tight, mut patrols) = (0, 0, 0);
-    for case in 0..336 {
+    let (mut checked, mut tight, mut patrols, mut visits, mut tight_visits) = (0, 0, 0, 0, 0);
+    for case in 0..480 {
         let n = 5 + rng.below(4);
         let robots = 2 + rng.below(2);
         let mut edges = Vec::new();
@@ -38,7 +39,16 @@ fn the_hold_bound_is_a_lower_bound() {
             regions.swap(i, rng.below(i + 1));
         }
         let q = |i: usize| format!("q{}", regions[i]);
-        let task = match case % 7 {
+        let task = match case % 10 {
+            7 => format!("G F {} & G F {}", q(0), q(1)),
+            8 => format!("G F ({} & {}) & G F R1@{}", q(0), q(1), q(2)),
+            9 => format!(
+                "G F R1@{} & G F grp & G F (R2@{} & {}) & G !{}",
+                q(0),
+                q(1),
+                q(2),
+                q(4)
+            ),
             5 => format!("G F R1@{} & G F R1@{}", q(0), q(1)),
             6 => format!(
                 "G F R1@{} & G F R2@{} & G F R1@{} & G F {}",
@@ -85,13 +95,22 @@ fn the_hold_bound_is_a_lower_bound() {
             );
             checked += 1;
             tight += usize::from(bound == optimum);
-            patrols += usize::from(case % 7 >= 5);
+            patrols += usize::from((5..7).contains(&(case % 10)));
+            visits += usize::from(case % 10 >= 7);
+            tight_visits += usize::from(case % 10 >= 7 && bound == optimum);
         }
     }
     if std::env::var_os("LTLTEAM_REPORT").is_some() {
-        eprintln!("hold bound: {checked} missions checked, {tight} tight, {patrols} patrols");
+        eprintln!(
+            "hold bound: {checked} missions checked, {tight} tight, {patrols} patrols, {visits} visits ({tight_visits} tight)"
+        );
     }
     assert!(patrols >= 60, "{patrols} patrols checked");
+    assert!(visits >= 60, "{visits} visits checked");
+    assert!(
+        tight_visits * 2 >= visits,
+        "{tight_visits} of {visits} visits tight"
+    );
     assert!(checked >= 150, "{checked} checked");
     assert!(tight * 2 >= checked, "{tight} of {checked} tight");
 }

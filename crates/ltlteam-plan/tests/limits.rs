@@ -30,6 +30,10 @@ fn dijkstra() -> Options {
 
 #[test]
 fn max_states_stops_the_exploration() {
+    let (optimum, _) = plan(&grid4x4_4robots(), dijkstra()).unwrap();
+    let Outcome::Found(optimum) = optimum else {
+        panic!("the grid has a plan")
+    };
     let mut options = dijkstra();
     options.limits.max_states = Some(100);
     let (outcome, stats) = plan(&grid4x4_4robots(), options).unwrap();
@@ -39,7 +43,10 @@ fn max_states_stops_the_exploration() {
             lower_bound,
             reason,
         } => {
-            assert!(plan.is_none() && lower_bound.is_none());
+            // No plan yet; the only bound is the one known before the
+            // search (the visits'), never above the optimum.
+            assert!(plan.is_none());
+            assert!(lower_bound.is_none_or(|lb| lb <= optimum.objective));
             assert!(reason.contains("max-states"), "{reason}");
         }
         other => panic!("expected a limit, got {other:?}"),
@@ -89,7 +96,8 @@ fn a_deadline_in_the_cycle_search_gives_the_best_plan_and_a_gap() {
 
 #[test]
 fn limits_stop_the_astar_search_with_a_proven_bound() {
-    let m = ladder("grid16x16-4robots-surveil2.yaml");
+    // A sequence: no bound known before the search meets its optimum.
+    let m = ladder("grid16x16-4robots-sequence.yaml");
     let (optimum, stats) = plan(&m, Options::default()).unwrap();
     let Outcome::Found(optimum) = optimum else {
         panic!("the grid has a plan")
