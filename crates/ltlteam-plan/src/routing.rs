@@ -597,26 +597,38 @@ pub fn shuttle(
     // Two demands of one named robot first: no resting plan serves both.
     let forced = |ka: usize, kb: usize| matches!((items[ka].who, items[kb].who), (Who::Robot(x), Who::Robot(y)) if x == y);
     pairs.sort_unstable_by_key(|&(d, ka, kb)| (!forced(ka, kb), d, ka, kb));
-    let mut chosen: Vec<(usize, usize)> = Vec::new();
+    let mut chosen: Vec<Shuttle> = Vec::new();
     let mut bar = better_than;
     while chosen.len() < MAX_SHUTTLES {
         // Pairs whose items are in no chosen pair.
         let fresh = |&&(_, ka, kb): &&(u64, usize, usize)| {
             chosen
                 .iter()
-                .all(|&(a, b)| a != ka && a != kb && b != ka && b != kb)
+                .all(|c| c.kept != ka && c.kept != kb && c.dropped != ka && c.dropped != kb)
         };
-        let mut round: Option<(Shuttled, (usize, usize))> = None;
+        let mut round: Option<(Shuttled, Shuttle)> = None;
         for &(_, ka, kb) in pairs.iter().filter(fresh).take(MAX_PAIRS) {
-            let mut pick = chosen.clone();
-            pick.push((ka, kb));
-            let Some(candidate) = shuttles_for(router, label, &items, &pick) else {
-                continue;
-            };
-            let c = objective(&candidate);
-            let cheaper = c < bar && round.as_ref().is_none_or(|(r, _)| c < objective(r));
-            if cheaper && accept(&candidate) {
-                round = Some((candidate, (ka, kb)));
+            // A named robot's own pair: also as a round from wherever it
+            // rests (the start, often), not parked on either.
+            for round_trip in [false, true] {
+                if round_trip && !forced(ka, kb) {
+                    continue;
+                }
+                let shuttle = Shuttle {
+                    kept: ka,
+                    dropped: kb,
+                    round_trip,
+                };
+                let mut pick = chosen.clone();
+                pick.push(shuttle);
+                let Some(candidate) = shuttles_for(router, label, &items, &pick) else {
+                    continue;
+                };
+                let c = objective(&candidate);
+                let cheaper = c < bar && round.as_ref().is_none_or(|(r, _)| c < objective(r));
+                if cheaper && accept(&candidate) {
+                    round = Some((candidate, shuttle));
+                }
             }
         }
         let Some((best, pair)) = round else {
@@ -632,28 +644,57 @@ pub fn shuttle(
     out
 }
 
-/// The plan with a shuttle for each (kept, dropped) pair of `label`'s
-/// demand items: the team rests on the other items, then each shuttle
-/// robot in turn goes out to its dropped item and back.
+/// One robot's part of a shuttled cycle: from its resting region on item
+/// `kept` out to item `dropped` and back, or, as a `round_trip` (a named
+/// robot's own two items), from wherever it rests to both and back.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Shuttle {
+    kept: usize,
+    dropped: usize,
+    round_trip: bool,
+}
+
+/// The plan with a shuttle for each pair of `label`'s demand items: the
+/// team rests on the other items, then each shuttle robot in turn goes out
+/// to its dropped item (or items) and back.
 fn shuttles_for(
     router: &Router<'_, '_>,
     label: ltlteam_automata::Cube,
     items: &[&Atom],
-    pairs: &[(usize, usize)],
+    pairs: &[Shuttle],
 ) -> Option<Shuttled> {
     let mission = router.mission;
-    let env = &mission.environment;
-    let dropped: Vec<usize> = pairs.iter().map(|&(_, kb)| kb).collect();
+    let dropped: Vec<usize> = pairs
+        .iter()
+        .flat_map(|p| [Some(p.dropped), p.round_trip.then_some(p.kept)])
+        .flatten()
+        .collect();
     let (rest, _, _) = router.park_on(label, &dropped, &mut |_| {})?;
     let last = rest.configs.last()?.clone();
     let mut used = vec![false; last.len()];
     let mut cycle = Vec::new();
     let mut cycle_cost = 0;
-    for &(ka, kb) in pairs {
-        let (a, b) = (items[ka], items[kb]);
-        // A robot resting on a region of atom a, by the cheapest way
-        // through regions nobody rests on, to a region of atom b.
-        let mut found: Option<(u64, usize, Vec<usize>)> = None;
+    for p in pairs {
+        let (a, b) = (items[p.kept], items[p.dropped]);
+        if p.round_trip {
+            // The named robot, from its resting region to a region of
+            // each item and back.
+            let Who::Robot(i) = a.who else {
+                return None;
+            };
+            let at = last[i] as usize;
+            if used[i] || a.regions.contains(&at) || b.regions.contains(&at) {
+                return None;
+            }
+            let (cost, configs) = walk_round(router, &last, i, &[&a.regions, &b.regions])?;
+            used[i] = true;
+            cycle_cost += cost;
+            cycle.extend(configs);
+            continue;
+        }
+        // A robot resting on a region of atom a, out to a region of atom b
+        // and back, the cheapest.
+        let mut found: Option<(u64, Vec<Vec<u16>>, usize)> = None;
         for (i, &at) in last.iter().enumerate() {
             if used[i]
                 || !a.regions.contains(&(at as usize))
@@ -662,25 +703,16 @@ fn shuttles_for(
             {
                 continue;
             }
-            let class = &mission.classes[mission.robots[i].class.index()];
-            let free: Vec<bool> = (0..env.regions.len())
-                .map(|r| router.allowed[i][r] && (r == at as usize || !last.contains(&(r as u16))))
-                .collect();
-            if let Some((cost, way)) = cheapest_way(class, &free, at as usize, &b.regions) {
+            if let Some((cost, configs)) = walk_round(router, &last, i, &[&b.regions]) {
                 if found.as_ref().is_none_or(|f| cost < f.0) {
-                    found = Some((cost, i, way));
+                    found = Some((cost, configs, i));
                 }
             }
         }
-        let (cost, robot, way) = found?;
+        let (cost, configs, robot) = found?;
         used[robot] = true;
-        cycle_cost += 2 * cost;
-        // Out along the way, then back, without the resting region twice.
-        for &r in way.iter().chain(way[1..way.len() - 1].iter().rev()) {
-            let mut config = last.clone();
-            config[robot] = r as u16;
-            cycle.push(config);
-        }
+        cycle_cost += cost;
+        cycle.extend(configs);
     }
     Some(Shuttled {
         configs: rest.configs,
@@ -691,44 +723,144 @@ fn shuttles_for(
     })
 }
 
-/// The cheapest way for a robot of `class` from `from` to a region of
-/// `to`, through regions where `free` holds: its cost (thousandths) and
-/// regions, `from` first.
-fn cheapest_way(
-    class: &ltlteam_env::Class,
-    free: &[bool],
-    from: usize,
-    to: &[usize],
-) -> Option<(u64, Vec<usize>)> {
-    let mut dist = vec![u64::MAX; free.len()];
-    let mut parent = vec![usize::MAX; free.len()];
-    let mut heap = BinaryHeap::new();
-    dist[from] = 0;
-    heap.push(Reverse((0u64, from)));
-    while let Some(Reverse((d, v))) = heap.pop() {
-        if d > dist[v] {
+/// Robot `i`'s closed walk from its resting region in `last` through a
+/// region of each of `targets` in turn and back, the others resting: the
+/// configurations of one round (the resting one first) and the moves'
+/// cost (thousandths). A robot resting in its way steps aside to a free
+/// neighbour off the walk as the walker comes and back as it leaves (the
+/// walker follows it in; nobody swaps), when that is cheaper than going
+/// round; the walk that goes round them all is tried when no way past
+/// them is found.
+fn walk_round(
+    router: &Router<'_, '_>,
+    last: &[u16],
+    i: usize,
+    targets: &[&[usize]],
+) -> Option<(u64, Vec<Vec<u16>>)> {
+    walk_round_with(router, last, i, targets, true)
+        .or_else(|| walk_round_with(router, last, i, targets, false))
+}
+
+fn walk_round_with(
+    router: &Router<'_, '_>,
+    last: &[u16],
+    i: usize,
+    targets: &[&[usize]],
+    step_aside: bool,
+) -> Option<(u64, Vec<Vec<u16>>)> {
+    let mission = router.mission;
+    let regions = mission.environment.regions.len();
+    let adjacency = |j: usize| &mission.classes[mission.robots[j].class.index()].adjacency;
+    let mut resting: Vec<Option<usize>> = vec![None; regions];
+    for (j, &r) in last.iter().enumerate() {
+        resting[r as usize] = Some(j);
+    }
+    // The free neighbours robot `j` resting at `r` may step aside to.
+    let resting = &resting;
+    let sides = |j: usize, r: usize| {
+        adjacency(j)[r]
+            .iter()
+            .filter(move |&&(y, _)| resting[y.index()].is_none() && router.allowed[j][y.index()])
+            .map(|&(y, c)| (c, y.index()))
+    };
+    let class = adjacency(i);
+    let home = last[i] as usize;
+    let mut walk = vec![home];
+    for &to in targets.iter().chain(std::iter::once(&&[home][..])) {
+        let from = *walk.last()?;
+        // Dijkstra from `from` to the nearest region of `to`; none needed
+        // when it is there already.
+        if to.contains(&from) {
             continue;
         }
-        if v != from && to.contains(&v) {
-            let mut path = vec![v];
-            let mut at = v;
-            while parent[at] != usize::MAX {
-                at = parent[at];
-                path.push(at);
+        let mut dist = vec![u64::MAX; regions];
+        let mut parent = vec![usize::MAX; regions];
+        let mut heap = BinaryHeap::new();
+        dist[from] = 0;
+        heap.push(Reverse((0u64, from)));
+        let mut reached = None;
+        while let Some(Reverse((d, v))) = heap.pop() {
+            if d > dist[v] {
+                continue;
             }
-            path.reverse();
-            return Some((d, path));
-        }
-        for &(w, c) in &class.adjacency[v] {
-            let w = w.index();
-            if free[w] && d + c < dist[w] {
-                dist[w] = d + c;
-                parent[w] = v;
-                heap.push(Reverse((d + c, w)));
+            if to.contains(&v) {
+                reached = Some(v);
+                break;
+            }
+            for &(w, c) in &class[v] {
+                let w = w.index();
+                if !router.allowed[i][w] {
+                    continue;
+                }
+                let extra = match resting[w] {
+                    Some(j) if j != i => {
+                        if !step_aside {
+                            continue;
+                        }
+                        // Two free neighbours besides the one the walker
+                        // comes from: one is not where it goes next.
+                        let mut free: Vec<u64> = sides(j, w)
+                            .filter(|&(_, y)| y != v)
+                            .map(|(c, _)| c)
+                            .collect();
+                        if free.len() < 2 {
+                            continue;
+                        }
+                        free.sort_unstable();
+                        2 * free[1]
+                    }
+                    _ => 0,
+                };
+                let nd = d + c + extra;
+                if nd < dist[w] {
+                    dist[w] = nd;
+                    parent[w] = v;
+                    heap.push(Reverse((nd, w)));
+                }
             }
         }
+        let end = reached?;
+        let mut leg = vec![end];
+        let mut at = end;
+        while parent[at] != usize::MAX && at != from {
+            at = parent[at];
+            leg.push(at);
+        }
+        leg.pop();
+        leg.reverse();
+        walk.extend(leg);
     }
-    None
+    // walk: home, …, home; the round's configurations are all but the last.
+    let length = walk.len() - 1;
+    if length == 0 {
+        return None;
+    }
+    let mut cost = 0u64;
+    for t in 0..length {
+        let (x, y) = (walk[t], walk[t + 1]);
+        cost += class[x].iter().find(|&&(q, _)| q.index() == y)?.1;
+    }
+    // Each pass by a resting robot: it steps aside as the walker comes in
+    // and back as it leaves, to a free neighbour that is neither where
+    // the walker comes from nor where it goes (no swap); the walker is at
+    // one place at a time, so one robot at most is aside.
+    let mut configs = Vec::with_capacity(length);
+    for t in 0..length {
+        let mut config = last.to_vec();
+        let r = walk[t];
+        config[i] = r as u16;
+        if let Some(j) = resting[r].filter(|&j| j != i) {
+            let before = walk[if t == 0 { length - 1 } else { t - 1 }];
+            let after = walk[t + 1];
+            let (c, side) = sides(j, r)
+                .filter(|&(_, y)| y != before && y != after)
+                .min()?;
+            cost += 2 * c;
+            config[j] = side as u16;
+        }
+        configs.push(config);
+    }
+    Some((cost, configs))
 }
 
 /// Regions each robot may pass: those its class may occupy and that no
