@@ -90,7 +90,11 @@ pub(crate) fn first_plans(
     // goals (a stronger task, whose goals are the assignment's), and the
     // plan is checked against the task; the count itself only when that
     // gives nothing.
-    if let Some(task) = crate::hold_bound::placement_task(mission) {
+    let placement = match &model.placement {
+        Some(task) => task.clone(),
+        None => crate::hold_bound::placement_task(mission),
+    };
+    if let Some(task) = placement {
         let mut placed = mission.clone();
         placed.task = task;
         if let Ok(mut model2) = crate::task::task_model(&placed, None) {

@@ -66,14 +66,26 @@ fn held_atoms(store: &Store, f: FormulaId) -> Vec<String> {
 /// or parts `G F ψ` that send robots round ([`crate::visit_bound`]): the
 /// largest.
 pub fn hold_bound(mission: &Mission) -> Option<u128> {
-    [
-        placed(mission).map(|(bound, _)| bound),
+    prepared(mission).0
+}
+
+/// [`hold_bound`] and [`placement_task`] at once, the assignment computed
+/// once for both (for 1,000 robots it is most of the time before a first
+/// plan).
+pub(crate) fn prepared(mission: &Mission) -> (Option<u128>, Option<String>) {
+    let placement = placed(mission);
+    let task = placement
+        .as_ref()
+        .and_then(|(_, places)| placement_task_of(mission, places));
+    let bound = [
+        placement.map(|(bound, _)| bound),
         patrol_bound(mission),
         crate::visit_bound::visit_bound(mission),
     ]
     .into_iter()
     .flatten()
-    .max()
+    .max();
+    (bound, task)
 }
 
 /// The most regions a patrolled atom may have for [`patrol_bound`].
@@ -155,21 +167,13 @@ pub fn patrol_bound(mission: &Mission) -> Option<u128> {
 /// the task, and one the router plans as single goals. `None` when no part
 /// counts or the bound does not apply.
 pub fn placement_task(mission: &Mission) -> Option<String> {
+    placement_task_of(mission, &placed(mission)?.1)
+}
+
+/// [`placement_task`] from the assignment's placement.
+fn placement_task_of(mission: &Mission, places: &[(bool, String)]) -> Option<String> {
     let mut store = Store::new();
     let f = mission.parse_task(&mut store).ok()?;
-    // Only counts (`q>=n`, or a group: any of its regions) have a
-    // placement to route; the assignment is dear for large teams.
-    let env = &mission.environment;
-    let counts = store.atoms_of(f).iter().any(|&a| {
-        let name = store.atom_name(a);
-        let head = name.split_once(">=").map_or(name, |(h, _)| h);
-        let place = head.split_once('@').map_or(head, |(_, p)| p);
-        name.contains(">=") || env.region(place).is_none()
-    });
-    if !counts {
-        return None;
-    }
-    let (_, places) = placed(mission)?;
     if places.iter().all(|(counted, _)| !counted) {
         return None;
     }

@@ -55,7 +55,9 @@ pub fn plan_with_progress(
         other => other?,
     };
     let mut model = model;
-    model.hold_bound = crate::hold_bound::hold_bound(mission);
+    let (bound, placement) = crate::hold_bound::prepared(mission);
+    model.hold_bound = bound;
+    model.placement = Some(placement);
     let (outcome, mut stats) = plan_model(mission, &model, options, progress, clock)?;
     let outcome = match model.hold_bound {
         Some(bound) => with_bound(outcome, &mut stats, bound),

@@ -347,6 +347,7 @@ fn prepare(rev: &Revision<'_>, options: &Options) -> Result<Result<Prepared, Str
         automaton,
         revision: Some(check.clone()),
         hold_bound: None,
+        placement: None,
     };
     Ok(Ok(Prepared {
         changed,

@@ -29,6 +29,10 @@ pub struct TaskModel {
     /// A lower bound (millionths) known before the search
     /// ([`crate::hold_bound`]): a first plan that meets it ends the run.
     pub(crate) hold_bound: Option<u128>,
+    /// The task with a held count's placement
+    /// ([`crate::hold_bound::placement_task`]), when computed with the
+    /// bound (`None`: not computed).
+    pub(crate) placement: Option<Option<String>>,
 }
 
 impl TaskModel {
@@ -228,5 +232,6 @@ fn task_model_of(
         exact,
         revision: None,
         hold_bound: None,
+        placement: None,
     })
 }
