@@ -389,9 +389,9 @@ fn routed_plans(
     let mut accept = |r: &crate::routing::Shuttled| {
         crate::engines::verify_plan(mission, model, &shuttle_plan(r), true).is_ok()
     };
-    for r in crate::routing::shuttle(&router, better_than, &mut accept) {
-        emit(shuttle_plan(&r), bound, r.at);
-    }
+    crate::routing::shuttle(&router, better_than, &mut accept, &mut |r| {
+        emit(shuttle_plan(r), bound, r.at)
+    });
     Ok(())
 }
 

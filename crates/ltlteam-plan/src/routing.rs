@@ -486,7 +486,7 @@ impl<'c, 's> Router<'c, 's> {
                     *shown = Some(r.cost);
                 }
             };
-            let parked = self.park_on(label, &[], &mut |r| show(r, &mut shown));
+            let parked = self.park_on(label, &[], None, &mut |r| show(r, &mut shown));
             let Some((routed, goal, to_goal)) = parked else {
                 continue;
             };
@@ -544,28 +544,29 @@ fn demands(atoms: &[Atom], label: ltlteam_automata::Cube) -> Vec<&Atom> {
 /// before, the first cheaper than `better_than` (millionths). Shuttles are
 /// added greedily, the nearest pairs of demands tried first (each of one
 /// robot, some robot eligible for both: a named robot patrols two of its
-/// own); `accept` is the verifier's verdict. Empty when none is cheaper.
+/// own); `accept` is the verifier's verdict, and each verified plan
+/// cheaper than the last goes to `emit` at once.
 pub fn shuttle(
     router: &Router<'_, '_>,
     better_than: u128,
     accept: &mut dyn FnMut(&Shuttled) -> bool,
-) -> Vec<Shuttled> {
+    emit: &mut dyn FnMut(&Shuttled),
+) {
     let (mission, spec, atoms) = (router.mission, router.spec, router.atoms);
     let alpha = mission.objective.suffix_weight as u128;
     let objective = |s: &Shuttled| s.prefix_cost as u128 * 1000 + alpha * s.cycle_cost as u128;
-    let mut out: Vec<Shuttled> = Vec::new();
     // A shuttle's cycle is not entered at an accepting state.
     if mission.objective.lasso != ltlteam_env::LassoMode::Free {
-        return out;
+        return;
     }
     let Some(&label) = router.labels.first() else {
-        return out;
+        return;
     };
     // The demands, as in `park_on`; pairs of them are tried only for a
     // few.
     let items = demands(atoms, label);
     if items.len() > MAX_SHUTTLE_DEMANDS {
-        return out;
+        return;
     }
     // Demands of one robot, and pairs of them one robot may serve both.
     let single = |p: &Atom| p.at_least == 1;
@@ -599,6 +600,9 @@ pub fn shuttle(
     pairs.sort_unstable_by_key(|&(d, ka, kb)| (!forced(ka, kb), d, ka, kb));
     let mut chosen: Vec<Shuttle> = Vec::new();
     let mut bar = better_than;
+    // The last plan emitted: each round's candidates go out as soon as
+    // they beat it.
+    let mut emitted = better_than;
     while chosen.len() < MAX_SHUTTLES {
         // Pairs whose items are in no chosen pair.
         let fresh = |&&(_, ka, kb): &&(u64, usize, usize)| {
@@ -606,7 +610,7 @@ pub fn shuttle(
                 .iter()
                 .all(|c| c.kept != ka && c.kept != kb && c.dropped != ka && c.dropped != kb)
         };
-        let mut round: Option<(Shuttled, Shuttle)> = None;
+        let mut round: Option<((Shuttled, Vec<Shuttle>), Shuttle)> = None;
         for &(_, ka, kb) in pairs.iter().filter(fresh).take(MAX_PAIRS) {
             // A named robot's own pair: also as a round from wherever it
             // rests (the start, often), not parked on either.
@@ -621,27 +625,42 @@ pub fn shuttle(
                 };
                 let mut pick = chosen.clone();
                 pick.push(shuttle);
-                let Some(candidate) = shuttles_for(router, label, &items, &pick) else {
-                    continue;
-                };
-                let c = objective(&candidate);
-                let cheaper = c < bar && round.as_ref().is_none_or(|(r, _)| c < objective(r));
-                if cheaper && accept(&candidate) {
-                    round = Some((candidate, shuttle));
+                // The walks' ways kept clear first (the crowd rests off
+                // them), then the team resting as it may (who is in the
+                // way steps aside): either may be the cheaper.
+                for keep_clear in [true, false] {
+                    if router.stopped() {
+                        return;
+                    }
+                    let Some(candidate) = shuttles_for(router, label, &items, &pick, keep_clear)
+                    else {
+                        continue;
+                    };
+                    let c = objective(&candidate);
+                    let cheaper =
+                        c < bar && round.as_ref().is_none_or(|(r, _)| c < objective(&r.0));
+                    if cheaper && accept(&candidate) {
+                        if c < emitted {
+                            emitted = c;
+                            emit(&Shuttled {
+                                at: std::time::Instant::now(),
+                                ..candidate.clone()
+                            });
+                        }
+                        round = Some(((candidate, pick.clone()), shuttle));
+                    }
                 }
             }
         }
-        let Some((best, pair)) = round else {
+        let Some(((best, _), pair)) = round else {
             break;
         };
         bar = objective(&best);
         chosen.push(pair);
-        out.push(Shuttled {
-            at: std::time::Instant::now(),
-            ..best
-        });
+        if router.stopped() {
+            break;
+        }
     }
-    out
 }
 
 /// One robot's part of a shuttled cycle: from its resting region on item
@@ -662,6 +681,7 @@ fn shuttles_for(
     label: ltlteam_automata::Cube,
     items: &[&Atom],
     pairs: &[Shuttle],
+    keep_clear: bool,
 ) -> Option<Shuttled> {
     let mission = router.mission;
     let dropped: Vec<usize> = pairs
@@ -669,7 +689,11 @@ fn shuttles_for(
         .flat_map(|p| [Some(p.dropped), p.round_trip.then_some(p.kept)])
         .flatten()
         .collect();
-    let (rest, _, _) = router.park_on(label, &dropped, &mut |_| {})?;
+    // With `keep_clear`, the walks' ways are kept clear of robots without
+    // a demand (they rest elsewhere: a move or two once rather than
+    // stepping aside every round).
+    let clear = keep_clear.then(|| corridors(router, items, pairs));
+    let (rest, _, _) = router.park_on(label, &dropped, clear.as_ref(), &mut |_| {})?;
     let last = rest.configs.last()?.clone();
     let mut used = vec![false; last.len()];
     let mut cycle = Vec::new();
@@ -721,6 +745,93 @@ fn shuttles_for(
         cycle_cost,
         at: std::time::Instant::now(),
     })
+}
+
+/// The regions on the shuttles' shortest ways (robots ignored): for a
+/// round trip from the named robot's start to its two items and back, for
+/// a shuttle between its two items; and the walkers of the round trips,
+/// who may rest on them.
+fn corridors(router: &Router<'_, '_>, items: &[&Atom], pairs: &[Shuttle]) -> Clear {
+    let mission = router.mission;
+    let mut clear = Clear {
+        regions: vec![false; mission.environment.regions.len()],
+        walkers: Vec::new(),
+    };
+    for p in pairs {
+        let (a, b) = (items[p.kept], items[p.dropped]);
+        let walker = match a.who {
+            Who::Robot(i) if p.round_trip => Some(i),
+            _ => (0..mission.robots.len()).find(|&i| a.counts(mission, i) && b.counts(mission, i)),
+        };
+        let Some(i) = walker else { continue };
+        let start = router.starts[i] as usize;
+        let legs: Vec<(&[usize], &[usize])> = if p.round_trip {
+            clear.walkers.push(i);
+            vec![
+                (std::slice::from_ref(&start), &a.regions),
+                (&a.regions, &b.regions),
+                (&b.regions, std::slice::from_ref(&start)),
+            ]
+        } else {
+            vec![(&a.regions, &b.regions)]
+        };
+        for (from, to) in legs {
+            for r in shortest_way(router, i, from, to) {
+                clear.regions[r] = true;
+            }
+        }
+    }
+    clear
+}
+
+/// Regions robots without a demand may not rest on, but `walkers`.
+pub(crate) struct Clear {
+    regions: Vec<bool>,
+    walkers: Vec<usize>,
+}
+
+/// The regions of robot `i`'s shortest way from a region of `from` to one
+/// of `to` (the others ignored), both ends included; empty when there is
+/// none or `to` is empty.
+fn shortest_way(router: &Router<'_, '_>, i: usize, from: &[usize], to: &[usize]) -> Vec<usize> {
+    let mission = router.mission;
+    let class = &mission.classes[mission.robots[i].class.index()].adjacency;
+    let regions = mission.environment.regions.len();
+    if to.is_empty() {
+        return Vec::new();
+    }
+    let mut dist = vec![u64::MAX; regions];
+    let mut parent = vec![usize::MAX; regions];
+    let mut heap = BinaryHeap::new();
+    for &f in from {
+        if router.allowed[i][f] {
+            dist[f] = 0;
+            heap.push(Reverse((0u64, f)));
+        }
+    }
+    while let Some(Reverse((d, v))) = heap.pop() {
+        if d > dist[v] {
+            continue;
+        }
+        if to.contains(&v) {
+            let mut way = vec![v];
+            let mut at = v;
+            while parent[at] != usize::MAX {
+                at = parent[at];
+                way.push(at);
+            }
+            return way;
+        }
+        for &(w, c) in &class[v] {
+            let w = w.index();
+            if router.allowed[i][w] && d + c < dist[w] {
+                dist[w] = d + c;
+                parent[w] = v;
+                heap.push(Reverse((d + c, w)));
+            }
+        }
+    }
+    Vec::new()
 }
 
 /// Robot `i`'s closed walk from its resting region in `last` through a
@@ -840,26 +951,63 @@ fn walk_round_with(
         let (x, y) = (walk[t], walk[t + 1]);
         cost += class[x].iter().find(|&&(q, _)| q.index() == y)?.1;
     }
-    // Each pass by a resting robot: it steps aside as the walker comes in
-    // and back as it leaves, to a free neighbour that is neither where
-    // the walker comes from nor where it goes (no swap); the walker is at
-    // one place at a time, so one robot at most is aside.
-    let mut configs = Vec::with_capacity(length);
-    for t in 0..length {
-        let mut config = last.to_vec();
-        let r = walk[t];
-        config[i] = r as u16;
-        if let Some(j) = resting[r].filter(|&j| j != i) {
-            let before = walk[if t == 0 { length - 1 } else { t - 1 }];
-            let after = walk[t + 1];
-            let (c, side) = sides(j, r)
-                .filter(|&(_, y)| y != before && y != after)
-                .min()?;
-            cost += 2 * c;
-            config[j] = side as u16;
+    // Each robot in the way steps aside to a free neighbour as the walker
+    // comes in and back as it leaves (the walker follows it in; the side
+    // is neither where the walker comes from nor where it goes, so nobody
+    // swaps): once for all the walker's passes when a side stays off the
+    // walk from the first to the last (an excursion beyond it), else once
+    // a pass. No two robots share a side at once.
+    let mut reserved: FxHashMap<usize, Vec<(usize, usize)>> = FxHashMap::default();
+    let mut windows: Vec<(usize, usize, usize, usize)> = Vec::new(); // robot, side, from, to
+    let mut visits: Vec<(usize, Vec<usize>)> = Vec::new();
+    for t in 1..length {
+        if let Some(j) = resting[walk[t]].filter(|&j| j != i) {
+            match visits.iter_mut().find(|(k, _)| *k == j) {
+                Some((_, ts)) => ts.push(t),
+                None => visits.push((j, vec![t])),
+            }
         }
-        configs.push(config);
     }
+    let free_side = |j: usize,
+                     r: usize,
+                     from: usize,
+                     to: usize,
+                     reserved: &FxHashMap<usize, Vec<(usize, usize)>>| {
+        sides(j, r)
+            .filter(|&(_, y)| {
+                !walk[from - 1..=to + 1].contains(&y)
+                    && reserved
+                        .get(&y)
+                        .is_none_or(|w| w.iter().all(|&(a, b)| b < from || to < a))
+            })
+            .min()
+    };
+    for (j, ts) in visits {
+        let r = walk[ts[0]];
+        let (first, last) = (ts[0], *ts.last()?);
+        let spans: Vec<(usize, usize)> = match free_side(j, r, first, last, &reserved) {
+            Some(_) => vec![(first, last)],
+            None => ts.iter().map(|&t| (t, t)).collect(),
+        };
+        for (from, to) in spans {
+            let (c, side) = free_side(j, r, from, to, &reserved)?;
+            cost += 2 * c;
+            reserved.entry(side).or_default().push((from, to));
+            windows.push((j, side, from, to));
+        }
+    }
+    let configs = (0..length)
+        .map(|t| {
+            let mut config = last.to_vec();
+            config[i] = walk[t] as u16;
+            for &(j, side, from, to) in &windows {
+                if (from..=to).contains(&t) {
+                    config[j] = side as u16;
+                }
+            }
+            config
+        })
+        .collect();
     Some((cost, configs))
 }
 
@@ -918,6 +1066,7 @@ impl Router<'_, '_> {
         &self,
         label: ltlteam_automata::Cube,
         dropped: &[usize],
+        clear: Option<&Clear>,
         first: &mut dyn FnMut(&Routed),
     ) -> Option<(Routed, Vec<u16>, Vec<Vec<u64>>)> {
         let (mission, spec, atoms) = (self.mission, self.spec, self.atoms);
@@ -994,17 +1143,21 @@ impl Router<'_, '_> {
             goal[i] = Some(site as u16);
         }
         // The others stay where they are when they may, else step to the
-        // nearest region they may rest in.
+        // nearest region they may rest in (off the ways kept clear).
+        let off_way =
+            |i: usize, r: usize| clear.is_none_or(|c| !c.regions[r] || c.walkers.contains(&i));
         for i in 0..n {
             if goal[i].is_some() {
                 continue;
             }
             let s = starts[i] as usize;
-            let site = if rest_ok(i, s) && !taken[s] {
+            let site = if rest_ok(i, s) && !taken[s] && off_way(i, s) {
                 s
             } else {
                 (0..regions)
-                    .filter(|&r| rest_ok(i, r) && !taken[r] && from_robot[i][r] < INF)
+                    .filter(|&r| {
+                        rest_ok(i, r) && !taken[r] && off_way(i, r) && from_robot[i][r] < INF
+                    })
                     .min_by_key(|&r| (from_robot[i][r], r))?
             };
             taken[site] = true;

@@ -273,49 +273,53 @@ fn a_robot_shuttling_between_two_demands_beats_two_robots_resting() {
 }
 
 #[test]
-fn robots_resting_on_a_patrol_step_aside_as_it_passes() {
+fn robots_in_a_patrols_way_rest_off_it_or_step_aside_as_it_passes() {
     // A corridor m0 … m9 with two pockets at m2 and at m7; R1 patrols its
-    // ends from m5, R2 and R3 rest on m2 and m7 in its way, six more robots
-    // in bays of their own (a team past the exact search's size, so the
-    // router plans first). Under a state limit the routed plan is all
-    // there is: R1 goes round from where it stands (no prefix), and R2
-    // and R3 step into a pocket as it comes and back as it leaves, twice
-    // a round each: 5 + 9 + 4 moves for R1, 2 × 2 × 2 for them.
+    // ends from m5; R2 must be at m2 again and again, R3 rests on m7; six
+    // more robots in bays of their own (a team past the exact search's
+    // size, so the router plans first). Under a state limit the routed
+    // plan is all there is: R1 goes round from where it stands, R3 rests
+    // in a pocket off R1's way (one move, once), and R2, which must come
+    // back to m2, steps into a pocket as R1 comes and back once R1 is by
+    // again from m0 (one stretch a round): 5 + 9 + 4 moves for R1, 1 for
+    // R3, 2 for R2 (the optimum).
     let regions = "m0, m1, m2, m3, m4, m5, m6, m7, m8, m9, p2, q2, p7, q7, bay0, bay1, bay2, bay3, bay4, bay5";
     let edges = "[[m0, m1], [m1, m2], [m2, m3], [m3, m4], [m4, m5], [m5, m6], [m6, m7], [m7, m8], [m8, m9], [m2, p2], [m2, q2], [m7, p7], [m7, q7]]";
     let bays: String = (0..6)
         .map(|i| format!("  - {{name: P{i}, start: bay{i}}}\n"))
         .collect();
     let text = format!(
-        "environment:\n  regions: [{regions}]\n  edges: {edges}\nrobots:\n  - {{name: R1, start: m5}}\n  - {{name: R2, start: m2}}\n  - {{name: R3, start: m7}}\n{bays}task: \"G F R1@m0 & G F R1@m9\"\n"
+        "environment:\n  regions: [{regions}]\n  edges: {edges}\nrobots:\n  - {{name: R1, start: m5}}\n  - {{name: R2, start: m2}}\n  - {{name: R3, start: m7}}\n{bays}task: \"G F R1@m0 & G F R1@m9 & G F R2@m2\"\n"
     );
     let m = parse_mission(&text).unwrap();
     let mut options = Options::default();
     options.limits.max_states = Some(50);
     let (outcome, _) = plan(&m, options).unwrap();
-    let Outcome::Limit {
-        plan: Some(p),
-        lower_bound,
-        ..
-    } = &outcome
-    else {
-        panic!("{outcome:?}")
+    let p = match &outcome {
+        Outcome::Found(p) | Outcome::Limit { plan: Some(p), .. } => p,
+        o => panic!("{o:?}"),
     };
     ltlteam_plan::verify::verify(&m, &ltlteam_plan::to_check(&m, p)).unwrap();
-    assert_eq!(p.prefix_cost, 0, "{p:?}");
-    assert_eq!(p.objective, 26_000_000, "{p:?}");
+    assert_eq!((p.prefix_cost, p.objective), (1000, 21_000_000), "{p:?}");
     let region = |name: &str| m.environment.region(name).unwrap();
-    for (robot, rest) in [(1, "m2"), (2, "m7")] {
-        let away = p.suffix.iter().filter(|c| c[robot] != region(rest)).count();
-        assert_eq!(away, 2, "robot {robot} steps aside once a pass: {p:?}");
-    }
-    // The bound: R1's round, nothing for the others (they need not move).
-    assert_eq!(*lower_bound, Some(18_000_000));
-    // Without a limit the search finds the cheaper plan: both step into
-    // a pocket once, in the prefix.
-    let (outcome, _) = plan(&m, Options::default()).unwrap();
+    let corridor: Vec<_> = (0..10).map(|i| region(&format!("m{i}"))).collect();
+    let away: Vec<usize> = (0..p.suffix.len())
+        .filter(|&t| p.suffix[t][1] != region("m2"))
+        .collect();
+    assert!(
+        !away.is_empty() && away.windows(2).all(|w| w[1] == w[0] + 1),
+        "R2 steps aside for one stretch: {p:?}"
+    );
+    assert!(
+        p.suffix.iter().all(|c| !corridor.contains(&c[2])),
+        "R3 rests off the corridor: {p:?}"
+    );
+    // The bound: R1's round, R2 already at m2; the search finds no
+    // cheaper plan.
+    let (outcome, stats) = plan(&m, Options::default()).unwrap();
     let Outcome::Found(best) = outcome else {
         panic!("{outcome:?}")
     };
-    assert_eq!(best.objective, 20_000_000);
+    assert_eq!(best.objective, 21_000_000);
+    assert_eq!(stats.lower_bound, Some(21_000_000));
 }
