@@ -24,7 +24,30 @@ pub(crate) fn assignment(cost: &[Vec<u64>]) -> Option<Vec<usize>> {
     let mut v = vec![0i128; cols + 1];
     let mut owner = vec![0usize; cols + 1];
     let mut way = vec![0usize; cols + 1];
+    // Each row at its cheapest column when nobody took that first (row
+    // reduction: u the row minima, v zero; dual feasible, and tight on the
+    // pairs taken, which keeps the method exact for rows < columns too);
+    // only the rows left over search for augmenting paths. On robots and
+    // goals most rows are settled here.
+    let mut settled = vec![false; rows + 1];
     for i in 1..=rows {
+        let row = &cost[i - 1];
+        let mut best = 0;
+        for j in 1..=cols {
+            if best == 0 || row[j - 1] < row[best - 1] {
+                best = j;
+            }
+        }
+        u[i] = (row[best - 1] as i128).min(big);
+        if owner[best] == 0 && row[best - 1] < INF {
+            owner[best] = i;
+            settled[i] = true;
+        }
+    }
+    for i in 1..=rows {
+        if settled[i] {
+            continue;
+        }
         owner[0] = i;
         let mut j0 = 0;
         let mut minv = vec![i128::MAX; cols + 1];
@@ -89,6 +112,54 @@ pub(crate) fn assignment(cost: &[Vec<u64>]) -> Option<Vec<usize>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn assignment_equals_brute_force() {
+        // Seeded matrices of up to 5 rows and 7 columns, some pairs
+        // forbidden: the Hungarian total is the least over all injections.
+        let mut state = 0x5eed_u64;
+        let mut next = |m: u64| {
+            state = crate::lns::mix(state);
+            state % m
+        };
+        fn best(cost: &[Vec<u64>], i: usize, used: &mut Vec<bool>) -> u64 {
+            if i == cost.len() {
+                return 0;
+            }
+            let mut out = INF;
+            for j in 0..cost[i].len() {
+                if !used[j] && cost[i][j] < INF {
+                    used[j] = true;
+                    out = out.min(cost[i][j].saturating_add(best(cost, i + 1, used)));
+                    used[j] = false;
+                }
+            }
+            out
+        }
+        for _ in 0..2000 {
+            let rows = 1 + next(5) as usize;
+            let cols = rows + next(3) as usize;
+            let cost: Vec<Vec<u64>> = (0..rows)
+                .map(|_| {
+                    (0..cols)
+                        .map(|_| if next(6) == 0 { INF } else { next(20) })
+                        .collect()
+                })
+                .collect();
+            let want = best(&cost, 0, &mut vec![false; cols]);
+            match assignment(&cost) {
+                Some(a) => {
+                    let total: u64 = a.iter().enumerate().map(|(i, &j)| cost[i][j]).sum();
+                    assert_eq!(total, want, "{cost:?}");
+                    let mut seen = a.clone();
+                    seen.sort_unstable();
+                    seen.dedup();
+                    assert_eq!(seen.len(), rows);
+                }
+                None => assert!(want >= INF, "{cost:?}"),
+            }
+        }
+    }
 
     #[test]
     fn assignment_is_the_cheapest() {
