@@ -39,6 +39,8 @@ const MAX_SHARED: usize = 8;
 const MAX_OWN: usize = 4;
 /// The most robots the bound is computed for.
 const MAX_ROBOTS: usize = 2000;
+/// The most elementary steps the bound may take (about 0.1 s).
+const MAX_WORK: u64 = 100_000_000;
 
 /// One demand of a visit: some robot that `who` admits in `regions`.
 #[derive(Clone, Debug)]
@@ -141,6 +143,29 @@ pub fn visit_bound(mission: &Mission) -> Option<u128> {
                 }
             }
         }
+    }
+    // The work, kept below a budget (the bound comes before the search):
+    // shared slots are left out from the last (a weaker bound) until it
+    // fits, and with none left over budget there is no bound.
+    let cells = mission.environment.regions.len() as u64;
+    let work = |shared: usize| -> u64 {
+        let per_named: u64 = own
+            .iter()
+            .filter(|o| !o.is_empty())
+            .map(|o| {
+                let t = (o.len() + shared) as u64;
+                t * t * cells + t * t * t * (1 << t) + t * cells
+            })
+            .sum();
+        let others = n as u64 * (1 << shared) * (shared * shared) as u64;
+        let fields = (shared as u64 + 1) * cells * mission.classes.len() as u64;
+        per_named + others + fields
+    };
+    while !shared.is_empty() && work(shared.len()) > MAX_WORK {
+        shared.pop();
+    }
+    if work(shared.len()) > MAX_WORK {
+        return None;
     }
     let w = mission.objective.suffix_weight as u128;
     let k = COST_SCALE as u128;
