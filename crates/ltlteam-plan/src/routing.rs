@@ -1095,14 +1095,6 @@ impl Router<'_, '_> {
             return None;
         }
         let eligible = |i: usize, p: &Atom| p.counts(mission, i);
-        // Each robot's distance to each demanded atom's resting regions.
-        let mut from_robot: Vec<Vec<u64>> = Vec::with_capacity(n);
-        for i in 0..n {
-            from_robot.push(self.field(i, &[starts[i] as usize]));
-        }
-        if self.stopped() {
-            return None;
-        }
         let sites = |i: usize, p: &Atom| -> Vec<usize> {
             p.regions
                 .iter()
@@ -1110,13 +1102,62 @@ impl Router<'_, '_> {
                 .filter(|&r| rest_ok(i, r))
                 .collect()
         };
-        let cost: Vec<Vec<u64>> = items
+        // Goals of one robot each at one region (labelled goals): the
+        // distances from each goal (moves are undirected) serve both the
+        // assignment and the routing to it, and the robots' own fields are
+        // computed only for those that need them.
+        let owners: Option<Vec<(usize, usize)>> = items
             .iter()
             .map(|&p| {
+                let mut who = (0..n).filter(|&i| eligible(i, p));
+                let i = who.next()?;
+                let site = match sites(i, p)[..] {
+                    [r] => r,
+                    _ => return None,
+                };
+                who.next().is_none().then_some((i, site))
+            })
+            .collect();
+        let mut goal_fields: Vec<Option<Vec<u64>>> = vec![None; n];
+        if let Some(owners) = &owners {
+            for &(i, site) in owners {
+                if goal_fields[i].is_some() {
+                    // Two goals for one robot: the general way.
+                    goal_fields.iter_mut().for_each(|f| *f = None);
+                    break;
+                }
+                goal_fields[i] = Some(self.field(i, &[site]));
+            }
+        }
+        let single =
+            owners.is_some() && goal_fields.iter().filter(|f| f.is_some()).count() == items.len();
+        // Each robot's distance to each demanded atom's resting regions
+        // (for labelled goals, only where a robot needs its own).
+        let mut from_robot: Vec<Vec<u64>> = vec![Vec::new(); n];
+        for i in 0..n {
+            if !single || goal_fields[i].is_none() && !rest_ok(i, starts[i] as usize) {
+                from_robot[i] = self.field(i, &[starts[i] as usize]);
+            }
+        }
+        if self.stopped() {
+            return None;
+        }
+        let cost: Vec<Vec<u64>> = items
+            .iter()
+            .enumerate()
+            .map(|(k, &p)| {
                 (0..n)
                     .map(|i| {
                         if !eligible(i, p) {
                             return INF;
+                        }
+                        if single {
+                            let (owner, _) = owners.as_ref().expect("single")[k];
+                            return if owner == i {
+                                goal_fields[i].as_ref().expect("a goal's field")[starts[i] as usize]
+                            } else {
+                                INF
+                            };
                         }
                         sites(i, p)
                             .iter()
@@ -1127,6 +1168,16 @@ impl Router<'_, '_> {
                     .collect()
             })
             .collect();
+        // The distance from robot i's start to region r.
+        let from = |i: usize, r: usize| -> u64 {
+            if from_robot[i].is_empty() {
+                goal_fields[i]
+                    .as_ref()
+                    .map_or(INF, |f| f[starts[i] as usize])
+            } else {
+                from_robot[i][r]
+            }
+        };
         let chosen = assignment(&cost)?;
         // Goals: items in order of their cost, each at its nearest free site.
         let mut goal: Vec<Option<u16>> = vec![None; n];
@@ -1137,8 +1188,8 @@ impl Router<'_, '_> {
             let (p, i) = (items[k], chosen[k]);
             let site = sites(i, p)
                 .into_iter()
-                .filter(|&r| !taken[r] && from_robot[i][r] < INF)
-                .min_by_key(|&r| (from_robot[i][r], r))?;
+                .filter(|&r| !taken[r] && from(i, r) < INF)
+                .min_by_key(|&r| (from(i, r), r))?;
             taken[site] = true;
             goal[i] = Some(site as u16);
         }
@@ -1154,11 +1205,13 @@ impl Router<'_, '_> {
             let site = if rest_ok(i, s) && !taken[s] && off_way(i, s) {
                 s
             } else {
+                if from_robot[i].is_empty() {
+                    from_robot[i] = self.field(i, &[s]);
+                }
+                let d = &from_robot[i];
                 (0..regions)
-                    .filter(|&r| {
-                        rest_ok(i, r) && !taken[r] && off_way(i, r) && from_robot[i][r] < INF
-                    })
-                    .min_by_key(|&r| (from_robot[i][r], r))?
+                    .filter(|&r| rest_ok(i, r) && !taken[r] && off_way(i, r) && d[r] < INF)
+                    .min_by_key(|&r| (d[r], r))?
             };
             taken[site] = true;
             goal[i] = Some(site as u16);
@@ -1168,7 +1221,13 @@ impl Router<'_, '_> {
             .map(|g| g.expect("every robot has a goal"))
             .collect();
         drop(from_robot);
-        let to_goal: Vec<Vec<u64>> = (0..n).map(|i| self.field(i, &[goal[i] as usize])).collect();
+        let to_goal: Vec<Vec<u64>> = (0..n)
+            .map(|i| match goal_fields[i].take() {
+                // Its goal is its one site (the field from it).
+                Some(f) if single => f,
+                _ => self.field(i, &[goal[i] as usize]),
+            })
+            .collect();
         if self.stopped() {
             return None;
         }
