@@ -6,6 +6,9 @@ N distinct goal cells (seeded), and a task in one of four forms:
   per-robot   F G R1@g1 & ... & F G RN@gN
   anonymous   F G (g1 & ... & gN)
   counting    F G goals>=N   (a group of the N goal cells)
+  visits      surveillance of K cells (--targets K, default 2N), each
+              visited again and again, and K/10 other cells never
+              entered: G F t1 & ... & G F tK & G !x1 & ... & G !xM
   ltl         what MAPF solvers cannot express: surveillance of four
               aisles (groups of the longest horizontal runs of free
               cells, spread over the map), a pair of neighbouring cells
@@ -39,7 +42,8 @@ def main():
     ap.add_argument("map")
     ap.add_argument("n", type=int)
     ap.add_argument("seed", type=int)
-    ap.add_argument("form", choices=["labeled", "per-robot", "anonymous", "counting", "ltl"])
+    ap.add_argument("form", choices=["labeled", "per-robot", "anonymous", "counting", "visits", "ltl"])
+    ap.add_argument("--targets", type=int, help="cells visited forever (the visits form)")
     ap.add_argument("--map-name", help="the map's path as the mission names it")
     ap.add_argument("--scen", help="also write the starts and goals as a MovingAI scenario")
     a = ap.parse_args()
@@ -76,8 +80,31 @@ def main():
         corner1 = min(cells, key=lambda c: (c[0] + c[1], c))
         corner2 = max(cells, key=lambda c: (c[0] + c[1], c))
         cells = [c for c in cells if c not in taken]
-    picked = rnd.sample(cells, 2 * a.n)
-    starts, goals = picked[: a.n], picked[a.n :]
+    if a.form == "visits":
+        k = a.targets or 2 * a.n
+        picked = rnd.sample(cells, a.n + k + k // 10)
+        starts, goals = picked[: a.n], picked[a.n : a.n + k]
+        # Avoided cells that keep every start and goal reachable from the
+        # first start (a task that a wall of them made infeasible tests
+        # nothing here).
+        free, avoided = set(cells), []
+        wanted = set(starts) | set(goals)
+        for x in picked[a.n + k :]:
+            free.discard(x)
+            seen, todo = {starts[0]}, [starts[0]]
+            while todo:
+                cx, cy = todo.pop()
+                for nb in ((cx + 1, cy), (cx - 1, cy), (cx, cy + 1), (cx, cy - 1)):
+                    if nb in free and nb not in seen:
+                        seen.add(nb)
+                        todo.append(nb)
+            if wanted <= seen:
+                avoided.append(x)
+            else:
+                free.add(x)
+    else:
+        picked = rnd.sample(cells, 2 * a.n)
+        starts, goals = picked[: a.n], picked[a.n :]
     name = lambda c: f"c{c[0]}_{c[1]}"
     if a.scen:
         with open(a.map) as f:
@@ -95,6 +122,8 @@ def main():
         task = "F G (" + " & ".join(name(g) for g in goals) + ")"
     elif a.form == "counting":
         task = f"F G goals>={a.n}"
+    elif a.form == "visits":
+        task = " & ".join([f"G F {name(g)}" for g in goals] + [f"G !{name(x)}" for x in avoided])
     else:
         task = (
             " & ".join(f"G F aisle{k + 1}" for k in range(4))

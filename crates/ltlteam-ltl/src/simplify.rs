@@ -11,6 +11,10 @@
 use crate::formula::{FormulaId, Node, Store};
 use rustc_hash::FxHashMap;
 
+/// Conjunctions and disjunctions wider than this are not checked pair by
+/// pair (clashes, absorption).
+const PAIRWISE_WIDTH: usize = 256;
+
 /// Caches of the syntactic classes and of syntactic implication.
 #[derive(Default)]
 struct Oracle {
@@ -381,6 +385,14 @@ impl Store {
             _ => return f,
         };
         // x | y is true when !x implies y; x & y is false when x implies !y.
+        // Both this and absorption compare every pair: past a width they
+        // are left out (the result is still equivalent, only less small),
+        // so that a task of thousands of parts simplifies in linear time.
+        if xs.len() > PAIRWISE_WIDTH {
+            let xs = self.fold_weak_and_strong(o, conj, xs);
+            let xs = self.fold_first_occurrence(o, conj, xs);
+            return if conj { self.and(xs) } else { self.or(xs) };
+        }
         let negs: Vec<FormulaId> = xs.iter().map(|&x| self.nnf_negated(x)).collect();
         for i in 0..xs.len() {
             for j in 0..xs.len() {
@@ -682,7 +694,7 @@ impl Store {
 
     fn absorb_only(&mut self, o: &mut Oracle, conj: bool, f: FormulaId) -> FormulaId {
         let xs: Vec<FormulaId> = match self.node(f) {
-            Node::And(xs) | Node::Or(xs) => xs.to_vec(),
+            Node::And(xs) | Node::Or(xs) if xs.len() <= PAIRWISE_WIDTH => xs.to_vec(),
             _ => return f,
         };
         let mut keep = vec![true; xs.len()];

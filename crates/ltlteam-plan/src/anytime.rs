@@ -354,6 +354,14 @@ fn routed_plans(
     let mut accept = |r: &crate::routing::Routed| {
         crate::engines::verify_plan(mission, model, &to_plan(r), true).is_ok()
     };
+    // Only plans cheaper than the last shown go out.
+    let mut shown = u128::MAX;
+    let mut emit = |p: Plan, bound: u128, at: Instant| {
+        if p.objective < shown {
+            shown = p.objective;
+            emit(p, bound, at);
+        }
+    };
     let mut router =
         crate::routing::Router::new(mission, spec, &model.automaton, &model.atoms, limits);
     // Goals held by a team past the explicit search: the routed plan is
@@ -371,28 +379,135 @@ fn routed_plans(
         emit(p, bound, at);
     });
     // A robot shuttling between two demands may beat resting on all.
-    let shuttle_plan = |r: &crate::routing::Shuttled| -> Plan {
-        let last = r.configs.len() - 1;
-        Plan {
-            prefix: ids(&r.configs[..last]),
-            suffix: ids(&r.cycle),
-            suffix_cycles: 1,
-            prefix_cost: r.prefix_cost,
-            suffix_cost: r.cycle_cost,
-            objective: Plan::objective_of(
-                r.prefix_cost,
-                r.cycle_cost,
-                mission.objective.suffix_weight,
-            ),
-        }
-    };
+    let shuttle_plan = |r: &crate::routing::Shuttled| shuttled_plan(mission, r);
     let mut accept = |r: &crate::routing::Shuttled| {
         crate::engines::verify_plan(mission, model, &shuttle_plan(r), true).is_ok()
     };
     crate::routing::shuttle(&router, better_than, &mut accept, &mut |r| {
         emit(shuttle_plan(r), bound, r.at)
     });
+    // A task of visits: robots walking tours through them (with their
+    // bound, which holds for every team run of the task; not for a
+    // revision's, whose history may have made some visits already).
+    if let Some(visits) = crate::tours::shape(mission) {
+        if let Some(crate::tours::Toured::Plan(toured, tour_bound)) =
+            crate::tours::plan(mission, &visits, limits)
+        {
+            let p = shuttle_plan(&toured);
+            let bound = match model.revision {
+                None => bound.max(tour_bound),
+                Some(_) => bound,
+            };
+            if crate::engines::verify_plan(mission, model, &p, true).is_ok() {
+                emit(p, bound, toured.at);
+            }
+        }
+    }
     Ok(())
+}
+
+/// The plan of a routed cycle.
+pub(crate) fn shuttled_plan(mission: &Mission, r: &crate::routing::Shuttled) -> Plan {
+    let last = r.configs.len() - 1;
+    Plan {
+        prefix: ids(&r.configs[..last]),
+        suffix: ids(&r.cycle),
+        suffix_cycles: 1,
+        prefix_cost: r.prefix_cost,
+        suffix_cost: r.cycle_cost,
+        objective: Plan::objective_of(r.prefix_cost, r.cycle_cost, mission.objective.suffix_weight),
+    }
+}
+
+/// A task of visits whose automaton could not be built (`why`): the plan
+/// of robots walking tours through them ([`crate::tours`]), verified, with
+/// its bound; `None` when the tours give no plan and no limit stopped them.
+pub(crate) fn toured(
+    mission: &Mission,
+    visits: &crate::tours::Visits,
+    options: &Options,
+    clock: Instant,
+    why: &ltlteam_automata::TranslateError,
+) -> Option<(Outcome, Stats)> {
+    // The team's figures: robots the task names in blocks of their own.
+    let mut named = vec![false; mission.robots.len()];
+    for a in visits
+        .forever
+        .iter()
+        .chain(&visits.once)
+        .chain(&visits.never)
+    {
+        if let crate::atoms::Who::Robot(i) = a.who {
+            named[i] = true;
+        }
+    }
+    let spec = TeamSpec::new(mission, &[], &named);
+    let (quotient_states, team_states) = crate::team::layout_counts(&spec);
+    let mut stats = Stats {
+        engine: options.engine,
+        team_states,
+        quotient_states,
+        interchangeable: spec
+            .layout
+            .blocks
+            .iter()
+            .map(|b| b.robots.clone())
+            .collect(),
+        ..Stats::default()
+    };
+    let found = crate::tours::plan(mission, visits, &options.limits);
+    let done = |stats: &mut Stats| stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+    if let Some(crate::tours::Toured::Never(reason)) = found {
+        done(&mut stats);
+        return Some((Outcome::Infeasible(reason), stats));
+    }
+    let Some(crate::tours::Toured::Plan(toured, bound)) = found else {
+        let reason = options.limits.reached(0, 0)?;
+        done(&mut stats);
+        return Some((
+            Outcome::Limit {
+                reason,
+                plan: None,
+                lower_bound: None,
+            },
+            stats,
+        ));
+    };
+    let p = shuttled_plan(mission, &toured);
+    let check = crate::engines::to_check(mission, &p);
+    crate::verify::verify(mission, &check).ok()?;
+    let bound = bound.min(p.objective);
+    stats.improvements.push(Improvement {
+        time_ms: toured.at.saturating_duration_since(clock).as_secs_f64() * 1e3,
+        objective: p.objective,
+        lower_bound: bound,
+    });
+    done(&mut stats);
+    if bound >= p.objective {
+        stats.lower_bound = Some(p.objective);
+        return Some((Outcome::Found(p), stats));
+    }
+    let why = match why {
+        ltlteam_automata::TranslateError::TooManyAtoms(n) => format!(
+            "the task has {n} distinct atoms, more than the {} an automaton's letters hold",
+            ltlteam_automata::MAX_ATOMS
+        ),
+        ltlteam_automata::TranslateError::TooManyEventualities(n) => format!(
+            "the task has {n} parts to make true eventually, more than the 64 an automaton's marks track"
+        ),
+        _ => "the task's automaton would grow past the translator's budget".to_owned(),
+    };
+    let reason = format!(
+        "{why}: the plan walks tours through the task's visits, read off the task without an automaton, and is not proven optimal"
+    );
+    Some((
+        Outcome::Limit {
+            reason,
+            plan: Some(p),
+            lower_bound: Some(bound),
+        },
+        stats,
+    ))
 }
 
 fn ids(cs: &[Vec<u16>]) -> Vec<Vec<RegionId>> {

@@ -40,6 +40,8 @@ mod engines;
 mod outcome;
 mod pipeline;
 mod task;
+mod timed_walks;
+pub mod tours;
 
 pub use engines::to_check;
 pub use outcome::{Engine, Improvement, Options, Outcome, Plan, PlanError, Stats, MAX_TEAM};

@@ -8,7 +8,7 @@ use crate::quotient::Team;
 use crate::task::{task_model, TaskModel};
 use crate::team;
 use crate::{all_starts, anytime, astar, limits};
-use ltlteam_automata::Buchi;
+use ltlteam_automata::{Buchi, TranslateError};
 use ltlteam_env::Mission;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
@@ -26,6 +26,25 @@ pub fn plan_with_progress(
     progress: &mut dyn FnMut(limits::Progress),
 ) -> Result<(Outcome, Stats), PlanError> {
     let clock = Instant::now();
+    // A task of visits over more atoms or eventualities than an automaton
+    // holds: robots walk tours through them, no automaton built.
+    if options.automaton.is_none() {
+        if let Some(v) = crate::tours::shape(mission) {
+            let parts = v.forever.len() + v.once.len();
+            let why = if v.atoms > ltlteam_automata::MAX_ATOMS {
+                Some(TranslateError::TooManyAtoms(v.atoms))
+            } else if parts > 64 {
+                Some(TranslateError::TooManyEventualities(parts))
+            } else {
+                None
+            };
+            if let Some(why) = why {
+                if let Some(done) = anytime::toured(mission, &v, &options, clock, &why) {
+                    return Ok(done);
+                }
+            }
+        }
+    }
     // The limits hold while the task is translated too.
     let limits = options.limits.clone();
     let translated = ltlteam_automata::stop::with_stop(
@@ -51,6 +70,24 @@ pub fn plan_with_progress(
                 },
                 stats,
             ));
+        }
+        // A task of visits over more atoms or eventualities than an
+        // automaton holds: robots walk tours through them.
+        Err(PlanError::Translate(why))
+            if options.automaton.is_none()
+                && matches!(
+                    why,
+                    TranslateError::TooManyAtoms(_)
+                        | TranslateError::TooManyEventualities(_)
+                        | TranslateError::TooLarge
+                ) =>
+        {
+            let toured = crate::tours::shape(mission)
+                .and_then(|v| anytime::toured(mission, &v, &options, clock, &why));
+            return match toured {
+                Some(done) => Ok(done),
+                None => Err(PlanError::Translate(why)),
+            };
         }
         other => other?,
     };

@@ -859,7 +859,33 @@ fn walk_round_with(
     targets: &[&[usize]],
     step_aside: bool,
 ) -> Option<(u64, Vec<Vec<u16>>)> {
-    let mission = router.mission;
+    let home = last[i] as usize;
+    walk_through(
+        router.mission,
+        &router.allowed,
+        last,
+        i,
+        targets,
+        home,
+        step_aside,
+    )
+}
+
+/// Robot `i`'s walk from its region in `last` through a region of each of
+/// `targets` in turn to `end`, the others resting (stepping aside as in
+/// [`walk_round`] when `step_aside`), over the regions `allowed` for each
+/// robot: the configurations from `last` on, all but the one at `end`,
+/// and the moves' cost (thousandths). `None` when there is no such walk,
+/// when it is empty, or when `end` is taken by a resting robot.
+pub(crate) fn walk_through(
+    mission: &Mission,
+    allowed: &[Vec<bool>],
+    last: &[u16],
+    i: usize,
+    targets: &[&[usize]],
+    end: usize,
+    step_aside: bool,
+) -> Option<(u64, Vec<Vec<u16>>)> {
     let regions = mission.environment.regions.len();
     let adjacency = |j: usize| &mission.classes[mission.robots[j].class.index()].adjacency;
     let mut resting: Vec<Option<usize>> = vec![None; regions];
@@ -871,13 +897,16 @@ fn walk_round_with(
     let sides = |j: usize, r: usize| {
         adjacency(j)[r]
             .iter()
-            .filter(move |&&(y, _)| resting[y.index()].is_none() && router.allowed[j][y.index()])
+            .filter(move |&&(y, _)| resting[y.index()].is_none() && allowed[j][y.index()])
             .map(|&(y, c)| (c, y.index()))
     };
     let class = adjacency(i);
     let home = last[i] as usize;
+    if end != home && resting[end].is_some() {
+        return None;
+    }
     let mut walk = vec![home];
-    for &to in targets.iter().chain(std::iter::once(&&[home][..])) {
+    for &to in targets.iter().chain(std::iter::once(&&[end][..])) {
         let from = *walk.last()?;
         // Dijkstra from `from` to the nearest region of `to`; none needed
         // when it is there already.
@@ -900,7 +929,7 @@ fn walk_round_with(
             }
             for &(w, c) in &class[v] {
                 let w = w.index();
-                if !router.allowed[i][w] {
+                if !allowed[i][w] {
                     continue;
                 }
                 let extra = match resting[w] {
@@ -941,7 +970,7 @@ fn walk_round_with(
         leg.reverse();
         walk.extend(leg);
     }
-    // walk: home, …, home; the round's configurations are all but the last.
+    // walk: home, …, end; the configurations are all but the last.
     let length = walk.len() - 1;
     if length == 0 {
         return None;

@@ -645,12 +645,55 @@ fn large_conjunctions_translate_or_say_why_where() {
         task.join(" & ")
     ));
     let m = write(&dir, "f16.yaml", &body);
-    let out = ltlteam(&["plan", &m]);
+    // Its automaton is too large, and the translator says why.
+    let out = ltlteam(&["translate", "-f", &task.join(" & ")]);
     assert_eq!(out.status.code(), Some(2));
     let err = text(&out.stderr);
-    assert!(
-        err.contains("f16.yaml:") && err.contains("cannot be translated"),
-        "{err}"
-    );
     assert!(err.contains("conjunctions of many F"), "{err}");
+    // The planner reads the conjunction instead: one robot walks the line,
+    // 15 moves, which the tours' bound proves optimal.
+    let out = ltlteam(&["plan", &m, "--json"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(doc["status"], "found");
+    assert_eq!(doc["cost"]["objective"], 15);
+    // 200 atoms, beyond any automaton's letters: planned all the same.
+    let task: Vec<String> = (1..=200).map(|i| format!("G F r{i}")).collect();
+    let mut body = String::from("environment:\n  regions: [");
+    body.push_str(
+        &(1..=200)
+            .map(|i| format!("r{i}"))
+            .collect::<Vec<_>>()
+            .join(", "),
+    );
+    body.push_str("]\n  edges:\n");
+    for i in 1..200 {
+        body.push_str(&format!("    - [r{i}, r{}]\n", i + 1));
+    }
+    body.push_str(&format!(
+        "robots:\n  - {{name: A, start: r1}}\n  - {{name: B, start: r200}}\ntask: \"{} & G !r100\"\n",
+        task[..99].join(" & ") + " & " + &task[100..].join(" & ")
+    ));
+    let m = write(&dir, "gf200.yaml", &body);
+    let out = ltlteam(&["plan", &m, "--json"]);
+    assert_eq!(out.status.code(), Some(3), "{}", text(&out.stderr));
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(doc["status"], "limit");
+    assert!(
+        doc["reason"]
+            .as_str()
+            .unwrap()
+            .contains("200 distinct atoms"),
+        "{doc}"
+    );
+    let (objective, bound) = (
+        doc["cost"]["objective"].as_f64().unwrap(),
+        doc["lower_bound"].as_f64().unwrap(),
+    );
+    // Each robot walks its side of r100 and back (2 × 98 and 2 × 99
+    // moves); each side's span bounds it below.
+    assert!(
+        bound >= 197.0 && bound <= objective && objective <= 394.0,
+        "{doc}"
+    );
 }

@@ -1,0 +1,249 @@
+//! Walks of the whole team at once, each robot through its waypoints to
+//! its end region, planned one robot at a time in space and time around
+//! the walks planned before it (prioritised planning: Silver,
+//! "Cooperative Pathfinding", AIIDE 2005; the order changed when a robot
+//! finds no way, as in [`crate::routing`]).
+//!
+//! A robot's search is A* over (region, instant, waypoints done): moves
+//! cost what the class says, waiting is free, and the bound is the
+//! shortest way through the waypoints left. It keeps clear of the regions
+//! and border crossings taken by earlier walks, of every region a robot
+//! rests in after its walk, and of the starts of robots not yet planned
+//! for the first two instants (they leave later walks' way after that);
+//! it ends in its end region at an instant from which nobody passes there.
+//! Every robot's walk starts at instant 0 and ends by the last one's end,
+//! and the robots wait at their end regions after, so the walks make one
+//! stretch of configurations from the starts to the ends: the prefix of a
+//! tour plan (starts to homes), or a round of its cycle (homes to homes).
+
+use crate::distances::{Distances, UNREACHABLE};
+use crate::limits::Limits;
+use ltlteam_env::Mission;
+use rustc_hash::{FxHashMap, FxHashSet};
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+/// One robot's walk: waypoints in order, then where it ends.
+pub(crate) struct Leg {
+    pub waypoints: Vec<usize>,
+    pub end: usize,
+}
+
+/// Nodes one robot's search may store.
+const MAX_NODES: usize = 400_000;
+/// Orders tried: each after the last moved the robot that failed first.
+const ATTEMPTS: usize = 6;
+
+#[derive(Default)]
+struct Table {
+    taken: FxHashSet<(u16, u32)>,
+    crossing: FxHashSet<(u16, u16, u32)>,
+    /// The last instant each region is taken by a walk.
+    last: FxHashMap<u16, u32>,
+    /// Regions taken from an instant on, for good.
+    rest: FxHashMap<u16, u32>,
+}
+
+impl Table {
+    fn free(&self, r: u16, t: u32) -> bool {
+        !self.taken.contains(&(r, t)) && self.rest.get(&r).is_none_or(|&f| t < f)
+    }
+
+    fn free_from(&self, r: u16, t: u32) -> bool {
+        self.last.get(&r).is_none_or(|&l| l < t) && !self.rest.contains_key(&r)
+    }
+
+    fn add(&mut self, path: &[u16]) {
+        for (t, &r) in path.iter().enumerate() {
+            let t = t as u32;
+            self.taken.insert((r, t));
+            let l = self.last.entry(r).or_insert(t);
+            *l = (*l).max(t);
+            if t > 0 && path[t as usize - 1] != r {
+                self.crossing.insert((path[t as usize - 1], r, t));
+            }
+        }
+        let end = *path.last().expect("a path");
+        self.rest.insert(end, path.len() as u32 - 1);
+    }
+}
+
+/// The team's walks from `from` (a region per robot, distinct), each
+/// robot through its leg, over the regions `allowed` for it: the
+/// configurations from `from` to the ends, inclusive, and the moves' cost.
+/// `None` when some order of the robots gives no walk for all.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn walk_team(
+    mission: &Mission,
+    allowed: &[Vec<bool>],
+    distances: &[&Distances],
+    metric_of: &[usize],
+    from: &[usize],
+    legs: &[Leg],
+    order: Vec<usize>,
+    limits: &Limits,
+) -> Option<(Vec<Vec<u16>>, u64)> {
+    let n = from.len();
+    let mut order = order;
+    for _ in 0..ATTEMPTS {
+        let mut table = Table::default();
+        for &s in from {
+            table.taken.insert((s as u16, 0));
+            table.taken.insert((s as u16, 1));
+        }
+        let mut paths: Vec<Vec<u16>> = vec![Vec::new(); n];
+        let mut failed = None;
+        for &i in &order {
+            if limits.reached(0, 0).is_some() {
+                return None;
+            }
+            let s = from[i] as u16;
+            table.taken.remove(&(s, 0));
+            table.taken.remove(&(s, 1));
+            let d = distances[metric_of[i]];
+            match search(mission, &allowed[i], d, i, from[i], &legs[i], &table) {
+                Some(path) => {
+                    table.add(&path);
+                    paths[i] = path;
+                }
+                None => {
+                    failed = Some(i);
+                    break;
+                }
+            }
+        }
+        let Some(i) = failed else {
+            let length = paths.iter().map(Vec::len).max().unwrap_or(1);
+            let mut cost = 0u64;
+            let class = |i: usize| &mission.classes[mission.robots[i].class.index()].adjacency;
+            for (i, p) in paths.iter().enumerate() {
+                for w in p.windows(2) {
+                    if w[0] != w[1] {
+                        cost += class(i)[w[0] as usize]
+                            .iter()
+                            .find(|&&(q, _)| q.index() == w[1] as usize)?
+                            .1;
+                    }
+                }
+            }
+            let configs = (0..length)
+                .map(|t| {
+                    paths
+                        .iter()
+                        .map(|p| p[t.min(p.len() - 1)])
+                        .collect::<Vec<u16>>()
+                })
+                .collect();
+            return Some((configs, cost));
+        };
+        order.retain(|&j| j != i);
+        order.insert(0, i);
+    }
+    None
+}
+
+/// Robot `i`'s walk from `start` through its leg around `table`: its
+/// region at each instant from 0 to its arrival.
+fn search(
+    mission: &Mission,
+    allowed: &[bool],
+    distances: &Distances,
+    i: usize,
+    start: usize,
+    leg: &Leg,
+    table: &Table,
+) -> Option<Vec<u16>> {
+    let class = &mission.classes[mission.robots[i].class.index()];
+    let env = &mission.environment;
+    // Stops: the waypoints, then the end; the bound from each stop on.
+    let stops: Vec<usize> = leg.waypoints.iter().copied().chain([leg.end]).collect();
+    let fields: Vec<Box<[u32]>> = stops.iter().map(|&s| distances.field(&[s])).collect();
+    let mut after = vec![0u64; stops.len()];
+    for k in (0..stops.len() - 1).rev() {
+        let d = fields[k + 1][stops[k]];
+        if d == UNREACHABLE {
+            return None;
+        }
+        after[k] = after[k + 1] + d as u64;
+    }
+    let h = |r: usize, k: usize| -> Option<u64> {
+        let d = fields[k][r];
+        (d != UNREACHABLE).then(|| d as u64 + after[k])
+    };
+    // Waypoints reached by standing there.
+    let advance = |r: usize, mut k: usize| {
+        while k + 1 < stops.len() && stops[k] == r {
+            k += 1;
+        }
+        k
+    };
+    let horizon = table.last.values().copied().max().unwrap_or(0)
+        + 2 * h(start, advance(start, 0))?.min(1 << 20) as u32 / class_unit(class).max(1)
+        + 64;
+    // Nodes: (region, instant, stop), parent.
+    let mut nodes: Vec<(u16, u32, u16, u32)> = Vec::new();
+    let mut seen: FxHashSet<(u16, u32, u16)> = FxHashSet::default();
+    let mut heap = BinaryHeap::new();
+    let k0 = advance(start, 0);
+    let h0 = h(start, k0)?;
+    nodes.push((start as u16, 0, k0 as u16, u32::MAX));
+    seen.insert((start as u16, 0, k0 as u16));
+    heap.push(Reverse((h0, h0, 0u32, 0u64, 0usize)));
+    while let Some(Reverse((_, hr, t, g, at))) = heap.pop() {
+        let (r, _, k, _) = nodes[at];
+        let (r, k) = (r as usize, k as usize);
+        if hr == 0 && k == stops.len() - 1 && r == leg.end && table.free_from(r as u16, t) {
+            let mut path = Vec::with_capacity(t as usize + 1);
+            let mut x = at as u32;
+            while x != u32::MAX {
+                path.push(nodes[x as usize].0);
+                x = nodes[x as usize].3;
+            }
+            path.reverse();
+            return Some(path);
+        }
+        if t >= horizon || nodes.len() >= MAX_NODES {
+            continue;
+        }
+        let stay = class
+            .may_stay(env, ltlteam_env::RegionId(r as u32))
+            .then_some((r, 0u64));
+        let moves = class.adjacency[r]
+            .iter()
+            .filter(|(q, _)| allowed[q.index()])
+            .map(|&(q, c)| (q.index(), c));
+        for (q, c) in stay.into_iter().chain(moves) {
+            let t1 = t + 1;
+            if !table.free(q as u16, t1)
+                || (q != r && table.crossing.contains(&(q as u16, r as u16, t1)))
+            {
+                continue;
+            }
+            let k1 = if q == stops[k] && k + 1 < stops.len() {
+                advance(q, k + 1)
+            } else {
+                k
+            };
+            if !seen.insert((q as u16, t1, k1 as u16)) {
+                continue;
+            }
+            let Some(hq) = h(q, k1) else { continue };
+            let g1 = g + c;
+            nodes.push((q as u16, t1, k1 as u16, at as u32));
+            heap.push(Reverse((g1 + hq, hq, t1, g1, nodes.len() - 1)));
+        }
+    }
+    None
+}
+
+/// The cheapest move of a class (for the horizon in instants).
+fn class_unit(class: &ltlteam_env::Class) -> u32 {
+    class
+        .adjacency
+        .iter()
+        .flatten()
+        .map(|&(_, c)| c)
+        .min()
+        .unwrap_or(1000)
+        .min(u32::MAX as u64) as u32
+}

@@ -1,0 +1,1078 @@
+//! First plans for visits, read off the task's conjunction instead of its
+//! automaton: robots walk closed tours through what the task asks to visit
+//! forever (`G F a`), pass what it asks to reach once (`F a`) on their way
+//! there, and never enter what it forbids (`G !a`).
+//!
+//! A task over hundreds of atoms (surveillance of hundreds of regions) has
+//! no automaton whose letters hold its atoms, and a task with many `F` or
+//! `G F` parts makes the product's search slow to its first plan; both are
+//! conjunctions that say all there is to know without an automaton.
+//!
+//! Each part's atom becomes an item: one region where it holds (the one
+//! nearest the robots it counts) and those robots. Items are handed out
+//! to robots, each robot's once-items ordered into a path from its start
+//! and its forever-items into a closed tour, by the local search of
+//! vehicle routing: nearest-neighbour construction, 2-opt within a tour
+//! (Croes, "A Method for Solving Traveling-Salesman Problems", Operations
+//! Research 1958) and relocation of single items between robots, each move
+//! kept when it lowers the objective (prefix + suffix weight × cycle).
+//!
+//! The team then moves one robot at a time, the others resting (a robot in
+//! the walker's way steps aside, [`crate::routing::walk_through`]): in the
+//! prefix each robot in turn walks from its start through its path to its
+//! home on its tour; in the cycle each in turn walks its tour from home
+//! and back. The objective counts moves, not time, so walking in turn costs
+//! nothing, and nobody ever shares a region or swaps. The plan then goes
+//! to the verifier like every other.
+//!
+//! The lower bound ([`bound`]) holds for every team run: the robots' walks
+//! through the prefix and one round of the cycle hold a spanning tree of
+//! the starts and items, and the cycle alone a spanning forest of the
+//! forever-items with at most one tree a robot.
+
+use crate::atoms::{self, Atom, Who};
+use crate::distances::{Distances, UNREACHABLE};
+use crate::limits::Limits;
+use crate::routing::{walk_through, Shuttled};
+use ltlteam_env::Mission;
+use ltlteam_ltl::{FormulaId, Node, Store};
+
+/// What a task of visits asks: atoms to make true again and again, atoms
+/// to make true once, and atoms that must never hold.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Visits {
+    /// Distinct atoms in the task.
+    pub atoms: usize,
+    /// `G F a`.
+    pub forever: Vec<Atom>,
+    /// `F a`.
+    pub once: Vec<Atom>,
+    /// The names of the atoms of `forever`, then of `once`, as the task
+    /// writes them (a disjunction's parts joined by `|`).
+    pub names: Vec<String>,
+    /// `G !a`.
+    pub never: Vec<Atom>,
+}
+
+/// The task of `mission` as visits, when it is a conjunction of `G F a`,
+/// `F a` and `G !a` (also `G (!a & !b)`, `G !(a | b)` and `F G F a`),
+/// each `a` an atom or a disjunction of atoms about the same robots, none
+/// a count; `None` for any other task.
+///
+/// With `lasso: accepting` the objective is the automaton's cut, which
+/// tours know nothing of: `None` then too.
+pub fn shape(mission: &Mission) -> Option<Visits> {
+    if mission.objective.lasso != ltlteam_env::LassoMode::Free {
+        return None;
+    }
+    let mut store = Store::new();
+    let f = mission.parse_task(&mut store).ok()?;
+    let mut v = Visits {
+        atoms: crate::relabel::atom_count(&store, f),
+        ..Visits::default()
+    };
+    part(mission, &store, f, &mut v)?;
+    (!v.forever.is_empty() || !v.once.is_empty()).then_some(v)
+}
+
+fn part(mission: &Mission, store: &Store, f: FormulaId, v: &mut Visits) -> Option<()> {
+    match store.node(f) {
+        Node::True => Some(()),
+        Node::And(parts) => parts.iter().try_for_each(|&p| part(mission, store, p, v)),
+        Node::Globally(g) => always(mission, store, *g, v),
+        Node::Finally(g) => match store.node(*g) {
+            Node::Globally(h) => match store.node(*h) {
+                Node::Finally(x) => v.visit(place(mission, store, *x)?, true),
+                _ => None,
+            },
+            _ => v.visit(place(mission, store, *g)?, false),
+        },
+        _ => None,
+    }
+}
+
+fn always(mission: &Mission, store: &Store, g: FormulaId, v: &mut Visits) -> Option<()> {
+    match store.node(g) {
+        Node::True => Some(()),
+        Node::And(parts) => parts.iter().try_for_each(|&p| always(mission, store, p, v)),
+        Node::Globally(h) => always(mission, store, *h, v),
+        Node::Finally(h) => v.visit(place(mission, store, *h)?, true),
+        Node::Not(h) => {
+            let parts: Vec<FormulaId> = match store.node(*h) {
+                Node::Or(parts) => parts.to_vec(),
+                _ => vec![*h],
+            };
+            for p in parts {
+                let Node::Atom(a) = store.node(p) else {
+                    return None;
+                };
+                let atom = plain(mission, store.atom_name(*a))?;
+                v.never.push(atom);
+            }
+            Some(())
+        }
+        _ => None,
+    }
+}
+
+/// A plain atom of one robot's presence (no count, no compound).
+fn plain(mission: &Mission, name: &str) -> Option<Atom> {
+    let atom = atoms::resolve(mission, name).ok()?;
+    (atom.at_least == 1 && !atom.is_compound()).then_some(atom)
+}
+
+impl Visits {
+    fn visit(&mut self, (atom, name): (Atom, String), forever: bool) -> Option<()> {
+        if forever {
+            self.names.insert(self.forever.len(), name);
+            self.forever.push(atom);
+        } else {
+            self.names.push(name);
+            self.once.push(atom);
+        }
+        Some(())
+    }
+}
+
+/// An atom, or a disjunction of atoms about the same robots (one atom over
+/// all their regions), with its name.
+fn place(mission: &Mission, store: &Store, f: FormulaId) -> Option<(Atom, String)> {
+    let parts: Vec<FormulaId> = match store.node(f) {
+        Node::Or(parts) => parts.to_vec(),
+        _ => vec![f],
+    };
+    let mut out: Option<Atom> = None;
+    let mut names = Vec::new();
+    for p in parts {
+        let Node::Atom(a) = store.node(p) else {
+            return None;
+        };
+        names.push(store.atom_name(*a).to_owned());
+        let atom = plain(mission, store.atom_name(*a))?;
+        match &mut out {
+            None => out = Some(atom),
+            Some(o) if o.who == atom.who => {
+                o.regions.extend(atom.regions);
+                o.regions.sort_unstable();
+                o.regions.dedup();
+            }
+            Some(_) => return None,
+        }
+    }
+    Some((out?, names.join(" | ")))
+}
+
+/// One place to visit.
+struct Item {
+    /// The region visited.
+    at: usize,
+    /// Whether forever (`G F`) or once (`F`).
+    forever: bool,
+    /// The robots whose visit counts, that can get there.
+    eligible: Vec<usize>,
+}
+
+/// Each robot's share: once-items in the order walked, then the tour.
+#[derive(Clone, Default)]
+struct Share {
+    path: Vec<usize>,
+    tour: Vec<usize>,
+}
+
+/// What the local search needs: items, distances, the objective's weight.
+struct Problem {
+    items: Vec<Item>,
+    /// Per metric, distances between items' regions (`d[a * n + b]`).
+    between: Vec<Vec<u32>>,
+    /// Per robot, its distance to each item's region.
+    from_start: Vec<Vec<u32>>,
+    metric_of: Vec<usize>,
+    /// The suffix weight, thousandths.
+    alpha: u64,
+}
+
+const INF: u64 = u64::MAX / 4;
+
+impl Problem {
+    fn d(&self, i: usize, a: usize, b: usize) -> u64 {
+        let n = self.items.len();
+        match self.between[self.metric_of[i]][a * n + b] {
+            UNREACHABLE => INF,
+            x => x as u64,
+        }
+    }
+
+    fn s(&self, i: usize, a: usize) -> u64 {
+        match self.from_start[i][a] {
+            UNREACHABLE => INF,
+            x => x as u64,
+        }
+    }
+
+    /// The tour's length (thousandths), [`INF`] if it breaks.
+    fn tour_length(&self, i: usize, tour: &[usize]) -> u64 {
+        if tour.len() < 2 {
+            return 0;
+        }
+        let mut total = 0u64;
+        for k in 0..tour.len() {
+            total = total.saturating_add(self.d(i, tour[k], tour[(k + 1) % tour.len()]));
+        }
+        total.min(INF)
+    }
+
+    /// The prefix's length: from the start through the path to the tour's
+    /// nearest item; and that item's position in the tour.
+    fn prefix(&self, i: usize, share: &Share) -> (u64, usize) {
+        let mut total = 0u64;
+        let mut at: Option<usize> = None;
+        for &a in &share.path {
+            total = total.saturating_add(match at {
+                None => self.s(i, a),
+                Some(p) => self.d(i, p, a),
+            });
+            at = Some(a);
+        }
+        let mut entry = (0u64, 0usize);
+        if !share.tour.is_empty() {
+            entry = (INF, 0);
+            for (k, &b) in share.tour.iter().enumerate() {
+                let c = match at {
+                    None => self.s(i, b),
+                    Some(p) => self.d(i, p, b),
+                };
+                if c < entry.0 {
+                    entry = (c, k);
+                }
+            }
+        }
+        (total.saturating_add(entry.0).min(INF), entry.1)
+    }
+
+    /// Robot `i`'s part of the objective (millionths).
+    fn cost(&self, i: usize, share: &Share) -> u128 {
+        let (p, _) = self.prefix(i, share);
+        let t = self.tour_length(i, &share.tour);
+        if p >= INF || t >= INF {
+            return u128::MAX / 4;
+        }
+        p as u128 * 1000 + self.alpha as u128 * t as u128
+    }
+
+    /// 2-opt on robot `i`'s tour until no exchange shortens it, within
+    /// `budget` evaluations.
+    fn two_opt(&self, i: usize, tour: &mut [usize], budget: &mut u64) {
+        let k = tour.len();
+        if k < 4 {
+            return;
+        }
+        let mut improved = true;
+        while improved && *budget > 0 {
+            improved = false;
+            for x in 0..k - 1 {
+                for y in x + 2..k {
+                    if x == 0 && y == k - 1 {
+                        continue;
+                    }
+                    *budget = budget.saturating_sub(1);
+                    let (a, b) = (tour[x], tour[x + 1]);
+                    let (c, e) = (tour[y], tour[(y + 1) % k]);
+                    let before = self.d(i, a, b) + self.d(i, c, e);
+                    let after = self.d(i, a, c) + self.d(i, b, e);
+                    if after < before {
+                        tour[x + 1..=y].reverse();
+                        improved = true;
+                    }
+                }
+                if *budget == 0 {
+                    return;
+                }
+            }
+        }
+    }
+
+    /// Where item `a` goes into robot `i`'s share at the least cost: the
+    /// share with it, and its cost.
+    fn insert(&self, i: usize, share: &Share, a: usize) -> (u128, Share) {
+        let list = if self.items[a].forever {
+            &share.tour
+        } else {
+            &share.path
+        };
+        let cyclic = self.items[a].forever;
+        // The cheapest place by the detour, then the exact cost there.
+        let mut best = (INF, list.len());
+        for k in 0..=list.len() {
+            if cyclic && k == list.len() && !list.is_empty() {
+                break;
+            }
+            let detour = if cyclic {
+                if list.is_empty() {
+                    0
+                } else {
+                    let prev = list[(k + list.len() - 1) % list.len()];
+                    let next = list[k % list.len()];
+                    (self.d(i, prev, a) + self.d(i, a, next)).saturating_sub(self.d(i, prev, next))
+                }
+            } else {
+                let prev = if k == 0 {
+                    self.s(i, a)
+                } else {
+                    self.d(i, list[k - 1], a)
+                };
+                let next = if k < list.len() {
+                    let n = list[k];
+                    let old = if k == 0 {
+                        self.s(i, n)
+                    } else {
+                        self.d(i, list[k - 1], n)
+                    };
+                    self.d(i, a, n).saturating_sub(old)
+                } else {
+                    0
+                };
+                prev.saturating_add(next)
+            };
+            if detour < best.0 {
+                best = (detour, k);
+            }
+        }
+        let mut out = share.clone();
+        let list = if cyclic { &mut out.tour } else { &mut out.path };
+        list.insert(best.1, a);
+        (self.cost(i, &out), out)
+    }
+}
+
+/// At most this many passes of relocation.
+const PASSES: usize = 8;
+/// Robots tried for an item in relocation: the nearest by start, and the
+/// owners of the nearest items.
+const CANDIDATES: usize = 6;
+/// Evaluations of 2-opt over a whole search.
+const TWO_OPT_BUDGET: u64 = 300_000_000;
+
+/// What the tours give.
+pub enum Toured {
+    /// A plan: the team's prefix to its resting configuration, the cycle,
+    /// their costs; and the lower bound (millionths) for every team run.
+    Plan(Shuttled, u128),
+    /// No plan exists: a robot starts where the task forbids it, or an
+    /// atom to visit holds nowhere a robot it counts can get to without
+    /// entering a forbidden region. The reason is a sentence.
+    Never(String),
+}
+
+/// A plan for the visits `v` of `mission`. `None` when a walk finds no
+/// way or a limit stops it.
+pub fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Toured> {
+    let env = &mission.environment;
+    let n = mission.robots.len();
+    let regions = env.regions.len();
+    if regions > u16::MAX as usize || n == 0 {
+        return None;
+    }
+    // Where each robot may be: its class's regions, none that a `G !a`
+    // makes true for it.
+    let mut never_any = vec![false; regions];
+    let mut never_class = vec![vec![false; regions]; mission.classes.len()];
+    let mut never_robot = vec![Vec::new(); n];
+    for a in &v.never {
+        for &r in &a.regions {
+            match a.who {
+                Who::Anyone => never_any[r] = true,
+                Who::Class(c) => never_class[c.index()][r] = true,
+                Who::Robot(i) => never_robot[i].push(r),
+            }
+        }
+    }
+    let allowed: Vec<Vec<bool>> = (0..n)
+        .map(|i| {
+            let c = mission.robots[i].class.index();
+            let mut row: Vec<bool> = (0..regions)
+                .map(|r| mission.classes[c].regions[r] && !never_any[r] && !never_class[c][r])
+                .collect();
+            for &r in &never_robot[i] {
+                row[r] = false;
+            }
+            row
+        })
+        .collect();
+    let starts: Vec<usize> = mission.robots.iter().map(|r| r.start.index()).collect();
+    if let Some(i) = (0..n).find(|&i| !allowed[i][starts[i]]) {
+        let at = starts[i];
+        return Some(Toured::Never(format!(
+            "the robot '{}' starts in {}, where the task forbids it (G !…)",
+            mission.robots[i].name, env.regions[at].name
+        )));
+    }
+    // One metric per class and allowed regions.
+    let mut metrics: Vec<(usize, usize, Distances)> = Vec::new(); // class, first robot, distances
+    let mut metric_of = Vec::with_capacity(n);
+    for i in 0..n {
+        let c = mission.robots[i].class.index();
+        let k = match metrics
+            .iter()
+            .position(|(mc, j, _)| *mc == c && allowed[*j] == allowed[i])
+        {
+            Some(k) => k,
+            None => {
+                let adjacency = &mission.classes[c].adjacency;
+                metrics.push((
+                    c,
+                    i,
+                    Distances::with_adjacency(adjacency, allowed[i].clone()),
+                ));
+                metrics.len() - 1
+            }
+        };
+        metric_of.push(k);
+    }
+    // Items: a region for each atom, the one nearest its robots' starts.
+    let mut near_starts: Vec<Option<Box<[u32]>>> = vec![None; metrics.len()];
+    let mut items: Vec<Item> = Vec::new();
+    let atoms = v
+        .forever
+        .iter()
+        .map(|a| (a, true))
+        .chain(v.once.iter().map(|a| (a, false)));
+    for (k, (atom, forever)) in atoms.enumerate() {
+        let counted: Vec<usize> = (0..n).filter(|&i| atom.counts(mission, i)).collect();
+        let mut best: Option<(u32, usize)> = None;
+        for &r in &atom.regions {
+            for &i in &counted {
+                if !allowed[i][r] {
+                    continue;
+                }
+                let m = metric_of[i];
+                let d = match atom.who {
+                    Who::Robot(_) => metrics[m].2.field(&[starts[i]])[r],
+                    _ => {
+                        let field = near_starts[m].get_or_insert_with(|| {
+                            let own: Vec<usize> = (0..n)
+                                .filter(|&j| metric_of[j] == m)
+                                .map(|j| starts[j])
+                                .collect();
+                            metrics[m].2.field(&own)
+                        });
+                        field[r]
+                    }
+                };
+                if d != UNREACHABLE && best.is_none_or(|b| (d, r) < b) {
+                    best = Some((d, r));
+                }
+            }
+        }
+        let Some((_, at)) = best else {
+            return Some(Toured::Never(format!(
+                "'{}' never holds: no robot it counts can get there without entering a region the task forbids",
+                v.names[k]
+            )));
+        };
+        match items
+            .iter_mut()
+            .find(|x| x.at == at && x.eligible == counted)
+        {
+            Some(x) => x.forever |= forever,
+            None => items.push(Item {
+                at,
+                forever,
+                eligible: counted,
+            }),
+        }
+    }
+    if limits.reached(0, 0).is_some() {
+        return None;
+    }
+    // Distances between items, and from the starts.
+    let k = items.len();
+    let mut between = vec![Vec::new(); metrics.len()];
+    let mut from_start = vec![vec![UNREACHABLE; k]; n];
+    for (m, (_, _, dist)) in metrics.iter().enumerate() {
+        let mut table = vec![UNREACHABLE; k * k];
+        for (a, item) in items.iter().enumerate() {
+            let field = dist.field(&[item.at]);
+            for (b, other) in items.iter().enumerate() {
+                table[a * k + b] = field[other.at];
+            }
+            for i in (0..n).filter(|&i| metric_of[i] == m) {
+                from_start[i][a] = field[starts[i]];
+            }
+            if a % 64 == 0 && limits.reached(0, 0).is_some() {
+                return None;
+            }
+        }
+        between[m] = table;
+    }
+    // Robots that cannot reach an item are not eligible for it (each item
+    // has one that can: its region was chosen so).
+    for (a, item) in items.iter_mut().enumerate() {
+        item.eligible.retain(|&i| from_start[i][a] != UNREACHABLE);
+    }
+    let problem = Problem {
+        items,
+        between,
+        from_start,
+        metric_of,
+        alpha: mission.objective.suffix_weight,
+    };
+    let bound = bound(&problem, n);
+    let shares = search(&problem, n, limits)?;
+    let dists: Vec<&Distances> = metrics.iter().map(|m| &m.2).collect();
+    let walks = Walks {
+        mission,
+        allowed: &allowed,
+        distances: &dists,
+        starts: &starts,
+        limits,
+    };
+    let routed = walk_all(&walks, &problem, shares)?;
+    Some(Toured::Plan(routed, bound))
+}
+
+/// Hands the items out and orders each robot's share.
+fn search(p: &Problem, n: usize, limits: &Limits) -> Option<Vec<Share>> {
+    let k = p.items.len();
+    let mut shares = vec![Share::default(); n];
+    let mut owner = vec![usize::MAX; k];
+    // Each item to its nearest eligible robot, then nearest-neighbour
+    // orders.
+    for (a, item) in p.items.iter().enumerate() {
+        let i = *item
+            .eligible
+            .iter()
+            .min_by_key(|&&i| (p.s(i, a), i))
+            .expect("eligible robots");
+        owner[a] = i;
+        if item.forever {
+            shares[i].tour.push(a);
+        } else {
+            shares[i].path.push(a);
+        }
+    }
+    let mut budget = TWO_OPT_BUDGET;
+    for (i, share) in shares.iter_mut().enumerate() {
+        share.path = nearest_order(p, i, &share.path, None);
+        let from = share.path.last().copied();
+        share.tour = nearest_order(p, i, &share.tour, from);
+        p.two_opt(i, &mut share.tour, &mut budget);
+    }
+    let mut costs: Vec<u128> = (0..n).map(|i| p.cost(i, &shares[i])).collect();
+    // Nearest items to each, and nearest robots by start, for the
+    // candidates of relocation.
+    let near_items: Vec<Vec<usize>> = (0..k)
+        .map(|a| {
+            let mut by: Vec<(u32, usize)> = (0..k)
+                .filter(|&b| b != a)
+                .map(|b| {
+                    let d = p
+                        .between
+                        .iter()
+                        .map(|t| t[a * k + b])
+                        .min()
+                        .unwrap_or(UNREACHABLE);
+                    (d, b)
+                })
+                .collect();
+            let keep = (4 * CANDIDATES).min(by.len());
+            if keep < by.len() {
+                by.select_nth_unstable(keep);
+                by.truncate(keep);
+            }
+            by.sort_unstable();
+            by.into_iter().map(|(_, b)| b).collect()
+        })
+        .collect();
+    let near_robots: Vec<Vec<usize>> = (0..k)
+        .map(|a| {
+            let mut by: Vec<(u64, usize)> = p.items[a]
+                .eligible
+                .iter()
+                .map(|&i| (p.s(i, a), i))
+                .collect();
+            let keep = (CANDIDATES + 1).min(by.len());
+            if keep < by.len() {
+                by.select_nth_unstable(keep);
+                by.truncate(keep);
+            }
+            by.sort_unstable();
+            by.into_iter().map(|(_, i)| i).collect()
+        })
+        .collect();
+    if limits.reached(0, 0).is_some() {
+        return None;
+    }
+    for _ in 0..PASSES {
+        let mut improved = false;
+        for a in 0..k {
+            if a % 64 == 0 && limits.reached(0, 0).is_some() {
+                return None;
+            }
+            let from = owner[a];
+            let mut without = shares[from].clone();
+            without.path.retain(|&x| x != a);
+            without.tour.retain(|&x| x != a);
+            let saved = costs[from] as i128 - p.cost(from, &without) as i128;
+            let mut candidates: Vec<usize> = near_robots[a]
+                .iter()
+                .copied()
+                .filter(|&i| i != from)
+                .take(CANDIDATES)
+                .collect();
+            for &b in &near_items[a] {
+                let o = owner[b];
+                if o != from
+                    && !candidates.contains(&o)
+                    && p.items[a].eligible.binary_search(&o).is_ok()
+                {
+                    candidates.push(o);
+                }
+            }
+            let mut best: Option<(i128, u128, usize, Share)> = None;
+            for &to in &candidates {
+                let (c, with) = p.insert(to, &shares[to], a);
+                let added = c as i128 - costs[to] as i128;
+                if added < saved && best.as_ref().is_none_or(|b| added < b.0) {
+                    best = Some((added, c, to, with));
+                }
+            }
+            if let Some((_, c, to, with)) = best {
+                shares[to] = with;
+                costs[to] = c;
+                shares[from] = without;
+                costs[from] = p.cost(from, &shares[from]);
+                owner[a] = to;
+                improved = true;
+            }
+        }
+        for (i, share) in shares.iter_mut().enumerate() {
+            p.two_opt(i, &mut share.tour, &mut budget);
+            costs[i] = p.cost(i, share);
+        }
+        if !improved {
+            break;
+        }
+    }
+    Some(reassigned(p, n, shares))
+}
+
+/// The shares handed to the robots anew by a minimum-cost assignment
+/// (each robot's cost of each share from its own start): robots whose
+/// shares cross (one's home on another's way) trade them. Kept only when
+/// it is cheaper.
+fn reassigned(p: &Problem, n: usize, shares: Vec<Share>) -> Vec<Share> {
+    if n < 2 {
+        return shares;
+    }
+    let fits = |i: usize, s: &Share| {
+        s.path
+            .iter()
+            .chain(&s.tour)
+            .all(|&a| p.items[a].eligible.binary_search(&i).is_ok())
+    };
+    let cost: Vec<Vec<u64>> = shares
+        .iter()
+        .map(|s| {
+            (0..n)
+                .map(|i| {
+                    if !fits(i, s) {
+                        return crate::assignment::INF;
+                    }
+                    p.cost(i, s).min(crate::assignment::INF as u128 - 1) as u64
+                })
+                .collect()
+        })
+        .collect();
+    let Some(chosen) = crate::assignment::assignment(&cost) else {
+        return shares;
+    };
+    let before: u128 = (0..n).map(|i| cost[i][i] as u128).sum();
+    let after: u128 = (0..n).map(|k| cost[k][chosen[k]] as u128).sum();
+    if after >= before {
+        return shares;
+    }
+    let mut out = vec![Share::default(); n];
+    for (k, s) in shares.into_iter().enumerate() {
+        out[chosen[k]] = s;
+    }
+    out
+}
+
+/// `list` in nearest-neighbour order from `from` (an item; the start when
+/// `None`).
+fn nearest_order(p: &Problem, i: usize, list: &[usize], from: Option<usize>) -> Vec<usize> {
+    let mut left: Vec<usize> = list.to_vec();
+    let mut out = Vec::with_capacity(left.len());
+    let mut at = from;
+    while !left.is_empty() {
+        let (k, _) = left
+            .iter()
+            .enumerate()
+            .min_by_key(|&(_, &a)| {
+                let d = match at {
+                    None => p.s(i, a),
+                    Some(x) => p.d(i, x, a),
+                };
+                (d, a)
+            })
+            .expect("items left");
+        let a = left.remove(k);
+        out.push(a);
+        at = Some(a);
+    }
+    out
+}
+
+/// The team's moves for the shares: in the prefix each robot in turn walks
+/// its path to its home, in the cycle each in turn walks its tour.
+/// What the team's walks are made over.
+struct Walks<'a> {
+    mission: &'a Mission,
+    allowed: &'a [Vec<bool>],
+    distances: &'a [&'a Distances],
+    starts: &'a [usize],
+    limits: &'a Limits,
+}
+
+fn walk_all(w: &Walks<'_>, p: &Problem, mut shares: Vec<Share>) -> Option<Shuttled> {
+    let (mission, allowed, starts) = (w.mission, w.allowed, w.starts);
+    let n = starts.len();
+    // Homes: the tour rotated to the item nearest the path's end.
+    for (i, share) in shares.iter_mut().enumerate() {
+        let (_, entry) = p.prefix(i, share);
+        share.tour.rotate_left(entry);
+    }
+    let region = |a: usize| p.items[a].at;
+    let mut home: Vec<usize> = (0..n)
+        .map(|i| {
+            let s = &shares[i];
+            match (s.tour.first(), s.path.last()) {
+                (Some(&a), _) => region(a),
+                (None, Some(&a)) => region(a),
+                (None, None) => starts[i],
+            }
+        })
+        .collect();
+    // Two homes in one region: the later robot rests elsewhere on its
+    // tour.
+    for i in 0..n {
+        if (0..i).all(|j| home[j] != home[i]) {
+            continue;
+        }
+        let tour = &mut shares[i].tour;
+        let free = (1..tour.len()).find(|&k| (0..i).all(|j| home[j] != region(tour[k])));
+        let k = free?;
+        tour.rotate_left(k);
+        home[i] = region(tour[0]);
+    }
+    let alpha = p.alpha as u128;
+    let objective = |s: &Shuttled| s.prefix_cost as u128 * 1000 + alpha * s.cycle_cost as u128;
+    let together = walk_together(w, p, &shares, &home);
+    // Small teams: also one robot at a time, the cheaper kept.
+    let alone = match &together {
+        Some(_) if n > ALONE_TOO => None,
+        _ => walk_alone(mission, p, allowed, starts, &shares, &home),
+    };
+    match (together, alone) {
+        (Some(t), Some(a)) => Some(if objective(&a) < objective(&t) { a } else { t }),
+        (t, a) => t.or(a),
+    }
+}
+
+/// Teams of at most this many robots are also walked one robot at a time.
+const ALONE_TOO: usize = 64;
+
+/// The walks all at once ([`crate::timed_walks`]): the prefix from the
+/// starts through the paths to the homes, the cycle's round through the
+/// tours from the homes and back.
+fn walk_together(w: &Walks<'_>, p: &Problem, shares: &[Share], home: &[usize]) -> Option<Shuttled> {
+    use crate::timed_walks::{walk_team, Leg};
+    let (mission, allowed, starts, limits) = (w.mission, w.allowed, w.starts, w.limits);
+    let team = |from: &[usize], legs: &[Leg], order: Vec<usize>| {
+        walk_team(
+            mission,
+            allowed,
+            w.distances,
+            &p.metric_of,
+            from,
+            legs,
+            order,
+            limits,
+        )
+    };
+    let n = starts.len();
+    let region = |a: usize| p.items[a].at;
+    let legs: Vec<Leg> = (0..n)
+        .map(|i| Leg {
+            waypoints: shares[i].path.iter().map(|&a| region(a)).collect(),
+            end: home[i],
+        })
+        .collect();
+    // Robots whose start is another's home leave first; then the longest
+    // walks.
+    let homes: rustc_hash::FxHashSet<usize> = home.iter().copied().collect();
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by_key(|&i| {
+        let blocks = homes.contains(&starts[i]) && home[i] != starts[i];
+        (!blocks, std::cmp::Reverse(legs[i].waypoints.len()), i)
+    });
+    let (configs, prefix_cost) = team(starts, &legs, order)?;
+    let legs: Vec<Leg> = (0..n)
+        .map(|i| Leg {
+            waypoints: shares[i].tour.iter().skip(1).map(|&a| region(a)).collect(),
+            end: home[i],
+        })
+        .collect();
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by_key(|&i| (std::cmp::Reverse(legs[i].waypoints.len()), i));
+    let (mut round, cycle_cost) = team(home, &legs, order)?;
+    if round.len() > 1 {
+        round.pop();
+    }
+    Some(Shuttled {
+        configs,
+        cycle: round,
+        prefix_cost,
+        cycle_cost,
+        at: std::time::Instant::now(),
+    })
+}
+
+/// The walks one robot at a time, the others resting.
+fn walk_alone(
+    mission: &Mission,
+    p: &Problem,
+    allowed: &[Vec<bool>],
+    starts: &[usize],
+    shares: &[Share],
+    home: &[usize],
+) -> Option<Shuttled> {
+    let n = starts.len();
+    let region = |a: usize| p.items[a].at;
+    let mut now: Vec<u16> = starts.iter().map(|&r| r as u16).collect();
+    let mut configs: Vec<Vec<u16>> = Vec::new();
+    let mut prefix_cost = 0u64;
+    let mut waiting: Vec<usize> = (0..n)
+        .filter(|&i| !shares[i].path.is_empty() || home[i] != starts[i])
+        .collect();
+    while !waiting.is_empty() {
+        let mut moved = false;
+        let mut k = 0;
+        while k < waiting.len() {
+            let i = waiting[k];
+            if now
+                .iter()
+                .enumerate()
+                .any(|(j, &r)| j != i && r as usize == home[i])
+            {
+                k += 1;
+                continue;
+            }
+            let targets: Vec<[usize; 1]> = shares[i].path.iter().map(|&a| [region(a)]).collect();
+            let targets: Vec<&[usize]> = targets.iter().map(|t| &t[..]).collect();
+            let walked = walk_through(mission, allowed, &now, i, &targets, home[i], true)
+                .or_else(|| walk_through(mission, allowed, &now, i, &targets, home[i], false));
+            match walked {
+                Some((cost, steps)) => {
+                    prefix_cost += cost;
+                    configs.extend(steps);
+                    now[i] = home[i] as u16;
+                    waiting.remove(k);
+                    moved = true;
+                }
+                None if targets.is_empty() && now[i] as usize == home[i] => {
+                    waiting.remove(k);
+                    moved = true;
+                }
+                None => k += 1,
+            }
+        }
+        if !moved && !waiting.is_empty() {
+            return None;
+        }
+    }
+    configs.push(now.clone());
+    let mut cycle: Vec<Vec<u16>> = Vec::new();
+    let mut cycle_cost = 0u64;
+    for i in 0..n {
+        let tour = &shares[i].tour;
+        if tour.len() < 2 {
+            continue;
+        }
+        let targets: Vec<[usize; 1]> = tour[1..].iter().map(|&a| [region(a)]).collect();
+        let targets: Vec<&[usize]> = targets.iter().map(|t| &t[..]).collect();
+        let (cost, steps) = walk_through(mission, allowed, &now, i, &targets, home[i], true)
+            .or_else(|| walk_through(mission, allowed, &now, i, &targets, home[i], false))?;
+        cycle_cost += cost;
+        cycle.extend(steps);
+    }
+    if cycle.is_empty() {
+        cycle.push(now);
+    }
+    Some(Shuttled {
+        configs,
+        cycle,
+        prefix_cost,
+        cycle_cost,
+        at: std::time::Instant::now(),
+    })
+}
+
+/// A lower bound (millionths) on every team run's objective, from the
+/// distances of the robots' own metrics (the least of them between two
+/// items, the least eligible robot's from the starts).
+///
+/// Robot `i`'s walk through the prefix and one round of the cycle is
+/// connected, starts at its start and visits its items: a spanning tree of
+/// its start and items, its once-items' edges and the edge from the start
+/// weighing at least min(1, α) times their distance and the forever-items'
+/// edges (within its cycle's closed walk, which visits them all) α times
+/// theirs; all robots' trees joined at a root make a spanning tree of the
+/// root and all items. And the cycle's closed walks (one a robot) through
+/// the forever-items hold a spanning forest of them with at most one tree
+/// a robot: the minimum spanning tree less its heaviest edges, one fewer
+/// than there are robots. The larger of the two.
+fn bound(p: &Problem, n: usize) -> u128 {
+    let k = p.items.len();
+    let alpha = p.alpha as u128;
+    let low = alpha.min(1000);
+    let d = |a: usize, b: usize| -> u128 {
+        let m = p
+            .between
+            .iter()
+            .map(|t| t[a * k + b])
+            .min()
+            .unwrap_or(UNREACHABLE);
+        if m == UNREACHABLE {
+            u128::MAX / 8
+        } else {
+            m as u128
+        }
+    };
+    let s = |a: usize| -> u128 {
+        p.items[a]
+            .eligible
+            .iter()
+            .map(|&i| p.from_start[i][a])
+            .min()
+            .filter(|&x| x != UNREACHABLE)
+            .map_or(u128::MAX / 8, |x| x as u128)
+    };
+    // Prim's algorithm from the root (node k).
+    let weight = |a: usize, b: usize| -> u128 {
+        let w = if p.items[a].forever && p.items[b].forever {
+            alpha
+        } else {
+            low
+        };
+        w * d(a, b)
+    };
+    let mut best: Vec<u128> = (0..k).map(|a| low * s(a)).collect();
+    let mut done = vec![false; k];
+    let mut tree = 0u128;
+    for _ in 0..k {
+        let Some(a) = (0..k).filter(|&a| !done[a]).min_by_key(|&a| (best[a], a)) else {
+            break;
+        };
+        done[a] = true;
+        tree = tree.saturating_add(best[a]);
+        for b in 0..k {
+            if !done[b] {
+                best[b] = best[b].min(weight(a, b));
+            }
+        }
+    }
+    // The forever-items' minimum spanning tree, less its heaviest edges.
+    let forever: Vec<usize> = (0..k).filter(|&a| p.items[a].forever).collect();
+    let f = forever.len();
+    let mut forest = 0u128;
+    if f > n {
+        let mut edges = Vec::with_capacity(f);
+        let mut best: Vec<u128> = vec![u128::MAX / 8; f];
+        let mut done = vec![false; f];
+        best[0] = 0;
+        for step in 0..f {
+            let Some(x) = (0..f).filter(|&x| !done[x]).min_by_key(|&x| (best[x], x)) else {
+                break;
+            };
+            done[x] = true;
+            if step > 0 {
+                edges.push(best[x]);
+            }
+            for y in 0..f {
+                if !done[y] {
+                    best[y] = best[y].min(d(forever[x], forever[y]));
+                }
+            }
+        }
+        // f - 1 edges; the n - 1 heaviest go.
+        edges.sort_unstable();
+        let light: u128 = edges[..f - n]
+            .iter()
+            .fold(0u128, |t, &e| t.saturating_add(e));
+        forest = alpha.saturating_mul(light);
+    }
+    let b = tree.max(forest);
+    if b >= u128::MAX / 16 {
+        0
+    } else {
+        b
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn mission(task: &str) -> Mission {
+        let text = format!(
+            "environment:\n  regions: [a, b, c, d, e, f]\n  edges: [[a, b], [b, c], [c, d], [d, e], [e, f]]\nrobots:\n  - {{name: R1, start: a}}\n  - {{name: R2, start: f}}\ntask: \"{task}\"\n"
+        );
+        ltlteam_env::parse_mission(&text).expect("mission")
+    }
+
+    #[test]
+    fn shapes_of_visits() {
+        let m = mission("G F c & F (d | e) & G !b & G (!a & !f)");
+        let v = shape(&m).expect("visits");
+        assert_eq!(v.forever.len(), 1);
+        assert_eq!(v.once.len(), 1);
+        assert_eq!(v.once[0].regions.len(), 2);
+        assert_eq!(v.never.len(), 3);
+        assert!(shape(&mission("G F c & F G d")).is_none());
+        assert!(shape(&mission("G F (c & d)")).is_none());
+        assert!(shape(&mission("G !b")).is_none());
+        assert!(shape(&mission("G F (R1@c | d)")).is_none());
+    }
+
+    #[test]
+    fn a_tour_serves_every_visit_and_passes_the_verifier() {
+        let m = mission("G F b & G F c & G F d & G F e");
+        let v = shape(&m).expect("visits");
+        let Some(Toured::Plan(routed, bound)) = plan(&m, &v, &Limits::default()) else {
+            panic!("no plan");
+        };
+        let check = crate::verify::PlanToCheck {
+            robots: vec!["R1".into(), "R2".into()],
+            prefix: names(&m, &routed.configs[..routed.configs.len() - 1]),
+            suffix: names(&m, &routed.cycle),
+            suffix_cycles: 1,
+            claimed: None,
+            revision: None,
+        };
+        let verified = crate::verify::verify(&m, &check).expect("verified");
+        let objective = verified.prefix_cost as u128 * 1000 + 1000 * verified.suffix_cost as u128;
+        assert!(bound <= objective, "{bound} > {objective}");
+        assert!(bound > 0);
+    }
+
+    fn names(m: &Mission, cs: &[Vec<u16>]) -> Vec<Vec<String>> {
+        cs.iter()
+            .map(|c| {
+                c.iter()
+                    .map(|&r| m.environment.regions[r as usize].name.clone())
+                    .collect()
+            })
+            .collect()
+    }
+}

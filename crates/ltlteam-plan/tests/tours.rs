@@ -1,0 +1,144 @@
+//! Tours for tasks of visits (`G F a`, `F a`, `G !a`): on seeded small
+//! missions, every toured plan passes the verifier, its objective is at
+//! least the brute-force team-run optimum, and the tours' lower bound is
+//! at most that optimum (it is reported, and a plan that meets it is
+//! called optimal); a task that forbids every way to a visit is found
+//! infeasible exactly when the reference finds no plan.
+
+mod support;
+
+use support::Rng;
+
+use ltlteam_automata::Translator;
+use ltlteam_env::parse_mission;
+use ltlteam_plan::tours::{plan, shape, Toured};
+use ltlteam_plan::verify::{verify, PlanToCheck};
+
+#[test]
+fn tours_are_verified_and_their_bound_holds() {
+    let mut rng = Rng(0x7015_b0d5);
+    let (mut planned, mut checked, mut tight, mut never, mut optimal) = (0, 0, 0, 0, 0);
+    let mut ratios: Vec<f64> = Vec::new();
+    for case in 0..400 {
+        let n = 5 + rng.below(4);
+        let robots = 2 + rng.below(2);
+        let mut edges = Vec::new();
+        for i in 1..n {
+            edges.push((rng.below(i), i, 1 + rng.below(3)));
+        }
+        for _ in 0..rng.below(3) {
+            let (a, b) = (rng.below(n), rng.below(n));
+            if a != b
+                && !edges
+                    .iter()
+                    .any(|&(x, y, _)| (x, y) == (a, b) || (x, y) == (b, a))
+            {
+                edges.push((a, b, 1 + rng.below(3)));
+            }
+        }
+        let mut regions: Vec<usize> = (0..n).collect();
+        rng.shuffle(&mut regions);
+        let q = |i: usize| format!("q{}", regions[i]);
+        let task = match case % 8 {
+            0 => format!("G F {} & G F {} & G F {}", q(0), q(1), q(2)),
+            1 => format!("F {} & G F {} & G !{}", q(0), q(1), q(3)),
+            2 => format!("G F R1@{} & G F {} & F R2@{}", q(0), q(1), q(2)),
+            3 => format!("F {} & F {} & F {} & G !{}", q(0), q(1), q(2), q(3)),
+            4 => format!(
+                "G F ({} | {}) & G F {} & G (!{} & !{})",
+                q(0),
+                q(1),
+                q(2),
+                q(3),
+                q(4)
+            ),
+            5 => format!("G F R1@{} & G F R1@{} & G F R2@{}", q(0), q(1), q(2)),
+            6 => format!("G F {} & G F {} & G F {} & G F {}", q(0), q(1), q(2), q(3)),
+            _ => format!("F G F {} & G F grp & G !{}", q(0), q(1)),
+        };
+        let weight = ["1", "0.5", "2"][case % 3];
+        let starts: Vec<String> = (0..robots).map(|i| q(n - 1 - i)).collect();
+        let text = format!(
+            "environment:\n  regions: [{}]\n  edges: [{}]\n  groups:\n    grp: [{}, {}]\nrobots:\n{}task: \"{task}\"\nobjective: {{suffix_weight: {weight}}}\n",
+            (0..n).map(|i| format!("q{i}")).collect::<Vec<_>>().join(", "),
+            edges
+                .iter()
+                .map(|(a, b, c)| format!("[q{a}, q{b}, {c}]"))
+                .collect::<Vec<_>>()
+                .join(", "),
+            q(2),
+            q(4),
+            starts
+                .iter()
+                .enumerate()
+                .map(|(i, s)| format!("  - {{name: R{}, start: {s}}}\n", i + 1))
+                .collect::<String>(),
+        );
+        let m = parse_mission(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
+        let visits = shape(&m).unwrap_or_else(|| panic!("case {case}: not visits\n{text}"));
+        let mut store = ltlteam_ltl::Store::new();
+        let f = m.parse_task(&mut store).unwrap();
+        let ba = Translator::new().translate(&store, f).unwrap();
+        let optimum = support::team_run_optimum(&m, &ba);
+        match plan(&m, &visits, &Default::default()) {
+            Some(Toured::Plan(routed, bound)) => {
+                let names = |cs: &[Vec<u16>]| -> Vec<Vec<String>> {
+                    cs.iter()
+                        .map(|c| {
+                            c.iter()
+                                .map(|&r| m.environment.regions[r as usize].name.clone())
+                                .collect()
+                        })
+                        .collect()
+                };
+                let last = routed.configs.len() - 1;
+                let objective = routed.prefix_cost as u128 * 1000
+                    + m.objective.suffix_weight as u128 * routed.cycle_cost as u128;
+                let check = PlanToCheck {
+                    robots: m.robots.iter().map(|r| r.name.clone()).collect(),
+                    prefix: names(&routed.configs[..last]),
+                    suffix: names(&routed.cycle),
+                    suffix_cycles: 1,
+                    claimed: Some((routed.prefix_cost, routed.cycle_cost, objective)),
+                    revision: None,
+                };
+                verify(&m, &check).unwrap_or_else(|e| panic!("case {case}: {e:?}\n{text}"));
+                let optimum = optimum.unwrap_or_else(|| {
+                    panic!("case {case}: a verified plan, none in the reference\n{text}")
+                });
+                assert!(
+                    objective >= optimum,
+                    "case {case}: below the optimum\n{text}"
+                );
+                assert!(
+                    bound <= optimum,
+                    "case {case}: bound {bound} above the optimum {optimum}\n{text}"
+                );
+                planned += 1;
+                optimal += usize::from(objective == optimum);
+                ratios.push(objective as f64 / optimum.max(1) as f64);
+                checked += 1;
+                tight += usize::from(bound == optimum);
+            }
+            Some(Toured::Never(reason)) => {
+                assert!(
+                    optimum.is_none(),
+                    "case {case}: called infeasible ({reason}), the reference has {optimum:?}\n{text}"
+                );
+                never += 1;
+            }
+            None => {}
+        }
+    }
+    if std::env::var_os("LTLTEAM_REPORT").is_some() {
+        ratios.sort_by(f64::total_cmp);
+        eprintln!(
+            "tours: {planned} planned ({optimal} optimal; objective / optimum median {:.3}, worst {:.3}), {checked} bounds checked, {tight} tight, {never} infeasible",
+            ratios.get(ratios.len() / 2).copied().unwrap_or(0.0),
+            ratios.last().copied().unwrap_or(0.0)
+        );
+    }
+    assert!(planned >= 250, "{planned} of 400 planned");
+    assert!(never >= 40, "{never} of 400 found infeasible");
+    assert!(tight * 10 >= checked, "{tight} of {checked} bounds tight");
+}
