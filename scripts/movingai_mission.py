@@ -9,6 +9,7 @@ N distinct goal cells (seeded), and a task in one of four forms:
   visits      surveillance of K cells (--targets K, default 2N), each
               visited again and again, and K/10 other cells never
               entered: G F t1 & ... & G F tK & G !x1 & ... & G !xM
+              (--held H: also F G (R1@h1 & ... & RH@hH))
   ltl         what MAPF solvers cannot express: surveillance of four
               aisles (groups of the longest horizontal runs of free
               cells, spread over the map), a pair of neighbouring cells
@@ -44,6 +45,7 @@ def main():
     ap.add_argument("seed", type=int)
     ap.add_argument("form", choices=["labeled", "per-robot", "anonymous", "counting", "visits", "ltl"])
     ap.add_argument("--targets", type=int, help="cells visited forever (the visits form)")
+    ap.add_argument("--held", type=int, default=0, help="robots R1..RH that also hold goals of their own for good (the visits form): F G (R1@h1 & ... & RH@hH)")
     ap.add_argument("--map-name", help="the map's path as the mission names it")
     ap.add_argument("--scen", help="also write the starts and goals as a MovingAI scenario")
     a = ap.parse_args()
@@ -82,13 +84,15 @@ def main():
         cells = [c for c in cells if c not in taken]
     if a.form == "visits":
         k = a.targets or 2 * a.n
-        picked = rnd.sample(cells, a.n + k + k // 10)
+        picked = rnd.sample(cells, a.n + k + a.held + k // 10)
         starts, goals = picked[: a.n], picked[a.n : a.n + k]
+        holds = picked[a.n + k : a.n + k + a.held]
+        picked = picked[: a.n + k] + picked[a.n + k + a.held :]
         # Avoided cells that keep every start and goal reachable from the
         # first start (a task that a wall of them made infeasible tests
         # nothing here).
         free, avoided = set(cells), []
-        wanted = set(starts) | set(goals)
+        wanted = set(starts) | set(goals) | set(holds)
         for x in picked[a.n + k :]:
             free.discard(x)
             seen, todo = {starts[0]}, [starts[0]]
@@ -124,6 +128,8 @@ def main():
         task = f"F G goals>={a.n}"
     elif a.form == "visits":
         task = " & ".join([f"G F {name(g)}" for g in goals] + [f"G !{name(x)}" for x in avoided])
+        if holds:
+            task = "F G (" + " & ".join(f"R{i + 1}@{name(h)}" for i, h in enumerate(holds)) + ") & " + task
     else:
         task = (
             " & ".join(f"G F aisle{k + 1}" for k in range(4))

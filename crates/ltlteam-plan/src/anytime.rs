@@ -389,7 +389,7 @@ fn routed_plans(
     // A task of visits: robots walking tours through them (with their
     // bound, which holds for every team run of the task; not for a
     // revision's, whose history may have made some visits already).
-    if let Some(visits) = crate::tours::shape(mission) {
+    if let Some(visits) = crate::tours::shape(mission).filter(|v| !v.forever.is_empty()) {
         if let Some(crate::tours::Toured::Plan(toured, tour_bound)) =
             crate::tours::plan(mission, &visits, limits)
         {
@@ -421,22 +421,19 @@ pub(crate) fn shuttled_plan(mission: &Mission, r: &crate::routing::Shuttled) -> 
 
 /// A task of visits whose automaton could not be built (`why`): the plan
 /// of robots walking tours through them ([`crate::tours`]), verified, with
-/// its bound; `None` when the tours give no plan and no limit stopped them.
+/// its bound; infeasible when a visit can never be made; a limit without a
+/// plan when the tours find none (or a limit stops them).
 pub(crate) fn toured(
     mission: &Mission,
     visits: &crate::tours::Visits,
     options: &Options,
     clock: Instant,
     why: &ltlteam_automata::TranslateError,
-) -> Option<(Outcome, Stats)> {
+) -> (Outcome, Stats) {
     // The team's figures: robots the task names in blocks of their own.
     let mut named = vec![false; mission.robots.len()];
-    for a in visits
-        .forever
-        .iter()
-        .chain(&visits.once)
-        .chain(&visits.never)
-    {
+    let atoms = visits.forever.iter().chain(&visits.once);
+    for a in atoms.chain(&visits.never).chain(&visits.held) {
         if let crate::atoms::Who::Robot(i) = a.who {
             named[i] = true;
         }
@@ -455,38 +452,6 @@ pub(crate) fn toured(
             .collect(),
         ..Stats::default()
     };
-    let found = crate::tours::plan(mission, visits, &options.limits);
-    let done = |stats: &mut Stats| stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
-    if let Some(crate::tours::Toured::Never(reason)) = found {
-        done(&mut stats);
-        return Some((Outcome::Infeasible(reason), stats));
-    }
-    let Some(crate::tours::Toured::Plan(toured, bound)) = found else {
-        let reason = options.limits.reached(0, 0)?;
-        done(&mut stats);
-        return Some((
-            Outcome::Limit {
-                reason,
-                plan: None,
-                lower_bound: None,
-            },
-            stats,
-        ));
-    };
-    let p = shuttled_plan(mission, &toured);
-    let check = crate::engines::to_check(mission, &p);
-    crate::verify::verify(mission, &check).ok()?;
-    let bound = bound.min(p.objective);
-    stats.improvements.push(Improvement {
-        time_ms: toured.at.saturating_duration_since(clock).as_secs_f64() * 1e3,
-        objective: p.objective,
-        lower_bound: bound,
-    });
-    done(&mut stats);
-    if bound >= p.objective {
-        stats.lower_bound = Some(p.objective);
-        return Some((Outcome::Found(p), stats));
-    }
     let why = match why {
         ltlteam_automata::TranslateError::TooManyAtoms(n) => format!(
             "the task has {n} distinct atoms, more than the {} an automaton's letters hold",
@@ -497,17 +462,58 @@ pub(crate) fn toured(
         ),
         _ => "the task's automaton would grow past the translator's budget".to_owned(),
     };
+    let found = crate::tours::plan(mission, visits, &options.limits);
+    let finish = |mut stats: Stats, outcome: Outcome| {
+        stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+        (outcome, stats)
+    };
+    let no_plan = |reason: String| Outcome::Limit {
+        reason,
+        plan: None,
+        lower_bound: None,
+    };
+    let (toured, bound) = match found {
+        Some(crate::tours::Toured::Never(reason)) => {
+            return finish(stats, Outcome::Infeasible(reason));
+        }
+        Some(crate::tours::Toured::Plan(toured, bound)) => (toured, bound),
+        None => {
+            let reason = match options.limits.reached(0, 0) {
+                Some(limit) => format!("{limit} while the tours were planned ({why})"),
+                None => format!(
+                    "{why}, and the tours through the task's visits (read off the task without an automaton) found no way for the team"
+                ),
+            };
+            return finish(stats, no_plan(reason));
+        }
+    };
+    let p = shuttled_plan(mission, &toured);
+    let check = crate::engines::to_check(mission, &p);
+    if let Err(e) = crate::verify::verify(mission, &check) {
+        // Never given out; counted as a dropped candidate.
+        stats.dropped_candidates += 1;
+        let reason = format!("{why}, and the tours' plan did not pass the verifier ({e})");
+        return finish(stats, no_plan(reason));
+    }
+    let bound = bound.min(p.objective);
+    stats.improvements.push(Improvement {
+        time_ms: toured.at.saturating_duration_since(clock).as_secs_f64() * 1e3,
+        objective: p.objective,
+        lower_bound: bound,
+    });
+    if bound >= p.objective {
+        stats.lower_bound = Some(p.objective);
+        return finish(stats, Outcome::Found(p));
+    }
     let reason = format!(
         "{why}: the plan walks tours through the task's visits, read off the task without an automaton, and is not proven optimal"
     );
-    Some((
-        Outcome::Limit {
-            reason,
-            plan: Some(p),
-            lower_bound: Some(bound),
-        },
-        stats,
-    ))
+    let outcome = Outcome::Limit {
+        reason,
+        plan: Some(p),
+        lower_bound: Some(bound),
+    };
+    finish(stats, outcome)
 }
 
 fn ids(cs: &[Vec<u16>]) -> Vec<Vec<RegionId>> {

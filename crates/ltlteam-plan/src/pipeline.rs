@@ -31,7 +31,7 @@ pub fn plan_with_progress(
     if options.automaton.is_none() {
         if let Some(v) = crate::tours::shape(mission) {
             let parts = v.forever.len() + v.once.len();
-            let why = if v.atoms > ltlteam_automata::MAX_ATOMS {
+            let why = if v.relabelled_atoms > ltlteam_automata::MAX_ATOMS {
                 Some(TranslateError::TooManyAtoms(v.atoms))
             } else if parts > 64 {
                 Some(TranslateError::TooManyEventualities(parts))
@@ -39,9 +39,7 @@ pub fn plan_with_progress(
                 None
             };
             if let Some(why) = why {
-                if let Some(done) = anytime::toured(mission, &v, &options, clock, &why) {
-                    return Ok(done);
-                }
+                return Ok(anytime::toured(mission, &v, &options, clock, &why));
             }
         }
     }
@@ -82,10 +80,8 @@ pub fn plan_with_progress(
                         | TranslateError::TooLarge
                 ) =>
         {
-            let toured = crate::tours::shape(mission)
-                .and_then(|v| anytime::toured(mission, &v, &options, clock, &why));
-            return match toured {
-                Some(done) => Ok(done),
+            return match crate::tours::shape(mission) {
+                Some(v) => Ok(anytime::toured(mission, &v, &options, clock, &why)),
                 None => Err(PlanError::Translate(why)),
             };
         }

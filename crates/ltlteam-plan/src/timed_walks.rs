@@ -32,7 +32,7 @@ pub(crate) struct Leg {
 /// Nodes one robot's search may store.
 const MAX_NODES: usize = 400_000;
 /// Orders tried: each after the last moved the robot that failed first.
-const ATTEMPTS: usize = 6;
+const ATTEMPTS: usize = 16;
 
 #[derive(Default)]
 struct Table {
@@ -71,7 +71,9 @@ impl Table {
 /// The team's walks from `from` (a region per robot, distinct), each
 /// robot through its leg, over the regions `allowed` for it: the
 /// configurations from `from` to the ends, inclusive, and the moves' cost.
-/// `None` when some order of the robots gives no walk for all.
+/// Robots are planned in `order`, its first `pinned` always first (a robot
+/// that finds no way goes next after them in the next attempt). `None`
+/// when no order tried gives a walk for all.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn walk_team(
     mission: &Mission,
@@ -81,6 +83,7 @@ pub(crate) fn walk_team(
     from: &[usize],
     legs: &[Leg],
     order: Vec<usize>,
+    pinned: usize,
     limits: &Limits,
 ) -> Option<(Vec<Vec<u16>>, u64)> {
     let n = from.len();
@@ -136,8 +139,12 @@ pub(crate) fn walk_team(
                 .collect();
             return Some((configs, cost));
         };
-        order.retain(|&j| j != i);
-        order.insert(0, i);
+        let at = order.iter().position(|&j| j == i)?;
+        if at < pinned {
+            return None;
+        }
+        order.remove(at);
+        order.insert(pinned, i);
     }
     None
 }

@@ -36,6 +36,7 @@ use crate::limits::Limits;
 use crate::routing::{walk_through, Shuttled};
 use ltlteam_env::Mission;
 use ltlteam_ltl::{FormulaId, Node, Store};
+use rustc_hash::FxHashMap;
 
 /// What a task of visits asks: atoms to make true again and again, atoms
 /// to make true once, and atoms that must never hold.
@@ -43,13 +44,18 @@ use ltlteam_ltl::{FormulaId, Node, Store};
 pub struct Visits {
     /// Distinct atoms in the task.
     pub atoms: usize,
+    /// Distinct atoms once goals held together are taken as one
+    /// ([`crate::relabel`]: what an automaton would be built over).
+    pub relabelled_atoms: usize,
     /// `G F a`.
     pub forever: Vec<Atom>,
     /// `F a`.
     pub once: Vec<Atom>,
-    /// The names of the atoms of `forever`, then of `once`, as the task
+    /// `F G a`, each needing a robot of its own for good.
+    pub held: Vec<Atom>,
+    /// The names of the atoms of `forever`, `once` and `held`, as the task
     /// writes them (a disjunction's parts joined by `|`).
-    pub names: Vec<String>,
+    pub names: [Vec<String>; 3],
     /// `G !a`.
     pub never: Vec<Atom>,
 }
@@ -67,12 +73,15 @@ pub fn shape(mission: &Mission) -> Option<Visits> {
     }
     let mut store = Store::new();
     let f = mission.parse_task(&mut store).ok()?;
+    let merged = crate::task::merge_holds(&mut store, f);
+    let relabelled = crate::relabel::relabel(&mut store, merged);
     let mut v = Visits {
         atoms: crate::relabel::atom_count(&store, f),
+        relabelled_atoms: crate::relabel::atom_count(&store, relabelled),
         ..Visits::default()
     };
     part(mission, &store, f, &mut v)?;
-    (!v.forever.is_empty() || !v.once.is_empty()).then_some(v)
+    (!v.forever.is_empty() || !v.once.is_empty() || !v.held.is_empty()).then_some(v)
 }
 
 fn part(mission: &Mission, store: &Store, f: FormulaId, v: &mut Visits) -> Option<()> {
@@ -82,10 +91,22 @@ fn part(mission: &Mission, store: &Store, f: FormulaId, v: &mut Visits) -> Optio
         Node::Globally(g) => always(mission, store, *g, v),
         Node::Finally(g) => match store.node(*g) {
             Node::Globally(h) => match store.node(*h) {
-                Node::Finally(x) => v.visit(place(mission, store, *x)?, true),
+                Node::Finally(x) => v.visit(place(mission, store, *x)?, Kind::Forever),
+                // Goals held together: each part a robot's for good.
+                Node::And(parts) => parts.iter().try_for_each(|&x| {
+                    let Node::Atom(a) = store.node(x) else {
+                        return None;
+                    };
+                    let name = store.atom_name(*a);
+                    v.visit((plain(mission, name)?, name.to_owned()), Kind::Held)
+                }),
+                Node::Atom(a) => {
+                    let name = store.atom_name(*a);
+                    v.visit((plain(mission, name)?, name.to_owned()), Kind::Held)
+                }
                 _ => None,
             },
-            _ => v.visit(place(mission, store, *g)?, false),
+            _ => v.visit(place(mission, store, *g)?, Kind::Once),
         },
         _ => None,
     }
@@ -96,7 +117,7 @@ fn always(mission: &Mission, store: &Store, g: FormulaId, v: &mut Visits) -> Opt
         Node::True => Some(()),
         Node::And(parts) => parts.iter().try_for_each(|&p| always(mission, store, p, v)),
         Node::Globally(h) => always(mission, store, *h, v),
-        Node::Finally(h) => v.visit(place(mission, store, *h)?, true),
+        Node::Finally(h) => v.visit(place(mission, store, *h)?, Kind::Forever),
         Node::Not(h) => {
             let parts: Vec<FormulaId> = match store.node(*h) {
                 Node::Or(parts) => parts.to_vec(),
@@ -122,14 +143,14 @@ fn plain(mission: &Mission, name: &str) -> Option<Atom> {
 }
 
 impl Visits {
-    fn visit(&mut self, (atom, name): (Atom, String), forever: bool) -> Option<()> {
-        if forever {
-            self.names.insert(self.forever.len(), name);
-            self.forever.push(atom);
-        } else {
-            self.names.push(name);
-            self.once.push(atom);
-        }
+    fn visit(&mut self, (atom, name): (Atom, String), kind: Kind) -> Option<()> {
+        let list = match kind {
+            Kind::Forever => &mut self.forever,
+            Kind::Once => &mut self.once,
+            Kind::Held => &mut self.held,
+        };
+        list.push(atom);
+        self.names[kind as usize].push(name);
         Some(())
     }
 }
@@ -162,12 +183,22 @@ fn place(mission: &Mission, store: &Store, f: FormulaId) -> Option<(Atom, String
     Some((out?, names.join(" | ")))
 }
 
+/// How an item is visited.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    /// Again and again (`G F`).
+    Forever = 0,
+    /// Once (`F`).
+    Once = 1,
+    /// For good from some instant on (`F G`), by a robot of its own.
+    Held = 2,
+}
+
 /// One place to visit.
 struct Item {
     /// The region visited.
     at: usize,
-    /// Whether forever (`G F`) or once (`F`).
-    forever: bool,
+    kind: Kind,
     /// The robots whose visit counts, that can get there.
     eligible: Vec<usize>,
 }
@@ -177,6 +208,8 @@ struct Item {
 struct Share {
     path: Vec<usize>,
     tour: Vec<usize>,
+    /// The item the robot holds for good after its path (then no tour).
+    held: Option<usize>,
 }
 
 /// What the local search needs: items, distances, the objective's weight.
@@ -193,11 +226,16 @@ struct Problem {
 
 const INF: u64 = u64::MAX / 4;
 
+/// The cost of a leg between two items that no walk joins (one in a
+/// corner the goals held close off, the other outside): finite, so that
+/// the local search sees each such leg it takes out.
+const BROKEN: u64 = 1_000_000_000_000;
+
 impl Problem {
     fn d(&self, i: usize, a: usize, b: usize) -> u64 {
         let n = self.items.len();
         match self.between[self.metric_of[i]][a * n + b] {
-            UNREACHABLE => INF,
+            UNREACHABLE => BROKEN,
             x => x as u64,
         }
     }
@@ -234,7 +272,12 @@ impl Problem {
             at = Some(a);
         }
         let mut entry = (0u64, 0usize);
-        if !share.tour.is_empty() {
+        if let Some(h) = share.held {
+            entry.0 = match at {
+                None => self.s(i, h),
+                Some(p) => self.d(i, p, h),
+            };
+        } else if !share.tour.is_empty() {
             entry = (INF, 0);
             for (k, &b) in share.tour.iter().enumerate() {
                 let c = match at {
@@ -294,12 +337,8 @@ impl Problem {
     /// Where item `a` goes into robot `i`'s share at the least cost: the
     /// share with it, and its cost.
     fn insert(&self, i: usize, share: &Share, a: usize) -> (u128, Share) {
-        let list = if self.items[a].forever {
-            &share.tour
-        } else {
-            &share.path
-        };
-        let cyclic = self.items[a].forever;
+        let cyclic = self.items[a].kind == Kind::Forever;
+        let list = if cyclic { &share.tour } else { &share.path };
         // The cheapest place by the detour, then the exact cost there.
         let mut best = (INF, list.len());
         for k in 0..=list.len() {
@@ -406,54 +445,294 @@ pub fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Toured> {
             mission.robots[i].name, env.regions[at].name
         )));
     }
-    // One metric per class and allowed regions.
-    let mut metrics: Vec<(usize, usize, Distances)> = Vec::new(); // class, first robot, distances
-    let mut metric_of = Vec::with_capacity(n);
-    for i in 0..n {
-        let c = mission.robots[i].class.index();
-        let k = match metrics
-            .iter()
-            .position(|(mc, j, _)| *mc == c && allowed[*j] == allowed[i])
-        {
-            Some(k) => k,
-            None => {
-                let adjacency = &mission.classes[c].adjacency;
-                metrics.push((
-                    c,
-                    i,
-                    Distances::with_adjacency(adjacency, allowed[i].clone()),
-                ));
-                metrics.len() - 1
-            }
-        };
-        metric_of.push(k);
-    }
-    // Items: a region for each atom, the one nearest its robots' starts.
-    let mut near_starts: Vec<Option<Box<[u32]>>> = vec![None; metrics.len()];
+    let m0 = Metrics::new(mission, &allowed);
+    let mut near0 = Nearest::new(mission, &allowed, &m0, &starts);
+    // Held items first, each at a region of its own.
     let mut items: Vec<Item> = Vec::new();
+    for (k, atom) in v.held.iter().enumerate() {
+        let taken: Vec<usize> = items.iter().map(|x| x.at).collect();
+        match near0.region(atom, &|r| taken.contains(&r)) {
+            Some(at) => items.push(Item {
+                at,
+                kind: Kind::Held,
+                eligible: (0..n).filter(|&i| atom.counts(mission, i)).collect(),
+            }),
+            // Held goals that share their regions: not for tours.
+            None if atom.regions.iter().any(|r| taken.contains(r)) => return None,
+            None => return Some(never(&v.names[Kind::Held as usize][k])),
+        }
+    }
+    let holders = items.len();
+    // The regions held are taken for good: the others keep off them (the
+    // holders walk to their own).
+    let held_regions: Vec<usize> = items.iter().map(|x| x.at).collect();
+    let restricted: Vec<Vec<bool>> = allowed
+        .iter()
+        .map(|row| {
+            let mut row = row.clone();
+            for &h in &held_regions {
+                row[h] = false;
+            }
+            row
+        })
+        .collect();
+    let m2 = if holders == 0 {
+        None
+    } else {
+        Some(Metrics::new(mission, &restricted))
+    };
+    let metrics = m2.as_ref().unwrap_or(&m0);
     let atoms = v
         .forever
         .iter()
-        .map(|a| (a, true))
-        .chain(v.once.iter().map(|a| (a, false)));
-    for (k, (atom, forever)) in atoms.enumerate() {
+        .enumerate()
+        .map(|(k, a)| (a, Kind::Forever, k))
+        .chain(v.once.iter().enumerate().map(|(k, a)| (a, Kind::Once, k)));
+    for (atom, kind, k) in atoms {
         let counted: Vec<usize> = (0..n).filter(|&i| atom.counts(mission, i)).collect();
+        // A visit where a goal is held by robots it counts is made.
+        let made = items.iter().any(|x| {
+            x.kind == Kind::Held
+                && atom.regions.binary_search(&x.at).is_ok()
+                && x.eligible.iter().all(|i| counted.binary_search(i).is_ok())
+        });
+        if made {
+            continue;
+        }
+        let Some(at) = near0.region(atom, &|_| false) else {
+            return Some(never(&v.names[kind as usize][k]));
+        };
+        let same = items
+            .iter_mut()
+            .find(|x| x.kind != Kind::Held && x.at == at && x.eligible == counted);
+        match same {
+            Some(x) => {
+                if kind == Kind::Forever {
+                    x.kind = Kind::Forever;
+                }
+            }
+            None => items.push(Item {
+                at,
+                kind,
+                eligible: counted,
+            }),
+        }
+    }
+    if limits.reached(0, 0).is_some() {
+        return None;
+    }
+    // Distances between items, and from the starts (a held region, off
+    // the metric, is a source of its own).
+    let k = items.len();
+    let mut between = vec![Vec::new(); metrics.list.len()];
+    let mut from_start = vec![vec![UNREACHABLE; k]; n];
+    for (m, dist) in metrics.list.iter().enumerate() {
+        let mut table = vec![UNREACHABLE; k * k];
+        for (a, item) in items.iter().enumerate() {
+            let field = if item.kind == Kind::Held {
+                let mut plus = restricted[metrics.first[m]].clone();
+                plus[item.at] = true;
+                dist.with_allowed(plus).field(&[item.at])
+            } else {
+                dist.field(&[item.at])
+            };
+            for (b, other) in items.iter().enumerate() {
+                table[a * k + b] = field[other.at];
+            }
+            if holders == 0 {
+                for i in (0..n).filter(|&i| metrics.of[i] == m) {
+                    from_start[i][a] = field[starts[i]];
+                }
+            }
+            if a % 64 == 0 && limits.reached(0, 0).is_some() {
+                return None;
+            }
+        }
+        between[m] = table;
+    }
+    // With goals held, the prefix may pass where they are held later: its
+    // distances from the starts are the unrestricted ones.
+    if holders > 0 {
+        for (m, dist) in m0.list.iter().enumerate() {
+            for (a, item) in items.iter().enumerate() {
+                let field = dist.field(&[item.at]);
+                for i in (0..n).filter(|&i| m0.of[i] == m) {
+                    from_start[i][a] = field[starts[i]];
+                }
+            }
+            if limits.reached(0, 0).is_some() {
+                return None;
+            }
+        }
+    }
+    // Robots that cannot reach an item are not eligible for it.
+    for (a, item) in items.iter_mut().enumerate() {
+        item.eligible.retain(|&i| from_start[i][a] != UNREACHABLE);
+        if item.eligible.is_empty() {
+            return None;
+        }
+    }
+    let problem = Problem {
+        items,
+        between,
+        from_start,
+        metric_of: metrics.of.clone(),
+        alpha: mission.objective.suffix_weight,
+    };
+    // With goals held, only the cycle's forest holds on these distances
+    // (the prefix may pass where goals are held later), beside the
+    // assignment bound of the held goals.
+    let bound = if holders == 0 {
+        bound(&problem, n, true)
+    } else {
+        bound(&problem, (n - holders).max(1), false)
+            .max(crate::hold_bound::hold_bound(mission).unwrap_or(0))
+    };
+    let shares = search(&problem, n, limits)?;
+    // A share with a leg no walk joins has no walk.
+    if (0..n).any(|i| problem.cost(i, &shares[i]) >= BROKEN as u128) {
+        return None;
+    }
+    // The walks: holders over the regions the others keep off, and their
+    // own.
+    let mut walk_allowed = restricted;
+    let mut own: Vec<Distances> = Vec::new();
+    let mut walk_metric = metrics.of.clone();
+    for (a, item) in problem
+        .items
+        .iter()
+        .enumerate()
+        .filter(|(_, x)| x.kind == Kind::Held)
+    {
+        let Some(i) = shares.iter().position(|s| s.held == Some(a)) else {
+            continue;
+        };
+        walk_allowed[i][item.at] = true;
+        own.push(metrics.list[metrics.of[i]].with_allowed(walk_allowed[i].clone()));
+        walk_metric[i] = metrics.list.len() + own.len() - 1;
+    }
+    let dists: Vec<&Distances> = metrics.list.iter().chain(&own).collect();
+    let prefix_dists: Vec<&Distances> = m0.list.iter().collect();
+    let walks = Walks {
+        mission,
+        prefix: Space {
+            allowed: &allowed,
+            distances: &prefix_dists,
+            metric_of: &m0.of,
+        },
+        cycle: Space {
+            allowed: &walk_allowed,
+            distances: &dists,
+            metric_of: &walk_metric,
+        },
+        starts: &starts,
+        limits,
+    };
+    let routed = walk_all(&walks, &problem, shares)?;
+    Some(Toured::Plan(routed, bound))
+}
+
+/// The sentence for a visit that never holds.
+fn never(name: &str) -> Toured {
+    Toured::Never(format!(
+        "'{name}' never holds: no robot it counts can get there without entering a region the task forbids"
+    ))
+}
+
+/// One metric per class and allowed regions.
+struct Metrics {
+    list: Vec<Distances>,
+    /// Each metric's first robot.
+    first: Vec<usize>,
+    /// Each robot's metric.
+    of: Vec<usize>,
+}
+
+impl Metrics {
+    fn new(mission: &Mission, allowed: &[Vec<bool>]) -> Metrics {
+        let mut m = Metrics {
+            list: Vec::new(),
+            first: Vec::new(),
+            of: Vec::with_capacity(allowed.len()),
+        };
+        for (i, row) in allowed.iter().enumerate() {
+            let c = mission.robots[i].class.index();
+            let same = |j: usize| mission.robots[j].class.index() == c && allowed[j] == *row;
+            let k = match m.first.iter().position(|&j| same(j)) {
+                Some(k) => k,
+                None => {
+                    let adjacency = &mission.classes[c].adjacency;
+                    m.list
+                        .push(Distances::with_adjacency(adjacency, row.clone()));
+                    m.first.push(i);
+                    m.list.len() - 1
+                }
+            };
+            m.of.push(k);
+        }
+        m
+    }
+}
+
+/// The region of an atom nearest the starts of the robots it counts.
+struct Nearest<'a> {
+    mission: &'a Mission,
+    allowed: &'a [Vec<bool>],
+    metrics: &'a Metrics,
+    starts: &'a [usize],
+    /// Per metric, the field from its robots' starts.
+    near: Vec<Option<Box<[u32]>>>,
+    /// Per robot, the field from its start.
+    own: FxHashMap<usize, Box<[u32]>>,
+}
+
+impl<'a> Nearest<'a> {
+    fn new(
+        mission: &'a Mission,
+        allowed: &'a [Vec<bool>],
+        metrics: &'a Metrics,
+        starts: &'a [usize],
+    ) -> Nearest<'a> {
+        Nearest {
+            mission,
+            allowed,
+            metrics,
+            starts,
+            near: vec![None; metrics.list.len()],
+            own: FxHashMap::default(),
+        }
+    }
+
+    /// The nearest region of `atom` not `skip`ped that a robot it counts
+    /// may be in and reach.
+    fn region(&mut self, atom: &Atom, skip: &dyn Fn(usize) -> bool) -> Option<usize> {
+        let n = self.starts.len();
+        let counted: Vec<usize> = (0..n).filter(|&i| atom.counts(self.mission, i)).collect();
         let mut best: Option<(u32, usize)> = None;
         for &r in &atom.regions {
+            if skip(r) {
+                continue;
+            }
             for &i in &counted {
-                if !allowed[i][r] {
+                if !self.allowed[i][r] {
                     continue;
                 }
-                let m = metric_of[i];
+                let m = self.metrics.of[i];
                 let d = match atom.who {
-                    Who::Robot(_) => metrics[m].2.field(&[starts[i]])[r],
+                    Who::Robot(_) => {
+                        let (metrics, starts) = (self.metrics, self.starts);
+                        self.own
+                            .entry(i)
+                            .or_insert_with(|| metrics.list[m].field(&[starts[i]]))[r]
+                    }
                     _ => {
-                        let field = near_starts[m].get_or_insert_with(|| {
+                        let (metrics, starts) = (self.metrics, self.starts);
+                        let field = self.near[m].get_or_insert_with(|| {
                             let own: Vec<usize> = (0..n)
-                                .filter(|&j| metric_of[j] == m)
+                                .filter(|&j| metrics.of[j] == m)
                                 .map(|j| starts[j])
                                 .collect();
-                            metrics[m].2.field(&own)
+                            metrics.list[m].field(&own)
                         });
                         field[r]
                     }
@@ -463,71 +742,8 @@ pub fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Toured> {
                 }
             }
         }
-        let Some((_, at)) = best else {
-            return Some(Toured::Never(format!(
-                "'{}' never holds: no robot it counts can get there without entering a region the task forbids",
-                v.names[k]
-            )));
-        };
-        match items
-            .iter_mut()
-            .find(|x| x.at == at && x.eligible == counted)
-        {
-            Some(x) => x.forever |= forever,
-            None => items.push(Item {
-                at,
-                forever,
-                eligible: counted,
-            }),
-        }
+        best.map(|(_, r)| r)
     }
-    if limits.reached(0, 0).is_some() {
-        return None;
-    }
-    // Distances between items, and from the starts.
-    let k = items.len();
-    let mut between = vec![Vec::new(); metrics.len()];
-    let mut from_start = vec![vec![UNREACHABLE; k]; n];
-    for (m, (_, _, dist)) in metrics.iter().enumerate() {
-        let mut table = vec![UNREACHABLE; k * k];
-        for (a, item) in items.iter().enumerate() {
-            let field = dist.field(&[item.at]);
-            for (b, other) in items.iter().enumerate() {
-                table[a * k + b] = field[other.at];
-            }
-            for i in (0..n).filter(|&i| metric_of[i] == m) {
-                from_start[i][a] = field[starts[i]];
-            }
-            if a % 64 == 0 && limits.reached(0, 0).is_some() {
-                return None;
-            }
-        }
-        between[m] = table;
-    }
-    // Robots that cannot reach an item are not eligible for it (each item
-    // has one that can: its region was chosen so).
-    for (a, item) in items.iter_mut().enumerate() {
-        item.eligible.retain(|&i| from_start[i][a] != UNREACHABLE);
-    }
-    let problem = Problem {
-        items,
-        between,
-        from_start,
-        metric_of,
-        alpha: mission.objective.suffix_weight,
-    };
-    let bound = bound(&problem, n);
-    let shares = search(&problem, n, limits)?;
-    let dists: Vec<&Distances> = metrics.iter().map(|m| &m.2).collect();
-    let walks = Walks {
-        mission,
-        allowed: &allowed,
-        distances: &dists,
-        starts: &starts,
-        limits,
-    };
-    let routed = walk_all(&walks, &problem, shares)?;
-    Some(Toured::Plan(routed, bound))
 }
 
 /// Hands the items out and orders each robot's share.
@@ -535,16 +751,116 @@ fn search(p: &Problem, n: usize, limits: &Limits) -> Option<Vec<Share>> {
     let k = p.items.len();
     let mut shares = vec![Share::default(); n];
     let mut owner = vec![usize::MAX; k];
-    // Each item to its nearest eligible robot, then nearest-neighbour
-    // orders.
+    // Held items to robots by a minimum-cost assignment; those robots
+    // take nothing else.
+    let held: Vec<usize> = (0..k).filter(|&a| p.items[a].kind == Kind::Held).collect();
+    let mut fixed = vec![false; n];
+    if !held.is_empty() {
+        let cost: Vec<Vec<u64>> = held
+            .iter()
+            .map(|&a| {
+                (0..n)
+                    .map(|i| {
+                        if p.items[a].eligible.binary_search(&i).is_ok() {
+                            p.s(i, a).min(crate::assignment::INF - 1)
+                        } else {
+                            crate::assignment::INF
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let chosen = crate::assignment::assignment(&cost)?;
+        for (&a, &i) in held.iter().zip(&chosen) {
+            if p.s(i, a) >= INF {
+                return None;
+            }
+            owner[a] = i;
+            fixed[i] = true;
+            shares[i].held = Some(a);
+        }
+    }
+    // Items that no walk joins to the others (in corners that goals held
+    // close off) form groups of their own: each group but the largest
+    // gets a robot of its own, by a minimum-cost assignment.
+    let free: Vec<usize> = (0..k).filter(|&a| p.items[a].kind != Kind::Held).collect();
+    let mut group: Vec<usize> = (0..k).collect();
+    fn root(group: &mut [usize], mut a: usize) -> usize {
+        while group[a] != a {
+            group[a] = group[group[a]];
+            a = group[a];
+        }
+        a
+    }
+    for (x, &a) in free.iter().enumerate() {
+        for &b in &free[x + 1..] {
+            if p.between[0][a * k + b] != UNREACHABLE {
+                let (ra, rb) = (root(&mut group, a), root(&mut group, b));
+                if ra != rb {
+                    group[ra.max(rb)] = ra.min(rb);
+                }
+            }
+        }
+    }
+    let mut groups: Vec<(usize, Vec<usize>)> = Vec::new();
+    for &a in &free {
+        let r = root(&mut group, a);
+        match groups.iter_mut().find(|(g, _)| *g == r) {
+            Some((_, members)) => members.push(a),
+            None => groups.push((r, vec![a])),
+        }
+    }
+    if groups.len() > 1 {
+        groups.sort_by_key(|(r, members)| (std::cmp::Reverse(members.len()), *r));
+        let corners = &groups[1..];
+        let cost: Vec<Vec<u64>> = corners
+            .iter()
+            .map(|(_, members)| {
+                (0..n)
+                    .map(|i| {
+                        let fits = !fixed[i]
+                            && members
+                                .iter()
+                                .all(|&a| p.items[a].eligible.binary_search(&i).is_ok());
+                        if !fits {
+                            return crate::assignment::INF;
+                        }
+                        members
+                            .iter()
+                            .map(|&a| p.s(i, a))
+                            .min()
+                            .unwrap_or(INF)
+                            .min(crate::assignment::INF - 1)
+                    })
+                    .collect()
+            })
+            .collect();
+        let chosen = crate::assignment::assignment(&cost)?;
+        for ((_, members), &i) in corners.iter().zip(&chosen) {
+            fixed[i] = true;
+            for &a in members {
+                owner[a] = i;
+                if p.items[a].kind == Kind::Forever {
+                    shares[i].tour.push(a);
+                } else {
+                    shares[i].path.push(a);
+                }
+            }
+        }
+    }
+    // Each other item to its nearest eligible robot, then
+    // nearest-neighbour orders.
     for (a, item) in p.items.iter().enumerate() {
+        if item.kind == Kind::Held || owner[a] != usize::MAX {
+            continue;
+        }
         let i = *item
             .eligible
             .iter()
-            .min_by_key(|&&i| (p.s(i, a), i))
-            .expect("eligible robots");
+            .filter(|&&i| !fixed[i])
+            .min_by_key(|&&i| (p.s(i, a), i))?;
         owner[a] = i;
-        if item.forever {
+        if item.kind == Kind::Forever {
             shares[i].tour.push(a);
         } else {
             shares[i].path.push(a);
@@ -609,6 +925,9 @@ fn search(p: &Problem, n: usize, limits: &Limits) -> Option<Vec<Share>> {
                 return None;
             }
             let from = owner[a];
+            if fixed[from] {
+                continue;
+            }
             let mut without = shares[from].clone();
             without.path.retain(|&x| x != a);
             without.tour.retain(|&x| x != a);
@@ -616,12 +935,13 @@ fn search(p: &Problem, n: usize, limits: &Limits) -> Option<Vec<Share>> {
             let mut candidates: Vec<usize> = near_robots[a]
                 .iter()
                 .copied()
-                .filter(|&i| i != from)
+                .filter(|&i| i != from && !fixed[i])
                 .take(CANDIDATES)
                 .collect();
             for &b in &near_items[a] {
                 let o = owner[b];
                 if o != from
+                    && !fixed[o]
                     && !candidates.contains(&o)
                     && p.items[a].eligible.binary_search(&o).is_ok()
                 {
@@ -668,6 +988,7 @@ fn reassigned(p: &Problem, n: usize, shares: Vec<Share>) -> Vec<Share> {
         s.path
             .iter()
             .chain(&s.tour)
+            .chain(&s.held)
             .all(|&a| p.items[a].eligible.binary_search(&i).is_ok())
     };
     let cost: Vec<Vec<u64>> = shares
@@ -723,19 +1044,27 @@ fn nearest_order(p: &Problem, i: usize, list: &[usize], from: Option<usize>) -> 
     out
 }
 
-/// The team's moves for the shares: in the prefix each robot in turn walks
-/// its path to its home, in the cycle each in turn walks its tour.
-/// What the team's walks are made over.
-struct Walks<'a> {
-    mission: &'a Mission,
+/// Where robots may walk: per robot its regions, and its distances.
+struct Space<'a> {
     allowed: &'a [Vec<bool>],
     distances: &'a [&'a Distances],
+    metric_of: &'a [usize],
+}
+
+/// What the team's walks are made over: the prefix's space, and the
+/// cycle's (off the regions held for good, but each holder's own).
+struct Walks<'a> {
+    mission: &'a Mission,
+    prefix: Space<'a>,
+    cycle: Space<'a>,
     starts: &'a [usize],
     limits: &'a Limits,
 }
 
+/// The team's moves for the shares: in the prefix each robot walks its
+/// path to its home, in the cycle its tour.
 fn walk_all(w: &Walks<'_>, p: &Problem, mut shares: Vec<Share>) -> Option<Shuttled> {
-    let (mission, allowed, starts) = (w.mission, w.allowed, w.starts);
+    let (mission, allowed, starts) = (w.mission, w.prefix.allowed, w.starts);
     let n = starts.len();
     // Homes: the tour rotated to the item nearest the path's end.
     for (i, share) in shares.iter_mut().enumerate() {
@@ -746,8 +1075,8 @@ fn walk_all(w: &Walks<'_>, p: &Problem, mut shares: Vec<Share>) -> Option<Shuttl
     let mut home: Vec<usize> = (0..n)
         .map(|i| {
             let s = &shares[i];
-            match (s.tour.first(), s.path.last()) {
-                (Some(&a), _) => region(a),
+            match (s.held.or(s.tour.first().copied()), s.path.last()) {
+                (Some(a), _) => region(a),
                 (None, Some(&a)) => region(a),
                 (None, None) => starts[i],
             }
@@ -768,8 +1097,11 @@ fn walk_all(w: &Walks<'_>, p: &Problem, mut shares: Vec<Share>) -> Option<Shuttl
     let alpha = p.alpha as u128;
     let objective = |s: &Shuttled| s.prefix_cost as u128 * 1000 + alpha * s.cycle_cost as u128;
     let together = walk_together(w, p, &shares, &home);
-    // Small teams: also one robot at a time, the cheaper kept.
+    // Small teams: also one robot at a time, the cheaper kept (not with
+    // goals held: a holder may not step aside).
+    let holding = shares.iter().any(|s| s.held.is_some());
     let alone = match &together {
+        _ if holding => None,
         Some(_) if n > ALONE_TOO => None,
         _ => walk_alone(mission, p, allowed, starts, &shares, &home),
     };
@@ -787,16 +1119,17 @@ const ALONE_TOO: usize = 64;
 /// tours from the homes and back.
 fn walk_together(w: &Walks<'_>, p: &Problem, shares: &[Share], home: &[usize]) -> Option<Shuttled> {
     use crate::timed_walks::{walk_team, Leg};
-    let (mission, allowed, starts, limits) = (w.mission, w.allowed, w.starts, w.limits);
-    let team = |from: &[usize], legs: &[Leg], order: Vec<usize>| {
+    let (mission, starts, limits) = (w.mission, w.starts, w.limits);
+    let team = |space: &Space<'_>, from: &[usize], legs: &[Leg], order: Vec<usize>, pinned| {
         walk_team(
             mission,
-            allowed,
-            w.distances,
-            &p.metric_of,
+            space.allowed,
+            space.distances,
+            space.metric_of,
             from,
             legs,
             order,
+            pinned,
             limits,
         )
     };
@@ -811,21 +1144,41 @@ fn walk_together(w: &Walks<'_>, p: &Problem, shares: &[Share], home: &[usize]) -
     // Robots whose start is another's home leave first; then the longest
     // walks.
     let homes: rustc_hash::FxHashSet<usize> = home.iter().copied().collect();
+    let far = |i: usize| {
+        let s = &shares[i];
+        s.held
+            .or(s.tour.first().copied())
+            .or(s.path.last().copied())
+            .map_or(0, |a| p.s(i, a))
+    };
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by_key(|&i| {
         let blocks = homes.contains(&starts[i]) && home[i] != starts[i];
-        (!blocks, std::cmp::Reverse(legs[i].waypoints.len()), i)
+        (
+            !blocks,
+            std::cmp::Reverse((legs[i].waypoints.len(), far(i))),
+            i,
+        )
     });
-    let (configs, prefix_cost) = team(starts, &legs, order)?;
+    let (configs, prefix_cost) = team(&w.prefix, starts, &legs, order, 0)?;
     let legs: Vec<Leg> = (0..n)
         .map(|i| Leg {
             waypoints: shares[i].tour.iter().skip(1).map(|&a| region(a)).collect(),
             end: home[i],
         })
         .collect();
+    // Holders first (they stay: the others keep clear of them), then the
+    // longest tours.
     let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by_key(|&i| (std::cmp::Reverse(legs[i].waypoints.len()), i));
-    let (mut round, cycle_cost) = team(home, &legs, order)?;
+    order.sort_by_key(|&i| {
+        (
+            shares[i].held.is_none(),
+            std::cmp::Reverse(legs[i].waypoints.len()),
+            i,
+        )
+    });
+    let holders = shares.iter().filter(|s| s.held.is_some()).count();
+    let (mut round, cycle_cost) = team(&w.cycle, home, &legs, order, holders)?;
     if round.len() > 1 {
         round.pop();
     }
@@ -932,7 +1285,7 @@ fn walk_alone(
 /// the forever-items hold a spanning forest of them with at most one tree
 /// a robot: the minimum spanning tree less its heaviest edges, one fewer
 /// than there are robots. The larger of the two.
-fn bound(p: &Problem, n: usize) -> u128 {
+fn bound(p: &Problem, n: usize, with_tree: bool) -> u128 {
     let k = p.items.len();
     let alpha = p.alpha as u128;
     let low = alpha.min(1000);
@@ -960,11 +1313,8 @@ fn bound(p: &Problem, n: usize) -> u128 {
     };
     // Prim's algorithm from the root (node k).
     let weight = |a: usize, b: usize| -> u128 {
-        let w = if p.items[a].forever && p.items[b].forever {
-            alpha
-        } else {
-            low
-        };
+        let forever = |a: usize| p.items[a].kind == Kind::Forever;
+        let w = if forever(a) && forever(b) { alpha } else { low };
         w * d(a, b)
     };
     let mut best: Vec<u128> = (0..k).map(|a| low * s(a)).collect();
@@ -983,7 +1333,9 @@ fn bound(p: &Problem, n: usize) -> u128 {
         }
     }
     // The forever-items' minimum spanning tree, less its heaviest edges.
-    let forever: Vec<usize> = (0..k).filter(|&a| p.items[a].forever).collect();
+    let forever: Vec<usize> = (0..k)
+        .filter(|&a| p.items[a].kind == Kind::Forever)
+        .collect();
     let f = forever.len();
     let mut forest = 0u128;
     if f > n {
@@ -1012,7 +1364,7 @@ fn bound(p: &Problem, n: usize) -> u128 {
             .fold(0u128, |t, &e| t.saturating_add(e));
         forest = alpha.saturating_mul(light);
     }
-    let b = tree.max(forest);
+    let b = if with_tree { tree.max(forest) } else { forest };
     if b >= u128::MAX / 16 {
         0
     } else {
@@ -1039,7 +1391,11 @@ mod tests {
         assert_eq!(v.once.len(), 1);
         assert_eq!(v.once[0].regions.len(), 2);
         assert_eq!(v.never.len(), 3);
-        assert!(shape(&mission("G F c & F G d")).is_none());
+        let held = shape(&mission("G F c & F G (d & R1@e)")).expect("visits");
+        assert_eq!((held.forever.len(), held.held.len()), (1, 2));
+        assert!(shape(&mission("G F c & F G d>=2")).is_none());
+        assert!(shape(&mission("G F c & F G (d | e)")).is_none());
+        assert!(shape(&mission("G F c & G (b -> F d)")).is_none());
         assert!(shape(&mission("G F (c & d)")).is_none());
         assert!(shape(&mission("G !b")).is_none());
         assert!(shape(&mission("G F (R1@c | d)")).is_none());

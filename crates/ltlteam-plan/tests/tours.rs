@@ -1,4 +1,4 @@
-//! Tours for tasks of visits (`G F a`, `F a`, `G !a`): on seeded small
+//! Tours for tasks of visits (`G F a`, `F a`, `G !a`, `F G a`): on seeded small
 //! missions, every toured plan passes the verifier, its objective is at
 //! least the brute-force team-run optimum, and the tours' lower bound is
 //! at most that optimum (it is reported, and a plan that meets it is
@@ -39,7 +39,7 @@ fn tours_are_verified_and_their_bound_holds() {
         let mut regions: Vec<usize> = (0..n).collect();
         rng.shuffle(&mut regions);
         let q = |i: usize| format!("q{}", regions[i]);
-        let task = match case % 8 {
+        let task = match case % 10 {
             0 => format!("G F {} & G F {} & G F {}", q(0), q(1), q(2)),
             1 => format!("F {} & G F {} & G !{}", q(0), q(1), q(3)),
             2 => format!("G F R1@{} & G F {} & F R2@{}", q(0), q(1), q(2)),
@@ -54,7 +54,9 @@ fn tours_are_verified_and_their_bound_holds() {
             ),
             5 => format!("G F R1@{} & G F R1@{} & G F R2@{}", q(0), q(1), q(2)),
             6 => format!("G F {} & G F {} & G F {} & G F {}", q(0), q(1), q(2), q(3)),
-            _ => format!("F G F {} & G F grp & G !{}", q(0), q(1)),
+            7 => format!("F G F {} & G F grp & G !{}", q(0), q(1)),
+            8 => format!("F G R1@{} & G F {} & G F {}", q(0), q(1), q(2)),
+            _ => format!("F G ({} & R2@{}) & G F {} & F {}", q(0), q(1), q(2), q(3)),
         };
         let weight = ["1", "0.5", "2"][case % 3];
         let starts: Vec<String> = (0..robots).map(|i| q(n - 1 - i)).collect();
