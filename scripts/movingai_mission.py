@@ -6,7 +6,8 @@ N distinct goal cells (seeded), and a task in one of four forms:
   per-robot   F G R1@g1 & ... & F G RN@gN
   anonymous   F G (g1 & ... & gN)
   counting    F G goals>=N   (a group of the N goal cells)
-  visits      surveillance of K cells (--targets K, default 2N), each
+  visits      surveillance of K cells (--targets K, default 2N or half
+              the cells left on small maps), each
               visited again and again, and K/10 other cells never
               entered: G F t1 & ... & G F tK & G !x1 & ... & G !xM
               (--held H: also F G (R1@h1 & ... & RH@hH))
@@ -83,7 +84,7 @@ def main():
         corner2 = max(cells, key=lambda c: (c[0] + c[1], c))
         cells = [c for c in cells if c not in taken]
     if a.form == "visits":
-        k = a.targets or 2 * a.n
+        k = a.targets or min(2 * a.n, (len(cells) - a.n) // 2)
         picked = rnd.sample(cells, a.n + k + a.held + k // 10)
         starts, goals = picked[: a.n], picked[a.n : a.n + k]
         holds = picked[a.n + k : a.n + k + a.held]

@@ -20,8 +20,12 @@ use crate::distances::{Distances, UNREACHABLE};
 use crate::limits::Limits;
 use ltlteam_env::Mission;
 use rustc_hash::{FxHashMap, FxHashSet};
+use std::borrow::Cow;
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
+
+/// Distance fields already known, by (metric, source region).
+pub(crate) type Fields = FxHashMap<(usize, usize), Box<[u32]>>;
 
 /// One robot's walk: waypoints in order, then where it ends.
 pub(crate) struct Leg {
@@ -84,10 +88,13 @@ pub(crate) fn walk_team(
     legs: &[Leg],
     order: Vec<usize>,
     pinned: usize,
+    known: Option<&Fields>,
     limits: &Limits,
 ) -> Option<(Vec<Vec<u16>>, u64)> {
     let n = from.len();
     let mut order = order;
+    // Each robot's fields from its stops, kept across the attempts.
+    let mut fields: Vec<Option<Vec<Cow<'_, [u32]>>>> = vec![None; n];
     for _ in 0..ATTEMPTS {
         let mut table = Table::default();
         for &s in from {
@@ -104,7 +111,16 @@ pub(crate) fn walk_team(
             table.taken.remove(&(s, 0));
             table.taken.remove(&(s, 1));
             let d = distances[metric_of[i]];
-            match search(mission, &allowed[i], d, i, from[i], &legs[i], &table) {
+            let own = fields[i].get_or_insert_with(|| {
+                let stops = legs[i].waypoints.iter().chain([&legs[i].end]);
+                stops
+                    .map(|&s| match known.and_then(|k| k.get(&(metric_of[i], s))) {
+                        Some(f) => Cow::Borrowed(&f[..]),
+                        None => Cow::Owned(d.field(&[s]).into_vec()),
+                    })
+                    .collect()
+            });
+            match search(mission, &allowed[i], own, i, from[i], &legs[i], &table) {
                 Some(path) => {
                     table.add(&path);
                     paths[i] = path;
@@ -149,12 +165,13 @@ pub(crate) fn walk_team(
     None
 }
 
-/// Robot `i`'s walk from `start` through its leg around `table`: its
-/// region at each instant from 0 to its arrival.
+/// Robot `i`'s walk from `start` through its leg around `table` (`fields`:
+/// the distances from each of its stops): its region at each instant
+/// from 0 to its arrival.
 fn search(
     mission: &Mission,
     allowed: &[bool],
-    distances: &Distances,
+    fields: &[Cow<'_, [u32]>],
     i: usize,
     start: usize,
     leg: &Leg,
@@ -164,7 +181,6 @@ fn search(
     let env = &mission.environment;
     // Stops: the waypoints, then the end; the bound from each stop on.
     let stops: Vec<usize> = leg.waypoints.iter().copied().chain([leg.end]).collect();
-    let fields: Vec<Box<[u32]>> = stops.iter().map(|&s| distances.field(&[s])).collect();
     let mut after = vec![0u64; stops.len()];
     for k in (0..stops.len() - 1).rev() {
         let d = fields[k + 1][stops[k]];

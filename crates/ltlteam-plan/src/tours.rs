@@ -525,6 +525,11 @@ pub fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Toured> {
     // the metric, is a source of its own).
     let k = items.len();
     let mut between = vec![Vec::new(); metrics.list.len()];
+    // The items' fields, kept for the walks (where the map is not too
+    // large for them, and without goals held: then the walks' metrics are
+    // these).
+    let keep = holders == 0 && k * regions * metrics.list.len() <= KEPT_FIELD_ENTRIES;
+    let mut kept: crate::timed_walks::Fields = FxHashMap::default();
     let mut from_start = vec![vec![UNREACHABLE; k]; n];
     for (m, dist) in metrics.list.iter().enumerate() {
         let mut table = vec![UNREACHABLE; k * k];
@@ -538,6 +543,9 @@ pub fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Toured> {
             };
             for (b, other) in items.iter().enumerate() {
                 table[a * k + b] = field[other.at];
+            }
+            if keep {
+                kept.insert((m, item.at), field.clone());
             }
             if holders == 0 {
                 for i in (0..n).filter(|&i| metrics.of[i] == m) {
@@ -626,6 +634,7 @@ pub fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Toured> {
             metric_of: &walk_metric,
         },
         starts: &starts,
+        known: keep.then_some(&kept),
         limits,
     };
     let routed = walk_all(&walks, &problem, shares)?;
@@ -991,15 +1000,24 @@ fn reassigned(p: &Problem, n: usize, shares: Vec<Share>) -> Vec<Share> {
             .chain(&s.held)
             .all(|&a| p.items[a].eligible.binary_search(&i).is_ok())
     };
-    let cost: Vec<Vec<u64>> = shares
+    let busy: Vec<usize> = (0..n)
+        .filter(|&i| {
+            !shares[i].path.is_empty() || !shares[i].tour.is_empty() || shares[i].held.is_some()
+        })
+        .collect();
+    if busy.len() > EXACT_REASSIGN {
+        return swapped(p, n, shares, &fits);
+    }
+    let cost: Vec<Vec<u64>> = busy
         .iter()
-        .map(|s| {
+        .map(|&k| {
             (0..n)
                 .map(|i| {
-                    if !fits(i, s) {
+                    if !fits(i, &shares[k]) {
                         return crate::assignment::INF;
                     }
-                    p.cost(i, s).min(crate::assignment::INF as u128 - 1) as u64
+                    p.cost(i, &shares[k])
+                        .min(crate::assignment::INF as u128 - 1) as u64
                 })
                 .collect()
         })
@@ -1007,16 +1025,77 @@ fn reassigned(p: &Problem, n: usize, shares: Vec<Share>) -> Vec<Share> {
     let Some(chosen) = crate::assignment::assignment(&cost) else {
         return shares;
     };
-    let before: u128 = (0..n).map(|i| cost[i][i] as u128).sum();
-    let after: u128 = (0..n).map(|k| cost[k][chosen[k]] as u128).sum();
+    let before: u128 = busy
+        .iter()
+        .enumerate()
+        .map(|(row, &k)| cost[row][k] as u128)
+        .sum();
+    let after: u128 = (0..busy.len())
+        .map(|row| cost[row][chosen[row]] as u128)
+        .sum();
     if after >= before {
         return shares;
     }
     let mut out = vec![Share::default(); n];
-    for (k, s) in shares.into_iter().enumerate() {
-        out[chosen[k]] = s;
+    for (row, &k) in busy.iter().enumerate() {
+        out[chosen[row]] = shares[k].clone();
     }
     out
+}
+
+/// Teams with more busy robots than this trade shares by pairs
+/// ([`swapped`]) instead of one assignment.
+const EXACT_REASSIGN: usize = 300;
+
+/// Shares traded by pairs while a trade lowers the two robots' costs: each
+/// robot with the owners of the items nearest its start.
+fn swapped(
+    p: &Problem,
+    n: usize,
+    mut shares: Vec<Share>,
+    fits: &dyn Fn(usize, &Share) -> bool,
+) -> Vec<Share> {
+    let k = p.items.len();
+    let mut cost: Vec<u128> = (0..n).map(|i| p.cost(i, &shares[i])).collect();
+    let mut owner = vec![usize::MAX; k];
+    for (i, s) in shares.iter().enumerate() {
+        for &a in s.path.iter().chain(&s.tour).chain(&s.held) {
+            owner[a] = i;
+        }
+    }
+    for _ in 0..2 {
+        let mut traded = false;
+        for i in 0..n {
+            let mut near: Vec<(u64, usize)> = (0..k).map(|a| (p.s(i, a), a)).collect();
+            let keep = CANDIDATES.min(near.len());
+            if keep < near.len() {
+                near.select_nth_unstable(keep);
+                near.truncate(keep);
+            }
+            near.sort_unstable();
+            for (_, a) in near {
+                let j = owner[a];
+                if j == i || j == usize::MAX || !fits(i, &shares[j]) || !fits(j, &shares[i]) {
+                    continue;
+                }
+                let (ci, cj) = (p.cost(i, &shares[j]), p.cost(j, &shares[i]));
+                if ci + cj < cost[i] + cost[j] {
+                    shares.swap(i, j);
+                    (cost[i], cost[j]) = (ci, cj);
+                    for (x, s) in [(i, &shares[i]), (j, &shares[j])] {
+                        for &b in s.path.iter().chain(&s.tour).chain(&s.held) {
+                            owner[b] = x;
+                        }
+                    }
+                    traded = true;
+                }
+            }
+        }
+        if !traded {
+            break;
+        }
+    }
+    shares
 }
 
 /// `list` in nearest-neighbour order from `from` (an item; the start when
@@ -1058,6 +1137,9 @@ struct Walks<'a> {
     prefix: Space<'a>,
     cycle: Space<'a>,
     starts: &'a [usize],
+    /// The items' fields by (metric, region), when the spaces' metrics
+    /// are the items'.
+    known: Option<&'a crate::timed_walks::Fields>,
     limits: &'a Limits,
 }
 
@@ -1111,6 +1193,9 @@ fn walk_all(w: &Walks<'_>, p: &Problem, mut shares: Vec<Share>) -> Option<Shuttl
     }
 }
 
+/// The items' fields are kept for the walks up to this many entries.
+const KEPT_FIELD_ENTRIES: usize = 32 << 20;
+
 /// Teams of at most this many robots are also walked one robot at a time.
 const ALONE_TOO: usize = 64;
 
@@ -1130,6 +1215,7 @@ fn walk_together(w: &Walks<'_>, p: &Problem, shares: &[Share], home: &[usize]) -
             legs,
             order,
             pinned,
+            w.known,
             limits,
         )
     };
