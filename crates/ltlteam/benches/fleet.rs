@@ -2,7 +2,9 @@
 //! the large-neighbourhood search (a fixed number of neighbourhoods
 //! without a time limit, so the same work every run), on the missions of
 //! `benches/fleet` (the MovingAI maps of `examples/movingai`, 100 and 200
-//! robots, the goal forms of `scripts/movingai_mission.py`, seed 1). The
+//! robots, the goal forms of `scripts/movingai_mission.py`, seed 1; and
+//! tours: 200 robots visiting 400 cells forever, 100 robots of which 20
+//! hold goals of their own beside 200 visits). The
 //! exact search is stopped at once (`max_states` 1): what is timed is
 //! routing, the search for a better plan and the verifier. The objective
 //! and bound of each are printed once.
@@ -13,12 +15,14 @@ use ltlteam::env::{parse_mission_with, Mission};
 use ltlteam::plan::{plan, Options, Outcome};
 use std::hint::black_box;
 
-const MISSIONS: [&str; 5] = [
+const MISSIONS: [&str; 7] = [
     "warehouse-10-20-10-2-1-100-labeled",
     "warehouse-10-20-10-2-1-200-anonymous",
     "random-64-64-10-200-labeled",
     "den312d-200-anonymous",
     "room-64-64-8-100-counting",
+    "warehouse-10-20-10-2-1-200-visits",
+    "room-64-64-8-100-visits-held",
 ];
 
 fn mission(name: &str) -> Mission {
