@@ -982,7 +982,135 @@ fn search(p: &Problem, n: usize, limits: &Limits) -> Option<Vec<Share>> {
             break;
         }
     }
+    ruin_and_recreate(
+        p,
+        &mut shares,
+        &mut owner,
+        &fixed,
+        &near_items,
+        &near_robots,
+        limits,
+    );
+    let mut budget = TWO_OPT_BUDGET;
+    for (i, share) in shares.iter_mut().enumerate() {
+        p.two_opt(i, &mut share.tour, &mut budget);
+    }
     Some(reassigned(p, n, shares))
+}
+
+/// Rounds of [`ruin_and_recreate`], at most; items taken out in each.
+const RUIN_ROUNDS: usize = 2000;
+const RUIN: usize = 10;
+
+/// Ruin and recreate (Schrimpf, Schneider, Stamm-Wilbrandt and Dueck,
+/// "Record Breaking Optimization Results Using the Ruin and Recreate
+/// Principle", Journal of Computational Physics 2000): an item drawn at
+/// random and its nearest items are taken out of their shares and put back
+/// one by one, in a random order, where each costs least; the round is
+/// kept when the robots' total is lower. A fixed number of rounds from a
+/// fixed seed, so the same shares every run (a limit may end it sooner).
+fn ruin_and_recreate(
+    p: &Problem,
+    shares: &mut [Share],
+    owner: &mut [usize],
+    fixed: &[bool],
+    near_items: &[Vec<usize>],
+    near_robots: &[Vec<usize>],
+    limits: &Limits,
+) {
+    let k = p.items.len();
+    if k < 2 {
+        return;
+    }
+    let movable = |a: usize, owner: &[usize]| p.items[a].kind != Kind::Held && !fixed[owner[a]];
+    let mut costs: Vec<u128> = (0..shares.len()).map(|i| p.cost(i, &shares[i])).collect();
+    let mut draws = crate::lns::Draws(0x7015_0000 ^ k as u64);
+    for round in 0..RUIN_ROUNDS.min(4 * k) {
+        if round % 32 == 0 && limits.reached(0, 0).is_some() {
+            return;
+        }
+        let a = draws.below(k);
+        if !movable(a, owner) {
+            continue;
+        }
+        let mut taken = vec![a];
+        taken.extend(
+            near_items[a]
+                .iter()
+                .copied()
+                .filter(|&b| movable(b, owner))
+                .take(RUIN - 1),
+        );
+        // Each robot's share and cost before the round, for the undo.
+        let mut undo: Vec<(usize, Share, u128)> = Vec::new();
+        let keep =
+            |i: usize, shares: &[Share], costs: &[u128], undo: &mut Vec<(usize, Share, u128)>| {
+                if undo.iter().all(|(j, _, _)| *j != i) {
+                    undo.push((i, shares[i].clone(), costs[i]));
+                }
+            };
+        let owners: Vec<usize> = taken.iter().map(|&b| owner[b]).collect();
+        for (&b, &o) in taken.iter().zip(&owners) {
+            keep(o, shares, &costs, &mut undo);
+            shares[o].path.retain(|&x| x != b);
+            shares[o].tour.retain(|&x| x != b);
+        }
+        for &(i, _, _) in &undo {
+            costs[i] = p.cost(i, &shares[i]);
+        }
+        for x in (1..taken.len()).rev() {
+            taken.swap(x, draws.below(x + 1));
+        }
+        let mut placed = true;
+        for &b in &taken {
+            let mut candidates: Vec<usize> = near_robots[b]
+                .iter()
+                .copied()
+                .filter(|&i| !fixed[i])
+                .collect();
+            for &c in &near_items[b] {
+                let o = owner[c];
+                if !fixed[o]
+                    && !candidates.contains(&o)
+                    && p.items[b].eligible.binary_search(&o).is_ok()
+                {
+                    candidates.push(o);
+                }
+            }
+            if let Some(&o) = owners.iter().find(|&&o| !candidates.contains(&o)) {
+                if p.items[b].eligible.binary_search(&o).is_ok() {
+                    candidates.push(o);
+                }
+            }
+            let mut best: Option<(i128, u128, usize, Share)> = None;
+            for &to in &candidates {
+                let (c, with) = p.insert(to, &shares[to], b);
+                let added = c as i128 - costs[to] as i128;
+                if best.as_ref().is_none_or(|x| added < x.0) {
+                    best = Some((added, c, to, with));
+                }
+            }
+            let Some((_, c, to, with)) = best else {
+                placed = false;
+                break;
+            };
+            keep(to, shares, &costs, &mut undo);
+            shares[to] = with;
+            costs[to] = c;
+            owner[b] = to;
+        }
+        let before: u128 = undo.iter().map(|(_, _, c)| *c).sum();
+        let after: u128 = undo.iter().map(|(i, _, _)| costs[*i]).sum();
+        if !placed || after >= before {
+            for (i, share, cost) in undo {
+                for &b in share.path.iter().chain(&share.tour) {
+                    owner[b] = i;
+                }
+                shares[i] = share;
+                costs[i] = cost;
+            }
+        }
+    }
 }
 
 /// The shares handed to the robots anew by a minimum-cost assignment
