@@ -438,19 +438,9 @@ pub(crate) fn toured(
             named[i] = true;
         }
     }
-    let spec = TeamSpec::new(mission, &[], &named);
-    let (quotient_states, team_states) = crate::team::layout_counts(&spec);
     let mut stats = Stats {
         engine: options.engine,
-        team_states,
-        quotient_states,
-        interchangeable: spec
-            .layout
-            .blocks
-            .iter()
-            .map(|b| b.robots.clone())
-            .collect(),
-        ..Stats::default()
+        ..Stats::of_team(&TeamSpec::new(mission, &[], &named))
     };
     let why = match why {
         ltlteam_automata::TranslateError::TooManyAtoms(n) => format!(

@@ -55,6 +55,25 @@ pub struct Stats {
     pub dropped_candidates: usize,
 }
 
+impl Stats {
+    /// The figures of the team `spec` (state counts, interchangeable
+    /// robots), the rest empty.
+    pub(crate) fn of_team(spec: &crate::team::TeamSpec<'_>) -> Stats {
+        let (quotient_states, team_states) = crate::team::layout_counts(spec);
+        Stats {
+            team_states,
+            quotient_states,
+            interchangeable: spec
+                .layout
+                .blocks
+                .iter()
+                .map(|b| b.robots.clone())
+                .collect(),
+            ..Stats::default()
+        }
+    }
+}
+
 /// A better plan found during a run.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Improvement {

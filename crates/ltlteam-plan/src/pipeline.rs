@@ -150,28 +150,10 @@ pub(crate) fn plan_model(
 ) -> Result<(Outcome, Stats), PlanError> {
     let spec = model.team(mission);
     let ba = &model.automaton;
-    let (quotient_states, team_states) = team::layout_counts(&spec);
     let mut stats = Stats {
-        team_states,
-        quotient_states,
-        interchangeable: spec
-            .layout
-            .blocks
-            .iter()
-            .map(|b| b.robots.clone())
-            .collect(),
         automaton_states: ba.state_count(),
-        product_states: 0,
-        expanded: 0,
-        partial_nodes: 0,
-        bytes: 0,
-        bytes_per_state: 0,
         engine: options.engine,
-        handed_over_at: None,
-        lower_bound: None,
-        improvements: Vec::new(),
-        time_ms: 0.0,
-        dropped_candidates: 0,
+        ..Stats::of_team(&spec)
     };
     // A team beyond the explicit search (more than MAX_TEAM robots) is
     // large: it gets a routed plan first, and only the A* search after.

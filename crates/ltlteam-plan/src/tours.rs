@@ -641,6 +641,17 @@ pub fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Toured> {
     Some(Toured::Plan(routed, bound))
 }
 
+/// The indices of the `keep` smallest pairs of `by` (distance, index),
+/// nearest first.
+fn nearest<D: Ord + Copy>(mut by: Vec<(D, usize)>, keep: usize) -> Vec<usize> {
+    if keep < by.len() {
+        by.select_nth_unstable(keep);
+        by.truncate(keep);
+    }
+    by.sort_unstable();
+    by.into_iter().map(|(_, i)| i).collect()
+}
+
 /// The sentence for a visit that never holds.
 fn never(name: &str) -> Toured {
     Toured::Never(format!(
@@ -887,7 +898,7 @@ fn search(p: &Problem, n: usize, limits: &Limits) -> Option<Vec<Share>> {
     // candidates of relocation.
     let near_items: Vec<Vec<usize>> = (0..k)
         .map(|a| {
-            let mut by: Vec<(u32, usize)> = (0..k)
+            let by: Vec<(u32, usize)> = (0..k)
                 .filter(|&b| b != a)
                 .map(|b| {
                     let d = p
@@ -899,29 +910,17 @@ fn search(p: &Problem, n: usize, limits: &Limits) -> Option<Vec<Share>> {
                     (d, b)
                 })
                 .collect();
-            let keep = (4 * CANDIDATES).min(by.len());
-            if keep < by.len() {
-                by.select_nth_unstable(keep);
-                by.truncate(keep);
-            }
-            by.sort_unstable();
-            by.into_iter().map(|(_, b)| b).collect()
+            nearest(by, 4 * CANDIDATES)
         })
         .collect();
     let near_robots: Vec<Vec<usize>> = (0..k)
         .map(|a| {
-            let mut by: Vec<(u64, usize)> = p.items[a]
+            let by: Vec<(u64, usize)> = p.items[a]
                 .eligible
                 .iter()
                 .map(|&i| (p.s(i, a), i))
                 .collect();
-            let keep = (CANDIDATES + 1).min(by.len());
-            if keep < by.len() {
-                by.select_nth_unstable(keep);
-                by.truncate(keep);
-            }
-            by.sort_unstable();
-            by.into_iter().map(|(_, i)| i).collect()
+            nearest(by, CANDIDATES + 1)
         })
         .collect();
     if limits.reached(0, 0).is_some() {
@@ -1194,14 +1193,8 @@ fn swapped(
     for _ in 0..2 {
         let mut traded = false;
         for i in 0..n {
-            let mut near: Vec<(u64, usize)> = (0..k).map(|a| (p.s(i, a), a)).collect();
-            let keep = CANDIDATES.min(near.len());
-            if keep < near.len() {
-                near.select_nth_unstable(keep);
-                near.truncate(keep);
-            }
-            near.sort_unstable();
-            for (_, a) in near {
+            let near = nearest((0..k).map(|a| (p.s(i, a), a)).collect(), CANDIDATES);
+            for a in near {
                 let j = owner[a];
                 if j == i || j == usize::MAX || !fits(i, &shares[j]) || !fits(j, &shares[i]) {
                     continue;

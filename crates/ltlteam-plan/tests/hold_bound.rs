@@ -18,26 +18,12 @@ fn the_hold_bound_is_a_lower_bound() {
     let mut rng = Rng(0x401d_b0d5);
     let (mut checked, mut tight, mut patrols, mut visits, mut tight_visits) = (0, 0, 0, 0, 0);
     for case in 0..480 {
-        let n = 5 + rng.below(4);
-        let robots = 2 + rng.below(2);
-        let mut edges = Vec::new();
-        for i in 1..n {
-            edges.push((rng.below(i), i, 1 + rng.below(3)));
-        }
-        for _ in 0..rng.below(3) {
-            let (a, b) = (rng.below(n), rng.below(n));
-            if a != b
-                && !edges
-                    .iter()
-                    .any(|&(x, y, _)| (x, y) == (a, b) || (x, y) == (b, a))
-            {
-                edges.push((a, b, 1 + rng.below(3)));
-            }
-        }
-        let mut regions: Vec<usize> = (0..n).collect();
-        for i in (1..n).rev() {
-            regions.swap(i, rng.below(i + 1));
-        }
+        let support::SmallGraph {
+            n,
+            robots,
+            edges,
+            regions,
+        } = support::small_graph(&mut rng);
         let q = |i: usize| format!("q{}", regions[i]);
         let task = match case % 10 {
             7 => format!("G F {} & G F {}", q(0), q(1)),

@@ -20,24 +20,12 @@ fn tours_are_verified_and_their_bound_holds() {
     let (mut planned, mut checked, mut tight, mut never, mut optimal) = (0, 0, 0, 0, 0);
     let mut ratios: Vec<f64> = Vec::new();
     for case in 0..400 {
-        let n = 5 + rng.below(4);
-        let robots = 2 + rng.below(2);
-        let mut edges = Vec::new();
-        for i in 1..n {
-            edges.push((rng.below(i), i, 1 + rng.below(3)));
-        }
-        for _ in 0..rng.below(3) {
-            let (a, b) = (rng.below(n), rng.below(n));
-            if a != b
-                && !edges
-                    .iter()
-                    .any(|&(x, y, _)| (x, y) == (a, b) || (x, y) == (b, a))
-            {
-                edges.push((a, b, 1 + rng.below(3)));
-            }
-        }
-        let mut regions: Vec<usize> = (0..n).collect();
-        rng.shuffle(&mut regions);
+        let support::SmallGraph {
+            n,
+            robots,
+            edges,
+            regions,
+        } = support::small_graph(&mut rng);
         let q = |i: usize| format!("q{}", regions[i]);
         let task = match case % 10 {
             0 => format!("G F {} & G F {} & G F {}", q(0), q(1), q(2)),

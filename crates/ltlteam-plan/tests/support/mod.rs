@@ -124,6 +124,44 @@ impl Rng {
     }
 }
 
+/// A small seeded workspace for the bounds' laws: 5 to 8 regions joined
+/// by a random tree and up to two more edges (costs 1 to 3), 2 or 3
+/// robots, and the regions in a random order (tasks name `q{regions[i]}`).
+pub struct SmallGraph {
+    pub n: usize,
+    pub robots: usize,
+    /// (a, b, cost).
+    pub edges: Vec<(usize, usize, usize)>,
+    pub regions: Vec<usize>,
+}
+
+pub fn small_graph(rng: &mut Rng) -> SmallGraph {
+    let n = 5 + rng.below(4);
+    let robots = 2 + rng.below(2);
+    let mut edges = Vec::new();
+    for i in 1..n {
+        edges.push((rng.below(i), i, 1 + rng.below(3)));
+    }
+    for _ in 0..rng.below(3) {
+        let (a, b) = (rng.below(n), rng.below(n));
+        if a != b
+            && !edges
+                .iter()
+                .any(|&(x, y, _)| (x, y) == (a, b) || (x, y) == (b, a))
+        {
+            edges.push((a, b, 1 + rng.below(3)));
+        }
+    }
+    let mut regions: Vec<usize> = (0..n).collect();
+    rng.shuffle(&mut regions);
+    SmallGraph {
+        n,
+        robots,
+        edges,
+        regions,
+    }
+}
+
 /// The ordered team's product, explicitly: nodes are (robot tuple,
 /// automaton state), edges carry the step cost.
 struct Ordered {
