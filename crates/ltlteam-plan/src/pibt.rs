@@ -32,6 +32,9 @@ pub(crate) struct Problem<'a> {
     /// Per robot, its start and its goal.
     pub starts: Vec<u16>,
     pub goals: Vec<u16>,
+    /// Whether every move costs more than nothing (so a robot's goal is
+    /// the only region at distance 0 from it).
+    pub positive: bool,
 }
 
 const NONE: u32 = u32::MAX;
@@ -53,6 +56,20 @@ struct Step<'p, 'a> {
 impl Step<'_, '_> {
     fn pibt(&mut self, i: usize, depth: usize) -> bool {
         let here = self.now[i];
+        // A robot on its goal, not pushed, stays: staying is its nearest
+        // move (every other region is farther, the moves costing more
+        // than nothing) and no swap is wanted. The same choice as the
+        // candidates below would make, without reading its field.
+        if self.p.positive
+            && here == self.p.goals[i]
+            && self.occupied_next[here as usize] == NONE
+            && self.p.may_stay[i][here as usize]
+        {
+            self.occupied_next[here as usize] = i as u32;
+            self.next[i] = here;
+            self.decided[i] = true;
+            return true;
+        }
         if self.scratch.len() <= depth {
             self.scratch.push(Vec::new());
         }
@@ -530,6 +547,7 @@ mod tests {
             to_goal: vec![&d0, &d3],
             starts: vec![0, 3],
             goals: vec![3, 0],
+            positive: true,
         };
         let configs = solve(&p, 5, 100, &|| false).expect("solved");
         assert_eq!(configs[0], vec![0, 3]);
@@ -544,6 +562,81 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The shortcut for robots resting on their goals makes the choices
+    /// the candidates would: on seeded grids with walls and crowds, the
+    /// same configurations with and without it.
+    #[test]
+    fn resting_on_the_goal_takes_the_same_steps() {
+        let side = 8usize;
+        let mut solved = 0;
+        for seed in 0..40u64 {
+            let r = |k: u64| crate::lns::mix(seed * 1000 + k);
+            let open: Vec<bool> = (0..side * side).map(|c| r(c as u64) % 5 != 0).collect();
+            let mut adj: Vec<Vec<(RegionId, u64)>> = vec![Vec::new(); side * side];
+            for c in 0..side * side {
+                let (x, y) = (c % side, c / side);
+                for (dx, dy) in [(1i64, 0i64), (-1, 0), (0, 1), (0, -1)] {
+                    let (nx, ny) = (x as i64 + dx, y as i64 + dy);
+                    if (0..side as i64).contains(&nx) && (0..side as i64).contains(&ny) {
+                        let d = ny as usize * side + nx as usize;
+                        if open[c] && open[d] {
+                            adj[c].push((RegionId(d as u32), 1));
+                        }
+                    }
+                }
+            }
+            let field = |g: usize| -> Vec<u64> {
+                let mut d = vec![u64::MAX; side * side];
+                let mut queue = std::collections::VecDeque::from([g]);
+                d[g] = 0;
+                while let Some(v) = queue.pop_front() {
+                    for &(q, _) in &adj[v] {
+                        if d[q.index()] == u64::MAX {
+                            d[q.index()] = d[v] + 1;
+                            queue.push_back(q.index());
+                        }
+                    }
+                }
+                d
+            };
+            // Robots and goals on the component of the first open cell.
+            let Some(root) = (0..side * side).find(|&c| open[c]) else {
+                continue;
+            };
+            let reach = field(root);
+            let cells: Vec<usize> = (0..side * side).filter(|&c| reach[c] != u64::MAX).collect();
+            let n = (cells.len() / 3).min(12);
+            if n < 2 {
+                continue;
+            }
+            let pick = |salt: u64| -> Vec<u16> {
+                let mut c = cells.clone();
+                for k in (1..c.len()).rev() {
+                    c.swap(k, r(salt + k as u64) as usize % (k + 1));
+                }
+                c[..n].iter().map(|&x| x as u16).collect()
+            };
+            let (starts, goals) = (pick(500), pick(700));
+            let fields: Vec<Vec<u64>> = goals.iter().map(|&g| field(g as usize)).collect();
+            let stay = vec![true; side * side];
+            let allowed = vec![true; side * side];
+            let problem = |positive| Problem {
+                adjacency: vec![&adj[..]; n],
+                may_stay: vec![&stay[..]; n],
+                allowed: vec![&allowed[..]; n],
+                to_goal: fields.iter().map(|f| &f[..]).collect(),
+                starts: starts.clone(),
+                goals: goals.clone(),
+                positive,
+            };
+            let with = solve(&problem(true), side * side, 5000, &|| false);
+            let without = solve(&problem(false), side * side, 5000, &|| false);
+            assert_eq!(with, without, "seed {seed}");
+            solved += with.is_some() as usize;
+        }
+        assert!(solved >= 20, "only {solved} of the grids were solved");
     }
 
     /// Without the pocket the two robots cannot pass: it gives up.
@@ -561,6 +654,7 @@ mod tests {
             to_goal: vec![&d0, &d1],
             starts: vec![0, 1],
             goals: vec![1, 0],
+            positive: true,
         };
         assert!(solve(&p, 2, 50, &|| false).is_none());
     }

@@ -1446,10 +1446,20 @@ impl Router<'_, '_> {
                 .map(|i| &mission.classes[class_of(i)].adjacency[..])
                 .collect(),
             may_stay: (0..n).map(|i| &self.may_stay[class_of(i)][..]).collect(),
-            allowed: self.allowed.iter().map(|a| &a[..]).collect(),
+            // One copy per (class, passable regions), shared by its robots
+            // (a thousand robots' own copies miss the cache at every step).
+            allowed: self
+                .metric_of
+                .iter()
+                .map(|&k| &self.metrics[k].1[..])
+                .collect(),
             to_goal: to_goal.iter().map(|f| &f[..]).collect(),
             starts: self.starts.clone(),
             goals: goal.to_vec(),
+            positive: mission
+                .classes
+                .iter()
+                .all(|c| c.adjacency.iter().flatten().all(|&(_, cost)| cost > 0)),
         };
         // Configurations of the search, at most about 20 million entries.
         let max_nodes = (100_000_000 / n.max(1)).max(1000);
