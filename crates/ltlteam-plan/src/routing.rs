@@ -1071,6 +1071,11 @@ fn passable(
 /// Attempts of prioritised routing, each with the robot that failed the
 /// one before moved first.
 const PRIORITISED_ATTEMPTS: usize = 16;
+
+/// Whether the instant `until`, if any, has passed.
+fn past(until: Option<std::time::Instant>) -> bool {
+    until.is_some_and(|u| std::time::Instant::now() >= u)
+}
 /// A robot's route in prioritised routing gives up after this many nodes.
 const PRIORITISED_EXPANDED: usize = 1_000_000;
 
@@ -1269,7 +1274,14 @@ impl Router<'_, '_> {
             if let Some(q) = &quick {
                 first(q);
             }
-            match (quick, self.prioritised(&goal, &to_goal)) {
+            // Under a time limit, a fifth of the time left: on crowded
+            // maps its attempts fail one after the other, and the
+            // large-neighbourhood search makes better use of the time.
+            let until = self.limits.deadline.map(|d| {
+                let now = std::time::Instant::now();
+                now + d.saturating_duration_since(now) / 5
+            });
+            match (quick, self.prioritised_until(&goal, &to_goal, until)) {
                 (Some(q), Some(p)) => Some(if p.cost < q.cost { p } else { q }),
                 (q, p) => q.or(p),
             }
@@ -1329,6 +1341,16 @@ impl Router<'_, '_> {
     /// Every robot routed in turn through space and time to its goal,
     /// keeping clear of those routed before it.
     fn prioritised(&self, goal: &[u16], to_goal: &[Vec<u64>]) -> Option<Routed> {
+        self.prioritised_until(goal, to_goal, None)
+    }
+
+    /// [`Router::prioritised`], giving up at `until` if given.
+    fn prioritised_until(
+        &self,
+        goal: &[u16],
+        to_goal: &[Vec<u64>],
+        until: Option<std::time::Instant>,
+    ) -> Option<Routed> {
         let starts = &self.starts;
         let n = starts.len();
         // A goal that is another robot's start: that robot has to leave
@@ -1347,10 +1369,10 @@ impl Router<'_, '_> {
         // next attempt, before the first robot whose goal lies on its
         // shortest way (or first of all).
         for _ in 0..PRIORITISED_ATTEMPTS {
-            match self.prioritised_in(&order, goal, to_goal) {
+            match self.prioritised_in(&order, goal, to_goal, until) {
                 Ok(routed) => return Some(routed),
                 Err(k) => {
-                    if k == 0 || self.stopped() {
+                    if k == 0 || self.stopped() || past(until) {
                         return None;
                     }
                     let i = order[k];
@@ -1388,6 +1410,7 @@ impl Router<'_, '_> {
         order: &[usize],
         goal: &[u16],
         to_goal: &[Vec<u64>],
+        until: Option<std::time::Instant>,
     ) -> Result<Routed, usize> {
         let (mission, spec, starts) = (self.mission, self.spec, &self.starts);
         let n = starts.len();
@@ -1404,7 +1427,7 @@ impl Router<'_, '_> {
         }
         let mut paths: Vec<Vec<u16>> = vec![Vec::new(); n];
         let mut total = 0u64;
-        let stop = || self.stopped();
+        let stop = || self.stopped() || past(until);
         for (k, &i) in order.iter().enumerate() {
             reservations.release_start(starts[i]);
             let found = route(
