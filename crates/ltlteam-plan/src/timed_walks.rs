@@ -165,6 +165,86 @@ pub(crate) fn walk_team(
     None
 }
 
+/// Every robot from `from` straight to its end at once, by LaCAM over
+/// PIBT ([`crate::pibt`]): for walks without waypoints in a crowd, where
+/// no order of [`walk_team`] gives a walk for all. The same result
+/// (configurations from `from` to `ends`, inclusive, and the moves'
+/// cost); `None` when it gives up or a limit stops it.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn walk_team_at_once(
+    mission: &Mission,
+    allowed: &[Vec<bool>],
+    distances: &[&Distances],
+    metric_of: &[usize],
+    from: &[usize],
+    ends: &[usize],
+    known: Option<&Fields>,
+    limits: &Limits,
+) -> Option<(Vec<Vec<u16>>, u64)> {
+    let n = from.len();
+    let env = &mission.environment;
+    let class = |i: usize| mission.robots[i].class.index();
+    let may_stay: Vec<Vec<bool>> = mission
+        .classes
+        .iter()
+        .map(|c| {
+            (0..env.regions.len())
+                .map(|r| c.may_stay(env, ltlteam_env::RegionId(r as u32)))
+                .collect()
+        })
+        .collect();
+    let to_end: Vec<Vec<u64>> = (0..n)
+        .map(|i| {
+            let d = distances[metric_of[i]];
+            let own;
+            let f: &[u32] = match known.and_then(|k| k.get(&(metric_of[i], ends[i]))) {
+                Some(f) => f,
+                None => {
+                    own = d.field(&[ends[i]]);
+                    &own
+                }
+            };
+            f.iter()
+                .map(|&x| if x == UNREACHABLE { u64::MAX } else { x as u64 })
+                .collect()
+        })
+        .collect();
+    if (0..n).any(|i| to_end[i][from[i]] == u64::MAX) {
+        return None;
+    }
+    let problem = crate::pibt::Problem {
+        adjacency: (0..n)
+            .map(|i| &mission.classes[class(i)].adjacency[..])
+            .collect(),
+        may_stay: (0..n).map(|i| &may_stay[class(i)][..]).collect(),
+        allowed: allowed.iter().map(|a| &a[..]).collect(),
+        to_goal: to_end.iter().map(|f| &f[..]).collect(),
+        starts: from.iter().map(|&r| r as u16).collect(),
+        goals: ends.iter().map(|&r| r as u16).collect(),
+        positive: mission
+            .classes
+            .iter()
+            .all(|c| c.adjacency.iter().flatten().all(|&(_, cost)| cost > 0)),
+    };
+    let max_nodes = (100_000_000 / n.max(1)).max(1000);
+    let configs = crate::pibt::solve(&problem, env.regions.len(), max_nodes, &|| {
+        limits.reached(0, 0).is_some()
+    })?;
+    let mut cost = 0u64;
+    for w in configs.windows(2) {
+        for i in 0..n {
+            let (a, b) = (w[0][i], w[1][i]);
+            if a != b {
+                cost += mission.classes[class(i)].adjacency[a as usize]
+                    .iter()
+                    .find(|&&(q, _)| q.index() == b as usize)?
+                    .1;
+            }
+        }
+    }
+    Some((configs, cost))
+}
+
 /// Robot `i`'s walk from `start` through its leg around `table` (`fields`:
 /// the distances from each of its stops): its region at each instant
 /// from 0 to its arrival.
@@ -269,4 +349,101 @@ fn class_unit(class: &ltlteam_env::Class) -> u32 {
         .min()
         .unwrap_or(1000)
         .min(u32::MAX as u64) as u32
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 6 x 3 grid, crowded: twelve robots on the two outer rows trade
+    /// rows. The walks at once end every robot at its end, step by step
+    /// along the grid's edges, never two in one cell nor two swapping,
+    /// and their cost is the moves made.
+    #[test]
+    fn the_team_at_once_reaches_its_ends_without_conflicts() {
+        let (w, h) = (6usize, 3usize);
+        let cell = |x: usize, y: usize| format!("c{x}_{y}");
+        let mut regions = Vec::new();
+        let mut edges = Vec::new();
+        for y in 0..h {
+            for x in 0..w {
+                regions.push(cell(x, y));
+                if x + 1 < w {
+                    edges.push(format!("[{}, {}]", cell(x, y), cell(x + 1, y)));
+                }
+                if y + 1 < h {
+                    edges.push(format!("[{}, {}]", cell(x, y), cell(x, y + 1)));
+                }
+            }
+        }
+        let mut robots = String::new();
+        for k in 0..2 * w {
+            let (x, y) = (k % w, if k < w { 0 } else { 2 });
+            robots += &format!("  - {{name: R{k}, start: {}}}\n", cell(x, y));
+        }
+        let text = format!(
+            "environment:\n  regions: [{}]\n  edges: [{}]\nrobots:\n{robots}task: \"G F c0_1\"\n",
+            regions.join(", "),
+            edges.join(", ")
+        );
+        let m = ltlteam_env::parse_mission(&text).unwrap();
+        let id = |x: usize, y: usize| m.environment.region(&cell(x, y)).unwrap().index();
+        let n = 2 * w;
+        let from: Vec<usize> = m.robots.iter().map(|r| r.start.index()).collect();
+        // Each robot to the other outer row, mirrored.
+        let ends: Vec<usize> = (0..n)
+            .map(|k| {
+                if k < w {
+                    id(w - 1 - k, 2)
+                } else {
+                    id(2 * w - 1 - k, 0)
+                }
+            })
+            .collect();
+        let allowed = vec![vec![true; w * h]; n];
+        let d = Distances::with_adjacency(&m.classes[0].adjacency, vec![true; w * h]);
+        let metric_of = vec![0; n];
+        let (configs, cost) = walk_team_at_once(
+            &m,
+            &allowed,
+            &[&d],
+            &metric_of,
+            &from,
+            &ends,
+            None,
+            &Limits::default(),
+        )
+        .expect("walked");
+        let first: Vec<usize> = configs[0].iter().map(|&r| r as usize).collect();
+        let last: Vec<usize> = configs
+            .last()
+            .unwrap()
+            .iter()
+            .map(|&r| r as usize)
+            .collect();
+        assert_eq!(first, from);
+        assert_eq!(last, ends);
+        let near = |a: u16, b: u16| {
+            m.classes[0].adjacency[a as usize]
+                .iter()
+                .any(|&(q, _)| q.index() == b as usize)
+        };
+        let mut moves = 0;
+        for step in configs.windows(2) {
+            let (a, b) = (&step[0], &step[1]);
+            let mut seen = std::collections::HashSet::new();
+            for i in 0..n {
+                assert!(seen.insert(b[i]), "two robots in one cell");
+                assert!(a[i] == b[i] || near(a[i], b[i]), "a jump");
+                moves += (a[i] != b[i]) as u64;
+                for j in 0..n {
+                    assert!(
+                        i == j || !(a[i] == b[j] && a[j] == b[i] && a[i] != a[j]),
+                        "a swap"
+                    );
+                }
+            }
+        }
+        assert_eq!(cost, moves * ltlteam_env::COST_SCALE);
+    }
 }

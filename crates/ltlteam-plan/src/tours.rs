@@ -1326,7 +1326,12 @@ const ALONE_TOO: usize = 64;
 fn walk_together(w: &Walks<'_>, p: &Problem, shares: &[Share], home: &[usize]) -> Option<Shuttled> {
     use crate::timed_walks::{walk_team, Leg};
     let (mission, starts, limits) = (w.mission, w.starts, w.limits);
-    let team = |space: &Space<'_>, from: &[usize], legs: &[Leg], order: Vec<usize>, pinned| {
+    let team_within = |space: &Space<'_>,
+                       from: &[usize],
+                       legs: &[Leg],
+                       order: Vec<usize>,
+                       pinned,
+                       limits: &Limits| {
         walk_team(
             mission,
             space.allowed,
@@ -1339,6 +1344,9 @@ fn walk_together(w: &Walks<'_>, p: &Problem, shares: &[Share], home: &[usize]) -
             w.known,
             limits,
         )
+    };
+    let team = |space: &Space<'_>, from: &[usize], legs: &[Leg], order: Vec<usize>, pinned| {
+        team_within(space, from, legs, order, pinned, limits)
     };
     let n = starts.len();
     let region = |a: usize| p.items[a].at;
@@ -1367,7 +1375,37 @@ fn walk_together(w: &Walks<'_>, p: &Problem, shares: &[Share], home: &[usize]) -
             i,
         )
     });
-    let (configs, prefix_cost) = team(&w.prefix, starts, &legs, order, 0)?;
+    // In a crowd no order may give walks for all: without once-visits on
+    // the way, every robot goes home at once instead, after the walks one
+    // by one had a fifth of the time left (under a time limit).
+    let straight = legs.iter().all(|l| l.waypoints.is_empty());
+    let capped = match limits.deadline {
+        Some(d) if straight => {
+            let now = std::time::Instant::now();
+            Limits {
+                deadline: Some(now + d.saturating_duration_since(now) / 5),
+                ..limits.clone()
+            }
+        }
+        _ => limits.clone(),
+    };
+    let (configs, prefix_cost) =
+        team_within(&w.prefix, starts, &legs, order, 0, &capped).or_else(|| {
+            if !straight {
+                return None;
+            }
+            let space = &w.prefix;
+            crate::timed_walks::walk_team_at_once(
+                mission,
+                space.allowed,
+                space.distances,
+                space.metric_of,
+                starts,
+                home,
+                w.known,
+                limits,
+            )
+        })?;
     let legs: Vec<Leg> = (0..n)
         .map(|i| Leg {
             waypoints: shares[i].tour.iter().skip(1).map(|&a| region(a)).collect(),
