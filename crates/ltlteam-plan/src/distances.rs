@@ -23,6 +23,10 @@ pub const START_NEVER: u64 = u64::MAX / 4;
 pub struct Distances {
     /// Shared between the distances of one class's moves.
     adjacency: std::rc::Rc<Vec<Vec<(u32, u32)>>>,
+    /// The same moves' targets in one list, region after region
+    /// (`targets[offsets[r]..offsets[r + 1]]`), for the breadth-first
+    /// fields.
+    flat: std::rc::Rc<(Vec<u32>, Vec<u32>)>,
     /// Regions a robot may occupy.
     allowed: Vec<bool>,
     /// Fields from single regions, computed on demand.
@@ -57,8 +61,16 @@ impl Distances {
             .next()
             .filter(|&c| c > 0 && c < UNREACHABLE - 1)
             .filter(|&c| costs.all(|d| d == c));
+        let mut offsets = Vec::with_capacity(adjacency.len() + 1);
+        let mut targets = Vec::new();
+        offsets.push(0u32);
+        for a in &adjacency {
+            targets.extend(a.iter().map(|&(w, _)| w));
+            offsets.push(targets.len() as u32);
+        }
         Distances {
             adjacency: std::rc::Rc::new(adjacency),
+            flat: std::rc::Rc::new((offsets, targets)),
             allowed,
             rows: FxHashMap::default(),
             max_row_entries: 1 << 25,
@@ -71,6 +83,7 @@ impl Distances {
     pub fn with_allowed(&self, allowed: Vec<bool>) -> Distances {
         Distances {
             adjacency: self.adjacency.clone(),
+            flat: self.flat.clone(),
             allowed,
             rows: FxHashMap::default(),
             max_row_entries: self.max_row_entries,
@@ -86,6 +99,9 @@ impl Distances {
     /// The distance from every region to the nearest of `sources`, moving
     /// only through allowed regions.
     pub fn field(&self, sources: &[usize]) -> Box<[u32]> {
+        if let Some(c) = self.uniform {
+            return self.breadth_first_from(sources, c);
+        }
         let mut start = vec![START_NEVER; self.adjacency.len()];
         for &s in sources {
             if self.allowed[s] {
@@ -157,6 +173,40 @@ impl Distances {
                 if nd < dist[w as usize] {
                     dist[w as usize] = nd;
                     queue.push_back(w);
+                }
+            }
+        }
+        dist
+    }
+
+    /// [`Distances::field`] when every move costs `c`: a breadth-first
+    /// search from the allowed sources, as [`Distances::breadth_first`]
+    /// makes it, without the passes over every region that a general
+    /// start needs.
+    fn breadth_first_from(&self, sources: &[usize], c: u32) -> Box<[u32]> {
+        let (offsets, targets) = &*self.flat;
+        let mut dist = vec![UNREACHABLE; self.allowed.len()].into_boxed_slice();
+        // Every region enters the queue once at most (its first distance is
+        // its least).
+        let mut queue: Vec<u32> = Vec::with_capacity(self.allowed.len());
+        for &s in sources {
+            if self.allowed[s] && dist[s] != 0 {
+                dist[s] = 0;
+                queue.push(s as u32);
+            }
+        }
+        let mut head = 0;
+        while let Some(&v) = queue.get(head) {
+            head += 1;
+            let v = v as usize;
+            if !self.allowed[v] {
+                continue;
+            }
+            let nd = saturate(dist[v] as u64 + c as u64);
+            for &w in &targets[offsets[v] as usize..offsets[v + 1] as usize] {
+                if nd < dist[w as usize] {
+                    dist[w as usize] = nd;
+                    queue.push(w);
                 }
             }
         }
@@ -318,6 +368,14 @@ mod tests {
         for round in 0..20 {
             let sources: Vec<usize> = (0..1 + round % 3).map(|_| next(w * h)).collect();
             assert_eq!(fast.field(&sources), slow.field(&sources), "{sources:?}");
+            // The queue over the starts of every region gives the same.
+            let mut start = vec![START_NEVER; w * h];
+            for &s in &sources {
+                if fast.allowed(s) {
+                    start[s] = 0;
+                }
+            }
+            assert_eq!(fast.field_from(&start), fast.field(&sources), "{sources:?}");
         }
         // Unequal starts take Dijkstra's way either way.
         let start: Vec<u64> = (0..w * h).map(|v| (v % 4) as u64 * 700).collect();
