@@ -5,7 +5,9 @@ row r1 .. r(k^2).
 
 usage: grid_mission.py K ROBOTS TASK-KIND [SEED] > mission.yaml
 TASK-KIND: reach-avoid, sequence, surveil2, surveil3, surveil4, paper,
-  surveil6-pair (6 regions visited forever, and a pair that meets forever)
+  surveil6-pair (6 regions visited forever, and a pair that meets forever),
+  meetM (M pairs of cells, each pair taken at one instant again and again:
+  G F (a1 & b1) & ... & G F (aM & bM))
 """
 import os
 import random
@@ -31,6 +33,10 @@ tasks = {
     "paper": f"F({g[0]} & {g[1]} & G F({g[2]} & {g[3]} & F({g[4]} & {g[3]}))) & G !obstacles",
     "surveil6-pair": " & ".join(f"G F {x}" for x in g[:6]) + f" & G F({g[6]} & {g[7]}) & G !obstacles",
 }
+if kind.startswith("meet"):
+    m = int(kind[4:])
+    pairs = [name(c) for c in rng.sample([c for c in free if c not in starts], 2 * m)]
+    tasks[kind] = " & ".join(f"G F({pairs[2 * j]} & {pairs[2 * j + 1]})" for j in range(m)) + " & G !obstacles"
 print(f"# {k}x{k} grid, {len(blocked)} obstacle cells, {robots} robots, task {kind}")
 print("environment:")
 print("  regions: [" + ", ".join(name(c) for c in cells) + "]")

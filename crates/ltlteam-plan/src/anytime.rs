@@ -389,7 +389,9 @@ fn routed_plans(
     // A task of visits: robots walking tours through them (with their
     // bound, which holds for every team run of the task; not for a
     // revision's, whose history may have made some visits already).
-    if let Some(visits) = crate::tours::shape(mission).filter(|v| !v.forever.is_empty()) {
+    if let Some(visits) =
+        crate::tours::shape(mission).filter(|v| !v.forever.is_empty() || !v.meetings.is_empty())
+    {
         if let Some(crate::tours::Toured::Plan(toured, tour_bound)) =
             crate::tours::plan(mission, &visits, limits)
         {
@@ -433,7 +435,8 @@ pub(crate) fn toured(
     // The team's figures: robots the task names in blocks of their own.
     let mut named = vec![false; mission.robots.len()];
     let atoms = visits.forever.iter().chain(&visits.once);
-    for a in atoms.chain(&visits.never).chain(&visits.held) {
+    let met = visits.meetings.iter().flatten();
+    for a in atoms.chain(&visits.never).chain(&visits.held).chain(met) {
         if let crate::atoms::Who::Robot(i) = a.who {
             named[i] = true;
         }
@@ -453,6 +456,11 @@ pub(crate) fn toured(
         _ => "the task's automaton would grow past the translator's budget".to_owned(),
     };
     let found = crate::tours::plan(mission, visits, &options.limits);
+    let walks = if visits.meetings.is_empty() {
+        "tours through the task's visits"
+    } else {
+        "rounds through the task's meetings and visits"
+    };
     let finish = |mut stats: Stats, outcome: Outcome| {
         stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
         (outcome, stats)
@@ -471,7 +479,7 @@ pub(crate) fn toured(
             let reason = match options.limits.reached(0, 0) {
                 Some(limit) => format!("{limit} while the tours were planned ({why})"),
                 None => format!(
-                    "{why}, and the tours through the task's visits (read off the task without an automaton) found no way for the team"
+                    "{why}, and the {walks} (read off the task without an automaton) found no way for the team"
                 ),
             };
             return finish(stats, no_plan(reason));
@@ -496,7 +504,7 @@ pub(crate) fn toured(
         return finish(stats, Outcome::Found(p));
     }
     let reason = format!(
-        "{why}: the plan walks tours through the task's visits, read off the task without an automaton, and is not proven optimal"
+        "{why}: the plan walks {walks}, read off the task without an automaton, and is not proven optimal"
     );
     let outcome = Outcome::Limit {
         reason,

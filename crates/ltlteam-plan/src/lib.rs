@@ -22,6 +22,7 @@ pub mod lift;
 pub mod limits;
 mod lns;
 pub mod marks;
+mod meetings;
 pub mod moves;
 mod pibt;
 pub mod quotient;

@@ -58,6 +58,11 @@ pub struct Visits {
     pub names: [Vec<String>; 3],
     /// `G !a`.
     pub never: Vec<Atom>,
+    /// `G F (a & b & …)`: regions to be taken at one instant, again and
+    /// again (planned in rounds, `meetings.rs`).
+    pub meetings: Vec<Vec<Atom>>,
+    /// The names of the meetings as the task writes them.
+    pub meeting_names: Vec<String>,
 }
 
 /// The task of `mission` as visits, when it is a conjunction of `G F a`,
@@ -81,7 +86,8 @@ pub fn shape(mission: &Mission) -> Option<Visits> {
         ..Visits::default()
     };
     part(mission, &store, f, &mut v)?;
-    (!v.forever.is_empty() || !v.once.is_empty() || !v.held.is_empty()).then_some(v)
+    let any = !v.forever.is_empty() || !v.once.is_empty() || !v.held.is_empty();
+    (any || !v.meetings.is_empty()).then_some(v)
 }
 
 fn part(mission: &Mission, store: &Store, f: FormulaId, v: &mut Visits) -> Option<()> {
@@ -91,7 +97,7 @@ fn part(mission: &Mission, store: &Store, f: FormulaId, v: &mut Visits) -> Optio
         Node::Globally(g) => always(mission, store, *g, v),
         Node::Finally(g) => match store.node(*g) {
             Node::Globally(h) => match store.node(*h) {
-                Node::Finally(x) => v.visit(place(mission, store, *x)?, Kind::Forever),
+                Node::Finally(x) => v.again(mission, store, *x),
                 // Goals held together: each part a robot's for good.
                 Node::And(parts) => parts.iter().try_for_each(|&x| {
                     let Node::Atom(a) = store.node(x) else {
@@ -117,7 +123,7 @@ fn always(mission: &Mission, store: &Store, g: FormulaId, v: &mut Visits) -> Opt
         Node::True => Some(()),
         Node::And(parts) => parts.iter().try_for_each(|&p| always(mission, store, p, v)),
         Node::Globally(h) => always(mission, store, *h, v),
-        Node::Finally(h) => v.visit(place(mission, store, *h)?, Kind::Forever),
+        Node::Finally(h) => v.again(mission, store, *h),
         Node::Not(h) => {
             let parts: Vec<FormulaId> = match store.node(*h) {
                 Node::Or(parts) => parts.to_vec(),
@@ -143,6 +149,26 @@ fn plain(mission: &Mission, name: &str) -> Option<Atom> {
 }
 
 impl Visits {
+    /// `G F x`: a visit, or a meeting when `x` is a conjunction of atoms.
+    fn again(&mut self, mission: &Mission, store: &Store, x: FormulaId) -> Option<()> {
+        let Node::And(parts) = store.node(x) else {
+            return self.visit(place(mission, store, x)?, Kind::Forever);
+        };
+        let mut atoms = Vec::new();
+        let mut names = Vec::new();
+        for &p in parts.iter() {
+            let Node::Atom(a) = store.node(p) else {
+                return None;
+            };
+            let name = store.atom_name(*a);
+            atoms.push(plain(mission, name)?);
+            names.push(name.to_owned());
+        }
+        self.meetings.push(atoms);
+        self.meeting_names.push(names.join(" & "));
+        Some(())
+    }
+
     fn visit(&mut self, (atom, name): (Atom, String), kind: Kind) -> Option<()> {
         let list = match kind {
             Kind::Forever => &mut self.forever,
@@ -402,21 +428,15 @@ pub enum Toured {
     Never(String),
 }
 
-/// A plan for the visits `v` of `mission`. `None` when a walk finds no
-/// way or a limit stops it.
-pub fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Toured> {
-    let env = &mission.environment;
+/// Where each robot may be: its class's regions, none that a `G !a` of
+/// `never` makes true for it.
+pub(crate) fn allowed_of(mission: &Mission, never: &[Atom]) -> Vec<Vec<bool>> {
     let n = mission.robots.len();
-    let regions = env.regions.len();
-    if regions > u16::MAX as usize || n == 0 {
-        return None;
-    }
-    // Where each robot may be: its class's regions, none that a `G !a`
-    // makes true for it.
+    let regions = mission.environment.regions.len();
     let mut never_any = vec![false; regions];
     let mut never_class = vec![vec![false; regions]; mission.classes.len()];
     let mut never_robot = vec![Vec::new(); n];
-    for a in &v.never {
+    for a in never {
         for &r in &a.regions {
             match a.who {
                 Who::Anyone => never_any[r] = true,
@@ -425,7 +445,7 @@ pub fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Toured> {
             }
         }
     }
-    let allowed: Vec<Vec<bool>> = (0..n)
+    (0..n)
         .map(|i| {
             let c = mission.robots[i].class.index();
             let mut row: Vec<bool> = (0..regions)
@@ -436,14 +456,37 @@ pub fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Toured> {
             }
             row
         })
-        .collect();
+        .collect()
+}
+
+/// The outcome for a robot that starts where the task forbids it, if one
+/// does.
+pub(crate) fn forbidden_start(mission: &Mission, allowed: &[Vec<bool>]) -> Option<Toured> {
+    let env = &mission.environment;
+    let i = (0..mission.robots.len()).find(|&i| !allowed[i][mission.robots[i].start.index()])?;
+    let at = mission.robots[i].start.index();
+    Some(Toured::Never(format!(
+        "the robot '{}' starts in {}, where the task forbids it (G !…)",
+        mission.robots[i].name, env.regions[at].name
+    )))
+}
+
+/// A plan for the visits `v` of `mission`. `None` when a walk finds no
+/// way or a limit stops it.
+pub fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Toured> {
+    if !v.meetings.is_empty() {
+        return crate::meetings::plan(mission, v, limits);
+    }
+    let env = &mission.environment;
+    let n = mission.robots.len();
+    let regions = env.regions.len();
+    if regions > u16::MAX as usize || n == 0 {
+        return None;
+    }
+    let allowed = allowed_of(mission, &v.never);
     let starts: Vec<usize> = mission.robots.iter().map(|r| r.start.index()).collect();
-    if let Some(i) = (0..n).find(|&i| !allowed[i][starts[i]]) {
-        let at = starts[i];
-        return Some(Toured::Never(format!(
-            "the robot '{}' starts in {}, where the task forbids it (G !…)",
-            mission.robots[i].name, env.regions[at].name
-        )));
+    if let Some(never) = forbidden_start(mission, &allowed) {
+        return Some(never);
     }
     let m0 = Metrics::new(mission, &allowed);
     let mut near0 = Nearest::new(mission, &allowed, &m0, &starts);
@@ -660,16 +703,16 @@ fn never(name: &str) -> Toured {
 }
 
 /// One metric per class and allowed regions.
-struct Metrics {
-    list: Vec<Distances>,
+pub(crate) struct Metrics {
+    pub(crate) list: Vec<Distances>,
     /// Each metric's first robot.
     first: Vec<usize>,
     /// Each robot's metric.
-    of: Vec<usize>,
+    pub(crate) of: Vec<usize>,
 }
 
 impl Metrics {
-    fn new(mission: &Mission, allowed: &[Vec<bool>]) -> Metrics {
+    pub(crate) fn new(mission: &Mission, allowed: &[Vec<bool>]) -> Metrics {
         let mut m = Metrics {
             list: Vec::new(),
             first: Vec::new(),
@@ -695,7 +738,7 @@ impl Metrics {
 }
 
 /// The region of an atom nearest the starts of the robots it counts.
-struct Nearest<'a> {
+pub(crate) struct Nearest<'a> {
     mission: &'a Mission,
     allowed: &'a [Vec<bool>],
     metrics: &'a Metrics,
@@ -707,7 +750,7 @@ struct Nearest<'a> {
 }
 
 impl<'a> Nearest<'a> {
-    fn new(
+    pub(crate) fn new(
         mission: &'a Mission,
         allowed: &'a [Vec<bool>],
         metrics: &'a Metrics,
@@ -725,7 +768,7 @@ impl<'a> Nearest<'a> {
 
     /// The nearest region of `atom` not `skip`ped that a robot it counts
     /// may be in and reach.
-    fn region(&mut self, atom: &Atom, skip: &dyn Fn(usize) -> bool) -> Option<usize> {
+    pub(crate) fn region(&mut self, atom: &Atom, skip: &dyn Fn(usize) -> bool) -> Option<usize> {
         let n = self.starts.len();
         let counted: Vec<usize> = (0..n).filter(|&i| atom.counts(self.mission, i)).collect();
         let mut best: Option<(u32, usize)> = None;
@@ -1641,7 +1684,10 @@ mod tests {
         assert!(shape(&mission("G F c & F G d>=2")).is_none());
         assert!(shape(&mission("G F c & F G (d | e)")).is_none());
         assert!(shape(&mission("G F c & G (b -> F d)")).is_none());
-        assert!(shape(&mission("G F (c & d)")).is_none());
+        let met = shape(&mission("G F (c & d) & G F (d & R1@e)")).expect("meetings");
+        assert_eq!(met.meetings.len(), 2);
+        assert_eq!(met.meeting_names, ["c & d", "d & R1@e"]);
+        assert!(shape(&mission("G F (c & (d | e))")).is_none());
         assert!(shape(&mission("G !b")).is_none());
         assert!(shape(&mission("G F (R1@c | d)")).is_none());
     }

@@ -1,7 +1,7 @@
-//! Tours for tasks of visits (`G F a`, `F a`, `G !a`, `F G a`): on seeded small
-//! missions, every toured plan passes the verifier, its objective is at
-//! least the brute-force team-run optimum, and the tours' lower bound is
-//! at most that optimum (it is reported, and a plan that meets it is
+//! Tours for tasks of visits (`G F a`, `F a`, `G !a`, `F G a`), and rounds
+//! for meetings (`G F (a & b)`): on seeded small missions, every plan
+//! passes the verifier, its objective is at least the brute-force
+//! team-run optimum, and the lower bound is at most that optimum (it is reported, and a plan that meets it is
 //! called optimal); a task that forbids every way to a visit is found
 //! infeasible exactly when the reference finds no plan.
 
@@ -17,16 +17,10 @@ use ltlteam_plan::verify::{verify, PlanToCheck};
 #[test]
 fn tours_are_verified_and_their_bound_holds() {
     let mut rng = Rng(0x7015_b0d5);
-    let (mut planned, mut checked, mut tight, mut never, mut optimal) = (0, 0, 0, 0, 0);
-    let mut ratios: Vec<f64> = Vec::new();
+    let mut tally = Tally::default();
     for case in 0..400 {
-        let support::SmallGraph {
-            n,
-            robots,
-            edges,
-            regions,
-        } = support::small_graph(&mut rng);
-        let q = |i: usize| format!("q{}", regions[i]);
+        let g = support::small_graph(&mut rng);
+        let q = |i: usize| format!("q{}", g.regions[i]);
         let task = match case % 10 {
             0 => format!("G F {} & G F {} & G F {}", q(0), q(1), q(2)),
             1 => format!("F {} & G F {} & G !{}", q(0), q(1), q(3)),
@@ -46,31 +40,92 @@ fn tours_are_verified_and_their_bound_holds() {
             8 => format!("F G R1@{} & G F {} & G F {}", q(0), q(1), q(2)),
             _ => format!("F G ({} & R2@{}) & G F {} & F {}", q(0), q(1), q(2), q(3)),
         };
-        let weight = ["1", "0.5", "2"][case % 3];
-        let starts: Vec<String> = (0..robots).map(|i| q(n - 1 - i)).collect();
-        let text = format!(
-            "environment:\n  regions: [{}]\n  edges: [{}]\n  groups:\n    grp: [{}, {}]\nrobots:\n{}task: \"{task}\"\nobjective: {{suffix_weight: {weight}}}\n",
-            (0..n).map(|i| format!("q{i}")).collect::<Vec<_>>().join(", "),
-            edges
-                .iter()
-                .map(|(a, b, c)| format!("[q{a}, q{b}, {c}]"))
-                .collect::<Vec<_>>()
-                .join(", "),
-            q(2),
-            q(4),
-            starts
-                .iter()
-                .enumerate()
-                .map(|(i, s)| format!("  - {{name: R{}, start: {s}}}\n", i + 1))
-                .collect::<String>(),
-        );
+        let text = mission_text(&g, &task, case);
         let m = parse_mission(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
-        let visits = shape(&m).unwrap_or_else(|| panic!("case {case}: not visits\n{text}"));
+        tally.check(case, &m, &text);
+    }
+    tally.report("tours");
+    let Tally {
+        planned,
+        checked,
+        tight,
+        never,
+        ..
+    } = tally;
+    assert!(planned >= 250, "{planned} of 400 planned");
+    assert!(never >= 40, "{never} of 400 found infeasible");
+    assert!(tight * 10 >= checked, "{tight} of {checked} bounds tight");
+}
+
+/// Meetings (`G F (a & b)`, planned in rounds) beside visits, once-visits
+/// and forbidden regions: the same laws.
+#[test]
+fn meetings_are_verified_and_their_bound_holds() {
+    let mut rng = Rng(0x3ee7_1095);
+    let mut tally = Tally::default();
+    for case in 0..240 {
+        let g = support::small_graph(&mut rng);
+        let q = |i: usize| format!("q{}", g.regions[i]);
+        let task = match case % 6 {
+            0 => format!("G F ({} & {})", q(0), q(1)),
+            1 => format!("G F ({} & {}) & G F {} & G !{}", q(0), q(1), q(2), q(3)),
+            2 => format!("G F ({} & {}) & G F ({} & {})", q(0), q(1), q(2), q(3)),
+            3 => format!("F {} & G F ({} & {})", q(0), q(1), q(2)),
+            4 => format!("G F (R1@{} & R2@{}) & G F {}", q(0), q(1), q(2)),
+            _ => format!("G F ({} & {} & {}) & G !{}", q(0), q(1), q(2), q(3)),
+        };
+        let text = mission_text(&g, &task, case);
+        let m = parse_mission(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
+        tally.check(case, &m, &text);
+    }
+    tally.report("meetings");
+    assert!(tally.planned >= 120, "{} of 240 planned", tally.planned);
+    assert!(tally.never >= 10, "{} of 240 found infeasible", tally.never);
+}
+
+/// The mission text of a small graph, its robots on the last regions.
+fn mission_text(g: &support::SmallGraph, task: &str, case: usize) -> String {
+    let q = |i: usize| format!("q{}", g.regions[i]);
+    let weight = ["1", "0.5", "2"][case % 3];
+    let starts: Vec<String> = (0..g.robots).map(|i| q(g.n - 1 - i)).collect();
+    format!(
+        "environment:\n  regions: [{}]\n  edges: [{}]\n  groups:\n    grp: [{}, {}]\nrobots:\n{}task: \"{task}\"\nobjective: {{suffix_weight: {weight}}}\n",
+        (0..g.n).map(|i| format!("q{i}")).collect::<Vec<_>>().join(", "),
+        g.edges
+            .iter()
+            .map(|(a, b, c)| format!("[q{a}, q{b}, {c}]"))
+            .collect::<Vec<_>>()
+            .join(", "),
+        q(2),
+        q(4),
+        starts
+            .iter()
+            .enumerate()
+            .map(|(i, s)| format!("  - {{name: R{}, start: {s}}}\n", i + 1))
+            .collect::<String>(),
+    )
+}
+
+/// What the missions came to.
+#[derive(Default)]
+struct Tally {
+    planned: usize,
+    checked: usize,
+    tight: usize,
+    never: usize,
+    optimal: usize,
+    ratios: Vec<f64>,
+}
+
+impl Tally {
+    /// Plans `m` and checks the laws against the brute-force optimum.
+    fn check(&mut self, case: usize, m: &ltlteam_env::Mission, text: &str) {
+        let visits = shape(m).unwrap_or_else(|| panic!("case {case}: not visits\n{text}"));
         let mut store = ltlteam_ltl::Store::new();
         let f = m.parse_task(&mut store).unwrap();
         let ba = Translator::new().translate(&store, f).unwrap();
-        let optimum = support::team_run_optimum(&m, &ba);
-        match plan(&m, &visits, &Default::default()) {
+        let optimum = support::team_run_optimum(m, &ba);
+        match plan(m, &visits, &Default::default()) {
             Some(Toured::Plan(routed, bound)) => {
                 let names = |cs: &[Vec<u16>]| -> Vec<Vec<String>> {
                     cs.iter()
@@ -92,7 +147,7 @@ fn tours_are_verified_and_their_bound_holds() {
                     claimed: Some((routed.prefix_cost, routed.cycle_cost, objective)),
                     revision: None,
                 };
-                verify(&m, &check).unwrap_or_else(|e| panic!("case {case}: {e:?}\n{text}"));
+                verify(m, &check).unwrap_or_else(|e| panic!("case {case}: {e:?}\n{text}"));
                 let optimum = optimum.unwrap_or_else(|| {
                     panic!("case {case}: a verified plan, none in the reference\n{text}")
                 });
@@ -104,31 +159,36 @@ fn tours_are_verified_and_their_bound_holds() {
                     bound <= optimum,
                     "case {case}: bound {bound} above the optimum {optimum}\n{text}"
                 );
-                planned += 1;
-                optimal += usize::from(objective == optimum);
-                ratios.push(objective as f64 / optimum.max(1) as f64);
-                checked += 1;
-                tight += usize::from(bound == optimum);
+                self.planned += 1;
+                self.optimal += usize::from(objective == optimum);
+                self.ratios.push(objective as f64 / optimum.max(1) as f64);
+                self.checked += 1;
+                self.tight += usize::from(bound == optimum);
             }
             Some(Toured::Never(reason)) => {
                 assert!(
-                    optimum.is_none(),
-                    "case {case}: called infeasible ({reason}), the reference has {optimum:?}\n{text}"
-                );
-                never += 1;
+                        optimum.is_none(),
+                        "case {case}: called infeasible ({reason}), the reference has {optimum:?}\n{text}"
+                    );
+                self.never += 1;
             }
             None => {}
         }
     }
-    if std::env::var_os("LTLTEAM_REPORT").is_some() {
-        ratios.sort_by(f64::total_cmp);
-        eprintln!(
-            "tours: {planned} planned ({optimal} optimal; objective / optimum median {:.3}, worst {:.3}), {checked} bounds checked, {tight} tight, {never} infeasible",
-            ratios.get(ratios.len() / 2).copied().unwrap_or(0.0),
-            ratios.last().copied().unwrap_or(0.0)
-        );
+
+    fn report(&mut self, what: &str) {
+        if std::env::var_os("LTLTEAM_REPORT").is_some() {
+            self.ratios.sort_by(f64::total_cmp);
+            eprintln!(
+                "{what}: {} planned ({} optimal; objective / optimum median {:.3}, worst {:.3}), {} bounds checked, {} tight, {} infeasible",
+                self.planned,
+                self.optimal,
+                self.ratios.get(self.ratios.len() / 2).copied().unwrap_or(0.0),
+                self.ratios.last().copied().unwrap_or(0.0),
+                self.checked,
+                self.tight,
+                self.never
+            );
+        }
     }
-    assert!(planned >= 250, "{planned} of 400 planned");
-    assert!(never >= 40, "{never} of 400 found infeasible");
-    assert!(tight * 10 >= checked, "{tight} of {checked} bounds tight");
 }

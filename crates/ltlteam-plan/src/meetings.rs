@@ -1,0 +1,419 @@
+//! First plans for meetings: tasks that ask for several regions taken at
+//! one instant, again and again (`G F (a & b)`: two robots meet, a convoy
+//! waits at three gates), beside visits (`G F a`, a meeting of one
+//! region), things to reach once (`F a`) and regions never entered
+//! (`G !a`); read off the task's conjunction like [`crate::tours`], which
+//! hands such tasks here.
+//!
+//! The team moves in rounds, one a meeting. In a round the robots on a
+//! region of the meeting stay there, the robots nearest the other regions
+//! (a minimum-cost assignment) walk to them, and the rest wait where they
+//! are; the round ends when the last has arrived, and at that instant the
+//! meeting holds. The walks of a round are those of
+//! [`crate::timed_walks`]: one robot at a time in space and time, or, in a
+//! crowd, all at once. Waiting costs nothing (the objective counts moves),
+//! so rounds cost no more than the robots' walks between their meetings.
+//!
+//! The cycle plays the meetings' rounds in one order (each next the one
+//! cheapest to reach, played without walking from where the last leaves
+//! the robots), then a round takes everyone back to where the cycle began:
+//! where that played order leaves the robots. The prefix makes the
+//! once-visits (rounds of one region) and walks there.
+//!
+//! The bound: every region of a meeting is visited again and again in any
+//! team run of the task, so the tours' bound for those visits holds
+//! ([`crate::tours`]). The plan goes to the verifier like every other.
+
+use crate::atoms::Atom;
+use crate::distances::UNREACHABLE;
+use crate::limits::Limits;
+use crate::routing::Shuttled;
+use crate::timed_walks::{walk_team, walk_team_at_once, Leg};
+use crate::tours::{Metrics, Nearest, Toured, Visits};
+use ltlteam_env::Mission;
+
+/// Who goes where in a round: (robot, region) pairs.
+type Moves = Vec<(usize, usize)>;
+
+/// A region to take in a round and the robots whose presence counts.
+#[derive(Clone, Debug)]
+struct Spot {
+    at: usize,
+    eligible: Vec<bool>,
+}
+
+/// Where the robots are, and the walks so far.
+struct Walked {
+    configs: Vec<Vec<u16>>,
+    cost: u64,
+}
+
+impl Walked {
+    fn at(&self) -> Vec<usize> {
+        let last = self.configs.last().expect("a configuration");
+        last.iter().map(|&r| r as usize).collect()
+    }
+
+    /// Appends a round's configurations (its first is the last so far).
+    fn extend(&mut self, (configs, cost): (Vec<Vec<u16>>, u64)) {
+        self.configs.extend(configs.into_iter().skip(1));
+        self.cost += cost;
+    }
+}
+
+/// A plan for the meetings (and visits) `v` of `mission`; `None` when a
+/// round finds no walk, the task asks what rounds cannot give (goals held
+/// for good), or a limit stops it.
+pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Toured> {
+    let env = &mission.environment;
+    let n = mission.robots.len();
+    if env.regions.len() > u16::MAX as usize || n == 0 || !v.held.is_empty() {
+        return None;
+    }
+    let allowed = crate::tours::allowed_of(mission, &v.never);
+    if let Some(never) = crate::tours::forbidden_start(mission, &allowed) {
+        return Some(never);
+    }
+    // The bound, and whether every region can be reached at all: the
+    // visits of every meeting's regions.
+    let relaxed = Visits {
+        forever: v
+            .forever
+            .iter()
+            .chain(v.meetings.iter().flatten())
+            .cloned()
+            .collect(),
+        meetings: Vec::new(),
+        meeting_names: Vec::new(),
+        names: [
+            v.names[0]
+                .iter()
+                .cloned()
+                .chain(
+                    v.meetings
+                        .iter()
+                        .zip(&v.meeting_names)
+                        .flat_map(|(m, name)| std::iter::repeat_n(name.clone(), m.len())),
+                )
+                .collect(),
+            v.names[1].clone(),
+            v.names[2].clone(),
+        ],
+        ..v.clone()
+    };
+    let bound = match crate::tours::plan(mission, &relaxed, limits) {
+        Some(Toured::Never(reason)) => return Some(Toured::Never(reason)),
+        Some(Toured::Plan(_, bound)) => bound,
+        None => 0,
+    };
+    let starts: Vec<usize> = mission.robots.iter().map(|r| r.start.index()).collect();
+    let metrics = Metrics::new(mission, &allowed);
+    let mut near = Nearest::new(mission, &allowed, &metrics, &starts);
+    let counted = |atom: &Atom| -> Vec<bool> { (0..n).map(|i| atom.counts(mission, i)).collect() };
+    // Each meeting's regions, distinct, each the one of its atom nearest
+    // the robots it counts.
+    let mut rounds: Vec<Vec<Spot>> = Vec::new();
+    for (k, meeting) in v.meetings.iter().enumerate() {
+        let mut spots: Vec<Spot> = Vec::new();
+        for atom in meeting {
+            let taken: Vec<usize> = spots.iter().map(|s| s.at).collect();
+            let at = near.region(atom, &|r| taken.contains(&r))?;
+            spots.push(Spot {
+                at,
+                eligible: counted(atom),
+            });
+        }
+        if spots.len() > n {
+            return Some(Toured::Never(format!(
+                "'{}' asks for {} regions taken at once, and the team has {n} robots",
+                v.meeting_names[k],
+                spots.len()
+            )));
+        }
+        rounds.push(spots);
+    }
+    let single = |atom: &Atom, near: &mut Nearest<'_>| -> Option<Vec<Spot>> {
+        Some(vec![Spot {
+            at: near.region(atom, &|_| false)?,
+            eligible: counted(atom),
+        }])
+    };
+    for atom in &v.forever {
+        rounds.push(single(atom, &mut near)?);
+    }
+    let once: Vec<Vec<Spot>> = v
+        .once
+        .iter()
+        .map(|a| single(a, &mut near))
+        .collect::<Option<_>>()?;
+    // Each spot's distance field, per metric.
+    let field = |m: usize, at: usize| metrics.list[m].field(&[at]);
+    let fields = |spots: &[Spot]| -> Vec<Vec<Box<[u32]>>> {
+        spots
+            .iter()
+            .map(|s| (0..metrics.list.len()).map(|m| field(m, s.at)).collect())
+            .collect()
+    };
+    let round_fields: Vec<Vec<Vec<Box<[u32]>>>> = rounds.iter().map(|r| fields(r)).collect();
+    let once_fields: Vec<Vec<Vec<Box<[u32]>>>> = once.iter().map(|r| fields(r)).collect();
+    if limits.reached(0, 0).is_some() {
+        return None;
+    }
+    let assign =
+        |at: &[usize], spots: &[Spot], f: &[Vec<Box<[u32]>>]| assigned(at, spots, f, &metrics.of);
+    // The order of the rounds, played without walking from where the
+    // once-visits leave the robots (themselves played in their order).
+    let mut at = starts.clone();
+    for (spots, f) in once.iter().zip(&once_fields) {
+        for (i, s) in assign(&at, spots, f)?.0 {
+            at[i] = s;
+        }
+    }
+    let mut order: Vec<usize> = Vec::with_capacity(rounds.len());
+    let mut left: Vec<usize> = (0..rounds.len()).collect();
+    while !left.is_empty() {
+        let mut best: Option<(u64, usize, Moves)> = None;
+        for (k, &r) in left.iter().enumerate() {
+            let Some((moves, cost)) = assign(&at, &rounds[r], &round_fields[r]) else {
+                continue;
+            };
+            if best.as_ref().is_none_or(|b| cost < b.0) {
+                best = Some((cost, k, moves));
+            }
+            if cost == 0 {
+                break;
+            }
+        }
+        let (_, k, moves) = best?;
+        for (i, s) in moves {
+            at[i] = s;
+        }
+        order.push(left.remove(k));
+        if order.len() % 16 == 0 && limits.reached(0, 0).is_some() {
+            return None;
+        }
+    }
+    let home = at;
+    // The walks: the prefix through the once-visits to the homes, the
+    // cycle through the rounds and back home.
+    let dists: Vec<&crate::distances::Distances> = metrics.list.iter().collect();
+    let walk = |from: &[usize], ends: &[usize], first: &[usize]| {
+        let legs: Vec<Leg> = ends
+            .iter()
+            .map(|&end| Leg {
+                waypoints: Vec::new(),
+                end,
+            })
+            .collect();
+        let mut order: Vec<usize> = first.to_vec();
+        order.extend((0..n).filter(|i| !first.contains(i)));
+        walk_team(
+            mission,
+            &allowed,
+            &dists,
+            &metrics.of,
+            from,
+            &legs,
+            order,
+            0,
+            None,
+            limits,
+        )
+        .or_else(|| {
+            walk_team_at_once(
+                mission,
+                &allowed,
+                &dists,
+                &metrics.of,
+                from,
+                ends,
+                None,
+                limits,
+            )
+        })
+    };
+    let play = |walked: &mut Walked, spots: &[Spot], f: &[Vec<Box<[u32]>>]| -> Option<()> {
+        let from = walked.at();
+        let (moves, _) = assign(&from, spots, f)?;
+        let mut ends = from.clone();
+        let mut movers = Vec::new();
+        for &(i, s) in &moves {
+            ends[i] = s;
+            if from[i] != s {
+                movers.push(i);
+            }
+        }
+        if movers.is_empty() {
+            return Some(());
+        }
+        walked.extend(walk(&from, &ends, &movers)?);
+        Some(())
+    };
+    let to_u16 = |c: &[usize]| c.iter().map(|&r| r as u16).collect::<Vec<u16>>();
+    let mut prefix = Walked {
+        configs: vec![to_u16(&starts)],
+        cost: 0,
+    };
+    for (spots, f) in once.iter().zip(&once_fields) {
+        play(&mut prefix, spots, f)?;
+    }
+    let from = prefix.at();
+    if from != home {
+        let movers: Vec<usize> = (0..n).filter(|&i| from[i] != home[i]).collect();
+        prefix.extend(walk(&from, &home, &movers)?);
+    }
+    let mut cycle = Walked {
+        configs: vec![to_u16(&home)],
+        cost: 0,
+    };
+    for &r in &order {
+        if limits.reached(0, 0).is_some() {
+            return None;
+        }
+        play(&mut cycle, &rounds[r], &round_fields[r])?;
+    }
+    let from = cycle.at();
+    if from != home {
+        let movers: Vec<usize> = (0..n).filter(|&i| from[i] != home[i]).collect();
+        cycle.extend(walk(&from, &home, &movers)?);
+    }
+    let mut round = cycle.configs;
+    if round.len() > 1 {
+        round.pop();
+    }
+    Some(Toured::Plan(
+        Shuttled {
+            configs: prefix.configs,
+            cycle: round,
+            prefix_cost: prefix.cost,
+            cycle_cost: cycle.cost,
+            at: std::time::Instant::now(),
+        },
+        bound,
+    ))
+}
+
+/// Who takes which spot from the regions `at`: a robot standing on a spot
+/// it counts for stays there, the other spots go to the other robots by a
+/// minimum-cost assignment of their distances. The pairs (robot, region)
+/// and their cost; `None` when some spot has no robot left that can get
+/// there.
+fn assigned(
+    at: &[usize],
+    spots: &[Spot],
+    fields: &[Vec<Box<[u32]>>],
+    metric_of: &[usize],
+) -> Option<(Moves, u64)> {
+    let n = at.len();
+    let mut pairs: Moves = Vec::new();
+    let mut busy = vec![false; n];
+    let mut open: Vec<usize> = Vec::new();
+    for (k, s) in spots.iter().enumerate() {
+        match (0..n).find(|&i| !busy[i] && at[i] == s.at && s.eligible[i]) {
+            Some(i) => {
+                busy[i] = true;
+                pairs.push((i, s.at));
+            }
+            None => open.push(k),
+        }
+    }
+    if open.is_empty() {
+        return Some((pairs, 0));
+    }
+    let free: Vec<usize> = (0..n).filter(|&i| !busy[i]).collect();
+    let cost: Vec<Vec<u64>> = open
+        .iter()
+        .map(|&k| {
+            free.iter()
+                .map(|&i| {
+                    let d = fields[k][metric_of[i]][at[i]];
+                    if !spots[k].eligible[i] || d == UNREACHABLE {
+                        crate::assignment::INF
+                    } else {
+                        d as u64
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let chosen = crate::assignment::assignment(&cost)?;
+    let mut total = 0u64;
+    for (row, &k) in open.iter().enumerate() {
+        let c = cost[row][chosen[row]];
+        if c >= crate::assignment::INF {
+            return None;
+        }
+        total += c;
+        let i = free[chosen[row]];
+        pairs.push((i, spots[k].at));
+        busy[i] = true;
+    }
+    // A robot that takes no spot but stands on one it does not count for
+    // would share the region with the robot coming there: not this way.
+    if (0..n).any(|j| !busy[j] && pairs.iter().any(|&(_, s)| at[j] == s)) {
+        return None;
+    }
+    Some((pairs, total))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn grid(k: usize, robots: &[&str], task: &str) -> Mission {
+        let cell = |x: usize, y: usize| format!("c{x}_{y}");
+        let mut regions = Vec::new();
+        let mut edges = Vec::new();
+        for y in 0..k {
+            for x in 0..k {
+                regions.push(cell(x, y));
+                if x + 1 < k {
+                    edges.push(format!("[{}, {}]", cell(x, y), cell(x + 1, y)));
+                }
+                if y + 1 < k {
+                    edges.push(format!("[{}, {}]", cell(x, y), cell(x, y + 1)));
+                }
+            }
+        }
+        let robots: String = robots
+            .iter()
+            .enumerate()
+            .map(|(i, s)| format!("  - {{name: R{}, start: {s}}}\n", i + 1))
+            .collect();
+        let text = format!(
+            "environment:\n  regions: [{}]\n  edges: [{}]\nrobots:\n{robots}task: \"{task}\"\n",
+            regions.join(", "),
+            edges.join(", ")
+        );
+        ltlteam_env::parse_mission(&text).unwrap()
+    }
+
+    /// Two meetings far apart and a region never entered: the rounds'
+    /// plan passes the verifier, and its bound is at most its objective.
+    #[test]
+    fn rounds_make_every_meeting_and_pass_the_verifier() {
+        let task = "G F (c0_4 & c1_4) & G F (c4_0 & c4_1) & G F c2_2 & G !c2_3 & F c0_0";
+        let m = grid(5, &["c0_1", "c1_0", "c3_3"], task);
+        let v = crate::tours::shape(&m).expect("a task of meetings");
+        assert_eq!(v.meetings.len(), 2);
+        let Some(Toured::Plan(s, bound)) = plan(&m, &v, &Limits::default()) else {
+            panic!("no plan");
+        };
+        let p = crate::anytime::shuttled_plan(&m, &s);
+        let check = crate::engines::to_check(&m, &p);
+        crate::verify::verify(&m, &check).expect("verified");
+        assert!(bound <= p.objective, "{bound} > {}", p.objective);
+        assert!(bound > 0);
+    }
+
+    /// A meeting of more regions than robots never holds.
+    #[test]
+    fn a_meeting_larger_than_the_team_is_infeasible() {
+        let m = grid(4, &["c0_0", "c1_0"], "G F (c0_3 & c1_3 & c2_3)");
+        let v = crate::tours::shape(&m).unwrap();
+        match plan(&m, &v, &Limits::default()) {
+            Some(Toured::Never(reason)) => assert!(reason.contains("3 regions"), "{reason}"),
+            _ => panic!("expected infeasible"),
+        }
+    }
+}
