@@ -10,7 +10,9 @@ N distinct goal cells (seeded), and a task in one of four forms:
               the cells left on small maps), each
               visited again and again, and K/10 other cells never
               entered: G F t1 & ... & G F tK & G !x1 & ... & G !xM
-              (--held H: also F G (R1@h1 & ... & RH@hH))
+              (--held H: also F G (R1@h1 & ... & RH@hH); --meetings M:
+              also M pairs of cells, each taken at one instant again
+              and again, G F (a1 & b1) & ... & G F (aM & bM))
   ltl         what MAPF solvers cannot express: surveillance of four
               aisles (groups of the longest horizontal runs of free
               cells, spread over the map), a pair of neighbouring cells
@@ -46,6 +48,7 @@ def main():
     ap.add_argument("seed", type=int)
     ap.add_argument("form", choices=["labeled", "per-robot", "anonymous", "counting", "visits", "ltl"])
     ap.add_argument("--targets", type=int, help="cells visited forever (the visits form)")
+    ap.add_argument("--meetings", type=int, default=0, help="pairs of cells taken at one instant again and again (the visits form): G F (a1 & b1) & ...")
     ap.add_argument("--held", type=int, default=0, help="robots R1..RH that also hold goals of their own for good (the visits form): F G (R1@h1 & ... & RH@hH)")
     ap.add_argument("--map-name", help="the map's path as the mission names it")
     ap.add_argument("--scen", help="also write the starts and goals as a MovingAI scenario")
@@ -85,15 +88,16 @@ def main():
         cells = [c for c in cells if c not in taken]
     if a.form == "visits":
         k = a.targets or min(2 * a.n, (len(cells) - a.n) // 2)
-        picked = rnd.sample(cells, a.n + k + a.held + k // 10)
+        picked = rnd.sample(cells, a.n + k + a.held + 2 * a.meetings + k // 10)
         starts, goals = picked[: a.n], picked[a.n : a.n + k]
         holds = picked[a.n + k : a.n + k + a.held]
-        picked = picked[: a.n + k] + picked[a.n + k + a.held :]
+        meets = picked[a.n + k + a.held : a.n + k + a.held + 2 * a.meetings]
+        picked = picked[: a.n + k] + picked[a.n + k + a.held + 2 * a.meetings :]
         # Avoided cells that keep every start and goal reachable from the
         # first start (a task that a wall of them made infeasible tests
         # nothing here).
         free, avoided = set(cells), []
-        wanted = set(starts) | set(goals) | set(holds)
+        wanted = set(starts) | set(goals) | set(holds) | set(meets)
         for x in picked[a.n + k :]:
             free.discard(x)
             seen, todo = {starts[0]}, [starts[0]]
@@ -128,7 +132,8 @@ def main():
     elif a.form == "counting":
         task = f"F G goals>={a.n}"
     elif a.form == "visits":
-        task = " & ".join([f"G F {name(g)}" for g in goals] + [f"G !{name(x)}" for x in avoided])
+        pairs = [f"G F ({name(meets[2 * j])} & {name(meets[2 * j + 1])})" for j in range(a.meetings)]
+        task = " & ".join([f"G F {name(g)}" for g in goals] + pairs + [f"G !{name(x)}" for x in avoided])
         if holds:
             task = "F G (" + " & ".join(f"R{i + 1}@{name(h)}" for i, h in enumerate(holds)) + ") & " + task
     else:

@@ -32,6 +32,9 @@ use crate::timed_walks::{walk_team, walk_team_at_once, Leg};
 use crate::tours::{Metrics, Nearest, Toured, Visits};
 use ltlteam_env::Mission;
 
+/// Fields kept for the walks at most (then dropped all at once).
+const KEPT_FIELDS: usize = 2048;
+
 /// Who goes where in a round: (robot, region) pairs.
 type Moves = Vec<(usize, usize)>;
 
@@ -197,7 +200,23 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
     // The walks: the prefix through the once-visits to the homes, the
     // cycle through the rounds and back home.
     let dists: Vec<&crate::distances::Distances> = metrics.list.iter().collect();
+    // The walks' fields by (metric, end), kept across the rounds: most
+    // robots wait where they were.
+    let known = std::cell::RefCell::new(crate::timed_walks::Fields::default());
     let walk = |from: &[usize], ends: &[usize], first: &[usize]| {
+        {
+            let mut known = known.borrow_mut();
+            if known.len() > KEPT_FIELDS {
+                known.clear();
+            }
+            for i in 0..n {
+                let key = (metrics.of[i], ends[i]);
+                known
+                    .entry(key)
+                    .or_insert_with(|| metrics.list[key.0].field(&[key.1]));
+            }
+        }
+        let known = known.borrow();
         let legs: Vec<Leg> = ends
             .iter()
             .map(|&end| Leg {
@@ -216,7 +235,7 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
             &legs,
             order,
             0,
-            None,
+            Some(&known),
             limits,
         )
         .or_else(|| {
@@ -227,7 +246,7 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
                 &metrics.of,
                 from,
                 ends,
-                None,
+                Some(&known),
                 limits,
             )
         })

@@ -95,6 +95,7 @@ pub(crate) fn walk_team(
     let mut order = order;
     // Each robot's fields from its stops, kept across the attempts.
     let mut fields: Vec<Option<Vec<Cow<'_, [u32]>>>> = vec![None; n];
+    let units: Vec<u32> = mission.classes.iter().map(class_unit).collect();
     for _ in 0..ATTEMPTS {
         let mut table = Table::default();
         for &s in from {
@@ -120,7 +121,17 @@ pub(crate) fn walk_team(
                     })
                     .collect()
             });
-            match search(mission, &allowed[i], own, i, from[i], &legs[i], &table) {
+            let unit = units[mission.robots[i].class.index()];
+            match search(
+                mission,
+                &allowed[i],
+                own,
+                i,
+                from[i],
+                &legs[i],
+                &table,
+                unit,
+            ) {
                 Some(path) => {
                     table.add(&path);
                     paths[i] = path;
@@ -247,7 +258,8 @@ pub(crate) fn walk_team_at_once(
 
 /// Robot `i`'s walk from `start` through its leg around `table` (`fields`:
 /// the distances from each of its stops): its region at each instant
-/// from 0 to its arrival.
+/// from 0 to its arrival (`unit`: the class's cheapest move).
+#[allow(clippy::too_many_arguments)]
 fn search(
     mission: &Mission,
     allowed: &[bool],
@@ -256,6 +268,7 @@ fn search(
     start: usize,
     leg: &Leg,
     table: &Table,
+    unit: u32,
 ) -> Option<Vec<u16>> {
     let class = &mission.classes[mission.robots[i].class.index()];
     let env = &mission.environment;
@@ -281,7 +294,7 @@ fn search(
         k
     };
     let horizon = table.last.values().copied().max().unwrap_or(0)
-        + 2 * h(start, advance(start, 0))?.min(1 << 20) as u32 / class_unit(class).max(1)
+        + 2 * h(start, advance(start, 0))?.min(1 << 20) as u32 / unit.max(1)
         + 64;
     // Nodes: (region, instant, stop), parent.
     let mut nodes: Vec<(u16, u32, u16, u32)> = Vec::new();
