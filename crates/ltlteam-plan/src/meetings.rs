@@ -197,6 +197,18 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
         }
     }
     let home = at;
+    // The order improved on the cycle itself, from the homes and back.
+    let back: Vec<Box<[u32]>> = (0..n)
+        .map(|i| metrics.list[metrics.of[i]].field(&[home[i]]))
+        .collect();
+    let cycle = Cycle {
+        home: &home,
+        rounds: &rounds,
+        fields: &round_fields,
+        back: &back,
+        metric_of: &metrics.of,
+    };
+    let order = cycle.improved(order, limits);
     // The walks: the prefix through the once-visits to the homes, the
     // cycle through the rounds and back home.
     let dists: Vec<&crate::distances::Distances> = metrics.list.iter().collect();
@@ -310,6 +322,88 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
         },
         bound,
     ))
+}
+
+/// Rounds times robots the order's local search may evaluate, at most
+/// (an estimate costs about as much as its rounds times the team).
+const ORDER_BUDGET: usize = 4_000_000;
+
+/// Orders of a stretch this long at most are tried by the local search.
+const ORDER_WINDOW: usize = 8;
+
+/// The cycle's rounds, for the local search on their order.
+struct Cycle<'a> {
+    home: &'a [usize],
+    rounds: &'a [Vec<Spot>],
+    fields: &'a [Vec<Vec<Box<[u32]>>>],
+    /// Per robot, the field from its home.
+    back: &'a [Box<[u32]>],
+    metric_of: &'a [usize],
+}
+
+impl Cycle<'_> {
+    /// The cycle's cost in distances for the rounds in `order`: each
+    /// round's assignment from where the last left the robots, then every
+    /// robot home. `None` when a round has no assignment.
+    fn estimate(&self, order: &[usize]) -> Option<u64> {
+        let mut at = self.home.to_vec();
+        let mut total = 0u64;
+        for &r in order {
+            let (moves, cost) = assigned(&at, &self.rounds[r], &self.fields[r], self.metric_of)?;
+            total += cost;
+            for (i, s) in moves {
+                at[i] = s;
+            }
+        }
+        for (i, &a) in at.iter().enumerate() {
+            let d = self.back[i][a];
+            if d == UNREACHABLE {
+                return None;
+            }
+            total += d as u64;
+        }
+        Some(total)
+    }
+
+    /// `order` after moves of one round to a place a few rounds away and
+    /// reversals of short stretches, each kept while it lowers the
+    /// estimate (Or-opt and 2-opt on the rounds), within
+    /// [`ORDER_BUDGET`].
+    fn improved(&self, mut order: Vec<usize>, limits: &Limits) -> Vec<usize> {
+        let q = order.len();
+        let Some(mut best) = self.estimate(&order) else {
+            return order;
+        };
+        let mut evaluations = 0usize;
+        let budget = ORDER_BUDGET / (q * self.home.len()).max(1);
+        let mut improved = true;
+        while improved {
+            improved = false;
+            for i in 0..q {
+                for j in i + 1..q.min(i + ORDER_WINDOW + 1) {
+                    if evaluations >= budget || limits.reached(0, 0).is_some() {
+                        return order;
+                    }
+                    let mut moved = order.clone();
+                    let r = moved.remove(i);
+                    moved.insert(j, r);
+                    let mut reversed = order.clone();
+                    reversed[i..=j].reverse();
+                    evaluations += 2;
+                    for candidate in [moved, reversed] {
+                        if let Some(c) = self.estimate(&candidate) {
+                            if c < best {
+                                best = c;
+                                order = candidate;
+                                improved = true;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        order
+    }
 }
 
 /// Who takes which spot from the regions `at`: a robot standing on a spot
