@@ -389,8 +389,8 @@ fn routed_plans(
     // A task of visits: robots walking tours through them (with their
     // bound, which holds for every team run of the task; not for a
     // revision's, whose history may have made some visits already).
-    if let Some(visits) =
-        crate::tours::shape(mission).filter(|v| !v.forever.is_empty() || !v.meetings.is_empty())
+    if let Some(visits) = crate::tours::shape(mission)
+        .filter(|v| !v.forever.is_empty() || !v.meetings.is_empty() || !v.responses.is_empty())
     {
         if let Some(crate::tours::Toured::Plan(toured, tour_bound)) =
             crate::tours::plan(mission, &visits, limits)
@@ -435,7 +435,7 @@ pub(crate) fn toured(
     // The team's figures: robots the task names in blocks of their own.
     let mut named = vec![false; mission.robots.len()];
     let atoms = visits.forever.iter().chain(&visits.once);
-    let met = visits.meetings.iter().flatten();
+    let met = visits.meetings.iter().flatten().chain(&visits.responses);
     for a in atoms.chain(&visits.never).chain(&visits.held).chain(met) {
         if let crate::atoms::Who::Robot(i) = a.who {
             named[i] = true;
@@ -456,10 +456,10 @@ pub(crate) fn toured(
         _ => "the task's automaton would grow past the translator's budget".to_owned(),
     };
     let found = crate::tours::plan(mission, visits, &options.limits);
-    let walks = if visits.meetings.is_empty() {
+    let walks = if visits.meetings.is_empty() && visits.responses.is_empty() {
         "tours through the task's visits"
     } else {
-        "rounds through the task's meetings and visits"
+        "rounds or tours through the task's meetings, responses and visits"
     };
     let finish = |mut stats: Stats, outcome: Outcome| {
         stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;

@@ -63,6 +63,11 @@ pub struct Visits {
     pub meetings: Vec<Vec<Atom>>,
     /// The names of the meetings as the task writes them.
     pub meeting_names: Vec<String>,
+    /// `G (x -> F y)`: the `y`s (a plan that visits them again and again
+    /// holds these, whatever `x`), and their names.
+    pub responses: Vec<Atom>,
+    /// The names of the responses' `y`s.
+    pub response_names: Vec<String>,
 }
 
 /// The task of `mission` as visits, when it is a conjunction of `G F a`,
@@ -87,7 +92,7 @@ pub fn shape(mission: &Mission) -> Option<Visits> {
     };
     part(mission, &store, f, &mut v)?;
     let any = !v.forever.is_empty() || !v.once.is_empty() || !v.held.is_empty();
-    (any || !v.meetings.is_empty()).then_some(v)
+    (any || !v.meetings.is_empty() || !v.responses.is_empty()).then_some(v)
 }
 
 fn part(mission: &Mission, store: &Store, f: FormulaId, v: &mut Visits) -> Option<()> {
@@ -124,6 +129,11 @@ fn always(mission: &Mission, store: &Store, g: FormulaId, v: &mut Visits) -> Opt
         Node::And(parts) => parts.iter().try_for_each(|&p| always(mission, store, p, v)),
         Node::Globally(h) => always(mission, store, *h, v),
         Node::Finally(h) => v.again(mission, store, *h),
+        // A response: `x -> F y`, or as `!x | F y`.
+        Node::Implies(_, y) => v.response(mission, store, *y),
+        Node::Or(parts) if parts.len() == 2 && matches!(store.node(parts[0]), Node::Not(_)) => {
+            v.response(mission, store, parts[1])
+        }
         Node::Not(h) => {
             let parts: Vec<FormulaId> = match store.node(*h) {
                 Node::Or(parts) => parts.to_vec(),
@@ -149,6 +159,17 @@ fn plain(mission: &Mission, name: &str) -> Option<Atom> {
 }
 
 impl Visits {
+    /// The `F y` of a response `G (x -> F y)`.
+    fn response(&mut self, mission: &Mission, store: &Store, f: FormulaId) -> Option<()> {
+        let Node::Finally(y) = store.node(f) else {
+            return None;
+        };
+        let (atom, name) = place(mission, store, *y)?;
+        self.responses.push(atom);
+        self.response_names.push(name);
+        Some(())
+    }
+
     /// `G F x`: a visit, or a meeting when `x` is a conjunction of atoms.
     fn again(&mut self, mission: &Mission, store: &Store, x: FormulaId) -> Option<()> {
         let Node::And(parts) = store.node(x) else {
@@ -474,6 +495,9 @@ pub(crate) fn forbidden_start(mission: &Mission, allowed: &[Vec<bool>]) -> Optio
 /// A plan for the visits `v` of `mission`. `None` when a walk finds no
 /// way or a limit stops it.
 pub fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Toured> {
+    if !v.responses.is_empty() {
+        return with_responses(mission, v, limits);
+    }
     if !v.meetings.is_empty() {
         return crate::meetings::plan(mission, v, limits);
     }
@@ -682,6 +706,36 @@ pub fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Toured> {
     };
     let routed = walk_all(&walks, &problem, shares)?;
     Some(Toured::Plan(routed, bound))
+}
+
+/// A task with responses `G (x -> F y)`: any plan that visits every `y`
+/// again and again holds them, so the plan is that of the task with the
+/// `y`s as visits (none when those visits cannot be made: the task may
+/// still hold with `x` never true), and the bound that of the task
+/// without the responses, which every team run of the task also holds.
+fn with_responses(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Toured> {
+    let mut strong = v.clone();
+    strong.forever.append(&mut strong.responses);
+    strong.names[Kind::Forever as usize].append(&mut strong.response_names);
+    let Some(Toured::Plan(planned, _)) = plan(mission, &strong, limits) else {
+        return None;
+    };
+    let weak = Visits {
+        responses: Vec::new(),
+        response_names: Vec::new(),
+        ..v.clone()
+    };
+    let asks = !weak.forever.is_empty() || !weak.once.is_empty() || !weak.held.is_empty();
+    let bound = if asks || !weak.meetings.is_empty() {
+        match plan(mission, &weak, limits) {
+            Some(Toured::Never(reason)) => return Some(Toured::Never(reason)),
+            Some(Toured::Plan(_, bound)) => bound,
+            None => 0,
+        }
+    } else {
+        0
+    };
+    Some(Toured::Plan(planned, bound))
 }
 
 /// The indices of the `keep` smallest pairs of `by` (distance, index),
@@ -1683,11 +1737,14 @@ mod tests {
         assert_eq!((held.forever.len(), held.held.len()), (1, 2));
         assert!(shape(&mission("G F c & F G d>=2")).is_none());
         assert!(shape(&mission("G F c & F G (d | e)")).is_none());
-        assert!(shape(&mission("G F c & G (b -> F d)")).is_none());
+        assert!(shape(&mission("G F c & G (b -> F d)")).is_some());
         let met = shape(&mission("G F (c & d) & G F (d & R1@e)")).expect("meetings");
         assert_eq!(met.meetings.len(), 2);
         assert_eq!(met.meeting_names, ["c & d", "d & R1@e"]);
         assert!(shape(&mission("G F (c & (d | e))")).is_none());
+        let answers = shape(&mission("G (c -> F d) & G (b -> F (e | f)) & G F a")).unwrap();
+        assert_eq!(answers.response_names, ["d", "e | f"]);
+        assert!(shape(&mission("G (c -> X d)")).is_none());
         assert!(shape(&mission("G !b")).is_none());
         assert!(shape(&mission("G F (R1@c | d)")).is_none());
     }
