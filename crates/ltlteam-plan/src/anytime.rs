@@ -436,6 +436,7 @@ pub(crate) fn toured(
     let mut named = vec![false; mission.robots.len()];
     let atoms = visits.forever.iter().chain(&visits.once);
     let met = visits.meetings.iter().flatten().chain(&visits.responses);
+    let met = met.chain(visits.chains.iter().flatten());
     for a in atoms.chain(&visits.never).chain(&visits.held).chain(met) {
         if let crate::atoms::Who::Robot(i) = a.who {
             named[i] = true;
@@ -456,10 +457,11 @@ pub(crate) fn toured(
         _ => "the task's automaton would grow past the translator's budget".to_owned(),
     };
     let found = crate::tours::plan(mission, visits, &options.limits);
-    let walks = if visits.meetings.is_empty() && visits.responses.is_empty() {
+    let rounds = !visits.meetings.is_empty() || !visits.chains.is_empty();
+    let walks = if !rounds && visits.responses.is_empty() {
         "tours through the task's visits"
     } else {
-        "rounds or tours through the task's meetings, responses and visits"
+        "rounds or tours through the task's meetings, sequences, responses and visits"
     };
     let finish = |mut stats: Stats, outcome: Outcome| {
         stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;

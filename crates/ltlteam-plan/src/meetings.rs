@@ -88,6 +88,14 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
             .collect(),
         meetings: Vec::new(),
         meeting_names: Vec::new(),
+        once: v
+            .once
+            .iter()
+            .chain(v.chains.iter().flatten())
+            .cloned()
+            .collect(),
+        chains: Vec::new(),
+        chain_names: Vec::new(),
         names: [
             v.names[0]
                 .iter()
@@ -99,7 +107,16 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
                         .flat_map(|(m, name)| std::iter::repeat_n(name.clone(), m.len())),
                 )
                 .collect(),
-            v.names[1].clone(),
+            v.names[1]
+                .iter()
+                .cloned()
+                .chain(
+                    v.chains
+                        .iter()
+                        .zip(&v.chain_names)
+                        .flat_map(|(c, name)| std::iter::repeat_n(name.clone(), c.len())),
+                )
+                .collect(),
             v.names[2].clone(),
         ],
         ..v.clone()
@@ -144,9 +161,13 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
     for atom in &v.forever {
         rounds.push(single(atom, &mut near)?);
     }
+    // Once-visits, then each chain's places in its order: rounds played
+    // one after the other, so each place of a chain is reached after the
+    // one before.
     let once: Vec<Vec<Spot>> = v
         .once
         .iter()
+        .chain(v.chains.iter().flatten())
         .map(|a| single(a, &mut near))
         .collect::<Option<_>>()?;
     // Each spot's distance field, per metric.
@@ -164,14 +185,35 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
     }
     let assign =
         |at: &[usize], spots: &[Spot], f: &[Vec<Box<[u32]>>]| assigned(at, spots, f, &metrics.of);
-    // The order of the rounds, played without walking from where the
-    // once-visits leave the robots (themselves played in their order).
+    // The once-visits' order: each next the cheapest to reach of the
+    // singles left and the chains' next places, played without walking.
+    let mut heads: Vec<std::ops::Range<usize>> = (0..v.once.len()).map(|k| k..k + 1).collect();
+    let mut first = v.once.len();
+    for c in &v.chains {
+        heads.push(first..first + c.len());
+        first += c.len();
+    }
     let mut at = starts.clone();
-    for (spots, f) in once.iter().zip(&once_fields) {
-        for (i, s) in assign(&at, spots, f)?.0 {
+    let mut once_order: Vec<usize> = Vec::with_capacity(once.len());
+    while heads.iter().any(|h| !h.is_empty()) {
+        let mut best: Option<(u64, usize, Moves)> = None;
+        for (k, h) in heads.iter().enumerate().filter(|(_, h)| !h.is_empty()) {
+            let Some((moves, cost)) = assign(&at, &once[h.start], &once_fields[h.start]) else {
+                continue;
+            };
+            if best.as_ref().is_none_or(|b| cost < b.0) {
+                best = Some((cost, k, moves));
+            }
+        }
+        let (_, k, moves) = best?;
+        for (i, s) in moves {
             at[i] = s;
         }
+        once_order.push(heads[k].start);
+        heads[k].start += 1;
     }
+    // The order of the rounds, played without walking from where the
+    // once-visits leave the robots.
     let mut order: Vec<usize> = Vec::with_capacity(rounds.len());
     let mut left: Vec<usize> = (0..rounds.len()).collect();
     while !left.is_empty() {
@@ -285,8 +327,8 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
         configs: vec![to_u16(&starts)],
         cost: 0,
     };
-    for (spots, f) in once.iter().zip(&once_fields) {
-        play(&mut prefix, spots, f)?;
+    for &k in &once_order {
+        play(&mut prefix, &once[k], &once_fields[k])?;
     }
     let from = prefix.at();
     if from != home {

@@ -30,7 +30,11 @@ pub fn plan_with_progress(
     // holds: robots walk tours through them, no automaton built.
     if options.automaton.is_none() {
         if let Some(v) = crate::tours::shape(mission) {
-            let parts = v.forever.len() + v.once.len() + v.meetings.len() + v.responses.len();
+            let parts = v.forever.len()
+                + v.once.len()
+                + v.meetings.len()
+                + v.responses.len()
+                + v.chains.iter().map(Vec::len).sum::<usize>();
             let why = if v.relabelled_atoms > ltlteam_automata::MAX_ATOMS {
                 Some(TranslateError::TooManyAtoms(v.atoms))
             } else if parts > 64 {

@@ -68,6 +68,11 @@ pub struct Visits {
     pub responses: Vec<Atom>,
     /// The names of the responses' `y`s.
     pub response_names: Vec<String>,
+    /// `F (a & F (b & F c))`: places to reach once, in order (planned in
+    /// rounds, `meetings.rs`).
+    pub chains: Vec<Vec<Atom>>,
+    /// The names of the chains ("a, then b").
+    pub chain_names: Vec<String>,
 }
 
 /// The task of `mission` as visits, when it is a conjunction of `G F a`,
@@ -92,7 +97,8 @@ pub fn shape(mission: &Mission) -> Option<Visits> {
     };
     part(mission, &store, f, &mut v)?;
     let any = !v.forever.is_empty() || !v.once.is_empty() || !v.held.is_empty();
-    (any || !v.meetings.is_empty() || !v.responses.is_empty()).then_some(v)
+    let more = !v.meetings.is_empty() || !v.responses.is_empty() || !v.chains.is_empty();
+    (any || more).then_some(v)
 }
 
 fn part(mission: &Mission, store: &Store, f: FormulaId, v: &mut Visits) -> Option<()> {
@@ -117,7 +123,16 @@ fn part(mission: &Mission, store: &Store, f: FormulaId, v: &mut Visits) -> Optio
                 }
                 _ => None,
             },
-            _ => v.visit(place(mission, store, *g)?, Kind::Once),
+            _ => {
+                let (mut atoms, mut names) = chain(mission, store, *g)?;
+                if atoms.len() == 1 {
+                    v.visit((atoms.remove(0), names.remove(0)), Kind::Once)
+                } else {
+                    v.chains.push(atoms);
+                    v.chain_names.push(names.join(", then "));
+                    Some(())
+                }
+            }
         },
         _ => None,
     }
@@ -150,6 +165,29 @@ fn always(mission: &Mission, store: &Store, g: FormulaId, v: &mut Visits) -> Opt
         }
         _ => None,
     }
+}
+
+/// The operand of an `F`: a place, or `p & F q` with `p` a place and `q`
+/// such an operand again (a chain of places to reach in order); the
+/// places and their names.
+fn chain(mission: &Mission, store: &Store, f: FormulaId) -> Option<(Vec<Atom>, Vec<String>)> {
+    let Node::And(parts) = store.node(f) else {
+        let (atom, name) = place(mission, store, f)?;
+        return Some((vec![atom], vec![name]));
+    };
+    let [a, b] = parts[..] else {
+        return None;
+    };
+    let (here, rest) = match (store.node(a), store.node(b)) {
+        (_, Node::Finally(r)) => (a, *r),
+        (Node::Finally(r), _) => (b, *r),
+        _ => return None,
+    };
+    let (atom, name) = place(mission, store, here)?;
+    let (mut atoms, mut names) = chain(mission, store, rest)?;
+    atoms.insert(0, atom);
+    names.insert(0, name);
+    Some((atoms, names))
 }
 
 /// A plain atom of one robot's presence (no count, no compound).
@@ -498,7 +536,7 @@ pub fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Toured> {
     if !v.responses.is_empty() {
         return with_responses(mission, v, limits);
     }
-    if !v.meetings.is_empty() {
+    if !v.meetings.is_empty() || !v.chains.is_empty() {
         return crate::meetings::plan(mission, v, limits);
     }
     let env = &mission.environment;
@@ -1745,6 +1783,10 @@ mod tests {
         let answers = shape(&mission("G (c -> F d) & G (b -> F (e | f)) & G F a")).unwrap();
         assert_eq!(answers.response_names, ["d", "e | f"]);
         assert!(shape(&mission("G (c -> X d)")).is_none());
+        let steps = shape(&mission("F (c & F (d & F e)) & F (a | b)")).unwrap();
+        assert_eq!(steps.chain_names, ["c, then d, then e"]);
+        assert_eq!(steps.once.len(), 1);
+        assert!(shape(&mission("F (c & d)")).is_none());
         assert!(shape(&mission("G !b")).is_none());
         assert!(shape(&mission("G F (R1@c | d)")).is_none());
     }
