@@ -65,12 +65,11 @@ impl Walked {
 }
 
 /// A plan for the meetings (and visits) `v` of `mission`; `None` when a
-/// round finds no walk, the task asks what rounds cannot give (goals held
-/// for good), or a limit stops it.
+/// round finds no walk or a limit stops it.
 pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Toured> {
     let env = &mission.environment;
     let n = mission.robots.len();
-    if env.regions.len() > u16::MAX as usize || n == 0 || !v.held.is_empty() {
+    if env.regions.len() > u16::MAX as usize || n == 0 {
         return None;
     }
     let allowed = crate::tours::allowed_of(mission, &v.never);
@@ -127,6 +126,45 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
         None => 0,
     };
     let starts: Vec<usize> = mission.robots.iter().map(|r| r.start.index()).collect();
+    // Goals held for good: each by a robot of its own (a minimum-cost
+    // assignment from the starts), which walks there first and never
+    // leaves; the others keep off the held regions, and the rounds are
+    // theirs.
+    let mut hold: Vec<Option<usize>> = vec![None; n];
+    let mut allowed = allowed;
+    if !v.held.is_empty() {
+        let m0 = Metrics::new(mission, &allowed);
+        let mut near0 = Nearest::new(mission, &allowed, &m0, &starts);
+        let mut spots: Vec<Spot> = Vec::new();
+        for atom in &v.held {
+            let taken: Vec<usize> = spots.iter().map(|s| s.at).collect();
+            let at = near0.region(atom, &|r| taken.contains(&r))?;
+            spots.push(Spot {
+                at,
+                eligible: (0..n).map(|i| atom.counts(mission, i)).collect(),
+            });
+        }
+        let f: Vec<Vec<Box<[u32]>>> = spots
+            .iter()
+            .map(|s| m0.list.iter().map(|d| d.field(&[s.at])).collect())
+            .collect();
+        for (i, r) in assigned(&starts, &spots, &f, &m0.of)?.0 {
+            hold[i] = Some(r);
+        }
+        drop(near0);
+        let held: Vec<usize> = hold.iter().flatten().copied().collect();
+        for (i, row) in allowed.iter_mut().enumerate() {
+            for &h in &held {
+                if hold[i] != Some(h) {
+                    row[h] = false;
+                }
+            }
+        }
+        if (0..n).any(|i| !allowed[i][starts[i]]) {
+            return None;
+        }
+    }
+    let allowed = allowed;
     let metrics = Metrics::new(mission, &allowed);
     let mut near = Nearest::new(mission, &allowed, &metrics, &starts);
     let counted = |atom: &Atom| -> Vec<bool> { (0..n).map(|i| atom.counts(mission, i)).collect() };
@@ -164,12 +202,20 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
     // Once-visits, then each chain's places in its order: rounds played
     // one after the other, so each place of a chain is reached after the
     // one before.
-    let once: Vec<Vec<Spot>> = v
+    let mut once: Vec<Vec<Spot>> = v
         .once
         .iter()
         .chain(v.chains.iter().flatten())
         .map(|a| single(a, &mut near))
         .collect::<Option<_>>()?;
+    // Holders take no spot but their own.
+    for spot in rounds.iter_mut().flatten().chain(once.iter_mut().flatten()) {
+        for (i, h) in hold.iter().enumerate() {
+            if h.is_some_and(|h| h != spot.at) {
+                spot.eligible[i] = false;
+            }
+        }
+    }
     // Each spot's distance field, per metric.
     let field = |m: usize, at: usize| metrics.list[m].field(&[at]);
     let fields = |spots: &[Spot]| -> Vec<Vec<Box<[u32]>>> {
@@ -194,6 +240,11 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
         first += c.len();
     }
     let mut at = starts.clone();
+    for (i, h) in hold.iter().enumerate() {
+        if let Some(h) = *h {
+            at[i] = h;
+        }
+    }
     let mut once_order: Vec<usize> = Vec::with_capacity(once.len());
     while heads.iter().any(|h| !h.is_empty()) {
         let mut best: Option<(u64, usize, Moves)> = None;
@@ -278,8 +329,13 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
                 end,
             })
             .collect();
-        let mut order: Vec<usize> = first.to_vec();
-        order.extend((0..n).filter(|i| !first.contains(i)));
+        // Holders first and pinned (they never step aside), then the
+        // robots that move, then the others.
+        let mut order: Vec<usize> = (0..n).filter(|&i| hold[i].is_some()).collect();
+        let pinned = order.len();
+        order.extend(first.iter().copied().filter(|&i| hold[i].is_none()));
+        let rest: Vec<usize> = (0..n).filter(|i| !order.contains(i)).collect();
+        order.extend(rest);
         walk_team(
             mission,
             &allowed,
@@ -288,7 +344,7 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
             from,
             &legs,
             order,
-            0,
+            pinned,
             Some(&known),
             limits,
         )
@@ -327,6 +383,16 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
         configs: vec![to_u16(&starts)],
         cost: 0,
     };
+    let holding: Vec<usize> = (0..n)
+        .filter(|&i| hold[i].is_some_and(|h| h != starts[i]))
+        .collect();
+    if !holding.is_empty() {
+        let mut ends = starts.clone();
+        for &i in &holding {
+            ends[i] = hold[i].expect("a holder");
+        }
+        prefix.extend(walk(&starts, &ends, &holding)?);
+    }
     for &k in &once_order {
         play(&mut prefix, &once[k], &once_fields[k])?;
     }

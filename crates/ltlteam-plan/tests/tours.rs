@@ -58,16 +58,25 @@ fn tours_are_verified_and_their_bound_holds() {
 }
 
 /// Meetings (`G F (a & b)`, planned in rounds) beside visits, once-visits
-/// and forbidden regions, responses (`G (a -> F b)`) and sequences
-/// (`F (a & F b)`): the same laws.
+/// and forbidden regions, responses (`G (a -> F b)`), sequences
+/// (`F (a & F b)`) and goals held for good: the same laws.
 #[test]
 fn meetings_are_verified_and_their_bound_holds() {
     let mut rng = Rng(0x3ee7_1095);
     let mut tally = Tally::default();
-    for case in 0..400 {
+    for case in 0..480 {
         let g = support::small_graph(&mut rng);
         let q = |i: usize| format!("q{}", g.regions[i]);
-        let task = match case % 10 {
+        let task = match case % 12 {
+            10 => format!("F G R1@{} & G F ({} & {})", q(0), q(1), q(2)),
+            11 => format!(
+                "F G ({} & R2@{}) & G F ({} & {}) & F {}",
+                q(0),
+                q(1),
+                q(2),
+                q(3),
+                q(4)
+            ),
             8 => format!("F ({} & F {}) & G F {}", q(0), q(1), q(2)),
             9 => format!(
                 "F ({} & F ({} & F {})) & F {} & G !{}",
@@ -98,8 +107,8 @@ fn meetings_are_verified_and_their_bound_holds() {
         tally.check(case, &m, &text);
     }
     tally.report("meetings");
-    assert!(tally.planned >= 230, "{} of 400 planned", tally.planned);
-    assert!(tally.never >= 20, "{} of 400 found infeasible", tally.never);
+    assert!(tally.planned >= 270, "{} of 480 planned", tally.planned);
+    assert!(tally.never >= 20, "{} of 480 found infeasible", tally.never);
 }
 
 /// The mission text of a small graph, its robots on the last regions.
