@@ -34,6 +34,8 @@ pub mod routing;
 pub mod search;
 pub mod team;
 pub mod teamrun;
+#[cfg(test)]
+mod testing;
 pub mod verify;
 pub mod visit_bound;
 

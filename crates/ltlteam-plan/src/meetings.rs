@@ -32,6 +32,15 @@ use crate::timed_walks::{walk_team, walk_team_at_once, Leg};
 use crate::tours::{Metrics, Nearest, Toured, Visits};
 use ltlteam_env::Mission;
 
+/// `names` followed by the name of each group of `groups` once a part.
+fn with_parts(names: &[String], groups: &[Vec<Atom>], group_names: &[String]) -> Vec<String> {
+    let parts = groups
+        .iter()
+        .zip(group_names)
+        .flat_map(|(g, name)| std::iter::repeat_n(name.clone(), g.len()));
+    names.iter().cloned().chain(parts).collect()
+}
+
 /// Fields kept for the walks at most (then dropped all at once).
 const KEPT_FIELDS: usize = 2048;
 
@@ -96,26 +105,8 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
         chains: Vec::new(),
         chain_names: Vec::new(),
         names: [
-            v.names[0]
-                .iter()
-                .cloned()
-                .chain(
-                    v.meetings
-                        .iter()
-                        .zip(&v.meeting_names)
-                        .flat_map(|(m, name)| std::iter::repeat_n(name.clone(), m.len())),
-                )
-                .collect(),
-            v.names[1]
-                .iter()
-                .cloned()
-                .chain(
-                    v.chains
-                        .iter()
-                        .zip(&v.chain_names)
-                        .flat_map(|(c, name)| std::iter::repeat_n(name.clone(), c.len())),
-                )
-                .collect(),
+            with_parts(&v.names[0], &v.meetings, &v.meeting_names),
+            with_parts(&v.names[1], &v.chains, &v.chain_names),
             v.names[2].clone(),
         ],
         ..v.clone()
@@ -581,32 +572,8 @@ fn assigned(
 mod tests {
     use super::*;
 
-    fn grid(k: usize, robots: &[&str], task: &str) -> Mission {
-        let cell = |x: usize, y: usize| format!("c{x}_{y}");
-        let mut regions = Vec::new();
-        let mut edges = Vec::new();
-        for y in 0..k {
-            for x in 0..k {
-                regions.push(cell(x, y));
-                if x + 1 < k {
-                    edges.push(format!("[{}, {}]", cell(x, y), cell(x + 1, y)));
-                }
-                if y + 1 < k {
-                    edges.push(format!("[{}, {}]", cell(x, y), cell(x, y + 1)));
-                }
-            }
-        }
-        let robots: String = robots
-            .iter()
-            .enumerate()
-            .map(|(i, s)| format!("  - {{name: R{}, start: {s}}}\n", i + 1))
-            .collect();
-        let text = format!(
-            "environment:\n  regions: [{}]\n  edges: [{}]\nrobots:\n{robots}task: \"{task}\"\n",
-            regions.join(", "),
-            edges.join(", ")
-        );
-        ltlteam_env::parse_mission(&text).unwrap()
+    fn grid(k: usize, starts: &[(usize, usize)], task: &str) -> Mission {
+        crate::testing::grid((k, k), starts, true, task, "1")
     }
 
     /// Two meetings far apart and a region never entered: the rounds'
@@ -614,7 +581,7 @@ mod tests {
     #[test]
     fn rounds_make_every_meeting_and_pass_the_verifier() {
         let task = "G F (c0_4 & c1_4) & G F (c4_0 & c4_1) & G F c2_2 & G !c2_3 & F c0_0";
-        let m = grid(5, &["c0_1", "c1_0", "c3_3"], task);
+        let m = grid(5, &[(0, 1), (1, 0), (3, 3)], task);
         let v = crate::tours::shape(&m).expect("a task of meetings");
         assert_eq!(v.meetings.len(), 2);
         let Some(Toured::Plan(s, bound)) = plan(&m, &v, &Limits::default()) else {
@@ -630,7 +597,7 @@ mod tests {
     /// A meeting of more regions than robots never holds.
     #[test]
     fn a_meeting_larger_than_the_team_is_infeasible() {
-        let m = grid(4, &["c0_0", "c1_0"], "G F (c0_3 & c1_3 & c2_3)");
+        let m = grid(4, &[(0, 0), (1, 0)], "G F (c0_3 & c1_3 & c2_3)");
         let v = crate::tours::shape(&m).unwrap();
         match plan(&m, &v, &Limits::default()) {
             Some(Toured::Never(reason)) => assert!(reason.contains("3 regions"), "{reason}"),

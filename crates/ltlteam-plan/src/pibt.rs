@@ -37,6 +37,29 @@ pub(crate) struct Problem<'a> {
     pub positive: bool,
 }
 
+/// Per class of `mission`, whether its robots may stay in each region.
+pub(crate) fn may_stay_by_class(mission: &ltlteam_env::Mission) -> Vec<Vec<bool>> {
+    let env = &mission.environment;
+    mission
+        .classes
+        .iter()
+        .map(|c| {
+            (0..env.regions.len())
+                .map(|r| c.may_stay(env, ltlteam_env::RegionId(r as u32)))
+                .collect()
+        })
+        .collect()
+}
+
+/// Whether every move of every class of `mission` costs more than nothing
+/// ([`Problem::positive`]).
+pub(crate) fn moves_cost(mission: &ltlteam_env::Mission) -> bool {
+    mission
+        .classes
+        .iter()
+        .all(|c| c.adjacency.iter().flatten().all(|&(_, cost)| cost > 0))
+}
+
 const NONE: u32 = u32::MAX;
 
 struct Step<'p, 'a> {

@@ -405,7 +405,6 @@ impl<'c, 's> Router<'c, 's> {
     ) -> Router<'c, 's> {
         let robot_block = spec.layout.block_of_robot(mission.robots.len());
         let allowed = passable(mission, spec, ba, &robot_block);
-        let env = &mission.environment;
         let mut metrics: Vec<(usize, Vec<bool>, Distances)> = Vec::new();
         let mut metric_of = Vec::with_capacity(allowed.len());
         for (i, a) in allowed.iter().enumerate() {
@@ -420,15 +419,7 @@ impl<'c, 's> Router<'c, 's> {
             };
             metric_of.push(k);
         }
-        let may_stay = mission
-            .classes
-            .iter()
-            .map(|c| {
-                (0..env.regions.len())
-                    .map(|r| c.may_stay(env, ltlteam_env::RegionId(r as u32)))
-                    .collect()
-            })
-            .collect();
+        let may_stay = crate::pibt::may_stay_by_class(mission);
         Router {
             mission,
             spec,
@@ -1479,10 +1470,7 @@ impl Router<'_, '_> {
             to_goal: to_goal.iter().map(|f| &f[..]).collect(),
             starts: self.starts.clone(),
             goals: goal.to_vec(),
-            positive: mission
-                .classes
-                .iter()
-                .all(|c| c.adjacency.iter().flatten().all(|&(_, cost)| cost > 0)),
+            positive: crate::pibt::moves_cost(mission),
         };
         // Configurations of the search, at most about 20 million entries.
         let max_nodes = (100_000_000 / n.max(1)).max(1000);

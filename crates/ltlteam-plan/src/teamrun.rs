@@ -547,31 +547,7 @@ mod tests {
 
     /// A `w` x `h` grid mission with `task` and the starts given.
     fn grid(w: usize, h: usize, starts: &[(usize, usize)], task: &str, alpha: &str) -> Mission {
-        let cell = |x: usize, y: usize| format!("c{x}_{y}");
-        let mut regions = Vec::new();
-        let mut edges = Vec::new();
-        for y in 0..h {
-            for x in 0..w {
-                regions.push(cell(x, y));
-                if x + 1 < w {
-                    edges.push(format!("[{}, {}]", cell(x, y), cell(x + 1, y)));
-                }
-                if y + 1 < h {
-                    edges.push(format!("[{}, {}]", cell(x, y), cell(x, y + 1)));
-                }
-            }
-        }
-        let robots: String = starts
-            .iter()
-            .enumerate()
-            .map(|(i, &(x, y))| format!("  - {{name: R{i}, start: {}}}\n", cell(x, y)))
-            .collect();
-        let text = format!(
-            "environment:\n  regions: [{}]\n  edges: [{}]\nrobots:\n{robots}task: \"{task}\"\nobjective: {{suffix_weight: {alpha}}}\n",
-            regions.join(", "),
-            edges.join(", ")
-        );
-        ltlteam_env::parse_mission(&text).unwrap()
+        crate::testing::grid((w, h), starts, false, task, alpha)
     }
 
     fn run(m: &Mission, bounded: bool, upper: Option<u128>) -> Searched {

@@ -195,15 +195,7 @@ pub(crate) fn walk_team_at_once(
     let n = from.len();
     let env = &mission.environment;
     let class = |i: usize| mission.robots[i].class.index();
-    let may_stay: Vec<Vec<bool>> = mission
-        .classes
-        .iter()
-        .map(|c| {
-            (0..env.regions.len())
-                .map(|r| c.may_stay(env, ltlteam_env::RegionId(r as u32)))
-                .collect()
-        })
-        .collect();
+    let may_stay = crate::pibt::may_stay_by_class(mission);
     let to_end: Vec<Vec<u64>> = (0..n)
         .map(|i| {
             let d = distances[metric_of[i]];
@@ -232,10 +224,7 @@ pub(crate) fn walk_team_at_once(
         to_goal: to_end.iter().map(|f| &f[..]).collect(),
         starts: from.iter().map(|&r| r as u16).collect(),
         goals: ends.iter().map(|&r| r as u16).collect(),
-        positive: mission
-            .classes
-            .iter()
-            .all(|c| c.adjacency.iter().flatten().all(|&(_, cost)| cost > 0)),
+        positive: crate::pibt::moves_cost(mission),
     };
     let max_nodes = (100_000_000 / n.max(1)).max(1000);
     let configs = crate::pibt::solve(&problem, env.regions.len(), max_nodes, &|| {
@@ -376,30 +365,10 @@ mod tests {
     fn the_team_at_once_reaches_its_ends_without_conflicts() {
         let (w, h) = (6usize, 3usize);
         let cell = |x: usize, y: usize| format!("c{x}_{y}");
-        let mut regions = Vec::new();
-        let mut edges = Vec::new();
-        for y in 0..h {
-            for x in 0..w {
-                regions.push(cell(x, y));
-                if x + 1 < w {
-                    edges.push(format!("[{}, {}]", cell(x, y), cell(x + 1, y)));
-                }
-                if y + 1 < h {
-                    edges.push(format!("[{}, {}]", cell(x, y), cell(x, y + 1)));
-                }
-            }
-        }
-        let mut robots = String::new();
-        for k in 0..2 * w {
-            let (x, y) = (k % w, if k < w { 0 } else { 2 });
-            robots += &format!("  - {{name: R{k}, start: {}}}\n", cell(x, y));
-        }
-        let text = format!(
-            "environment:\n  regions: [{}]\n  edges: [{}]\nrobots:\n{robots}task: \"G F c0_1\"\n",
-            regions.join(", "),
-            edges.join(", ")
-        );
-        let m = ltlteam_env::parse_mission(&text).unwrap();
+        let starts: Vec<(usize, usize)> = (0..2 * w)
+            .map(|k| (k % w, if k < w { 0 } else { 2 }))
+            .collect();
+        let m = crate::testing::grid((w, h), &starts, false, "G F c0_1", "1");
         let id = |x: usize, y: usize| m.environment.region(&cell(x, y)).unwrap().index();
         let n = 2 * w;
         let from: Vec<usize> = m.robots.iter().map(|r| r.start.index()).collect();
