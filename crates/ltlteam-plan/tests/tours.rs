@@ -40,9 +40,7 @@ fn tours_are_verified_and_their_bound_holds() {
             8 => format!("F G R1@{} & G F {} & G F {}", q(0), q(1), q(2)),
             _ => format!("F G ({} & R2@{}) & G F {} & F {}", q(0), q(1), q(2), q(3)),
         };
-        let text = mission_text(&g, &task, case);
-        let m = parse_mission(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
-        tally.check(case, &m, &text);
+        tally.mission(case, &g, &task);
     }
     tally.report("tours");
     let Tally {
@@ -68,14 +66,20 @@ fn meetings_are_verified_and_their_bound_holds() {
         let g = support::small_graph(&mut rng);
         let q = |i: usize| format!("q{}", g.regions[i]);
         let task = match case % 12 {
-            10 => format!("F G R1@{} & G F ({} & {})", q(0), q(1), q(2)),
-            11 => format!(
-                "F G ({} & R2@{}) & G F ({} & {}) & F {}",
+            0 => format!("G F ({} & {})", q(0), q(1)),
+            1 => format!("G F ({} & {}) & G F {} & G !{}", q(0), q(1), q(2), q(3)),
+            2 => format!("G F ({} & {}) & G F ({} & {})", q(0), q(1), q(2), q(3)),
+            3 => format!("F {} & G F ({} & {})", q(0), q(1), q(2)),
+            4 => format!("G F (R1@{} & R2@{}) & G F {}", q(0), q(1), q(2)),
+            5 => format!("G F ({} & {} & {}) & G !{}", q(0), q(1), q(2), q(3)),
+            6 => format!("G ({} -> F {}) & G F {} & G !{}", q(0), q(1), q(2), q(3)),
+            7 => format!(
+                "G ({} -> F ({} | {})) & G F ({} & {})",
                 q(0),
                 q(1),
+                q(4),
                 q(2),
-                q(3),
-                q(4)
+                q(3)
             ),
             8 => format!("F ({} & F {}) & G F {}", q(0), q(1), q(2)),
             9 => format!(
@@ -86,25 +90,18 @@ fn meetings_are_verified_and_their_bound_holds() {
                 q(4),
                 q(3)
             ),
-            6 => format!("G ({} -> F {}) & G F {} & G !{}", q(0), q(1), q(2), q(3)),
-            7 => format!(
-                "G ({} -> F ({} | {})) & G F ({} & {})",
+            10 => format!("F G R1@{} & G F ({} & {})", q(0), q(1), q(2)),
+            11 => format!(
+                "F G ({} & R2@{}) & G F ({} & {}) & F {}",
                 q(0),
                 q(1),
-                q(4),
                 q(2),
-                q(3)
+                q(3),
+                q(4)
             ),
-            0 => format!("G F ({} & {})", q(0), q(1)),
-            1 => format!("G F ({} & {}) & G F {} & G !{}", q(0), q(1), q(2), q(3)),
-            2 => format!("G F ({} & {}) & G F ({} & {})", q(0), q(1), q(2), q(3)),
-            3 => format!("F {} & G F ({} & {})", q(0), q(1), q(2)),
-            4 => format!("G F (R1@{} & R2@{}) & G F {}", q(0), q(1), q(2)),
-            _ => format!("G F ({} & {} & {}) & G !{}", q(0), q(1), q(2), q(3)),
+            _ => unreachable!("twelve shapes"),
         };
-        let text = mission_text(&g, &task, case);
-        let m = parse_mission(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
-        tally.check(case, &m, &text);
+        tally.mission(case, &g, &task);
     }
     tally.report("meetings");
     assert!(tally.planned >= 270, "{} of 480 planned", tally.planned);
@@ -146,6 +143,13 @@ struct Tally {
 }
 
 impl Tally {
+    /// The mission of `task` on the small graph `g`, planned and checked.
+    fn mission(&mut self, case: usize, g: &support::SmallGraph, task: &str) {
+        let text = mission_text(g, task, case);
+        let m = parse_mission(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
+        self.check(case, &m, &text);
+    }
+
     /// Plans `m` and checks the laws against the brute-force optimum.
     fn check(&mut self, case: usize, m: &ltlteam_env::Mission, text: &str) {
         let visits = shape(m).unwrap_or_else(|| panic!("case {case}: not visits\n{text}"));
