@@ -14,7 +14,7 @@
 
 use crate::buchi::{Buchi, Edge, State, StateId};
 use crate::cube::{Cube, MAX_ATOMS};
-use crate::translate::TranslateError;
+use crate::error::TranslateError;
 use ltlteam_ltl::{FormulaId, Node, Store};
 
 /// The conjuncts of `f` that are `G F a` for an atom `a` (their atoms'

@@ -13,6 +13,7 @@ mod buchi;
 mod containment;
 mod cube;
 pub mod dot;
+mod error;
 mod fairness;
 pub mod hoa;
 mod initial_loop;
@@ -28,5 +29,6 @@ mod wdba;
 
 pub use buchi::{intersection_is_empty, intersection_witness, Buchi, Edge, State, StateId};
 pub use cube::{covered, Cube, MAX_ATOMS};
+pub use error::TranslateError;
 pub use tgba::{Tgba, TgbaEdge};
-pub use translate::{translate, TranslateError, Translator};
+pub use translate::{translate, Translator};

@@ -1,0 +1,1253 @@
+//! Lower bounds on what a lasso still costs, for the A* search.
+//!
+//! Relaxation: robots move independently along shortest paths (no
+//! collisions, no swaps, staying always allowed). Then:
+//! - meeting a demand set `S` of atoms from configuration `x` costs at least
+//!   the cheapest split of `S` among the robots, each robot walking the
+//!   shortest path from where it is through the atoms it is given, atoms
+//!   being at least the distance between their regions apart
+//!   ([`Heuristic::phi`]);
+//! - ending a cycle at configuration `v` costs at least the cheapest perfect
+//!   matching of `x` to `v` under shortest-path distances;
+//! - an atom met on the way back to `v` costs its robot `d(x_r, p)` plus the
+//!   distance from `p` to the nearest region of `v`.
+//!
+//! Which demand sets are possible comes from [`Requirements`]. All bounds are
+//! admissible; the search reopens states, so optimality does not depend on
+//! their being consistent.
+
+use crate::model::distances::{Distances, UNREACHABLE};
+use crate::model::requirements::{atoms_of, Demand, Requirements};
+use crate::model::team::TeamSpec;
+use ltlteam_automata::Buchi;
+use rustc_hash::FxHashMap;
+use std::rc::Rc;
+
+/// No bound: the state cannot reach an accepting lasso.
+const INF: u64 = u64::MAX / 4;
+
+/// Prefix bounds remembered at most (then the memo starts afresh): about
+/// 80 MB.
+const MEMO_CAPACITY: usize = 1 << 21;
+
+/// Demand sets up to this many atoms are split among the robots exactly;
+/// larger ones fall back to the farthest single atom.
+const MAX_DP_ATOMS: usize = 6;
+
+/// Cycles with up to this many atoms get bounds for robots that walk
+/// closed tours through several of them.
+const MAX_TOUR_ATOMS: usize = 4;
+
+/// Per subset of a cycle's atoms, the fields of closed tours through it,
+/// for 1..=n robots taking turns; one list per block of interchangeable
+/// robots, all with the same subsets in the same order.
+type TourFields = Rc<Vec<Vec<(u64, Vec<Box<[u32]>>)>>>;
+
+/// How far the robots of one block (one class, and the atoms they can make
+/// true) are from things.
+struct BlockMetric {
+    distances: Distances,
+    /// `fields[p]`: distance from every region to where a robot of the
+    /// block makes atom `p` true, for atoms some edge demands.
+    fields: Vec<Option<Box<[u32]>>>,
+    /// `hops[p]`: the same in moves.
+    hops: Vec<Option<Box<[u32]>>>,
+    /// `apart[p * 64 + q]`: the distance between those regions of atoms
+    /// `p` and `q`.
+    apart: Vec<u64>,
+    /// The atoms with a field (and a hop field).
+    present: Vec<usize>,
+}
+
+/// A subset of a cycle's atoms and each robot's cost of walking a closed
+/// tour through it alone.
+/// (`costs[start + i]` is robot i's cost, in a shared list of costs).
+type ClosedWalks = (u64, usize);
+
+/// Calls `f` with every ordering of `items` (at most a handful).
+fn permutations(items: &[usize], f: &mut dyn FnMut(&[usize])) {
+    fn go(v: &mut Vec<usize>, k: usize, f: &mut dyn FnMut(&[usize])) {
+        if k == v.len() {
+            f(v);
+            return;
+        }
+        for i in k..v.len() {
+            v.swap(k, i);
+            go(v, k + 1, f);
+            v.swap(k, i);
+        }
+    }
+    go(&mut items.to_vec(), 0, f);
+}
+
+/// Groups are kept apart up to this many atoms in all; beyond, a demand is
+/// split as plain atoms.
+const MAX_DP_ITEMS: usize = 7;
+
+/// With [`Heuristic::set_exhaustive`], demand sets up to this many atoms
+/// (and items) are split exactly: for a bound computed once.
+const MAX_EXHAUSTIVE: usize = 12;
+
+/// Lower bounds over one mission and automaton.
+pub struct Heuristic {
+    n: usize,
+    /// Demand sets up to this many atoms are split exactly.
+    dp_atoms: usize,
+    /// Groups are kept apart up to this many atoms in all.
+    dp_items: usize,
+    /// For each slot, its block.
+    block_of: Vec<usize>,
+    blocks: Vec<BlockMetric>,
+    /// Weight of prefix and cycle moves in the objective (thousandths).
+    prefix_weight: u64,
+    cycle_weight: u64,
+    /// `hop[i * 64 + p]` for the current configuration.
+    hop: Vec<u32>,
+    requirements: Rc<Requirements>,
+    /// `cost[i * 64 + p]` for the current configuration.
+    cost: Vec<u64>,
+    config: Vec<u16>,
+    /// Per atom, the distance to the nearest region of the current entry.
+    entry_back: Vec<u64>,
+    entry: Vec<u16>,
+    /// Scratch for the DPs.
+    table: Vec<u64>,
+    next: Vec<u64>,
+    walk: Vec<u64>,
+    path: Vec<u64>,
+    cover: Vec<usize>,
+    /// Scratch of the split: one robot's cost per part, plain and toured.
+    part_walk: Vec<u64>,
+    part_tour: Vec<u64>,
+    /// The dearest single move (thousandths).
+    max_move: u64,
+    config_version: u64,
+    entry_version: u64,
+    walk_key: Option<(u64, u64, u64, bool)>,
+    /// The configuration the walks were computed for: after a move of one
+    /// robot, only its walks are recomputed.
+    walk_config: Vec<u16>,
+    region_count: usize,
+    /// Fields of [`Heuristic::tour_fields`], by the cycle's atoms.
+    tours: std::collections::HashMap<u64, TourFields>,
+    closed: Vec<u64>,
+    /// Scratch: robots' closed walks through subsets of a cycle's atoms.
+    alone_costs: Vec<u64>,
+    /// Prefix bounds computed, by packed canonical configuration and
+    /// automaton state: the bound depends on these alone, and the partial
+    /// steps of different states often meet in one configuration.
+    prefix_memo: FxHashMap<u128, Option<(u64, u32)>>,
+    /// Bits per region in a memo key; `None` when a key does not fit.
+    memo_bits: Option<u32>,
+    memo_scratch: Vec<u16>,
+    /// Skip the bounds for cycles that a robot walks alone (too many
+    /// regions to keep their fields).
+    tours_off: bool,
+    /// From the last matching: the largest distance of a robot to the
+    /// entry's nearest region.
+    farthest_back: u64,
+}
+
+fn widen(d: u32) -> u64 {
+    if d == UNREACHABLE {
+        INF
+    } else {
+        d as u64
+    }
+}
+
+fn edge_negs(ba: &Buchi) -> Vec<u64> {
+    let mut negs: Vec<u64> = ba
+        .states
+        .iter()
+        .flat_map(|s| s.edges.iter().map(|e| e.label.neg))
+        .collect();
+    negs.sort_unstable();
+    negs.dedup();
+    negs
+}
+
+/// The regions a robot of block `b` may ever occupy: those its class may
+/// occupy and some edge tolerates.
+fn block_allowed(spec: &TeamSpec<'_>, negs: &[u64], b: usize) -> Vec<bool> {
+    let class = &spec.classes[spec.layout.blocks[b].class.index()];
+    spec.block_atoms[b]
+        .iter()
+        .enumerate()
+        .map(|(r, &a)| class.regions[r] && negs.iter().any(|&n| n & a == 0))
+        .collect()
+}
+
+/// The regions some robot may ever occupy.
+pub fn allowed_regions(ba: &Buchi, spec: &TeamSpec<'_>) -> Vec<bool> {
+    let negs = edge_negs(ba);
+    let mut out = vec![false; spec.env.regions.len()];
+    for b in 0..spec.layout.blocks.len() {
+        for (r, ok) in block_allowed(spec, &negs, b).into_iter().enumerate() {
+            out[r] |= ok;
+        }
+    }
+    out
+}
+
+/// Where a robot of block `b` makes atom `p` true (for a counting atom:
+/// where it counts).
+fn atom_sites(spec: &TeamSpec<'_>, b: usize, p: usize, atom_regions: &[Vec<usize>]) -> Vec<usize> {
+    if let Some(c) = spec.compounds.iter().find(|c| c.bit == 1 << p) {
+        // Some robot is in one of the regions of a part it counts for.
+        let mut sites: Vec<usize> = (0..c.need.len())
+            .filter(|&k| c.counts(k, b))
+            .flat_map(|k| c.regions[k].iter().copied())
+            .collect();
+        sites.sort_unstable();
+        sites.dedup();
+        return sites;
+    }
+    if let Some(c) = spec.counting.iter().find(|c| c.bit == 1 << p) {
+        return if c.counts[b] {
+            atom_regions[p].clone()
+        } else {
+            Vec::new()
+        };
+    }
+    atom_regions[p]
+        .iter()
+        .copied()
+        .filter(|&r| spec.block_atoms[b][r] >> p & 1 == 1)
+        .collect()
+}
+
+/// The heuristic prepared for one configuration before the cycle: the only
+/// way to ask for prefix bounds, so that they are never asked for another
+/// configuration than the one they were prepared for.
+pub struct AtConfig<'h> {
+    h: &'h mut Heuristic,
+}
+
+impl AtConfig<'_> {
+    /// Lower bounds on the rest of a lasso from this configuration in
+    /// automaton state `b`, before the cycle: on its objective (millionths)
+    /// and on its synchronous steps. `None` when there is no accepting
+    /// lasso.
+    pub fn prefix(&mut self, b: u32) -> Option<(u64, u32)> {
+        self.h.prefix(b)
+    }
+}
+
+/// The heuristic prepared for one configuration inside a cycle and that
+/// cycle's entry: the only way to ask for cycle bounds.
+pub struct InCycle<'h> {
+    h: &'h mut Heuristic,
+}
+
+impl InCycle<'_> {
+    /// A lower bound (millionths) on the rest of the cycle from this
+    /// configuration in automaton state `b` back to the entry, in state
+    /// `entry_state`; `accepted` says whether the cycle has already passed
+    /// an accepting state.
+    pub fn cycle(&mut self, b: u32, entry_state: u32, accepted: bool) -> Option<(u64, u32)> {
+        self.h.cycle(b, entry_state, accepted)
+    }
+
+    /// For team runs ([`crate::exact::teamrun`]), at a cycle's entry in
+    /// automaton state `b`: a lower bound (millionths) on one traversal of
+    /// the team cycle. The prefix is over, so the whole rest of an
+    /// accepting run from `b`, an automaton lasso, reads letters of the
+    /// team cycle only: its demands are met during one traversal, each by
+    /// a robot that then returns to the entry. `None` when no automaton
+    /// lasso can be met.
+    pub fn team_cycle(&mut self, b: u32) -> Option<u64> {
+        let requirements = self.h.requirements.clone();
+        let mut best = INF;
+        for (demand, _) in requirements.lasso(b) {
+            best = best.min(self.h.phi(demand, true));
+            if best == 0 {
+                break;
+            }
+        }
+        (best < INF).then(|| best * self.h.cycle_weight)
+    }
+
+    /// For team runs: a lower bound (millionths) on the rest of a cycle
+    /// back to the entry, whatever it must still read: every robot returns
+    /// to a slot of its own block (the cheapest matching). `None` when some
+    /// robot cannot.
+    pub fn team_back(&mut self) -> Option<u64> {
+        let m = self.h.matching();
+        (m < INF).then(|| m * self.h.cycle_weight)
+    }
+}
+
+impl Heuristic {
+    /// Bounds for the team `spec`; `alpha` is the suffix weight in
+    /// thousandths.
+    pub fn new(
+        spec: &TeamSpec<'_>,
+        ba: &Buchi,
+        atom_regions: &[Vec<usize>],
+        alpha: u64,
+    ) -> Heuristic {
+        let env = spec.env;
+        let n = spec.n();
+        let demanded = ba
+            .states
+            .iter()
+            .flat_map(|s| s.edges.iter().map(|e| e.label.pos))
+            .fold(0u64, |a, b| a | b);
+        let negs = edge_negs(ba);
+        // One copy of each class's moves, shared by its blocks.
+        let mut moves: Vec<Option<Distances>> = (0..spec.classes.len()).map(|_| None).collect();
+        let blocks: Vec<BlockMetric> = (0..spec.layout.blocks.len())
+            .map(|b| {
+                let c = spec.layout.blocks[b].class.index();
+                let class = &spec.classes[c];
+                let allowed = block_allowed(spec, &negs, b);
+                let distances = match &moves[c] {
+                    Some(d) => d.with_allowed(allowed),
+                    None => {
+                        let d = Distances::with_adjacency(&class.adjacency, allowed);
+                        moves[c] = Some(d.with_allowed(Vec::new()));
+                        d
+                    }
+                };
+                let sites: Vec<Vec<usize>> = (0..atom_regions.len())
+                    .map(|p| atom_sites(spec, b, p, atom_regions))
+                    .collect();
+                let useful = |p: usize| demanded >> p & 1 == 1 && !sites[p].is_empty();
+                let fields: Vec<Option<Box<[u32]>>> = (0..atom_regions.len())
+                    .map(|p| useful(p).then(|| distances.field(&sites[p])))
+                    .collect();
+                let hops = (0..atom_regions.len())
+                    .map(|p| useful(p).then(|| distances.hop_field(&sites[p])))
+                    .collect();
+                let mut apart = vec![INF; 64 * 64];
+                for (p, fp) in fields.iter().enumerate() {
+                    for (q, fq) in fields.iter().enumerate() {
+                        if let (Some(_), Some(fq)) = (fp, fq) {
+                            apart[p * 64 + q] =
+                                sites[p].iter().map(|&r| widen(fq[r])).min().unwrap_or(INF);
+                        }
+                    }
+                }
+                let present = (0..fields.len()).filter(|&p| fields[p].is_some()).collect();
+                BlockMetric {
+                    distances,
+                    fields,
+                    hops,
+                    apart,
+                    present,
+                }
+            })
+            .collect();
+        let max_move = spec
+            .classes
+            .iter()
+            .flat_map(|c| c.adjacency.iter().flatten().map(|&(_, c)| c))
+            .max()
+            .unwrap_or(0);
+        Heuristic {
+            n,
+            dp_atoms: MAX_DP_ATOMS,
+            dp_items: MAX_DP_ITEMS,
+            block_of: spec.layout.block_of.clone(),
+            blocks,
+            prefix_weight: alpha.min(1000),
+            cycle_weight: alpha,
+            hop: vec![UNREACHABLE; n * 64],
+            requirements: Rc::new(Requirements::new(ba, &|atoms: u64| {
+                let mut seen = std::collections::HashSet::new();
+                (0..64)
+                    .filter(|&p| atoms >> p & 1 == 1)
+                    .flat_map(|p| &atom_regions[p])
+                    .all(|&r| seen.insert(r))
+            })),
+            cost: vec![INF; n * 64],
+            config: Vec::new(),
+            entry_back: vec![0; 64],
+            entry: Vec::new(),
+            table: Vec::new(),
+            next: Vec::new(),
+            walk: Vec::new(),
+            path: Vec::new(),
+            cover: Vec::new(),
+            part_walk: Vec::new(),
+            part_tour: Vec::new(),
+            max_move,
+            farthest_back: 0,
+            config_version: 0,
+            entry_version: 0,
+            walk_key: None,
+            walk_config: Vec::new(),
+            region_count: env.regions.len(),
+            tours: std::collections::HashMap::new(),
+            closed: Vec::new(),
+            alone_costs: Vec::new(),
+            prefix_memo: FxHashMap::default(),
+            memo_bits: {
+                let bits = usize::BITS - env.regions.len().max(1).leading_zeros();
+                (n as u32 * bits + 32 <= 128).then_some(bits)
+            },
+            memo_scratch: Vec::new(),
+            // Closed tours are bounded for teams that fit one state word
+            // (and, with `set_exhaustive`, for a bound computed once).
+            tours_off: env.regions.len() > 1 << 20 || n > crate::MAX_TEAM,
+        }
+    }
+
+    /// Splits demand sets of up to 12 atoms exactly (the default is 6): a
+    /// stronger bound, for one that is computed once (thousands of times
+    /// dearer per call for the largest sets).
+    pub fn set_exhaustive(&mut self) {
+        self.dp_atoms = MAX_EXHAUSTIVE;
+        self.dp_items = MAX_EXHAUSTIVE;
+        self.tours_off = self.region_count > 1 << 20;
+        self.prefix_memo.clear();
+    }
+
+    /// The bounds for the configuration `x` (canonical slots) before the
+    /// cycle.
+    pub fn at(&mut self, x: &[u16]) -> AtConfig<'_> {
+        self.set_config(x);
+        AtConfig { h: self }
+    }
+
+    /// The bounds for the configuration `x` inside a cycle entered at the
+    /// configuration `entry`.
+    pub fn in_cycle(&mut self, x: &[u16], entry: &[u16]) -> InCycle<'_> {
+        self.set_entry(entry);
+        self.set_config(x);
+        InCycle { h: self }
+    }
+
+    /// Sets the configuration the next bounds are for.
+    fn set_config(&mut self, x: &[u16]) {
+        if self.config == x {
+            return;
+        }
+        self.config.clear();
+        self.config.extend_from_slice(x);
+        self.config_version += 1;
+        // Slots keep their block, so entries of atoms a block cannot make
+        // true stay infinite.
+        // Slots of a block are side by side: per block, per atom, per slot.
+        let mut first = 0;
+        while first < x.len() {
+            let b = self.block_of[first];
+            let mut end = first + 1;
+            while end < x.len() && self.block_of[end] == b {
+                end += 1;
+            }
+            let metric = &self.blocks[b];
+            for &p in &metric.present {
+                if let (Some(f), Some(h)) = (&metric.fields[p], &metric.hops[p]) {
+                    for i in first..end {
+                        let r = x[i] as usize;
+                        self.cost[i * 64 + p] = widen(f[r]);
+                        self.hop[i * 64 + p] = h[r];
+                    }
+                }
+            }
+            first = end;
+        }
+    }
+
+    /// Sets the cycle entry the next cycle bounds are for.
+    fn set_entry(&mut self, v: &[u16]) {
+        if self.entry == v {
+            return;
+        }
+        self.entry.clear();
+        self.entry.extend_from_slice(v);
+        self.entry_version += 1;
+        // The robot that meets atom p goes back to a region of its own
+        // block in the entry.
+        self.entry_back.iter_mut().for_each(|x| *x = 0);
+        let atoms = self.blocks[0].fields.len();
+        for p in 0..atoms {
+            let mut best: Option<u64> = None;
+            for (j, &r) in v.iter().enumerate() {
+                if let Some(f) = &self.blocks[self.block_of[j]].fields[p] {
+                    let d = widen(f[r as usize]);
+                    best = Some(best.map_or(d, |b| b.min(d)));
+                }
+            }
+            if let Some(b) = best {
+                self.entry_back[p] = b;
+            }
+        }
+    }
+
+    /// Lower bounds on the rest of a lasso from the current configuration
+    /// in automaton state `b`, before the cycle: on its objective
+    /// (millionths) and on its synchronous steps. `None` when there is no
+    /// accepting lasso.
+    fn prefix(&mut self, b: u32) -> Option<(u64, u32)> {
+        let key = self.memo_key(b);
+        if let Some(&v) = key.and_then(|k| self.prefix_memo.get(&k)) {
+            return v;
+        }
+        let v = self.prefix_uncached(b);
+        if let Some(k) = key {
+            if self.prefix_memo.len() >= MEMO_CAPACITY {
+                self.prefix_memo.clear();
+            }
+            self.prefix_memo.insert(k, v);
+        }
+        v
+    }
+
+    /// Bytes the memo of prefix bounds holds.
+    pub fn memo_bytes(&self) -> u64 {
+        (self.prefix_memo.capacity() * (std::mem::size_of::<(u128, Option<(u64, u32)>)>() + 1))
+            as u64
+    }
+
+    /// The memo key of the current configuration in automaton state `b`:
+    /// the configuration sorted within each block (the bounds do not tell
+    /// robots of one block apart), packed with `b`.
+    fn memo_key(&mut self, b: u32) -> Option<u128> {
+        let bits = self.memo_bits?;
+        let x = &mut self.memo_scratch;
+        x.clear();
+        x.extend_from_slice(&self.config);
+        let mut first = 0;
+        while first < x.len() {
+            let mut end = first + 1;
+            while end < x.len() && self.block_of[end] == self.block_of[first] {
+                end += 1;
+            }
+            x[first..end].sort_unstable();
+            first = end;
+        }
+        Some(x.iter().fold(b as u128, |k, &r| k << bits | r as u128))
+    }
+
+    fn prefix_uncached(&mut self, b: u32) -> Option<(u64, u32)> {
+        let requirements = self.requirements.clone();
+        let lassos = requirements.lasso(b);
+        let mut best = INF;
+        let mut steps = u32::MAX;
+        for (demand, cycle) in lassos {
+            best = best.min(self.lasso_bound(demand, *cycle));
+            steps = steps.min(self.demand_steps(std::slice::from_ref(demand)));
+            if best == 0 {
+                break;
+            }
+        }
+        if best >= INF {
+            return None;
+        }
+        Some((best * self.prefix_weight, steps))
+    }
+
+    /// A lasso that demands `demand`, with the atoms `cycle` on its cycle.
+    ///
+    /// Assign each atom of the cycle to a robot that visits it during the
+    /// cycle. If this can be done with distinct robots, the cycle's atoms
+    /// form one more group. If not, some robot visits a set S of at least
+    /// two of them in one traversal; then either its own walk closes, and
+    /// it walks at least `min over u of d(x, u) + tour(u, S)`, or it is one
+    /// of k >= 2 robots that take turns in its role, each of which walks a
+    /// closed tour through S over k traversals, so the k robots pay at least
+    /// `min over u of d(x, u) + tour(u, S) / k` each.
+    fn lasso_bound(&mut self, demand: &[u64], cycle: u64) -> u64 {
+        let plain = self.phi(demand, false);
+        let size = cycle.count_ones() as usize;
+        if !(2..=MAX_TOUR_ATOMS).contains(&size) || plain >= INF || self.tours_off {
+            return plain;
+        }
+        let distinct = if size <= self.n {
+            let mut d = demand.to_vec();
+            d.push(cycle);
+            let d = crate::model::requirements::normalized(d);
+            self.phi(&d, false)
+        } else {
+            INF
+        };
+        if distinct <= plain {
+            return plain;
+        }
+        let fields = self.tour_fields(cycle);
+        // Each robot's closed walk through each subset, alone.
+        let mut closed = Vec::with_capacity(fields[0].len());
+        let mut costs = std::mem::take(&mut self.alone_costs);
+        costs.clear();
+        for (si, (set, _)) in fields[0].iter().enumerate() {
+            closed.push((*set, costs.len()));
+            for i in 0..self.n {
+                let by_k = &fields[self.block_of[i]][si].1;
+                costs.push(widen(by_k[0][self.config[i] as usize]));
+            }
+        }
+        let turns = self.turns_bound(demand, cycle, &fields);
+        if distinct.min(turns) <= plain {
+            self.alone_costs = costs;
+            return plain;
+        }
+        let alone = self
+            .phi_layers(demand, false, Some((cycle, &closed, &costs)))
+            .1;
+        self.alone_costs = costs;
+        distinct.min(alone).min(turns).max(plain)
+    }
+
+    /// The case where k >= 2 robots take turns in roles that together visit
+    /// a set S of the cycle's atoms: each of them pays `min_u d(x, u) +
+    /// tour(u, S) / k`, and the other robots walk to the cycle's atoms
+    /// outside S. Uses the walks of the last [`Heuristic::phi`] on
+    /// `demand`.
+    fn turns_bound(&mut self, demand: &[u64], cycle: u64, fields: &TourFields) -> u64 {
+        let set = atoms_of(demand);
+        let atoms: Vec<usize> = (0..64).filter(|&p| set >> p & 1 == 1).collect();
+        let (n, k_atoms) = (self.n, atoms.len());
+        if k_atoms > MAX_DP_ATOMS || n < 2 {
+            return if n < 2 { INF } else { 0 };
+        }
+        let local = |mask: u64| -> usize {
+            (0..k_atoms)
+                .filter(|&l| mask >> atoms[l] & 1 == 1)
+                .fold(0, |a, l| a | 1 << l)
+        };
+        let full = (1usize << k_atoms) - 1;
+        let cycle_local = local(cycle);
+        let mut best = INF;
+        // dp[c * (full + 1) + m]: c robots taking turns, atoms m walked to.
+        let mut dp = vec![INF; (n + 1) * (full + 1)];
+        let mut next = dp.clone();
+        for (si, (s, _)) in fields[0].iter().enumerate() {
+            let rest = cycle_local & !local(*s);
+            for k in 2..=n {
+                dp.iter_mut().for_each(|v| *v = INF);
+                dp[0] = 0;
+                for i in 0..n {
+                    next.copy_from_slice(&dp);
+                    let by_k = &fields[self.block_of[i]][si].1;
+                    let turn = widen(by_k[k - 1][self.config[i] as usize]);
+                    for c in 0..=k {
+                        let mut m = rest;
+                        // Every submask m of rest, then every part t of
+                        // rest outside m for robot i to walk to.
+                        loop {
+                            let here = dp[c * (full + 1) + m];
+                            if here < INF {
+                                if c < k {
+                                    let slot = &mut next[(c + 1) * (full + 1) + m];
+                                    *slot = (*slot).min(here.saturating_add(turn));
+                                }
+                                let free = rest & !m;
+                                let mut t = free;
+                                while t != 0 {
+                                    let w = self.walk[i * (full + 1) + t];
+                                    let slot = &mut next[c * (full + 1) + (m | t)];
+                                    *slot = (*slot).min(here.saturating_add(w));
+                                    t = (t - 1) & free;
+                                }
+                            }
+                            if m == 0 {
+                                break;
+                            }
+                            m = (m - 1) & rest;
+                        }
+                    }
+                    std::mem::swap(&mut dp, &mut next);
+                }
+                best = best.min(dp[k * (full + 1) + rest]);
+            }
+        }
+        best
+    }
+
+    /// For every subset S of the atoms `cycle` with at least two atoms:
+    /// `min over u of d(x, u) + tour(u, S) / k` for k = 1..=n, as fields
+    /// over the regions.
+    fn tour_fields(&mut self, cycle: u64) -> TourFields {
+        if let Some(f) = self.tours.get(&cycle) {
+            return f.clone();
+        }
+        let atoms: Vec<usize> = (0..64).filter(|&p| cycle >> p & 1 == 1).collect();
+        let m = atoms.len();
+        let mut out = Vec::new();
+        for metric in &self.blocks {
+            let mut list = Vec::new();
+            for sub in 1usize..1 << m {
+                if sub.count_ones() < 2 {
+                    continue;
+                }
+                let members: Vec<usize> = (0..m)
+                    .filter(|&j| sub >> j & 1 == 1)
+                    .map(|j| atoms[j])
+                    .collect();
+                let set = members.iter().fold(0u64, |a, &p| a | 1 << p);
+                // tour(u, S): from u through every atom of S and back, the
+                // atoms at least their regions' distance apart.
+                let tours: Vec<u64> = (0..self.region_count)
+                    .map(|u| {
+                        if !metric.distances.allowed(u) {
+                            return INF;
+                        }
+                        let mut best = INF;
+                        permutations(&members, &mut |order| {
+                            let to =
+                                |p: usize| metric.fields[p].as_ref().map_or(INF, |f| widen(f[u]));
+                            let mut c = to(order[0]);
+                            for w in order.windows(2) {
+                                c = c.saturating_add(metric.apart[w[0] * 64 + w[1]]);
+                            }
+                            c = c.saturating_add(to(order[order.len() - 1]));
+                            best = best.min(c);
+                        });
+                        best
+                    })
+                    .collect();
+                let by_k = (1..=self.n as u64)
+                    .map(|k| {
+                        let start: Vec<u64> = tours
+                            .iter()
+                            .map(|&t| if t >= INF { INF } else { t / k })
+                            .collect();
+                        metric.distances.field_from(&start)
+                    })
+                    .collect();
+                list.push((set, by_k));
+            }
+            out.push(list);
+        }
+        let out = Rc::new(out);
+        self.tours.insert(cycle, out.clone());
+        out
+    }
+
+    /// Steps: the atom farthest from its nearest robot, in moves, for the
+    /// most lenient demand set.
+    fn demand_steps(&self, sets: &[Demand]) -> u32 {
+        let mut steps = u32::MAX;
+        for set in sets {
+            let mut far = 0u32;
+            let mut bits = atoms_of(set);
+            while bits != 0 {
+                let p = bits.trailing_zeros() as usize;
+                bits &= bits - 1;
+                let near = (0..self.n).map(|i| self.hop[i * 64 + p]).min().unwrap_or(0);
+                far = far.max(near);
+            }
+            steps = steps.min(far);
+        }
+        if steps == UNREACHABLE {
+            0
+        } else {
+            steps
+        }
+    }
+
+    /// A lower bound (millionths) on the rest of a cycle from the current
+    /// configuration in automaton state `b` back to the entry, in state
+    /// `entry_state`; `accepted` says whether the cycle has already passed
+    /// an accepting state.
+    fn cycle(&mut self, b: u32, entry_state: u32, accepted: bool) -> Option<(u64, u32)> {
+        let requirements = self.requirements.clone();
+        let sets = if accepted {
+            requirements.cycle_closing(b, entry_state)
+        } else {
+            requirements.cycle_open(b, entry_state)
+        };
+        let demands = self.min_phi(sets, true);
+        if demands >= INF {
+            return None;
+        }
+        let matching = self.matching();
+        if matching >= INF {
+            return None;
+        }
+        // Steps: every robot must get back to some region of the entry,
+        // at most the dearest move's cost per step.
+        let back = if self.max_move == 0 {
+            0
+        } else {
+            self.farthest_back
+                .div_ceil(self.max_move)
+                .min(u32::MAX as u64) as u32
+        };
+        let steps = back.max(self.demand_steps(sets));
+        Some((demands.max(matching) * self.cycle_weight, steps))
+    }
+
+    fn min_phi(&mut self, sets: &[Demand], back_to_entry: bool) -> u64 {
+        let mut best = INF;
+        for s in sets {
+            best = best.min(self.phi(s, back_to_entry));
+            if best == 0 {
+                break;
+            }
+        }
+        best
+    }
+
+    /// The cheapest way for the robots to meet every atom of `set`: the
+    /// atoms are split among the robots, and each robot walks at least the
+    /// shortest path from where it is through the atoms it is given (and,
+    /// for a cycle, on to the nearest region of the entry), with atoms
+    /// `d(p, q)` apart at least.
+    fn phi(&mut self, demand: &[u64], back_to_entry: bool) -> u64 {
+        self.phi_layers(demand, back_to_entry, None).0
+    }
+
+    /// [`Heuristic::phi`], and with `shuttle` also the bound where one
+    /// robot walks a closed tour through at least two of the cycle's atoms.
+    fn phi_layers(
+        &mut self,
+        demand: &[u64],
+        back_to_entry: bool,
+        shuttle: Option<(u64, &[ClosedWalks], &[u64])>,
+    ) -> (u64, u64) {
+        let set = atoms_of(demand);
+        let mut atoms = [0usize; 64];
+        let mut k = 0;
+        let mut bits = set;
+        while bits != 0 {
+            atoms[k] = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            k += 1;
+        }
+        let atoms = &atoms[..k];
+        let n = self.n;
+        if k == 0 {
+            return (0, INF);
+        }
+        let back = |p: usize, h: &Heuristic| if back_to_entry { h.entry_back[p] } else { 0 };
+        // An atom no robot can reach: nothing meets the set.
+        let mut farthest = 0;
+        for &p in atoms {
+            let near = (0..n).map(|i| self.cost[i * 64 + p]).min().unwrap_or(INF);
+            let near = near.saturating_add(back(p, self));
+            if near >= INF {
+                return (INF, INF);
+            }
+            farthest = farthest.max(near);
+        }
+        if k > self.dp_atoms {
+            let tree = self.spanning_bound(atoms).max(farthest);
+            return (tree, tree);
+        }
+        // walk[t]: robot i's shortest walk through the atoms of t; kept
+        // while the configuration, the entry and the atoms stay the same.
+        let key = (self.config_version, self.entry_version, set, back_to_entry);
+        match self.walk_key {
+            Some(k) if k == key => {}
+            // Same entry and atoms: only the robots that moved.
+            Some(k) if (k.1, k.2, k.3) == (key.1, key.2, key.3) => {
+                self.walk_key = Some(key);
+                self.compute_walks(atoms, back_to_entry, true);
+            }
+            _ => {
+                self.walk_key = Some(key);
+                self.compute_walks(atoms, back_to_entry, false);
+            }
+        }
+        self.split(demand, atoms, farthest, shuttle)
+    }
+
+    /// For demand sets too large to split exactly: the robots' walks
+    /// together connect every atom to a robot, so they cost at least a
+    /// minimum spanning tree over the atoms and one root, the root joined
+    /// to each atom at the distance of its nearest robot and atoms joined
+    /// at the least distance apart for any block (Prim's algorithm).
+    fn spanning_bound(&self, atoms: &[usize]) -> u64 {
+        let k = atoms.len();
+        let mut best: Vec<u64> = atoms
+            .iter()
+            .map(|&p| {
+                (0..self.n)
+                    .map(|i| self.cost[i * 64 + p])
+                    .min()
+                    .unwrap_or(INF)
+            })
+            .collect();
+        let mut done = vec![false; k];
+        let mut total = 0u64;
+        for _ in 0..k {
+            let Some(next) = (0..k).filter(|&a| !done[a]).min_by_key(|&a| best[a]) else {
+                break;
+            };
+            if best[next] >= INF {
+                return INF;
+            }
+            done[next] = true;
+            total = total.saturating_add(best[next]);
+            for a in 0..k {
+                if !done[a] {
+                    let apart = self
+                        .blocks
+                        .iter()
+                        .map(|b| b.apart[atoms[next] * 64 + atoms[a]])
+                        .min()
+                        .unwrap_or(INF);
+                    best[a] = best[a].min(apart);
+                }
+            }
+        }
+        total.min(INF)
+    }
+
+    /// With `moved_only`, the walks of robots whose region is unchanged
+    /// since the last call (same atoms and entry) are kept.
+    fn compute_walks(&mut self, atoms: &[usize], back_to_entry: bool, moved_only: bool) {
+        let (n, k) = (self.n, atoms.len());
+        let full = (1usize << k) - 1;
+        // Split the borrows: the DP writes `path` and `walk` and reads the
+        // rest.
+        let Heuristic {
+            blocks,
+            block_of,
+            path,
+            walk,
+            cost,
+            entry_back,
+            config,
+            walk_config,
+            ..
+        } = self;
+        let moved_only = moved_only && walk_config.len() == n;
+        if !moved_only {
+            walk.clear();
+            walk.resize((full + 1) * n, INF);
+        }
+        for i in 0..n {
+            if moved_only && walk_config[i] == config[i] {
+                continue;
+            }
+            let apart = &blocks[block_of[i]].apart;
+            // path[t * k + l]: from robot i through t, ending at atom l.
+            path.clear();
+            path.resize((full + 1) * k, INF);
+            for (l, &p) in atoms.iter().enumerate() {
+                path[(1 << l) * k + l] = cost[i * 64 + p];
+            }
+            walk[i * (full + 1)] = 0;
+            for t in 1..=full {
+                let mut best = INF;
+                for l in 0..k {
+                    let here = path[t * k + l];
+                    if here >= INF {
+                        continue;
+                    }
+                    let back = if back_to_entry {
+                        entry_back[atoms[l]]
+                    } else {
+                        0
+                    };
+                    best = best.min(here.saturating_add(back));
+                    let base = atoms[l] * 64;
+                    for m in 0..k {
+                        if t >> m & 1 == 0 {
+                            let v = here.saturating_add(apart[base + atoms[m]]);
+                            let slot = &mut path[(t | 1 << m) * k + m];
+                            if v < *slot {
+                                *slot = v;
+                            }
+                        }
+                    }
+                }
+                walk[i * (full + 1) + t] = best.min(INF);
+            }
+        }
+        walk_config.clear();
+        walk_config.extend_from_slice(config);
+    }
+
+    /// The cheapest split of the demand's items among the robots, given
+    /// the walks.
+    fn split(
+        &mut self,
+        demand: &[u64],
+        atoms: &[usize],
+        farthest: u64,
+        shuttle: Option<(u64, &[ClosedWalks], &[u64])>,
+    ) -> (u64, u64) {
+        let (n, k) = (self.n, atoms.len());
+        let full = (1usize << k) - 1;
+        // Items: an atom within a group; a robot meets at most one item of
+        // a group, since the group's atoms hold at one time in disjoint
+        // regions. Without groups the items are the atoms.
+        let mut item_atom = [0usize; MAX_EXHAUSTIVE];
+        let mut item_group = [0usize; MAX_EXHAUSTIVE];
+        let mut items = 0;
+        let grouped = demand.iter().any(|g| g.count_ones() > 1);
+        if grouped {
+            for (gi, &g) in demand.iter().enumerate() {
+                let mut bits = g;
+                while bits != 0 {
+                    let p = bits.trailing_zeros() as usize;
+                    bits &= bits - 1;
+                    if items < self.dp_items {
+                        item_atom[items] = atoms.iter().position(|&a| a == p).unwrap_or(0);
+                        item_group[items] = gi;
+                    }
+                    items += 1;
+                }
+            }
+        }
+        if !grouped || items > self.dp_items {
+            // Each atom once, to any robot.
+            items = k;
+            for l in 0..k {
+                item_atom[l] = l;
+                item_group[l] = l;
+            }
+        }
+        let all = (1usize << items) - 1;
+        // For every set of items: the atoms it covers, or none if two of
+        // its items share a group.
+        self.cover.clear();
+        self.cover.resize(all + 1, 0);
+        for t in 1..=all {
+            let low = t.trailing_zeros() as usize;
+            let rest = self.cover[t & (t - 1)];
+            let clash = (t & (t - 1) != 0 && rest == usize::MAX)
+                || (0..items)
+                    .any(|j| j != low && t >> j & 1 == 1 && item_group[j] == item_group[low]);
+            self.cover[t] = if clash {
+                usize::MAX
+            } else {
+                rest | 1 << item_atom[low]
+            };
+        }
+        // With tours (the cycle's atoms, and for each subset of them each
+        // robot's cost of a closed walk through it), one robot is given at
+        // least two of the cycle's atoms and walks a closed tour through
+        // them: entries from `width` on are those where it has been given.
+        let mut tour_atoms = 0usize;
+        if let Some((cycle, closed, costs)) = shuttle {
+            tour_atoms = (0..k)
+                .filter(|&l| cycle >> atoms[l] & 1 == 1)
+                .fold(0, |a, l| a | 1 << l);
+            self.closed.clear();
+            self.closed.resize((full + 1) * n, INF);
+            for &(set, start) in closed {
+                let costs = &costs[start..start + n];
+                let local = (0..k)
+                    .filter(|&l| set >> atoms[l] & 1 == 1)
+                    .fold(0usize, |a, l| a | 1 << l);
+                if local.count_ones() == set.count_ones() {
+                    for i in 0..n {
+                        self.closed[local * n + i] = costs[i];
+                    }
+                }
+            }
+        }
+        let layers = if shuttle.is_some() { 2 } else { 1 };
+        let width = all + 1;
+        self.table.clear();
+        self.table.resize(width * layers, INF);
+        self.table[0] = 0;
+        let Heuristic {
+            table,
+            next,
+            cover,
+            walk,
+            closed,
+            part_walk,
+            part_tour,
+            ..
+        } = self;
+        for i in 0..n {
+            // Robot i's cost of each part t of the items (infinite when two
+            // of its items share a group), and of t with a closed tour
+            // through its cycle atoms. Costs at or past INF are all
+            // infinite, so parts that cost that much are skipped.
+            part_walk.clear();
+            part_tour.clear();
+            for &atoms_t in cover.iter() {
+                if atoms_t == usize::MAX {
+                    part_walk.push(INF);
+                    part_tour.push(INF);
+                    continue;
+                }
+                let w = walk[i * (full + 1) + atoms_t];
+                let on_tour = atoms_t & tour_atoms;
+                part_walk.push(w);
+                part_tour.push(if on_tour.count_ones() >= 2 {
+                    w.max(closed[on_tour * n + i])
+                } else {
+                    INF
+                });
+            }
+            next.clear();
+            next.extend_from_slice(table);
+            for m in 1..=all {
+                // Give robot i a nonempty part t of m.
+                let (mut plain, mut toured) =
+                    (next[m], if layers == 2 { next[width + m] } else { INF });
+                let mut t = m;
+                while t != 0 {
+                    let w = part_walk[t];
+                    if w < INF {
+                        let rest = m ^ t;
+                        plain = plain.min(table[rest].saturating_add(w));
+                        if layers == 2 {
+                            toured = toured
+                                .min(table[width + rest].saturating_add(w))
+                                .min(table[rest].saturating_add(part_tour[t]));
+                        }
+                    }
+                    t = (t - 1) & m;
+                }
+                next[m] = plain;
+                if layers == 2 {
+                    next[width + m] = toured;
+                }
+            }
+            std::mem::swap(table, next);
+        }
+        let plain = self.table[all].min(INF).max(farthest);
+        let toured = if shuttle.is_some() {
+            self.table[width + all].min(INF).max(farthest)
+        } else {
+            INF
+        };
+        (plain, toured)
+    }
+
+    /// For large teams, a relaxation of the matching: each robot to its
+    /// nearest region of its own block in the entry.
+    fn nearest_back(&mut self) -> u64 {
+        let n = self.n;
+        let mut near = vec![INF; n];
+        for j in 0..n {
+            let bj = self.block_of[j];
+            let row = self.blocks[bj].distances.row(self.entry[j] as usize);
+            for i in 0..n {
+                if self.block_of[i] == bj {
+                    near[i] = near[i].min(widen(row[self.config[i] as usize]));
+                }
+            }
+        }
+        self.farthest_back = near.iter().copied().max().unwrap_or(0);
+        near.iter().fold(0u64, |a, &b| a.saturating_add(b)).min(INF)
+    }
+
+    /// The cheapest perfect matching of the current configuration to the
+    /// entry under shortest-path distances.
+    fn matching(&mut self) -> u64 {
+        let n = self.n;
+        if n > crate::MAX_TEAM {
+            return self.nearest_back();
+        }
+        let mut d = [[INF; crate::MAX_TEAM]; crate::MAX_TEAM];
+        for j in 0..n {
+            let bj = self.block_of[j];
+            let row = self.blocks[bj].distances.row(self.entry[j] as usize);
+            for i in 0..n {
+                // A robot returns to a slot of its own block.
+                if self.block_of[i] == bj {
+                    d[i][j] = widen(row[self.config[i] as usize]);
+                }
+            }
+        }
+        self.farthest_back = (0..n)
+            .map(|i| (0..n).map(|j| d[i][j]).min().unwrap_or(0))
+            .max()
+            .unwrap_or(0);
+        let full = (1usize << n) - 1;
+        self.table.clear();
+        self.table.resize(full + 1, INF);
+        self.table[0] = 0;
+        for m in 0..full {
+            let f = self.table[m];
+            if f >= INF {
+                continue;
+            }
+            let i = m.count_ones() as usize;
+            for j in 0..n {
+                if m >> j & 1 == 0 {
+                    let v = f.saturating_add(d[i][j]);
+                    if v < self.table[m | 1 << j] {
+                        self.table[m | 1 << j] = v;
+                    }
+                }
+            }
+        }
+        self.table[full].min(INF)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ltlteam_automata::Translator;
+    use ltlteam_ltl::Store;
+
+    /// A 1 x 7 corridor r0 .. r6 and the automaton of `task`.
+    fn setup(task: &str, robots: usize, alpha: u64) -> (Heuristic, Buchi) {
+        let text = format!(
+            "environment:\n  regions: [{}]\n  edges:\n{}robots:\n{}task: \"{task}\"\n",
+            (0..7)
+                .map(|i| format!("r{i}"))
+                .collect::<Vec<_>>()
+                .join(", "),
+            (1..7)
+                .map(|i| format!("    - [r{}, r{i}]\n", i - 1))
+                .collect::<String>(),
+            (0..robots)
+                .map(|i| format!("  - {{name: a{i}, start: r{i}}}\n"))
+                .collect::<String>()
+        );
+        let m = ltlteam_env::parse_mission(&text).unwrap();
+        let mut store = Store::new();
+        let f = ltlteam_ltl::parse(&mut store, task).unwrap();
+        let ba = Translator::new().translate(&store, f).unwrap();
+        let model = crate::task_model(&m, Some(ba.clone())).unwrap();
+        let spec = model.team(&m);
+        let h = Heuristic::new(&spec, &ba, &model.atom_regions, alpha);
+        (h, ba)
+    }
+
+    #[test]
+    fn two_goals_for_two_robots_add_up() {
+        // Robots at r0 and r1; r3 and r6 must be visited forever. Parking
+        // one on each costs 3 + 5; the robot at r1 passing r3 on its way to
+        // r6 (5) would have to come back, 2 + 6 at least.
+        let (mut h, ba) = setup("G F r3 & G F r6", 2, 1000);
+        h.set_config(&[0, 1]);
+        assert_eq!(h.prefix(ba.initial.0).map(|b| b.0), Some(8 * 1000 * 1000));
+        // Robots at r2 and r5 each have one near: 1 + 1.
+        h.set_config(&[2, 5]);
+        assert_eq!(h.prefix(ba.initial.0), Some((2 * 1000 * 1000, 1)));
+        // Alone, the robot at r0 reaches r3 and then walks r3, r6, r3.
+        let (mut h, ba) = setup("G F r3 & G F r6", 1, 1000);
+        h.set_config(&[0]);
+        assert_eq!(h.prefix(ba.initial.0).map(|b| b.0), Some(9 * 1000 * 1000));
+    }
+
+    #[test]
+    fn a_light_suffix_weighs_the_prefix_bound_down() {
+        let (mut h, ba) = setup("F r5", 1, 250);
+        h.set_config(&[1]);
+        assert_eq!(h.prefix(ba.initial.0).map(|b| b.0), Some(4 * 1000 * 250));
+    }
+
+    #[test]
+    fn a_cycle_must_return_to_its_entry() {
+        // One robot at r2, entry r0: back costs at least 2, and a visit to
+        // r4 on the way costs 2 + 4.
+        let (mut h, ba) = setup("G F r4", 1, 1000);
+        h.set_config(&[2]);
+        h.set_entry(&[0]);
+        let q = ba.initial.0;
+        assert_eq!(h.cycle(q, q, true), Some((2 * 1000 * 1000, 2)));
+        let open = ba
+            .states
+            .iter()
+            .position(|s| !s.accepting)
+            .map(|q| q as u32);
+        if let Some(q) = open {
+            assert_eq!(h.cycle(q, q, false).map(|b| b.0), Some(6 * 1000 * 1000));
+        }
+    }
+
+    #[test]
+    fn forbidden_regions_block_the_way() {
+        let (mut h, ba) = setup("F r6 & G !r3", 1, 1000);
+        h.set_config(&[0]);
+        assert_eq!(h.prefix(ba.initial.0), None);
+    }
+}

@@ -1,0 +1,675 @@
+//! The verifier. It shares no code with the search: it replays a plan
+//! against the environment and each robot's class, evaluates the task on
+//! the plan's lasso word with the formula evaluator (every atom read from
+//! its name and evaluated on the robots' identities), and recomputes the
+//! costs from the edges.
+
+use ltlteam_env::{Mission, COST_SCALE};
+use ltlteam_ltl::{LassoWord, Store};
+use std::fmt;
+
+/// A plan to check: regions by name, robot order as in the mission.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlanToCheck {
+    /// Robot names, in order.
+    pub robots: Vec<String>,
+    /// Configurations before the cycle.
+    pub prefix: Vec<Vec<String>>,
+    /// The cycle.
+    pub suffix: Vec<Vec<String>>,
+    /// Traversals of the quotient cycle in the suffix.
+    pub suffix_cycles: u64,
+    /// Claimed costs, in thousandths: prefix, suffix, objective (in
+    /// millionths), if the plan states them.
+    pub claimed: Option<(u64, u64, u128)>,
+    /// For a revised plan, what the team did before it and what changed.
+    pub revision: Option<RevisionToCheck>,
+}
+
+/// What came before a revised plan: the configurations the team went
+/// through (the first the robots' start; the plan's first configuration
+/// follows the last), and the changes, each from the step it was made at.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct RevisionToCheck {
+    /// Configurations 0 … H−1 of the team's run, regions by name.
+    pub history: Vec<Vec<String>>,
+    /// The changes, in the order they were made.
+    pub changes: Vec<ChangeToCheck>,
+}
+
+/// A change to the mission, from configuration `at` of the team's run on
+/// (counted from the start of the history).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ChangeToCheck {
+    /// The configuration it holds from.
+    pub at: usize,
+    /// What changed.
+    pub kind: ChangeKind,
+}
+
+/// What a change of a revision says, by name.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ChangeKind {
+    /// Nobody may be in the region after configuration `at`.
+    Block(String),
+    /// Nobody may move between the two regions from `at` on.
+    BlockEdge(String, String),
+    /// The robot stays where it is at `at`, for good.
+    Lose(String),
+    /// The robot is in the region at `at`, wherever it was before.
+    AtRegion(String, String),
+    /// From `at` on the run satisfies this task (the earlier one no
+    /// longer counts).
+    Task(String),
+}
+
+/// What the verifier computed for a valid plan.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Verified {
+    /// Prefix cost in thousandths.
+    pub prefix_cost: u64,
+    /// Suffix cost (per traversal of the quotient cycle) in thousandths.
+    pub suffix_cost: u64,
+    /// prefix + alpha × suffix, in millionths.
+    pub objective: u128,
+}
+
+/// Why a plan is not valid.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct VerifyError(pub String);
+
+impl fmt::Display for VerifyError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for VerifyError {}
+
+fn fail<T>(msg: String) -> Result<T, VerifyError> {
+    Err(VerifyError(msg))
+}
+
+/// `x / 10^digits` written exactly, without trailing zeros.
+fn decimal(x: u128, digits: u32) -> String {
+    let scale = 10u128.pow(digits);
+    let (whole, frac) = (x / scale, x % scale);
+    if frac == 0 {
+        return whole.to_string();
+    }
+    let frac = format!("{frac:0width$}", width = digits as usize);
+    format!("{whole}.{}", frac.trim_end_matches('0'))
+}
+
+fn too_dear() -> String {
+    "the plan's costs pass 2^64 thousandths, more than exact arithmetic holds here; scale the mission's costs down".into()
+}
+
+/// What a revision's changes say, resolved against the mission: from
+/// which configuration each holds.
+struct Rules {
+    /// `blocked[r]`: nobody is in `r` after this configuration.
+    blocked: Vec<Option<usize>>,
+    /// Passages closed from this configuration on.
+    closed: Vec<(usize, usize, usize)>,
+    /// `lost[i]`: robot `i` stays put from this configuration on.
+    lost: Vec<Option<usize>>,
+    /// Robots placed by hand: (configuration, robot, region).
+    placed: Vec<(usize, usize, usize)>,
+    /// The task's text and the configuration it counts from.
+    task: Option<(usize, String)>,
+}
+
+fn rules(mission: &Mission, rev: &RevisionToCheck) -> Result<Rules, VerifyError> {
+    let env = &mission.environment;
+    let region = |name: &str| {
+        env.regions
+            .iter()
+            .position(|x| x.name == name)
+            .ok_or_else(|| VerifyError(format!("a change names an unknown region '{name}'")))
+    };
+    let robot = |name: &str| {
+        mission
+            .robots
+            .iter()
+            .position(|x| x.name == name)
+            .ok_or_else(|| VerifyError(format!("a change names an unknown robot '{name}'")))
+    };
+    let h = rev.history.len();
+    let mut r = Rules {
+        blocked: vec![None; env.regions.len()],
+        closed: Vec::new(),
+        lost: vec![None; mission.robots.len()],
+        placed: Vec::new(),
+        task: None,
+    };
+    let earliest =
+        |slot: &mut Option<usize>, at: usize| *slot = Some(slot.map_or(at, |s| s.min(at)));
+    for c in &rev.changes {
+        if c.at > h {
+            return fail(format!(
+                "a change is dated configuration {}, after the history's {h} configurations",
+                c.at
+            ));
+        }
+        match &c.kind {
+            ChangeKind::Block(q) => earliest(&mut r.blocked[region(q)?], c.at),
+            ChangeKind::BlockEdge(a, b) => {
+                let (x, y) = (region(a)?, region(b)?);
+                r.closed.push((x.min(y), x.max(y), c.at));
+            }
+            ChangeKind::Lose(who) => earliest(&mut r.lost[robot(who)?], c.at),
+            ChangeKind::AtRegion(who, q) => {
+                // The last placement of a robot at a configuration counts.
+                let i = robot(who)?;
+                r.placed.retain(|&(at, j, _)| (at, j) != (c.at, i));
+                r.placed.push((c.at, i, region(q)?));
+            }
+            ChangeKind::Task(t) => {
+                if r.task.as_ref().is_none_or(|(at, _)| *at <= c.at) {
+                    r.task = Some((c.at, t.clone()));
+                }
+            }
+        }
+    }
+    Ok(r)
+}
+
+/// Checks a plan against a mission: for a revised plan, the history and
+/// the plan together, each step under the changes made by then, the task
+/// (or the last task given) on the word from where it counts.
+pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyError> {
+    let env = &mission.environment;
+    let names: Vec<&str> = mission.robots.iter().map(|r| r.name.as_str()).collect();
+    if plan.robots.iter().map(String::as_str).collect::<Vec<_>>() != names {
+        return fail(format!(
+            "the plan's robots {:?} are not the mission's {:?}",
+            plan.robots, names
+        ));
+    }
+    if plan.suffix.is_empty() {
+        return fail("the suffix is empty".into());
+    }
+    if plan.suffix_cycles == 0 {
+        return fail("suffix_cycles must be at least 1".into());
+    }
+    let none = RevisionToCheck::default();
+    let rev = plan.revision.as_ref().unwrap_or(&none);
+    let h = rev.history.len();
+    let rules = rules(mission, rev)?;
+    // Configurations are numbered from the plan's first; the history's
+    // have names of their own.
+    let label = |g: usize| {
+        if g < h {
+            format!("history configuration {g}")
+        } else {
+            format!("configuration {}", g - h)
+        }
+    };
+    let step_label = |g: usize| {
+        if g < h {
+            format!("history step {g}")
+        } else {
+            format!("step {}", g - h)
+        }
+    };
+    // Resolve names.
+    let mut configs: Vec<Vec<usize>> = Vec::new();
+    let mut holder = vec![usize::MAX; env.regions.len()];
+    for (g, c) in rev
+        .history
+        .iter()
+        .chain(&plan.prefix)
+        .chain(&plan.suffix)
+        .enumerate()
+    {
+        let k = label(g);
+        if c.len() != names.len() {
+            return fail(format!(
+                "{k} lists {} regions for {} robots",
+                c.len(),
+                names.len()
+            ));
+        }
+        let mut ids = Vec::new();
+        for r in c {
+            match env.region(r) {
+                Some(i) => ids.push(i.index()),
+                None => return fail(format!("{k} names an unknown region '{r}'")),
+            }
+        }
+        for (j, &r) in ids.iter().enumerate() {
+            let i = holder[r];
+            if i != usize::MAX {
+                return fail(format!(
+                    "{k}: robots {} and {} are both in {}",
+                    names[i], names[j], env.regions[r].name
+                ));
+            }
+            holder[r] = j;
+        }
+        for &r in &ids {
+            holder[r] = usize::MAX;
+        }
+        configs.push(ids);
+    }
+    let placed = |g: usize, i: usize| rules.placed.iter().find(|&&(at, j, _)| at == g && j == i);
+    for &(at, i, r) in &rules.placed {
+        if configs[at][i] != r {
+            return fail(format!(
+                "{}: robot {} is in {}, not in {} where a change placed it",
+                label(at),
+                names[i],
+                env.regions[configs[at][i]].name,
+                env.regions[r].name
+            ));
+        }
+    }
+    let starts: Vec<usize> = mission.robots.iter().map(|r| r.start.index()).collect();
+    if (0..starts.len()).any(|i| configs[0][i] != starts[i] && placed(0, i).is_none()) {
+        return fail(if h == 0 {
+            "the first configuration is not the robots' start".into()
+        } else {
+            "the history's first configuration is not the robots' start".into()
+        });
+    }
+    // Replay every step, the wrap from the last suffix configuration back to
+    // the first included.
+    // Each robot's class: where it may be, its edges and their costs.
+    let class_of: Vec<&ltlteam_env::Class> = mission
+        .robots
+        .iter()
+        .map(|r| &mission.classes[r.class.index()])
+        .collect();
+    for (g, c) in configs.iter().enumerate() {
+        for (i, &r) in c.iter().enumerate() {
+            if !class_of[i].regions[r] {
+                return fail(format!(
+                    "{}: robot {} is in {}, where robots of the class '{}' may not be",
+                    label(g),
+                    names[i],
+                    env.regions[r].name,
+                    class_of[i].name
+                ));
+            }
+            // A configuration of the cycle comes again later, after any
+            // change.
+            let again = g >= h + plan.prefix.len();
+            if let Some(at) = rules.blocked[r].filter(|&at| g > at || again) {
+                return fail(format!(
+                    "{}: robot {} is in {}, blocked from {} on",
+                    label(g),
+                    names[i],
+                    env.regions[r].name,
+                    label(at)
+                ));
+            }
+        }
+    }
+    // Each border's cost, by its two regions (the first listing counts):
+    // the workspace's, and each class's own.
+    let borders = |edges: &[(ltlteam_env::RegionId, ltlteam_env::RegionId, u64)]| {
+        let mut m: rustc_hash::FxHashMap<(usize, usize), u64> = rustc_hash::FxHashMap::default();
+        for &(p, q, c) in edges {
+            let (p, q) = (p.index(), q.index());
+            m.entry((p.min(q), p.max(q))).or_insert(c);
+        }
+        m
+    };
+    let env_borders = borders(&env.edges);
+    let class_borders: Vec<_> = mission.classes.iter().map(|c| borders(&c.edges)).collect();
+    let edge_cost = |i: usize, x: usize, y: usize| -> Option<u64> {
+        let class = class_of[i];
+        let key = (x.min(y), x.max(y));
+        let raw = class_borders[mission.robots[i].class.index()]
+            .get(&key)
+            .or_else(|| env_borders.get(&key))
+            .copied()?;
+        // The class's factor, both in thousandths, rounded halves up; a
+        // move too dear for 64 bits counts as the largest cost, which no
+        // sum below passes unnoticed.
+        Some(
+            u64::try_from((raw as u128 * class.cost_factor as u128 + 500) / 1000)
+                .unwrap_or(u64::MAX),
+        )
+    };
+    // The step from configuration `g` to `next` (`wrap`: the cycle's
+    // closing step).
+    let step_cost = |g: usize, next: usize, wrap: bool| -> Result<u64, VerifyError> {
+        let (a, b) = (&configs[g], &configs[next]);
+        let k = step_label(g);
+        let mut total = 0;
+        // Who was where before the step.
+        let before: rustc_hash::FxHashMap<usize, usize> =
+            a.iter().enumerate().map(|(i, &r)| (r, i)).collect();
+        for i in 0..a.len() {
+            let (x, y) = (a[i], b[i]);
+            if !wrap && placed(next, i).is_some() {
+                // Put there by hand: how it got there is not the plan's.
+                continue;
+            }
+            if let Some(at) = rules.lost[i].filter(|&at| g >= at) {
+                if x != y {
+                    return fail(format!(
+                        "{k}: robot {} moves from {} to {}, but it is lost from {} on",
+                        names[i],
+                        env.regions[x].name,
+                        env.regions[y].name,
+                        label(at)
+                    ));
+                }
+                continue;
+            }
+            if x == y {
+                if !env.regions[x].stay {
+                    return fail(format!(
+                        "{k}: robot {} stays in {}, which does not allow staying",
+                        names[i], env.regions[x].name
+                    ));
+                }
+                continue;
+            }
+            match edge_cost(i, x, y) {
+                Some(c) => {
+                    total = match u64::checked_add(total, c) {
+                        Some(t) => t,
+                        None => return fail(too_dear()),
+                    }
+                }
+                None => {
+                    return fail(format!(
+                        "{k}: robot {} moves from {} to {}, which are not adjacent",
+                        names[i], env.regions[x].name, env.regions[y].name
+                    ))
+                }
+            }
+            if let Some(&(_, _, at)) = rules
+                .closed
+                .iter()
+                .find(|&&(p, q, at)| (p, q) == (x.min(y), x.max(y)) && g >= at)
+            {
+                return fail(format!(
+                    "{k}: robot {} moves from {} to {}, a passage closed from {} on",
+                    names[i],
+                    env.regions[x].name,
+                    env.regions[y].name,
+                    label(at)
+                ));
+            }
+            if x != y {
+                if let Some(&j) = before.get(&y) {
+                    if j != i && b[j] == x {
+                        return fail(format!(
+                            "{k}: robots {} and {} swap regions",
+                            names[i], names[j]
+                        ));
+                    }
+                }
+            }
+        }
+        Ok(total)
+    };
+    let p = h + plan.prefix.len();
+    let mut prefix_cost = 0u64;
+    let mut suffix_total = 0u64;
+    let len = configs.len();
+    for g in 0..len {
+        let wrap = g + 1 == len;
+        let next = if wrap { p } else { g + 1 };
+        let c = step_cost(g, next, wrap)?;
+        if g < h {
+            continue;
+        }
+        let sum = if g < p {
+            &mut prefix_cost
+        } else {
+            &mut suffix_total
+        };
+        *sum = sum.checked_add(c).ok_or_else(|| VerifyError(too_dear()))?;
+    }
+    if suffix_total % plan.suffix_cycles != 0 {
+        return fail(format!(
+            "the suffix cost {suffix_total} does not split into {} equal traversals",
+            plan.suffix_cycles
+        ));
+    }
+    let suffix_cost = suffix_total / plan.suffix_cycles;
+    // The task, on the word of occupied regions from where it counts.
+    let mut store = Store::new();
+    let (from, f) = match &rules.task {
+        None => (
+            0,
+            mission
+                .parse_task(&mut store)
+                .map_err(|e| VerifyError(format!("the task does not parse: {e}")))?,
+        ),
+        Some((at, text)) => (
+            *at,
+            mission.parse_formula(&mut store, text).map_err(|e| {
+                VerifyError(format!(
+                    "the task given at {} does not parse: {e}",
+                    label(*at)
+                ))
+            })?,
+        ),
+    };
+    let mut holds: Vec<(ltlteam_ltl::AtomId, AtomTest)> = Vec::new();
+    for a in store.atoms_of(f) {
+        let name = store.atom_name(a).to_owned();
+        let test = atom_test(mission, &name)
+            .ok_or_else(|| VerifyError(format!("the task's atom '{name}' means nothing here")))?;
+        holds.push((a, test));
+    }
+    // Robots per region, for the configuration being read.
+    let mut occupancy = vec![0u32; mission.environment.regions.len()];
+    let mut letter = |ids: &Vec<usize>| {
+        for &r in ids {
+            occupancy[r] += 1;
+        }
+        let l = holds
+            .iter()
+            .filter(|(_, t)| t.holds(ids, &occupancy))
+            .map(|(a, _)| *a)
+            .collect::<Vec<_>>();
+        for &r in ids {
+            occupancy[r] = 0;
+        }
+        l
+    };
+    let prefix_letters: Vec<_> = configs[from..p].iter().map(&mut letter).collect();
+    let cycle_letters: Vec<_> = configs[p..].iter().map(&mut letter).collect();
+    let word = LassoWord::new(prefix_letters, cycle_letters);
+    if let Some(v) = store.explain(f, &word) {
+        let run = Run {
+            configs: &configs,
+            from,
+            p,
+            label: &label,
+        };
+        return fail(explain(mission, &store, f, &v, run));
+    }
+    let objective = prefix_cost as u128 * COST_SCALE as u128
+        + mission.objective.suffix_weight as u128 * suffix_cost as u128;
+    if let Some((cp, cs, co)) = plan.claimed {
+        if (cp, cs, co) != (prefix_cost, suffix_cost, objective) {
+            return fail(format!(
+                "the stated costs (prefix {}, suffix {}, objective {}) differ from the replayed ones (prefix {}, suffix {}, objective {})",
+                decimal(cp as u128, 3),
+                decimal(cs as u128, 3),
+                decimal(co, 6),
+                decimal(prefix_cost as u128, 3),
+                decimal(suffix_cost as u128, 3),
+                decimal(objective, 6)
+            ));
+        }
+    }
+    Ok(Verified {
+        prefix_cost,
+        suffix_cost,
+        objective,
+    })
+}
+
+/// The run a task was evaluated on: its configurations, where the task
+/// counts from, where the cycle starts, and how configurations are named.
+#[derive(Clone, Copy)]
+struct Run<'a> {
+    configs: &'a [Vec<usize>],
+    from: usize,
+    p: usize,
+    label: &'a dyn Fn(usize) -> String,
+}
+
+/// The verifier's account of a task violation: where, which subformula,
+/// and the conjunct of the task it belongs to.
+fn explain(
+    mission: &Mission,
+    store: &Store,
+    f: ltlteam_ltl::FormulaId,
+    v: &ltlteam_ltl::Violation,
+    run: Run<'_>,
+) -> String {
+    let Run {
+        configs,
+        from,
+        p,
+        label,
+    } = run;
+    let env = &mission.environment;
+    let show = |g| format!("`{}`", store.to_spot(g));
+    let at = |k: usize| {
+        let k = from + k;
+        let who: Vec<String> = configs[k]
+            .iter()
+            .zip(&mission.robots)
+            .map(|(&r, robot)| format!("{} in {}", robot.name, env.regions[r].name))
+            .collect();
+        format!("{} ({})", label(k), who.join(", "))
+    };
+    // The conjunct of the task that fails (the task itself when it is no
+    // conjunction).
+    let part = match (store.node(f), v.within.get(1)) {
+        (ltlteam_ltl::Node::And(_), Some(&g)) => g,
+        (ltlteam_ltl::Node::And(_), None) => v.formula,
+        _ => f,
+    };
+    let of_task = if part == f {
+        "the task".to_owned()
+    } else {
+        format!("the task's part {}", show(part))
+    };
+    let k = v.position;
+    let what = match (store.node(v.formula), v.holds) {
+        (ltlteam_ltl::Node::Finally(a), false) if from + k >= p => format!(
+            "the cycle ({} to {}) never satisfies {}, which {of_task} needs",
+            label(p).replacen("configuration", "configurations", 1),
+            label(configs.len() - 1).replace("configuration ", ""),
+            show(*a)
+        ),
+        (ltlteam_ltl::Node::Finally(a), false) => format!(
+            "from {} on, {} never holds, which {of_task} needs",
+            at(k),
+            show(*a)
+        ),
+        (_, true) => format!(
+            "at {}, {} holds, which {of_task} forbids",
+            at(k),
+            show(v.formula)
+        ),
+        (_, false) => format!(
+            "at {}, {} does not hold, which {of_task} needs",
+            at(k),
+            show(v.formula)
+        ),
+    };
+    format!("the plan breaks the task: {what}")
+}
+
+/// Whether an atom holds, given the robots' regions (robot order).
+/// An atom as a test on a configuration: at least `at_least` of the
+/// robots that count stand in its regions.
+struct AtomTest {
+    /// The robots that count (by index), or `None` for every robot.
+    members: Option<Vec<usize>>,
+    /// The atom's regions, as a list and as a mask.
+    places: Vec<usize>,
+    inside: Vec<bool>,
+    at_least: usize,
+}
+
+impl AtomTest {
+    /// Whether it holds where the robots are (`regions`, robot order), with
+    /// `occupancy[r]` the number of robots in region `r`.
+    fn holds(&self, regions: &[usize], occupancy: &[u32]) -> bool {
+        match &self.members {
+            None => {
+                let mut here = 0usize;
+                for &r in &self.places {
+                    here += occupancy[r] as usize;
+                    if here >= self.at_least {
+                        return true;
+                    }
+                }
+                false
+            }
+            Some(m) => m.iter().filter(|&&i| self.inside[regions[i]]).count() >= self.at_least,
+        }
+    }
+}
+
+/// The atom `name` as a test on the robots' regions (robot order): `q`,
+/// `R@q`, `C@q`, `q>=n`, `C@q>=n`, with `q` a region or a group. `None`
+/// when it names nothing of the mission.
+fn atom_test(mission: &Mission, name: &str) -> Option<AtomTest> {
+    let env = &mission.environment;
+    let (head, at_least) = match name.split_once(">=") {
+        Some((h, n)) => (h, n.parse::<usize>().ok().filter(|&n| n > 0)?),
+        None => (name, 1),
+    };
+    let (who, place) = match head.split_once('@') {
+        Some((w, p)) => (Some(w), p),
+        None => (None, head),
+    };
+    let mut inside = vec![false; env.regions.len()];
+    if let Some(i) = env.regions.iter().position(|r| r.name == place) {
+        inside[i] = true;
+    } else {
+        let g = env.groups.iter().find(|g| g.name == place)?;
+        for r in &g.regions {
+            inside[r.index()] = true;
+        }
+    }
+    // Which robots count, by identity.
+    let members: Option<Vec<usize>> = match who {
+        None => None,
+        Some(w) => {
+            let robots = mission.robots.iter().enumerate();
+            if mission.robots.iter().any(|r| r.name == w) {
+                if at_least != 1 {
+                    return None;
+                }
+                Some(
+                    robots
+                        .filter(|(_, r)| r.name == w)
+                        .map(|(i, _)| i)
+                        .collect(),
+                )
+            } else {
+                let c = mission.classes.iter().position(|c| c.name == w)?;
+                Some(
+                    robots
+                        .filter(|(_, r)| r.class.index() == c)
+                        .map(|(i, _)| i)
+                        .collect(),
+                )
+            }
+        }
+    };
+    let places = (0..inside.len()).filter(|&r| inside[r]).collect();
+    Some(AtomTest {
+        members,
+        places,
+        inside,
+        at_least,
+    })
+}
