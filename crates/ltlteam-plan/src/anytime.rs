@@ -9,12 +9,18 @@
 //! search runs with the rest. When a limit stops it, the best plan so far
 //! stands.
 
-use crate::engines::{plan_astar, start_bound, Run};
-use crate::limits::Progress;
-use crate::outcome::{Engine, Improvement, Options, Outcome, Plan, PlanError, Stats};
-use crate::task::TaskModel;
-use crate::team::TeamSpec;
-use ltlteam_env::{Mission, RegionId};
+use crate::check::history::Check;
+use crate::exact::engines::{plan_astar, start_bound, Run};
+use crate::fleet::router::Router;
+use crate::limits::{Limits, Progress};
+use crate::model::task::TaskModel;
+use crate::model::team::TeamSpec;
+use crate::outcome::Walk;
+use crate::outcome::{Candidate, Improvement, Options, Outcome, Plan, PlanError, Stats};
+use crate::strategy::{self, Facts, Prepared, Route};
+use crate::visits::shape::{self, Visits};
+use crate::visits::space::Toured;
+use ltlteam_env::Mission;
 use std::time::Instant;
 
 /// States each weighted search may store.
@@ -24,24 +30,25 @@ const WEIGHTED_STATES: usize = 20_000;
 /// exact one.
 const WEIGHTS: [u64; 4] = [3000, 2000, 1500, 1200];
 
+/// A better plan, found at `at`: counted among the improvements and
+/// reported.
 fn record(
     stats: &mut Stats,
     clock: Instant,
     progress: &mut dyn FnMut(Progress),
-    p: &Plan,
-    bound: u128,
+    c: &Candidate,
     at: Instant,
 ) {
     stats.improvements.push(Improvement {
         time_ms: at.saturating_duration_since(clock).as_secs_f64() * 1e3,
-        objective: p.objective,
-        lower_bound: bound,
+        objective: c.plan.objective,
+        lower_bound: c.bound,
     });
     progress(Progress {
         states: stats.product_states,
         bytes: stats.bytes,
-        best: Some(p.objective),
-        bound: Some(bound),
+        best: Some(c.plan.objective),
+        bound: Some(c.bound),
     });
 }
 
@@ -49,21 +56,20 @@ fn record(
 /// meets the bound (proven optimal), infeasible when the bound at the start
 /// proves it, or `None`: the exact search goes on.
 pub(crate) fn settled(
-    mission: &Mission,
-    model: &TaskModel,
-    spec: &TeamSpec<'_>,
-    best: &Option<(Plan, u128)>,
+    run: Run<'_>,
+    best: &Option<Candidate>,
     stats: &mut Stats,
 ) -> Option<Outcome> {
+    let (mission, model, spec) = (run.mission, run.model, run.spec);
     if best.is_none() {
-        if let Some(reason) = crate::infeasible::never_holding(mission, model) {
+        if let Some(reason) = crate::exact::infeasible::never_holding(mission, model) {
             return Some(Outcome::Infeasible(reason));
         }
     }
     match best {
-        Some((p, bound)) if *bound >= p.objective => {
-            stats.lower_bound = Some(p.objective);
-            Some(Outcome::Found(p.clone()))
+        Some(c) if c.bound >= c.plan.objective => {
+            stats.lower_bound = Some(c.plan.objective);
+            Some(Outcome::Found(c.plan.clone()))
         }
         Some(_) => None,
         None => start_bound(mission, model, spec).is_none().then(|| {
@@ -77,67 +83,84 @@ pub(crate) fn settled(
 /// Before the exact search (under a time limit, or for a large team): the
 /// routed plans. The best plan so far and the best proven bound.
 pub(crate) fn first_plans(
-    mission: &Mission,
-    model: &TaskModel,
-    spec: &TeamSpec<'_>,
+    run: Run<'_>,
+    facts: &Facts,
+    prepared: &Prepared,
+    route: &Route,
     stats: &mut Stats,
     clock: Instant,
-    limits: &crate::limits::Limits,
     progress: &mut dyn FnMut(Progress),
-) -> Result<Option<(Plan, u128)>, PlanError> {
-    let mut best: Option<(Plan, u128)> = None;
+) -> Result<Option<Candidate>, PlanError> {
+    let (mission, model, spec) = (run.mission, run.model, run.spec);
+    let limits = &run.options.limits;
+    let mut best: Option<Candidate> = None;
     // A count held: the router plans the assignment's placement as single
     // goals (a stronger task, whose goals are the assignment's), and the
     // plan is checked against the task; the count itself only when that
     // gives nothing.
-    let placement = match &model.placement {
-        Some(task) => task.clone(),
-        None => crate::hold_bound::placement_task(mission),
-    };
-    if let Some(task) = placement {
+    if let Some(task) = &prepared.placement {
         let mut placed = mission.clone();
-        placed.task = task;
-        if let Ok(mut model2) = crate::task::task_model(&placed, None) {
-            // The placement is a stronger task: the count's bound holds
-            // for it.
-            model2.hold_bound = model.hold_bound;
+        placed.task = task.clone();
+        if let Ok(model2) = crate::model::task::task_model(&placed, None) {
             let spec2 = model2.team(&placed);
-            let bound = match model.hold_bound {
-                Some(b) if spec.n() > crate::MAX_TEAM => b,
+            let bound = match prepared.hold_bound {
+                Some(b) if facts.large => b,
                 _ => start_bound(mission, model, spec).unwrap_or(0),
             };
-            let mut emit = |p: Plan, _: u128, at: Instant| {
-                let better = best.as_ref().is_none_or(|(b, _)| p.objective < b.objective);
-                if better && crate::engines::verify_plan(mission, model, &p, true).is_ok() {
-                    record(stats, clock, progress, &p, bound, at);
-                    best = Some((p, bound));
+            let mut emit = |c: Candidate, at: Instant| {
+                let better = best
+                    .as_ref()
+                    .is_none_or(|b| c.plan.objective < b.plan.objective);
+                if better && crate::check::verify_plan(mission, run.history, &c.plan, true).is_ok()
+                {
+                    // The count's bound, not the placement's.
+                    let c = Candidate { bound, ..c };
+                    record(stats, clock, progress, &c, at);
+                    best = Some(c);
                 }
             };
-            let _ = routed_plans(&placed, &model2, &spec2, limits, &mut emit);
+            // The placement is a stronger task: the count's bound holds
+            // for it, and its plans are checked against it first.
+            let visits = shape::shape(&placed).filter(strategy::tours_first);
+            let routing = Routing {
+                mission: &placed,
+                model: &model2,
+                spec: &spec2,
+                limits,
+                hold_bound: prepared.hold_bound,
+                large: facts.large,
+                history: None,
+                visits: visits.as_ref(),
+                lns_share: route.lns_share,
+            };
+            let _ = routed_plans(&routing, &mut emit);
         }
     }
     if best.is_none() {
-        routed_plans(mission, model, spec, limits, &mut |p, bound, at| {
-            record(stats, clock, progress, &p, bound, at);
-            best = Some((p, bound));
+        let routing = Routing {
+            mission,
+            model,
+            spec,
+            limits,
+            hold_bound: prepared.hold_bound,
+            large: facts.large,
+            history: run.history,
+            visits: facts.visits.as_ref().filter(|_| route.tours_first),
+            lns_share: route.lns_share,
+        };
+        routed_plans(&routing, &mut |c, at| {
+            record(stats, clock, progress, &c, at);
+            best = Some(c);
         })?;
     }
     Ok(best)
-}
-
-/// Whether weighted searches run beside the exact one: under a time limit,
-/// with the A* search, when no weight was asked for.
-pub(crate) fn weighted_wanted(options: &Options) -> bool {
-    options.limits.deadline.is_some()
-        && options.engine == Engine::AStar
-        && options.suboptimal.is_none_or(|w| w <= 1000)
 }
 
 /// What the weighted searches found.
 #[derive(Default)]
 pub(crate) struct Weighted {
     /// The best plan and the best proven bound.
-    pub best: Option<(Plan, u128)>,
+    pub best: Option<Candidate>,
     /// Each better plan, when.
     pub improvements: Vec<Improvement>,
     /// Candidates that failed verification.
@@ -151,18 +174,16 @@ pub(crate) struct Weighted {
 /// sets it once the exact search has answered), or at the first that does
 /// not finish. `options` carries their share of the memory limit.
 pub(crate) fn weighted_plans(
-    mission: &Mission,
-    model: &TaskModel,
-    spec: &TeamSpec<'_>,
-    options: &Options,
+    run: Run<'_>,
     template: &Stats,
     clock: Instant,
 ) -> Result<Weighted, PlanError> {
+    let (mission, model, spec, options) = (run.mission, run.model, run.spec, run.options);
     let mut out = Weighted::default();
     let mut proven: Option<u128> = None;
     let mut team_bound: Option<u128> = None;
     for weight in WEIGHTS {
-        let best = out.best.as_ref().map(|(p, _)| p.objective);
+        let best = out.best.as_ref().map(|c| c.plan.objective);
         if best.is_some_and(|b| proven.is_some_and(|x| x >= b)) {
             break;
         }
@@ -185,13 +206,11 @@ pub(crate) fn weighted_plans(
         let mut scratch = template.clone();
         // Infeasible, stopped or handed over: the exact search decides. A
         // candidate that fails verification is dropped and counted.
-        let run = Run {
-            mission,
-            model,
-            spec,
+        let weighted_run = Run {
             options: &weighted,
+            ..run
         };
-        let found = match plan_astar(run, &mut scratch, &mut |_| {}) {
+        let found = match plan_astar(weighted_run, &mut scratch, &mut |_| {}) {
             Ok(found) => found,
             Err(PlanError::Unverified(_)) => {
                 out.dropped += 1;
@@ -218,9 +237,9 @@ pub(crate) fn weighted_plans(
                 objective: p.objective,
                 lower_bound: bound,
             });
-            out.best = Some((p, bound));
-        } else if let Some((_, b)) = &mut out.best {
-            *b = bound;
+            out.best = Some(Candidate { plan: p, bound });
+        } else if let Some(c) = &mut out.best {
+            c.bound = bound;
         }
     }
     Ok(out)
@@ -230,10 +249,10 @@ pub(crate) fn weighted_plans(
 /// better bound, and the improvements in order of time, each better than
 /// the one before.
 pub(crate) fn merge(
-    routed: Option<(Plan, u128)>,
+    routed: Option<Candidate>,
     weighted: Weighted,
     stats: &mut Stats,
-) -> Option<(Plan, u128)> {
+) -> Option<Candidate> {
     stats.dropped_candidates += weighted.dropped;
     let mut all: Vec<Improvement> = stats
         .improvements
@@ -253,9 +272,14 @@ pub(crate) fn merge(
     match (routed, weighted.best) {
         (None, w) => w,
         (r, None) => r,
-        (Some((r, rb)), Some((w, wb))) => {
-            let bound = rb.max(wb);
-            Some((if w.objective < r.objective { w } else { r }, bound))
+        (Some(r), Some(w)) => {
+            let bound = r.bound.max(w.bound);
+            let plan = if w.plan.objective < r.plan.objective {
+                w.plan
+            } else {
+                r.plan
+            };
+            Some(Candidate { plan, bound })
         }
     }
 }
@@ -265,7 +289,7 @@ pub(crate) fn merge(
 /// optimum closes the list of improvements.
 pub(crate) fn after_exact(
     outcome: Outcome,
-    best: Option<(Plan, u128)>,
+    best: Option<Candidate>,
     stats: &mut Stats,
     clock: Instant,
 ) -> Outcome {
@@ -276,7 +300,7 @@ pub(crate) fn after_exact(
                 plan,
                 lower_bound,
             },
-            Some((r, bound)),
+            Some(Candidate { plan: r, bound }),
         ) => {
             let better = plan.as_ref().is_none_or(|p| r.objective < p.objective);
             Outcome::Limit {
@@ -314,120 +338,94 @@ pub(crate) fn after_exact(
     outcome
 }
 
-/// The share (percent) of the time left that the large-neighbourhood
-/// search takes for goals held by a large team.
-const LNS_SHARE_HELD: u32 = 85;
+/// What routing is asked for: the mission (the task's own, or a held
+/// count's placement), its model and team, the limits, the bound known
+/// before the search, the check of its plans, the visits to tour, and the
+/// large-neighbourhood search's share of the time.
+struct Routing<'a> {
+    mission: &'a Mission,
+    model: &'a TaskModel,
+    spec: &'a TeamSpec<'a>,
+    limits: &'a Limits,
+    hold_bound: Option<u128>,
+    large: bool,
+    history: Option<&'a Check>,
+    visits: Option<&'a Visits>,
+    lns_share: Option<u32>,
+}
 
-/// Verified plans from prioritised routing ([`crate::routing`]), each
+/// Verified plans from prioritised routing ([`crate::fleet::router`]), each
 /// cheaper than the one before, given to `emit` as they come: resting on
-/// the demands, then with robots shuttling between them; with the bound
-/// at the start.
+/// the demands, then with robots shuttling between them, then the tours of
+/// the visits; with the bound at the start.
 fn routed_plans(
-    mission: &Mission,
-    model: &TaskModel,
-    spec: &TeamSpec<'_>,
-    limits: &crate::limits::Limits,
-    emit: &mut dyn FnMut(Plan, u128, Instant),
+    routing: &Routing<'_>,
+    emit: &mut dyn FnMut(Candidate, Instant),
 ) -> Result<(), PlanError> {
+    let (mission, model, spec, limits) =
+        (routing.mission, routing.model, routing.spec, routing.limits);
+    let verified = |p: &Plan| crate::check::verify_plan(mission, routing.history, p, true).is_ok();
     // For goals held by a team past the explicit search, the assignment
     // bound (known already) stands for the bound at the start, whose
     // distance fields would delay the first plan; where no plan comes,
     // `settled` asks the bound at the start whether one exists.
-    let bound = match model.hold_bound {
-        Some(b) if spec.n() > crate::MAX_TEAM => b,
+    let bound = match routing.hold_bound {
+        Some(b) if routing.large => b,
         _ => match start_bound(mission, model, spec) {
             Some(b) => b,
             None => return Ok(()),
         },
     };
-    let to_plan = |r: &crate::routing::Routed| -> Plan {
-        let last = r.configs.len() - 1;
-        Plan {
-            prefix: ids(&r.configs[..last]),
-            suffix: ids(&r.configs[last..]),
-            suffix_cycles: 1,
-            prefix_cost: r.cost,
-            suffix_cost: 0,
-            objective: Plan::objective_of(r.cost, 0, mission.objective.suffix_weight),
-        }
-    };
-    let mut accept = |r: &crate::routing::Routed| {
-        crate::engines::verify_plan(mission, model, &to_plan(r), true).is_ok()
-    };
+    let alpha = mission.objective.suffix_weight;
+    let mut accept = |w: &Walk| verified(&w.plan(alpha));
     // Only plans cheaper than the last shown go out.
     let mut shown = u128::MAX;
-    let mut emit = |p: Plan, bound: u128, at: Instant| {
-        if p.objective < shown {
-            shown = p.objective;
-            emit(p, bound, at);
+    let mut emit = |w: &Walk, bound: u128| {
+        let plan = w.plan(alpha);
+        if plan.objective < shown {
+            shown = plan.objective;
+            emit(Candidate { plan, bound }, w.at);
         }
     };
-    let mut router =
-        crate::routing::Router::new(mission, spec, &model.automaton, &model.atoms, limits);
-    // Goals held by a team past the explicit search: the routed plan is
-    // the answer (no search after routing improves it), so the
-    // large-neighbourhood search takes most of the time.
-    if model.hold_bound.is_some() && spec.n() > crate::MAX_TEAM {
-        router.set_lns_share(LNS_SHARE_HELD);
+    let mut router = Router::new(mission, spec, &model.automaton, &model.atoms, limits);
+    if let Some(share) = routing.lns_share {
+        router.set_lns_share(share);
     }
     // Each plan goes out as soon as it is verified (the first before the
     // large-neighbourhood search improves on it).
     let mut better_than = u128::MAX;
-    router.park(&mut accept, &mut |r, at| {
-        let p = to_plan(r);
-        better_than = p.objective;
-        emit(p, bound, at);
+    router.park(&mut accept, &mut |w| {
+        better_than = w.plan(alpha).objective;
+        emit(w, bound);
     });
     // A robot shuttling between two demands may beat resting on all.
-    let shuttle_plan = |r: &crate::routing::Shuttled| shuttled_plan(mission, r);
-    let mut accept = |r: &crate::routing::Shuttled| {
-        crate::engines::verify_plan(mission, model, &shuttle_plan(r), true).is_ok()
-    };
-    crate::routing::shuttle(&router, better_than, &mut accept, &mut |r| {
-        emit(shuttle_plan(r), bound, r.at)
-    });
+    crate::fleet::shuttle::shuttle(&router, better_than, &mut accept, &mut |w| emit(w, bound));
     // A task of visits: robots walking tours through them (with their
     // bound, which holds for every team run of the task; not for a
     // revision's, whose history may have made some visits already).
-    if let Some(visits) = crate::tours::shape(mission)
-        .filter(|v| !v.forever.is_empty() || !v.meetings.is_empty() || !v.responses.is_empty())
-    {
-        if let Some(crate::tours::Toured::Plan(toured, tour_bound)) =
-            crate::tours::plan(mission, &visits, limits)
+    if let Some(visits) = routing.visits {
+        if let Some(Toured::Plan(toured, tour_bound)) =
+            strategy::plan_visits(mission, visits, limits)
         {
-            let p = shuttle_plan(&toured);
-            let bound = match model.revision {
+            let bound = match routing.history {
                 None => bound.max(tour_bound),
                 Some(_) => bound,
             };
-            if crate::engines::verify_plan(mission, model, &p, true).is_ok() {
-                emit(p, bound, toured.at);
+            if verified(&toured.plan(alpha)) {
+                emit(&toured, bound);
             }
         }
     }
     Ok(())
 }
 
-/// The plan of a routed cycle.
-pub(crate) fn shuttled_plan(mission: &Mission, r: &crate::routing::Shuttled) -> Plan {
-    let last = r.configs.len() - 1;
-    Plan {
-        prefix: ids(&r.configs[..last]),
-        suffix: ids(&r.cycle),
-        suffix_cycles: 1,
-        prefix_cost: r.prefix_cost,
-        suffix_cost: r.cycle_cost,
-        objective: Plan::objective_of(r.prefix_cost, r.cycle_cost, mission.objective.suffix_weight),
-    }
-}
-
 /// A task of visits whose automaton could not be built (`why`): the plan
-/// of robots walking tours through them ([`crate::tours`]), verified, with
+/// of robots walking tours through them ([`crate::visits::tours`]), verified, with
 /// its bound; infeasible when a visit can never be made; a limit without a
 /// plan when the tours find none (or a limit stops them).
 pub(crate) fn toured(
     mission: &Mission,
-    visits: &crate::tours::Visits,
+    visits: &Visits,
     options: &Options,
     clock: Instant,
     why: &ltlteam_automata::TranslateError,
@@ -438,7 +436,7 @@ pub(crate) fn toured(
     let met = visits.meetings.iter().flatten().chain(&visits.responses);
     let met = met.chain(visits.chains.iter().flatten());
     for a in atoms.chain(&visits.never).chain(&visits.held).chain(met) {
-        if let crate::atoms::Who::Robot(i) = a.who {
+        if let crate::model::atoms::Who::Robot(i) = a.who {
             named[i] = true;
         }
     }
@@ -456,7 +454,7 @@ pub(crate) fn toured(
         ),
         _ => "the task's automaton would grow past the translator's budget".to_owned(),
     };
-    let found = crate::tours::plan(mission, visits, &options.limits);
+    let found = strategy::plan_visits(mission, visits, &options.limits);
     let rounds = !visits.meetings.is_empty() || !visits.chains.is_empty();
     let walks = if !rounds && visits.responses.is_empty() {
         "tours through the task's visits"
@@ -473,10 +471,10 @@ pub(crate) fn toured(
         lower_bound: None,
     };
     let (toured, bound) = match found {
-        Some(crate::tours::Toured::Never(reason)) => {
+        Some(Toured::Never(reason)) => {
             return finish(stats, Outcome::Infeasible(reason));
         }
-        Some(crate::tours::Toured::Plan(toured, bound)) => (toured, bound),
+        Some(Toured::Plan(toured, bound)) => (toured, bound),
         None => {
             let reason = match options.limits.reached(0, 0) {
                 Some(limit) => format!("{limit} while the tours were planned ({why})"),
@@ -487,9 +485,9 @@ pub(crate) fn toured(
             return finish(stats, no_plan(reason));
         }
     };
-    let p = shuttled_plan(mission, &toured);
-    let check = crate::engines::to_check(mission, &p);
-    if let Err(e) = crate::verify::verify(mission, &check) {
+    let p = toured.plan(mission.objective.suffix_weight);
+    let check = crate::check::to_check(mission, &p);
+    if let Err(e) = crate::check::verify::verify(mission, &check) {
         // Never given out; counted as a dropped candidate.
         stats.dropped_candidates += 1;
         let reason = format!("{why}, and the tours' plan did not pass the verifier ({e})");
@@ -514,10 +512,4 @@ pub(crate) fn toured(
         lower_bound: Some(bound),
     };
     finish(stats, outcome)
-}
-
-fn ids(cs: &[Vec<u16>]) -> Vec<Vec<RegionId>> {
-    cs.iter()
-        .map(|c| c.iter().map(|&x| RegionId(x as u32)).collect())
-        .collect()
 }

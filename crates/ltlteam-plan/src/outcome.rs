@@ -2,7 +2,7 @@
 //! with the best plan so far), its figures, the errors, and the options it
 //! takes.
 
-use crate::{all_starts, limits};
+use crate::limits;
 use ltlteam_automata::{Buchi, TranslateError};
 use ltlteam_env::{RegionId, COST_SCALE};
 use ltlteam_ltl::ParseError;
@@ -10,6 +10,10 @@ use std::fmt;
 
 /// The most robots a configuration holds (16 bits each in a `u128`).
 pub const MAX_TEAM: usize = 8;
+
+/// The most product states (configurations times automaton states)
+/// counted for the satisfying starts.
+pub const MAX_COUNTED: u128 = 4_000_000;
 
 /// Figures of one planning run.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -53,25 +57,6 @@ pub struct Stats {
     /// Anytime candidates (weighted runs) dropped because they failed
     /// verification; each would be a bug, so this is 0 in every test.
     pub dropped_candidates: usize,
-}
-
-impl Stats {
-    /// The figures of the team `spec` (state counts, interchangeable
-    /// robots), the rest empty.
-    pub(crate) fn of_team(spec: &crate::team::TeamSpec<'_>) -> Stats {
-        let (quotient_states, team_states) = crate::team::layout_counts(spec);
-        Stats {
-            team_states,
-            quotient_states,
-            interchangeable: spec
-                .layout
-                .blocks
-                .iter()
-                .map(|b| b.robots.clone())
-                .collect(),
-            ..Stats::default()
-        }
-    }
 }
 
 /// A better plan found during a run.
@@ -132,6 +117,54 @@ impl Plan {
     pub fn objective_of(prefix_cost: u64, suffix_cost: u64, alpha: u64) -> u128 {
         prefix_cost as u128 * COST_SCALE as u128 + alpha as u128 * suffix_cost as u128
     }
+}
+
+/// A lasso of the team as the first planners give it (routing, shuttles,
+/// tours, rounds): configurations in robot order, regions by index.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Walk {
+    /// From the start to the cycle's first configuration, inclusive.
+    pub configs: Vec<Vec<u16>>,
+    /// The cycle, from that configuration, once round.
+    pub cycle: Vec<Vec<u16>>,
+    /// The cost of the moves to the cycle, thousandths.
+    pub prefix_cost: u64,
+    /// The cost of one round of the cycle, thousandths.
+    pub cycle_cost: u64,
+    /// When it was found.
+    pub at: std::time::Instant,
+}
+
+impl Walk {
+    /// The plan of the walk under the suffix weight `alpha` (thousandths),
+    /// its costs as the planner states them (the verifier has the last
+    /// word).
+    pub fn plan(&self, alpha: u64) -> Plan {
+        let ids = |cs: &[Vec<u16>]| -> Vec<Vec<RegionId>> {
+            cs.iter()
+                .map(|c| c.iter().map(|&x| RegionId(x as u32)).collect())
+                .collect()
+        };
+        let last = self.configs.len() - 1;
+        Plan {
+            prefix: ids(&self.configs[..last]),
+            suffix: ids(&self.cycle),
+            suffix_cycles: 1,
+            prefix_cost: self.prefix_cost,
+            suffix_cost: self.cycle_cost,
+            objective: Plan::objective_of(self.prefix_cost, self.cycle_cost, alpha),
+        }
+    }
+}
+
+/// A verified plan found on the way to the answer, with the lower bound
+/// (millionths) proven when it was found.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Candidate {
+    /// The plan.
+    pub plan: Plan,
+    /// The proven lower bound on the optimum.
+    pub bound: u128,
 }
 
 /// What planning found.
@@ -212,7 +245,7 @@ impl fmt::Display for PlanError {
             PlanError::TooManyStarts { product } => write!(
                 f,
                 "counting satisfying starts would build a product of {product} states, more than the {} it handles",
-                all_starts::MAX_COUNTED
+                MAX_COUNTED
             ),
         }
     }

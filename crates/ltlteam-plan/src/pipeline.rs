@@ -2,13 +2,17 @@
 //! (routed and weighted, [`crate::anytime`]), the exact search, and the
 //! figures; and the counts that share its preparation.
 
-use crate::engines::{plan_astar, plan_dijkstra, start_bound, team_run, Run};
+use crate::anytime;
+use crate::exact::all_starts;
+use crate::exact::astar;
+use crate::exact::engines::{plan_astar, plan_dijkstra, start_bound, team_run, Run};
+use crate::limits;
+use crate::model::quotient::Team;
+use crate::model::task::task_model;
+use crate::model::team;
 use crate::outcome::{Engine, Options, Outcome, PlanError, Stats, MAX_TEAM};
-use crate::quotient::Team;
-use crate::task::{task_model, TaskModel};
-use crate::team;
-use crate::{all_starts, anytime, astar, limits};
-use ltlteam_automata::{Buchi, TranslateError};
+use crate::strategy::{self, Exact, Facts, Prepared, Route};
+use ltlteam_automata::Buchi;
 use ltlteam_env::Mission;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
@@ -26,26 +30,12 @@ pub fn plan_with_progress(
     progress: &mut dyn FnMut(limits::Progress),
 ) -> Result<(Outcome, Stats), PlanError> {
     let clock = Instant::now();
+    let facts = Facts::new(mission, &options);
     // A task of visits over more atoms or eventualities than an automaton
     // holds: robots walk tours through them, no automaton built.
-    if options.automaton.is_none() {
-        if let Some(v) = crate::tours::shape(mission) {
-            let parts = v.forever.len()
-                + v.once.len()
-                + v.meetings.len()
-                + v.responses.len()
-                + v.chains.iter().map(Vec::len).sum::<usize>();
-            let why = if v.relabelled_atoms > ltlteam_automata::MAX_ATOMS {
-                Some(TranslateError::TooManyAtoms(v.atoms))
-            } else if parts > 64 {
-                Some(TranslateError::TooManyEventualities(parts))
-            } else {
-                None
-            };
-            if let Some(why) = why {
-                return Ok(anytime::toured(mission, &v, &options, clock, &why));
-            }
-        }
+    if let Some(why) = strategy::without_automaton(&facts) {
+        let v = facts.visits.as_ref().expect("a task of visits");
+        return Ok(anytime::toured(mission, v, &options, clock, &why));
     }
     // The limits hold while the task is translated too.
     let limits = options.limits.clone();
@@ -73,30 +63,17 @@ pub fn plan_with_progress(
                 stats,
             ));
         }
-        // A task of visits over more atoms or eventualities than an
-        // automaton holds: robots walk tours through them.
-        Err(PlanError::Translate(why))
-            if options.automaton.is_none()
-                && matches!(
-                    why,
-                    TranslateError::TooManyAtoms(_)
-                        | TranslateError::TooManyEventualities(_)
-                        | TranslateError::TooLarge
-                ) =>
-        {
-            return match crate::tours::shape(mission) {
-                Some(v) => Ok(anytime::toured(mission, &v, &options, clock, &why)),
-                None => Err(PlanError::Translate(why)),
-            };
+        // A task of visits whose automaton is too large: robots walk
+        // tours through them.
+        Err(PlanError::Translate(why)) if strategy::tours_after(&facts, &why) => {
+            let v = facts.visits.as_ref().expect("a task of visits");
+            return Ok(anytime::toured(mission, v, &options, clock, &why));
         }
         other => other?,
     };
-    let mut model = model;
-    let (bound, placement) = crate::hold_bound::prepared(mission);
-    model.hold_bound = bound;
-    model.placement = Some(placement);
-    let (outcome, mut stats) = plan_model(mission, &model, options, progress, clock)?;
-    let outcome = match model.hold_bound {
+    let prepared = Prepared::of_task(mission, model);
+    let (outcome, mut stats) = plan_prepared(mission, &facts, &prepared, options, progress, clock)?;
+    let outcome = match prepared.hold_bound {
         Some(bound) => with_bound(outcome, &mut stats, bound),
         None => outcome,
     };
@@ -143,15 +120,18 @@ fn with_bound(outcome: Outcome, stats: &mut Stats, bound: u128) -> Outcome {
 }
 
 /// Plans the mission on a prepared task model (a revision's, or the
-/// task's own): the first plans, the exact search and the figures; every
-/// plan checked as the model says.
-pub(crate) fn plan_model(
+/// task's own) by the route its facts choose: the first plans, the exact
+/// search and the figures; every plan checked as prepared.
+pub(crate) fn plan_prepared(
     mission: &Mission,
-    model: &TaskModel,
+    facts: &Facts,
+    prepared: &Prepared,
     options: Options,
     progress: &mut dyn FnMut(limits::Progress),
     clock: Instant,
 ) -> Result<(Outcome, Stats), PlanError> {
+    let model = &prepared.model;
+    let route = strategy::route(facts, prepared);
     let spec = model.team(mission);
     let ba = &model.automaton;
     let mut stats = Stats {
@@ -159,33 +139,26 @@ pub(crate) fn plan_model(
         engine: options.engine,
         ..Stats::of_team(&spec)
     };
-    // A team beyond the explicit search (more than MAX_TEAM robots) is
-    // large: it gets a routed plan first, and only the A* search after.
-    let large = mission.robots.len() > MAX_TEAM;
-    let timed = options.limits.deadline.is_some();
-    if large && options.engine == Engine::Dijkstra {
+    // No exact search holds the team as asked (`--search dijkstra` past
+    // the explicit search): said at once.
+    if let Exact::Refused(reason) = &route.exact {
         stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
         let outcome = Outcome::Limit {
-            reason: format!(
-                "the explicit search (--search dijkstra) holds teams of at most {MAX_TEAM} robots; the A* search (the default) holds more"
-            ),
+            reason: reason.clone(),
             plan: None,
             lower_bound: None,
         };
         return Ok((outcome, stats));
     }
-    // Under a time limit, or for a large team: first plans before the
-    // exact search.
-    let best = if timed || large {
-        anytime::first_plans(
-            mission,
-            model,
-            &spec,
-            &mut stats,
-            clock,
-            &options.limits,
-            progress,
-        )?
+    let run = Run {
+        mission,
+        model,
+        spec: &spec,
+        options: &options,
+        history: prepared.history(),
+    };
+    let best = if route.first_plans {
+        anytime::first_plans(run, facts, prepared, &route, &mut stats, clock, progress)?
     } else {
         None
     };
@@ -193,24 +166,24 @@ pub(crate) fn plan_model(
     // search is optimal. (A small team's search runs, so that a time
     // limit never changes an exact answer; it takes the bound in at the
     // end.)
-    if let (true, Some(bound), Some((p, _))) = (large, model.hold_bound, &best) {
-        if bound >= p.objective {
-            stats.lower_bound = Some(p.objective);
+    if let (true, Some(bound), Some(c)) = (route.settle_first, prepared.hold_bound, &best) {
+        if bound >= c.plan.objective {
+            stats.lower_bound = Some(c.plan.objective);
             stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
-            return Ok((Outcome::Found(p.clone()), stats));
+            return Ok((Outcome::Found(c.plan.clone()), stats));
         }
     }
-    if large {
-        if let Some(outcome) = anytime::settled(mission, model, &spec, &best, &mut stats) {
+    if route.settle_first {
+        if let Some(outcome) = anytime::settled(run, &best, &mut stats) {
             stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
             return Ok((outcome, stats));
         }
     }
-    if let (true, Some(reason)) = (timed || large, options.limits.reached(0, 0)) {
+    if let (true, Some(reason)) = (route.first_plans, options.limits.reached(0, 0)) {
         // Stopped already (time up, or interrupted): the best so far.
         stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
         let (plan, lower_bound) = match best {
-            Some((p, b)) => (Some(p), Some(b)),
+            Some(c) => (Some(c.plan), Some(c.bound)),
             None => (None, None),
         };
         let outcome = Outcome::Limit {
@@ -220,12 +193,11 @@ pub(crate) fn plan_model(
         };
         return Ok((outcome, stats));
     }
-    // Under a time limit, weighted searches run on a second thread beside
-    // the exact one, and stop when it answers: they give better plans while
-    // it runs, and never make it come later. The memory limit counts the
-    // whole process (both threads), so the exact search keeps it whole and
-    // the weighted ones stop at a quarter of it.
-    let weighted_on = anytime::weighted_wanted(&options);
+    // Weighted searches run on a second thread beside the exact one, and
+    // stop when it answers: they give better plans while it runs, and
+    // never make it come later. The memory limit counts the whole process
+    // (both threads), so the exact search keeps it whole and the weighted
+    // ones stop at a quarter of it.
     let weighted_memory = options.limits.memory_bytes.map(|m| m / 4);
     let stop = Arc::new(AtomicBool::new(false));
     let mut weighted_options = options.clone();
@@ -233,23 +205,21 @@ pub(crate) fn plan_model(
     weighted_options.limits.memory_bytes = weighted_memory;
     let template = stats.clone();
     let (exact, weighted) = std::thread::scope(|scope| {
-        let helper = weighted_on.then(|| {
-            let (model, spec, options, template) = (model, &spec, &weighted_options, &template);
+        let helper = route.weighted.then(|| {
+            let weighted_run = Run {
+                options: &weighted_options,
+                ..run
+            };
+            let template = &template;
             std::thread::Builder::new()
                 .name("ltlteam-weighted".into())
                 .stack_size(64 << 20)
                 .spawn_scoped(scope, move || {
-                    anytime::weighted_plans(mission, model, spec, options, template, clock)
+                    anytime::weighted_plans(weighted_run, template, clock)
                 })
                 .expect("a thread for the weighted searches")
         });
-        let run = Run {
-            mission,
-            model,
-            spec: &spec,
-            options: &options,
-        };
-        let exact = exact_search(run, &mut stats, progress, large);
+        let exact = exact_search(run, &route, &mut stats, progress);
         stop.store(true, Ordering::Relaxed);
         let weighted = match helper.map(|h| h.join()) {
             Some(Ok(w)) => w,
@@ -260,7 +230,7 @@ pub(crate) fn plan_model(
     });
     let outcome = exact?;
     let best = anytime::merge(best, weighted?, &mut stats);
-    let outcome = if timed || large {
+    let outcome = if route.first_plans {
         anytime::after_exact(outcome, best, &mut stats, clock)
     } else {
         outcome
@@ -269,23 +239,27 @@ pub(crate) fn plan_model(
     Ok((outcome, stats))
 }
 
-/// The exact search: A* (or, where it gives way, the explicit search).
+/// The exact search of the route: A* (or, where it gives way, the
+/// explicit search), then the team-run search where the route has it.
 fn exact_search(
     run: Run<'_>,
+    route: &Route,
     stats: &mut Stats,
     progress: &mut dyn FnMut(limits::Progress),
-    large: bool,
 ) -> Result<Outcome, PlanError> {
-    let Run {
-        mission, options, ..
-    } = run;
-    let astar = match options.engine {
-        Engine::AStar => plan_astar(run, stats, progress)?,
-        Engine::Dijkstra => None,
+    let mission = run.mission;
+    let astar = match route.exact {
+        Exact::AStar { .. } => plan_astar(run, stats, progress)?,
+        Exact::Explicit | Exact::Refused(_) => None,
     };
-    let outcome = match astar {
-        Some(o) => o,
-        None if large => {
+    let outcome = match (astar, &route.exact) {
+        (Some(o), _) => o,
+        (
+            None,
+            Exact::AStar {
+                then_explicit: false,
+            },
+        ) => {
             let alpha = mission.objective.suffix_weight;
             let reason = if alpha == 0 || alpha > 1_000_000 {
                 format!("the A* search takes suffix weights up to 1000, and the explicit search, which takes more, holds at most {MAX_TEAM} robots")
@@ -302,7 +276,7 @@ fn exact_search(
                 lower_bound: None,
             }
         }
-        None => {
+        (None, _) => {
             // Asked for, or the A* search could not hold a state in one
             // word, or it gave up for the explicit search.
             if stats.engine == Engine::AStar {
@@ -315,6 +289,9 @@ fn exact_search(
             plan_dijkstra(run, stats, progress)?
         }
     };
+    if !route.team_run {
+        return Ok(outcome);
+    }
     team_run(run, stats, progress, outcome)
 }
 

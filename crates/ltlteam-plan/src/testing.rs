@@ -1,4 +1,4 @@
-//! Missions for the unit tests: grids of cells `cX_Y`, 4-connected.
+//! Missions for the unit tests: grids of cells `cX_Y`, 4-connected, and paths of named regions.
 
 use ltlteam_env::Mission;
 
@@ -33,6 +33,40 @@ pub(crate) fn grid(
         .collect();
     let text = format!(
         "environment:\n  regions: [{}]\n  edges: [{}]\nrobots:\n{robots}task: \"{task}\"\nobjective: {{suffix_weight: {alpha}}}\n",
+        regions.join(", "),
+        edges.join(", ")
+    );
+    ltlteam_env::parse_mission(&text).unwrap_or_else(|e| panic!("{text}: {e}"))
+}
+
+/// A path of the regions `regions` (each next to the one after it), the
+/// groups `groups`, robots `R1`, `R2`, … at `starts`, and the task `task`.
+pub(crate) fn path(
+    regions: &[&str],
+    groups: &[(&str, &[&str])],
+    starts: &[&str],
+    task: &str,
+) -> Mission {
+    let edges: Vec<String> = regions
+        .windows(2)
+        .map(|w| format!("[{}, {}]", w[0], w[1]))
+        .collect();
+    let groups: String = if groups.is_empty() {
+        String::new()
+    } else {
+        let rows: String = groups
+            .iter()
+            .map(|(name, members)| format!("    {name}: [{}]\n", members.join(", ")))
+            .collect();
+        format!("  groups:\n{rows}")
+    };
+    let robots: String = starts
+        .iter()
+        .enumerate()
+        .map(|(i, s)| format!("  - {{name: R{}, start: {s}}}\n", i + 1))
+        .collect();
+    let text = format!(
+        "environment:\n  regions: [{}]\n  edges: [{}]\n{groups}robots:\n{robots}task: \"{task}\"\n",
         regions.join(", "),
         edges.join(", ")
     );

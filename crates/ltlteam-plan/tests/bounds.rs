@@ -11,7 +11,7 @@ use support::Rng;
 
 use ltlteam_automata::Translator;
 use ltlteam_env::parse_mission;
-use ltlteam_plan::hold_bound::hold_bound;
+use ltlteam_plan::bounds::hold_bound::hold_bound;
 
 #[test]
 fn the_hold_bound_is_a_lower_bound() {

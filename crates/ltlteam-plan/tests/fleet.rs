@@ -9,7 +9,7 @@
 mod support;
 
 use ltlteam_env::parse_mission;
-use ltlteam_plan::hold_bound::hold_bound;
+use ltlteam_plan::bounds::hold_bound::hold_bound;
 use ltlteam_plan::{plan, Options, Outcome};
 use support::Rng;
 

@@ -224,7 +224,7 @@ fn objectives_equal_the_cheapest_team_lasso_under_renamings() {
             }
             let text = mission_text(n, &edges, &starts, &order, weight, &names);
             // The corpus as files, to compare other builds with:
-            // LTLTEAM_TEAM_RUNS_DIR=dir cargo test --test team_runs.
+            // LTLTEAM_TEAM_RUNS_DIR=dir cargo test --test teamrun.
             if let Ok(dir) = std::env::var("LTLTEAM_TEAM_RUNS_DIR") {
                 let path = format!("{dir}/m{missions:03}-{renaming}.yaml");
                 std::fs::write(path, &text).unwrap();

@@ -11,8 +11,10 @@ use support::Rng;
 
 use ltlteam_automata::Translator;
 use ltlteam_env::parse_mission;
-use ltlteam_plan::tours::{plan, shape, Toured};
+use ltlteam_plan::strategy::plan_visits as plan;
 use ltlteam_plan::verify::{verify, PlanToCheck};
+use ltlteam_plan::visits::shape::shape;
+use ltlteam_plan::visits::space::Toured;
 
 #[test]
 fn tours_are_verified_and_their_bound_holds() {

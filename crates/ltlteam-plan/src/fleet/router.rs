@@ -29,6 +29,7 @@ use crate::model::assignment::assignment;
 use crate::model::atoms::Atom;
 use crate::model::distances::{Distances, UNREACHABLE};
 use crate::model::team::TeamSpec;
+use crate::outcome::Walk;
 use ltlteam_automata::Buchi;
 use ltlteam_env::Mission;
 use rustc_hash::FxHashSet;
@@ -37,11 +38,25 @@ use std::cmp::Reverse;
 /// A routed plan: configurations in robot order, from the start; the last
 /// one repeats forever.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Routed {
+pub(crate) struct Routed {
     /// Every configuration from the start to the final one, inclusive.
     pub configs: Vec<Vec<u16>>,
     /// The cost of the moves, thousandths.
     pub cost: u64,
+}
+
+impl Routed {
+    /// The routed plan as a walk whose cycle is its last configuration,
+    /// repeated.
+    pub(crate) fn walk(&self) -> Walk {
+        Walk {
+            configs: self.configs.clone(),
+            cycle: self.configs[self.configs.len() - 1..].to_vec(),
+            prefix_cost: self.cost,
+            cycle_cost: 0,
+            at: std::time::Instant::now(),
+        }
+    }
 }
 
 /// At most this many labels are tried.
@@ -201,11 +216,7 @@ impl<'c, 's> Router<'c, 's> {
     /// the large-neighbourhood search, each given to `found` with when it
     /// was found, the first before the search starts. For large teams the
     /// first is LaCAM's, then prioritised routing's if cheaper.
-    pub fn park(
-        &self,
-        accept: &mut dyn FnMut(&Routed) -> bool,
-        found: &mut dyn FnMut(&Routed, std::time::Instant),
-    ) {
+    pub fn park(&self, accept: &mut dyn FnMut(&Walk) -> bool, found: &mut dyn FnMut(&Walk)) {
         for &label in &self.labels {
             if self.stopped() {
                 break;
@@ -213,9 +224,13 @@ impl<'c, 's> Router<'c, 's> {
             // The cost of the last plan shown, if one was.
             let mut shown: Option<u64> = None;
             let mut show = |r: &Routed, shown: &mut Option<u64>| {
-                if shown.is_none_or(|c| r.cost < c) && accept(r) {
-                    found(r, std::time::Instant::now());
-                    *shown = Some(r.cost);
+                if shown.is_none_or(|c| r.cost < c) {
+                    let mut walk = r.walk();
+                    if accept(&walk) {
+                        walk.at = std::time::Instant::now();
+                        found(&walk);
+                        *shown = Some(r.cost);
+                    }
                 }
             };
             let parked = self.park_on(label, &[], None, &mut |r| show(r, &mut shown));

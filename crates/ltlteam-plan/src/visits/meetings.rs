@@ -24,10 +24,10 @@
 //! team run of the task, so the tours' bound for those visits holds
 //! ([`crate::visits::tours`]). The plan goes to the verifier like every other.
 
-use crate::fleet::shuttle::Shuttled;
 use crate::limits::Limits;
 use crate::model::atoms::Atom;
 use crate::model::distances::UNREACHABLE;
+use crate::outcome::Walk;
 use crate::visits::shape::Visits;
 use crate::visits::space::{allowed_of, forbidden_start, Metrics, Nearest, Toured};
 use crate::visits::timed_walks::{walk_team, walk_team_at_once, Leg};
@@ -413,7 +413,7 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
         round.pop();
     }
     Some(Toured::Plan(
-        Shuttled {
+        Walk {
             configs: prefix.configs,
             cycle: round,
             prefix_cost: prefix.cost,
@@ -588,7 +588,7 @@ mod tests {
         let Some(Toured::Plan(s, bound)) = plan(&m, &v, &Limits::default()) else {
             panic!("no plan");
         };
-        let p = crate::anytime::shuttled_plan(&m, &s);
+        let p = s.plan(m.objective.suffix_weight);
         let check = crate::check::to_check(&m, &p);
         crate::check::verify::verify(&m, &check).expect("verified");
         assert!(bound <= p.objective, "{bound} > {}", p.objective);

@@ -30,9 +30,10 @@
 //! the starts and items, and the cycle alone a spanning forest of the
 //! forever-items with at most one tree a robot.
 
-use crate::fleet::shuttle::{walk_through, Shuttled};
+use crate::fleet::shuttle::walk_through;
 use crate::limits::Limits;
 use crate::model::distances::{Distances, UNREACHABLE};
+use crate::outcome::Walk;
 use crate::visits::shape::{Kind, Visits};
 use crate::visits::space::{allowed_of, forbidden_start, never, Metrics, Nearest, Toured};
 use ltlteam_env::Mission;
@@ -956,7 +957,7 @@ struct Walks<'a> {
 
 /// The team's moves for the shares: in the prefix each robot walks its
 /// path to its home, in the cycle its tour.
-fn walk_all(w: &Walks<'_>, p: &Problem, mut shares: Vec<Share>) -> Option<Shuttled> {
+fn walk_all(w: &Walks<'_>, p: &Problem, mut shares: Vec<Share>) -> Option<Walk> {
     let (mission, allowed, starts) = (w.mission, w.prefix.allowed, w.starts);
     let n = starts.len();
     // Homes: the tour rotated to the item nearest the path's end.
@@ -988,7 +989,7 @@ fn walk_all(w: &Walks<'_>, p: &Problem, mut shares: Vec<Share>) -> Option<Shuttl
         home[i] = region(tour[0]);
     }
     let alpha = p.alpha as u128;
-    let objective = |s: &Shuttled| s.prefix_cost as u128 * 1000 + alpha * s.cycle_cost as u128;
+    let objective = |s: &Walk| s.prefix_cost as u128 * 1000 + alpha * s.cycle_cost as u128;
     let together = walk_together(w, p, &shares, &home);
     // Small teams: also one robot at a time, the cheaper kept (not with
     // goals held: a holder may not step aside).
@@ -1013,7 +1014,7 @@ const ALONE_TOO: usize = 64;
 /// The walks all at once ([`crate::visits::timed_walks`]): the prefix from the
 /// starts through the paths to the homes, the cycle's round through the
 /// tours from the homes and back.
-fn walk_together(w: &Walks<'_>, p: &Problem, shares: &[Share], home: &[usize]) -> Option<Shuttled> {
+fn walk_together(w: &Walks<'_>, p: &Problem, shares: &[Share], home: &[usize]) -> Option<Walk> {
     use crate::visits::timed_walks::{walk_team, Leg};
     let (mission, starts, limits) = (w.mission, w.starts, w.limits);
     let team_within = |space: &Space<'_>,
@@ -1117,7 +1118,7 @@ fn walk_together(w: &Walks<'_>, p: &Problem, shares: &[Share], home: &[usize]) -
     if round.len() > 1 {
         round.pop();
     }
-    Some(Shuttled {
+    Some(Walk {
         configs,
         cycle: round,
         prefix_cost,
@@ -1134,7 +1135,7 @@ fn walk_alone(
     starts: &[usize],
     shares: &[Share],
     home: &[usize],
-) -> Option<Shuttled> {
+) -> Option<Walk> {
     let n = starts.len();
     let region = |a: usize| p.items[a].at;
     let mut now: Vec<u16> = starts.iter().map(|&r| r as u16).collect();
@@ -1197,7 +1198,7 @@ fn walk_alone(
     if cycle.is_empty() {
         cycle.push(now);
     }
-    Some(Shuttled {
+    Some(Walk {
         configs,
         cycle,
         prefix_cost,

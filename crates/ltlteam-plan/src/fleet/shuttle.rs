@@ -1,0 +1,514 @@
+//! Shuttles: routed plans whose cycle moves, a robot serving two demands by
+//! walking between them; and the walks of one robot through waypoints, the
+//! others stepping aside.
+
+use crate::fleet::router::{demands, Clear, Router};
+use crate::model::atoms::{Atom, Who};
+use crate::model::distances::{Distances, UNREACHABLE};
+use crate::outcome::Walk;
+use ltlteam_env::Mission;
+use rustc_hash::FxHashMap;
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+/// At most this many pairs of demands are tried for each further shuttle.
+const MAX_PAIRS: usize = 6;
+/// At most this many shuttles.
+const MAX_SHUTTLES: usize = 4;
+/// Shuttles are tried only for labels of at most this many demands.
+const MAX_SHUTTLE_DEMANDS: usize = 64;
+
+/// Plans where robots serve two demands each, shuttling between them, each
+/// cheaper (prefix plus the suffix weight times the cycle) than the one
+/// before, the first cheaper than `better_than` (millionths). Shuttles are
+/// added greedily, the nearest pairs of demands tried first (each of one
+/// robot, some robot eligible for both: a named robot patrols two of its
+/// own); `accept` is the verifier's verdict, and each verified plan
+/// cheaper than the last goes to `emit` at once.
+pub fn shuttle(
+    router: &Router<'_, '_>,
+    better_than: u128,
+    accept: &mut dyn FnMut(&Walk) -> bool,
+    emit: &mut dyn FnMut(&Walk),
+) {
+    let (mission, spec, atoms) = (router.mission, router.spec, router.atoms);
+    let alpha = mission.objective.suffix_weight as u128;
+    let objective = |s: &Walk| s.prefix_cost as u128 * 1000 + alpha * s.cycle_cost as u128;
+    // A shuttle's cycle is not entered at an accepting state.
+    if mission.objective.lasso != ltlteam_env::LassoMode::Free {
+        return;
+    }
+    let Some(&label) = router.labels.first() else {
+        return;
+    };
+    // The demands, as in `park_on`; pairs of them are tried only for a
+    // few.
+    let items = demands(atoms, label);
+    if items.len() > MAX_SHUTTLE_DEMANDS {
+        return;
+    }
+    // Demands of one robot, and pairs of them one robot may serve both.
+    let single = |p: &Atom| p.at_least == 1;
+    let n = mission.robots.len();
+    let shared = |a: &Atom, b: &Atom| (0..n).any(|i| a.counts(mission, i) && b.counts(mission, i));
+    // Pairs (kept, dropped) by the distance between their regions.
+    let unit = Distances::with_adjacency(&spec.classes[0].adjacency, router.allowed[0].clone());
+    let mut pairs: Vec<(u64, usize, usize)> = Vec::new();
+    for (ka, &a) in items.iter().enumerate() {
+        if !single(a) {
+            continue;
+        }
+        let field_a = unit.field(&a.regions);
+        for (kb, &b) in items.iter().enumerate() {
+            if ka == kb || std::ptr::eq(a, b) || !single(b) || !shared(a, b) {
+                continue;
+            }
+            let d = b
+                .regions
+                .iter()
+                .map(|&r| field_a[r])
+                .filter(|&d| d != UNREACHABLE)
+                .min();
+            if let Some(d) = d {
+                pairs.push((d as u64, ka, kb));
+            }
+        }
+    }
+    // Two demands of one named robot first: no resting plan serves both.
+    let forced = |ka: usize, kb: usize| matches!((items[ka].who, items[kb].who), (Who::Robot(x), Who::Robot(y)) if x == y);
+    pairs.sort_unstable_by_key(|&(d, ka, kb)| (!forced(ka, kb), d, ka, kb));
+    let mut chosen: Vec<Shuttle> = Vec::new();
+    let mut bar = better_than;
+    // The last plan emitted: each round's candidates go out as soon as
+    // they beat it.
+    let mut emitted = better_than;
+    while chosen.len() < MAX_SHUTTLES {
+        // Pairs whose items are in no chosen pair.
+        let fresh = |&&(_, ka, kb): &&(u64, usize, usize)| {
+            chosen
+                .iter()
+                .all(|c| c.kept != ka && c.kept != kb && c.dropped != ka && c.dropped != kb)
+        };
+        let mut round: Option<((Walk, Vec<Shuttle>), Shuttle)> = None;
+        for &(_, ka, kb) in pairs.iter().filter(fresh).take(MAX_PAIRS) {
+            // A named robot's own pair: also as a round from wherever it
+            // rests (the start, often), not parked on either.
+            for round_trip in [false, true] {
+                if round_trip && !forced(ka, kb) {
+                    continue;
+                }
+                let shuttle = Shuttle {
+                    kept: ka,
+                    dropped: kb,
+                    round_trip,
+                };
+                let mut pick = chosen.clone();
+                pick.push(shuttle);
+                // The walks' ways kept clear first (the crowd rests off
+                // them), then the team resting as it may (who is in the
+                // way steps aside): either may be the cheaper.
+                for keep_clear in [true, false] {
+                    if router.stopped() {
+                        return;
+                    }
+                    let Some(candidate) = shuttles_for(router, label, &items, &pick, keep_clear)
+                    else {
+                        continue;
+                    };
+                    let c = objective(&candidate);
+                    let cheaper =
+                        c < bar && round.as_ref().is_none_or(|(r, _)| c < objective(&r.0));
+                    if cheaper && accept(&candidate) {
+                        if c < emitted {
+                            emitted = c;
+                            emit(&Walk {
+                                at: std::time::Instant::now(),
+                                ..candidate.clone()
+                            });
+                        }
+                        round = Some(((candidate, pick.clone()), shuttle));
+                    }
+                }
+            }
+        }
+        let Some(((best, _), pair)) = round else {
+            break;
+        };
+        bar = objective(&best);
+        chosen.push(pair);
+        if router.stopped() {
+            break;
+        }
+    }
+}
+
+/// One robot's part of a shuttled cycle: from its resting region on item
+/// `kept` out to item `dropped` and back, or, as a `round_trip` (a named
+/// robot's own two items), from wherever it rests to both and back.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Shuttle {
+    kept: usize,
+    dropped: usize,
+    round_trip: bool,
+}
+
+/// The plan with a shuttle for each pair of `label`'s demand items: the
+/// team rests on the other items, then each shuttle robot in turn goes out
+/// to its dropped item (or items) and back.
+fn shuttles_for(
+    router: &Router<'_, '_>,
+    label: ltlteam_automata::Cube,
+    items: &[&Atom],
+    pairs: &[Shuttle],
+    keep_clear: bool,
+) -> Option<Walk> {
+    let mission = router.mission;
+    let dropped: Vec<usize> = pairs
+        .iter()
+        .flat_map(|p| [Some(p.dropped), p.round_trip.then_some(p.kept)])
+        .flatten()
+        .collect();
+    // With `keep_clear`, the walks' ways are kept clear of robots without
+    // a demand (they rest elsewhere: a move or two once rather than
+    // stepping aside every round).
+    let clear = keep_clear.then(|| corridors(router, items, pairs));
+    let (rest, _, _) = router.park_on(label, &dropped, clear.as_ref(), &mut |_| {})?;
+    let last = rest.configs.last()?.clone();
+    let mut used = vec![false; last.len()];
+    let mut cycle = Vec::new();
+    let mut cycle_cost = 0;
+    for p in pairs {
+        let (a, b) = (items[p.kept], items[p.dropped]);
+        if p.round_trip {
+            // The named robot, from its resting region to a region of
+            // each item and back.
+            let Who::Robot(i) = a.who else {
+                return None;
+            };
+            let at = last[i] as usize;
+            if used[i] || a.regions.contains(&at) || b.regions.contains(&at) {
+                return None;
+            }
+            let (cost, configs) = walk_round(router, &last, i, &[&a.regions, &b.regions])?;
+            used[i] = true;
+            cycle_cost += cost;
+            cycle.extend(configs);
+            continue;
+        }
+        // A robot resting on a region of atom a, out to a region of atom b
+        // and back, the cheapest.
+        let mut found: Option<(u64, Vec<Vec<u16>>, usize)> = None;
+        for (i, &at) in last.iter().enumerate() {
+            if used[i]
+                || !a.regions.contains(&(at as usize))
+                || !a.counts(mission, i)
+                || !b.counts(mission, i)
+            {
+                continue;
+            }
+            if let Some((cost, configs)) = walk_round(router, &last, i, &[&b.regions]) {
+                if found.as_ref().is_none_or(|f| cost < f.0) {
+                    found = Some((cost, configs, i));
+                }
+            }
+        }
+        let (cost, configs, robot) = found?;
+        used[robot] = true;
+        cycle_cost += cost;
+        cycle.extend(configs);
+    }
+    Some(Walk {
+        configs: rest.configs,
+        cycle,
+        prefix_cost: rest.cost,
+        cycle_cost,
+        at: std::time::Instant::now(),
+    })
+}
+
+/// The regions on the shuttles' shortest ways (robots ignored): for a
+/// round trip from the named robot's start to its two items and back, for
+/// a shuttle between its two items; and the walkers of the round trips,
+/// who may rest on them.
+fn corridors(router: &Router<'_, '_>, items: &[&Atom], pairs: &[Shuttle]) -> Clear {
+    let mission = router.mission;
+    let mut clear = Clear {
+        regions: vec![false; mission.environment.regions.len()],
+        walkers: Vec::new(),
+    };
+    for p in pairs {
+        let (a, b) = (items[p.kept], items[p.dropped]);
+        let walker = match a.who {
+            Who::Robot(i) if p.round_trip => Some(i),
+            _ => (0..mission.robots.len()).find(|&i| a.counts(mission, i) && b.counts(mission, i)),
+        };
+        let Some(i) = walker else { continue };
+        let start = router.starts[i] as usize;
+        let legs: Vec<(&[usize], &[usize])> = if p.round_trip {
+            clear.walkers.push(i);
+            vec![
+                (std::slice::from_ref(&start), &a.regions),
+                (&a.regions, &b.regions),
+                (&b.regions, std::slice::from_ref(&start)),
+            ]
+        } else {
+            vec![(&a.regions, &b.regions)]
+        };
+        for (from, to) in legs {
+            for r in shortest_way(router, i, from, to) {
+                clear.regions[r] = true;
+            }
+        }
+    }
+    clear
+}
+
+/// The regions of robot `i`'s shortest way from a region of `from` to one
+/// of `to` (the others ignored), both ends included; empty when there is
+/// none or `to` is empty.
+fn shortest_way(router: &Router<'_, '_>, i: usize, from: &[usize], to: &[usize]) -> Vec<usize> {
+    let mission = router.mission;
+    let class = &mission.classes[mission.robots[i].class.index()].adjacency;
+    let regions = mission.environment.regions.len();
+    if to.is_empty() {
+        return Vec::new();
+    }
+    let mut dist = vec![u64::MAX; regions];
+    let mut parent = vec![usize::MAX; regions];
+    let mut heap = BinaryHeap::new();
+    for &f in from {
+        if router.allowed[i][f] {
+            dist[f] = 0;
+            heap.push(Reverse((0u64, f)));
+        }
+    }
+    while let Some(Reverse((d, v))) = heap.pop() {
+        if d > dist[v] {
+            continue;
+        }
+        if to.contains(&v) {
+            let mut way = vec![v];
+            let mut at = v;
+            while parent[at] != usize::MAX {
+                at = parent[at];
+                way.push(at);
+            }
+            return way;
+        }
+        for &(w, c) in &class[v] {
+            let w = w.index();
+            if router.allowed[i][w] && d + c < dist[w] {
+                dist[w] = d + c;
+                parent[w] = v;
+                heap.push(Reverse((d + c, w)));
+            }
+        }
+    }
+    Vec::new()
+}
+
+/// Robot `i`'s closed walk from its resting region in `last` through a
+/// region of each of `targets` in turn and back, the others resting: the
+/// configurations of one round (the resting one first) and the moves'
+/// cost (thousandths). A robot resting in its way steps aside to a free
+/// neighbour off the walk as the walker comes and back as it leaves (the
+/// walker follows it in; nobody swaps), when that is cheaper than going
+/// round; the walk that goes round them all is tried when no way past
+/// them is found.
+fn walk_round(
+    router: &Router<'_, '_>,
+    last: &[u16],
+    i: usize,
+    targets: &[&[usize]],
+) -> Option<(u64, Vec<Vec<u16>>)> {
+    walk_round_with(router, last, i, targets, true)
+        .or_else(|| walk_round_with(router, last, i, targets, false))
+}
+
+fn walk_round_with(
+    router: &Router<'_, '_>,
+    last: &[u16],
+    i: usize,
+    targets: &[&[usize]],
+    step_aside: bool,
+) -> Option<(u64, Vec<Vec<u16>>)> {
+    let home = last[i] as usize;
+    walk_through(
+        router.mission,
+        &router.allowed,
+        last,
+        i,
+        targets,
+        home,
+        step_aside,
+    )
+}
+
+/// Robot `i`'s walk from its region in `last` through a region of each of
+/// `targets` in turn to `end`, the others resting (stepping aside as in
+/// [`walk_round`] when `step_aside`), over the regions `allowed` for each
+/// robot: the configurations from `last` on, all but the one at `end`,
+/// and the moves' cost (thousandths). `None` when there is no such walk,
+/// when it is empty, or when `end` is taken by a resting robot.
+pub(crate) fn walk_through(
+    mission: &Mission,
+    allowed: &[Vec<bool>],
+    last: &[u16],
+    i: usize,
+    targets: &[&[usize]],
+    end: usize,
+    step_aside: bool,
+) -> Option<(u64, Vec<Vec<u16>>)> {
+    let regions = mission.environment.regions.len();
+    let adjacency = |j: usize| &mission.classes[mission.robots[j].class.index()].adjacency;
+    let mut resting: Vec<Option<usize>> = vec![None; regions];
+    for (j, &r) in last.iter().enumerate() {
+        resting[r as usize] = Some(j);
+    }
+    // The free neighbours robot `j` resting at `r` may step aside to.
+    let resting = &resting;
+    let sides = |j: usize, r: usize| {
+        adjacency(j)[r]
+            .iter()
+            .filter(move |&&(y, _)| resting[y.index()].is_none() && allowed[j][y.index()])
+            .map(|&(y, c)| (c, y.index()))
+    };
+    let class = adjacency(i);
+    let home = last[i] as usize;
+    if end != home && resting[end].is_some() {
+        return None;
+    }
+    let mut walk = vec![home];
+    for &to in targets.iter().chain(std::iter::once(&&[end][..])) {
+        let from = *walk.last()?;
+        // Dijkstra from `from` to the nearest region of `to`; none needed
+        // when it is there already.
+        if to.contains(&from) {
+            continue;
+        }
+        let mut dist = vec![u64::MAX; regions];
+        let mut parent = vec![usize::MAX; regions];
+        let mut heap = BinaryHeap::new();
+        dist[from] = 0;
+        heap.push(Reverse((0u64, from)));
+        let mut reached = None;
+        while let Some(Reverse((d, v))) = heap.pop() {
+            if d > dist[v] {
+                continue;
+            }
+            if to.contains(&v) {
+                reached = Some(v);
+                break;
+            }
+            for &(w, c) in &class[v] {
+                let w = w.index();
+                if !allowed[i][w] {
+                    continue;
+                }
+                let extra = match resting[w] {
+                    Some(j) if j != i => {
+                        if !step_aside {
+                            continue;
+                        }
+                        // Two free neighbours besides the one the walker
+                        // comes from: one is not where it goes next.
+                        let mut free: Vec<u64> = sides(j, w)
+                            .filter(|&(_, y)| y != v)
+                            .map(|(c, _)| c)
+                            .collect();
+                        if free.len() < 2 {
+                            continue;
+                        }
+                        free.sort_unstable();
+                        2 * free[1]
+                    }
+                    _ => 0,
+                };
+                let nd = d + c + extra;
+                if nd < dist[w] {
+                    dist[w] = nd;
+                    parent[w] = v;
+                    heap.push(Reverse((nd, w)));
+                }
+            }
+        }
+        let end = reached?;
+        let mut leg = vec![end];
+        let mut at = end;
+        while parent[at] != usize::MAX && at != from {
+            at = parent[at];
+            leg.push(at);
+        }
+        leg.pop();
+        leg.reverse();
+        walk.extend(leg);
+    }
+    // walk: home, …, end; the configurations are all but the last.
+    let length = walk.len() - 1;
+    if length == 0 {
+        return None;
+    }
+    let mut cost = 0u64;
+    for t in 0..length {
+        let (x, y) = (walk[t], walk[t + 1]);
+        cost += class[x].iter().find(|&&(q, _)| q.index() == y)?.1;
+    }
+    // Each robot in the way steps aside to a free neighbour as the walker
+    // comes in and back as it leaves (the walker follows it in; the side
+    // is neither where the walker comes from nor where it goes, so nobody
+    // swaps): once for all the walker's passes when a side stays off the
+    // walk from the first to the last (an excursion beyond it), else once
+    // a pass. No two robots share a side at once.
+    let mut reserved: FxHashMap<usize, Vec<(usize, usize)>> = FxHashMap::default();
+    let mut windows: Vec<(usize, usize, usize, usize)> = Vec::new(); // robot, side, from, to
+    let mut visits: Vec<(usize, Vec<usize>)> = Vec::new();
+    for t in 1..length {
+        if let Some(j) = resting[walk[t]].filter(|&j| j != i) {
+            match visits.iter_mut().find(|(k, _)| *k == j) {
+                Some((_, ts)) => ts.push(t),
+                None => visits.push((j, vec![t])),
+            }
+        }
+    }
+    let free_side = |j: usize,
+                     r: usize,
+                     from: usize,
+                     to: usize,
+                     reserved: &FxHashMap<usize, Vec<(usize, usize)>>| {
+        sides(j, r)
+            .filter(|&(_, y)| {
+                !walk[from - 1..=to + 1].contains(&y)
+                    && reserved
+                        .get(&y)
+                        .is_none_or(|w| w.iter().all(|&(a, b)| b < from || to < a))
+            })
+            .min()
+    };
+    for (j, ts) in visits {
+        let r = walk[ts[0]];
+        let (first, last) = (ts[0], *ts.last()?);
+        let spans: Vec<(usize, usize)> = match free_side(j, r, first, last, &reserved) {
+            Some(_) => vec![(first, last)],
+            None => ts.iter().map(|&t| (t, t)).collect(),
+        };
+        for (from, to) in spans {
+            let (c, side) = free_side(j, r, from, to, &reserved)?;
+            cost += 2 * c;
+            reserved.entry(side).or_default().push((from, to));
+            windows.push((j, side, from, to));
+        }
+    }
+    let configs = (0..length)
+        .map(|t| {
+            let mut config = last.to_vec();
+            config[i] = walk[t] as u16;
+            for &(j, side, from, to) in &windows {
+                if (from..=to).contains(&t) {
+                    config[j] = side as u16;
+                }
+            }
+            config
+        })
+        .collect();
+    Some((cost, configs))
+}
