@@ -214,45 +214,8 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
         }
     };
     // Resolve names.
-    let mut configs: Vec<Vec<usize>> = Vec::new();
-    let mut holder = vec![usize::MAX; env.regions.len()];
-    for (g, c) in rev
-        .history
-        .iter()
-        .chain(&plan.prefix)
-        .chain(&plan.suffix)
-        .enumerate()
-    {
-        let k = label(g);
-        if c.len() != names.len() {
-            return fail(format!(
-                "{k} lists {} regions for {} robots",
-                c.len(),
-                names.len()
-            ));
-        }
-        let mut ids = Vec::new();
-        for r in c {
-            match env.region(r) {
-                Some(i) => ids.push(i.index()),
-                None => return fail(format!("{k} names an unknown region '{r}'")),
-            }
-        }
-        for (j, &r) in ids.iter().enumerate() {
-            let i = holder[r];
-            if i != usize::MAX {
-                return fail(format!(
-                    "{k}: robots {} and {} are both in {}",
-                    names[i], names[j], env.regions[r].name
-                ));
-            }
-            holder[r] = j;
-        }
-        for &r in &ids {
-            holder[r] = usize::MAX;
-        }
-        configs.push(ids);
-    }
+    let all = rev.history.iter().chain(&plan.prefix).chain(&plan.suffix);
+    let configs = resolve(mission, &names, all, &label)?;
     let placed = |g: usize, i: usize| rules.placed.iter().find(|&&(at, j, _)| at == g && j == i);
     for &(at, i, r) in &rules.placed {
         if configs[at][i] != r {
@@ -276,6 +239,85 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
     // Replay every step, the wrap from the last suffix configuration back to
     // the first included.
     // Each robot's class: where it may be, its edges and their costs.
+    check_places(
+        mission,
+        &names,
+        &rules,
+        &configs,
+        h + plan.prefix.len(),
+        &label,
+    )?;
+    let replay = Replay {
+        mission,
+        names: &names,
+        rules: &rules,
+        configs: &configs,
+        costs: Costs::new(mission),
+        label: &label,
+        step_label: &step_label,
+    };
+    let step_cost = |g: usize, next: usize, wrap: bool| replay.step(g, next, wrap);
+    let p = h + plan.prefix.len();
+    let mut prefix_cost = 0u64;
+    let mut suffix_total = 0u64;
+    let len = configs.len();
+    for g in 0..len {
+        let wrap = g + 1 == len;
+        let next = if wrap { p } else { g + 1 };
+        let c = step_cost(g, next, wrap)?;
+        if g < h {
+            continue;
+        }
+        let sum = if g < p {
+            &mut prefix_cost
+        } else {
+            &mut suffix_total
+        };
+        *sum = sum.checked_add(c).ok_or_else(|| VerifyError(too_dear()))?;
+    }
+    if suffix_total % plan.suffix_cycles != 0 {
+        return fail(format!(
+            "the suffix cost {suffix_total} does not split into {} equal traversals",
+            plan.suffix_cycles
+        ));
+    }
+    let suffix_cost = suffix_total / plan.suffix_cycles;
+    // The task, on the word of occupied regions from where it counts.
+    check_task(mission, &rules, &configs, p, &label)?;
+    let objective = prefix_cost as u128 * COST_SCALE as u128
+        + mission.objective.suffix_weight as u128 * suffix_cost as u128;
+    if let Some((cp, cs, co)) = plan.claimed {
+        if (cp, cs, co) != (prefix_cost, suffix_cost, objective) {
+            return fail(format!(
+                "the stated costs (prefix {}, suffix {}, objective {}) differ from the replayed ones (prefix {}, suffix {}, objective {})",
+                decimal(cp as u128, 3),
+                decimal(cs as u128, 3),
+                decimal(co, 6),
+                decimal(prefix_cost as u128, 3),
+                decimal(suffix_cost as u128, 3),
+                decimal(objective, 6)
+            ));
+        }
+    }
+    Ok(Verified {
+        prefix_cost,
+        suffix_cost,
+        objective,
+    })
+}
+
+/// Every robot in a region of its class, none in a region blocked by then
+/// (a configuration of the cycle, from `cycle_from`, comes again after
+/// every change).
+fn check_places(
+    mission: &Mission,
+    names: &[&str],
+    rules: &Rules,
+    configs: &[Vec<usize>],
+    cycle_from: usize,
+    label: &dyn Fn(usize) -> String,
+) -> Result<(), VerifyError> {
+    let env = &mission.environment;
     let class_of: Vec<&ltlteam_env::Class> = mission
         .robots
         .iter()
@@ -294,7 +336,7 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
             }
             // A configuration of the cycle comes again later, after any
             // change.
-            let again = g >= h + plan.prefix.len();
+            let again = g >= cycle_from;
             if let Some(at) = rules.blocked[r].filter(|&at| g > at || again) {
                 return fail(format!(
                     "{}: robot {} is in {}, blocked from {} on",
@@ -306,24 +348,44 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
             }
         }
     }
-    // Each border's cost, by its two regions (the first listing counts):
-    // the workspace's, and each class's own.
-    let borders = |edges: &[(ltlteam_env::RegionId, ltlteam_env::RegionId, u64)]| {
-        let mut m: rustc_hash::FxHashMap<(usize, usize), u64> = rustc_hash::FxHashMap::default();
-        for &(p, q, c) in edges {
-            let (p, q) = (p.index(), q.index());
-            m.entry((p.min(q), p.max(q))).or_insert(c);
+    Ok(())
+}
+
+/// What each move costs: each border's cost by its two regions (the first
+/// listing counts), the workspace's and each class's own, times the
+/// robot's class factor.
+struct Costs<'a> {
+    mission: &'a Mission,
+    env_borders: rustc_hash::FxHashMap<(usize, usize), u64>,
+    class_borders: Vec<rustc_hash::FxHashMap<(usize, usize), u64>>,
+}
+
+impl<'a> Costs<'a> {
+    fn new(mission: &'a Mission) -> Costs<'a> {
+        let borders = |edges: &[(ltlteam_env::RegionId, ltlteam_env::RegionId, u64)]| {
+            let mut m: rustc_hash::FxHashMap<(usize, usize), u64> =
+                rustc_hash::FxHashMap::default();
+            for &(p, q, c) in edges {
+                let (p, q) = (p.index(), q.index());
+                m.entry((p.min(q), p.max(q))).or_insert(c);
+            }
+            m
+        };
+        Costs {
+            mission,
+            env_borders: borders(&mission.environment.edges),
+            class_borders: mission.classes.iter().map(|c| borders(&c.edges)).collect(),
         }
-        m
-    };
-    let env_borders = borders(&env.edges);
-    let class_borders: Vec<_> = mission.classes.iter().map(|c| borders(&c.edges)).collect();
-    let edge_cost = |i: usize, x: usize, y: usize| -> Option<u64> {
-        let class = class_of[i];
+    }
+
+    /// Robot `i`'s move from `x` to `y`, if they are adjacent.
+    fn edge(&self, i: usize, x: usize, y: usize) -> Option<u64> {
+        let mission = self.mission;
+        let class = &mission.classes[mission.robots[i].class.index()];
         let key = (x.min(y), x.max(y));
-        let raw = class_borders[mission.robots[i].class.index()]
+        let raw = self.class_borders[mission.robots[i].class.index()]
             .get(&key)
-            .or_else(|| env_borders.get(&key))
+            .or_else(|| self.env_borders.get(&key))
             .copied()?;
         // The class's factor, both in thousandths, rounded halves up; a
         // move too dear for 64 bits counts as the largest cost, which no
@@ -332,12 +394,35 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
             u64::try_from((raw as u128 * class.cost_factor as u128 + 500) / 1000)
                 .unwrap_or(u64::MAX),
         )
-    };
-    // The step from configuration `g` to `next` (`wrap`: the cycle's
-    // closing step).
-    let step_cost = |g: usize, next: usize, wrap: bool| -> Result<u64, VerifyError> {
+    }
+}
+
+/// The replay of a plan's steps.
+struct Replay<'a> {
+    mission: &'a Mission,
+    names: &'a [&'a str],
+    rules: &'a Rules,
+    configs: &'a [Vec<usize>],
+    costs: Costs<'a>,
+    label: &'a dyn Fn(usize) -> String,
+    step_label: &'a dyn Fn(usize) -> String,
+}
+
+impl Replay<'_> {
+    /// The step from configuration `g` to `next` (`wrap`: the cycle's
+    /// closing step): its cost, or what breaks a rule.
+    fn step(&self, g: usize, next: usize, wrap: bool) -> Result<u64, VerifyError> {
+        let (env, names, rules, configs) = (
+            &self.mission.environment,
+            self.names,
+            self.rules,
+            self.configs,
+        );
+        let (label, placed) = (self.label, |g: usize, i: usize| {
+            rules.placed.iter().find(|&&(at, j, _)| at == g && j == i)
+        });
         let (a, b) = (&configs[g], &configs[next]);
-        let k = step_label(g);
+        let k = (self.step_label)(g);
         let mut total = 0;
         // Who was where before the step.
         let before: rustc_hash::FxHashMap<usize, usize> =
@@ -369,7 +454,7 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
                 }
                 continue;
             }
-            match edge_cost(i, x, y) {
+            match self.costs.edge(i, x, y) {
                 Some(c) => {
                     total = match u64::checked_add(total, c) {
                         Some(t) => t,
@@ -408,33 +493,64 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
             }
         }
         Ok(total)
-    };
-    let p = h + plan.prefix.len();
-    let mut prefix_cost = 0u64;
-    let mut suffix_total = 0u64;
-    let len = configs.len();
-    for g in 0..len {
-        let wrap = g + 1 == len;
-        let next = if wrap { p } else { g + 1 };
-        let c = step_cost(g, next, wrap)?;
-        if g < h {
-            continue;
+    }
+}
+
+/// The configurations by region index, each checked: one region for each
+/// robot, every region known, no region held twice.
+fn resolve<'a>(
+    mission: &Mission,
+    names: &[&str],
+    all: impl Iterator<Item = &'a Vec<String>>,
+    label: &dyn Fn(usize) -> String,
+) -> Result<Vec<Vec<usize>>, VerifyError> {
+    let env = &mission.environment;
+    let mut configs: Vec<Vec<usize>> = Vec::new();
+    let mut holder = vec![usize::MAX; env.regions.len()];
+    for (g, c) in all.enumerate() {
+        let k = label(g);
+        if c.len() != names.len() {
+            return fail(format!(
+                "{k} lists {} regions for {} robots",
+                c.len(),
+                names.len()
+            ));
         }
-        let sum = if g < p {
-            &mut prefix_cost
-        } else {
-            &mut suffix_total
-        };
-        *sum = sum.checked_add(c).ok_or_else(|| VerifyError(too_dear()))?;
+        let mut ids = Vec::new();
+        for r in c {
+            match env.region(r) {
+                Some(i) => ids.push(i.index()),
+                None => return fail(format!("{k} names an unknown region '{r}'")),
+            }
+        }
+        for (j, &r) in ids.iter().enumerate() {
+            let i = holder[r];
+            if i != usize::MAX {
+                return fail(format!(
+                    "{k}: robots {} and {} are both in {}",
+                    names[i], names[j], env.regions[r].name
+                ));
+            }
+            holder[r] = j;
+        }
+        for &r in &ids {
+            holder[r] = usize::MAX;
+        }
+        configs.push(ids);
     }
-    if suffix_total % plan.suffix_cycles != 0 {
-        return fail(format!(
-            "the suffix cost {suffix_total} does not split into {} equal traversals",
-            plan.suffix_cycles
-        ));
-    }
-    let suffix_cost = suffix_total / plan.suffix_cycles;
-    // The task, on the word of occupied regions from where it counts.
+    Ok(configs)
+}
+
+/// The task in force (the mission's, or one given by a change from the
+/// configuration it names on), evaluated on the word of the configurations
+/// `configs` from where it counts, the cycle from `p`.
+fn check_task(
+    mission: &Mission,
+    rules: &Rules,
+    configs: &[Vec<usize>],
+    p: usize,
+    label: &dyn Fn(usize) -> String,
+) -> Result<(), VerifyError> {
     let mut store = Store::new();
     let (from, f) = match &rules.task {
         None => (
@@ -481,33 +597,14 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
     let word = LassoWord::new(prefix_letters, cycle_letters);
     if let Some(v) = store.explain(f, &word) {
         let run = Run {
-            configs: &configs,
+            configs,
             from,
             p,
-            label: &label,
+            label,
         };
         return fail(explain(mission, &store, f, &v, run));
     }
-    let objective = prefix_cost as u128 * COST_SCALE as u128
-        + mission.objective.suffix_weight as u128 * suffix_cost as u128;
-    if let Some((cp, cs, co)) = plan.claimed {
-        if (cp, cs, co) != (prefix_cost, suffix_cost, objective) {
-            return fail(format!(
-                "the stated costs (prefix {}, suffix {}, objective {}) differ from the replayed ones (prefix {}, suffix {}, objective {})",
-                decimal(cp as u128, 3),
-                decimal(cs as u128, 3),
-                decimal(co, 6),
-                decimal(prefix_cost as u128, 3),
-                decimal(suffix_cost as u128, 3),
-                decimal(objective, 6)
-            ));
-        }
-    }
-    Ok(Verified {
-        prefix_cost,
-        suffix_cost,
-        objective,
-    })
+    Ok(())
 }
 
 /// The run a task was evaluated on: its configurations, where the task

@@ -88,30 +88,7 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
     }
     // The bound, and whether every region can be reached at all: the
     // visits of every meeting's regions.
-    let relaxed = Visits {
-        forever: v
-            .forever
-            .iter()
-            .chain(v.meetings.iter().flatten())
-            .cloned()
-            .collect(),
-        meetings: Vec::new(),
-        meeting_names: Vec::new(),
-        once: v
-            .once
-            .iter()
-            .chain(v.chains.iter().flatten())
-            .cloned()
-            .collect(),
-        chains: Vec::new(),
-        chain_names: Vec::new(),
-        names: [
-            with_parts(&v.names[0], &v.meetings, &v.meeting_names),
-            with_parts(&v.names[1], &v.chains, &v.chain_names),
-            v.names[2].clone(),
-        ],
-        ..v.clone()
-    };
+    let relaxed = relaxation(v);
     let bound = match crate::visits::tours::plan(mission, &relaxed, limits) {
         Some(Toured::Never(reason)) => return Some(Toured::Never(reason)),
         Some(Toured::Plan(_, bound)) => bound,
@@ -122,92 +99,15 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
     // assignment from the starts), which walks there first and never
     // leaves; the others keep off the held regions, and the rounds are
     // theirs.
-    let mut hold: Vec<Option<usize>> = vec![None; n];
     let mut allowed = allowed;
-    if !v.held.is_empty() {
-        let m0 = Metrics::new(mission, &allowed);
-        let mut near0 = Nearest::new(mission, &allowed, &m0, &starts);
-        let mut spots: Vec<Spot> = Vec::new();
-        for atom in &v.held {
-            let taken: Vec<usize> = spots.iter().map(|s| s.at).collect();
-            let at = near0.region(atom, &|r| taken.contains(&r))?;
-            spots.push(Spot {
-                at,
-                eligible: (0..n).map(|i| atom.counts(mission, i)).collect(),
-            });
-        }
-        let f: Vec<Vec<Box<[u32]>>> = spots
-            .iter()
-            .map(|s| m0.list.iter().map(|d| d.field(&[s.at])).collect())
-            .collect();
-        for (i, r) in assigned(&starts, &spots, &f, &m0.of)?.0 {
-            hold[i] = Some(r);
-        }
-        drop(near0);
-        let held: Vec<usize> = hold.iter().flatten().copied().collect();
-        for (i, row) in allowed.iter_mut().enumerate() {
-            for &h in &held {
-                if hold[i] != Some(h) {
-                    row[h] = false;
-                }
-            }
-        }
-        if (0..n).any(|i| !allowed[i][starts[i]]) {
-            return None;
-        }
-    }
+    let hold = holders(mission, v, &starts, &mut allowed)?;
     let allowed = allowed;
     let metrics = Metrics::new(mission, &allowed);
     let mut near = Nearest::new(mission, &allowed, &metrics, &starts);
-    let counted = |atom: &Atom| -> Vec<bool> { (0..n).map(|i| atom.counts(mission, i)).collect() };
-    // Each meeting's regions, distinct, each the one of its atom nearest
-    // the robots it counts.
-    let mut rounds: Vec<Vec<Spot>> = Vec::new();
-    for (k, meeting) in v.meetings.iter().enumerate() {
-        let mut spots: Vec<Spot> = Vec::new();
-        for atom in meeting {
-            let taken: Vec<usize> = spots.iter().map(|s| s.at).collect();
-            let at = near.region(atom, &|r| taken.contains(&r))?;
-            spots.push(Spot {
-                at,
-                eligible: counted(atom),
-            });
-        }
-        if spots.len() > n {
-            return Some(Toured::Never(format!(
-                "'{}' asks for {} regions taken at once, and the team has {n} robots",
-                v.meeting_names[k],
-                spots.len()
-            )));
-        }
-        rounds.push(spots);
-    }
-    let single = |atom: &Atom, near: &mut Nearest<'_>| -> Option<Vec<Spot>> {
-        Some(vec![Spot {
-            at: near.region(atom, &|_| false)?,
-            eligible: counted(atom),
-        }])
+    let (rounds, once) = match spots(mission, v, &mut near, &hold)? {
+        Ok(spots) => spots,
+        Err(never) => return Some(never),
     };
-    for atom in &v.forever {
-        rounds.push(single(atom, &mut near)?);
-    }
-    // Once-visits, then each chain's places in its order: rounds played
-    // one after the other, so each place of a chain is reached after the
-    // one before.
-    let mut once: Vec<Vec<Spot>> = v
-        .once
-        .iter()
-        .chain(v.chains.iter().flatten())
-        .map(|a| single(a, &mut near))
-        .collect::<Option<_>>()?;
-    // Holders take no spot but their own.
-    for spot in rounds.iter_mut().flatten().chain(once.iter_mut().flatten()) {
-        for (i, h) in hold.iter().enumerate() {
-            if h.is_some_and(|h| h != spot.at) {
-                spot.eligible[i] = false;
-            }
-        }
-    }
     // Each spot's distance field, per metric.
     let field = |m: usize, at: usize| metrics.list[m].field(&[at]);
     let fields = |spots: &[Spot]| -> Vec<Vec<Box<[u32]>>> {
@@ -221,66 +121,14 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
     if limits.reached(0, 0).is_some() {
         return None;
     }
-    let assign =
-        |at: &[usize], spots: &[Spot], f: &[Vec<Box<[u32]>>]| assigned(at, spots, f, &metrics.of);
-    // The once-visits' order: each next the cheapest to reach of the
-    // singles left and the chains' next places, played without walking.
-    let mut heads: Vec<std::ops::Range<usize>> = (0..v.once.len()).map(|k| k..k + 1).collect();
-    let mut first = v.once.len();
-    for c in &v.chains {
-        heads.push(first..first + c.len());
-        first += c.len();
-    }
     let mut at = starts.clone();
     for (i, h) in hold.iter().enumerate() {
         if let Some(h) = *h {
             at[i] = h;
         }
     }
-    let mut once_order: Vec<usize> = Vec::with_capacity(once.len());
-    while heads.iter().any(|h| !h.is_empty()) {
-        let mut best: Option<(u64, usize, Moves)> = None;
-        for (k, h) in heads.iter().enumerate().filter(|(_, h)| !h.is_empty()) {
-            let Some((moves, cost)) = assign(&at, &once[h.start], &once_fields[h.start]) else {
-                continue;
-            };
-            if best.as_ref().is_none_or(|b| cost < b.0) {
-                best = Some((cost, k, moves));
-            }
-        }
-        let (_, k, moves) = best?;
-        for (i, s) in moves {
-            at[i] = s;
-        }
-        once_order.push(heads[k].start);
-        heads[k].start += 1;
-    }
-    // The order of the rounds, played without walking from where the
-    // once-visits leave the robots.
-    let mut order: Vec<usize> = Vec::with_capacity(rounds.len());
-    let mut left: Vec<usize> = (0..rounds.len()).collect();
-    while !left.is_empty() {
-        let mut best: Option<(u64, usize, Moves)> = None;
-        for (k, &r) in left.iter().enumerate() {
-            let Some((moves, cost)) = assign(&at, &rounds[r], &round_fields[r]) else {
-                continue;
-            };
-            if best.as_ref().is_none_or(|b| cost < b.0) {
-                best = Some((cost, k, moves));
-            }
-            if cost == 0 {
-                break;
-            }
-        }
-        let (_, k, moves) = best?;
-        for (i, s) in moves {
-            at[i] = s;
-        }
-        order.push(left.remove(k));
-        if order.len() % 16 == 0 && limits.reached(0, 0).is_some() {
-            return None;
-        }
-    }
+    let once_order = once_order(v, &once, &once_fields, &metrics.of, &mut at)?;
+    let order = round_order(&rounds, &round_fields, &metrics.of, &mut at, limits)?;
     let home = at;
     // The order improved on the cycle itself, from the homes and back.
     let back: Vec<Box<[u32]>> = (0..n)
@@ -296,80 +144,17 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
     let order = cycle.improved(order, limits);
     // The walks: the prefix through the once-visits to the homes, the
     // cycle through the rounds and back home.
-    let dists: Vec<&crate::model::distances::Distances> = metrics.list.iter().collect();
-    // The walks' fields by (metric, end), kept across the rounds: most
-    // robots wait where they were.
-    let known = std::cell::RefCell::new(crate::visits::timed_walks::Fields::default());
-    let walk = |from: &[usize], ends: &[usize], first: &[usize]| {
-        {
-            let mut known = known.borrow_mut();
-            if known.len() > KEPT_FIELDS {
-                known.clear();
-            }
-            for i in 0..n {
-                let key = (metrics.of[i], ends[i]);
-                known
-                    .entry(key)
-                    .or_insert_with(|| metrics.list[key.0].field(&[key.1]));
-            }
-        }
-        let known = known.borrow();
-        let legs: Vec<Leg> = ends
-            .iter()
-            .map(|&end| Leg {
-                waypoints: Vec::new(),
-                end,
-            })
-            .collect();
-        // Holders first and pinned (they never step aside), then the
-        // robots that move, then the others.
-        let mut order: Vec<usize> = (0..n).filter(|&i| hold[i].is_some()).collect();
-        let pinned = order.len();
-        order.extend(first.iter().copied().filter(|&i| hold[i].is_none()));
-        let rest: Vec<usize> = (0..n).filter(|i| !order.contains(i)).collect();
-        order.extend(rest);
-        walk_team(
-            mission,
-            &allowed,
-            &dists,
-            &metrics.of,
-            from,
-            &legs,
-            order,
-            pinned,
-            Some(&known),
-            limits,
-        )
-        .or_else(|| {
-            walk_team_at_once(
-                mission,
-                &allowed,
-                &dists,
-                &metrics.of,
-                from,
-                ends,
-                Some(&known),
-                limits,
-            )
-        })
+    let walker = Walker {
+        mission,
+        allowed: &allowed,
+        metrics: &metrics,
+        hold: &hold,
+        known: Default::default(),
+        limits,
     };
-    let play = |walked: &mut Walked, spots: &[Spot], f: &[Vec<Box<[u32]>>]| -> Option<()> {
-        let from = walked.at();
-        let (moves, _) = assign(&from, spots, f)?;
-        let mut ends = from.clone();
-        let mut movers = Vec::new();
-        for &(i, s) in &moves {
-            ends[i] = s;
-            if from[i] != s {
-                movers.push(i);
-            }
-        }
-        if movers.is_empty() {
-            return Some(());
-        }
-        walked.extend(walk(&from, &ends, &movers)?);
-        Some(())
-    };
+    let walk = |from: &[usize], ends: &[usize], first: &[usize]| walker.walk(from, ends, first);
+    let play =
+        |walked: &mut Walked, spots: &[Spot], f: &[Vec<Box<[u32]>>]| walker.play(walked, spots, f);
     let to_u16 = |c: &[usize]| c.iter().map(|&r| r as u16).collect::<Vec<u16>>();
     let mut prefix = Walked {
         configs: vec![to_u16(&starts)],
@@ -422,6 +207,330 @@ pub(crate) fn plan(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
         },
         bound,
     ))
+}
+
+/// The team's walks between rounds: the walks' fields by (metric, end),
+/// kept across the rounds (most robots wait where they were).
+struct Walker<'a> {
+    mission: &'a Mission,
+    allowed: &'a [Vec<bool>],
+    metrics: &'a Metrics,
+    hold: &'a [Option<usize>],
+    known: std::cell::RefCell<crate::visits::timed_walks::Fields>,
+    limits: &'a Limits,
+}
+
+impl Walker<'_> {
+    /// The team from `from` to `ends`, the robots `first` first (after the
+    /// holders, who are pinned): configurations and cost.
+    fn walk(
+        &self,
+        from: &[usize],
+        ends: &[usize],
+        first: &[usize],
+    ) -> Option<(Vec<Vec<u16>>, u64)> {
+        let (mission, allowed, metrics, hold, limits) = (
+            self.mission,
+            self.allowed,
+            self.metrics,
+            self.hold,
+            self.limits,
+        );
+        let n = mission.robots.len();
+        let dists: Vec<&crate::model::distances::Distances> = metrics.list.iter().collect();
+        {
+            let mut known = self.known.borrow_mut();
+            if known.len() > KEPT_FIELDS {
+                known.clear();
+            }
+            for i in 0..n {
+                let key = (metrics.of[i], ends[i]);
+                known
+                    .entry(key)
+                    .or_insert_with(|| metrics.list[key.0].field(&[key.1]));
+            }
+        }
+        let known = self.known.borrow();
+        let legs: Vec<Leg> = ends
+            .iter()
+            .map(|&end| Leg {
+                waypoints: Vec::new(),
+                end,
+            })
+            .collect();
+        // Holders first and pinned (they never step aside), then the
+        // robots that move, then the others.
+        let mut order: Vec<usize> = (0..n).filter(|&i| hold[i].is_some()).collect();
+        let pinned = order.len();
+        order.extend(first.iter().copied().filter(|&i| hold[i].is_none()));
+        let rest: Vec<usize> = (0..n).filter(|i| !order.contains(i)).collect();
+        order.extend(rest);
+        walk_team(
+            mission,
+            allowed,
+            &dists,
+            &metrics.of,
+            from,
+            &legs,
+            order,
+            pinned,
+            Some(&known),
+            limits,
+        )
+        .or_else(|| {
+            walk_team_at_once(
+                mission,
+                allowed,
+                &dists,
+                &metrics.of,
+                from,
+                ends,
+                Some(&known),
+                limits,
+            )
+        })
+    }
+
+    /// One round: `spots` assigned from where the team is, walked there.
+    fn play(&self, walked: &mut Walked, spots: &[Spot], f: &[Vec<Box<[u32]>>]) -> Option<()> {
+        let from = walked.at();
+        let (moves, _) = assigned(&from, spots, f, &self.metrics.of)?;
+        let mut ends = from.clone();
+        let mut movers = Vec::new();
+        for &(i, s) in &moves {
+            ends[i] = s;
+            if from[i] != s {
+                movers.push(i);
+            }
+        }
+        if movers.is_empty() {
+            return Some(());
+        }
+        walked.extend(self.walk(&from, &ends, &movers)?);
+        Some(())
+    }
+}
+
+/// The rounds' spots and the once-rounds' spots.
+type Spots = (Vec<Vec<Spot>>, Vec<Vec<Spot>>);
+
+/// The rounds' spots (each meeting's regions, distinct, each the one of
+/// its atom nearest the robots it counts; then each visit's) and the
+/// once-rounds' (once-visits, then each chain's places in its order),
+/// holders eligible for their own region only. `None` when an atom has no
+/// region a robot may reach; an error when a meeting needs more robots
+/// than the team has.
+fn spots(
+    mission: &Mission,
+    v: &Visits,
+    near: &mut Nearest<'_>,
+    hold: &[Option<usize>],
+) -> Option<Result<Spots, Toured>> {
+    let n = mission.robots.len();
+    let counted = |atom: &Atom| -> Vec<bool> { (0..n).map(|i| atom.counts(mission, i)).collect() };
+    // Each meeting's regions, distinct, each the one of its atom nearest
+    // the robots it counts.
+    let mut rounds: Vec<Vec<Spot>> = Vec::new();
+    for (k, meeting) in v.meetings.iter().enumerate() {
+        let mut spots: Vec<Spot> = Vec::new();
+        for atom in meeting {
+            let taken: Vec<usize> = spots.iter().map(|s| s.at).collect();
+            let at = near.region(atom, &|r| taken.contains(&r))?;
+            spots.push(Spot {
+                at,
+                eligible: counted(atom),
+            });
+        }
+        if spots.len() > n {
+            return Some(Err(Toured::Never(format!(
+                "'{}' asks for {} regions taken at once, and the team has {n} robots",
+                v.meeting_names[k],
+                spots.len()
+            ))));
+        }
+        rounds.push(spots);
+    }
+    let single = |atom: &Atom, near: &mut Nearest<'_>| -> Option<Vec<Spot>> {
+        Some(vec![Spot {
+            at: near.region(atom, &|_| false)?,
+            eligible: counted(atom),
+        }])
+    };
+    for atom in &v.forever {
+        rounds.push(single(atom, near)?);
+    }
+    // Once-visits, then each chain's places in its order: rounds played
+    // one after the other, so each place of a chain is reached after the
+    // one before.
+    let mut once: Vec<Vec<Spot>> = v
+        .once
+        .iter()
+        .chain(v.chains.iter().flatten())
+        .map(|a| single(a, near))
+        .collect::<Option<_>>()?;
+    // Holders take no spot but their own.
+    for spot in rounds.iter_mut().flatten().chain(once.iter_mut().flatten()) {
+        for (i, h) in hold.iter().enumerate() {
+            if h.is_some_and(|h| h != spot.at) {
+                spot.eligible[i] = false;
+            }
+        }
+    }
+    Some(Ok((rounds, once)))
+}
+
+/// The task with each meeting's regions as visits of their own and each
+/// sequence's places as once-visits: what every plan of the rounds also
+/// visits, whose tours' bound holds for the task.
+fn relaxation(v: &Visits) -> Visits {
+    Visits {
+        forever: v
+            .forever
+            .iter()
+            .chain(v.meetings.iter().flatten())
+            .cloned()
+            .collect(),
+        meetings: Vec::new(),
+        meeting_names: Vec::new(),
+        once: v
+            .once
+            .iter()
+            .chain(v.chains.iter().flatten())
+            .cloned()
+            .collect(),
+        chains: Vec::new(),
+        chain_names: Vec::new(),
+        names: [
+            with_parts(&v.names[0], &v.meetings, &v.meeting_names),
+            with_parts(&v.names[1], &v.chains, &v.chain_names),
+            v.names[2].clone(),
+        ],
+        ..v.clone()
+    }
+}
+
+/// For each robot, the region it holds for good (`F G`), if any: each held
+/// goal gets a robot of its own by a minimum-cost assignment from the
+/// starts, and the other robots' `allowed` regions lose the held ones.
+/// `None` when a goal has no region or robot, or a robot starts on another's
+/// goal.
+fn holders(
+    mission: &Mission,
+    v: &Visits,
+    starts: &[usize],
+    allowed: &mut [Vec<bool>],
+) -> Option<Vec<Option<usize>>> {
+    let n = mission.robots.len();
+    let mut hold: Vec<Option<usize>> = vec![None; n];
+    if v.held.is_empty() {
+        return Some(hold);
+    }
+    let m0 = Metrics::new(mission, allowed);
+    let mut near0 = Nearest::new(mission, allowed, &m0, starts);
+    let mut spots: Vec<Spot> = Vec::new();
+    for atom in &v.held {
+        let taken: Vec<usize> = spots.iter().map(|s| s.at).collect();
+        let at = near0.region(atom, &|r| taken.contains(&r))?;
+        spots.push(Spot {
+            at,
+            eligible: (0..n).map(|i| atom.counts(mission, i)).collect(),
+        });
+    }
+    let f: Vec<Vec<Box<[u32]>>> = spots
+        .iter()
+        .map(|s| m0.list.iter().map(|d| d.field(&[s.at])).collect())
+        .collect();
+    for (i, r) in assigned(starts, &spots, &f, &m0.of)?.0 {
+        hold[i] = Some(r);
+    }
+    drop(near0);
+    let held: Vec<usize> = hold.iter().flatten().copied().collect();
+    for (i, row) in allowed.iter_mut().enumerate() {
+        for &h in &held {
+            if hold[i] != Some(h) {
+                row[h] = false;
+            }
+        }
+    }
+    if (0..n).any(|i| !allowed[i][starts[i]]) {
+        return None;
+    }
+    Some(hold)
+}
+
+/// The once-visits' order: each next the cheapest to reach of the singles
+/// left and the chains' next places, played without walking from `at`
+/// (left where they leave the robots).
+fn once_order(
+    v: &Visits,
+    once: &[Vec<Spot>],
+    once_fields: &[Vec<Vec<Box<[u32]>>>],
+    metric_of: &[usize],
+    at: &mut [usize],
+) -> Option<Vec<usize>> {
+    let mut heads: Vec<std::ops::Range<usize>> = (0..v.once.len()).map(|k| k..k + 1).collect();
+    let mut first = v.once.len();
+    for c in &v.chains {
+        heads.push(first..first + c.len());
+        first += c.len();
+    }
+    let mut once_order: Vec<usize> = Vec::with_capacity(once.len());
+    while heads.iter().any(|h| !h.is_empty()) {
+        let mut best: Option<(u64, usize, Moves)> = None;
+        for (k, h) in heads.iter().enumerate().filter(|(_, h)| !h.is_empty()) {
+            let Some((moves, cost)) =
+                assigned(at, &once[h.start], &once_fields[h.start], metric_of)
+            else {
+                continue;
+            };
+            if best.as_ref().is_none_or(|b| cost < b.0) {
+                best = Some((cost, k, moves));
+            }
+        }
+        let (_, k, moves) = best?;
+        for (i, s) in moves {
+            at[i] = s;
+        }
+        once_order.push(heads[k].start);
+        heads[k].start += 1;
+    }
+    Some(once_order)
+}
+
+/// The order of the rounds, each next the cheapest to play, without walking
+/// from `at` (left where they leave the robots: their homes).
+fn round_order(
+    rounds: &[Vec<Spot>],
+    round_fields: &[Vec<Vec<Box<[u32]>>>],
+    metric_of: &[usize],
+    at: &mut [usize],
+    limits: &Limits,
+) -> Option<Vec<usize>> {
+    let mut order: Vec<usize> = Vec::with_capacity(rounds.len());
+    let mut left: Vec<usize> = (0..rounds.len()).collect();
+    while !left.is_empty() {
+        let mut best: Option<(u64, usize, Moves)> = None;
+        for (k, &r) in left.iter().enumerate() {
+            let Some((moves, cost)) = assigned(at, &rounds[r], &round_fields[r], metric_of) else {
+                continue;
+            };
+            if best.as_ref().is_none_or(|b| cost < b.0) {
+                best = Some((cost, k, moves));
+            }
+            if cost == 0 {
+                break;
+            }
+        }
+        let (_, k, moves) = best?;
+        for (i, s) in moves {
+            at[i] = s;
+        }
+        order.push(left.remove(k));
+        if order.len() % 16 == 0 && limits.reached(0, 0).is_some() {
+            return None;
+        }
+    }
+    Some(order)
 }
 
 /// Rounds times robots the order's local search may evaluate, at most

@@ -8,4 +8,6 @@ pub(crate) mod meetings;
 pub mod shape;
 pub mod space;
 pub(crate) mod timed_walks;
+pub(crate) mod tour_walks;
 pub(crate) mod tours;
+pub(crate) mod vrp;
