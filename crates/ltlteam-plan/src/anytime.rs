@@ -513,3 +513,83 @@ pub(crate) fn toured(
     };
     finish(stats, outcome)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn candidate(objective: u128, bound: u128) -> Candidate {
+        Candidate {
+            plan: Plan {
+                prefix: Vec::new(),
+                suffix: Vec::new(),
+                suffix_cycles: 1,
+                prefix_cost: 0,
+                suffix_cost: 0,
+                objective,
+            },
+            bound,
+        }
+    }
+
+    fn improvement(time_ms: f64, objective: u128) -> Improvement {
+        Improvement {
+            time_ms,
+            objective,
+            lower_bound: 0,
+        }
+    }
+
+    #[test]
+    fn merged_improvements_come_in_time_order_each_better() {
+        let mut stats = Stats {
+            improvements: vec![improvement(1.0, 30), improvement(5.0, 20)],
+            ..Stats::default()
+        };
+        let weighted = Weighted {
+            best: Some(candidate(15, 12)),
+            improvements: vec![
+                improvement(3.0, 25),
+                improvement(4.0, 22),
+                improvement(6.0, 15),
+            ],
+            dropped: 1,
+        };
+        let best = merge(Some(candidate(20, 10)), weighted, &mut stats).expect("a plan");
+        // The better plan, the better bound.
+        assert_eq!((best.plan.objective, best.bound), (15, 12));
+        let seen: Vec<(f64, u128)> = stats
+            .improvements
+            .iter()
+            .map(|i| (i.time_ms, i.objective))
+            .collect();
+        assert_eq!(
+            seen,
+            [(1.0, 30), (3.0, 25), (4.0, 22), (5.0, 20), (6.0, 15)]
+        );
+        assert_eq!(stats.dropped_candidates, 1);
+    }
+
+    #[test]
+    fn after_a_limit_the_best_plan_and_bound_of_all_runs_stand() {
+        let mut stats = Stats::default();
+        let stopped = Outcome::Limit {
+            reason: "the time limit".into(),
+            plan: Some(candidate(40, 0).plan),
+            lower_bound: Some(8),
+        };
+        let clock = Instant::now();
+        let outcome = after_exact(stopped, Some(candidate(30, 11)), &mut stats, clock);
+        let Outcome::Limit {
+            plan: Some(p),
+            lower_bound,
+            ..
+        } = outcome
+        else {
+            panic!("a limit with a plan");
+        };
+        assert_eq!((p.objective, lower_bound), (30, Some(11)));
+        // The answer closes the list of improvements.
+        assert_eq!(stats.improvements.last().map(|i| i.objective), Some(30));
+    }
+}

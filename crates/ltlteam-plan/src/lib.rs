@@ -31,8 +31,8 @@ pub mod check;
 pub mod model;
 
 pub mod bounds;
-pub mod exact;
-pub mod fleet;
+pub(crate) mod exact;
+pub(crate) mod fleet;
 pub mod visits;
 
 pub mod strategy;

@@ -156,6 +156,12 @@ pub(crate) fn plan_prepared(
         spec: &spec,
         options: &options,
         history: prepared.history(),
+        then_explicit: matches!(
+            route.exact,
+            Exact::AStar {
+                then_explicit: true
+            }
+        ),
     };
     let best = if route.first_plans {
         anytime::first_plans(run, facts, prepared, &route, &mut stats, clock, progress)?
@@ -330,4 +336,89 @@ pub fn satisfying_starts(
         .map(|b| (1..=b.robots.len() as u128).product::<u128>())
         .product();
     Ok((good, good as u128 * perms, total))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::outcome::Plan;
+
+    fn mission() -> Mission {
+        crate::testing::path(
+            &["a", "b", "c", "d", "e", "f"],
+            &[],
+            &["a", "f"],
+            "G F c & G F d",
+        )
+    }
+
+    #[test]
+    fn both_searches_find_the_optimum_and_the_start_bound_stays_below() {
+        let m = mission();
+        for engine in [Engine::AStar, Engine::Dijkstra] {
+            let options = Options {
+                engine,
+                ..Options::default()
+            };
+            let (outcome, stats) = plan(&m, options).expect("planned");
+            let Outcome::Found(p) = outcome else {
+                panic!("{engine:?}: {outcome:?}");
+            };
+            assert_eq!(p.objective, 4_000_000, "{engine:?}");
+            assert_eq!(stats.lower_bound, Some(p.objective));
+        }
+        let bound = start_lower_bound(&m, None)
+            .expect("a model")
+            .expect("a bound");
+        assert!(bound > 0 && bound <= 4_000_000, "{bound}");
+    }
+
+    #[test]
+    fn a_further_bound_proves_a_limited_plan_optimal() {
+        let p = Plan {
+            prefix: Vec::new(),
+            suffix: Vec::new(),
+            suffix_cycles: 1,
+            prefix_cost: 0,
+            suffix_cost: 0,
+            objective: 50,
+        };
+        let limited = |lower_bound| Outcome::Limit {
+            reason: "the time limit".into(),
+            plan: Some(p.clone()),
+            lower_bound,
+        };
+        let mut stats = Stats::default();
+        assert_eq!(
+            with_bound(limited(Some(20)), &mut stats, 50),
+            Outcome::Found(p.clone())
+        );
+        assert_eq!(stats.lower_bound, Some(50));
+        // A weaker bound only raises the limit's.
+        let Outcome::Limit { lower_bound, .. } = with_bound(limited(Some(20)), &mut stats, 30)
+        else {
+            panic!("still a limit");
+        };
+        assert_eq!(lower_bound, Some(30));
+    }
+
+    #[test]
+    fn a_large_team_is_refused_by_the_explicit_search_at_once() {
+        let starts = ["a", "b", "c", "d", "e", "f", "g", "h", "i"];
+        let regions: Vec<String> = (0..12).map(|i| ((b'a' + i) as char).to_string()).collect();
+        let names: Vec<&str> = regions.iter().map(String::as_str).collect();
+        let m = crate::testing::path(&names, &[], &starts, "G F l");
+        let options = Options {
+            engine: Engine::Dijkstra,
+            ..Options::default()
+        };
+        let (outcome, _) = plan(&m, options).expect("an outcome");
+        let Outcome::Limit { reason, plan, .. } = outcome else {
+            panic!("a limit");
+        };
+        assert!(
+            plan.is_none() && reason.contains("--search dijkstra"),
+            "{reason}"
+        );
+    }
 }

@@ -72,3 +72,15 @@ pub(crate) fn path(
     );
     ltlteam_env::parse_mission(&text).unwrap_or_else(|e| panic!("{text}: {e}"))
 }
+
+/// The path `a`–`e` with the group `ends` (`a`, `e`) and robots `R1`, `R2`,
+/// `R3` at `a`, `b`, `c`: the bounds' missions.
+pub(crate) fn five(task: &str) -> Mission {
+    let ends: &[&str] = &["a", "e"];
+    path(
+        &["a", "b", "c", "d", "e"],
+        &[("ends", ends)],
+        &["a", "b", "c"],
+        task,
+    )
+}

@@ -302,15 +302,7 @@ fn placed(mission: &Mission) -> Option<(u128, Vec<(bool, String)>)> {
 mod tests {
     use super::*;
 
-    fn mission(task: &str) -> Mission {
-        let ends: &[&str] = &["a", "e"];
-        crate::testing::path(
-            &["a", "b", "c", "d", "e"],
-            &[("ends", ends)],
-            &["a", "b", "c"],
-            task,
-        )
-    }
+    use crate::testing::five as mission;
 
     #[test]
     fn goals_held_together_cost_at_least_their_assignment() {

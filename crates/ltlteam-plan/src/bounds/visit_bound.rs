@@ -533,15 +533,7 @@ fn partitions(slots: &[Slot]) -> Vec<Vec<usize>> {
 mod tests {
     use super::*;
 
-    fn mission(task: &str) -> Mission {
-        let ends: &[&str] = &["a", "e"];
-        crate::testing::path(
-            &["a", "b", "c", "d", "e"],
-            &[("ends", ends)],
-            &["a", "b", "c"],
-            task,
-        )
-    }
+    use crate::testing::five as mission;
 
     #[test]
     fn visits_cost_at_least_their_cheapest_handing_out() {

@@ -770,3 +770,86 @@ fn atom_test(mission: &Mission, name: &str) -> Option<AtomTest> {
         at_least,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Robots R1 at a and R2 at f on the path a–f; the task visits c and d
+    /// again and again.
+    fn mission() -> Mission {
+        crate::testing::path(
+            &["a", "b", "c", "d", "e", "f"],
+            &[],
+            &["a", "f"],
+            "G F c & G F d",
+        )
+    }
+
+    fn plan(prefix: &[[&str; 2]], suffix: &[[&str; 2]]) -> PlanToCheck {
+        let names = |cs: &[[&str; 2]]| -> Vec<Vec<String>> {
+            cs.iter()
+                .map(|c| c.iter().map(|r| r.to_string()).collect())
+                .collect()
+        };
+        PlanToCheck {
+            robots: vec!["R1".into(), "R2".into()],
+            prefix: names(prefix),
+            suffix: names(suffix),
+            suffix_cycles: 1,
+            claimed: None,
+            revision: None,
+        }
+    }
+
+    fn refused(p: &PlanToCheck) -> String {
+        verify(&mission(), p).expect_err("refused").0
+    }
+
+    #[test]
+    fn a_plan_that_holds_is_replayed_with_its_costs() {
+        let mut p = plan(&[["a", "f"], ["b", "e"]], &[["c", "d"]]);
+        let v = verify(&mission(), &p).expect("valid");
+        // Two moves each to c and d; the cycle stays.
+        assert_eq!((v.prefix_cost, v.suffix_cost), (4000, 0));
+        assert_eq!(v.objective, 4_000_000);
+        p.claimed = Some((4000, 0, 4_000_000));
+        assert!(verify(&mission(), &p).is_ok());
+        p.claimed = Some((3000, 0, 3_000_000));
+        assert!(verify(&mission(), &p)
+            .unwrap_err()
+            .0
+            .contains("differ from the replayed"));
+    }
+
+    #[test]
+    fn each_rule_broken_is_named() {
+        // The start.
+        let e = refused(&plan(&[["b", "f"]], &[["c", "d"]]));
+        assert!(e.contains("not the robots' start"), "{e}");
+        // A move between regions that are not adjacent.
+        let e = refused(&plan(&[["a", "f"]], &[["c", "d"]]));
+        assert!(e.contains("not adjacent"), "{e}");
+        // Two robots in one region.
+        let e = refused(&plan(
+            &[["a", "f"], ["b", "e"], ["c", "d"], ["c", "c"]],
+            &[["c", "d"]],
+        ));
+        assert!(e.contains("both in c"), "{e}");
+        // A swap across a border.
+        let e = refused(&plan(
+            &[["a", "f"], ["b", "e"], ["c", "d"], ["d", "c"]],
+            &[["d", "c"]],
+        ));
+        assert!(e.contains("swap"), "{e}");
+        // An unknown region, and the wrong number of robots.
+        let e = refused(&plan(&[["a", "g"]], &[["c", "d"]]));
+        assert!(e.contains("unknown region 'g'"), "{e}");
+        let mut p = plan(&[["a", "f"]], &[["b", "e"]]);
+        p.prefix[0].pop();
+        assert!(refused(&p).contains("lists 1 regions for 2 robots"));
+        // The task: d is never visited again once the cycle starts.
+        let e = refused(&plan(&[["a", "f"], ["b", "e"]], &[["c", "e"]]));
+        assert!(e.contains("G F d") || e.contains("d"), "{e}");
+    }
+}

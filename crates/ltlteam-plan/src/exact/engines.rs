@@ -27,6 +27,10 @@ pub(crate) struct Run<'a> {
     /// A revision's check, when plans are not checked against the mission
     /// alone.
     pub history: Option<&'a Check>,
+    /// Whether the exact A* search hands over to the explicit search once
+    /// it stores more states than the whole product holds (the route's
+    /// choice: where the explicit search holds the team).
+    pub then_explicit: bool,
 }
 
 /// The A* bound at the start: no lasso costs less (millionths). For large
@@ -86,9 +90,9 @@ pub(crate) fn plan_astar(
     };
     // The A* search stores (state, cycle entry) pairs: once it holds more
     // than the whole product could, exploring the product is cheaper.
-    // Only the exact search switches, and only where the explicit search
-    // holds the team; the bound keeps the result the same.
-    let budget = (weight == 1000 && spec.n() <= MAX_TEAM).then(|| {
+    // Only the exact search switches, and only where the route has the
+    // explicit search behind it; the bound keeps the result the same.
+    let budget = (weight == 1000 && run.then_explicit).then(|| {
         let occupiable = heuristic::allowed_regions(ba, spec);
         let (configs, _) = team::layout_counts_within(spec, &occupiable);
         let product = configs.saturating_mul(ba.state_count().max(1) as u128);

@@ -12,5 +12,5 @@ pub(crate) mod moves;
 pub(crate) mod quotient;
 pub(crate) mod relabel;
 pub(crate) mod requirements;
-pub mod task;
+pub(crate) mod task;
 pub(crate) mod team;
