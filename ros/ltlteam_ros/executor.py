@@ -47,45 +47,6 @@ PROGRESS = QoSProfile(
 )
 
 
-class Schedule:
-    """A schedule document (``ltlteam/schedule/v1``) as the executor reads
-    it: each robot's path through the plan's steps, the orderings and the
-    joined sets, by robot index."""
-
-    def __init__(self, doc: dict) -> None:
-        self.robots: List[str] = doc["robots"]
-        index = {r: i for i, r in enumerate(self.robots)}
-        self.P: int = doc["prefix_steps"]
-        self.C: int = doc["cycle_steps"]
-        self.paths: List[List[str]] = doc["paths"]
-        self.before: Dict[Tuple[int, int], List[Tuple[int, int, int]]] = {}
-        for b in doc.get("before", []):
-            a, s = index[b["first"][0]], b["first"][1]
-            r, t = index[b["then"][0]], b["then"][1]
-            self.before.setdefault((r, t), []).append((a, s, b.get("lag", 0)))
-        self.together: Dict[Tuple[int, int], List[Tuple[int, int]]] = {}
-        for group in doc.get("together", []):
-            members = [(index[m[0]], m[1]) for m in group]
-            for m in members:
-                self.together[m] = members
-
-    def step(self, g: int) -> int:
-        """The plan step of a robot's g-th configuration."""
-        return g if g < self.P else self.P + (g - self.P) % self.C
-
-    def occurrence(self, g: int) -> int:
-        return 0 if g < self.P else (g - self.P) // self.C
-
-    def region(self, r: int, g: int) -> str:
-        return self.paths[r][self.step(g)]
-
-    def moves(self, r: int, g: int) -> bool:
-        return self.region(r, g) != self.region(r, g + 1)
-
-    def cycle_moves(self, r: int) -> bool:
-        return any(self.moves(r, g) for g in range(self.P, self.P + self.C))
-
-
 class RobotState:
     def __init__(self, name: str, region: str) -> None:
         self.name = name
@@ -114,7 +75,7 @@ class Executor(Node):
     ) -> None:
         super().__init__("ltlteam_executor")
         self.mission = mission
-        self.workspace = Workspace(mission.geometry())
+        self.workspace = Workspace(mission)
         self.lockstep = lockstep
         self.cycles = cycles
         self.tolerance = tolerance if tolerance is not None else self.workspace.spacing / 10
@@ -149,7 +110,7 @@ class Executor(Node):
         self.plan = plan
         if schedule is None:
             schedule = ltlteam.schedule(self.mission, plan, lockstep=self.lockstep)
-        self.schedule = Schedule(schedule)
+        self.schedule = ltlteam.Schedule(schedule)
         if self.schedule.robots != self.mission.robots:
             raise ValueError("the schedule's robots are not the mission's")
         self.done: Dict[Tuple[int, int], int] = {}
@@ -166,18 +127,18 @@ class Executor(Node):
     def _end(self) -> Optional[int]:
         if self.cycles is None:
             return None
-        return self.schedule.P + self.cycles * self.schedule.C
+        return self.schedule.prefix_steps + self.cycles * self.schedule.cycle_steps
 
     def _skip_stays(self, i: int) -> None:
         """Moves robot i's counter past steps where it stays (no event)."""
         s, r = self.schedule, self.robots[i]
         end = self._end()
-        if r.g >= s.P and not s.cycle_moves(i):
+        if r.g >= s.prefix_steps and not s.cycle_moves(i):
             r.finished = True
             return
         while not s.moves(i, r.g) and (end is None or r.g < end):
             r.g += 1
-            if r.g >= s.P and not s.cycle_moves(i):
+            if r.g >= s.prefix_steps and not s.cycle_moves(i):
                 r.finished = True
                 return
         if end is not None and r.g >= end:
@@ -239,14 +200,14 @@ class Executor(Node):
         assert r.target is not None and r.pose is not None
         poly = self.workspace.polygons.get(r.target)
         if r.via is not None:
-            if math.dist(r.pose, r.via) <= self.tolerance or (poly and _inside(r.pose, poly)):
+            if math.dist(r.pose, r.via) <= self.tolerance or (poly and self.workspace.contains(r.target, r.pose)):
                 r.via = None
                 self._send(r, self.workspace.point(r.target))
         # Arrived at the region's point: a pose on the border would count as
         # inside both regions, and a robot that turned back there would
         # never have been in the region.
         arrived = math.dist(r.pose, self.workspace.point(r.target)) <= self.tolerance and (
-            not poly or _inside(r.pose, poly)
+            not poly or self.workspace.contains(r.target, r.pose)
         )
         if not arrived:
             return
@@ -270,11 +231,11 @@ class Executor(Node):
         t, k = s.step(r.g), s.occurrence(r.g)
         for a, s1, lag in s.before.get((i, t), []):
             need = 1
-            if s1 >= s.P and t >= s.P:
+            if s1 >= s.prefix_steps and t >= s.prefix_steps:
                 if k - lag < 0:
                     continue
                 need = k - lag + 1
-            elif t >= s.P and k > 0:
+            elif t >= s.prefix_steps and k > 0:
                 continue
             if self.done.get((a, s1), 0) < need:
                 return False
@@ -290,7 +251,7 @@ class Executor(Node):
             members = s.together.get((i, t))
             batch = [i]
             if members is not None:
-                mixed = any(m[1] < s.P for m in members) and any(m[1] >= s.P for m in members)
+                mixed = any(m[1] < s.prefix_steps for m in members) and any(m[1] >= s.prefix_steps for m in members)
                 if not (mixed and k > 0):
                     batch = []
                     for j, step in members:
@@ -340,7 +301,7 @@ class Executor(Node):
             g = x.g
             robots[x.name] = {
                 "step": s.step(g),
-                "cycle": max(0, (g - s.P) // s.C) if g >= s.P else 0,
+                "cycle": max(0, (g - s.prefix_steps) // s.cycle_steps) if g >= s.prefix_steps else 0,
                 "region": x.region,
             }
         last_g = r.g
@@ -484,12 +445,6 @@ class Executor(Node):
             markers.markers.append(robot)
             mid += 1
         self.marker_pub.publish(markers)
-
-
-def _inside(p, poly) -> bool:
-    from .geometry import inside
-
-    return inside(p, poly)
 
 
 def _point(x: float, y: float) -> PointMsg:

@@ -1,37 +1,16 @@
 """The workspace's geometry for driving: region points and polygons, which
-region a pose lies in, and a point of the border two regions share."""
+region a pose lies in (the ``ltlteam`` package's ``Mission.contains`` and
+``Mission.region_at``), and a point of the border two regions share."""
 
 from __future__ import annotations
 
 import math
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import TYPE_CHECKING, Dict, List, Optional, Sequence, Tuple
+
+if TYPE_CHECKING:
+    import ltlteam
 
 Point = Tuple[float, float]
-
-
-def inside(p: Point, poly: Sequence[Sequence[float]]) -> bool:
-    """Whether ``p`` lies in the polygon (even-odd rule; the border counts
-    as inside)."""
-    x, y = p
-    n = len(poly)
-    hit = False
-    for i in range(n):
-        (x1, y1), (x2, y2) = poly[i], poly[(i + 1) % n]
-        if _on_segment(p, (x1, y1), (x2, y2)):
-            return True
-        if (y1 > y) != (y2 > y):
-            cross = x1 + (y - y1) * (x2 - x1) / (y2 - y1)
-            if cross > x:
-                hit = not hit
-    return hit
-
-
-def _on_segment(p: Point, a: Point, b: Point, eps: float = 1e-9) -> bool:
-    (px, py), (ax, ay), (bx, by) = p, a, b
-    cross = (bx - ax) * (py - ay) - (by - ay) * (px - ax)
-    if abs(cross) > eps * max(1.0, math.hypot(bx - ax, by - ay)):
-        return False
-    return min(ax, bx) - eps <= px <= max(ax, bx) + eps and min(ay, by) - eps <= py <= max(ay, by) + eps
 
 
 def _distance_to_segment(p: Point, a: Point, b: Point) -> float:
@@ -49,9 +28,12 @@ def _distance_to_boundary(p: Point, poly: Sequence[Sequence[float]]) -> float:
 
 class Workspace:
     """Regions by name: their points, polygons and the borders between
-    neighbours, from :meth:`ltlteam.Mission.geometry`."""
+    neighbours, from :meth:`ltlteam.Mission.geometry`; which region holds a
+    pose, from the mission itself."""
 
-    def __init__(self, geometry: dict) -> None:
+    def __init__(self, mission: "ltlteam.Mission") -> None:
+        self.mission = mission
+        geometry = mission.geometry()
         self.points: Dict[str, Point] = {}
         self.polygons: Dict[str, List[List[float]]] = {}
         for r in geometry["regions"]:
@@ -80,12 +62,14 @@ class Workspace:
         """The region whose polygon holds ``p`` (the ``hint`` regions
         first), or, without polygons, the region of the nearest point."""
         if self.polygons:
-            for name in list(hint) + list(self.polygons):
-                poly = self.polygons.get(name)
-                if poly and inside(p, poly):
-                    return name
-            return None
+            hint = [h for h in hint if h in self.polygons]
+            return self.mission.region_at(p[0], p[1], hint=hint)
         return min(self.points, key=lambda n: math.dist(p, self.points[n]))
+
+    def contains(self, region: str, p: Point) -> bool:
+        """Whether ``p`` lies in the region's polygon (its border counts as
+        inside); ``False`` for a region without one."""
+        return region in self.polygons and self.mission.contains(region, p[0], p[1])
 
     def border(self, a: str, b: str) -> Optional[Point]:
         """A point of the border regions ``a`` and ``b`` share: the middle of

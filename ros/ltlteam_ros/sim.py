@@ -44,7 +44,7 @@ class Simulator(Node):
     ) -> None:
         super().__init__("ltlteam_sim")
         geometry = mission.geometry()
-        self.workspace = Workspace(geometry)
+        self.workspace = Workspace(mission)
         self.speed = speed
         self.jitter = jitter
         self.random = random.Random(seed)

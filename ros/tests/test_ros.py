@@ -21,7 +21,6 @@ from pathlib import Path
 import pytest
 
 import ltlteam
-from ltlteam_ros.executor import Schedule
 from ltlteam_ros.geometry import Workspace
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -101,7 +100,7 @@ def observed(lines, workspace, robots):
 def expected(schedule, cycles):
     out = []
     for i in range(len(schedule.robots)):
-        regions = [schedule.region(i, g) for g in range(schedule.P + cycles * schedule.C + 1)]
+        regions = [schedule.region(i, g) for g in range(schedule.prefix_steps + cycles * schedule.cycle_steps + 1)]
         collapsed = [regions[0]]
         for q in regions[1:]:
             if q != collapsed[-1]:
@@ -140,11 +139,11 @@ def check_orderings(lines, schedule):
             for (rb, tb, k), at in position.items():
                 if (rb, tb) != (b, t):
                     continue
-                if s >= schedule.P and t >= schedule.P:
+                if s >= schedule.prefix_steps and t >= schedule.prefix_steps:
                     need = (a, s, k - lag)
                     if k - lag < 0:
                         continue
-                elif t >= schedule.P and k > 0:
+                elif t >= schedule.prefix_steps and k > 0:
                     continue
                 else:
                     need = (a, s, 0)
@@ -159,14 +158,14 @@ def check_run(tmp, env, mission_path, cycles, sim_args=(), exec_args=(), lockste
     plan = ltlteam.plan(mission, time_limit=20)
     assert plan.suffix is not None
     doc = ltlteam.schedule(mission, plan, lockstep=lockstep)
-    schedule = Schedule(doc)
+    schedule = ltlteam.Schedule(doc)
     if schedule_file:
         # The schedule given to the executor (`--schedule`), not computed
         # by it.
         path = tmp / "schedule.json"
         path.write_text(json.dumps(doc))
         exec_args = list(exec_args) + ["--schedule", str(path)]
-    workspace = Workspace(mission.geometry())
+    workspace = Workspace(mission)
     code, err, seconds, lines = run_team(
         env, tmp, mission_path, plan, cycles, sim_args,
         list(exec_args) + (["--lockstep"] if lockstep else []),
@@ -239,7 +238,7 @@ def test_a_blocked_region_and_a_lost_robot_are_revised(tmp_path, bus):
     assert progress[-1]["revisions"] == 2, progress[-1]
     # After the block, nobody is in the blocked region (but a robot that
     # stood in it and left at once); the lost robot stays where it stopped.
-    ws = Workspace(mission.geometry())
+    ws = Workspace(mission)
     first_revision = next(k for k, p in enumerate(progress) if p["revisions"] >= 1)
     later = [p for p in progress[first_revision + 1 :]]
     assert all(blocked not in [r["region"] for r in p["robots"].values()] for p in later)
@@ -266,8 +265,8 @@ def test_twenty_robots_on_the_32x32_rung_complete_three_cycles(tmp_path, bus):
     mission = ltlteam.Mission.load(mission_path)
     plan = ltlteam.plan(mission, time_limit=10)
     assert plan.suffix is not None
-    schedule = Schedule(ltlteam.schedule(mission, plan))
-    workspace = Workspace(mission.geometry())
+    schedule = ltlteam.Schedule(ltlteam.schedule(mission, plan))
+    workspace = Workspace(mission)
     code, err, seconds, lines = run_team(
         bus, tmp_path, mission_path, plan, 3, ["--jitter", "0.5", "--seed", "9", "--speed", "4"]
     )

@@ -52,6 +52,42 @@ pub fn shared_length(a: &[[f64; 2]], b: &[[f64; 2]], eps: f64) -> f64 {
     total
 }
 
+/// Whether `point` lies in the polygon `ring` (even-odd rule; a point on
+/// the border, within a billionth of the edge's length, counts as
+/// inside): where a robot at a pose is, for the executors.
+pub fn contains(ring: &[[f64; 2]], point: [f64; 2]) -> bool {
+    let [x, y] = point;
+    let n = ring.len();
+    let mut hit = false;
+    for i in 0..n {
+        let ([x1, y1], [x2, y2]) = (ring[i], ring[(i + 1) % n]);
+        if on_segment(point, ring[i], ring[(i + 1) % n]) {
+            return true;
+        }
+        if (y1 > y) != (y2 > y) {
+            let cross = x1 + (y - y1) * (x2 - x1) / (y2 - y1);
+            if cross > x {
+                hit = !hit;
+            }
+        }
+    }
+    hit
+}
+
+/// Whether `p` lies on the segment from `a` to `b`, within a billionth of
+/// its length (at least a billionth).
+fn on_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> bool {
+    let eps = 1e-9;
+    let cross = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+    if cross.abs() > eps * (b[0] - a[0]).hypot(b[1] - a[1]).max(1.0) {
+        return false;
+    }
+    a[0].min(b[0]) - eps <= p[0]
+        && p[0] <= a[0].max(b[0]) + eps
+        && a[1].min(b[1]) - eps <= p[1]
+        && p[1] <= a[1].max(b[1]) + eps
+}
+
 /// The centroid of a simple polygon (the vertex mean if it has no area).
 pub fn centroid(ring: &[[f64; 2]]) -> [f64; 2] {
     let (mut a, mut cx, mut cy) = (0.0, 0.0, 0.0);
@@ -182,6 +218,32 @@ pub fn triangulate(
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn points_inside_on_the_border_and_outside() {
+        // A non-convex L: the notch at the top right is outside.
+        let ring = [
+            [0.0, 0.0],
+            [2.0, 0.0],
+            [2.0, 1.0],
+            [1.0, 1.0],
+            [1.0, 2.0],
+            [0.0, 2.0],
+        ];
+        assert!(contains(&ring, [0.5, 0.5]));
+        assert!(contains(&ring, [0.5, 1.5]));
+        assert!(!contains(&ring, [1.5, 1.5]));
+        assert!(!contains(&ring, [3.0, 0.5]));
+        // The border and the corners count as inside, within a billionth.
+        assert!(contains(&ring, [2.0, 0.5]));
+        assert!(contains(&ring, [1.0, 1.5]));
+        assert!(contains(&ring, [0.0, 0.0]));
+        assert!(contains(&ring, [2.0 + 5e-10, 0.5]));
+        assert!(!contains(&ring, [2.0 + 1e-6, 0.5]));
+        // A ray through a vertex counts one crossing, not two.
+        assert!(contains(&ring, [0.5, 1.0]));
+        assert!(!contains(&ring, [-0.5, 1.0]));
+    }
+
     use super::*;
 
     #[test]

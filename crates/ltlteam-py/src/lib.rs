@@ -897,6 +897,62 @@ fn geometry(mission: &NativeMission) -> String {
     serde_json::json!({"regions": regions, "edges": edges, "robots": robots}).to_string()
 }
 
+/// The region's polygon, or why there is none (an unknown name, with the
+/// nearest known one; a region without a polygon).
+fn polygon_of<'m>(mission: &'m NativeMission, region: &str) -> PyResult<&'m [[f64; 2]]> {
+    let env = &mission.loaded.mission.environment;
+    let Some(id) = env.region(region) else {
+        let names = env.regions.iter().map(|r| r.name.as_str());
+        let hint = ltlteam::env::suggest(region, names)
+            .map(|s| format!("; {s}"))
+            .unwrap_or_default();
+        return Err(PyValueError::new_err(format!(
+            "the mission has no region '{region}'{hint}"
+        )));
+    };
+    env.regions[id.index()]
+        .polygon
+        .as_deref()
+        .ok_or_else(|| PyValueError::new_err(format!("the region '{region}' has no polygon")))
+}
+
+/// Whether the point (x, y) lies in the region's polygon (its border
+/// counts as inside).
+#[pyfunction]
+fn contains(mission: &NativeMission, region: &str, x: f64, y: f64) -> PyResult<bool> {
+    Ok(ltlteam::env::polygons::contains(
+        polygon_of(mission, region)?,
+        [x, y],
+    ))
+}
+
+/// The region whose polygon holds the point (x, y), the `hint` regions
+/// tried first; `None` when none does.
+#[pyfunction]
+#[pyo3(signature = (mission, x, y, hint = Vec::new()))]
+fn region_at(
+    mission: &NativeMission,
+    x: f64,
+    y: f64,
+    hint: Vec<String>,
+) -> PyResult<Option<String>> {
+    let env = &mission.loaded.mission.environment;
+    for name in &hint {
+        if ltlteam::env::polygons::contains(polygon_of(mission, name)?, [x, y]) {
+            return Ok(Some(name.clone()));
+        }
+    }
+    Ok(env
+        .regions
+        .iter()
+        .find(|r| {
+            r.polygon
+                .as_deref()
+                .is_some_and(|p| ltlteam::env::polygons::contains(p, [x, y]))
+        })
+        .map(|r| r.name.clone()))
+}
+
 /// The native module.
 #[pymodule]
 fn _ltlteam(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -912,6 +968,8 @@ fn _ltlteam(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(waypoints, m)?)?;
     m.add_function(wrap_pyfunction!(schedule, m)?)?;
     m.add_function(wrap_pyfunction!(geometry, m)?)?;
+    m.add_function(wrap_pyfunction!(contains, m)?)?;
+    m.add_function(wrap_pyfunction!(region_at, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("SETTINGS", settings_table())?;
     Ok(())

@@ -271,3 +271,46 @@ def test_plan_many_keeps_the_order(root, case_study):
         ltlteam.plan_many(missions, workers=0)
     with pytest.raises(ValueError, match="suffix_weight"):
         ltlteam.plan_many(missions, suffix_weight=-1)
+
+
+def test_points_are_located_in_the_regions_polygons(case_study):
+    geometry = case_study.geometry()
+    # Every region's own point (its polygon's centroid) lies in it, and
+    # region_at finds it there, whatever the hint.
+    for r in geometry["regions"]:
+        x, y = r["point"]
+        assert case_study.contains(r["name"], x, y), r["name"]
+        assert case_study.region_at(x, y) == r["name"]
+        assert case_study.region_at(x, y, hint=["q12", "q1"]) == r["name"]
+    # A vertex shared by q1 and q2 lies in both: the hint decides.
+    assert case_study.contains("q1", 0.7291, 0) and case_study.contains("q2", 0.7291, 0)
+    assert case_study.region_at(0.7291, 0, hint=["q2"]) == "q2"
+    assert case_study.region_at(0.7291, 0, hint=["q1"]) == "q1"
+    # Outside the workspace.
+    assert case_study.region_at(2.0, 2.0) is None
+    assert not case_study.contains("q1", 2.0, 2.0)
+    with pytest.raises(ValueError, match="no region 'q13'.*did you mean"):
+        case_study.contains("q13", 0.5, 0.5)
+
+
+def test_schedules_read_as_objects(case_study):
+    plan = ltlteam.plan(case_study)
+    doc = ltlteam.schedule(case_study, plan)
+    s = ltlteam.Schedule(doc)
+    assert s.robots == case_study.robots
+    assert s.prefix_steps == len(plan.prefix) and s.cycle_steps == len(plan.suffix)
+    # The paths are the plan's, the cycle repeated.
+    configs = plan.prefix + plan.suffix
+    for r in range(len(s.robots)):
+        for g in range(s.prefix_steps + 2 * s.cycle_steps):
+            assert s.region(r, g) == configs[s.step(g)][r]
+    assert s.occurrence(s.prefix_steps + s.cycle_steps) == 1
+    # Every ordering of the document is kept, by index.
+    count = sum(len(v) for v in s.before.values())
+    assert count == len(doc["before"])
+    for b in doc["before"]:
+        then = (s.robots.index(b["then"][0]), b["then"][1])
+        first = (s.robots.index(b["first"][0]), b["first"][1], b.get("lag", 0))
+        assert first in s.before[then]
+    with pytest.raises(ValueError, match="ltlteam/schedule/v1"):
+        ltlteam.Schedule({"schema": "ltlteam/plan/v1"})

@@ -49,6 +49,7 @@ __all__ = [
     "MissionError",
     "Plan",
     "RevisionError",
+    "Schedule",
     "Verification",
     "plan",
     "plan_many",
@@ -294,6 +295,27 @@ class Mission:
         centroid, else ``None``), ``edges`` as pairs of names, and
         ``robots``, each ``{"name", "start"}``."""
         return json.loads(_ltlteam.geometry(self._native))
+
+    def contains(self, region: str, x: float, y: float) -> bool:
+        """Whether the point ``(x, y)`` (map coordinates) lies in the
+        region's polygon; its border counts as inside. A ``ValueError``
+        for an unknown region (with the nearest name) or one without a
+        polygon.
+
+        >>> m.contains("q1", 0.55, 0.1)
+        True
+        """
+        return _ltlteam.contains(self._native, str(region), float(x), float(y))
+
+    def region_at(self, x: float, y: float, hint: Sequence[str] = ()) -> Optional[str]:
+        """The region whose polygon holds the point ``(x, y)``, the
+        ``hint`` regions tried first (where a robot was and where it goes),
+        or ``None`` when none does.
+
+        >>> m.region_at(0.55, 0.1)
+        'q1'
+        """
+        return _ltlteam.region_at(self._native, float(x), float(y), [str(h) for h in hint])
 
     def __reduce__(self):  # type: ignore[no-untyped-def]
         # Missions cross process boundaries (multiprocessing, Ray) as their
@@ -742,6 +764,77 @@ def schedule(
     doc = _document(plan, mission)
     _expect(lockstep, "lockstep", bool, "a bool")
     return json.loads(_ltlteam.schedule(mission._native, doc, lockstep))
+
+
+class Schedule:
+    """A schedule document (schema ``ltlteam/schedule/v1``, as
+    :func:`schedule` returns it) as objects, by robot index: each robot's
+    path through the plan's steps (``prefix_steps`` configurations, then
+    the ``cycle_steps`` of the cycle, repeated), the orderings between
+    moves and the moves made together.
+
+    ``before[(r, t)]`` lists ``(a, s, lag)``: robot ``r`` starts its move
+    into step ``t`` only after robot ``a`` has made its move into step
+    ``s`` (``lag`` cycles earlier); ``together[(r, t)]`` lists the moves
+    (robot, step) made at once with robot ``r``'s into step ``t``.
+
+    >>> s = ltlteam.Schedule(ltlteam.schedule(m, p))
+    >>> s.region(0, 0)
+    'q1'
+    """
+
+    def __init__(self, document: Mapping[str, Any]) -> None:
+        if not isinstance(document, Mapping) or document.get("schema") != "ltlteam/schedule/v1":
+            raise ValueError("a schedule document has the schema 'ltlteam/schedule/v1'")
+        self.robots: List[str] = list(document["robots"])
+        index = {r: i for i, r in enumerate(self.robots)}
+        self.prefix_steps: int = int(document["prefix_steps"])
+        self.cycle_steps: int = int(document["cycle_steps"])
+        if self.cycle_steps < 1:
+            raise ValueError("a schedule's cycle has at least one step")
+        self.paths: List[List[str]] = [list(p) for p in document["paths"]]
+        self.before: Dict[Tuple[int, int], List[Tuple[int, int, int]]] = {}
+        for b in document.get("before", []):
+            a, s = index[b["first"][0]], int(b["first"][1])
+            r, t = index[b["then"][0]], int(b["then"][1])
+            self.before.setdefault((r, t), []).append((a, s, int(b.get("lag", 0))))
+        self.together: Dict[Tuple[int, int], List[Tuple[int, int]]] = {}
+        for group in document.get("together", []):
+            members = [(index[m[0]], int(m[1])) for m in group]
+            for m in members:
+                self.together[m] = members
+
+    def step(self, g: int) -> int:
+        """The plan step of a robot's ``g``-th configuration (the cycle
+        repeated)."""
+        P, C = self.prefix_steps, self.cycle_steps
+        return g if g < P else P + (g - P) % C
+
+    def occurrence(self, g: int) -> int:
+        """Which pass of the cycle the ``g``-th configuration is in (0 in
+        the prefix)."""
+        P, C = self.prefix_steps, self.cycle_steps
+        return 0 if g < P else (g - P) // C
+
+    def region(self, r: int, g: int) -> str:
+        """Robot ``r``'s region at its ``g``-th configuration."""
+        return self.paths[r][self.step(g)]
+
+    def moves(self, r: int, g: int) -> bool:
+        """Whether robot ``r`` moves from its ``g``-th configuration to the
+        next."""
+        return self.region(r, g) != self.region(r, g + 1)
+
+    def cycle_moves(self, r: int) -> bool:
+        """Whether robot ``r`` moves at all in the cycle."""
+        P = self.prefix_steps
+        return any(self.moves(r, g) for g in range(P, P + self.cycle_steps))
+
+    def __repr__(self) -> str:
+        return (
+            f"Schedule(robots={len(self.robots)}, prefix_steps={self.prefix_steps}, "
+            f"cycle_steps={self.cycle_steps}, orderings={sum(map(len, self.before.values()))})"
+        )
 
 
 def verify(mission: Mission, plan: Union[Plan, Mapping[str, Any], str]) -> Verification:
