@@ -918,3 +918,26 @@ fn mixed_team_plans_verify_and_render() {
         }
     }
 }
+
+#[test]
+fn every_command_lists_its_exit_codes() {
+    for command in [
+        "translate",
+        "plan",
+        "verify",
+        "revise",
+        "render",
+        "schedule",
+        "verify-schedule",
+        "simulate",
+    ] {
+        let out = ltlteam(&[command, "--help"]);
+        assert!(out.status.success(), "{command} --help");
+        let help = text(&out.stdout);
+        let codes = help
+            .lines()
+            .find(|l| l.starts_with("Exit codes: 0 "))
+            .unwrap_or_else(|| panic!("{command} --help has no exit codes:\n{help}"));
+        assert!(codes.contains("2 bad input"), "{command}: {codes}");
+    }
+}
