@@ -149,8 +149,16 @@ pub(crate) fn first_plans(
             lns_share: route.lns_share,
         };
         routed_plans(&routing, &mut |c, at| {
-            record(stats, clock, progress, &c, at);
-            best = Some(c);
+            // A bound proven once holds for the rest of the run.
+            let bound = best.as_ref().map_or(c.bound, |b| b.bound.max(c.bound));
+            match &mut best {
+                Some(b) if c.plan.objective >= b.plan.objective => b.bound = bound,
+                _ => {
+                    let c = Candidate { bound, ..c };
+                    record(stats, clock, progress, &c, at);
+                    best = Some(c);
+                }
+            }
         })?;
     }
     Ok(best)
@@ -260,14 +268,15 @@ pub(crate) fn merge(
         .chain(weighted.improvements)
         .collect();
     all.sort_by(|a, b| a.time_ms.total_cmp(&b.time_ms));
-    for i in all {
-        if stats
-            .improvements
-            .last()
-            .is_none_or(|l| i.objective < l.objective)
-        {
-            stats.improvements.push(i);
+    for mut i in all {
+        // A bound proven earlier still holds: the list's bounds never go
+        // down.
+        match stats.improvements.last() {
+            Some(l) if i.objective >= l.objective => continue,
+            Some(l) => i.lower_bound = i.lower_bound.max(l.lower_bound).min(i.objective),
+            None => {}
         }
+        stats.improvements.push(i);
     }
     match (routed, weighted.best) {
         (None, w) => w,
@@ -309,12 +318,26 @@ pub(crate) fn after_exact(
                 lower_bound: Some(lower_bound.map_or(bound, |b| b.max(bound))),
             }
         }
+        // A plan the exact search found but could not prove (the team-run
+        // search stopped below it): the first plans' bound holds for team
+        // runs too, and a cheaper first plan stands in.
+        (Outcome::Found(p), Some(c)) => {
+            let lb = stats.lower_bound.unwrap_or(0).max(c.bound);
+            let plan = if c.plan.objective < p.objective {
+                c.plan
+            } else {
+                p
+            };
+            stats.lower_bound = Some(lb.min(plan.objective));
+            Outcome::Found(plan)
+        }
         (o, _) => o,
     };
     // The answer closes the list when it is better than the last entry: the
-    // optimum, or the search's best lasso when a limit stopped it.
+    // optimum, or the search's best lasso when a limit stopped it; with its
+    // proven bound, never below one stated before.
     let last = match &outcome {
-        Outcome::Found(p) => Some((p.objective, p.objective)),
+        Outcome::Found(p) => Some((p.objective, stats.lower_bound.unwrap_or(p.objective))),
         Outcome::Limit {
             plan: Some(p),
             lower_bound,
@@ -323,11 +346,13 @@ pub(crate) fn after_exact(
         _ => None,
     };
     if let Some((objective, lower_bound)) = last {
-        if stats
+        let before = stats
             .improvements
             .last()
-            .is_none_or(|i| objective < i.objective)
-        {
+            .map(|i| (i.objective, i.lower_bound));
+        if before.is_none_or(|(o, _)| objective < o) {
+            let lower_bound =
+                before.map_or(lower_bound, |(_, b)| b.max(lower_bound).min(objective));
             stats.improvements.push(Improvement {
                 time_ms: clock.elapsed().as_secs_f64() * 1e3,
                 objective,
@@ -378,14 +403,16 @@ fn routed_plans(
     };
     let alpha = mission.objective.suffix_weight;
     let mut accept = |w: &Walk| verified(&w.plan(alpha));
-    // Only plans cheaper than the last shown go out.
-    let mut shown = u128::MAX;
+    // Every verified plan goes out with its bound: the caller keeps the
+    // cheapest and the best bound of all.
     let mut emit = |w: &Walk, bound: u128| {
-        let plan = w.plan(alpha);
-        if plan.objective < shown {
-            shown = plan.objective;
-            emit(Candidate { plan, bound }, w.at);
-        }
+        emit(
+            Candidate {
+                plan: w.plan(alpha),
+                bound,
+            },
+            w.at,
+        )
     };
     let mut router = Router::new(mission, spec, &model.automaton, &model.atoms, limits);
     if let Some(share) = routing.lns_share {

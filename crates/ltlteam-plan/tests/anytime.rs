@@ -323,3 +323,64 @@ fn robots_in_a_patrols_way_rest_off_it_or_step_aside_as_it_passes() {
     assert_eq!(best.objective, 21_000_000);
     assert_eq!(stats.lower_bound, Some(21_000_000));
 }
+
+/// The bounds of an anytime run never go down and never claim more than
+/// the answer: each improvement's bound is at least the one before and at
+/// most its objective, and the answer's bound is at least the last one.
+/// On tasks the team-run search may not prove (next steps, until), with
+/// large teams under a state limit.
+#[test]
+fn anytime_bounds_never_go_down_nor_pass_the_answer() {
+    let k = 7;
+    let tasks = [
+        format!("G ({a} -> X !{a}) & G F {a}", a = cell(3, 3)),
+        format!(
+            "G ({a} -> X !{a}) & G F {a} & G F {b}",
+            a = cell(3, 3),
+            b = cell(6, 6)
+        ),
+        format!("(!{a} U {b}) & G F {a}", a = cell(3, 3), b = cell(0, 6)),
+        format!(
+            "G F {a} & G F {b} & G !hazard",
+            a = cell(5, 1),
+            b = cell(1, 5)
+        ),
+    ];
+    for (t, task) in tasks.iter().enumerate() {
+        for robots in [9, 12] {
+            let m = parse_mission(&grid_mission(k, robots, task)).expect("a mission");
+            let mut options = Options::default();
+            options.limits.max_states = Some(20_000);
+            let (outcome, stats) = plan(&m, options).expect("planned");
+            let (objective, bound) = match &outcome {
+                Outcome::Found(p) => (p.objective, stats.lower_bound.expect("a bound")),
+                Outcome::Limit {
+                    plan: Some(p),
+                    lower_bound,
+                    ..
+                } => (p.objective, lower_bound.unwrap_or(0)),
+                other => panic!("task {t}, {robots} robots: {other:?}"),
+            };
+            assert!(bound <= objective, "task {t}, {robots} robots");
+            let mut before = 0;
+            for i in &stats.improvements {
+                assert!(
+                    i.lower_bound >= before,
+                    "task {t}, {robots} robots: {:?}",
+                    stats.improvements
+                );
+                assert!(i.lower_bound <= i.objective, "task {t}: {i:?}");
+                before = i.lower_bound;
+            }
+            assert!(
+                bound >= before,
+                "task {t}, {robots} robots: the answer's bound {bound} is below a stated {before}"
+            );
+            assert_eq!(
+                stats.improvements.last().map(|i| i.objective),
+                Some(objective),
+                "task {t}, {robots} robots"
+            );
+        }
+    }
+}
