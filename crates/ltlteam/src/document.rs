@@ -365,7 +365,73 @@ pub enum ChangeDocument {
     },
 }
 
+impl RevisionDocument {
+    /// Checks what a revision's fields say of each other: the method, the
+    /// step within the history, each change dated within the history, and
+    /// no change listed twice.
+    pub fn check_fields(&self) -> Result<(), String> {
+        if !matches!(self.method.as_str(), "replan" | "repair") {
+            return Err(format!(
+                "revision.method is \"{}\"; it is \"replan\" or \"repair\"",
+                self.method
+            ));
+        }
+        let h = self.history.len();
+        if self.at > h {
+            return Err(format!(
+                "revision.at is {}, but the history holds only {h} configurations (a revision at step k adds k)",
+                self.at
+            ));
+        }
+        for (j, c) in self.changes.iter().enumerate() {
+            let from = c.from();
+            if from > h {
+                return Err(format!(
+                    "revision.changes[{j}] holds from configuration {from}, past the history's {h}"
+                ));
+            }
+            // This revision's own changes date from its step: none between
+            // the earlier revisions' and it.
+            if from > h - self.at && from != h {
+                return Err(format!(
+                    "revision.changes[{j}] holds from configuration {from}: this revision's changes hold from {h}, earlier ones up to {}",
+                    h - self.at
+                ));
+            }
+            if self.changes[..j].iter().any(|d| d.same_as(c)) {
+                return Err(format!("revision.changes[{j}] is listed twice"));
+            }
+        }
+        Ok(())
+    }
+}
+
 impl ChangeDocument {
+    /// The configuration it holds from.
+    pub fn from(&self) -> usize {
+        match self {
+            ChangeDocument::Block { from, .. }
+            | ChangeDocument::BlockEdge { from, .. }
+            | ChangeDocument::Lose { from, .. }
+            | ChangeDocument::AtRegion { from, .. }
+            | ChangeDocument::Task { from, .. } => *from,
+        }
+    }
+
+    /// Whether it makes the same change as `other` (a passage either way;
+    /// a region blocked, a robot lost once only, whenever).
+    fn same_as(&self, other: &ChangeDocument) -> bool {
+        use ChangeDocument::*;
+        match (self, other) {
+            (Block { region: a, .. }, Block { region: b, .. }) => a == b,
+            (BlockEdge { between: a, .. }, BlockEdge { between: b, .. }) => {
+                a == b || (a[0] == b[1] && a[1] == b[0])
+            }
+            (Lose { robot: a, .. }, Lose { robot: b, .. }) => a == b,
+            (x, y) => x == y,
+        }
+    }
+
     /// The change in the verifier's terms.
     pub fn to_check(&self) -> ltlteam_plan::verify::ChangeToCheck {
         use ltlteam_plan::verify::{ChangeKind, ChangeToCheck};
@@ -626,6 +692,9 @@ impl PlanDocument {
         }
         if self.gap.is_some() && (self.cost.is_none() || self.lower_bound.is_none()) {
             return Err("'gap' needs both 'cost' and 'lower_bound'".into());
+        }
+        if let Some(r) = &self.revision {
+            r.check_fields()?;
         }
         Ok(())
     }

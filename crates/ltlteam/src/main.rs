@@ -18,30 +18,46 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Translate LTL formulas into Büchi automata (HOA by default).
-    #[command(after_help = "Exit codes: 0 every formula translated; 2 bad input (a formula that does not parse, reported with its line and a caret; the other lines are still translated).")]
+    #[command(
+        after_help = "Exit codes: 0 every formula translated; 2 bad input (a formula that does not parse, reported with its line and a caret; the other lines are still translated)."
+    )]
     Translate(cmd::translate::Args),
     /// Plan the team's motion for a mission file.
-    #[command(after_help = "Exit codes: 0 a plan was found; 1 infeasible (with a reason); 2 bad input; 3 a limit was reached (with the best plan so far, if any, and its proven gap).")]
+    #[command(
+        after_help = "Exit codes: 0 a plan was found; 1 infeasible (with a reason); 2 bad input; 3 a limit was reached (with the best plan so far, if any, and its proven gap)."
+    )]
     Plan(cmd::plan::PlanArgs),
     /// Check a plan file against a mission file.
-    #[command(after_help = "Exit codes: 0 the plan is valid; 1 it breaks the mission (the step, the robots and the rule are named); 2 bad input (a document whose fields do not agree).")]
+    #[command(
+        after_help = "Exit codes: 0 the plan is valid; 1 it breaks the mission (the step, the robots and the rule are named); 2 bad input (a document whose fields do not agree)."
+    )]
     Verify(cmd::verify::VerifyArgs),
     /// Revise a plan while the team runs: blocked regions or passages,
     /// lost or displaced robots, a new task.
-    #[command(after_help = "Exit codes: 0 a revised plan was found; 1 no continuation exists (with a reason); 2 bad input (a plan that does not hold is refused); 3 a limit was reached.")]
+    #[command(
+        after_help = "Exit codes: 0 a revised plan was found; 1 no continuation exists (with a reason); 2 bad input (a plan that does not hold is refused); 3 a limit was reached."
+    )]
     Revise(cmd::revise::ReviseArgs),
     /// Draw a plan over its workspace (SVG, animated HTML, waypoints).
-    #[command(after_help = "Exit codes: 0 written; 2 bad input (a plan that does not hold is refused).")]
+    #[command(
+        after_help = "Exit codes: 0 written; 2 bad input (a plan that does not hold is refused)."
+    )]
     Render(cmd::render::RenderArgs),
     /// Write a schedule that makes a plan safe to execute without lockstep.
-    #[command(after_help = "Exit codes: 0 written; 2 bad input (a plan that does not hold is refused).")]
+    #[command(
+        after_help = "Exit codes: 0 written; 2 bad input (a plan that does not hold is refused)."
+    )]
     Schedule(cmd::schedule::ScheduleArgs),
     /// Check a schedule exactly: every execution that respects it is safe
     /// and satisfies the task.
-    #[command(after_help = "Exit codes: 0 the schedule is correct; 1 incorrect (with a violating execution); 2 bad input; 3 not checkable (the task uses X).")]
+    #[command(
+        after_help = "Exit codes: 0 the schedule is correct; 1 incorrect (with a violating execution); 2 bad input; 3 not checkable (the task uses X)."
+    )]
     VerifySchedule(cmd::schedule::VerifyScheduleArgs),
     /// Simulate asynchronous executions of a plan, with random delays.
-    #[command(after_help = "Exit codes: 0 no run collided, exchanged, violated the task or got stuck; 1 some did; 2 bad input.")]
+    #[command(
+        after_help = "Exit codes: 0 no run collided, exchanged, violated the task or got stuck; 1 some did; 2 bad input."
+    )]
     Simulate(cmd::schedule::SimulateArgs),
 }
 

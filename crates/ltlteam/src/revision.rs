@@ -312,6 +312,57 @@ pub fn prepare<'m>(
             change: Change::Task(t.clone()),
         });
     }
+    // The same change twice, or one in force already since an earlier
+    // revision, is a slip: said, not counted twice.
+    let first_new = changes
+        .iter()
+        .position(|d| d.at == h)
+        .unwrap_or(changes.len());
+    for j in first_new..changes.len() {
+        // Blocks and losses stay in force; a placement or a task may come
+        // again in a later revision, not twice in one.
+        let same = |d: &Dated| {
+            let lasting = matches!(
+                d.change,
+                Change::Block(_) | Change::BlockEdge(..) | Change::Lose(_)
+            );
+            (lasting || d.at == h)
+                && match (&d.change, &changes[j].change) {
+                    (Change::BlockEdge(a, b), Change::BlockEdge(c, e)) => {
+                        (a, b) == (c, e) || (a, b) == (e, c)
+                    }
+                    (x, y) => x == y,
+                }
+        };
+        if let Some(i) = changes[..j].iter().position(same) {
+            let env = &mission.environment;
+            let what = match &changes[j].change {
+                Change::Block(r) => format!("{} {}", opt("block"), env.regions[r.index()].name),
+                Change::BlockEdge(a, b) => format!(
+                    "{} {},{}",
+                    opt("block_edge"),
+                    env.regions[a.index()].name,
+                    env.regions[b.index()].name
+                ),
+                Change::Lose(r) => format!("{} {}", opt("lose"), mission.robots[*r].name),
+                Change::AtRegion(r, q) => format!(
+                    "{} {}={}",
+                    opt("at_region"),
+                    mission.robots[*r].name,
+                    env.regions[q.index()].name
+                ),
+                Change::Task(t) => format!("{} {t:?}", opt("task")),
+            };
+            return Err(bad(if i < first_new {
+                format!(
+                    "{what}: the plan's revision made this change already (from configuration {})",
+                    changes[i].at
+                )
+            } else {
+                format!("{what} is given twice")
+            }));
+        }
+    }
     // The old plan's future from the team's step, for a repair.
     let future = if req.at < prefix.len() {
         Future {

@@ -941,3 +941,23 @@ fn every_command_lists_its_exit_codes() {
         assert!(codes.contains("2 bad input"), "{command}: {codes}");
     }
 }
+
+#[test]
+fn revise_takes_no_automaton() {
+    let help = text(&ltlteam(&["revise", "--help"]).stdout);
+    assert!(
+        help.contains("--block") && !help.contains("--automaton"),
+        "{help}"
+    );
+    let out = ltlteam(&[
+        "revise",
+        "m.yaml",
+        "p.json",
+        "--at",
+        "1",
+        "--automaton",
+        "a.hoa",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("unexpected argument '--automaton'"));
+}

@@ -238,10 +238,13 @@ fn revised_plans_are_read_back_by_every_command() {
     std::fs::write(&path, bad.to_string()).unwrap();
     let o = ltlteam(&["verify", &m, &s(&path)]);
     assert_eq!(o.status.code(), Some(1), "{}", text(&o.stdout));
-    // A blocked passage used by the plan is caught.
+    // A region blocked (by the first revision, from its step) that the
+    // plan stands in is caught.
     let mut bad = doc;
+    let first_step = bad["revision"]["history"].as_array().map_or(0, |h| h.len())
+        - bad["revision"]["at"].as_u64().unwrap() as usize;
     bad["revision"]["changes"][2] =
-        serde_json::json!({"kind": "block", "region": bad[target][0][0], "from": 5});
+        serde_json::json!({"kind": "block", "region": bad[target][0][0], "from": first_step});
     std::fs::write(&path, bad.to_string()).unwrap();
     let o = ltlteam(&["verify", &m, &s(&path)]);
     assert_eq!(o.status.code(), Some(1), "{}", text(&o.stdout));
@@ -351,4 +354,85 @@ fn a_robot_placed_again_at_the_same_step_is_where_the_last_placement_says() {
     assert_eq!(placed.len(), 1);
     assert_eq!(placed[0]["region"], "r9");
     assert!(ltlteam(&["verify", &m, &s(&second)]).status.success());
+}
+
+/// A change given twice, or made already by the revision being revised, is
+/// refused; a revision document whose fields do not agree (its method, its
+/// step past the history, a change listed twice or dated past the history)
+/// is bad input for `verify`.
+#[test]
+fn changes_are_made_once_and_revision_fields_agree() {
+    let d = dir("once");
+    let (plan, revised) = (d.join("plan.json"), d.join("revised.json"));
+    planned(&case_study(), &plan);
+    let (mission, plan_path) = (case_study(), s(&plan));
+    for (flag, value) in [("--lose", "R1"), ("--block", "q9")] {
+        let args = [
+            "revise", &mission, &plan_path, "--at", "4", "-q", flag, value, flag, value,
+        ];
+        let o = ltlteam(&args);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(
+            text(&o.stderr).contains("is given twice"),
+            "{}",
+            text(&o.stderr)
+        );
+    }
+    let o = ltlteam(&[
+        "revise",
+        &case_study(),
+        &s(&plan),
+        "--at",
+        "4",
+        "--block",
+        "q9",
+        "-q",
+        "-o",
+        &s(&revised),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let o = ltlteam(&[
+        "revise",
+        &case_study(),
+        &s(&revised),
+        "--at",
+        "1",
+        "--block",
+        "q9",
+        "-q",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("made this change already"),
+        "{}",
+        text(&o.stderr)
+    );
+    let good = json(&revised);
+    let o = ltlteam(&["verify", &case_study(), &s(&revised)]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stdout));
+    type Mutation = (&'static str, fn(&mut Value));
+    let mutations: [Mutation; 4] = [
+        ("revision.method is \"magic\"", |r| {
+            r["method"] = "magic".into()
+        }),
+        ("revision.at is 5", |r| r["at"] = 5.into()),
+        ("listed twice", |r| {
+            let c = r["changes"][0].clone();
+            r["changes"].as_array_mut().unwrap().push(c);
+        }),
+        ("past the history", |r| r["changes"][0]["from"] = 9.into()),
+    ];
+    for (said, mutate) in mutations {
+        let mut doc = good.clone();
+        mutate(&mut doc["revision"]);
+        let bad = d.join("bad.json");
+        std::fs::write(&bad, doc.to_string()).unwrap();
+        let o = ltlteam(&["verify", &case_study(), &s(&bad)]);
+        assert_eq!(o.status.code(), Some(2), "{said}");
+        assert!(
+            text(&o.stderr).contains(said),
+            "{said}: {}",
+            text(&o.stderr)
+        );
+    }
 }

@@ -48,7 +48,7 @@ pub struct ReviseArgs {
     output: Option<PathBuf>,
     /// The planning settings (one table: `ltlteam::settings`).
     #[command(flatten)]
-    settings: super::settings::SettingArgs,
+    settings: super::settings::RevisionSettingArgs,
     /// No progress display on stderr.
     #[arg(short, long)]
     quiet: bool,
@@ -74,12 +74,6 @@ pub fn run(args: ReviseArgs) -> u8 {
             return 2;
         }
     };
-    if args.settings.automaton.is_some() {
-        eprintln!(
-            "error: --automaton is not taken by revise: the plan's task (or --task) is translated"
-        );
-        return 2;
-    }
     let mut mission = loaded.mission.clone();
     let mut options = match args.settings.settings.apply(&mut mission, Caller::Cli) {
         Ok(o) => o,

@@ -52,24 +52,68 @@ impl clap::FromArgMatches for SettingArgs {
     }
 
     fn update_from_arg_matches(&mut self, m: &clap::ArgMatches) -> Result<(), clap::Error> {
-        for s in SETTINGS {
-            let value = match s.kind {
-                Kind::Number => m.get_one::<f64>(s.name).map(|&x| Value::Number(x)),
-                Kind::Count => m.get_one::<usize>(s.name).map(|&n| Value::Count(n)),
-                Kind::Choice(_) | Kind::Size => {
-                    m.get_one::<String>(s.name).map(|t| Value::Text(t.clone()))
-                }
-                Kind::Automaton => {
-                    self.automaton = m.get_one::<PathBuf>(s.name).cloned();
-                    None
-                }
-            };
-            if let Some(v) = value {
-                self.settings
-                    .set(s, v)
-                    .expect("the parser gives each setting its kind");
+        self.automaton = read(m, &mut self.settings, true);
+        Ok(())
+    }
+}
+
+/// The settings the flags of `m` give, into `settings`; the automaton's
+/// file when `with_automaton` (the command has the flag).
+fn read(m: &clap::ArgMatches, settings: &mut Settings, with_automaton: bool) -> Option<PathBuf> {
+    let mut automaton = None;
+    for s in SETTINGS {
+        let value = match s.kind {
+            Kind::Number => m.get_one::<f64>(s.name).map(|&x| Value::Number(x)),
+            Kind::Count => m.get_one::<usize>(s.name).map(|&n| Value::Count(n)),
+            Kind::Choice(_) | Kind::Size => {
+                m.get_one::<String>(s.name).map(|t| Value::Text(t.clone()))
             }
+            Kind::Automaton => {
+                if with_automaton {
+                    automaton = m.get_one::<PathBuf>(s.name).cloned();
+                }
+                None
+            }
+        };
+        if let Some(v) = value {
+            settings
+                .set(s, v)
+                .expect("the parser gives each setting its kind");
         }
+    }
+    automaton
+}
+
+/// The planning settings of `ltlteam revise`: all but the automaton (a
+/// revision translates the plan's task, or the new one).
+#[derive(Clone, Debug, Default)]
+pub struct RevisionSettingArgs {
+    /// Every setting but the automaton.
+    pub settings: Settings,
+}
+
+impl clap::Args for RevisionSettingArgs {
+    fn augment_args(cmd: clap::Command) -> clap::Command {
+        SETTINGS
+            .iter()
+            .filter(|s| !matches!(s.kind, Kind::Automaton))
+            .fold(cmd, |cmd, s| cmd.arg(arg(s)))
+    }
+
+    fn augment_args_for_update(cmd: clap::Command) -> clap::Command {
+        Self::augment_args(cmd)
+    }
+}
+
+impl clap::FromArgMatches for RevisionSettingArgs {
+    fn from_arg_matches(m: &clap::ArgMatches) -> Result<Self, clap::Error> {
+        let mut out = RevisionSettingArgs::default();
+        out.update_from_arg_matches(m)?;
+        Ok(out)
+    }
+
+    fn update_from_arg_matches(&mut self, m: &clap::ArgMatches) -> Result<(), clap::Error> {
+        read(m, &mut self.settings, false);
         Ok(())
     }
 }
