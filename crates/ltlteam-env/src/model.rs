@@ -362,10 +362,69 @@ impl Mission {
         text: &str,
     ) -> Result<ltlteam_ltl::FormulaId, ltlteam_ltl::ParseError> {
         ltlteam_ltl::parse_declared(store, text, self.syntax, &|w| self.declares(w))
+            .map_err(|e| self.unknown_name(text, e))
+    }
+
+    /// A parse error at a word that begins with an upper-case letter and
+    /// names nothing, when a name of the mission is near it: said as an
+    /// unknown name with the near one, not as a matter of spelling.
+    fn unknown_name(&self, text: &str, e: ltlteam_ltl::ParseError) -> ltlteam_ltl::ParseError {
+        let word: String = text
+            .get(e.offset()..)
+            .unwrap_or("")
+            .chars()
+            .take_while(|c| c.is_alphanumeric() || *c == '_')
+            .collect();
+        if !word.starts_with(|c: char| c.is_ascii_uppercase()) || self.declares(&word) {
+            return e;
+        }
+        let names = self
+            .environment
+            .regions
+            .iter()
+            .map(|r| r.name.as_str())
+            .chain(self.environment.groups.iter().map(|g| g.name.as_str()))
+            .chain(self.robots.iter().map(|r| r.name.as_str()))
+            .chain(self.classes.iter().map(|c| c.name.as_str()));
+        match suggest(&word, names) {
+            Some(near) => e.with_message(format!(
+                "unknown name '{word}': no region, group, robot or class of the mission is so called; {near}"
+            )),
+            None => e,
+        }
     }
 
     /// The class of robot `i`.
     pub fn class_of(&self, i: usize) -> &Class {
         &self.classes[self.robots[i].class.index()]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::parse_mission;
+
+    fn parsed(task: &str) -> Result<(), String> {
+        let text = format!(
+            "environment:\n  regions: [A, B, c]\n  edges: [[A, B], [B, c]]\nrobots:\n  - {{name: R1, start: A}}\ntask: \"{task}\"\n"
+        );
+        let m = parse_mission(&text).expect("a mission");
+        let mut store = ltlteam_ltl::Store::new();
+        m.parse_task(&mut store)
+            .map(|_| ())
+            .map_err(|e| e.message().to_owned())
+    }
+
+    #[test]
+    fn an_upper_case_typo_is_an_unknown_name_with_the_near_one() {
+        assert_eq!(parsed("G F B & G F c"), Ok(()));
+        let e = parsed("G F Bb").unwrap_err();
+        assert!(
+            e.starts_with("unknown name 'Bb'") && e.contains("did you mean 'B'?"),
+            "{e}"
+        );
+        // Far from every name: the spelling rule, with the quotes to use.
+        let e = parsed("G F Zebra").unwrap_err();
+        assert!(e.contains("atoms begin with a lowercase letter"), "{e}");
     }
 }

@@ -63,6 +63,13 @@ impl ParseError {
         &self.message
     }
 
+    /// The same error (place, caret) saying `message` instead: for a
+    /// caller that knows more of what the input meant.
+    pub fn with_message(mut self, message: String) -> ParseError {
+        self.message = message;
+        self
+    }
+
     /// The byte offset of the error in the input.
     pub fn offset(&self) -> usize {
         self.offset

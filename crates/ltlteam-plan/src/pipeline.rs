@@ -344,12 +344,7 @@ mod tests {
     use crate::outcome::Plan;
 
     fn mission() -> Mission {
-        crate::testing::path(
-            &["a", "b", "c", "d", "e", "f"],
-            &[],
-            &["a", "f"],
-            "G F c & G F d",
-        )
+        crate::testing::six("G F c & G F d")
     }
 
     #[test]

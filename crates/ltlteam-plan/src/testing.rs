@@ -84,3 +84,9 @@ pub(crate) fn five(task: &str) -> Mission {
         task,
     )
 }
+
+/// The path `a`–`f` with robots `R1` at `a` and `R2` at `f`, and the task
+/// `task`: the visits', the verifier's and the pipeline's missions.
+pub(crate) fn six(task: &str) -> Mission {
+    path(&["a", "b", "c", "d", "e", "f"], &[], &["a", "f"], task)
+}

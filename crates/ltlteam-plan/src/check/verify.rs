@@ -778,12 +778,7 @@ mod tests {
     /// Robots R1 at a and R2 at f on the path a–f; the task visits c and d
     /// again and again.
     fn mission() -> Mission {
-        crate::testing::path(
-            &["a", "b", "c", "d", "e", "f"],
-            &[],
-            &["a", "f"],
-            "G F c & G F d",
-        )
+        crate::testing::six("G F c & G F d")
     }
 
     fn plan(prefix: &[[&str; 2]], suffix: &[[&str; 2]]) -> PlanToCheck {

@@ -294,7 +294,7 @@ mod tests {
     use super::*;
 
     fn mission(task: &str) -> Mission {
-        crate::testing::path(&["a", "b", "c", "d", "e", "f"], &[], &["a", "f"], task)
+        crate::testing::six(task)
     }
 
     #[test]
