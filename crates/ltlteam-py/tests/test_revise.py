@@ -75,6 +75,9 @@ def test_an_infeasible_revision_says_why(case_study):
     q = p.revise(case_study, at=5, block=["q8"])
     assert q.status == "infeasible"
     assert "q8" in q.reason
+    # An infeasible answer carries no run: revising it again is bad input.
+    with pytest.raises(ltlteam.RevisionError, match="no run to revise"):
+        q.revise(case_study, at=1, block=["q7"])
 
 
 @pytest.mark.parametrize(

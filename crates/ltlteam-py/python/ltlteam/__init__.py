@@ -480,6 +480,10 @@ class Plan:
         'block'
         """
         _expect(mission, "mission", Mission, "an ltlteam.Mission")
+        if self.suffix is None:
+            raise RevisionError(
+                f'the plan\'s status is "{self.status}" and it carries no plan: there is no run to revise'
+            )
         _expect(at, "at", int, "a configuration number (an int, 0 or more)")
         if isinstance(at, bool) or at < 0:
             raise RevisionError(f"at= must be a configuration number, 0 or more; found {at!r}")
