@@ -282,7 +282,19 @@ fn exact_search(
                 lower_bound: None,
             }
         }
-        (None, _) => {
+        // Said at once by `plan_prepared`; no search runs.
+        (None, Exact::Refused(reason)) => Outcome::Limit {
+            reason: reason.clone(),
+            plan: None,
+            lower_bound: None,
+        },
+        (
+            None,
+            Exact::AStar {
+                then_explicit: true,
+            }
+            | Exact::Explicit,
+        ) => {
             // Asked for, or the A* search could not hold a state in one
             // word, or it gave up for the explicit search.
             if stats.engine == Engine::AStar {
