@@ -253,9 +253,7 @@ pub(crate) enum Kind {
 mod tests {
     use super::*;
 
-    fn mission(task: &str) -> Mission {
-        crate::testing::six(task)
-    }
+    use crate::testing::six as mission;
 
     #[test]
     fn shapes_of_visits() {

@@ -293,9 +293,7 @@ fn items_of(
 mod tests {
     use super::*;
 
-    fn mission(task: &str) -> Mission {
-        crate::testing::six(task)
-    }
+    use crate::testing::six as mission;
 
     #[test]
     fn a_tour_serves_every_visit_and_passes_the_verifier() {
