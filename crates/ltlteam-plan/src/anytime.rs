@@ -16,7 +16,7 @@ use crate::limits::{Limits, Progress};
 use crate::model::task::TaskModel;
 use crate::model::team::TeamSpec;
 use crate::outcome::Walk;
-use crate::outcome::{Candidate, Improvement, Options, Outcome, Plan, PlanError, Stats};
+use crate::outcome::{Candidate, Improvement, Options, Outcome, Plan, PlanError, Planner, Stats};
 use crate::strategy::{self, Facts, Prepared, Route};
 use crate::visits::shape::{self, Visits};
 use crate::visits::space::Toured;
@@ -43,6 +43,7 @@ fn record(
         time_ms: at.saturating_duration_since(clock).as_secs_f64() * 1e3,
         objective: c.plan.objective,
         lower_bound: c.bound,
+        by: c.by,
     });
     progress(Progress {
         states: stats.product_states,
@@ -132,6 +133,7 @@ pub(crate) fn first_plans(
                 history: None,
                 visits: visits.as_ref(),
                 lns_share: route.lns_share,
+                guided: route.guided,
             };
             let _ = routed_plans(&routing, &mut emit);
         }
@@ -147,6 +149,7 @@ pub(crate) fn first_plans(
             history: run.history,
             visits: facts.visits.as_ref().filter(|_| route.tours_first),
             lns_share: route.lns_share,
+            guided: route.guided,
         };
         routed_plans(&routing, &mut |c, at| {
             // A bound proven once holds for the rest of the run.
@@ -244,8 +247,13 @@ pub(crate) fn weighted_plans(
                 time_ms: clock.elapsed().as_secs_f64() * 1e3,
                 objective: p.objective,
                 lower_bound: bound,
+                by: Planner::Weighted,
             });
-            out.best = Some(Candidate { plan: p, bound });
+            out.best = Some(Candidate {
+                plan: p,
+                bound,
+                by: Planner::Weighted,
+            });
         } else if let Some(c) = &mut out.best {
             c.bound = bound;
         }
@@ -283,12 +291,12 @@ pub(crate) fn merge(
         (r, None) => r,
         (Some(r), Some(w)) => {
             let bound = r.bound.max(w.bound);
-            let plan = if w.plan.objective < r.plan.objective {
-                w.plan
+            let (plan, by) = if w.plan.objective < r.plan.objective {
+                (w.plan, w.by)
             } else {
-                r.plan
+                (r.plan, r.by)
             };
-            Some(Candidate { plan, bound })
+            Some(Candidate { plan, bound, by })
         }
     }
 }
@@ -309,7 +317,7 @@ pub(crate) fn after_exact(
                 plan,
                 lower_bound,
             },
-            Some(Candidate { plan: r, bound }),
+            Some(Candidate { plan: r, bound, .. }),
         ) => {
             let better = plan.as_ref().is_none_or(|p| r.objective < p.objective);
             Outcome::Limit {
@@ -345,6 +353,7 @@ pub(crate) fn after_exact(
         } => Some((p.objective, lower_bound.unwrap_or(0))),
         _ => None,
     };
+    // An answer better than every first plan is the exact search's.
     if let Some((objective, lower_bound)) = last {
         let before = stats
             .improvements
@@ -357,6 +366,7 @@ pub(crate) fn after_exact(
                 time_ms: clock.elapsed().as_secs_f64() * 1e3,
                 objective,
                 lower_bound,
+                by: Planner::Exact,
             });
         }
     }
@@ -377,6 +387,7 @@ struct Routing<'a> {
     history: Option<&'a Check>,
     visits: Option<&'a Visits>,
     lns_share: Option<u32>,
+    guided: bool,
 }
 
 /// Verified plans from prioritised routing ([`crate::fleet::router`]), each
@@ -405,14 +416,12 @@ fn routed_plans(
     let mut accept = |w: &Walk| verified(&w.plan(alpha));
     // Every verified plan goes out with its bound: the caller keeps the
     // cheapest and the best bound of all.
-    let mut emit = |w: &Walk, bound: u128| {
-        emit(
-            Candidate {
-                plan: w.plan(alpha),
-                bound,
-            },
-            w.at,
-        )
+    // The cheapest plan given out and the best bound with it.
+    let settled = std::cell::Cell::new(false);
+    let mut emit = |w: &Walk, bound: u128, by: Planner| {
+        let plan = w.plan(alpha);
+        settled.set(settled.get() || bound >= plan.objective);
+        emit(Candidate { plan, bound, by }, w.at)
     };
     let mut router = Router::new(mission, spec, &model.automaton, &model.atoms, limits);
     if let Some(share) = routing.lns_share {
@@ -423,10 +432,12 @@ fn routed_plans(
     let mut better_than = u128::MAX;
     router.park(&mut accept, &mut |w| {
         better_than = w.plan(alpha).objective;
-        emit(w, bound);
+        emit(w, bound, Planner::Routed);
     });
     // A robot shuttling between two demands may beat resting on all.
-    crate::fleet::shuttle::shuttle(&router, better_than, &mut accept, &mut |w| emit(w, bound));
+    crate::fleet::shuttle::shuttle(&router, better_than, &mut accept, &mut |w| {
+        emit(w, bound, Planner::Shuttled)
+    });
     // A task of visits: robots walking tours through them (with their
     // bound, which holds for every team run of the task; not for a
     // revision's, whose history may have made some visits already).
@@ -439,9 +450,16 @@ fn routed_plans(
                 Some(_) => bound,
             };
             if verified(&toured.plan(alpha)) {
-                emit(&toured, bound);
+                emit(&toured, bound, Planner::Toured);
             }
         }
+    }
+    // Any task: the walks of the automaton's lassos, unless a plan met
+    // its bound already.
+    if routing.guided && !settled.get() {
+        crate::fleet::guided::guided(&router, &model.automaton, &mut accept, &mut |w| {
+            emit(w, bound, Planner::Guided)
+        });
     }
     Ok(())
 }
@@ -525,6 +543,7 @@ pub(crate) fn toured(
         time_ms: toured.at.saturating_duration_since(clock).as_secs_f64() * 1e3,
         objective: p.objective,
         lower_bound: bound,
+        by: Planner::Toured,
     });
     if bound >= p.objective {
         stats.lower_bound = Some(p.objective);
@@ -556,6 +575,7 @@ mod tests {
                 objective,
             },
             bound,
+            by: Planner::Routed,
         }
     }
 
@@ -564,6 +584,7 @@ mod tests {
             time_ms,
             objective,
             lower_bound: 0,
+            by: Planner::Routed,
         }
     }
 

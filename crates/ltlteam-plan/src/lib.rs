@@ -48,5 +48,7 @@ mod testing;
 pub use check::{to_check, verify};
 pub use model::atoms;
 pub use model::task::{negated_task_model, task_model, TaskModel};
-pub use outcome::{Engine, Improvement, Options, Outcome, Plan, PlanError, Stats, MAX_TEAM};
-pub use pipeline::{plan, plan_with_progress, satisfying_starts, start_lower_bound};
+pub use outcome::{
+    Engine, Improvement, Options, Outcome, Plan, PlanError, Planner, Stats, MAX_TEAM,
+};
+pub use pipeline::{guided_plans, plan, plan_with_progress, satisfying_starts, start_lower_bound};

@@ -68,6 +68,42 @@ pub struct Improvement {
     pub objective: u128,
     /// The proven lower bound on the optimum then, millionths.
     pub lower_bound: u128,
+    /// The planner that found it.
+    pub by: Planner,
+}
+
+/// The planners whose plans a run reports (docs/plan-format.md).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Planner {
+    /// Robots routed to rest on the task's demands ([`crate::fleet::router`]).
+    Routed,
+    /// Robots shuttling between two demands ([`crate::fleet::shuttle`]).
+    Shuttled,
+    /// Tours or rounds through the task's visits ([`crate::visits`]).
+    Toured,
+    /// The walks of the automaton's lassos ([`crate::fleet::guided`]).
+    Guided,
+    /// A bounded-suboptimal search (`--suboptimal`, or those of a time
+    /// limit).
+    Weighted,
+    /// The exact search.
+    #[default]
+    Exact,
+}
+
+impl Planner {
+    /// Its name in documents: `routed`, `shuttled`, `toured`, `guided`,
+    /// `weighted`, `exact`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Planner::Routed => "routed",
+            Planner::Shuttled => "shuttled",
+            Planner::Toured => "toured",
+            Planner::Guided => "guided",
+            Planner::Weighted => "weighted",
+            Planner::Exact => "exact",
+        }
+    }
 }
 
 /// The search that finds the lasso.
@@ -165,6 +201,8 @@ pub(crate) struct Candidate {
     pub plan: Plan,
     /// The proven lower bound on the optimum.
     pub bound: u128,
+    /// The planner that found it.
+    pub by: Planner,
 }
 
 /// What planning found.

@@ -10,7 +10,7 @@ use crate::limits;
 use crate::model::quotient::Team;
 use crate::model::task::task_model;
 use crate::model::team;
-use crate::outcome::{Engine, Options, Outcome, PlanError, Stats, MAX_TEAM};
+use crate::outcome::{Engine, Options, Outcome, Plan, PlanError, Stats, Walk, MAX_TEAM};
 use crate::strategy::{self, Exact, Facts, Prepared, Route};
 use ltlteam_automata::Buchi;
 use ltlteam_env::Mission;
@@ -311,6 +311,30 @@ fn exact_search(
         return Ok(outcome);
     }
     team_run(run, stats, progress, outcome)
+}
+
+/// The general planner's plans alone ([`crate::fleet::guided`]), each
+/// verified and cheaper than the one before: the walks of the task
+/// automaton's lassos, for comparing it with the other planners on the
+/// same instances. Not optimal in general; never below the optimum.
+pub fn guided_plans(mission: &Mission, options: &Options) -> Result<Vec<Plan>, PlanError> {
+    let model = task_model(mission, options.automaton.clone())?;
+    let spec = model.team(mission);
+    let router = crate::fleet::router::Router::new(
+        mission,
+        &spec,
+        &model.automaton,
+        &model.atoms,
+        &options.limits,
+    );
+    let alpha = mission.objective.suffix_weight;
+    let mut plans: Vec<Plan> = Vec::new();
+    let mut accept =
+        |w: &Walk| crate::check::verify_plan(mission, None, &w.plan(alpha), true).is_ok();
+    crate::fleet::guided::guided(&router, &model.automaton, &mut accept, &mut |w| {
+        plans.push(w.plan(alpha))
+    });
+    Ok(plans)
 }
 
 /// The A* search's lower bound on the optimal objective (millionths) at

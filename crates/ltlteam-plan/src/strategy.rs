@@ -152,6 +152,10 @@ pub struct Route {
     pub settle_first: bool,
     /// The tours (or rounds) of the task's visits among the first plans.
     pub tours_first: bool,
+    /// The walks of the automaton's lassos among the first plans
+    /// ([`crate::fleet::guided`]): for every task, after the shape
+    /// planners.
+    pub guided: bool,
     /// The share (percent) of the time left that the large-neighbourhood
     /// search takes after routing, when not the router's own.
     pub lns_share: Option<u32>,
@@ -214,6 +218,7 @@ pub(crate) fn route(facts: &Facts, prepared: &Prepared) -> Route {
         first_plans: facts.first_plans(),
         settle_first: facts.large,
         tours_first,
+        guided: facts.first_plans(),
         lns_share: (prepared.hold_bound.is_some() && facts.large).then_some(LNS_SHARE_HELD),
         weighted: facts.timed
             && facts.engine == Engine::AStar
@@ -326,6 +331,7 @@ mod tests {
                 first_plans: false,
                 settle_first: false,
                 tours_first: false,
+                guided: false,
                 lns_share: None,
                 weighted: false,
                 exact: Exact::AStar {
@@ -344,7 +350,7 @@ mod tests {
             ..Options::default()
         };
         let route = super::route(&Facts::new(&mission, &timed), &prepared);
-        assert!(route.first_plans && route.weighted && !route.settle_first);
+        assert!(route.first_plans && route.weighted && !route.settle_first && route.guided);
         let explicit = Options {
             engine: Engine::Dijkstra,
             ..Options::default()

@@ -463,6 +463,10 @@ pub struct ImprovementDocument {
     pub objective: Millionths,
     /// The proven lower bound on the optimum then.
     pub lower_bound: Millionths,
+    /// The planner that found it: `routed`, `shuttled`, `toured`,
+    /// `guided`, `weighted` or `exact`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub by: Option<String>,
 }
 
 /// Configurations, each a list of region names in robot order.
@@ -512,6 +516,7 @@ impl PlanDocument {
                     time_ms: (i.time_ms * 1000.0).round() / 1000.0,
                     objective: Millionths(i.objective),
                     lower_bound: Millionths(i.lower_bound),
+                    by: Some(i.by.name().to_owned()),
                 })
                 .collect(),
             stats: Some(StatsDocument::new(stats, mission)),

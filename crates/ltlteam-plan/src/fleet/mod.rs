@@ -1,9 +1,10 @@
 //! Large teams routed through space and time: the reservations of paths
 //! ([`reservations`]), PIBT inside LaCAM ([`pibt`]), the
 //! large-neighbourhood search ([`lns`]), the router that parks robots on
-//! the task's demands ([`router`]) and the shuttles between two demands
-//! ([`shuttle`]).
+//! the task's demands ([`router`]), the shuttles between two demands
+//! ([`shuttle`]) and the walks of the automaton's lassos ([`guided`]).
 
+pub(crate) mod guided;
 pub(crate) mod lns;
 pub(crate) mod pibt;
 pub(crate) mod reservations;

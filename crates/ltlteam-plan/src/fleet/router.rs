@@ -161,20 +161,7 @@ impl<'c, 's> Router<'c, 's> {
     ) -> Router<'c, 's> {
         let robot_block = spec.layout.block_of_robot(mission.robots.len());
         let allowed = passable(mission, spec, ba, &robot_block);
-        let mut metrics: Vec<(usize, Vec<bool>, Distances)> = Vec::new();
-        let mut metric_of = Vec::with_capacity(allowed.len());
-        for (i, a) in allowed.iter().enumerate() {
-            let class = mission.robots[i].class.index();
-            let k = match metrics.iter().position(|(c, b, _)| *c == class && b == a) {
-                Some(k) => k,
-                None => {
-                    let d = Distances::with_adjacency(&spec.classes[class].adjacency, a.clone());
-                    metrics.push((class, a.clone(), d));
-                    metrics.len() - 1
-                }
-            };
-            metric_of.push(k);
-        }
+        let (metrics, metric_of) = metrics(mission, spec, &allowed);
         let may_stay = crate::fleet::pibt::may_stay_by_class(mission);
         Router {
             mission,
@@ -189,6 +176,26 @@ impl<'c, 's> Router<'c, 's> {
             may_stay,
             limits: limits.clone(),
             lns_share: 50,
+        }
+    }
+
+    /// The same routing from the configuration `starts` (robot order),
+    /// each robot passing only the regions `allowed` gives it.
+    pub(crate) fn at(&self, starts: Vec<u16>, allowed: Vec<Vec<bool>>) -> Router<'c, 's> {
+        let (metrics, metric_of) = metrics(self.mission, self.spec, &allowed);
+        Router {
+            mission: self.mission,
+            spec: self.spec,
+            atoms: self.atoms,
+            allowed,
+            starts,
+            robot_block: self.robot_block.clone(),
+            labels: Vec::new(),
+            metrics,
+            metric_of,
+            may_stay: self.may_stay.clone(),
+            limits: self.limits.clone(),
+            lns_share: self.lns_share,
         }
     }
 
@@ -268,7 +275,7 @@ const LNS_STALL: usize = 100;
 const LNS_SIZE: usize = 8;
 /// Teams of at least this many robots are routed by LaCAM first, then by
 /// prioritised routing.
-const PIBT_FIRST: usize = 250;
+pub(crate) const PIBT_FIRST: usize = 250;
 
 impl Router<'_, '_> {
     /// Routes the team to rest on `label`'s demands, all but the items
@@ -357,11 +364,23 @@ impl Router<'_, '_> {
         if self.stopped() {
             return None;
         }
-        let cost: Vec<Vec<u64>> = items
+        // A count of several robots over few regions: a row per region, and
+        // stand-ins for the regions it leaves empty, so that the assignment
+        // chooses the regions with the robots (the nearest robots may all
+        // be nearest to one region).
+        let rows: Vec<(&Atom, Option<usize>, usize)> = if single {
+            items.iter().map(|&p| (p, None, 0)).collect()
+        } else {
+            sited(&items)
+        };
+        let spares: Vec<usize> = (0..rows.len())
+            .flat_map(|k| std::iter::repeat_n(k, rows[k].2))
+            .collect();
+        let cost: Vec<Vec<u64>> = rows
             .iter()
             .enumerate()
-            .map(|(k, &p)| {
-                (0..n)
+            .map(|(k, &(p, site, _))| {
+                let mut row: Vec<u64> = (0..n)
                     .map(|i| {
                         if !eligible(i, p) {
                             return INF;
@@ -374,13 +393,26 @@ impl Router<'_, '_> {
                                 INF
                             };
                         }
-                        sites(i, p)
-                            .iter()
-                            .map(|&r| from_robot[i][r])
-                            .min()
-                            .unwrap_or(INF)
+                        match site {
+                            Some(r) if rest_ok(i, r) => from_robot[i][r],
+                            Some(_) => INF,
+                            None => sites(i, p)
+                                .iter()
+                                .map(|&r| from_robot[i][r])
+                                .min()
+                                .unwrap_or(INF),
+                        }
                     })
-                    .collect()
+                    .collect();
+                // A stand-in serves the rows of its own count.
+                row.extend(spares.iter().map(|&owner| {
+                    if site.is_some() && std::ptr::eq(rows[owner].0, p) {
+                        0
+                    } else {
+                        INF
+                    }
+                }));
+                row
             })
             .collect();
         // The distance from robot i's start to region r.
@@ -394,17 +426,21 @@ impl Router<'_, '_> {
             }
         };
         let chosen = assignment(&cost)?;
-        // Goals: items in order of their cost, each at its nearest free site.
+        // Goals: items in order of their cost, each at its region or the
+        // nearest free site.
         let mut goal: Vec<Option<u16>> = vec![None; n];
         let mut taken = vec![false; regions];
-        let mut order: Vec<usize> = (0..items.len()).collect();
+        let mut order: Vec<usize> = (0..rows.len()).filter(|&k| chosen[k] < n).collect();
         order.sort_by_key(|&k| (cost[k][chosen[k]], k));
         for k in order {
-            let (p, i) = (items[k], chosen[k]);
-            let site = sites(i, p)
-                .into_iter()
-                .filter(|&r| !taken[r] && from(i, r) < INF)
-                .min_by_key(|&r| (from(i, r), r))?;
+            let ((p, fixed, _), i) = (rows[k], chosen[k]);
+            let site = match fixed.filter(|&r| !taken[r]) {
+                Some(r) => r,
+                None => sites(i, p)
+                    .into_iter()
+                    .filter(|&r| !taken[r] && from(i, r) < INF)
+                    .min_by_key(|&r| (from(i, r), r))?,
+            };
             taken[site] = true;
             goal[i] = Some(site as u16);
         }
@@ -678,6 +714,63 @@ impl Router<'_, '_> {
             .sum();
         Some(Routed { configs, cost })
     }
+}
+
+/// The distances of each (class, passable regions) of the robots, and each
+/// robot's, in order of first use.
+#[allow(clippy::type_complexity)]
+fn metrics(
+    mission: &Mission,
+    spec: &TeamSpec<'_>,
+    allowed: &[Vec<bool>],
+) -> (Vec<(usize, Vec<bool>, Distances)>, Vec<usize>) {
+    let mut metrics: Vec<(usize, Vec<bool>, Distances)> = Vec::new();
+    let mut index: rustc_hash::FxHashMap<(usize, &[bool]), usize> = Default::default();
+    let mut metric_of = Vec::with_capacity(allowed.len());
+    for (i, a) in allowed.iter().enumerate() {
+        let class = mission.robots[i].class.index();
+        let k = *index.entry((class, &a[..])).or_insert_with(|| {
+            let d = Distances::with_adjacency(&spec.classes[class].adjacency, a.clone());
+            metrics.push((class, a.clone(), d));
+            metrics.len() - 1
+        });
+        metric_of.push(k);
+    }
+    (metrics, metric_of)
+}
+
+/// Counts of several robots over at most this many regions are assigned
+/// region by region.
+const MAX_SITED: usize = 32;
+
+/// The rows of the assignment for the demands `items` (one per robot each
+/// atom needs, an atom's copies together): `(atom, region, stand-ins)`.
+/// A count of `k` ≥ 2 robots over `m` ≤ [`MAX_SITED`] regions gives a row
+/// per region, the first with `m - k` stand-ins (columns that leave a
+/// region empty); other demands a row each, with no region fixed.
+fn sited<'a>(items: &[&'a Atom]) -> Vec<(&'a Atom, Option<usize>, usize)> {
+    let mut rows = Vec::with_capacity(items.len());
+    let mut k = 0;
+    while k < items.len() {
+        let p = items[k];
+        let copies = items[k..]
+            .iter()
+            .take_while(|&&q| std::ptr::eq(q, p))
+            .count();
+        let m = p.regions.len();
+        if copies >= 2 && m >= copies && m <= MAX_SITED {
+            rows.extend(
+                p.regions
+                    .iter()
+                    .enumerate()
+                    .map(|(j, &r)| (p, Some(r), if j == 0 { m - copies } else { 0 })),
+            );
+        } else {
+            rows.extend(std::iter::repeat_n((p, None, 0), copies));
+        }
+        k += copies;
+    }
+    rows
 }
 
 /// The plain atoms `label` demands, one item per robot each needs.

@@ -1,0 +1,639 @@
+//! First plans for any task at any team size, guided by the task's
+//! automaton.
+//!
+//! An accepting lasso of the automaton is a sequence of steps, each from a
+//! state to the next over one edge: the team moves while every
+//! configuration on the way makes a self-loop of the state true (for
+//! `!c U d`, no robot in `c`; a state without a self-loop allows one move
+//! only, as `X` asks), and the step is taken at the configuration that
+//! makes the edge's label true. Each step is a multi-robot motion problem
+//! solved by the router ([`crate::fleet::router`]): the label's demands get
+//! robots by a minimum-cost assignment, the others stay or step aside, the
+//! team is routed by prioritised planning or LaCAM, and robots that arrive
+//! early in a region the way forbids wait outside until the last move. The
+//! lasso's prefix ends at a configuration that makes both the edge into
+//! the cycle's first state and the cycle's last edge true, so that the
+//! cycle can return to it exactly; the cycle's last step routes the team
+//! back to it.
+//!
+//! The lassos are tried in order of an estimate (edges, then demanded
+//! atoms); each walk goes to the verifier, and each verified one cheaper
+//! than the one before goes out. This is a heuristic: it finds plans or
+//! gives up, never proves one optimal; its plans' bounds are the caller's.
+
+use crate::fleet::router::{demands, Router, PIBT_FIRST};
+use crate::model::atoms::robots_letter;
+use crate::outcome::Walk;
+use ltlteam_automata::{Buchi, Cube};
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+/// At most this many lassos are tried, and at most [`AFTER_FIRST`] after
+/// the first that gives a plan.
+const MAX_LASSOS: usize = 12;
+const AFTER_FIRST: usize = 3;
+
+/// One step of a lasso: from the state `from` over an edge labelled
+/// `label` to `to`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(crate) struct Step {
+    pub from: usize,
+    pub label: Cube,
+    pub to: usize,
+}
+
+/// An accepting lasso of the automaton: the steps from the state the
+/// start's letter leads to (`start`), then the cycle through an accepting
+/// state back to where it began.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub(crate) struct Lasso {
+    pub start: usize,
+    pub prefix: Vec<Step>,
+    pub cycle: Vec<Step>,
+}
+
+/// The weight of an edge in the lasso's estimate: one per step, one per
+/// demanded atom.
+fn weight(label: Cube) -> u32 {
+    1 + label.pos.count_ones()
+}
+
+/// Cheapest ways (by [`weight`]) over edges between distinct states from
+/// `sources`: the distance and the step that reaches each state.
+fn ways(ba: &Buchi, sources: &[usize]) -> (Vec<u32>, Vec<Option<Step>>) {
+    let n = ba.states.len();
+    let mut dist = vec![u32::MAX; n];
+    let mut via: Vec<Option<Step>> = vec![None; n];
+    let mut heap = BinaryHeap::new();
+    for &s in sources {
+        dist[s] = 0;
+        heap.push(Reverse((0u32, s)));
+    }
+    while let Some(Reverse((d, s))) = heap.pop() {
+        if d > dist[s] {
+            continue;
+        }
+        for e in &ba.states[s].edges {
+            let t = e.target.index();
+            let dt = d + weight(e.label);
+            if t != s && dt < dist[t] {
+                dist[t] = dt;
+                via[t] = Some(Step {
+                    from: s,
+                    label: e.label,
+                    to: t,
+                });
+                heap.push(Reverse((dt, t)));
+            }
+        }
+    }
+    (dist, via)
+}
+
+/// The steps that reach `to` in `via`.
+fn steps_to(via: &[Option<Step>], mut to: usize, sources: &[usize]) -> Vec<Step> {
+    let mut out = Vec::new();
+    while !sources.contains(&to) {
+        let Some(step) = via[to] else { break };
+        out.push(step);
+        to = step.from;
+    }
+    out.reverse();
+    out
+}
+
+/// The lassos to try from the state(s) `starts` the start's letter leads
+/// to, cheapest estimate first: for each accepting state reached, the
+/// cheapest way there, then each of its self-loops as a cycle of one step
+/// and its cheapest cycle through other states. A lasso whose prefix is
+/// empty is also tried with the cycle as its prefix (the start need not
+/// make the cycle's last label true).
+pub(crate) fn lassos(ba: &Buchi, starts: &[usize]) -> Vec<Lasso> {
+    let mut out: Vec<(u32, Lasso)> = Vec::new();
+    let add = |w: u32, lasso: Lasso, out: &mut Vec<(u32, Lasso)>| {
+        if lasso.prefix.is_empty() {
+            let cycle_w: u32 = lasso.cycle.iter().map(|s| weight(s.label)).sum();
+            let twice = Lasso {
+                prefix: lasso.cycle.clone(),
+                ..lasso.clone()
+            };
+            out.push((w + cycle_w, twice));
+        }
+        out.push((w, lasso));
+    };
+    for &start in starts {
+        let (dist, via) = ways(ba, &[start]);
+        for (a, state) in ba.states.iter().enumerate() {
+            if !state.accepting || dist[a] == u32::MAX {
+                continue;
+            }
+            let prefix = steps_to(&via, a, &[start]);
+            for e in &state.edges {
+                if e.target.index() == a {
+                    let cycle = vec![Step {
+                        from: a,
+                        label: e.label,
+                        to: a,
+                    }];
+                    let lasso = Lasso {
+                        start,
+                        prefix: prefix.clone(),
+                        cycle,
+                    };
+                    add(dist[a] + weight(e.label), lasso, &mut out);
+                }
+            }
+            // The cheapest cycle through other states: from each edge out.
+            let mut best: Option<(u32, Vec<Step>)> = None;
+            for e in &state.edges {
+                let t = e.target.index();
+                if t == a {
+                    continue;
+                }
+                let (back, back_via) = ways(ba, &[t]);
+                if back[a] == u32::MAX {
+                    continue;
+                }
+                let w = weight(e.label) + back[a];
+                if best.as_ref().is_none_or(|(b, _)| w < *b) {
+                    let mut cycle = vec![Step {
+                        from: a,
+                        label: e.label,
+                        to: t,
+                    }];
+                    cycle.extend(steps_to(&back_via, a, &[t]));
+                    best = Some((w, cycle));
+                }
+            }
+            if let Some((w, cycle)) = best {
+                let lasso = Lasso {
+                    start,
+                    prefix,
+                    cycle,
+                };
+                add(dist[a] + w, lasso, &mut out);
+            }
+        }
+    }
+    out.sort_by(|(a, x), (b, y)| {
+        (a, x.prefix.len() + x.cycle.len(), x.start).cmp(&(
+            b,
+            y.prefix.len() + y.cycle.len(),
+            y.start,
+        ))
+    });
+    let mut seen = rustc_hash::FxHashSet::default();
+    out.into_iter()
+        .map(|(_, l)| l)
+        .filter(|l| seen.insert(l.clone()))
+        .take(MAX_LASSOS)
+        .collect()
+}
+
+/// Plans guided by the automaton `ba`, from the router's start: each lasso
+/// walked in turn, each walk that `accept` (the verifier) passes and that
+/// is cheaper than the one before given to `found`. Stops with the
+/// router's limits.
+pub(crate) fn guided(
+    router: &Router<'_, '_>,
+    ba: &Buchi,
+    accept: &mut dyn FnMut(&Walk) -> bool,
+    found: &mut dyn FnMut(&Walk),
+) {
+    let guide = Guide { router, ba };
+    let start = router.starts.clone();
+    let starts: Vec<usize> = ba
+        .targets(ba.initial, guide.letter(&start))
+        .into_iter()
+        .map(|s| s as usize)
+        .collect();
+    let alpha = router.mission.objective.suffix_weight as u128;
+    let mut best: Option<u128> = None;
+    let mut after = 0;
+    for lasso in lassos(ba, &starts) {
+        if router.stopped() || after > AFTER_FIRST {
+            break;
+        }
+        after += usize::from(best.is_some());
+        // Without parking robots ahead on what the next state's self-loop
+        // demands, then with.
+        let walked = guide
+            .walk(&lasso, false)
+            .or_else(|| guide.walk(&lasso, true));
+        let Some(mut walk) = walked else {
+            continue;
+        };
+        let objective = walk.prefix_cost as u128 * 1000 + alpha * walk.cycle_cost as u128;
+        if best.is_some_and(|b| objective >= b) {
+            continue;
+        }
+        if accept(&walk) {
+            walk.at = std::time::Instant::now();
+            best = Some(objective);
+            found(&walk);
+        }
+    }
+}
+
+/// The automaton and the router that walk its lassos.
+struct Guide<'r, 'c, 's> {
+    router: &'r Router<'c, 's>,
+    ba: &'r Buchi,
+}
+
+impl Guide<'_, '_, '_> {
+    /// The letter of a configuration.
+    fn letter(&self, config: &[u16]) -> u64 {
+        let regions: Vec<u32> = config.iter().map(|&r| r as u32).collect();
+        robots_letter(self.router.mission, self.router.atoms, &regions)
+    }
+
+    /// The labels of the self-loops of state `s`.
+    fn loops(&self, s: usize) -> Vec<Cube> {
+        self.ba.states[s]
+            .edges
+            .iter()
+            .filter(|e| e.target.index() == s)
+            .map(|e| e.label)
+            .collect()
+    }
+
+    /// The self-loop the team holds while it moves in state `s`: one that
+    /// demands nothing and forbids least, else the one of fewest literals;
+    /// `None` when `s` has none (one move only).
+    fn transit(&self, s: usize) -> Option<Cube> {
+        self.loops(s)
+            .into_iter()
+            .min_by_key(|c| (c.pos != 0, c.literals(), c.pos, c.neg))
+    }
+
+    /// The self-loop held while the team moves from `x` in state `s`:
+    /// [`Guide::transit`] among those whose demands `x` meets (its robots
+    /// stay put); `None` when there is none (one move only).
+    fn transit_at(&self, s: usize, x: &[u16]) -> Option<Cube> {
+        let letter = self.letter(x);
+        self.loops(s)
+            .into_iter()
+            .filter(|c| letter & c.pos == c.pos)
+            .min_by_key(|c| (c.pos != 0, c.literals(), c.pos, c.neg))
+    }
+
+    /// Whether the configurations `ys` after one in state `from` take the
+    /// step to `target`: every one but the last makes a self-loop of
+    /// `from` true, the last makes `target` true.
+    fn fits(&self, ys: &[Vec<u16>], from: usize, target: Cube) -> bool {
+        let Some((last, way)) = ys.split_last() else {
+            return false;
+        };
+        let loops = self.loops(from);
+        target.matches(self.letter(last))
+            && way.iter().all(|y| {
+                let l = self.letter(y);
+                loops.iter().any(|c| c.matches(l))
+            })
+    }
+
+    /// The target `label` of a step to state `to`, with the atoms that
+    /// the self-loop held in `to` demands (robots already there stay
+    /// while the team moves on), where they agree.
+    fn ahead(&self, label: Cube, to: usize) -> Cube {
+        let held = Cube {
+            pos: self.transit(to).map_or(0, |t| t.pos),
+            neg: 0,
+        };
+        label.and(held).unwrap_or(label)
+    }
+
+    /// The passable regions of each robot for a move from `x` holding the
+    /// self-loop `transit`: where the self-loop lets it (and, when `open`
+    /// says so, the regions `open` gives it), its own place, and for the
+    /// robots that hold the self-loop's demands (standing on them in `x`),
+    /// their place only, which the others keep off.
+    fn passable(
+        &self,
+        x: &[u16],
+        transit: Option<Cube>,
+        open: &dyn Fn(usize, usize) -> bool,
+    ) -> Option<Vec<Vec<bool>>> {
+        let router = self.router;
+        let mission = router.mission;
+        let n = x.len();
+        let mut pinned = vec![false; n];
+        if let Some(t) = transit.filter(|t| t.pos != 0) {
+            let held = Cube { pos: t.pos, neg: 0 };
+            for p in demands(router.atoms, held) {
+                // One robot of the atom's on one of its regions, not
+                // pinned already (an item per robot the atom needs).
+                let i = (0..n).find(|&i| {
+                    !pinned[i] && p.counts(mission, i) && p.regions.contains(&(x[i] as usize))
+                })?;
+                pinned[i] = true;
+            }
+        }
+        let mut kept = vec![false; router.allowed.first().map_or(0, Vec::len)];
+        for i in (0..n).filter(|&i| pinned[i]) {
+            kept[x[i] as usize] = true;
+        }
+        Some(
+            (0..n)
+                .map(|i| {
+                    (0..kept.len())
+                        .map(|r| {
+                            if pinned[i] {
+                                return r == x[i] as usize;
+                            }
+                            !kept[r]
+                                && (router.allowed[i][r]
+                                    && (!self.forbids(transit, i, r) || open(i, r))
+                                    || r == x[i] as usize)
+                        })
+                        .collect()
+                })
+                .collect(),
+        )
+    }
+
+    /// Whether region `r` is one that robot `i` may not pass in the
+    /// self-loop `transit` (its presence makes a negated atom true).
+    fn forbids(&self, transit: Option<Cube>, i: usize, r: usize) -> bool {
+        let router = self.router;
+        transit.is_some_and(|t| router.spec.block_atoms[router.robot_block[i]][r] & t.neg != 0)
+    }
+
+    /// The lasso as a walk of the team, or `None` when a step finds no way.
+    fn walk(&self, lasso: &Lasso, ahead: bool) -> Option<Walk> {
+        let ahead = |label: Cube, to: usize| {
+            if ahead {
+                self.ahead(label, to)
+            } else {
+                label
+            }
+        };
+        let router = self.router;
+        let close = lasso.cycle.last()?;
+        let mut configs = vec![router.starts.clone()];
+        for (k, step) in lasso.prefix.iter().enumerate() {
+            let target = if k + 1 == lasso.prefix.len() {
+                step.label.and(close.label)?
+            } else {
+                step.label
+            };
+            let ys = self.step(configs.last()?, step.from, ahead(target, step.to))?;
+            configs.extend(ys);
+        }
+        let anchor = configs.last()?.clone();
+        if lasso.prefix.is_empty() && !close.label.matches(self.letter(&anchor)) {
+            return None;
+        }
+        let mut cycle = vec![anchor.clone()];
+        let (_, rest) = lasso.cycle.split_last()?;
+        for step in rest {
+            let ys = self.step(cycle.last()?, step.from, ahead(step.label, step.to))?;
+            cycle.extend(ys);
+        }
+        let back = if cycle.last() == Some(&anchor) {
+            vec![anchor.clone()]
+        } else {
+            self.route(cycle.last()?, close.from, &anchor)?
+        };
+        if !self.fits(&back, close.from, close.label) {
+            return None;
+        }
+        cycle.extend(back);
+        cycle.pop();
+        let n = anchor.len();
+        let spec = router.spec;
+        let class = |i: usize| router.mission.robots[i].class.index();
+        let column = |cs: &[Vec<u16>], i: usize| -> Vec<u16> { cs.iter().map(|c| c[i]).collect() };
+        let mut prefix_cost = 0u64;
+        let mut cycle_cost = 0u64;
+        let mut round = cycle.clone();
+        round.push(anchor.clone());
+        for i in 0..n {
+            prefix_cost += crate::fleet::lns::path_cost(spec, class(i), &column(&configs, i));
+            cycle_cost += crate::fleet::lns::path_cost(spec, class(i), &column(&round, i));
+        }
+        Some(Walk {
+            configs,
+            cycle,
+            prefix_cost,
+            cycle_cost,
+            at: std::time::Instant::now(),
+        })
+    }
+
+    /// The configurations after `x` (in state `from`) up to one that makes
+    /// `target` true, every one before it holding a self-loop of `from`.
+    fn step(&self, x: &[u16], from: usize, target: Cube) -> Option<Vec<Vec<u16>>> {
+        let router = self.router;
+        let mission = router.mission;
+        let n = x.len();
+        let transit = self.transit_at(from, x);
+        // The team is parked on the target's demands; robots may pass
+        // where the self-loop forbids when the target asks for a robot of
+        // theirs there (they enter it last).
+        let mut asked = vec![Vec::new(); n];
+        for p in demands(router.atoms, target) {
+            for (i, a) in asked.iter_mut().enumerate() {
+                if p.counts(mission, i) {
+                    a.extend(p.regions.iter().copied());
+                }
+            }
+        }
+        let allowed = self.passable(x, transit, &|i, r| asked[i].contains(&r))?;
+        let parked = router.at(x.to_vec(), allowed);
+        let (routed, goal, _) = parked.park_on(target, &[], None, &mut |_| {})?;
+        if parked.stopped() {
+            return None;
+        }
+        // (A state without a self-loop fits one move only.)
+        let ys = self.late(routed.configs, &goal, transit);
+        if self.fits(&ys, from, target) {
+            return Some(ys);
+        }
+        // Each robot kept to the way, but for its own goal.
+        let ys = self.route(x, from, &goal)?;
+        self.fits(&ys, from, target).then_some(ys)
+    }
+
+    /// The configurations after `x` (in state `from`) up to `goal`, each
+    /// robot passing only where the self-loop of `from` lets it, but for
+    /// its own goal, which it enters last.
+    fn route(&self, x: &[u16], from: usize, goal: &[u16]) -> Option<Vec<Vec<u16>>> {
+        let router = self.router;
+        let n = x.len();
+        let transit = self.transit_at(from, x);
+        let allowed = self.passable(x, transit, &|i, r| r == goal[i] as usize)?;
+        let sub = router.at(x.to_vec(), allowed);
+        let to_goal: Vec<Vec<u64>> = (0..n).map(|i| sub.field(i, &[goal[i] as usize])).collect();
+        if (0..n).any(|i| to_goal[i][x[i] as usize] == crate::model::assignment::INF) {
+            return None;
+        }
+        let routed = if n >= PIBT_FIRST {
+            sub.pibt(goal, &to_goal)
+                .or_else(|| sub.prioritised(goal, &to_goal))
+        } else {
+            sub.prioritised(goal, &to_goal)
+                .or_else(|| sub.pibt(goal, &to_goal))
+        }?;
+        let ys = self.late(routed.configs, goal, transit);
+        (transit.is_some() || ys.len() == 1).then_some(ys)
+    }
+
+    /// The configurations of a route (`configs`, from the one before the
+    /// step) after its first, with each robot whose goal the self-loop
+    /// `transit` forbids it entering that goal at the last instant only
+    /// (waiting where it was before), when no other robot needs that
+    /// place meanwhile; a route of no move is the team staying once.
+    fn late(&self, configs: Vec<Vec<u16>>, goal: &[u16], transit: Option<Cube>) -> Vec<Vec<u16>> {
+        if configs.len() <= 1 {
+            return configs;
+        }
+        let n = goal.len();
+        let last = configs.len() - 1;
+        let mut paths: Vec<Vec<u16>> = (0..n)
+            .map(|i| configs.iter().map(|c| c[i]).collect())
+            .collect();
+        for i in 0..n {
+            let g = goal[i];
+            if !self.forbids(transit, i, g as usize) {
+                continue;
+            }
+            // The instant it enters its goal for good.
+            let enter = (0..=last)
+                .rev()
+                .take_while(|&t| paths[i][t] == g)
+                .last()
+                .unwrap_or(last);
+            if enter == 0 || enter == last {
+                continue;
+            }
+            let wait = paths[i][enter - 1];
+            let free = (enter..last).all(|t| (0..n).all(|j| j == i || paths[j][t] != wait))
+                && (0..n).all(|j| j == i || !(paths[j][last] == wait && paths[j][last - 1] == g));
+            if free {
+                for t in enter..last {
+                    paths[i][t] = wait;
+                }
+            }
+        }
+        (1..=last)
+            .map(|t| paths.iter().map(|p| p[t]).collect())
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::task::task_model;
+
+    /// Every lasso is a chain from its start, and its cycle closes
+    /// through an accepting state.
+    fn well_formed(ba: &Buchi, l: &Lasso) {
+        let mut at = l.start;
+        for s in l.prefix.iter().chain(&l.cycle) {
+            assert_eq!(s.from, at);
+            assert!(ba.states[s.from]
+                .edges
+                .iter()
+                .any(|e| e.label == s.label && e.target.index() == s.to));
+            at = s.to;
+        }
+        let entry = l.cycle[0].from;
+        assert_eq!(at, entry, "the cycle closes");
+        assert!(l.cycle.iter().any(|s| ba.states[s.from].accepting));
+    }
+
+    #[test]
+    fn a_next_step_is_walked_as_one_move_and_the_plan_verifies() {
+        // A robot leaves `c` right after entering it, and `a` and `e` are
+        // visited again and again: a state without a self-loop.
+        let m = crate::testing::five("G (c -> X !c) & G F c & G F e");
+        let model = task_model(&m, None).expect("a model");
+        let ba = &model.automaton;
+        let spec = model.team(&m);
+        let router = Router::new(&m, &spec, ba, &model.atoms, &Default::default());
+        let guide = Guide {
+            router: &router,
+            ba,
+        };
+        let starts: Vec<usize> = ba
+            .targets(ba.initial, guide.letter(&router.starts))
+            .into_iter()
+            .map(|s| s as usize)
+            .collect();
+        let all = lassos(ba, &starts);
+        assert!(!all.is_empty());
+        for l in &all {
+            well_formed(ba, l);
+        }
+        assert!(
+            all.iter()
+                .any(|l| l.cycle.iter().any(|s| guide.transit(s.from).is_none())),
+            "some lasso passes a state without a self-loop"
+        );
+        let alpha = m.objective.suffix_weight;
+        let mut found = Vec::new();
+        let mut accept =
+            |w: &Walk| crate::check::verify_plan(&m, None, &w.plan(alpha), true).is_ok();
+        guided(&router, ba, &mut accept, &mut |w| found.push(w.clone()));
+        let w = found.last().expect("a verified walk");
+        // In the cycle, whoever enters `c` is elsewhere at the next
+        // configuration.
+        let c = m.environment.region("c").expect("c").index() as u16;
+        let round: Vec<&Vec<u16>> = w.cycle.iter().chain(&w.cycle[..1]).collect();
+        for pair in round.windows(2) {
+            for i in 0..pair[0].len() {
+                assert!(
+                    !(pair[0][i] == c && pair[1][i] == c),
+                    "robot {i} stays in c"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_robot_enters_a_region_the_way_forbids_at_the_last_move() {
+        // `!d U (d & ...)`-like steps: robot 0 walks a -> d while the way
+        // forbids d; it reaches d at the second move but the route lasts
+        // three, so it waits in c.
+        let m = crate::testing::path(&["a", "b", "c", "d", "e"], &[], &["b", "e"], "F d");
+        let model = task_model(&m, None).expect("a model");
+        let spec = model.team(&m);
+        let router = Router::new(
+            &m,
+            &spec,
+            &model.automaton,
+            &model.atoms,
+            &Default::default(),
+        );
+        let guide = Guide {
+            router: &router,
+            ba: &model.automaton,
+        };
+        let d = m.environment.region("d").expect("d").index() as u16;
+        let bit = model
+            .atoms
+            .iter()
+            .position(|a| a.regions == [d as usize])
+            .expect("the atom d");
+        let transit = Some(Cube::literal(bit, false));
+        let r = |n: &str| m.environment.region(n).expect("a region").index() as u16;
+        let configs = vec![
+            vec![r("b"), r("e")],
+            vec![r("c"), r("e")],
+            vec![r("d"), r("e")],
+            vec![r("d"), r("e")],
+        ];
+        let ys = guide.late(configs, &[r("d"), r("e")], transit);
+        assert_eq!(
+            ys,
+            vec![
+                vec![r("c"), r("e")],
+                vec![r("c"), r("e")],
+                vec![r("d"), r("e")]
+            ]
+        );
+    }
+}
