@@ -268,21 +268,38 @@ pub fn plan_visits(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tou
 }
 
 /// A task with responses `G (x -> F y)`: any plan that visits every `y`
-/// again and again holds them, so the plan is that of the task with the
-/// `y`s as visits (none when those visits cannot be made: the task may
-/// still hold with `x` never true), and the bound that of the task
-/// without the responses, which every team run of the task also holds.
+/// again and again holds them, and so does any plan that never makes an
+/// `x` true; the plan is the cheaper of the task with the `y`s as visits
+/// and (where every `x` is a place) the task with the `x`s never entered,
+/// none when neither can be made (the task may still hold another way);
+/// the bound is that of the task without the responses, which every team
+/// run of the task also holds.
 fn with_responses(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Toured> {
     let mut strong = v.clone();
     strong.forever.append(&mut strong.responses);
     strong.names[Kind::Forever as usize].append(&mut strong.response_names);
-    let Some(Toured::Plan(planned, _)) = plan_visits(mission, &strong, limits) else {
-        return None;
+    strong.triggers.clear();
+    let visiting = match plan_visits(mission, &strong, limits) {
+        Some(Toured::Plan(planned, _)) => Some(planned),
+        _ => None,
     };
     let weak = Visits {
         responses: Vec::new(),
         response_names: Vec::new(),
+        triggers: Vec::new(),
         ..v.clone()
+    };
+    let avoiding = avoid_triggers(mission, v, &weak, limits);
+    let alpha = mission.objective.suffix_weight;
+    let planned = match (visiting, avoiding) {
+        (Some(a), Some(b)) => {
+            if b.plan(alpha).objective < a.plan(alpha).objective {
+                b
+            } else {
+                a
+            }
+        }
+        (a, b) => a.or(b)?,
     };
     let asks = !weak.forever.is_empty() || !weak.once.is_empty() || !weak.held.is_empty();
     let bound = if asks || !weak.meetings.is_empty() {
@@ -295,6 +312,43 @@ fn with_responses(mission: &Mission, v: &Visits, limits: &Limits) -> Option<Tour
         0
     };
     Some(Toured::Plan(planned, bound))
+}
+
+/// The plan of `weak` (the task without its responses) with every
+/// response's trigger never entered, when every trigger is a place: the
+/// team standing still where nothing else is asked.
+fn avoid_triggers(
+    mission: &Mission,
+    v: &Visits,
+    weak: &Visits,
+    limits: &Limits,
+) -> Option<crate::outcome::Walk> {
+    let triggers: Option<Vec<_>> = v.triggers.iter().cloned().collect();
+    let mut avoiding = weak.clone();
+    avoiding.never.extend(triggers?);
+    let asks = !weak.forever.is_empty() || !weak.once.is_empty() || !weak.held.is_empty();
+    if asks || !weak.meetings.is_empty() || !weak.chains.is_empty() {
+        return match plan_visits(mission, &avoiding, limits) {
+            Some(Toured::Plan(planned, _)) => Some(planned),
+            _ => None,
+        };
+    }
+    // Nothing else asked: the team stays where it is, if no robot starts
+    // on a trigger (the verifier has the last word on staying).
+    let starts: Vec<u16> = mission.robots.iter().map(|r| r.start.0 as u16).collect();
+    let on_trigger = avoiding.never.iter().any(|a| {
+        starts
+            .iter()
+            .enumerate()
+            .any(|(i, &r)| a.counts(mission, i) && a.regions.contains(&(r as usize)))
+    });
+    (!on_trigger).then(|| crate::outcome::Walk {
+        configs: vec![starts.clone()],
+        cycle: vec![starts],
+        prefix_cost: 0,
+        cycle_cost: 0,
+        at: std::time::Instant::now(),
+    })
 }
 
 #[cfg(test)]
@@ -388,6 +442,31 @@ mod tests {
             super::route(&Facts::new(&mission, &explicit), &prepared).exact,
             Exact::Refused(_)
         ));
+    }
+
+    #[test]
+    fn responses_whose_triggers_can_be_avoided_cost_nothing() {
+        // Nobody starts on a trigger: standing still holds every response,
+        // cheaper than visiting the responses forever.
+        let m = grid(6, 2, "G (c3_3 -> F c5_5) & G (c4_4 -> F c0_5)");
+        let v = shape::shape(&m).expect("visits");
+        assert_eq!(visits_route(&v), VisitsRoute::Responses);
+        assert_eq!(v.triggers.len(), 2);
+        let Some(Toured::Plan(w, bound)) = plan_visits(&m, &v, &Limits::default()) else {
+            panic!("a plan");
+        };
+        assert_eq!((w.prefix_cost, w.cycle_cost, bound), (0, 0, 0));
+        let p = w.plan(m.objective.suffix_weight);
+        crate::check::verify_plan(&m, None, &p, true).expect("verified");
+        // With a visit beside them, the triggers stay avoided where that
+        // is cheaper, and the plan still verifies.
+        let m = grid(6, 2, "G (c3_3 -> F c5_5) & G F c0_3");
+        let v = shape::shape(&m).expect("visits");
+        let Some(Toured::Plan(w, _)) = plan_visits(&m, &v, &Limits::default()) else {
+            panic!("a plan");
+        };
+        let p = w.plan(m.objective.suffix_weight);
+        crate::check::verify_plan(&m, None, &p, true).expect("verified");
     }
 
     #[test]

@@ -38,6 +38,10 @@ pub struct Visits {
     pub responses: Vec<Atom>,
     /// The names of the responses' `y`s.
     pub response_names: Vec<String>,
+    /// The responses' triggers `x`, each when it is a place (an atom or a
+    /// disjunction of atoms about the same robots): a plan that never
+    /// makes them true holds the responses too.
+    pub triggers: Vec<Option<Atom>>,
     /// `F (a & F (b & F c))`: places to reach once, in order (planned in
     /// rounds, `meetings.rs`).
     pub chains: Vec<Vec<Atom>>,
@@ -115,9 +119,12 @@ fn always(mission: &Mission, store: &Store, g: FormulaId, v: &mut Visits) -> Opt
         Node::Globally(h) => always(mission, store, *h, v),
         Node::Finally(h) => v.again(mission, store, *h),
         // A response: `x -> F y`, or as `!x | F y`.
-        Node::Implies(_, y) => v.response(mission, store, *y),
+        Node::Implies(x, y) => v.response(mission, store, *x, *y),
         Node::Or(parts) if parts.len() == 2 && matches!(store.node(parts[0]), Node::Not(_)) => {
-            v.response(mission, store, parts[1])
+            let Node::Not(x) = store.node(parts[0]) else {
+                return None;
+            };
+            v.response(mission, store, *x, parts[1])
         }
         Node::Not(h) => {
             let parts: Vec<FormulaId> = match store.node(*h) {
@@ -167,14 +174,21 @@ fn plain(mission: &Mission, name: &str) -> Option<Atom> {
 }
 
 impl Visits {
-    /// The `F y` of a response `G (x -> F y)`.
-    fn response(&mut self, mission: &Mission, store: &Store, f: FormulaId) -> Option<()> {
+    /// A response `G (x -> F y)`: the trigger `x` and the `F y`.
+    fn response(
+        &mut self,
+        mission: &Mission,
+        store: &Store,
+        x: FormulaId,
+        f: FormulaId,
+    ) -> Option<()> {
         let Node::Finally(y) = store.node(f) else {
             return None;
         };
         let (atom, name) = place(mission, store, *y)?;
         self.responses.push(atom);
         self.response_names.push(name);
+        self.triggers.push(place(mission, store, x).map(|(a, _)| a));
         Some(())
     }
 
