@@ -179,6 +179,13 @@ pub(crate) fn plan_prepared(
             return Ok((Outcome::Found(c.plan.clone()), stats));
         }
     }
+    // A first plan that meets its proven bound is optimal, whatever the
+    // team: the exact search would only find another plan of its cost.
+    if let Some(c) = best.as_ref().filter(|c| c.bound >= c.plan.objective) {
+        stats.lower_bound = Some(c.plan.objective);
+        stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+        return Ok((Outcome::Found(c.plan.clone()), stats));
+    }
     if route.settle_first {
         if let Some(outcome) = anytime::settled(run, &best, &mut stats) {
             stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;

@@ -1,7 +1,7 @@
 //! Large teams and anytime runs: a first plan by prioritised routing,
 //! verified, with a bound that never exceeds the optimum; the exact search
 //! on wide states agrees with the narrow one; a time limit never changes an
-//! exact answer.
+//! exact answer's objective.
 
 mod support;
 
@@ -160,7 +160,14 @@ fn a_time_limit_keeps_exact_answers_and_reports_improvements() {
         let mut options = Options::default();
         options.limits.deadline = Some(Instant::now() + Duration::from_secs(600));
         let (timed, stats) = plan(&m, options).unwrap();
-        assert_eq!(exact, timed, "{name}");
+        // The same answer; where a first plan meets its proven bound, it
+        // stands for the exact search's plan of the same cost.
+        match (&exact, &timed) {
+            (Outcome::Found(a), Outcome::Found(b)) => {
+                assert_eq!(a.objective, b.objective, "{name}")
+            }
+            _ => assert_eq!(exact, timed, "{name}"),
+        }
         if let Outcome::Found(p) = &exact {
             let last = stats.improvements.last().expect("the optimum is reported");
             assert_eq!(last.objective, p.objective, "{name}");

@@ -545,6 +545,17 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
             if !self.current(&q) {
                 continue;
             }
+            // A lasso found already that costs no more than every open
+            // entry's bound is optimal: the entries left could only tie it
+            // (with fewer steps), so the search ends here.
+            if self.goal.weight == 1000 {
+                if let Some(i) = self.incumbent {
+                    let g = self.table.nodes[i as usize].g;
+                    if g <= q.f {
+                        return Searched::Found(self.lasso(i), g);
+                    }
+                }
+            }
             pops += 1;
             if pops % 4096 == 1 || self.table.nodes.len() > state_cap {
                 let figures = self.figures();
