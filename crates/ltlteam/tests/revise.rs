@@ -54,6 +54,21 @@ fn the_case_study_under_the_four_revisions() {
         why.contains("(q3 blocked), R1 reaches only q1, q2"),
         "{why}"
     );
+    // Block q12 at step 5, where R2 stands, before the team has taken q10
+    // and q12 together: the reason is the task's need of q12.
+    let (code, doc, _) = revise(&["--at", "5", "--block", "q12"], "a2.json");
+    assert_eq!(code, Some(1));
+    let why = doc["reason"].as_str().unwrap();
+    assert!(
+        why.starts_with("the task still needs q12, which is blocked"),
+        "{why}"
+    );
+    // Block q11 at step 7: R2 stands in q10, whose other neighbour q7 the
+    // task forbids; it is trapped, and the reason says so.
+    let (code, doc, _) = revise(&["--at", "7", "--block", "q11"], "a3.json");
+    assert_eq!(code, Some(1));
+    let why = doc["reason"].as_str().unwrap();
+    assert!(why.contains("R2 reaches only q10"), "{why}");
     // Lose R2 at step 9 (it stands in q12): the meetings in q5 and q8 need
     // two robots, and one is left.
     let (code, doc, _) = revise(&["--at", "9", "--lose", "R2"], "b.json");

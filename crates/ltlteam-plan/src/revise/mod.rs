@@ -631,9 +631,15 @@ fn cut_off(rev: &Revision<'_>, p: &Prepared, why: String) -> String {
         &p.planned.model.automaton,
         &p.planned.model.team(&p.changed),
     );
-    let forbidden: Vec<bool> = tolerated.iter().map(|&ok| !ok).collect();
-    let blocked: Vec<bool> = rev
-        .in_force()
+    // (The continuation's automaton forbids the blocked regions too: they
+    // are the changes', not the task's.)
+    let in_force = rev.in_force();
+    let forbidden: Vec<bool> = tolerated
+        .iter()
+        .zip(&in_force.blocked)
+        .map(|(&ok, &b)| !ok && !b)
+        .collect();
+    let blocked: Vec<bool> = in_force
         .blocked
         .iter()
         .zip(&forbidden)
@@ -660,11 +666,75 @@ fn cut_off(rev: &Revision<'_>, p: &Prepared, why: String) -> String {
             )
         });
     }
+    // An atom the blocked regions make false for good, without which the
+    // task has no accepting run left: the task still needs it.
+    let model = &p.planned.model;
+    let mut bits = 0u64;
+    let mut needed: Vec<&str> = Vec::new();
+    for (k, atom) in model.atoms.iter().enumerate() {
+        let dead = atom
+            .demands()
+            .iter()
+            .find(|part| part.regions.iter().all(|&r| in_force.blocked[r]));
+        if let Some(part) = dead {
+            bits |= 1 << k;
+            for &r in &part.regions {
+                if !needed.contains(&env.regions[r].name.as_str()) {
+                    needed.push(env.regions[r].name.as_str());
+                }
+            }
+        }
+    }
+    // (Unless the reason names them already.)
+    let named = needed.iter().any(|n| why.contains(&format!("'{n}'")));
+    let why = if bits != 0 && !named && !accepts_without(&model.automaton, bits) {
+        let which = if needed.len() == 1 {
+            "which is"
+        } else {
+            "which are"
+        };
+        format!(
+            "the task still needs {}, {which} blocked",
+            needed.join(", ")
+        )
+    } else {
+        why
+    };
     let mut out = format!("{why}; after the changes ({})", changes.join(", "));
     if !cut.is_empty() {
         out.push_str(&format!(", {}", cut.join(", ")));
     }
     out
+}
+
+/// Whether the automaton accepts some word in which the atoms `bits` never
+/// hold: an accepting state reachable over edges that do not demand them,
+/// on a cycle of such edges.
+fn accepts_without(ba: &ltlteam_automata::Buchi, bits: u64) -> bool {
+    let n = ba.states.len();
+    let succ = |s: usize| {
+        ba.states[s]
+            .edges
+            .iter()
+            .filter(move |e| e.label.pos & bits == 0)
+            .map(|e| e.target.index())
+    };
+    let from = |starts: Vec<usize>| {
+        let mut seen = vec![false; n];
+        let mut stack = starts;
+        while let Some(s) = stack.pop() {
+            for t in succ(s) {
+                if !seen[t] {
+                    seen[t] = true;
+                    stack.push(t);
+                }
+            }
+        }
+        seen
+    };
+    let mut reached = from(vec![ba.initial.index()]);
+    reached[ba.initial.index()] = true;
+    (0..n).any(|a| reached[a] && ba.states[a].accepting && from(vec![a])[a])
 }
 
 /// The mission the continuation is planned on: the remaining robots
