@@ -366,7 +366,14 @@ pub fn revise(
     // old cycle need not be one, so such plans are planned afresh.
     let old = old.filter(|_| rev.mission.objective.lasso == LassoMode::Free);
     if let Some(future) = old.filter(|_| repair) {
-        if let Some(plan) = rejoin(rev, &p, future, &options) {
+        // Under a time limit the detours take a third of it: a fleet's
+        // replanning (first plans within a second) needs the rest.
+        let mut first = options.clone();
+        if let Some(d) = options.limits.deadline {
+            let now = Instant::now();
+            first.limits.deadline = Some(now + d.saturating_duration_since(now) / 3);
+        }
+        if let Some(plan) = rejoin(rev, &p, future, &first) {
             let spec = p.planned.model.team(&p.changed);
             let mut stats = Stats {
                 engine: options.engine,
@@ -516,11 +523,10 @@ fn rejoin(rev: &Revision<'_>, p: &Prepared, future: &Future, options: &Options) 
         &p.planned.model.team(&p.changed),
     );
     // Targets in order of their bound; the old future itself first.
+    let bounds = crate::revise::repair::DetourBounds::new(&p.changed, &current);
     let mut targets: Vec<(u64, usize)> = (0..all.len())
         .filter(|&k| holds[k])
-        .filter_map(|k| {
-            crate::revise::repair::detour_bound(&p.changed, &current, &keep(all[k])).map(|b| (b, k))
-        })
+        .filter_map(|k| bounds.to(&keep(all[k])).map(|b| (b, k)))
         .collect();
     targets.sort_unstable();
     let mut best: Option<Plan> = None;
@@ -539,8 +545,9 @@ fn rejoin(rev: &Revision<'_>, p: &Prepared, future: &Future, options: &Options) 
                 configs: vec![current.clone()],
             }
         } else {
-            match crate::revise::repair::detour(&p.changed, &current, &keep(all[k]), &open, horizon)
-            {
+            let stop = || options.limits.reached(0, 0).is_some();
+            let to = keep(all[k]);
+            match crate::revise::repair::detour(&p.changed, &current, &to, &open, horizon, &stop) {
                 Some(d) => d,
                 None => continue,
             }

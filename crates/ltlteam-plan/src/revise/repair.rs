@@ -48,14 +48,35 @@ fn hops(mission: &Mission, i: usize, a: RegionId, b: RegionId) -> Option<usize> 
     None
 }
 
-/// A lower bound on any detour from `from` to `to`: the sum of each
-/// robot's own shortest cost, `None` when some robot cannot get there.
-pub(crate) fn detour_bound(mission: &Mission, from: &[RegionId], to: &[RegionId]) -> Option<u64> {
-    let mut total = 0u64;
-    for i in 0..from.len() {
-        total = total.saturating_add(distances_to(mission, i, to[i])[from[i].index()]?);
+/// Lower bounds on detours from `from`: each robot's cheapest costs from
+/// its region, computed once for every target.
+pub(crate) struct DetourBounds {
+    from_robot: Vec<Vec<u64>>,
+}
+
+impl DetourBounds {
+    /// The costs of every robot from its region of `from`.
+    pub(crate) fn new(mission: &Mission, from: &[RegionId]) -> DetourBounds {
+        DetourBounds {
+            from_robot: (0..from.len())
+                .map(|i| crate::model::distances::class_costs(mission, i, from[i]))
+                .collect(),
+        }
     }
-    Some(total)
+
+    /// A lower bound on any detour to `to`: the sum of each robot's own
+    /// cheapest cost, `None` when some robot cannot get there.
+    pub(crate) fn to(&self, to: &[RegionId]) -> Option<u64> {
+        let mut total = 0u64;
+        for (d, r) in self.from_robot.iter().zip(to) {
+            let x = d[r.index()];
+            if x >= crate::model::assignment::INF {
+                return None;
+            }
+            total = total.saturating_add(x);
+        }
+        Some(total)
+    }
 }
 
 /// A collision-free team path from `from` to `to`, robots planned in
@@ -67,6 +88,7 @@ pub(crate) fn detour(
     to: &[RegionId],
     open: &[bool],
     horizon: usize,
+    stop: &dyn Fn() -> bool,
 ) -> Option<Detour> {
     let n = from.len();
     let regions = mission.environment.regions.len();
@@ -85,6 +107,10 @@ pub(crate) fn detour(
     let mut rests: Vec<(u32, usize)> = Vec::new();
     let mut paths: Vec<Vec<RegionId>> = Vec::new();
     for i in 0..n {
+        // The limits hold between robots.
+        if stop() {
+            return None;
+        }
         let class = mission.class_of(i);
         let env = &mission.environment;
         let h = distances_to(mission, i, to[i]);
@@ -198,13 +224,29 @@ mod tests {
         let m = corridor();
         let r = |n: &str| m.environment.region(n).expect("a region");
         // In a corridor they cannot swap ends.
-        assert!(detour(&m, &[r("a"), r("d")], &[r("d"), r("a")], &[true; 4], 12).is_none());
+        assert!(detour(
+            &m,
+            &[r("a"), r("d")],
+            &[r("d"), r("a")],
+            &[true; 4],
+            12,
+            &|| false
+        )
+        .is_none());
         // One steps aside for the other.
-        let d = detour(&m, &[r("a"), r("d")], &[r("b"), r("c")], &[true; 4], 12).expect("a detour");
+        let d = detour(
+            &m,
+            &[r("a"), r("d")],
+            &[r("b"), r("c")],
+            &[true; 4],
+            12,
+            &|| false,
+        )
+        .expect("a detour");
         assert_eq!(d.configs.len(), 2);
         assert_eq!(d.configs.last().expect("a last"), &vec![r("b"), r("c")]);
         assert_eq!(
-            detour_bound(&m, &[r("a"), r("d")], &[r("b"), r("c")]),
+            DetourBounds::new(&m, &[r("a"), r("d")]).to(&[r("b"), r("c")]),
             Some(2000)
         );
     }
