@@ -73,7 +73,14 @@ pub(crate) fn settled(
             Some(Outcome::Found(c.plan.clone()))
         }
         Some(_) => None,
-        None => start_bound(mission, model, spec).is_none().then(|| {
+        None => crate::exact::engines::start_bound_within(
+            mission,
+            model,
+            spec,
+            Some(&run.options.limits),
+        )
+        .is_none()
+        .then(|| {
             Outcome::Infeasible(
                 "no plan exists from this start: even robots moving independently along shortest paths, through the regions the task tolerates, cannot satisfy the task".into(),
             )
@@ -402,25 +409,32 @@ fn routed_plans(
         (routing.mission, routing.model, routing.spec, routing.limits);
     let verified = |p: &Plan| crate::check::verify_plan(mission, routing.history, p, true).is_ok();
     // For goals held by a team past the explicit search, the assignment
-    // bound (known already) stands for the bound at the start, whose
-    // distance fields would delay the first plan; where no plan comes,
-    // `settled` asks the bound at the start whether one exists.
-    let bound = match routing.hold_bound {
-        Some(b) if routing.large => b,
-        _ => match start_bound(mission, model, spec) {
-            Some(b) => b,
-            None => return Ok(()),
-        },
+    // bound (known already) stands for the bound at the start. Otherwise
+    // the bound at the start comes after the first plans (its relaxation
+    // may take long on large teams), which go out with the bound 0 until
+    // then; where no plan comes, `settled` asks it whether one exists.
+    let known = match routing.hold_bound {
+        Some(b) if routing.large => Some(b),
+        _ => None,
     };
+    let bound = known.unwrap_or(0);
     let alpha = mission.objective.suffix_weight;
     let mut accept = |w: &Walk| verified(&w.plan(alpha));
     // Every verified plan goes out with its bound: the caller keeps the
-    // cheapest and the best bound of all.
-    // The cheapest plan given out and the best bound with it.
+    // cheapest and the best bound of all. The cheapest so far is kept to
+    // go out again with the bound at the start.
     let settled = std::cell::Cell::new(false);
+    let cheapest: std::cell::RefCell<Option<(Walk, Planner)>> = Default::default();
     let mut emit = |w: &Walk, bound: u128, by: Planner| {
         let plan = w.plan(alpha);
         settled.set(settled.get() || bound >= plan.objective);
+        let mut c = cheapest.borrow_mut();
+        if c.as_ref()
+            .is_none_or(|(b, _)| plan.objective < b.plan(alpha).objective)
+        {
+            *c = Some((w.clone(), by));
+        }
+        drop(c);
         emit(Candidate { plan, bound, by }, w.at)
     };
     let mut router = Router::new(mission, spec, &model.automaton, &model.atoms, limits);
@@ -460,6 +474,14 @@ fn routed_plans(
         crate::fleet::guided::guided(&router, &model.automaton, &mut accept, &mut |w| {
             emit(w, bound, Planner::Guided)
         });
+    }
+    // The bound at the start, within the limits, for the cheapest plan.
+    if known.is_none() {
+        let start = crate::exact::engines::start_bound_within(mission, model, spec, Some(limits));
+        let best = cheapest.borrow_mut().take();
+        if let (Some(b), Some((w, by))) = (start, best) {
+            emit(&w, b, by);
+        }
     }
     Ok(())
 }

@@ -41,6 +41,17 @@ pub(crate) fn start_bound(
     model: &TaskModel,
     spec: &TeamSpec<'_>,
 ) -> Option<u128> {
+    start_bound_within(mission, model, spec, None)
+}
+
+/// [`start_bound`], stopping with `limits` when given: 0 when one is
+/// reached before the bound is known.
+pub(crate) fn start_bound_within(
+    mission: &Mission,
+    model: &TaskModel,
+    spec: &TeamSpec<'_>,
+    limits: Option<&limits::Limits>,
+) -> Option<u128> {
     let ba = &model.automaton;
     let mut h = heuristic::Heuristic::new(
         spec,
@@ -48,6 +59,9 @@ pub(crate) fn start_bound(
         &model.atom_regions,
         mission.objective.suffix_weight,
     );
+    if let Some(l) = limits {
+        h.set_limits(l.clone());
+    }
     if mission.robots.len() > MAX_TEAM {
         h.set_exhaustive();
     }

@@ -143,8 +143,9 @@ pub(crate) fn lassos(ba: &Buchi, starts: &[usize]) -> Vec<Lasso> {
                     add(dist[a] + weight(e.label), lasso, &mut out);
                 }
             }
-            // The cheapest cycle through other states: from each edge out.
-            let mut best: Option<(u32, Vec<Step>)> = None;
+            // Cycles through other states: the cheapest from each edge out
+            // (a cheap one may pass states without a self-loop, where the
+            // team has one move only, and fail where a dearer one holds).
             for e in &state.edges {
                 let t = e.target.index();
                 if t == a {
@@ -155,20 +156,15 @@ pub(crate) fn lassos(ba: &Buchi, starts: &[usize]) -> Vec<Lasso> {
                     continue;
                 }
                 let w = weight(e.label) + back[a];
-                if best.as_ref().is_none_or(|(b, _)| w < *b) {
-                    let mut cycle = vec![Step {
-                        from: a,
-                        label: e.label,
-                        to: t,
-                    }];
-                    cycle.extend(steps_to(&back_via, a, &[t]));
-                    best = Some((w, cycle));
-                }
-            }
-            if let Some((w, cycle)) = best {
+                let mut cycle = vec![Step {
+                    from: a,
+                    label: e.label,
+                    to: t,
+                }];
+                cycle.extend(steps_to(&back_via, a, &[t]));
                 let lasso = Lasso {
                     start,
-                    prefix,
+                    prefix: prefix.clone(),
                     cycle,
                 };
                 add(dist[a] + w, lasso, &mut out);

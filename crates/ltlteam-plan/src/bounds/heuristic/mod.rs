@@ -140,6 +140,9 @@ pub struct Heuristic {
     /// automaton state: the bound depends on these alone, and the partial
     /// steps of different states often meet in one configuration.
     prefix_memo: FxHashMap<u128, Option<(u64, u32)>>,
+    /// The run's limits, when the bounds stop with them (a bound cut
+    /// short is 0, which holds).
+    limits: Option<crate::limits::Limits>,
     /// Bits per region in a memo key; `None` when a key does not fit.
     memo_bits: Option<u32>,
     memo_scratch: Vec<u16>,
@@ -386,6 +389,7 @@ impl Heuristic {
             closed: Vec::new(),
             alone_costs: Vec::new(),
             prefix_memo: FxHashMap::default(),
+            limits: None,
             memo_bits: {
                 let bits = usize::BITS - env.regions.len().max(1).leading_zeros();
                 (n as u32 * bits + 32 <= 128).then_some(bits)
@@ -400,6 +404,12 @@ impl Heuristic {
     /// Splits demand sets of up to 12 atoms exactly (the default is 6): a
     /// stronger bound, for one that is computed once (thousands of times
     /// dearer per call for the largest sets).
+    /// Stops the prefix bounds with `limits`: once one is reached, a
+    /// bound not yet computed is 0 (it holds, and says nothing).
+    pub fn set_limits(&mut self, limits: crate::limits::Limits) {
+        self.limits = Some(limits);
+    }
+
     pub fn set_exhaustive(&mut self) {
         self.dp_atoms = MAX_EXHAUSTIVE;
         self.dp_items = MAX_EXHAUSTIVE;
@@ -531,6 +541,13 @@ impl Heuristic {
         let mut best = INF;
         let mut steps = u32::MAX;
         for (demand, cycle) in lassos {
+            if self
+                .limits
+                .as_ref()
+                .is_some_and(|l| l.reached(0, 0).is_some())
+            {
+                return Some((0, 0));
+            }
             best = best.min(self.lasso_bound(demand, *cycle));
             steps = steps.min(self.demand_steps(std::slice::from_ref(demand)));
             if best == 0 {
