@@ -106,6 +106,29 @@ fn written_plans_verify_and_tampered_ones_do_not() {
         "{}",
         text(&out.stdout)
     );
+    // The same verdict as JSON, and the valid one with its costs.
+    let out = ltlteam(&["verify", "--json", &case_study(), plan.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(j["schema"], "ltlteam/verification/v1");
+    assert_eq!(j["valid"], false);
+    assert!(
+        j["message"].as_str().unwrap().contains("not adjacent"),
+        "{j}"
+    );
+    assert!(j["cost"].is_null());
+    let out = ltlteam(&[
+        "verify",
+        "--json",
+        &case_study(),
+        weighted.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(
+        (j["valid"].clone(), j["cost"]["objective"].clone()),
+        (true.into(), 22.into())
+    );
     // Lie about the cost.
     let mut bad = v;
     bad["cost"]["prefix"] = 17.into();

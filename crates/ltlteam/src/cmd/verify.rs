@@ -12,6 +12,9 @@ pub struct VerifyArgs {
     mission: PathBuf,
     /// The plan file (JSON, schema ltlteam/plan/v1).
     plan: PathBuf,
+    /// Print the verdict as JSON (schema ltlteam/verification/v1)
+    #[arg(long)]
+    json: bool,
 }
 
 /// Reads a mission and a plan file, with messages that point into them.
@@ -43,23 +46,37 @@ pub fn run(args: VerifyArgs) -> u8 {
             return 2;
         }
     };
-    match session::verify_document(&loaded.mission, &doc) {
+    let (code, line, cost) = match session::verify_document(&loaded.mission, &doc) {
         Err(e) => {
             eprintln!("error: {}: {e}", args.plan.display());
-            2
+            return 2;
         }
         Ok(session::Verdict::Holds(r)) => {
-            outln!(
+            let line = format!(
                 "valid: prefix cost {}, suffix cost {}, objective {}",
                 message::thousandths(r.prefix_cost as u128),
                 message::thousandths(r.suffix_cost as u128),
                 message::millionths(r.objective)
             );
-            0
+            let cost = serde_json::json!({
+                "prefix": ltlteam::document::Thousandths(r.prefix_cost as u128),
+                "suffix": ltlteam::document::Thousandths(r.suffix_cost as u128),
+                "objective": ltlteam::document::Millionths(r.objective),
+            });
+            (0, line, Some(cost))
         }
-        Ok(session::Verdict::Fails(e)) => {
-            outln!("invalid: {e}");
-            1
-        }
+        Ok(session::Verdict::Fails(e)) => (1, format!("invalid: {e}"), None),
+    };
+    if args.json {
+        let doc = serde_json::json!({
+            "schema": "ltlteam/verification/v1",
+            "valid": code == 0,
+            "message": line,
+            "cost": cost,
+        });
+        outln!("{doc}");
+    } else {
+        outln!("{line}");
     }
+    code
 }
