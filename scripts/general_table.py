@@ -41,6 +41,9 @@ def run(binary, mission, limit):
         objective=cost.get("objective"),
         bound=d.get("lower_bound"),
         reason=d.get("reason", "")[:80],
+        by=imp[-1].get("by", "") if imp else ("exact" if cost else ""),
+        monotone=all(b["lower_bound"] >= a["lower_bound"] for a, b in zip(imp, imp[1:]))
+        and (d.get("lower_bound") is None or not imp or d["lower_bound"] >= imp[-1]["lower_bound"]),
     )
     return row
 
@@ -59,7 +62,7 @@ def main():
     rows = []
     work = tempfile.mkdtemp(prefix="general-")
     out = open(a.out, "w") if a.out else None
-    cols = ["map", "n", "template", "seed", "status", "rc", "first", "objective", "bound", "wall", "rss_mb", "reason"]
+    cols = ["map", "n", "template", "seed", "status", "rc", "first", "objective", "bound", "wall", "rss_mb", "by", "monotone", "reason"]
     if out:
         out.write("\t".join(cols) + "\n")
     for m in a.maps.split(","):
@@ -100,6 +103,11 @@ def summary(rows, limit):
     for t in sorted({r["template"] for r in rows}):
         print(f"{t}\t" + stats([r for r in rows if r["template"] == t]))
     print("all\t" + stats(rows))
+    by = {}
+    for r in rows:
+        by[r.get("by") or "none"] = by.get(r.get("by") or "none", 0) + 1
+    print("the answer's planner: " + ", ".join(f"{k} {v}" for k, v in sorted(by.items())))
+    print("bounds that went down: " + str(sum(1 for r in rows if r.get("monotone") is False)))
 
 
 if __name__ == "__main__":

@@ -22,29 +22,52 @@ def _fail(items: List[str]) -> Dict[str, float]:
 
 
 def main(argv: Optional[List[str]] = None) -> int:
-    parser = argparse.ArgumentParser(prog="ltlteam-ros", description=__doc__)
+    parser = argparse.ArgumentParser(
+        prog="ltlteam-ros",
+        description="ROS 2 nodes for ltlteam: sim (a kinematic simulator of the team), "
+        "execute (goals by the plan's schedule, progress, revision when a region is "
+        "blocked or a robot stops) and demo (all of it on one mission). See docs/ros2.md.",
+    )
     sub = parser.add_subparsers(dest="command", required=True)
-    sim = sub.add_parser("sim", help="a kinematic simulator of the team")
-    sim.add_argument("mission")
-    sim.add_argument("--speed", type=float, default=1.0, metavar="M_PER_S")
-    sim.add_argument("--jitter", type=float, default=0.0, metavar="SIGMA")
-    sim.add_argument("--seed", type=int, default=0)
-    sim.add_argument("--rate", type=float, default=20.0, metavar="HZ")
+    sim = sub.add_parser("sim", help="a kinematic simulator of the team",
+                         description="Simulate the team: each robot drives to the goal poses "
+                         "it is sent and publishes its pose.")
+    sim.add_argument("mission", help="the mission file (YAML or JSON)")
+    sim.add_argument("--speed", type=float, default=1.0, metavar="M_PER_S",
+                     help="each robot's speed, map units per second (default 1)")
+    sim.add_argument("--jitter", type=float, default=0.0, metavar="SIGMA",
+                     help="relative spread of the robots' speeds, drawn per move (default 0)")
+    sim.add_argument("--seed", type=int, default=0, help="the seed of the speed draws (default 0)")
+    sim.add_argument("--rate", type=float, default=20.0, metavar="HZ",
+                     help="how often poses are published (default 20)")
     sim.add_argument("--fail", action="append", default=[], metavar="ROBOT:SECONDS",
                      help="stop a robot for good after this many seconds (repeatable)")
-    ex = sub.add_parser("execute", help="execute a plan on the team")
-    ex.add_argument("mission")
-    ex.add_argument("plan")
-    ex.add_argument("--schedule", metavar="SCHEDULE.json")
-    ex.add_argument("--lockstep", action="store_true")
-    ex.add_argument("--cycles", type=int, metavar="N")
-    ex.add_argument("--tolerance", type=float, metavar="M")
-    ex.add_argument("--lost-after", type=float, metavar="SECONDS")
-    demo = sub.add_parser("demo", help="plan, schedule, simulate and execute")
-    demo.add_argument("mission")
-    demo.add_argument("--cycles", type=int, default=2, metavar="N")
-    demo.add_argument("--speed", type=float, default=1.0, metavar="M_PER_S")
-    demo.add_argument("--jitter", type=float, default=0.3, metavar="SIGMA")
+    ex = sub.add_parser("execute", help="execute a plan on the team",
+                        description="Send each robot its next goal pose as the schedule allows, "
+                        "report progress, and revise the plan when a region is blocked on "
+                        "/ltlteam/blocked or a robot stops.")
+    ex.add_argument("mission", help="the mission file (YAML or JSON)")
+    ex.add_argument("plan", help="the plan (JSON, as ltlteam plan -o writes it)")
+    ex.add_argument("--schedule", metavar="SCHEDULE.json",
+                    help="the schedule to follow (default: the minimal one, made from the plan)")
+    ex.add_argument("--lockstep", action="store_true",
+                    help="move the team step by step, everyone waiting for the slowest")
+    ex.add_argument("--cycles", type=int, metavar="N",
+                    help="stop after N rounds of the plan's cycle (default: run until stopped)")
+    ex.add_argument("--tolerance", type=float, metavar="M",
+                    help="how near a goal counts as arrived, map units (default: a tenth of the spacing of the region points)")
+    ex.add_argument("--lost-after", type=float, metavar="SECONDS",
+                    help="a robot that does not move for this long while it has a goal is lost, and the plan is revised without it (default: never)")
+    demo = sub.add_parser("demo", help="plan, schedule, simulate and execute",
+                          description="Plan the mission, then run the simulator and the executor "
+                          "on it for a few cycles, and report.")
+    demo.add_argument("mission", help="the mission file (YAML or JSON)")
+    demo.add_argument("--cycles", type=int, default=2, metavar="N",
+                      help="rounds of the plan's cycle to execute (default 2)")
+    demo.add_argument("--speed", type=float, default=1.0, metavar="M_PER_S",
+                      help="each robot's speed, map units per second (default 1)")
+    demo.add_argument("--jitter", type=float, default=0.3, metavar="SIGMA",
+                      help="relative spread of the robots' speeds (default 0.3)")
     args = parser.parse_args(argv)
     if args.command == "sim":
         from . import sim as s

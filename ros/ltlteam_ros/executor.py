@@ -84,6 +84,10 @@ class Executor(Node):
         self.exit_code: Optional[int] = None
         self.reason = ""
         self.events = 0
+        # The last round of the cycle the whole team has been through, said
+        # once each.
+        self.rounds_said = 0
+        self.began = time.monotonic()
         self.revisions: List[dict] = []
         self.pending_blocks: List[str] = []
         self.pending_lost: Set[str] = set()
@@ -322,6 +326,13 @@ class Executor(Node):
             "revisions": len(self.revisions),
         }
         self.progress_pub.publish(String(data=json.dumps(doc)))
+        rounds = min(x["cycle"] for x in robots.values())
+        if rounds > self.rounds_said:
+            self.rounds_said = rounds
+            self.get_logger().info(
+                f"the team is through round {rounds} of the cycle: {self.events} arrivals, "
+                f"{len(self.revisions)} revisions, {time.monotonic() - self.began:.1f} s"
+            )
 
     # Revision.
 
@@ -490,6 +501,10 @@ def run(
             schedule = json.load(f)
     rclpy.init()
     node = Executor(mission, plan, schedule, lockstep, cycles, tolerance, lost_after)
+    kind = "lockstep" if lockstep else ("the given schedule" if schedule is not None else "the minimal schedule")
+    rounds = f"{cycles} rounds of the cycle" if cycles is not None else "until stopped (Ctrl-C)"
+    print(f"executing {plan_path} for {len(mission.robots)} robots by {kind}, {rounds}: "
+          f"goals on /<robot>/goal_pose, progress on /ltlteam/progress", flush=True)
     try:
         while rclpy.ok() and node.exit_code is None:
             rclpy.spin_once(node, timeout_sec=0.05)
@@ -498,6 +513,9 @@ def run(
     code = node.exit_code if node.exit_code is not None else 0
     if code == 1:
         print(f"error: {node.reason}", file=sys.stderr)
+    else:
+        print(f"{node.events} arrivals, {len(node.revisions)} revisions in "
+              f"{time.monotonic() - node.began:.1f} s; exit {code}", flush=True)
     # Let the last messages go out.
     end = time.monotonic() + 0.3
     while rclpy.ok() and time.monotonic() < end:

@@ -100,6 +100,9 @@ def run(mission_path: str, speed: float, jitter: float, seed: int, rate: float, 
     mission = ltlteam.Mission.load(mission_path)
     rclpy.init()
     node = Simulator(mission, speed=speed, jitter=jitter, seed=seed, rate=rate, fail=fail)
+    print(f"simulating {len(mission.robots)} robots of {mission_path} at {speed} per second: "
+          f"poses on /<robot>/pose at {rate:g} Hz, goals taken on /<robot>/goal_pose; Ctrl-C stops",
+          flush=True)
     try:
         rclpy.spin(node)
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
