@@ -984,3 +984,47 @@ fn revise_takes_no_automaton() {
     assert_eq!(out.status.code(), Some(2));
     assert!(text(&out.stderr).contains("unexpected argument '--automaton'"));
 }
+
+#[test]
+fn output_files_are_written_and_said_so() {
+    // `-o` writes the document; the command says what it wrote (as `plan
+    // -o` still prints its table).
+    let dir = std::env::temp_dir().join(format!("ltlteam-said-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let plan = dir.join("plan.json");
+    let out = ltlteam(&["plan", &case_study(), "-q", "-o", plan.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(text(&out.stdout).contains("objective 18"));
+    let schedule = dir.join("schedule.json");
+    let out = ltlteam(&[
+        "schedule",
+        &case_study(),
+        plan.to_str().unwrap(),
+        "-o",
+        schedule.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let said = text(&out.stdout);
+    assert!(
+        said.starts_with("wrote ") && said.contains("a minimal schedule"),
+        "{said}"
+    );
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&schedule).unwrap()).unwrap();
+    assert_eq!(doc["schema"], "ltlteam/schedule/v1");
+    let svg = dir.join("plan.svg");
+    let out = ltlteam(&[
+        "render",
+        &case_study(),
+        plan.to_str().unwrap(),
+        "-o",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(
+        text(&out.stdout).contains("a picture of the plan"),
+        "{}",
+        text(&out.stdout)
+    );
+    assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
+}

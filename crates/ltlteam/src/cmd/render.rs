@@ -133,7 +133,19 @@ pub fn run(args: RenderArgs) -> u8 {
     };
     match picture {
         Ok(s) => match std::fs::write(&args.output, s) {
-            Ok(()) => 0,
+            Ok(()) => {
+                let what = match ext {
+                    "svg" => "a picture of the plan",
+                    "html" | "htm" => "an animated page of the plan",
+                    _ => "each robot's waypoints",
+                };
+                outln!(
+                    "wrote {}: {what} ({} robots)",
+                    args.output.display(),
+                    mission.robots.len()
+                );
+                0
+            }
             Err(e) => {
                 eprintln!("error: cannot write {}: {e}", args.output.display());
                 2

@@ -15,7 +15,7 @@ pub struct ScheduleArgs {
     /// The plan file (JSON, schema ltlteam/plan/v1).
     plan: PathBuf,
     /// Write the schedule here (JSON, schema ltlteam/schedule/v1) instead
-    /// of printing it.
+    /// of printing it; a line says what was written.
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     output: Option<PathBuf>,
     /// Write the lockstep schedule (every step joined and ordered) instead
@@ -83,6 +83,14 @@ pub fn run_schedule(args: ScheduleArgs) -> u8 {
                 eprintln!("error: cannot write {}: {e}", path.display());
                 return 2;
             }
+            // As `plan -o` and `render -o` do: the file, and a word on it.
+            let kind = if args.lockstep { "lockstep" } else { "minimal" };
+            outln!(
+                "wrote {}: a {kind} schedule, {} orderings and {} moves made together",
+                path.display(),
+                schedule.before.len(),
+                schedule.together.len()
+            );
         }
         None => out!("{text}"),
     }
