@@ -51,4 +51,6 @@ pub use model::task::{negated_task_model, task_model, TaskModel};
 pub use outcome::{
     Engine, Improvement, Options, Outcome, Plan, PlanError, Planner, Stats, MAX_TEAM,
 };
-pub use pipeline::{guided_plans, plan, plan_with_progress, satisfying_starts, start_lower_bound};
+pub use pipeline::{
+    forbidden_regions, guided_plans, plan, plan_with_progress, satisfying_starts, start_lower_bound,
+};

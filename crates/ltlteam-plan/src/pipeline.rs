@@ -320,6 +320,35 @@ fn exact_search(
     team_run(run, stats, progress, outcome)
 }
 
+/// The regions the task lets no robot into, ever (its `G !a` parts, as
+/// the task's automaton reads them; for a task of visits past an
+/// automaton, its `G !a`), by index: regions some class could enter.
+/// Empty when the task cannot be translated.
+pub fn forbidden_regions(mission: &Mission) -> Vec<usize> {
+    let n = mission.environment.regions.len();
+    let enterable = |r: usize| mission.classes.iter().any(|c| c.regions[r]);
+    let facts = Facts::new(mission, &Options::default());
+    if strategy::without_automaton(&facts).is_some() {
+        let v = facts.visits.as_ref().expect("a task of visits");
+        let mut out: Vec<usize> = v
+            .never
+            .iter()
+            .filter(|a| matches!(a.who, crate::model::atoms::Who::Anyone))
+            .flat_map(|a| a.regions.iter().copied())
+            .filter(|&r| enterable(r))
+            .collect();
+        out.sort_unstable();
+        out.dedup();
+        return out;
+    }
+    let Ok(model) = task_model(mission, None) else {
+        return Vec::new();
+    };
+    let spec = model.team(mission);
+    let allowed = crate::bounds::heuristic::allowed_regions(&model.automaton, &spec);
+    (0..n).filter(|&r| !allowed[r] && enterable(r)).collect()
+}
+
 /// The general planner's plans alone ([`crate::fleet::guided`]), each
 /// verified and cheaper than the one before: the walks of the task
 /// automaton's lassos, for comparing it with the other planners on the

@@ -803,7 +803,8 @@ fn verify(py: Python<'_>, mission: &NativeMission, plan: &str) -> PyResult<Strin
 fn drawing(mission: &NativeMission, plan: &str) -> PyResult<ltlteam::render::Drawing> {
     let doc = read_document(plan)?;
     session::require_valid(&mission.loaded.mission, &doc).map_err(value_error)?;
-    doc.to_drawing().map_err(PyValueError::new_err)
+    doc.to_drawing(&mission.loaded.mission)
+        .map_err(PyValueError::new_err)
 }
 
 /// The plan drawn over its workspace, as SVG.

@@ -36,6 +36,8 @@ pub struct Drawing {
     pub blocked: Vec<String>,
     /// Passages closed by a revision (crossed out).
     pub closed: Vec<[String; 2]>,
+    /// Regions the task forbids everyone (hatched).
+    pub forbidden: Vec<String>,
 }
 
 /// The Okabe–Ito palette, safe for colour-blind readers.

@@ -4,6 +4,13 @@
 
 use crate::canvas::Canvas;
 use crate::{escape, robot_colour, robot_label, Drawing, MARGIN, PALETTE, WIDTH};
+
+/// Teams of more robots are drawn thin, without step numbers, with one
+/// legend line.
+const LARGE_TEAM: usize = 12;
+
+/// Maps of more regions have their names in the regions' titles only.
+const MANY_REGIONS: usize = 400;
 use ltlteam_env::Mission;
 use std::fmt::Write;
 
@@ -23,6 +30,18 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
         out,
         r##"<rect width="100%" height="100%" fill="#ffffff"/>"##
     );
+    // The hatching of regions the task forbids.
+    let _ = writeln!(
+        out,
+        r##"<defs><pattern id="forbidden" width="8" height="8" patternUnits="userSpaceOnUse" patternTransform="rotate(45)"><rect width="8" height="8" fill="#f3d6d6"/><path d="M0,0 L0,8" stroke="#b03030" stroke-width="2.5"/></pattern></defs>"##
+    );
+    let forbidden: Vec<usize> = drawing
+        .forbidden
+        .iter()
+        .map(|q| index(q))
+        .collect::<Result<_, _>>()?;
+    // A large team: thin paths, no step numbers, one legend line.
+    let large = drawing.robots.len() > LARGE_TEAM;
     // Regions, coloured by their first group.
     let group_colour = |r: usize| -> Option<&str> {
         env.groups
@@ -30,10 +49,22 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
             .position(|g| g.regions.iter().any(|x| x.index() == r))
             .map(|i| PALETTE[(i + 4) % PALETTE.len()])
     };
+    // A map of many regions (a grid map's cells): light borders, and the
+    // names in the regions' titles only.
+    let many = shapes.len() > MANY_REGIONS;
+    let (border, border_width) = if many {
+        ("#d0d0d0", "0.4")
+    } else {
+        ("#555555", "1")
+    };
     let _ = writeln!(out, r#"<g id="regions">"#);
     for (i, shape) in shapes.iter().enumerate() {
-        let fill = group_colour(i).unwrap_or("#eeeeee");
-        let opacity = if group_colour(i).is_some() {
+        let fill = if forbidden.contains(&i) {
+            "url(#forbidden)"
+        } else {
+            group_colour(i).unwrap_or("#eeeeee")
+        };
+        let opacity = if group_colour(i).is_some() && !forbidden.contains(&i) {
             "0.45"
         } else {
             "1"
@@ -47,7 +78,7 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
                     .collect();
                 let _ = writeln!(
                     out,
-                    r##"<polygon points="{}" fill="{fill}" fill-opacity="{opacity}" stroke="#555555" stroke-width="1"><title>{}</title></polygon>"##,
+                    r##"<polygon points="{}" fill="{fill}" fill-opacity="{opacity}" stroke="{border}" stroke-width="{border_width}"><title>{}</title></polygon>"##,
                     pts.join(" "),
                     escape(&env.regions[i].name)
                 );
@@ -75,7 +106,7 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
     }
     // Labels sit above the centre, clear of the step markers drawn there.
     let font = if shapes.len() > 150 { 8 } else { 12 };
-    for (i, shape) in shapes.iter().enumerate() {
+    for (i, shape) in shapes.iter().enumerate().filter(|_| !many) {
         let (x, y) = px(shape.centre);
         let _ = writeln!(
             out,
@@ -136,10 +167,16 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
     // Paths: prefix solid, suffix dashed, and back to the suffix's start.
     let configs: Vec<&Vec<String>> = drawing.prefix.iter().chain(&drawing.suffix).collect();
     let p = drawing.prefix.len();
+    let (width, dots) = if large { (1.5, 2.5) } else { (3.0, 7.0) };
     for (r, name) in drawing.robots.iter().enumerate() {
         let colour = robot_colour(mission, drawing, r);
-        // Offset each robot a little so that shared corridors stay readable.
-        let off = (r as f64 - (drawing.robots.len() as f64 - 1.0) / 2.0) * 4.0;
+        // Offset each robot a little so that shared corridors stay readable
+        // (a large team's within a few pixels).
+        let off = if large {
+            ((r % 5) as f64 - 2.0) * 1.5
+        } else {
+            (r as f64 - (drawing.robots.len() as f64 - 1.0) / 2.0) * 4.0
+        };
         let mut pts = Vec::new();
         for c in &configs {
             let i = index(c.get(r).ok_or("a configuration lists too few regions")?)?;
@@ -153,11 +190,17 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
                 .collect::<Vec<_>>()
                 .join(" ")
         };
-        let _ = writeln!(out, r#"<g id="robot-{}">"#, escape(name));
+        let _ = writeln!(
+            out,
+            r#"<g id="robot-{}"{}><title>{}</title>"#,
+            escape(name),
+            if large { r#" opacity="0.7""# } else { "" },
+            escape(name)
+        );
         if p > 0 {
             let _ = writeln!(
                 out,
-                r#"<polyline points="{}" fill="none" stroke="{colour}" stroke-width="3" stroke-linejoin="round"/>"#,
+                r#"<polyline points="{}" fill="none" stroke="{colour}" stroke-width="{width}" stroke-linejoin="round"/>"#,
                 line(0, p.min(pts.len() - 1))
             );
         }
@@ -166,35 +209,92 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
         cycle.push_str(&format!(" {x0:.1},{y0:.1}"));
         let _ = writeln!(
             out,
-            r#"<polyline points="{cycle}" fill="none" stroke="{colour}" stroke-width="3" stroke-dasharray="8 5" stroke-linejoin="round"/>"#
+            r#"<polyline points="{cycle}" fill="none" stroke="{colour}" stroke-width="{width}" stroke-dasharray="8 5" stroke-linejoin="round"/>"#
         );
-        for (k, &(x, y)) in pts.iter().enumerate() {
+        if large {
+            // The start only: a dot.
+            let (x, y) = pts[0];
             let _ = writeln!(
                 out,
-                r##"<circle cx="{x:.1}" cy="{y:.1}" r="7" fill="{colour}"/><text x="{x:.1}" y="{:.1}" font-size="9" text-anchor="middle" fill="#ffffff">{k}</text>"##,
-                y + 3.0
+                r#"<circle cx="{x:.1}" cy="{y:.1}" r="{dots}" fill="{colour}"/>"#
             );
+        } else {
+            // Step numbers below the centre, clear of the region's label
+            // above it.
+            for (k, &(x, y)) in pts.iter().enumerate() {
+                let _ = writeln!(
+                    out,
+                    r##"<circle cx="{x:.1}" cy="{:.1}" r="{dots}" fill="{colour}"/><text x="{x:.1}" y="{:.1}" font-size="9" text-anchor="middle" fill="#ffffff">{k}</text>"##,
+                    y + 4.0,
+                    y + 7.0
+                );
+            }
         }
         let _ = writeln!(out, "</g>");
     }
-    // Legend.
+    // Legend: the robots (a large team's classes, or its size), the
+    // groups' colours, the hatching, and how paths are drawn.
     let mut x = MARGIN;
     let y = height - 16.0;
-    for r in 0..drawing.robots.len() {
-        let colour = robot_colour(mission, drawing, r);
-        let name = robot_label(mission, drawing, r);
+    let swatch = |out: &mut String, x: &mut f64, fill: &str, label: &str| {
         let _ = writeln!(
             out,
-            r##"<rect x="{x:.1}" y="{:.1}" width="14" height="14" fill="{colour}"/><text x="{:.1}" y="{y:.1}" font-size="13" fill="#222222">{}</text>"##,
+            r##"<rect x="{:.1}" y="{:.1}" width="14" height="14" fill="{fill}" stroke="#888888" stroke-width="0.5"/><text x="{:.1}" y="{y:.1}" font-size="13" fill="#222222">{}</text>"##,
+            *x,
             y - 12.0,
-            x + 18.0,
-            escape(&name)
+            *x + 18.0,
+            escape(label)
         );
-        x += 30.0 + 8.0 * name.chars().count() as f64;
+        *x += 30.0 + 7.5 * label.chars().count() as f64;
+    };
+    if !large {
+        for r in 0..drawing.robots.len() {
+            let colour = robot_colour(mission, drawing, r);
+            swatch(&mut out, &mut x, colour, &robot_label(mission, drawing, r));
+        }
+    } else if mission.declares_classes {
+        for (c, class) in mission.classes.iter().enumerate() {
+            let count = mission
+                .robots
+                .iter()
+                .filter(|r| r.class.index() == c)
+                .count();
+            let label = format!("{} ({count} robots)", class.name);
+            swatch(&mut out, &mut x, PALETTE[c % PALETTE.len()], &label);
+        }
+    } else {
+        let label = format!("{} robots (colours repeat)", drawing.robots.len());
+        swatch(&mut out, &mut x, PALETTE[0], &label);
     }
+    // At most a few groups: the regions' titles name the rest.
+    const GROUPS_SHOWN: usize = 4;
+    for (i, g) in env.groups.iter().enumerate().take(GROUPS_SHOWN) {
+        swatch(
+            &mut out,
+            &mut x,
+            PALETTE[(i + 4) % PALETTE.len()],
+            &format!("group {}", g.name),
+        );
+    }
+    if env.groups.len() > GROUPS_SHOWN {
+        let more = format!("+{} groups", env.groups.len() - GROUPS_SHOWN);
+        let _ = writeln!(
+            out,
+            r##"<text x="{x:.1}" y="{y:.1}" font-size="13" fill="#222222">{more}</text>"##
+        );
+        x += 20.0 + 7.5 * more.len() as f64;
+    }
+    if !forbidden.is_empty() {
+        swatch(&mut out, &mut x, "url(#forbidden)", "forbidden by the task");
+    }
+    let steps = if large {
+        "dots: starts"
+    } else {
+        "numbers are steps"
+    };
     let _ = writeln!(
         out,
-        r##"<text x="{x:.1}" y="{y:.1}" font-size="13" fill="#222222">solid: prefix, dashed: suffix (repeated); numbers are steps{}</text>"##,
+        r##"<text x="{x:.1}" y="{y:.1}" font-size="13" fill="#222222">solid: prefix, dashed: suffix (repeated); {steps}{}</text>"##,
         if drawing.history.is_empty() {
             ""
         } else {

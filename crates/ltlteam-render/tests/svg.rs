@@ -145,3 +145,68 @@ fn golden_picture_of_the_papers_plan() {
         "the picture changed; review it and bless it with LTLTEAM_BLESS=1"
     );
 }
+
+#[test]
+fn forbidden_regions_are_hatched_and_named_in_the_legend() {
+    let m = case_study();
+    let d = Drawing {
+        robots: vec!["R1".into(), "R2".into()],
+        prefix: names(&[&["q1", "q3"]]),
+        suffix: names(&[&["q5", "q8"], &["q6", "q8"]]),
+        forbidden: vec!["q4".into(), "q7".into(), "q9".into()],
+        ..Default::default()
+    };
+    let s = svg(&m, &d).unwrap();
+    // Three regions and the legend's swatch.
+    assert_eq!(s.matches("fill=\"url(#forbidden)\"").count(), 4);
+    assert!(s.contains("forbidden by the task"));
+    let unknown = Drawing {
+        forbidden: vec!["q99".into()],
+        ..d
+    };
+    assert!(svg(&m, &unknown).unwrap_err().contains("q99"));
+}
+
+#[test]
+fn a_large_team_is_drawn_thin_without_step_numbers() {
+    // 30 robots on a 6 x 6 grid, each one step to the right and back.
+    let k = 6;
+    let cell = |x: usize, y: usize| format!("c{x}_{y}");
+    let mut regions = Vec::new();
+    let mut edges = Vec::new();
+    for y in 0..k {
+        for x in 0..k {
+            regions.push(cell(x, y));
+            if x + 1 < k {
+                edges.push(format!("[{}, {}]", cell(x, y), cell(x + 1, y)));
+            }
+            if y + 1 < k {
+                edges.push(format!("[{}, {}]", cell(x, y), cell(x, y + 1)));
+            }
+        }
+    }
+    let n = 30;
+    let robots: String = (0..n)
+        .map(|i| format!("  - {{name: R{i}, start: {}}}\n", cell(i % 5, i / 5)))
+        .collect();
+    let m = parse_mission(&format!(
+        "environment:\n  regions: [{}]\n  edges: [{}]\nrobots:\n{robots}task: \"G F c5_0\"\n",
+        regions.join(", "),
+        edges.join(", ")
+    ))
+    .unwrap();
+    let at = |dx: usize| -> Vec<String> { (0..n).map(|i| cell(i % 5 + dx, i / 5)).collect() };
+    let d = Drawing {
+        robots: (0..n).map(|i| format!("R{i}")).collect(),
+        prefix: vec![at(0)],
+        suffix: vec![at(1), at(0)],
+        ..Default::default()
+    };
+    let s = svg(&m, &d).unwrap();
+    assert!(s.contains("30 robots (colours repeat)"), "one legend line");
+    assert!(!s.contains(">R29</text>"), "no legend entry per robot");
+    // No step numbers: 36 region markers are polygons-free circles, plus
+    // one start dot per robot.
+    assert_eq!(s.matches("<circle cx").count(), 36 + n);
+    assert!(s.contains("stroke-width=\"1.5\""));
+}

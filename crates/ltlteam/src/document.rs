@@ -704,17 +704,24 @@ impl PlanDocument {
         Ok(())
     }
 
-    /// What `render` draws: the robots and their configurations.
-    pub fn to_drawing(&self) -> Result<ltlteam_render::Drawing, String> {
+    /// What `render` draws of the plan for `mission`: the robots and
+    /// their configurations, what a revision closed, and the regions the
+    /// task forbids.
+    pub fn to_drawing(&self, mission: &Mission) -> Result<ltlteam_render::Drawing, String> {
         self.check_fields()?;
         let (prefix, suffix) = self.lists()?;
         if suffix.is_empty() {
             return Err("the plan has an empty suffix: nothing to draw".into());
         }
+        let env = &mission.environment;
         let mut drawing = ltlteam_render::Drawing {
             robots: self.robots.clone(),
             prefix,
             suffix,
+            forbidden: ltlteam_plan::forbidden_regions(mission)
+                .into_iter()
+                .map(|r| env.regions[r].name.clone())
+                .collect(),
             ..Default::default()
         };
         if let Some(r) = &self.revision {

@@ -82,7 +82,7 @@ pub fn run(args: RenderArgs) -> u8 {
         eprintln!("error: {}: {e}", args.plan.display());
         return 2;
     }
-    let drawing = match doc.to_drawing() {
+    let drawing = match doc.to_drawing(mission) {
         Ok(d) => d,
         Err(e) => {
             eprintln!("error: {}: {e}", args.plan.display());
