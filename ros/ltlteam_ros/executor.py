@@ -90,6 +90,8 @@ class Executor(Node):
         self.began = time.monotonic()
         self.revisions: List[dict] = []
         self.pending_blocks: List[str] = []
+        # Regions blocked by the revisions so far.
+        self.blocked: Set[str] = set()
         self.pending_lost: Set[str] = set()
         self.revising = False
         self.listening = False
@@ -161,6 +163,10 @@ class Executor(Node):
         region = msg.data.strip()
         if region not in self.mission.regions:
             self.get_logger().error(f"/ltlteam/blocked: no region '{region}' in the mission; ignored")
+            return
+        # The same region again (a repeated message): one revision.
+        if region in self.blocked or region in self.pending_blocks:
+            self.get_logger().info(f"/ltlteam/blocked: {region} is blocked already; ignored")
             return
         self.pending_blocks.append(region)
 
@@ -271,6 +277,26 @@ class Executor(Node):
             for j in batch:
                 self._go(j)
                 started.add(j)
+        # Nobody moving and nobody started: a rotation waits on itself.
+        if not started and all(r.target is None for r in self.robots if not r.lost):
+            self._rotate()
+
+    def _rotate(self) -> bool:
+        """Moves robots that rotate in one step (each into the region the
+        next one leaves) together: one at a time, none would ever find its
+        region free. Whether some did."""
+        s = self.schedule
+        ready = [i for i in range(len(self.robots)) if self._ready(i)]
+        want = {i: s.region(i, self.robots[i].g + 1) for i in ready}
+        at = {r.region: j for j, r in enumerate(self.robots)}
+        ring = rotation(want, at)
+        if ring is None or not self._free(ring):
+            return False
+        names = ", ".join(self.robots[j].name for j in ring)
+        self.get_logger().info(f"{names} rotate in one step: moving them together")
+        for j in ring:
+            self._go(j)
+        return True
 
     def _free(self, batch: List[int]) -> bool:
         s = self.schedule
@@ -377,6 +403,8 @@ class Executor(Node):
             "ms": round((time.monotonic() - started) * 1e3, 3),
         }
         self.revisions.append(record)
+        if revised.suffix is not None:
+            self.blocked.update(blocks)
         self.get_logger().info(f"revised: {json.dumps(record)}")
         if revised.suffix is None:
             self._stop(f"the revision is {revised.status}: {revised.reason}")
@@ -476,6 +504,22 @@ def _marker(mid: int, ns: str, kind: int, stamp, colour) -> Marker:
     m.color.r, m.color.g, m.color.b = colour
     m.color.a = 1.0
     return m
+
+
+def rotation(want: Dict[int, str], at: Dict[str, int]) -> Optional[List[int]]:
+    """A ring of robots each wanting the region the next one stands in
+    (`want`: robot to the region it moves into; `at`: region to the robot
+    standing there), of at least three robots (two would swap, which plans
+    never do), the first found from the lowest robot; None if there is
+    none."""
+    for first in sorted(want):
+        ring, j = [], first
+        while j is not None and j in want and j not in ring:
+            ring.append(j)
+            j = at.get(want[j])
+        if j == first and len(ring) >= 3:
+            return ring
+    return None
 
 
 def run(

@@ -223,7 +223,9 @@ def test_a_blocked_region_and_a_lost_robot_are_revised(tmp_path, bus):
             "p = n.create_publisher(String, '/ltlteam/blocked', QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))\n"
             "end = time.time() + 5\n"
             "while time.time() < end and p.get_subscription_count() == 0: rclpy.spin_once(n, timeout_sec=0.05)\n"
-            f"p.publish(String(data='{blocked}')); time.sleep(0.5)\n"
+            # Three times, as a flaky sensor would: one revision.
+            f"for _ in range(3): p.publish(String(data='{blocked}')); time.sleep(0.2)\n"
+            "time.sleep(0.5)\n"
         )
         subprocess.run([sys.executable, "-c", code], env=env, check=True, timeout=30)
 
@@ -247,6 +249,24 @@ def test_a_blocked_region_and_a_lost_robot_are_revised(tmp_path, bus):
     report(run="revision", robots=2, revisions=progress[-1]["revisions"],
            events=progress[-1]["events"], seconds=round(seconds, 2),
            final={r: ws.region_of(p) for r, p in [("R1", stops[-1])]})
+
+
+def test_a_ring_of_robots_is_found_to_move_together():
+    from ltlteam_ros.executor import rotation
+
+    # R0 -> b (R1's), R1 -> c (R2's), R2 -> a (R0's): a ring of three.
+    assert rotation({0: "b", 1: "c", 2: "a"}, {"a": 0, "b": 1, "c": 2}) == [0, 1, 2]
+    # A chain that ends at a free region, and a swap of two, are no rings.
+    assert rotation({0: "b", 1: "c"}, {"a": 0, "b": 1}) is None
+    assert rotation({0: "b", 1: "a"}, {"a": 0, "b": 1}) is None
+    # A ring among others waiting.
+    assert rotation({0: "d", 1: "c", 2: "a", 3: "b"}, {"a": 0, "b": 1, "c": 2, "d": 3}) == [0, 3, 1, 2]
+
+
+def test_three_robots_rotating_at_every_step_complete_two_cycles(tmp_path, bus):
+    """Each step moves every robot into the region another leaves: the
+    executor moves them together."""
+    check_run(tmp_path, bus, HERE / "rotation3.yaml", 2, ["--speed", "2"], name="rotation of three")
 
 
 def test_twenty_robots_on_the_32x32_rung_complete_three_cycles(tmp_path, bus):
