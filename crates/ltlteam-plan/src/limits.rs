@@ -90,20 +90,32 @@ impl Limits {
             }
         }
         if let Some(m) = self.memory_bytes {
-            let used =
-                resident_bytes().map_or(bytes, |r| bytes.max(r.saturating_sub(self.base_rss)));
+            let grown = resident_bytes().map(|r| r.saturating_sub(self.base_rss));
+            let used = grown.map_or(bytes, |g| bytes.max(g));
             if used > m {
-                let size = if m >= 1 << 20 {
-                    format!("{} MiB", m >> 20)
-                } else {
-                    format!("{m} bytes")
+                let mib = |b: u64| {
+                    if b >= 1 << 20 {
+                        format!("{} MiB", b >> 20)
+                    } else {
+                        format!("{b} bytes")
+                    }
                 };
+                // Which measure passed it: the process's memory, or the
+                // search's estimate of what its states take (which may
+                // run ahead of the memory the system has given it yet).
+                let measure = match grown {
+                    Some(g) if g >= bytes => {
+                        format!("the run's resident memory ({})", mib(g))
+                    }
+                    _ => format!("the search's estimate of its states' memory ({})", mib(bytes)),
+                };
+                let size = mib(m);
                 if self.memory_implicit {
                     return Some(format!(
-                        "the run's memory passed {size}, nine tenths of the machine's memory (--memory-limit sets another limit)"
+                        "{measure} passed {size}, nine tenths of the machine's memory (--memory-limit sets another limit)"
                     ));
                 }
-                return Some(format!("the run's memory passed {size} (--memory-limit)"));
+                return Some(format!("{measure} passed {size} (--memory-limit)"));
             }
         }
         if let Some(d) = self.deadline {
