@@ -107,7 +107,10 @@ impl Limits {
                     Some(g) if g >= bytes => {
                         format!("the run's resident memory ({})", mib(g))
                     }
-                    _ => format!("the search's estimate of its states' memory ({})", mib(bytes)),
+                    _ => format!(
+                        "the search's estimate of its states' memory ({})",
+                        mib(bytes)
+                    ),
                 };
                 let size = mib(m);
                 if self.memory_implicit {

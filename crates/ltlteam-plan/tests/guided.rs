@@ -6,7 +6,9 @@
 //! - On small seeded grids, every plan it gives passes the verifier with
 //!   its claimed costs and is never cheaper than the team-run optimum of a
 //!   reference that shares no code with it (`support::team_run_optimum`);
-//!   it plans most missions the reference says are feasible.
+//!   it plans most missions the reference says are feasible; the bound at
+//!   the start (with the atoms a cycle must switch) never passes that
+//!   optimum.
 //! - On a 12 × 12 grid with 40 robots (past the explicit search), every
 //!   template gets a verified plan, and `plan` under a time limit gives it
 //!   out (a verified plan, never "no plan").
@@ -92,12 +94,25 @@ fn reference(m: &Mission) -> Option<u128> {
 #[test]
 fn small_plans_are_verified_and_never_below_the_team_run_optimum() {
     let (mut feasible, mut planned, mut optimal) = (0, 0, 0);
+    let (mut bounds_checked, mut tight) = (0, 0);
     for t in 0..TEMPLATES.len() {
         for seed in 0..6u64 {
             // Named robots need two; the pair count too.
             let n = 2 + (seed % 2) as usize;
             let m = mission(3, n, t, 1000 * t as u64 + seed);
             let optimum = reference(&m);
+            // The bound at the start (with the cycle's switched atoms)
+            // never passes the optimum.
+            if let (Some(o), Some(b)) =
+                (optimum, ltlteam_plan::start_lower_bound(&m, None).unwrap())
+            {
+                assert!(
+                    b <= o,
+                    "template {t}, seed {seed}: bound {b} above the optimum {o}"
+                );
+                bounds_checked += 1;
+                tight += usize::from(b == o);
+            }
             let plans = guided_plans(&m, &Options::default()).expect("a model");
             for w in plans.windows(2) {
                 assert!(w[1].objective < w[0].objective, "each plan cheaper");
@@ -124,7 +139,9 @@ fn small_plans_are_verified_and_never_below_the_team_run_optimum() {
             }
         }
     }
-    eprintln!("{planned} of {feasible} feasible planned, {optimal} at the optimum");
+    eprintln!(
+        "{planned} of {feasible} feasible planned, {optimal} at the optimum; {bounds_checked} bounds checked, {tight} tight"
+    );
     // Most feasible missions get a plan (3 × 3 grids are crowded: the
     // walks fail where robots must dodge each other).
     assert!(

@@ -1,8 +1,10 @@
 //! Lower bounds on the objective: the A* search's relaxation
-//! ([`heuristic`]), goals held together ([`hold_bound`]) and visits
-//! forever ([`visit_bound`]). Each is a relaxation that every team run
+//! ([`heuristic`]), goals held together ([`hold_bound`]), visits
+//! forever ([`visit_bound`]) and the atoms a cycle must switch
+//! ([`toggles`]). Each is a relaxation that every team run
 //! of the task satisfies.
 
 pub(crate) mod heuristic;
 pub mod hold_bound;
+pub(crate) mod toggles;
 pub(crate) mod visit_bound;

@@ -53,12 +53,30 @@ pub(crate) fn start_bound_within(
     limits: Option<&limits::Limits>,
 ) -> Option<u128> {
     let ba = &model.automaton;
-    let mut h = heuristic::Heuristic::new(
-        spec,
-        ba,
-        &model.atom_regions,
-        mission.objective.suffix_weight,
-    );
+    let alpha = mission.objective.suffix_weight;
+    let best = relaxed_bound(mission, model, spec, limits, alpha)?;
+    // A cycle that must switch atoms makes moves every round
+    // (`bounds::toggles`), which the relaxation (robots resting on a
+    // cycle's atoms for free) may miss. (Not added to the relaxation's
+    // bound: a robot walking between the atoms makes both at once.)
+    let cycle = crate::bounds::toggles::cycle_bound(mission, ba, &model.atoms);
+    Some(best.max(alpha as u128 * cycle as u128))
+}
+
+/// The relaxation's bound at the start under the suffix weight `alpha`:
+/// robots walk independently; its terms (the
+/// demands of the automaton's lassos split among the robots, closed tours
+/// through a cycle's atoms) hold for every team run, not only for the
+/// product's lassos, so it bounds the team-run objective too.
+fn relaxed_bound(
+    mission: &Mission,
+    model: &TaskModel,
+    spec: &TeamSpec<'_>,
+    limits: Option<&limits::Limits>,
+    alpha: u64,
+) -> Option<u128> {
+    let ba = &model.automaton;
+    let mut h = heuristic::Heuristic::new(spec, ba, &model.atom_regions, alpha);
     if let Some(l) = limits {
         h.set_limits(l.clone());
     }
@@ -74,10 +92,6 @@ pub(crate) fn start_bound_within(
             best = Some(best.map_or(bound as u128, |x| x.min(bound as u128)));
         }
     }
-    // A relaxation in which robots walk independently: its terms (the
-    // demands of the automaton's lassos split among the robots, closed
-    // tours through a cycle's atoms) hold for every team run, not only for
-    // the product's lassos, so it bounds the team-run objective too.
     best
 }
 

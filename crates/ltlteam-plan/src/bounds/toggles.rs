@@ -1,0 +1,111 @@
+//! A bound on the cycle from the atoms it must switch: an atom that no
+//! accepting cycle of the automaton keeps true throughout, nor false
+//! throughout, is made true and made false again in every round of every
+//! team run's cycle.
+//!
+//! For presence atoms (some robot in one of the atom's regions) over
+//! pairwise disjoint regions, a move makes at most one of them true (the
+//! region it enters) and at most one false (the region it leaves), so a
+//! cycle that must switch `k` of them makes at least `k` moves, each
+//! costing at least the cheapest move of any class. With `G F b & G !(a &
+//! b) & G F a` and robots standing on `a` and `b`, the bound at the start
+//! (robots independent, resting on a cycle's atoms for free) is 0, and
+//! this one 2 moves; the start bound takes the larger of the two (not
+//! their sum: a robot walking between the atoms pays both at once).
+
+use crate::model::atoms::{Atom, Who};
+use ltlteam_automata::Buchi;
+use ltlteam_env::Mission;
+
+/// Whether the automaton has an accepting cycle, reachable from its
+/// initial state, all of whose edges allow atom `p` to be `value`.
+fn cycle_keeping(ba: &Buchi, p: usize, value: bool) -> bool {
+    let bit = 1u64 << p;
+    let fits = |pos: u64, neg: u64| {
+        if value {
+            neg & bit == 0
+        } else {
+            pos & bit == 0
+        }
+    };
+    let n = ba.states.len();
+    // States reachable from the initial state (any edges), then for each
+    // accepting one whether it lies on a cycle of fitting edges.
+    let reach = |from: usize, only_fitting: bool| {
+        let mut seen = vec![false; n];
+        let mut stack = vec![from];
+        while let Some(s) = stack.pop() {
+            for e in &ba.states[s].edges {
+                let t = e.target.index();
+                if (!only_fitting || fits(e.label.pos, e.label.neg)) && !seen[t] {
+                    seen[t] = true;
+                    stack.push(t);
+                }
+            }
+        }
+        seen
+    };
+    let mut reached = reach(ba.initial.index(), false);
+    reached[ba.initial.index()] = true;
+    (0..n).any(|a| reached[a] && ba.states[a].accepting && reach(a, true)[a])
+}
+
+/// The atoms every accepting cycle switches, among the presence atoms of
+/// anyone over pairwise disjoint regions (the first of two that overlap
+/// kept).
+pub(crate) fn switched(ba: &Buchi, atoms: &[Atom]) -> Vec<usize> {
+    let mut taken: Vec<usize> = Vec::new();
+    let mut out = Vec::new();
+    for (p, atom) in atoms.iter().enumerate() {
+        let plain = atom.who == Who::Anyone && atom.at_least == 1 && !atom.is_compound();
+        if !plain || atom.regions.iter().any(|r| taken.contains(r)) {
+            continue;
+        }
+        if !cycle_keeping(ba, p, true) && !cycle_keeping(ba, p, false) {
+            taken.extend(&atom.regions);
+            out.push(p);
+        }
+    }
+    out
+}
+
+/// The least cost (thousandths) of a round of any team run's cycle: the
+/// switched atoms' count times the cheapest move of any class; 0 when
+/// none must switch.
+pub(crate) fn cycle_bound(mission: &Mission, ba: &Buchi, atoms: &[Atom]) -> u64 {
+    let k = switched(ba, atoms).len() as u64;
+    if k == 0 {
+        return 0;
+    }
+    let cheapest = mission
+        .classes
+        .iter()
+        .flat_map(|c| c.adjacency.iter().flatten().map(|&(_, cost)| cost))
+        .min()
+        .unwrap_or(0);
+    k * cheapest
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::task::task_model;
+
+    #[test]
+    fn exclusive_visits_switch_their_atoms_and_resting_ones_do_not() {
+        // `c` and `e` cannot both hold, and both must hold again and
+        // again: each switches. `a` may hold forever.
+        let m = crate::testing::five("G F c & G F e & G !(c & e) & G F a");
+        let model = task_model(&m, None).expect("a model");
+        let names: Vec<&str> = switched(&model.automaton, &model.atoms)
+            .into_iter()
+            .map(|p| model.automaton.atoms[p].as_str())
+            .collect();
+        assert_eq!(names, ["c", "e"]);
+        assert_eq!(cycle_bound(&m, &model.automaton, &model.atoms), 2000);
+        // Visits alone switch nothing: robots may rest on every one.
+        let m = crate::testing::five("G F c & G F e");
+        let model = task_model(&m, None).expect("a model");
+        assert!(switched(&model.automaton, &model.atoms).is_empty());
+    }
+}
