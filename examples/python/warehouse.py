@@ -44,7 +44,18 @@ mission = ltlteam.Mission.from_networkx(G, robots, task, groups=groups)
 mission
 
 # %%
-plan = ltlteam.plan(mission, time_limit=60)
+# The exact search proves the optimum (20 to 35 s on a 2-core machine);
+# the progress line says how far it is.
+print(f"planning {len(robots)} robots on {len(G)} cells: {task}", flush=True)
+
+
+def show(figures):
+    print(f"\r  {figures['elapsed']:.0f} s: {figures['states']} states, bound {figures['bound']}, "
+          f"best {figures['best']}", end="", flush=True)
+
+
+plan = ltlteam.plan(mission, time_limit=60, progress=show)
+print()
 print(plan)
 print("objective", plan.cost.objective, "optimal", plan.optimal)
 for step, config in enumerate(plan.prefix + plan.suffix):

@@ -39,12 +39,12 @@ pub struct Args {
     syntax: SyntaxArg,
 }
 
-/// The `--syntax` values.
+/// The `--syntax` values: Spot's precedence, LTL2BA's. (No help per value:
+/// `--syntax`'s own says it, and `--help` keeps the short layout of the
+/// other commands.)
 #[derive(Clone, Copy, clap::ValueEnum)]
 pub enum SyntaxArg {
-    /// Spot's precedence.
     Spot,
-    /// LTL2BA's precedence.
     Ltl2ba,
 }
 
