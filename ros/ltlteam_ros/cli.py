@@ -42,6 +42,7 @@ def main(argv: Optional[List[str]] = None) -> int:
                      help="how often poses are published (default 20)")
     sim.add_argument("--fail", action="append", default=[], metavar="ROBOT:SECONDS",
                      help="stop a robot for good after this many seconds (repeatable)")
+    sim.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     ex = sub.add_parser("execute", help="execute a plan on the team",
                         description="Send each robot its next goal pose as the schedule allows, "
                         "report progress, and revise the plan when a region is blocked on "
@@ -56,6 +57,8 @@ def main(argv: Optional[List[str]] = None) -> int:
                     help="stop after N rounds of the plan's cycle (default: run until stopped)")
     ex.add_argument("--tolerance", type=float, metavar="M",
                     help="how near a goal counts as arrived, map units (default: a tenth of the spacing of the region points)")
+    ex.add_argument("-q", "--quiet", action="store_true",
+                    help="no line per arrival, no start and end lines (errors still go to stderr)")
     ex.add_argument("--lost-after", type=float, metavar="SECONDS",
                     help="a robot that does not move for this long while it has a goal is lost, and the plan is revised without it (default: never)")
     demo = sub.add_parser("demo", help="plan, schedule, simulate and execute",
@@ -72,14 +75,15 @@ def main(argv: Optional[List[str]] = None) -> int:
     if args.command == "sim":
         from . import sim as s
 
-        return s.run(args.mission, args.speed, args.jitter, args.seed, args.rate, _fail(args.fail))
+        return s.run(args.mission, args.speed, args.jitter, args.seed, args.rate, _fail(args.fail),
+                     quiet=args.quiet)
     if args.command == "execute":
         from . import executor as e
 
         if args.cycles is not None and args.cycles < 1:
             raise SystemExit("error: --cycles takes a number of cycles, 1 or more")
         return e.run(args.mission, args.plan, args.schedule, args.lockstep, args.cycles,
-                     args.tolerance, args.lost_after)
+                     args.tolerance, args.lost_after, quiet=args.quiet)
     return _demo(args)
 
 

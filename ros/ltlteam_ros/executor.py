@@ -72,8 +72,11 @@ class Executor(Node):
         tolerance: Optional[float] = None,
         lost_after: Optional[float] = None,
         revise_time_limit: float = 30.0,
+        talk: bool = False,
     ) -> None:
         super().__init__("ltlteam_executor")
+        # A line on stdout per arrival (the command's, unless --quiet).
+        self.talk = talk
         self.mission = mission
         self.workspace = Workspace(mission)
         self.lockstep = lockstep
@@ -230,6 +233,8 @@ class Executor(Node):
         r.region, r.target = r.target, None
         r.g += 1
         self.events += 1
+        if self.talk:
+            print(f"{time.monotonic() - self.began:7.1f} s  {r.name} in {r.region} (step {step})", flush=True)
         self._skip_stays(i)
         self._progress(r, i)
 
@@ -530,6 +535,7 @@ def run(
     cycles: Optional[int],
     tolerance: Optional[float],
     lost_after: Optional[float],
+    quiet: bool = False,
 ) -> int:
     mission = ltlteam.Mission.load(mission_path)
     with open(plan_path, encoding="utf-8") as f:
@@ -544,11 +550,12 @@ def run(
         with open(schedule_path, encoding="utf-8") as f:
             schedule = json.load(f)
     rclpy.init()
-    node = Executor(mission, plan, schedule, lockstep, cycles, tolerance, lost_after)
+    node = Executor(mission, plan, schedule, lockstep, cycles, tolerance, lost_after, talk=not quiet)
     kind = "lockstep" if lockstep else ("the given schedule" if schedule is not None else "the minimal schedule")
     rounds = f"{cycles} rounds of the cycle" if cycles is not None else "until stopped (Ctrl-C)"
-    print(f"executing {plan_path} for {len(mission.robots)} robots by {kind}, {rounds}: "
-          f"goals on /<robot>/goal_pose, progress on /ltlteam/progress", flush=True)
+    if not quiet:
+        print(f"executing {plan_path} for {len(mission.robots)} robots by {kind}, {rounds}: "
+              f"goals on /<robot>/goal_pose, progress on /ltlteam/progress", flush=True)
     try:
         while rclpy.ok() and node.exit_code is None:
             rclpy.spin_once(node, timeout_sec=0.05)
@@ -557,7 +564,7 @@ def run(
     code = node.exit_code if node.exit_code is not None else 0
     if code == 1:
         print(f"error: {node.reason}", file=sys.stderr)
-    else:
+    elif not quiet:
         print(f"{node.events} arrivals, {len(node.revisions)} revisions in "
               f"{time.monotonic() - node.began:.1f} s; exit {code}", flush=True)
     # Let the last messages go out.

@@ -96,13 +96,15 @@ class Simulator(Node):
             self.publishers_[r.name].publish(msg)
 
 
-def run(mission_path: str, speed: float, jitter: float, seed: int, rate: float, fail: Dict[str, float]) -> int:
+def run(mission_path: str, speed: float, jitter: float, seed: int, rate: float, fail: Dict[str, float],
+        quiet: bool = False) -> int:
     mission = ltlteam.Mission.load(mission_path)
     rclpy.init()
     node = Simulator(mission, speed=speed, jitter=jitter, seed=seed, rate=rate, fail=fail)
-    print(f"simulating {len(mission.robots)} robots of {mission_path} at {speed} per second: "
-          f"poses on /<robot>/pose at {rate:g} Hz, goals taken on /<robot>/goal_pose; Ctrl-C stops",
-          flush=True)
+    if not quiet:
+        print(f"simulating {len(mission.robots)} robots of {mission_path} at {speed} per second: "
+              f"poses on /<robot>/pose at {rate:g} Hz, goals taken on /<robot>/goal_pose; Ctrl-C stops",
+              flush=True)
     try:
         rclpy.spin(node)
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
