@@ -232,7 +232,17 @@ pub(crate) fn plan_prepared(
                 })
                 .expect("a thread for the weighted searches")
         });
-        let exact = exact_search(run, &route, &mut stats, progress);
+        // The progress shows the best plan so far: the first plans' until
+        // the search has a cheaper one.
+        let first = best.as_ref().map(|c| c.plan.objective);
+        let mut shown = |p: limits::Progress| {
+            let best = match (p.best, first) {
+                (Some(a), Some(b)) => Some(a.min(b)),
+                (a, b) => a.or(b),
+            };
+            progress(limits::Progress { best, ..p })
+        };
+        let exact = exact_search(run, &route, &mut stats, &mut shown);
         stop.store(true, Ordering::Relaxed);
         let weighted = match helper.map(|h| h.join()) {
             Some(Ok(w)) => w,
