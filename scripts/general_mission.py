@@ -27,6 +27,10 @@ names). Cells are named cX_Y as the grid reader names them.
 import argparse
 import os
 import random
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from movingai_mission import free_cells as read_map  # noqa: E402
 
 TEMPLATES = {
     "until-patrol": "(!{a} U {b}) & G F {a} & G F {c}",
@@ -44,14 +48,6 @@ TEMPLATES = {
     "nested": "G F ({a} & F {b}) & G !zone",
     "either-patrol": "(G F {a} | G F {b}) & G F {c}",
 }
-
-
-def read_map(path):
-    with open(path) as f:
-        lines = f.read().split("\n")
-    i = lines.index("map")
-    rows = [l for l in lines[i + 1 :] if l]
-    return [(x, y) for y, row in enumerate(rows) for x, ch in enumerate(row) if ch in ".G"]
 
 
 def largest_part(cells):
