@@ -451,3 +451,98 @@ fn changes_are_made_once_and_revision_fields_agree() {
         );
     }
 }
+
+#[test]
+fn a_task_of_visits_past_an_automaton_is_revised_by_tours() {
+    // 70 cells visited forever on a 12 x 12 grid: more atoms than an
+    // automaton holds. A revision that loses a robot (off the visits) and
+    // blocks a cell is planned by the tours, and `verify` accepts it with
+    // its history.
+    let d = dir("visits");
+    let k = 12;
+    let cell = |x: usize, y: usize| format!("c{x}_{y}");
+    let mut regions = Vec::new();
+    let mut edges = Vec::new();
+    for y in 0..k {
+        for x in 0..k {
+            regions.push(cell(x, y));
+            if x + 1 < k {
+                edges.push(format!("[{}, {}]", cell(x, y), cell(x + 1, y)));
+            }
+            if y + 1 < k {
+                edges.push(format!("[{}, {}]", cell(x, y), cell(x, y + 1)));
+            }
+        }
+    }
+    let visits: Vec<String> = (0..70)
+        .map(|i| format!("G F {}", cell(i % k, 2 + i / k)))
+        .collect();
+    let robots: String = (0..6)
+        .map(|i| format!("  - {{name: R{}, start: {}}}\n", i + 1, cell(2 * i, 0)))
+        .collect();
+    let mission = d.join("visits.yaml");
+    std::fs::write(
+        &mission,
+        format!(
+            "environment:\n  regions: [{}]\n  edges: [{}]\nrobots:\n{robots}task: \"{}\"\n",
+            regions.join(", "),
+            edges.join(", "),
+            visits.join(" & ")
+        ),
+    )
+    .unwrap();
+    let m = s(&mission);
+    let plan = d.join("plan.json");
+    let o = ltlteam(&["plan", &m, "-q", "-o", &s(&plan)]);
+    assert!(
+        matches!(o.status.code(), Some(0 | 3)),
+        "{}",
+        text(&o.stderr)
+    );
+    let revised = d.join("revised.json");
+    let o = ltlteam(&[
+        "revise",
+        &m,
+        &s(&plan),
+        "--at",
+        "1",
+        "--lose",
+        "R2",
+        "--block",
+        "c11_1",
+        "-q",
+        "-o",
+        &s(&revised),
+    ]);
+    assert!(
+        matches!(o.status.code(), Some(0 | 3)),
+        "{}{}",
+        text(&o.stdout),
+        text(&o.stderr)
+    );
+    let doc = json(&revised);
+    assert!(doc["suffix"].is_array(), "{doc}");
+    assert_eq!(doc["revision"]["history"].as_array().unwrap().len(), 1);
+    let v = ltlteam(&["verify", &m, &s(&revised)]);
+    assert_eq!(v.status.code(), Some(0), "{}", text(&v.stdout));
+    // Blocking a cell the task visits forever: no continuation, said so.
+    let o = ltlteam(&[
+        "revise",
+        &m,
+        &s(&plan),
+        "--at",
+        "3",
+        "--block",
+        "c5_5",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o.stdout));
+    let doc: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(
+        doc["reason"]
+            .as_str()
+            .unwrap()
+            .contains("'c5_5' never holds"),
+        "{doc}"
+    );
+}

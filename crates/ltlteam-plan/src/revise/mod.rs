@@ -277,23 +277,7 @@ fn prepare(rev: &Revision<'_>, options: &Options) -> Result<Result<Prepared, Str
             named[r] = true;
         }
     }
-    let check = Check {
-        mission: mission.clone(),
-        lost_at: (0..mission.robots.len())
-            .map(|i| force.lost[i].then_some(rev.current[i]))
-            .collect(),
-        history: rev
-            .history
-            .iter()
-            .map(|c| {
-                c.iter()
-                    .map(|r| env.regions[r.index()].name.clone())
-                    .collect()
-            })
-            .collect(),
-        changes: rev.changes_to_check(),
-    };
-    let check = Arc::new(check);
+    let check = Arc::new(history_check(rev, &force));
     let revised = TaskModel {
         atom_regions: meanings.iter().map(|a| a.regions.clone()).collect(),
         atoms: meanings,
@@ -312,6 +296,113 @@ fn prepare(rev: &Revision<'_>, options: &Options) -> Result<Result<Prepared, Str
     }))
 }
 
+/// The check of a revision's plans: the history, the changes, the lost
+/// robots where they stand.
+fn history_check(rev: &Revision<'_>, force: &InForce) -> Check {
+    let mission = rev.mission;
+    let env = &mission.environment;
+    Check {
+        mission: mission.clone(),
+        lost_at: (0..mission.robots.len())
+            .map(|i| force.lost[i].then_some(rev.current[i]))
+            .collect(),
+        history: rev
+            .history
+            .iter()
+            .map(|c| {
+                c.iter()
+                    .map(|r| env.regions[r.index()].name.clone())
+                    .collect()
+            })
+            .collect(),
+        changes: rev.changes_to_check(),
+    }
+}
+
+/// A task of visits past an automaton whose parts keep no memory of the
+/// run (`G F a`, `G !a`, `F G a`, meetings; no once-visits, sequences or
+/// responses): after a history that kept its `G !` parts, what is left is
+/// the task itself, so the continuation is the changed mission's tours
+/// ([`crate::anytime::toured`]), checked with the history and widened to
+/// the whole team. `None` for every other task, and where a lost robot
+/// stands on a part of the task (the automaton's way).
+fn toured_revision(
+    rev: &Revision<'_>,
+    options: &Options,
+    clock: Instant,
+) -> Option<(Outcome, Stats, Method)> {
+    let force = rev.in_force();
+    if force.task.is_some() || options.automaton.is_some() {
+        return None;
+    }
+    let facts = Facts::new(rev.mission, options);
+    let why = strategy::without_automaton(&facts)?;
+    let v = facts.visits.as_ref()?;
+    if !v.once.is_empty() || !v.chains.is_empty() || !v.responses.is_empty() {
+        return None;
+    }
+    // The same task read over the robots left (a lost robot the task
+    // names makes it another task: the automaton's way says so).
+    let changed = changed_mission(rev, &force);
+    let visits = crate::visits::shape::shape(&changed)?;
+    // A lost robot standing on a part of the task holds it for good, which
+    // the changed mission (without the lost robots) cannot say: the
+    // automaton's way.
+    let mission = rev.mission;
+    let mut parts = v
+        .forever
+        .iter()
+        .chain(&v.held)
+        .chain(v.meetings.iter().flatten());
+    let on_a_part = parts.any(|a| {
+        (0..mission.robots.len())
+            .any(|i| force.lost[i] && a.regions.contains(&rev.current[i].index()))
+    });
+    if on_a_part {
+        return None;
+    }
+    let kept: Vec<usize> = (0..rev.mission.robots.len())
+        .filter(|&i| !force.lost[i])
+        .collect();
+    let check = history_check(rev, &force);
+    let (outcome, mut stats) = crate::anytime::toured(&changed, &visits, options, clock, &why);
+    stats.interchangeable = stats
+        .interchangeable
+        .iter()
+        .map(|b| b.iter().map(|&r| kept[r]).collect())
+        .collect();
+    let held = |p: &Plan| check.verify(p, true).is_ok().then(|| check.widen(p));
+    let refused = "the tours' plan does not hold with the history and the changes";
+    let outcome = match outcome {
+        Outcome::Found(p) => match held(&p) {
+            Some(w) => Outcome::Found(w),
+            None => Outcome::Limit {
+                reason: refused.into(),
+                plan: None,
+                lower_bound: None,
+            },
+        },
+        Outcome::Limit {
+            reason,
+            plan: Some(p),
+            lower_bound,
+        } => match held(&p) {
+            Some(w) => Outcome::Limit {
+                reason,
+                plan: Some(w),
+                lower_bound,
+            },
+            None => Outcome::Limit {
+                reason: format!("{reason}; {refused}"),
+                plan: None,
+                lower_bound,
+            },
+        },
+        other => other,
+    };
+    Some((outcome, stats, Method::Replan))
+}
+
 /// Revises a plan: the cheapest continuation from the team's state under
 /// the changes, with the limits, improvements and bounds of
 /// [`crate::plan`]; with `repair` (the old plan's future from the team's
@@ -326,6 +417,9 @@ pub fn revise(
     progress: &mut dyn FnMut(limits::Progress),
 ) -> Result<(Outcome, Stats, Method), PlanError> {
     let clock = Instant::now();
+    if let Some(done) = toured_revision(rev, &options, clock) {
+        return Ok(done);
+    }
     let p = match prepare(rev, &options)? {
         Ok(p) => p,
         Err(why) => {
