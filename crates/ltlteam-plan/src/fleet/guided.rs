@@ -254,24 +254,21 @@ impl Guide<'_, '_, '_> {
             .collect()
     }
 
-    /// The self-loop the team holds while it moves in state `s`: one that
-    /// demands nothing and forbids least, else the one of fewest literals;
-    /// `None` when `s` has none (one move only).
-    fn transit(&self, s: usize) -> Option<Cube> {
+    /// The self-loop the team holds while it moves in state `s`, among
+    /// those whose demands the letter `held` meets (their robots stay
+    /// put; `u64::MAX`: any): one that demands nothing and forbids least,
+    /// else the one of fewest literals; `None` when there is none (one
+    /// move only).
+    fn transit(&self, s: usize, held: u64) -> Option<Cube> {
         self.loops(s)
             .into_iter()
+            .filter(|c| held & c.pos == c.pos)
             .min_by_key(|c| (c.pos != 0, c.literals(), c.pos, c.neg))
     }
 
-    /// The self-loop held while the team moves from `x` in state `s`:
-    /// [`Guide::transit`] among those whose demands `x` meets (its robots
-    /// stay put); `None` when there is none (one move only).
+    /// [`Guide::transit`] for a move from the configuration `x`.
     fn transit_at(&self, s: usize, x: &[u16]) -> Option<Cube> {
-        let letter = self.letter(x);
-        self.loops(s)
-            .into_iter()
-            .filter(|c| letter & c.pos == c.pos)
-            .min_by_key(|c| (c.pos != 0, c.literals(), c.pos, c.neg))
+        self.transit(s, self.letter(x))
     }
 
     /// Whether the configurations `ys` after one in state `from` take the
@@ -294,7 +291,7 @@ impl Guide<'_, '_, '_> {
     /// while the team moves on), where they agree.
     fn ahead(&self, label: Cube, to: usize) -> Cube {
         let held = Cube {
-            pos: self.transit(to).map_or(0, |t| t.pos),
+            pos: self.transit(to, u64::MAX).map_or(0, |t| t.pos),
             neg: 0,
         };
         label.and(held).unwrap_or(label)
@@ -565,8 +562,10 @@ mod tests {
             well_formed(ba, l);
         }
         assert!(
-            all.iter()
-                .any(|l| l.cycle.iter().any(|s| guide.transit(s.from).is_none())),
+            all.iter().any(|l| l
+                .cycle
+                .iter()
+                .any(|s| guide.transit(s.from, u64::MAX).is_none())),
             "some lasso passes a state without a self-loop"
         );
         let alpha = m.objective.suffix_weight;
