@@ -79,6 +79,44 @@ impl Buchi {
         for l in letters {
             states = self.image(&states, l);
         }
+        self.after_states(&states)
+    }
+
+    /// [`Buchi::after`] for a word written as blocks of letters, each
+    /// read `times` over ([`Buchi::image_repeated`]).
+    pub fn after_runs<'a>(&self, runs: impl IntoIterator<Item = (&'a [u64], usize)>) -> Buchi {
+        let mut states = vec![self.initial.0];
+        for (letters, times) in runs {
+            states = self.image_repeated(&states, letters, times);
+        }
+        self.after_states(&states)
+    }
+
+    /// The states a set moves to on `letters` read `times` times over.
+    /// The sets after each repetition come round again after at most as
+    /// many repetitions as there are sets met; from the first set met
+    /// twice the rest is that cycle, so a block read a million times
+    /// costs as many images as sets it passes through.
+    pub fn image_repeated(&self, states: &[u32], letters: &[u64], times: usize) -> Vec<u32> {
+        let mut seen: std::collections::HashMap<Vec<u32>, usize> = Default::default();
+        let mut order: Vec<Vec<u32>> = Vec::new();
+        let mut set = states.to_vec();
+        for rep in 0..times {
+            if let Some(&first) = seen.get(&set) {
+                let period = rep - first;
+                return order[first + (times - first) % period].clone();
+            }
+            seen.insert(set.clone(), rep);
+            order.push(set.clone());
+            for &l in letters {
+                set = self.image(&set, l);
+            }
+        }
+        set
+    }
+
+    /// The automaton of what may follow a word that leads to `states`.
+    fn after_states(&self, states: &[u32]) -> Buchi {
         let mut edges: Vec<Edge> = states
             .iter()
             .flat_map(|&s| self.states[s as usize].edges.iter().copied())

@@ -115,3 +115,36 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    #[test]
+    fn a_block_read_many_times_leads_where_reading_it_letter_by_letter_does(
+        t in tree(),
+        x in proptest::collection::vec(0u8..8, 0..3),
+        w in proptest::collection::vec(0u8..8, 1..4),
+        times in 0usize..40,
+    ) {
+        let mut store = Store::new();
+        let f = t.build(&mut store);
+        let translated = Translator::new().translate(&store, f);
+        prop_assume!(!matches!(translated, Err(ltlteam_automata::TranslateError::TooLarge)));
+        let ba = translated.unwrap();
+        let (x, w) = (bits(&ba, &x), bits(&ba, &w));
+        let mut states = vec![ba.initial.0];
+        for &l in &x {
+            states = ba.image(&states, l);
+        }
+        let start = states.clone();
+        for _ in 0..times {
+            for &l in &w {
+                states = ba.image(&states, l);
+            }
+        }
+        prop_assert_eq!(ba.image_repeated(&start, &w, times), states);
+        let by_runs = ba.after_runs([(&x[..], 1), (&w[..], times)]);
+        let by_letters = ba.after(x.iter().chain((0..times).flat_map(|_| &w)).copied());
+        prop_assert_eq!(by_runs.states, by_letters.states);
+    }
+}

@@ -13,6 +13,7 @@ pub mod grid;
 mod model;
 mod parse;
 pub mod polygons;
+pub mod runs;
 pub mod yaml;
 
 pub use error::{suggest, MissionError};
@@ -21,3 +22,4 @@ pub use model::{
     RegionId, Robot, COST_SCALE, DEFAULT_CLASS, MAX_MOVE_COST,
 };
 pub use parse::{parse_mission, parse_mission_with};
+pub use runs::Runs;

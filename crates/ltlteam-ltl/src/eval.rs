@@ -94,6 +94,36 @@ impl Store {
         val
     }
 
+    /// How many repetitions of a block matter to `f`: on `x · w^t · y`,
+    /// every subformula holds at the positions of `x` and of `w`'s first
+    /// repetition as it does on `x · w^m · y` for every `t, m` at least
+    /// this number. (Counted from the block's end: atoms are the same in
+    /// every repetition; `X a` settles one repetition after `a`; an until
+    /// or release reads its own value one block on through a function
+    /// `v ↦ A ∨ (B ∧ v)`, which is idempotent, so it settles two
+    /// repetitions after its operands.) A long history of a cycle run many
+    /// times over is evaluated with its repetitions capped at this.
+    pub fn repeats_that_matter(&self, f: FormulaId) -> usize {
+        let mut depth: FxHashMap<FormulaId, usize> = FxHashMap::default();
+        for g in self.subformulas(f) {
+            let of = |x: &FormulaId| depth[x];
+            let d = match self.node(g) {
+                Node::True | Node::False | Node::Atom(_) => 0,
+                Node::Not(a) => of(a),
+                Node::Next(a) => of(a) + 1,
+                Node::And(xs) | Node::Or(xs) => xs.iter().map(of).max().unwrap_or(0),
+                Node::Implies(a, b) | Node::Equiv(a, b) | Node::Xor(a, b) => of(a).max(of(b)),
+                Node::Finally(a) | Node::Globally(a) => of(a) + 2,
+                Node::Until(a, b)
+                | Node::WeakUntil(a, b)
+                | Node::Release(a, b)
+                | Node::StrongRelease(a, b) => of(a).max(of(b)) + 2,
+            };
+            depth.insert(g, d);
+        }
+        depth[&f] + 2
+    }
+
     /// Why `word` does not satisfy `f`: the innermost subformula that fails
     /// and where, found by following the failure down from the top (the
     /// first false conjunct, the first position where a `G` fails, the

@@ -45,4 +45,32 @@ proptest! {
             prop_assert_eq!(store.evaluate(s, &word), expected, "{} simplified to {}", store.to_spot(f), store.to_spot(s));
         }
     }
+
+    #[test]
+    fn repetitions_past_those_that_matter_change_no_truth(
+        t in tree(),
+        x in proptest::collection::vec(0u8..8, 0..3),
+        w in proptest::collection::vec(0u8..8, 1..4),
+        (y, c) in word_bits(),
+        extra in 1usize..4,
+    ) {
+        let mut store = Store::new();
+        let f = t.build(&mut store);
+        let m = store.repeats_that_matter(f);
+        let repeated = |times: usize| -> Vec<u8> {
+            let mut out = x.clone();
+            for _ in 0..times {
+                out.extend(&w);
+            }
+            out.extend(&y);
+            out
+        };
+        let short = word(&mut store, &repeated(m), &c);
+        let long = word(&mut store, &repeated(m + extra), &c);
+        prop_assert_eq!(
+            store.evaluate(f, &short),
+            store.evaluate(f, &long),
+            "{} with the block repeated {} and {} times", store.to_spot(f), m, m + extra
+        );
+    }
 }

@@ -7,7 +7,7 @@
 //! are fixed-point integers ([`Thousandths`], [`Millionths`]) written as
 //! JSON numbers: an integer when whole, else the nearest double.
 
-use ltlteam_env::{Mission, RegionId};
+use ltlteam_env::{Mission, RegionId, Runs};
 use ltlteam_plan::{verify::PlanToCheck, Outcome, Plan, Stats};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use std::fmt;
@@ -310,8 +310,11 @@ pub struct RevisionDocument {
     /// The configuration of the revised plan's run the team had reached.
     pub at: usize,
     /// The configurations the team went through before this plan (region
-    /// names in robot order), from the robots' start.
-    pub history: Configurations,
+    /// names in robot order), from the robots' start: each item one
+    /// configuration, or a block of them repeated
+    /// (`{"repeat": [...], "times": k}`), so that a long run of a cycle
+    /// takes the cycle's space.
+    pub history: Vec<HistoryItem>,
     /// Every change so far, in the order made.
     pub changes: Vec<ChangeDocument>,
     /// How the plan was found: `repair` or `replan`.
@@ -376,7 +379,7 @@ impl RevisionDocument {
                 self.method
             ));
         }
-        let h = self.history.len();
+        let h = history_runs(&self.history)?.len();
         if self.at > h {
             return Err(format!(
                 "revision.at is {}, but the history holds only {h} configurations (a revision at step k adds k)",
@@ -471,6 +474,112 @@ pub struct ImprovementDocument {
 
 /// Configurations, each a list of region names in robot order.
 pub type Configurations = Vec<Vec<String>>;
+
+/// An item of a revision's history: one configuration, or a block of
+/// configurations run `times` over.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum HistoryItem {
+    /// One configuration.
+    Configuration(Vec<String>),
+    /// A block repeated.
+    Repeat {
+        /// The block (at least one configuration).
+        repeat: Configurations,
+        /// How many times it ran (at least 1).
+        times: usize,
+    },
+}
+
+impl<'de> Deserialize<'de> for HistoryItem {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Item;
+        impl<'de> serde::de::Visitor<'de> for Item {
+            type Value = HistoryItem;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str(
+                    "a configuration (a list of region names) or a block repeated ({\"repeat\": [configurations], \"times\": n})",
+                )
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                seq: A,
+            ) -> Result<HistoryItem, A::Error> {
+                let c =
+                    Vec::<String>::deserialize(serde::de::value::SeqAccessDeserializer::new(seq))?;
+                Ok(HistoryItem::Configuration(c))
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                map: A,
+            ) -> Result<HistoryItem, A::Error> {
+                #[derive(Deserialize)]
+                #[serde(deny_unknown_fields)]
+                struct Repeat {
+                    repeat: Configurations,
+                    times: usize,
+                }
+                let r = Repeat::deserialize(serde::de::value::MapAccessDeserializer::new(map))?;
+                Ok(HistoryItem::Repeat {
+                    repeat: r.repeat,
+                    times: r.times,
+                })
+            }
+        }
+        d.deserialize_any(Item)
+    }
+}
+
+/// The longest history written configuration by configuration; a longer
+/// one writes each block repeated as one item.
+pub const HISTORY_WRITTEN_OUT: usize = 1000;
+
+/// A history as its document items: configuration by configuration up to
+/// [`HISTORY_WRITTEN_OUT`] configurations, else a block repeated as one
+/// item.
+pub fn history_items(history: &Runs<Vec<String>>) -> Vec<HistoryItem> {
+    if history.len() <= HISTORY_WRITTEN_OUT {
+        return history
+            .iter()
+            .cloned()
+            .map(HistoryItem::Configuration)
+            .collect();
+    }
+    let mut out = Vec::new();
+    for r in history.runs() {
+        if r.times == 1 {
+            out.extend(r.items.iter().cloned().map(HistoryItem::Configuration));
+        } else {
+            out.push(HistoryItem::Repeat {
+                repeat: r.items.clone(),
+                times: r.times,
+            });
+        }
+    }
+    out
+}
+
+/// A history's document items as runs, or what is wrong with an item.
+pub fn history_runs(items: &[HistoryItem]) -> Result<Runs<Vec<String>>, String> {
+    let mut out = Runs::new();
+    let long =
+        |k: usize| format!("revision.history[{k}] makes the history longer than positions count");
+    for (k, item) in items.iter().enumerate() {
+        match item {
+            HistoryItem::Configuration(c) => out.push(c.clone()).map_err(|_| long(k))?,
+            HistoryItem::Repeat { repeat, times } => {
+                if repeat.is_empty() || *times == 0 {
+                    return Err(format!(
+                        "revision.history[{k}] repeats {} configurations {times} times; a block holds at least one, repeated at least once",
+                        repeat.len()
+                    ));
+                }
+                out.push_run(repeat.clone(), *times).map_err(|_| long(k))?
+            }
+        }
+    }
+    Ok(out)
+}
 
 /// The region names of configurations.
 pub fn region_names(mission: &Mission, cs: &[Vec<RegionId>]) -> Vec<Vec<String>> {
@@ -612,10 +721,13 @@ impl PlanDocument {
             revision: self
                 .revision
                 .as_ref()
-                .map(|r| ltlteam_plan::verify::RevisionToCheck {
-                    history: r.history.clone(),
-                    changes: r.changes.iter().map(ChangeDocument::to_check).collect(),
-                }),
+                .map(|r| -> Result<_, String> {
+                    Ok(ltlteam_plan::verify::RevisionToCheck {
+                        history: history_runs(&r.history)?,
+                        changes: r.changes.iter().map(ChangeDocument::to_check).collect(),
+                    })
+                })
+                .transpose()?,
         })
     }
 
@@ -725,7 +837,11 @@ impl PlanDocument {
             ..Default::default()
         };
         if let Some(r) = &self.revision {
-            drawing.history = r.history.clone();
+            // The history's configurations, each block once: a walk
+            // through where the team went.
+            drawing.history = history_runs(&r.history)
+                .map(|h| h.distinct().cloned().collect())
+                .unwrap_or_default();
             for c in &r.changes {
                 match c {
                     ChangeDocument::Block { region, .. } => drawing.blocked.push(region.clone()),

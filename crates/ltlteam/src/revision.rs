@@ -4,7 +4,7 @@
 //! [`ltlteam_plan::revise`]; the answer is a plan document with its
 //! `revision` object.
 
-use crate::document::{region_names, ChangeDocument, PlanDocument, RevisionDocument, Status};
+use crate::document::{ChangeDocument, PlanDocument, RevisionDocument, Status};
 use crate::error::{Error, ErrorKind};
 use crate::session::require_valid;
 use ltlteam_env::{suggest, Mission, RegionId};
@@ -12,8 +12,10 @@ use ltlteam_plan::revise::{self, Change, Dated, Future, Method, Revision};
 use ltlteam_plan::{limits, Options, PlanError};
 
 /// The most configurations a revision's history holds (a step past it is
-/// refused: the history is written out in full).
-pub const MAX_HISTORY: usize = 1_000_000;
+/// refused). The history is written as runs (a cycle run many times over
+/// takes the cycle's space), so the limit is one of counting, not of
+/// memory: a trillion steps.
+pub const MAX_HISTORY: usize = 1_000_000_000_000;
 
 /// How the caller spells options, for messages: `--block` on the command
 /// line, `block=` in Python.
@@ -144,18 +146,18 @@ fn unrolled(prefix: &[Vec<RegionId>], cycle: &[Vec<RegionId>], k: usize) -> Vec<
 }
 
 fn ids(mission: &Mission, cs: &[Vec<String>]) -> Result<Vec<Vec<RegionId>>, Error> {
-    cs.iter()
-        .map(|c| {
-            c.iter()
-                .map(|r| {
-                    mission.environment.region(r).ok_or_else(|| {
-                        Error::new(
-                            ErrorKind::Document,
-                            format!("the plan names an unknown region '{r}'"),
-                        )
-                    })
-                })
-                .collect()
+    cs.iter().map(|c| ids_of(mission, c)).collect()
+}
+
+fn ids_of(mission: &Mission, c: &[String]) -> Result<Vec<RegionId>, Error> {
+    c.iter()
+        .map(|r| {
+            mission.environment.region(r).ok_or_else(|| {
+                Error::new(
+                    ErrorKind::Document,
+                    format!("the plan names an unknown region '{r}'"),
+                )
+            })
         })
         .collect()
 }
@@ -174,8 +176,10 @@ pub fn prepare<'m>(
     let cycle = ids(mission, doc.suffix.as_deref().unwrap_or_default())?;
     let old = doc.revision.as_ref();
     let mut history = match old {
-        Some(r) => ids(mission, &r.history)?,
-        None => Vec::new(),
+        Some(r) => crate::document::history_runs(&r.history)
+            .map_err(|m| Error::new(ErrorKind::Document, m))?
+            .try_map(|c| ids_of(mission, c))?,
+        None => ltlteam_env::Runs::new(),
     };
     if history.len().saturating_add(req.at) > MAX_HISTORY {
         return Err(bad(format!(
@@ -184,9 +188,15 @@ pub fn prepare<'m>(
             req.at
         )));
     }
-    for k in 0..req.at {
-        history.push(unrolled(&prefix, &cycle, k));
-    }
+    history
+        .append(ltlteam_env::Runs::of_lasso(&prefix, &cycle, req.at))
+        .map_err(|_| {
+            bad(format!(
+                "{}: step {} is too far",
+                spelling.name("at"),
+                req.at
+            ))
+        })?;
     let planned = unrolled(&prefix, &cycle, req.at);
     let h = history.len();
     let mut changes: Vec<Dated> = Vec::new();
@@ -462,7 +472,11 @@ pub fn revise(
     out.revision = Some(RevisionDocument {
         of: req.of.clone(),
         at: req.at,
-        history: region_names(mission, &rev.history),
+        history: crate::document::history_items(&rev.history.map(|c| {
+            c.iter()
+                .map(|r| mission.environment.regions[r.index()].name.clone())
+                .collect()
+        })),
         changes: rev
             .changes_to_check()
             .into_iter()

@@ -20,7 +20,7 @@ pub struct Scheduled {
     pub task: Option<String>,
     /// For a revised plan: the configurations before it that count for
     /// the task (the history since the task was given).
-    pub since: Vec<Vec<u32>>,
+    pub since: ltlteam_env::Runs<Vec<u32>>,
 }
 
 /// The execution of a plan document (status `found`) in its mission.
@@ -51,7 +51,7 @@ fn execution_text(mission: &Mission, plan: &PlanDocument) -> Result<Scheduled, S
     if execution.robots() != check.robots.len() {
         return Err("the plan's configurations do not have one region per robot".into());
     }
-    let (mut task, mut since) = (None, Vec::new());
+    let (mut task, mut since) = (None, ltlteam_env::Runs::new());
     if let Some(rev) = &check.revision {
         let mut from = 0;
         for c in &rev.changes {
@@ -62,7 +62,10 @@ fn execution_text(mission: &Mission, plan: &PlanDocument) -> Result<Scheduled, S
                 }
             }
         }
-        since = ids(&rev.history[from.min(rev.history.len())..], "history")?;
+        since = rev
+            .history
+            .slice(from, rev.history.len())
+            .try_map(|c| ids(std::slice::from_ref(c), "history").map(|mut v| v.remove(0)))?;
     }
     Ok(Scheduled {
         robots: check.robots,
@@ -234,11 +237,21 @@ fn negated_task(
     let automaton = if scheduled.since.is_empty() {
         model.automaton
     } else {
-        let letters = scheduled
+        let letters: Vec<(Vec<u64>, usize)> = scheduled
             .since
+            .runs()
             .iter()
-            .map(|c| robots_letter(mission, &model.atoms, c));
-        model.automaton.after(letters)
+            .map(|r| {
+                let l = r
+                    .items
+                    .iter()
+                    .map(|c| robots_letter(mission, &model.atoms, c));
+                (l.collect(), r.times)
+            })
+            .collect();
+        model
+            .automaton
+            .after_runs(letters.iter().map(|(l, t)| (&l[..], *t)))
     };
     Ok(Some((automaton, model.atoms)))
 }
@@ -390,8 +403,21 @@ pub fn simulate_runs(
     let mission = &tasked(mission, scheduled);
     let env = &mission.environment;
     let model = ltlteam_plan::task_model(mission, None).map_err(|e| fail(e.to_string()))?;
-    let before = |c: &Vec<u32>| robots_letter(mission, &model.atoms, c);
-    let after = model.automaton.after(scheduled.since.iter().map(before));
+    let before: Vec<(Vec<u64>, usize)> = scheduled
+        .since
+        .runs()
+        .iter()
+        .map(|r| {
+            let l = r
+                .items
+                .iter()
+                .map(|c| robots_letter(mission, &model.atoms, c));
+            (l.collect(), r.times)
+        })
+        .collect();
+    let after = model
+        .automaton
+        .after_runs(before.iter().map(|(l, t)| (&l[..], *t)));
     let ba = if scheduled.since.is_empty() {
         &model.automaton
     } else {
@@ -465,6 +491,9 @@ pub fn simulate_runs(
         cycle_time: spread(Vec::new()),
     };
     let (mut makespans, mut cycle_times) = (Vec::new(), Vec::new());
+    // The history before the runs, its repetitions read as often as
+    // matter to the task.
+    let since_read = scheduled.since.capped(store.repeats_that_matter(f));
     for i in 0..runs {
         let run = ltlteam_exec::simulate(
             &scheduled.execution,
@@ -482,8 +511,7 @@ pub fn simulate_runs(
         } else {
             let split = run.window.min(run.configs.len() - 1);
             let word = ltlteam_ltl::LassoWord::new(
-                scheduled
-                    .since
+                since_read
                     .iter()
                     .chain(&run.configs[..split])
                     .map(|c| observed(c))

@@ -546,3 +546,206 @@ fn a_task_of_visits_past_an_automaton_is_revised_by_tours() {
         "{doc}"
     );
 }
+
+/// A 40 x 40 grid with 1,000 robots (every cell of the first 30 rows but
+/// one in eight), R1 and R2 patrolling two cells each.
+fn thousand_robots(path: &Path) {
+    let k = 40;
+    let cell = |x: usize, y: usize| format!("c{x}_{y}");
+    let (mut regions, mut edges, mut robots) = (Vec::new(), Vec::new(), String::new());
+    for y in 0..k {
+        for x in 0..k {
+            regions.push(cell(x, y));
+            if x + 1 < k {
+                edges.push(format!("[{}, {}]", cell(x, y), cell(x + 1, y)));
+            }
+            if y + 1 < k {
+                edges.push(format!("[{}, {}]", cell(x, y), cell(x, y + 1)));
+            }
+        }
+    }
+    let mut n = 0;
+    for y in 0..30 {
+        for x in 0..k {
+            if n < 1000 && (x + y) % 8 != 0 {
+                n += 1;
+                robots.push_str(&format!("  - {{name: R{n}, start: {}}}\n", cell(x, y)));
+            }
+        }
+    }
+    assert_eq!(n, 1000);
+    let task = "G F R1@c5_35 & G F R1@c30_38 & G F R2@c0_39 & G F R2@c39_39";
+    std::fs::write(
+        path,
+        format!(
+            "environment:\n  regions: [{}]\n  edges: [{}]\nrobots:\n{robots}task: \"{task}\"\n",
+            regions.join(", "),
+            edges.join(", ")
+        ),
+    )
+    .unwrap();
+}
+
+#[test]
+fn a_million_steps_of_a_thousand_robots_make_a_small_history_every_command_reads() {
+    let d = dir("fleet-history");
+    let mission = d.join("fleet.yaml");
+    thousand_robots(&mission);
+    let m = s(&mission);
+    let plan = d.join("plan.json");
+    let o = ltlteam(&["plan", &m, "--time-limit", "20", "--json", "-o", &s(&plan)]);
+    assert!(
+        matches!(o.status.code(), Some(0 | 3)),
+        "{}",
+        text(&o.stderr)
+    );
+    let cycle = json(&plan)["suffix"].as_array().unwrap().len();
+    // A million steps on, a robot lost; a million more, a cell blocked.
+    let first = d.join("first.json");
+    let second = d.join("second.json");
+    for (from, to, change) in [
+        (&plan, &first, ["--lose", "R500"]),
+        (&first, &second, ["--block", "c20_35"]),
+    ] {
+        let o = ltlteam(&[
+            "revise",
+            &m,
+            &s(from),
+            "--at",
+            "1000000",
+            change[0],
+            change[1],
+            "--time-limit",
+            "20",
+            "--json",
+            "-o",
+            &s(to),
+        ]);
+        assert!(
+            matches!(o.status.code(), Some(0 | 3)),
+            "{}",
+            text(&o.stderr)
+        );
+        assert!(
+            json(to)["suffix"].is_array(),
+            "no plan: {}",
+            text(&o.stderr)
+        );
+        // The history takes the space of the plans it ran, not of
+        // robots x steps (a configuration of 1,000 names is about 8 kB).
+        let size = std::fs::metadata(to).unwrap().len();
+        assert!(size < 16_000_000, "{size} bytes");
+    }
+    let doc = json(&second);
+    let history = doc["revision"]["history"].as_array().unwrap();
+    let rounds: u64 = history.iter().filter_map(|x| x["times"].as_u64()).sum();
+    let listed = history.iter().filter(|x| x.is_array()).count() as u64;
+    let blocks: u64 = history
+        .iter()
+        .filter_map(|x| Some(x["repeat"].as_array()?.len() as u64 * x["times"].as_u64()?))
+        .sum();
+    assert_eq!(
+        listed + blocks,
+        2_000_000,
+        "the history holds both revisions' steps"
+    );
+    assert!(rounds >= (1_000_000 / cycle as u64) / 2, "{rounds} rounds");
+    let svg = d.join("second.svg");
+    for args in [
+        vec!["verify", &m, second.to_str().unwrap()],
+        vec!["verify", &m, first.to_str().unwrap()],
+        vec![
+            "render",
+            &m,
+            second.to_str().unwrap(),
+            "-o",
+            svg.to_str().unwrap(),
+        ],
+        vec!["simulate", &m, second.to_str().unwrap(), "--runs", "3"],
+    ] {
+        let o = ltlteam(&args);
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{args:?}: {} {}",
+            text(&o.stdout),
+            text(&o.stderr)
+        );
+    }
+    // A history that says the lost robot moved inside the repetitions is
+    // caught.
+    let mut bad = doc.clone();
+    let at = bad["revision"]["history"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .position(|x| x.is_object() && x["times"].as_u64().unwrap() > 1000)
+        .expect("a block of many rounds after the loss");
+    let item = &mut bad["revision"]["history"][at];
+    let round = item["repeat"].as_array().unwrap().len();
+    let i = 499; // R500
+    let here = item["repeat"][0][i].clone();
+    let other = (1..round)
+        .map(|j| item["repeat"][j][i].clone())
+        .find(|r| *r != here);
+    if other.is_none() {
+        // R500 stood still in the block: say it moved to a free cell.
+        item["repeat"][round - 1][i] = "c0_39".into();
+    } else {
+        item["repeat"][0][i] = "c39_0".into();
+    }
+    let path = d.join("tampered.json");
+    std::fs::write(&path, bad.to_string()).unwrap();
+    let o = ltlteam(&["verify", &m, &s(&path)]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o.stdout));
+}
+
+#[test]
+fn a_million_steps_on_a_small_plan_are_scheduled_after_their_history() {
+    let d = dir("long-schedule");
+    let m = s(&root().join("examples/grid4x4-3robots.yaml"));
+    let plan = d.join("plan.json");
+    planned(&m, &plan);
+    let revised = d.join("revised.json");
+    let o = ltlteam(&[
+        "revise",
+        &m,
+        &s(&plan),
+        "--at",
+        "1000000",
+        "--block",
+        "r7",
+        "-q",
+        "-o",
+        &s(&revised),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(std::fs::metadata(&revised).unwrap().len() < 20_000);
+    let sched = d.join("schedule.json");
+    for args in [
+        vec!["verify", &m, revised.to_str().unwrap()],
+        vec![
+            "schedule",
+            &m,
+            revised.to_str().unwrap(),
+            "-o",
+            sched.to_str().unwrap(),
+        ],
+        vec![
+            "verify-schedule",
+            &m,
+            revised.to_str().unwrap(),
+            sched.to_str().unwrap(),
+        ],
+        vec!["simulate", &m, revised.to_str().unwrap(), "--runs", "5"],
+    ] {
+        let o = ltlteam(&args);
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{args:?}: {} {}",
+            text(&o.stdout),
+            text(&o.stderr)
+        );
+    }
+}

@@ -12,7 +12,7 @@ pub(crate) struct Check {
     pub(crate) mission: Mission,
     /// For every robot of the mission, its region if it is lost.
     pub(crate) lost_at: Vec<Option<RegionId>>,
-    pub(crate) history: Vec<Vec<String>>,
+    pub(crate) history: ltlteam_env::Runs<Vec<String>>,
     pub(crate) changes: Vec<ChangeToCheck>,
 }
 

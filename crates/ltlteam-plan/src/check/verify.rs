@@ -4,7 +4,7 @@
 //! its name and evaluated on the robots' identities), and recomputes the
 //! costs from the edges.
 
-use ltlteam_env::{Mission, COST_SCALE};
+use ltlteam_env::{Mission, Runs, COST_SCALE};
 use ltlteam_ltl::{LassoWord, Store};
 use std::fmt;
 
@@ -31,8 +31,9 @@ pub struct PlanToCheck {
 /// follows the last), and the changes, each from the step it was made at.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct RevisionToCheck {
-    /// Configurations 0 … H−1 of the team's run, regions by name.
-    pub history: Vec<Vec<String>>,
+    /// Configurations 0 … H−1 of the team's run, regions by name, as runs
+    /// (a cycle run many times over is one run).
+    pub history: Runs<Vec<String>>,
     /// The changes, in the order they were made.
     pub changes: Vec<ChangeToCheck>,
 }
@@ -213,61 +214,52 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
             format!("step {}", g - h)
         }
     };
-    // Resolve names.
-    let all = rev.history.iter().chain(&plan.prefix).chain(&plan.suffix);
-    let configs = resolve(mission, &names, all, &label)?;
+    // Resolve names: each configuration of a run once, named by where it
+    // first stands.
+    let run = Timeline::new(mission, &names, rev, plan, &label)?;
     let placed = |g: usize, i: usize| rules.placed.iter().find(|&&(at, j, _)| at == g && j == i);
     for &(at, i, r) in &rules.placed {
-        if configs[at][i] != r {
+        if run.at(at)[i] != r {
             return fail(format!(
                 "{}: robot {} is in {}, not in {} where a change placed it",
                 label(at),
                 names[i],
-                env.regions[configs[at][i]].name,
+                env.regions[run.at(at)[i]].name,
                 env.regions[r].name
             ));
         }
     }
     let starts: Vec<usize> = mission.robots.iter().map(|r| r.start.index()).collect();
-    if (0..starts.len()).any(|i| configs[0][i] != starts[i] && placed(0, i).is_none()) {
+    if (0..starts.len()).any(|i| run.at(0)[i] != starts[i] && placed(0, i).is_none()) {
         return fail(if h == 0 {
             "the first configuration is not the robots' start".into()
         } else {
             "the history's first configuration is not the robots' start".into()
         });
     }
+    let p = h + plan.prefix.len();
+    check_places(mission, &names, &rules, &run, p, &label)?;
     // Replay every step, the wrap from the last suffix configuration back to
-    // the first included.
-    // Each robot's class: where it may be, its edges and their costs.
-    check_places(
-        mission,
-        &names,
-        &rules,
-        &configs,
-        h + plan.prefix.len(),
-        &label,
-    )?;
+    // the first included; a step of the history repeated many times over
+    // is replayed where the changes' dates could make a difference.
     let replay = Replay {
         mission,
         names: &names,
         rules: &rules,
-        configs: &configs,
         costs: Costs::new(mission),
         label: &label,
         step_label: &step_label,
     };
-    let step_cost = |g: usize, next: usize, wrap: bool| replay.step(g, next, wrap);
-    let p = h + plan.prefix.len();
+    let len = run.len();
+    for g in run.history_steps(&rules) {
+        replay.step(g, run.at(g), run.at(g + 1), false)?;
+    }
     let mut prefix_cost = 0u64;
     let mut suffix_total = 0u64;
-    let len = configs.len();
-    for g in 0..len {
+    for g in h..len {
         let wrap = g + 1 == len;
         let next = if wrap { p } else { g + 1 };
-        let c = step_cost(g, next, wrap)?;
-        if g < h {
-            continue;
-        }
+        let c = replay.step(g, run.at(g), run.at(next), wrap)?;
         let sum = if g < p {
             &mut prefix_cost
         } else {
@@ -283,7 +275,7 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
     }
     let suffix_cost = suffix_total / plan.suffix_cycles;
     // The task, on the word of occupied regions from where it counts.
-    check_task(mission, &rules, &configs, p, &label)?;
+    check_task(mission, &rules, &run, p, &label)?;
     let objective = prefix_cost as u128 * COST_SCALE as u128
         + mission.objective.suffix_weight as u128 * suffix_cost as u128;
     if let Some((cp, cs, co)) = plan.claimed {
@@ -308,12 +300,14 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
 
 /// Every robot in a region of its class, none in a region blocked by then
 /// (a configuration of the cycle, from `cycle_from`, comes again after
-/// every change).
+/// every change). A configuration repeated is checked at its last
+/// position, the latest against a block; a failure is named at the first
+/// position it fails at.
 fn check_places(
     mission: &Mission,
     names: &[&str],
     rules: &Rules,
-    configs: &[Vec<usize>],
+    run: &Timeline,
     cycle_from: usize,
     label: &dyn Fn(usize) -> String,
 ) -> Result<(), VerifyError> {
@@ -323,28 +317,38 @@ fn check_places(
         .iter()
         .map(|r| &mission.classes[r.class.index()])
         .collect();
-    for (g, c) in configs.iter().enumerate() {
-        for (i, &r) in c.iter().enumerate() {
-            if !class_of[i].regions[r] {
-                return fail(format!(
-                    "{}: robot {} is in {}, where robots of the class '{}' may not be",
-                    label(g),
-                    names[i],
-                    env.regions[r].name,
-                    class_of[i].name
-                ));
-            }
-            // A configuration of the cycle comes again later, after any
-            // change.
-            let again = g >= cycle_from;
-            if let Some(at) = rules.blocked[r].filter(|&at| g > at || again) {
-                return fail(format!(
-                    "{}: robot {} is in {}, blocked from {} on",
-                    label(g),
-                    names[i],
-                    env.regions[r].name,
-                    label(at)
-                ));
+    for (block, &start) in run.order.runs().iter().zip(run.order.starts()) {
+        let n = block.items.len();
+        for (j, &c) in block.items.iter().enumerate() {
+            let first = start + j;
+            let last = first + (block.times - 1) * n;
+            for (i, &r) in run.configs[c].iter().enumerate() {
+                if !class_of[i].regions[r] {
+                    return fail(format!(
+                        "{}: robot {} is in {}, where robots of the class '{}' may not be",
+                        label(first),
+                        names[i],
+                        env.regions[r].name,
+                        class_of[i].name
+                    ));
+                }
+                // A configuration of the cycle comes again later, after any
+                // change.
+                let again = first >= cycle_from;
+                if let Some(at) = rules.blocked[r].filter(|&at| last > at || again) {
+                    let g = if again || first > at {
+                        first
+                    } else {
+                        first + ((at - first) / n + 1) * n
+                    };
+                    return fail(format!(
+                        "{}: robot {} is in {}, blocked from {} on",
+                        label(g),
+                        names[i],
+                        env.regions[r].name,
+                        label(at)
+                    ));
+                }
             }
         }
     }
@@ -402,26 +406,21 @@ struct Replay<'a> {
     mission: &'a Mission,
     names: &'a [&'a str],
     rules: &'a Rules,
-    configs: &'a [Vec<usize>],
     costs: Costs<'a>,
     label: &'a dyn Fn(usize) -> String,
     step_label: &'a dyn Fn(usize) -> String,
 }
 
 impl Replay<'_> {
-    /// The step from configuration `g` to `next` (`wrap`: the cycle's
-    /// closing step): its cost, or what breaks a rule.
-    fn step(&self, g: usize, next: usize, wrap: bool) -> Result<u64, VerifyError> {
-        let (env, names, rules, configs) = (
-            &self.mission.environment,
-            self.names,
-            self.rules,
-            self.configs,
-        );
+    /// The step from configuration `g`, `a`, to the next, `b` (`wrap`:
+    /// the cycle's closing step, back to its first): its cost, or what
+    /// breaks a rule.
+    fn step(&self, g: usize, a: &[usize], b: &[usize], wrap: bool) -> Result<u64, VerifyError> {
+        let (env, names, rules) = (&self.mission.environment, self.names, self.rules);
         let (label, placed) = (self.label, |g: usize, i: usize| {
             rules.placed.iter().find(|&&(at, j, _)| at == g && j == i)
         });
-        let (a, b) = (&configs[g], &configs[next]);
+        let next = g + 1;
         let k = (self.step_label)(g);
         let mut total = 0;
         // Who was where before the step.
@@ -496,49 +495,136 @@ impl Replay<'_> {
     }
 }
 
-/// The configurations by region index, each checked: one region for each
-/// robot, every region known, no region held twice.
-fn resolve<'a>(
+/// A configuration by region index, checked: one region for each robot,
+/// every region known, no region held twice.
+fn resolve(
     mission: &Mission,
     names: &[&str],
-    all: impl Iterator<Item = &'a Vec<String>>,
-    label: &dyn Fn(usize) -> String,
-) -> Result<Vec<Vec<usize>>, VerifyError> {
+    c: &[String],
+    k: &str,
+) -> Result<Vec<usize>, VerifyError> {
     let env = &mission.environment;
-    let mut configs: Vec<Vec<usize>> = Vec::new();
-    let mut holder = vec![usize::MAX; env.regions.len()];
-    for (g, c) in all.enumerate() {
-        let k = label(g);
-        if c.len() != names.len() {
+    if c.len() != names.len() {
+        return fail(format!(
+            "{k} lists {} regions for {} robots",
+            c.len(),
+            names.len()
+        ));
+    }
+    let mut ids = Vec::with_capacity(c.len());
+    for r in c {
+        match env.region(r) {
+            Some(i) => ids.push(i.index()),
+            None => return fail(format!("{k} names an unknown region '{r}'")),
+        }
+    }
+    let mut holder: rustc_hash::FxHashMap<usize, usize> = Default::default();
+    for (j, &r) in ids.iter().enumerate() {
+        if let Some(i) = holder.insert(r, j) {
             return fail(format!(
-                "{k} lists {} regions for {} robots",
-                c.len(),
-                names.len()
+                "{k}: robots {} and {} are both in {}",
+                names[i], names[j], env.regions[r].name
             ));
         }
-        let mut ids = Vec::new();
-        for r in c {
-            match env.region(r) {
-                Some(i) => ids.push(i.index()),
-                None => return fail(format!("{k} names an unknown region '{r}'")),
-            }
-        }
-        for (j, &r) in ids.iter().enumerate() {
-            let i = holder[r];
-            if i != usize::MAX {
-                return fail(format!(
-                    "{k}: robots {} and {} are both in {}",
-                    names[i], names[j], env.regions[r].name
-                ));
-            }
-            holder[r] = j;
-        }
-        for &r in &ids {
-            holder[r] = usize::MAX;
-        }
-        configs.push(ids);
     }
-    Ok(configs)
+    Ok(ids)
+}
+
+/// The whole run checked: the history's runs, then the plan's prefix and
+/// cycle; each configuration written is resolved once.
+struct Timeline {
+    /// The configurations as written, by region index.
+    configs: Vec<Vec<usize>>,
+    /// The run's positions as indices into `configs`: the history's runs,
+    /// the prefix once, the cycle once.
+    order: Runs<usize>,
+    /// The history's length.
+    h: usize,
+}
+
+impl Timeline {
+    fn new(
+        mission: &Mission,
+        names: &[&str],
+        rev: &RevisionToCheck,
+        plan: &PlanToCheck,
+        label: &dyn Fn(usize) -> String,
+    ) -> Result<Timeline, VerifyError> {
+        let h = rev.history.len();
+        let mut t = Timeline {
+            configs: Vec::new(),
+            order: Runs::new(),
+            h,
+        };
+        let too_long = |_| VerifyError("the run is longer than positions can count".into());
+        let add = |t: &mut Timeline, cs: &[Vec<String>], start: usize, times: usize| {
+            let first = t.configs.len();
+            for (j, c) in cs.iter().enumerate() {
+                t.configs
+                    .push(resolve(mission, names, c, &label(start + j))?);
+            }
+            t.order
+                .push_run((first..t.configs.len()).collect(), times)
+                .map_err(too_long)
+        };
+        for (r, &start) in rev.history.runs().iter().zip(rev.history.starts()) {
+            add(&mut t, &r.items, start, r.times)?;
+        }
+        add(&mut t, &plan.prefix, h, 1)?;
+        add(&mut t, &plan.suffix, h + plan.prefix.len(), 1)?;
+        Ok(t)
+    }
+
+    fn len(&self) -> usize {
+        self.order.len()
+    }
+
+    /// The configuration at position `g`.
+    fn at(&self, g: usize) -> &[usize] {
+        &self.configs[*self.order.get(g).expect("a position of the run")]
+    }
+
+    /// The steps of the history to replay, in order: every step of a
+    /// block read a few times; of a block repeated more, its first two
+    /// and last two repetitions and those around each change's date (the
+    /// rules of a step change only at the dates, so every stretch of
+    /// repetitions between two is replayed at its ends).
+    fn history_steps(&self, rules: &Rules) -> Vec<usize> {
+        let mut dates: Vec<usize> = rules.blocked.iter().flatten().copied().collect();
+        dates.extend(rules.lost.iter().flatten());
+        dates.extend(rules.closed.iter().map(|c| c.2));
+        dates.extend(rules.placed.iter().map(|p| p.0));
+        dates.extend(rules.task.iter().map(|t| t.0));
+        let mut out = Vec::new();
+        for (block, &start) in self.order.runs().iter().zip(self.order.starts()) {
+            if start >= self.h {
+                break;
+            }
+            let (n, t) = (block.items.len(), block.times);
+            let mut reps: Vec<usize> = if t <= 4 {
+                (0..t).collect()
+            } else {
+                vec![0, 1, t - 2, t - 1]
+            };
+            if t > 4 {
+                for &d in &dates {
+                    for near in [d.saturating_sub(1), d, d + 1] {
+                        if near >= start && near < start + n * t {
+                            let r = (near - start) / n;
+                            reps.extend([r.saturating_sub(1), r, (r + 1).min(t - 1)]);
+                        }
+                    }
+                }
+            }
+            reps.sort_unstable();
+            reps.dedup();
+            out.extend(
+                reps.iter()
+                    .flat_map(|r| (0..n).map(move |j| start + r * n + j)),
+            );
+        }
+        out
+    }
 }
 
 /// The task in force (the mission's, or one given by a change from the
@@ -547,7 +633,7 @@ fn resolve<'a>(
 fn check_task(
     mission: &Mission,
     rules: &Rules,
-    configs: &[Vec<usize>],
+    run: &Timeline,
     p: usize,
     label: &dyn Fn(usize) -> String,
 ) -> Result<(), VerifyError> {
@@ -578,7 +664,7 @@ fn check_task(
     }
     // Robots per region, for the configuration being read.
     let mut occupancy = vec![0u32; mission.environment.regions.len()];
-    let mut letter = |ids: &Vec<usize>| {
+    let mut letter = |ids: &[usize]| {
         for &r in ids {
             occupancy[r] += 1;
         }
@@ -592,12 +678,29 @@ fn check_task(
         }
         l
     };
-    let prefix_letters: Vec<_> = configs[from..p].iter().map(&mut letter).collect();
-    let cycle_letters: Vec<_> = configs[p..].iter().map(&mut letter).collect();
+    // Each configuration's letter once; a block of the history repeated
+    // many times is read as often as matters to the task.
+    let letters: Vec<ltlteam_ltl::Letter> = run.configs.iter().map(|c| letter(c)).collect();
+    let most = store.repeats_that_matter(f);
+    let head = run.order.slice(from, p);
+    let read = head.capped(most);
+    let prefix_letters: Vec<_> = read.iter().map(|&c| letters[c].clone()).collect();
+    let cycle_letters: Vec<_> = run
+        .order
+        .slice(p, run.len())
+        .iter()
+        .map(|&c| letters[c].clone())
+        .collect();
     let word = LassoWord::new(prefix_letters, cycle_letters);
-    if let Some(v) = store.explain(f, &word) {
+    if let Some(mut v) = store.explain(f, &word) {
+        // The position the word's stands for, counted from `from`.
+        v.position = if v.position < read.len() {
+            head.uncapped(most, v.position)
+        } else {
+            p - from + (v.position - read.len())
+        };
         let run = Run {
-            configs,
+            run,
             from,
             p,
             label,
@@ -611,7 +714,7 @@ fn check_task(
 /// counts from, where the cycle starts, and how configurations are named.
 #[derive(Clone, Copy)]
 struct Run<'a> {
-    configs: &'a [Vec<usize>],
+    run: &'a Timeline,
     from: usize,
     p: usize,
     label: &'a dyn Fn(usize) -> String,
@@ -627,7 +730,7 @@ fn explain(
     run: Run<'_>,
 ) -> String {
     let Run {
-        configs,
+        run,
         from,
         p,
         label,
@@ -636,7 +739,8 @@ fn explain(
     let show = |g| format!("`{}`", store.to_spot(g));
     let at = |k: usize| {
         let k = from + k;
-        let who: Vec<String> = configs[k]
+        let who: Vec<String> = run
+            .at(k)
             .iter()
             .zip(&mission.robots)
             .map(|(&r, robot)| format!("{} in {}", robot.name, env.regions[r].name))
@@ -660,7 +764,7 @@ fn explain(
         (ltlteam_ltl::Node::Finally(a), false) if from + k >= p => format!(
             "the cycle ({} to {}) never satisfies {}, which {of_task} needs",
             label(p).replacen("configuration", "configurations", 1),
-            label(configs.len() - 1).replace("configuration ", ""),
+            label(run.len() - 1).replace("configuration ", ""),
             show(*a)
         ),
         (ltlteam_ltl::Node::Finally(a), false) => format!(
@@ -846,5 +950,106 @@ mod tests {
         // The task: d is never visited again once the cycle starts.
         let e = refused(&plan(&[["a", "f"], ["b", "e"]], &[["c", "e"]]));
         assert!(e.contains("G F d") || e.contains("d"), "{e}");
+    }
+
+    /// The plan after a history of `reps` rounds of the cycle (c e) (b d)
+    /// from the start, the history written as runs or configuration by
+    /// configuration, and a task given by a change at `task_at`.
+    fn after_history(reps: usize, runs: bool, task: Option<(usize, &str)>) -> PlanToCheck {
+        let c = |x: &str, y: &str| vec![x.to_string(), y.to_string()];
+        let start = vec![c("a", "f"), c("b", "e")];
+        let cycle = vec![c("c", "e"), c("b", "d")];
+        let mut history = ltlteam_env::Runs::of(start.clone());
+        if runs {
+            history.push_run(cycle.clone(), reps).unwrap();
+        } else {
+            for _ in 0..reps {
+                for x in &cycle {
+                    history.push(x.clone()).unwrap();
+                }
+            }
+        }
+        let mut p = plan(&[], &[["c", "e"], ["b", "d"]]);
+        p.revision = Some(RevisionToCheck {
+            history,
+            changes: task
+                .map(|(at, t)| ChangeToCheck {
+                    at,
+                    kind: ChangeKind::Task(t.into()),
+                })
+                .into_iter()
+                .collect(),
+        });
+        p
+    }
+
+    #[test]
+    fn a_history_as_runs_is_checked_as_if_written_out() {
+        // Tasks that hold and fail at the start, inside the repetitions
+        // and after them, from the start and from inside a repetition.
+        let tasks = [
+            "G F c & G F d",
+            "G !c",
+            "G (c -> X b)",
+            "G (c -> X !b)",
+            "F G (c | b)",
+            "G F a",
+            "X X X X c",
+            "(c | b | a) U d",
+            "!d U (d & X X X a)",
+            "G (d -> X X d)",
+        ];
+        for reps in [1, 2, 5, 40] {
+            for from in [0, 1, 2, 3, 7, 2 + 2 * reps] {
+                for t in tasks {
+                    let compact = verify(&mission(), &after_history(reps, true, Some((from, t))));
+                    let written = verify(&mission(), &after_history(reps, false, Some((from, t))));
+                    assert_eq!(compact, written, "{t} from {from} after {reps} rounds");
+                }
+            }
+        }
+        assert!(verify(&mission(), &after_history(40, true, None)).is_ok());
+    }
+
+    #[test]
+    fn a_change_inside_a_repeated_block_is_held_from_its_configuration() {
+        // Blocking c from configuration 31 (inside the rounds): R1 is in c
+        // again at 32, named there in both forms.
+        for reps in [20, 1000] {
+            let refused: Vec<String> = [true, false]
+                .map(|runs| {
+                    let mut p = after_history(reps, runs, None);
+                    p.revision.as_mut().unwrap().changes = vec![ChangeToCheck {
+                        at: 31,
+                        kind: ChangeKind::Block("c".into()),
+                    }];
+                    verify(&mission(), &p).unwrap_err().0
+                })
+                .into();
+            assert_eq!(refused[0], refused[1]);
+            assert!(
+                refused[0].starts_with("history configuration 32: robot R1 is in c, blocked"),
+                "{}",
+                refused[0]
+            );
+        }
+        // A robot lost at 31 moves at 31 in the history.
+        let mut p = after_history(1000, true, None);
+        p.revision.as_mut().unwrap().changes = vec![ChangeToCheck {
+            at: 31,
+            kind: ChangeKind::Lose("R2".into()),
+        }];
+        let e = verify(&mission(), &p).unwrap_err().0;
+        assert!(e.starts_with("history step 31: robot R2 moves"), "{e}");
+    }
+
+    #[test]
+    fn a_million_rounds_are_checked_in_the_space_of_one() {
+        let p = after_history(1_000_000, true, Some((1_000_001, "G !a")));
+        assert_eq!(p.revision.as_ref().unwrap().history.len(), 2_000_002);
+        assert!(verify(&mission(), &p).is_ok());
+        let p = after_history(1_000_000, true, Some((5, "G !(b & X c & X X b & X X X c)")));
+        let e = verify(&mission(), &p).unwrap_err().0;
+        assert!(e.contains("history configuration 5"), "{e}");
     }
 }

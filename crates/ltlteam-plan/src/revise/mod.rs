@@ -66,8 +66,9 @@ pub struct Revision<'m> {
     /// The mission as written.
     pub mission: &'m Mission,
     /// The configurations the team went through, the first the robots'
-    /// start (robot order).
-    pub history: Vec<Vec<RegionId>>,
+    /// start (robot order), as runs (a cycle run many times over is one
+    /// run).
+    pub history: ltlteam_env::Runs<Vec<RegionId>>,
     /// Where the team stands now (robot order), displaced robots in
     /// their new regions: the first configuration of the new plan.
     pub current: Vec<RegionId>,
@@ -218,11 +219,30 @@ fn prepare(rev: &Revision<'_>, options: &Options) -> Result<Result<Prepared, Str
     // counts).
     let ba = &model.automaton;
     let mut states = vec![ba.initial.0];
-    for (k, c) in rev.history.iter().enumerate().skip(from) {
-        let regions: Vec<u32> = c.iter().map(|r| r.0).collect();
-        let letter = atoms::robots_letter(&tasked, &model.atoms, &regions);
-        let next = ba.image(&states, letter);
+    let since = rev.history.slice(from, h);
+    for (block, &start) in since.runs().iter().zip(since.starts()) {
+        let letters: Vec<u64> = block
+            .items
+            .iter()
+            .map(|c| {
+                let regions: Vec<u32> = c.iter().map(|r| r.0).collect();
+                atoms::robots_letter(&tasked, &model.atoms, &regions)
+            })
+            .collect();
+        let next = ba.image_repeated(&states, &letters, block.times);
         if next.is_empty() {
+            // Where: the word leads nowhere before any set comes round
+            // again, so within as many repetitions as the search read.
+            let mut k = from + start;
+            'find: loop {
+                for &l in &letters {
+                    states = ba.image(&states, l);
+                    if states.is_empty() {
+                        break 'find;
+                    }
+                    k += 1;
+                }
+            }
             return none(format!(
                 "the history already breaks the task at its configuration {k}"
             ));
@@ -306,15 +326,11 @@ fn history_check(rev: &Revision<'_>, force: &InForce) -> Check {
         lost_at: (0..mission.robots.len())
             .map(|i| force.lost[i].then_some(rev.current[i]))
             .collect(),
-        history: rev
-            .history
-            .iter()
-            .map(|c| {
-                c.iter()
-                    .map(|r| env.regions[r.index()].name.clone())
-                    .collect()
-            })
-            .collect(),
+        history: rev.history.map(|c| {
+            c.iter()
+                .map(|r| env.regions[r.index()].name.clone())
+                .collect()
+        }),
         changes: rev.changes_to_check(),
     }
 }

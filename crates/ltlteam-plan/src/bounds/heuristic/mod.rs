@@ -40,6 +40,11 @@ const MAX_DP_ATOMS: usize = 6;
 /// Cycles with up to this many atoms get bounds for robots that walk
 /// closed tours through several of them.
 const MAX_TOUR_ATOMS: usize = 4;
+/// The most robots for the bound of robots taking turns
+/// (`Heuristic::turns_bound`), whose work grows with the cube of the team:
+/// a larger team gets the plain bound there (a weaker bound, never a
+/// wrong one).
+const MAX_TURN_ROBOTS: usize = 96;
 
 /// Per subset of a cycle's atoms, the fields of closed tours through it,
 /// for 1..=n robots taking turns; one list per block of interchangeable

@@ -69,6 +69,9 @@ impl Heuristic {
         if k_atoms > MAX_DP_ATOMS || n < 2 {
             return if n < 2 { INF } else { 0 };
         }
+        if n > MAX_TURN_ROBOTS {
+            return 0;
+        }
         let local = |mask: u64| -> usize {
             (0..k_atoms)
                 .filter(|&l| mask >> atoms[l] & 1 == 1)
@@ -83,6 +86,14 @@ impl Heuristic {
         for (si, (s, _)) in fields[0].iter().enumerate() {
             let rest = cycle_local & !local(*s);
             for k in 2..=n {
+                // Stopped: no bound from here (0 holds).
+                if self
+                    .limits
+                    .as_ref()
+                    .is_some_and(|l| l.reached(0, 0).is_some())
+                {
+                    return 0;
+                }
                 dp.iter_mut().for_each(|v| *v = INF);
                 dp[0] = 0;
                 for i in 0..n {
@@ -165,7 +176,10 @@ impl Heuristic {
                         best
                     })
                     .collect();
-                let by_k = (1..=self.n as u64)
+                // Robots taking turns only in teams small enough for
+                // their bound; a larger one needs the tour alone.
+                let turns = if self.n > MAX_TURN_ROBOTS { 1 } else { self.n };
+                let by_k = (1..=turns as u64)
                     .map(|k| {
                         let start: Vec<u64> = tours
                             .iter()
