@@ -21,6 +21,9 @@ pub enum ErrorKind {
     /// A revision names what the mission or plan does not have, or asks
     /// for what cannot be (`ltlteam revise`).
     Revision,
+    /// Controllers could not be made on the regions (no outline, or an
+    /// outline they cannot be built on), or a trace did not run.
+    Motion,
 }
 
 /// An error of the facade: a kind, a message, and its source.

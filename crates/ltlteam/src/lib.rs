@@ -23,6 +23,7 @@
 pub mod document;
 pub mod error;
 pub mod message;
+pub mod motion;
 pub mod revision;
 pub mod schedule;
 pub mod session;

@@ -59,6 +59,19 @@ enum Command {
         after_help = "Exit codes: 0 no run collided, exchanged, violated the task or got stuck; 1 some did; 2 bad input."
     )]
     Simulate(cmd::schedule::SimulateArgs),
+    /// Write the feedback controllers of a plan's moves and waits: on
+    /// each region, a velocity field that drives a robot into the next
+    /// region through their shared border in bounded time, or keeps it.
+    #[command(
+        after_help = "Exit codes: 0 written (every controller checked at its vertices); 2 bad input (a plan that does not hold, regions without outlines). See docs/motion.md."
+    )]
+    Controllers(cmd::motion::ControllersArgs),
+    /// Run the team through a plan under its controllers, in continuous
+    /// time, and check the trace.
+    #[command(
+        after_help = "Exit codes: 0 the trace follows the plan (its regions, no wrong facet); 1 it does not; 2 bad input. See docs/motion.md."
+    )]
+    Trace(cmd::motion::TraceArgs),
 }
 
 fn main() -> ExitCode {
@@ -76,6 +89,8 @@ fn main() -> ExitCode {
             Command::Schedule(args) => cmd::schedule::run_schedule(args),
             Command::VerifySchedule(args) => cmd::schedule::run_verify_schedule(args),
             Command::Simulate(args) => cmd::schedule::run_simulate(args),
+            Command::Controllers(args) => cmd::motion::run_controllers(args),
+            Command::Trace(args) => cmd::motion::run_trace(args),
         })
         .expect("spawn the worker thread");
     match worker.join() {

@@ -1,5 +1,6 @@
 //! The commands of the `ltlteam` tool, one a file.
 
+pub mod motion;
 pub mod plan;
 pub mod render;
 pub mod revise;

@@ -1,0 +1,165 @@
+//! `ltlteam controllers` and `ltlteam trace`.
+
+use crate::cmd::verify::load_mission_and_plan;
+use ltlteam::motion;
+use std::path::PathBuf;
+
+/// Arguments of `ltlteam controllers`.
+#[derive(clap::Args)]
+pub struct ControllersArgs {
+    /// The mission file (its regions need outlines: a polygon partition,
+    /// a grid map or free space).
+    mission: PathBuf,
+    /// The plan file (JSON, schema ltlteam/plan/v1).
+    plan: PathBuf,
+    /// Where to write the controllers (JSON, schema
+    /// ltlteam/controllers/v1); without it, a summary only.
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    output: Option<PathBuf>,
+    /// The speed bound of every velocity, in the mission's units per second.
+    #[arg(long, default_value_t = 1.0, value_name = "V")]
+    speed: f64,
+}
+
+/// Arguments of `ltlteam trace`.
+#[derive(clap::Args)]
+pub struct TraceArgs {
+    /// The mission file (its regions need outlines).
+    mission: PathBuf,
+    /// The plan file (JSON, schema ltlteam/plan/v1).
+    plan: PathBuf,
+    /// Where to write the trace: .json (schema ltlteam/trace/v1) or .csv
+    /// (t,robot,x,y,region); without it, the checks only.
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    output: Option<PathBuf>,
+    /// The speed bound, in the mission's units per second.
+    #[arg(long, default_value_t = 1.0, value_name = "V")]
+    speed: f64,
+    /// The integration and sampling step, in seconds (default: a
+    /// fiftieth of the quickest move's time bound).
+    #[arg(long, value_name = "T")]
+    dt: Option<f64>,
+}
+
+fn load(
+    mission: &std::path::Path,
+    plan: &std::path::Path,
+) -> Result<
+    (
+        ltlteam::session::LoadedMission,
+        ltlteam::document::PlanDocument,
+    ),
+    u8,
+> {
+    let (loaded, doc) = match load_mission_and_plan(mission, plan) {
+        Ok(x) => x,
+        Err(e) => {
+            eprintln!("{e}");
+            return Err(2);
+        }
+    };
+    if let Err(e) = ltlteam::session::require_valid(&loaded.mission, &doc) {
+        eprintln!("error: {}: {e}", plan.display());
+        return Err(2);
+    }
+    Ok((loaded, doc))
+}
+
+/// Runs `ltlteam controllers`: 0 written, 2 bad input (a plan that does
+/// not hold, regions without outlines).
+pub fn run_controllers(args: ControllersArgs) -> u8 {
+    let (loaded, doc) = match load(&args.mission, &args.plan) {
+        Ok(x) => x,
+        Err(code) => return code,
+    };
+    let mission = &loaded.mission;
+    let made = match motion::plan_controllers(mission, &doc, args.speed) {
+        Ok(m) => m,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return 2;
+        }
+    };
+    let moves = made.iter().filter(|c| c.exit.is_some()).count();
+    let cells: usize = made.iter().map(|c| c.cells.len()).sum();
+    let worst = made.iter().filter_map(|c| c.time_bound).fold(0.0, f64::max);
+    let summary = format!(
+        "{} controllers ({moves} moves, {} waits), {cells} cells, each checked at its vertices; the slowest move takes at most {worst:.3} s at speed {}",
+        made.len(),
+        made.len() - moves,
+        args.speed
+    );
+    match &args.output {
+        Some(path) => {
+            let doc = motion::controllers_document(mission, &made, args.speed);
+            let text = serde_json::to_string_pretty(&doc).expect("controllers serialize");
+            if let Err(e) = std::fs::write(path, text + "\n") {
+                eprintln!("error: {}: {e}", path.display());
+                return 2;
+            }
+            outln!("wrote {}: {summary}", path.display());
+        }
+        None => outln!("{summary}"),
+    }
+    0
+}
+
+/// Runs `ltlteam trace`: 0 the trace follows the plan (its regions, no
+/// wrong facet), 1 it does not, 2 bad input.
+pub fn run_trace(args: TraceArgs) -> u8 {
+    let (loaded, doc) = match load(&args.mission, &args.plan) {
+        Ok(x) => x,
+        Err(code) => return code,
+    };
+    let mission = &loaded.mission;
+    let made = match motion::plan_controllers(mission, &doc, args.speed) {
+        Ok(m) => m,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return 2;
+        }
+    };
+    let (_, trace) = match motion::trace(mission, &doc, &made, args.dt) {
+        Ok(t) => t,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return 2;
+        }
+    };
+    let c = &trace.checks;
+    let total: f64 = c.step_durations.iter().sum();
+    let holds = c.regions_follow_the_plan && c.wrong_facets == 0;
+    let summary = format!(
+        "{} steps in {total:.3} s (longest {:.3} s); regions {} the plan, {} wrong facets, smallest distance between robots {:.4}{}",
+        c.step_durations.len(),
+        c.step_durations.iter().copied().fold(0.0, f64::max),
+        if c.regions_follow_the_plan { "follow" } else { "do not follow" },
+        c.wrong_facets,
+        c.min_distance,
+        if c.rotations > 0 {
+            format!(", {} rotations went on together", c.rotations)
+        } else {
+            String::new()
+        }
+    );
+    if let Some(path) = &args.output {
+        let csv = path.extension().and_then(|e| e.to_str()) == Some("csv");
+        let text = if csv {
+            motion::trace_csv(&trace)
+        } else {
+            serde_json::to_string(&trace).expect("traces serialize") + "\n"
+        };
+        if let Err(e) = std::fs::write(path, text) {
+            eprintln!("error: {}: {e}", path.display());
+            return 2;
+        }
+        outln!("wrote {}: {summary}", path.display());
+    } else {
+        outln!("{summary}");
+    }
+    if holds {
+        0
+    } else {
+        1
+    }
+}

@@ -1,0 +1,316 @@
+//! The controllers of a plan and the team's continuous trace under them,
+//! as documents (docs/motion.md): `ltlteam controllers` and
+//! `ltlteam trace`. Every controller is checked at its vertices
+//! ([`ltlteam_motion::check::check`]) before it is written.
+
+use crate::document::PlanDocument;
+use crate::error::{Error, ErrorKind};
+use ltlteam_env::Mission;
+use ltlteam_motion::{Controller, Interpolation};
+use serde::Serialize;
+use std::collections::HashMap;
+
+/// The schema of controllers documents.
+pub const CONTROLLERS_SCHEMA: &str = "ltlteam/controllers/v1";
+/// The schema of trace documents.
+pub const TRACE_SCHEMA: &str = "ltlteam/trace/v1";
+
+/// A controllers document.
+#[derive(Clone, Debug, Serialize)]
+pub struct ControllersDocument {
+    /// [`CONTROLLERS_SCHEMA`].
+    pub schema: String,
+    /// The speed bound of every velocity.
+    pub speed: f64,
+    /// One per move and wait of the plan.
+    pub controllers: Vec<ControllerDocument>,
+}
+
+/// One region's controller for a move or a wait.
+#[derive(Clone, Debug, Serialize)]
+pub struct ControllerDocument {
+    /// The region.
+    pub region: String,
+    /// The region it drives to; `null` for staying.
+    pub exit: Option<String>,
+    /// The worst time from anywhere in the region to the next; `null` for
+    /// staying.
+    pub time_bound: Option<f64>,
+    /// Cells tiling the region.
+    pub cells: Vec<CellDocument>,
+}
+
+/// A cell and its vertex velocities.
+#[derive(Clone, Debug, Serialize)]
+pub struct CellDocument {
+    /// Counter-clockwise.
+    pub vertices: Vec<[f64; 2]>,
+    /// One per vertex.
+    pub velocities: Vec<[f64; 2]>,
+    /// `barycentric` (a triangle) or `bilinear` (an axis-aligned
+    /// rectangle, corners from the lower left).
+    pub interpolation: &'static str,
+    /// The facet it leaves through (vertex indices), `null` for the cell
+    /// that keeps a staying robot.
+    pub exit_facet: Option<[usize; 2]>,
+    /// The cell it leaves into (index in `cells`), `null` for the next
+    /// region (or for the cell that keeps a staying robot).
+    pub next: Option<usize>,
+    /// The worst time to its exit facet.
+    pub time_bound: Option<f64>,
+    /// Where a staying robot converges to.
+    pub target: Option<[f64; 2]>,
+}
+
+fn bad(m: impl Into<String>) -> Error {
+    Error::new(ErrorKind::Document, m)
+}
+
+/// Configurations by region index.
+type Configs = Vec<Vec<usize>>;
+
+/// The plan's configurations by region index: prefix, then the cycle.
+fn lists(mission: &Mission, doc: &PlanDocument) -> Result<(Configs, Configs), Error> {
+    let ids = |cs: &[Vec<String>]| -> Result<Vec<Vec<usize>>, Error> {
+        cs.iter()
+            .map(|c| {
+                c.iter()
+                    .map(|r| {
+                        mission
+                            .environment
+                            .region(r)
+                            .map(|x| x.index())
+                            .ok_or_else(|| bad(format!("the plan names an unknown region '{r}'")))
+                    })
+                    .collect()
+            })
+            .collect()
+    };
+    let prefix = ids(doc.prefix.as_deref().unwrap_or_default())?;
+    let suffix = ids(doc.suffix.as_deref().unwrap_or_default())?;
+    if suffix.is_empty() {
+        return Err(bad("the plan has no cycle"));
+    }
+    Ok((prefix, suffix))
+}
+
+/// The controllers of every move and wait of a plan (which the caller
+/// has verified), each checked at its vertices.
+pub fn plan_controllers(
+    mission: &Mission,
+    doc: &PlanDocument,
+    speed: f64,
+) -> Result<Vec<Controller>, Error> {
+    if !(speed.is_finite() && speed > 0.0) {
+        return Err(Error::new(
+            ErrorKind::Settings,
+            format!("the speed is {speed}; it is a number above 0"),
+        ));
+    }
+    let (prefix, suffix) = lists(mission, doc)?;
+    let mut uses = ltlteam_motion::uses(&prefix, &suffix);
+    // A robot that moves on arrives somewhere it may wait: every region
+    // of the run gets its staying controller.
+    for c in prefix.iter().chain(&suffix) {
+        for &q in c {
+            if !uses.contains(&(q, None)) {
+                uses.push((q, None));
+            }
+        }
+    }
+    let made = ltlteam_motion::controllers(mission, &uses, speed)
+        .map_err(|e| Error::new(ErrorKind::Motion, e.0))?;
+    let env = &mission.environment;
+    for c in &made {
+        let ring = env.regions[c.region].polygon.as_deref().expect("made");
+        let next = c
+            .exit
+            .map(|r| env.regions[r].polygon.as_deref().expect("made"));
+        ltlteam_motion::check::check(c, ring, next, speed).map_err(|b| {
+            Error::new(
+                ErrorKind::Motion,
+                format!(
+                    "the controller of {} fails its check: {}",
+                    env.regions[c.region].name, b.0
+                ),
+            )
+        })?;
+    }
+    Ok(made)
+}
+
+/// The controllers as a document.
+pub fn controllers_document(
+    mission: &Mission,
+    made: &[Controller],
+    speed: f64,
+) -> ControllersDocument {
+    let name = |q: usize| mission.environment.regions[q].name.clone();
+    ControllersDocument {
+        schema: CONTROLLERS_SCHEMA.to_owned(),
+        speed,
+        controllers: made
+            .iter()
+            .map(|c| ControllerDocument {
+                region: name(c.region),
+                exit: c.exit.map(name),
+                time_bound: c.time_bound,
+                cells: c
+                    .cells
+                    .iter()
+                    .zip(&c.next)
+                    .map(|(cell, next)| CellDocument {
+                        vertices: cell.vertices.clone(),
+                        velocities: cell.velocities.clone(),
+                        interpolation: match cell.interpolation {
+                            Interpolation::Barycentric => "barycentric",
+                            Interpolation::Bilinear => "bilinear",
+                        },
+                        exit_facet: cell.exit_facet,
+                        next: *next,
+                        time_bound: cell.time_bound,
+                        target: cell.target,
+                    })
+                    .collect(),
+            })
+            .collect(),
+    }
+}
+
+/// A trace document.
+#[derive(Clone, Debug, Serialize)]
+pub struct TraceDocument {
+    /// [`TRACE_SCHEMA`].
+    pub schema: String,
+    /// The robots, in the plan's order.
+    pub robots: Vec<String>,
+    /// Sample times.
+    pub t: Vec<f64>,
+    /// Per robot, its position at each time.
+    pub positions: serde_json::Map<String, serde_json::Value>,
+    /// Per robot, its region at each time.
+    pub regions: serde_json::Map<String, serde_json::Value>,
+    /// What the trace checks.
+    pub checks: TraceChecks,
+}
+
+/// The checks of a trace.
+#[derive(Clone, Debug, Serialize)]
+pub struct TraceChecks {
+    /// Every robot's regions, in order, are its plan's (prefix, one
+    /// round of the cycle, back to the cycle's start).
+    pub regions_follow_the_plan: bool,
+    /// Moves that entered another region than the plan's.
+    pub wrong_facets: usize,
+    /// The smallest distance between two robots.
+    pub min_distance: f64,
+    /// Each step's duration.
+    pub step_durations: Vec<f64>,
+    /// Rotations that went on together.
+    pub rotations: usize,
+}
+
+/// The team's trace through the plan (prefix, one round of the cycle,
+/// back to its start) under `made`, sampled every `dt` (by default a
+/// fiftieth of the quickest move's bound).
+pub fn trace(
+    mission: &Mission,
+    doc: &PlanDocument,
+    made: &[Controller],
+    dt: Option<f64>,
+) -> Result<(ltlteam_motion::trace::Trace, TraceDocument), Error> {
+    let (prefix, suffix) = lists(mission, doc)?;
+    let run: Vec<Vec<usize>> = prefix
+        .iter()
+        .chain(&suffix)
+        .chain(std::iter::once(&suffix[0]))
+        .cloned()
+        .collect();
+    let by: HashMap<(usize, Option<usize>), Controller> = made
+        .iter()
+        .map(|c| ((c.region, c.exit), c.clone()))
+        .collect();
+    let quickest = made
+        .iter()
+        .filter_map(|c| c.time_bound)
+        .fold(f64::INFINITY, f64::min);
+    let slowest = made.iter().filter_map(|c| c.time_bound).fold(0.0, f64::max);
+    let dt = match dt {
+        Some(d) if d.is_finite() && d > 0.0 => d,
+        Some(d) => {
+            return Err(Error::new(
+                ErrorKind::Settings,
+                format!("the time step is {d}; it is a number above 0"),
+            ))
+        }
+        None if quickest.is_finite() => quickest / 50.0,
+        None => 0.1,
+    };
+    let env = &mission.environment;
+    let rings = |q: usize| env.regions[q].polygon.clone().unwrap_or_default();
+    // A step takes at most its slowest move, waits for free regions
+    // included: robots in a row each wait for the one ahead.
+    let limit = (slowest + dt) * (mission.robots.len() as f64 + 2.0) * 2.0;
+    let t = ltlteam_motion::trace::trace(&run, &by, &rings, dt, limit)
+        .map_err(|e| Error::new(ErrorKind::Motion, e.0))?;
+    let robots: Vec<String> = mission.robots.iter().map(|r| r.name.clone()).collect();
+    let follows = (0..robots.len()).all(|i| {
+        let mut seen: Vec<usize> = t.regions[i].clone();
+        seen.dedup();
+        let mut planned: Vec<usize> = run.iter().map(|c| c[i]).collect();
+        planned.dedup();
+        seen == planned
+    });
+    let round = |x: f64| (x * 1e6).round() / 1e6;
+    let mut positions = serde_json::Map::new();
+    let mut regions = serde_json::Map::new();
+    for (i, r) in robots.iter().enumerate() {
+        positions.insert(
+            r.clone(),
+            serde_json::json!(t.positions[i]
+                .iter()
+                .map(|p| [round(p[0]), round(p[1])])
+                .collect::<Vec<_>>()),
+        );
+        regions.insert(
+            r.clone(),
+            serde_json::json!(t.regions[i]
+                .iter()
+                .map(|&q| env.regions[q].name.as_str())
+                .collect::<Vec<_>>()),
+        );
+    }
+    let document = TraceDocument {
+        schema: TRACE_SCHEMA.to_owned(),
+        robots,
+        t: t.t.iter().map(|&x| round(x)).collect(),
+        positions,
+        regions,
+        checks: TraceChecks {
+            regions_follow_the_plan: follows,
+            wrong_facets: t.wrong_facets,
+            min_distance: t.min_distance,
+            step_durations: t.steps.iter().map(|&x| round(x)).collect(),
+            rotations: t.rotations,
+        },
+    };
+    Ok((t, document))
+}
+
+/// The trace as CSV: `t,robot,x,y,region`, one row per robot and time.
+pub fn trace_csv(doc: &TraceDocument) -> String {
+    let mut out = String::from("t,robot,x,y,region\n");
+    for (k, t) in doc.t.iter().enumerate() {
+        for r in &doc.robots {
+            let p = &doc.positions[r][k];
+            let q = &doc.regions[r][k];
+            out.push_str(&format!(
+                "{t},{r},{},{},{}\n",
+                p[0],
+                p[1],
+                q.as_str().unwrap_or_default()
+            ));
+        }
+    }
+    out
+}

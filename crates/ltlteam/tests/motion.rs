@@ -1,0 +1,189 @@
+//! `ltlteam controllers` and `ltlteam trace`: the documents of the case
+//! study's plan, checked here from the JSON alone (the vertex conditions
+//! in a few lines, as a user would), the trace's checks, and bad input.
+
+#![allow(clippy::needless_range_loop)] // vertex and robot indices read best as indices
+
+mod support;
+
+use serde_json::Value;
+use std::path::PathBuf;
+use support::{case_study, ltlteam, root, text};
+
+fn dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("ltlteam-motion-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn s(p: &std::path::Path) -> String {
+    p.display().to_string()
+}
+
+fn pt(v: &Value) -> [f64; 2] {
+    [v[0].as_f64().unwrap(), v[1].as_f64().unwrap()]
+}
+
+/// The conditions at the vertices, from the document alone: speed within
+/// the bound, every velocity strictly inside each facet at its vertex but
+/// the exit, and out of the exit facet at every vertex. Returns the
+/// cells checked.
+fn vertex_conditions(doc: &Value) -> usize {
+    let speed = doc["speed"].as_f64().unwrap();
+    let mut cells = 0;
+    for c in doc["controllers"].as_array().unwrap() {
+        for cell in c["cells"].as_array().unwrap() {
+            cells += 1;
+            let v: Vec<[f64; 2]> = cell["vertices"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(pt)
+                .collect();
+            let u: Vec<[f64; 2]> = cell["velocities"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(pt)
+                .collect();
+            let m = v.len();
+            let exit = cell["exit_facet"]
+                .as_array()
+                .map(|f| f[0].as_u64().unwrap() as usize);
+            let normal = |f: usize| {
+                let (a, b) = (v[f], v[(f + 1) % m]);
+                let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+                [dy, -dx] // outward for a counter-clockwise ring
+            };
+            let dot = |a: [f64; 2], b: [f64; 2]| a[0] * b[0] + a[1] * b[1];
+            for i in 0..m {
+                assert!(dot(u[i], u[i]).sqrt() <= speed * (1.0 + 1e-9));
+                for f in [(i + m - 1) % m, i] {
+                    if Some(f) != exit {
+                        assert!(dot(normal(f), u[i]) < 0.0, "{c}: vertex {i}, facet {f}");
+                    }
+                }
+                if let Some(f) = exit {
+                    assert!(dot(normal(f), u[i]) > 0.0, "{c}: vertex {i} does not leave");
+                }
+            }
+        }
+    }
+    cells
+}
+
+#[test]
+fn the_case_study_s_controllers_hold_at_their_vertices_and_its_trace_follows_the_plan() {
+    let d = dir("case");
+    let m = case_study();
+    let plan = d.join("plan.json");
+    let o = ltlteam(&["plan", &m, "-q", "-o", &s(&plan)]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let out = d.join("controllers.json");
+    let o = ltlteam(&[
+        "controllers",
+        &m,
+        &s(&plan),
+        "--speed",
+        "0.05",
+        "-o",
+        &s(&out),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("each checked at its vertices"));
+    let doc: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(doc["schema"], "ltlteam/controllers/v1");
+    assert!(vertex_conditions(&doc) > 0);
+    // A move for every step of the plan that changes a robot's region,
+    // with a finite time bound; a wait without.
+    let pd: Value = serde_json::from_str(&std::fs::read_to_string(&plan).unwrap()).unwrap();
+    let run: Vec<&Value> = pd["prefix"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .chain(pd["suffix"].as_array().unwrap())
+        .collect();
+    for w in run.windows(2) {
+        for i in 0..2 {
+            let (a, b) = (&w[0][i], &w[1][i]);
+            let found = doc["controllers"].as_array().unwrap().iter().find(|c| {
+                c["region"] == *a
+                    && (if a == b {
+                        c["exit"].is_null()
+                    } else {
+                        c["exit"] == *b
+                    })
+            });
+            let c = found.unwrap_or_else(|| panic!("no controller for {a} to {b}"));
+            assert_eq!(c["time_bound"].is_number(), a != b);
+        }
+    }
+    // The trace, as JSON and CSV.
+    let trace = d.join("trace.json");
+    let o = ltlteam(&["trace", &m, &s(&plan), "--speed", "0.05", "-o", &s(&trace)]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}{}",
+        text(&o.stdout),
+        text(&o.stderr)
+    );
+    let t: Value = serde_json::from_str(&std::fs::read_to_string(&trace).unwrap()).unwrap();
+    assert_eq!(t["schema"], "ltlteam/trace/v1");
+    assert_eq!(t["checks"]["regions_follow_the_plan"], true);
+    assert_eq!(t["checks"]["wrong_facets"], 0);
+    assert!(t["checks"]["min_distance"].as_f64().unwrap() > 0.0);
+    let times = t["t"].as_array().unwrap().len();
+    for r in t["robots"].as_array().unwrap() {
+        let r = r.as_str().unwrap();
+        assert_eq!(t["positions"][r].as_array().unwrap().len(), times);
+        // Each robot's regions, without repeats, are its plan's.
+        let mut seen: Vec<&Value> = t["regions"][r].as_array().unwrap().iter().collect();
+        seen.dedup();
+        let i = pd["robots"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .position(|x| x == r)
+            .unwrap();
+        let mut planned: Vec<&Value> = run.iter().map(|c| &c[i]).collect();
+        planned.push(&pd["suffix"][0][i]);
+        planned.dedup();
+        assert_eq!(seen, planned, "{r}");
+    }
+    let csv = d.join("trace.csv");
+    let o = ltlteam(&["trace", &m, &s(&plan), "--speed", "0.05", "-o", &s(&csv)]);
+    assert_eq!(o.status.code(), Some(0));
+    let rows = std::fs::read_to_string(&csv).unwrap();
+    assert!(rows.starts_with("t,robot,x,y,region\n"));
+    assert_eq!(rows.lines().count(), 1 + 2 * times);
+}
+
+#[test]
+fn regions_without_outlines_and_bad_speeds_are_bad_input() {
+    let d = dir("bad");
+    let m = root().join("examples/grid4x4-3robots.yaml");
+    let plan = d.join("plan.json");
+    let o = ltlteam(&["plan", &s(&m), "-q", "-o", &s(&plan)]);
+    assert_eq!(o.status.code(), Some(0));
+    let o = ltlteam(&["controllers", &s(&m), &s(&plan)]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("has no polygon"),
+        "{}",
+        text(&o.stderr)
+    );
+    let m = case_study();
+    let plan = d.join("case.json");
+    let o = ltlteam(&["plan", &m, "-q", "-o", &s(&plan)]);
+    assert_eq!(o.status.code(), Some(0));
+    let o = ltlteam(&["controllers", &m, &s(&plan), "--speed", "0"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("the speed is 0"),
+        "{}",
+        text(&o.stderr)
+    );
+    let o = ltlteam(&["trace", &m, &s(&plan), "--dt", "-1"]);
+    assert_eq!(o.status.code(), Some(2));
+}
