@@ -79,3 +79,65 @@ pub(crate) fn escape(s: &str) -> String {
         .replace('>', "&gt;")
         .replace('"', "&quot;")
 }
+
+/// Teams of more robots are drawn thin and grey, a few highlighted, with
+/// one legend line.
+pub(crate) const LARGE_TEAM: usize = 12;
+
+/// The colours a large team's highlighted robots get, in order (the
+/// palette without the traffic's orange).
+const HIGHLIGHT: [&str; 6] = [
+    "#0072B2", "#D55E00", "#009E73", "#CC79A7", "#56B4E9", "#000000",
+];
+
+/// Robot `r`'s colour in a picture: its own (or its class's) in a small
+/// team; in a large one, a highlighted robot's own and grey for the rest.
+pub(crate) fn picture_colour(
+    mission: &Mission,
+    drawing: &Drawing,
+    highlighted: &[usize],
+    r: usize,
+) -> &'static str {
+    if drawing.robots.len() <= LARGE_TEAM {
+        return robot_colour(mission, drawing, r);
+    }
+    match highlighted.iter().position(|&h| h == r) {
+        Some(j) => HIGHLIGHT[j % HIGHLIGHT.len()],
+        None => "#8c8c8c",
+    }
+}
+
+/// The robots a large team's picture draws in colour: those the task names
+/// (`R@q`), at most six, else the three that move the most (ties by
+/// order).
+pub(crate) fn highlighted(mission: &Mission, drawing: &Drawing) -> Vec<usize> {
+    if drawing.robots.len() <= LARGE_TEAM {
+        return Vec::new();
+    }
+    let configs: Vec<&Vec<String>> = drawing.prefix.iter().chain(&drawing.suffix).collect();
+    let task = mission.task.as_str();
+    let named = |name: &str| {
+        task.match_indices(&format!("{name}@")).any(|(at, _)| {
+            task[..at]
+                .chars()
+                .next_back()
+                .is_none_or(|c| !(c.is_alphanumeric() || c == '_'))
+        })
+    };
+    let mut out: Vec<usize> = (0..drawing.robots.len())
+        .filter(|&r| named(&drawing.robots[r]))
+        .take(6)
+        .collect();
+    if out.is_empty() {
+        let moves = |r: usize| {
+            configs
+                .windows(2)
+                .filter(|w| w[0].get(r) != w[1].get(r))
+                .count()
+        };
+        let mut by: Vec<usize> = (0..drawing.robots.len()).collect();
+        by.sort_by_key(|&r| std::cmp::Reverse(moves(r)));
+        out = by.into_iter().take(3).collect();
+    }
+    out
+}

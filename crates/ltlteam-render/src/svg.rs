@@ -5,9 +5,7 @@
 use crate::canvas::Canvas;
 use crate::{escape, robot_colour, robot_label, Drawing, MARGIN, PALETTE, WIDTH};
 
-/// Teams of more robots are drawn thin, without step numbers, with one
-/// legend line.
-const LARGE_TEAM: usize = 12;
+use crate::LARGE_TEAM;
 
 /// Maps of more regions have their names in the regions' titles only.
 const MANY_REGIONS: usize = 400;
@@ -116,6 +114,65 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
         );
     }
     let _ = writeln!(out, "</g>");
+    // A large team: the traffic, how often a robot moves into each region
+    // over the plan (prefix, one round of the cycle and back), darker for
+    // more; regions robots only stand in stay light.
+    let configs: Vec<&Vec<String>> = drawing.prefix.iter().chain(&drawing.suffix).collect();
+    if large {
+        let mut visits = vec![0usize; shapes.len()];
+        let back = drawing.suffix.first();
+        for (k, c) in configs.iter().enumerate() {
+            let Some(next) = configs.get(k + 1).copied().or(back) else {
+                continue;
+            };
+            for (a, b) in c.iter().zip(next) {
+                if a != b {
+                    visits[index(b)?] += 1;
+                }
+            }
+        }
+        let most = visits.iter().copied().max().unwrap_or(0).max(1);
+        let _ = writeln!(out, r#"<g id="density">"#);
+        for (i, shape) in shapes.iter().enumerate() {
+            if visits[i] == 0 {
+                continue;
+            }
+            let opacity = 0.12 + 0.6 * visits[i] as f64 / most as f64;
+            let title = format!(
+                "{}: entered {} time{}",
+                env.regions[i].name,
+                visits[i],
+                if visits[i] == 1 { "" } else { "s" }
+            );
+            match &shape.polygon {
+                Some(poly) => {
+                    let pts: Vec<String> = poly
+                        .iter()
+                        .map(|&p| px(p))
+                        .map(|(x, y)| format!("{x:.1},{y:.1}"))
+                        .collect();
+                    let _ = writeln!(
+                        out,
+                        r##"<polygon points="{}" fill="#E69F00" fill-opacity="{opacity:.2}" stroke="none"><title>{}</title></polygon>"##,
+                        pts.join(" "),
+                        escape(&title)
+                    );
+                }
+                None => {
+                    let (x, y) = px(shape.centre);
+                    let _ = writeln!(
+                        out,
+                        r##"<circle cx="{x:.1}" cy="{y:.1}" r="14" fill="#E69F00" fill-opacity="{opacity:.2}"><title>{}</title></circle>"##,
+                        escape(&title)
+                    );
+                }
+            }
+        }
+        let _ = writeln!(out, "</g>");
+    }
+    // A large team's few robots drawn in colour on top: those the task
+    // names, else the three that move the most.
+    let highlighted = crate::highlighted(mission, drawing);
     // What a revision closed: blocked regions and passages, crossed out.
     let cross = |out: &mut String, (x, y): (f64, f64), r: f64| {
         let _ = writeln!(
@@ -164,12 +221,22 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
         }
         let _ = writeln!(out, "</g>");
     }
-    // Paths: prefix solid, suffix dashed, and back to the suffix's start.
-    let configs: Vec<&Vec<String>> = drawing.prefix.iter().chain(&drawing.suffix).collect();
+    // Paths: prefix solid, suffix dashed, and back to the suffix's start;
+    // a large team's highlighted robots last, on top.
     let p = drawing.prefix.len();
-    let (width, dots) = if large { (1.5, 2.5) } else { (3.0, 7.0) };
-    for (r, name) in drawing.robots.iter().enumerate() {
-        let colour = robot_colour(mission, drawing, r);
+    let mut order: Vec<usize> = (0..drawing.robots.len())
+        .filter(|r| !highlighted.contains(r))
+        .collect();
+    order.extend(&highlighted);
+    for r in order {
+        let name = &drawing.robots[r];
+        let lit = large && highlighted.contains(&r);
+        let (width, dots) = match (large, lit) {
+            (false, _) => (3.0, 7.0),
+            (true, true) => (3.0, 4.0),
+            (true, false) => (1.0, 2.0),
+        };
+        let colour = crate::picture_colour(mission, drawing, &highlighted, r);
         // Offset each robot a little so that shared corridors stay readable
         // (a large team's within a few pixels).
         let off = if large {
@@ -192,9 +259,14 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
         };
         let _ = writeln!(
             out,
-            r#"<g id="robot-{}"{}><title>{}</title>"#,
+            r#"<g id="robot-{}" class="robot{}"{}><title>{}</title>"#,
             escape(name),
-            if large { r#" opacity="0.7""# } else { "" },
+            if lit { " highlighted" } else { "" },
+            if large && !lit {
+                r#" opacity="0.55""#
+            } else {
+                ""
+            },
             escape(name)
         );
         if p > 0 {
@@ -263,8 +335,20 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
             swatch(&mut out, &mut x, PALETTE[c % PALETTE.len()], &label);
         }
     } else {
-        let label = format!("{} robots (colours repeat)", drawing.robots.len());
-        swatch(&mut out, &mut x, PALETTE[0], &label);
+        let label = format!("{} robots (grey)", drawing.robots.len());
+        swatch(&mut out, &mut x, "#8c8c8c", &label);
+    }
+    if large {
+        for &r in &highlighted {
+            let colour = crate::picture_colour(mission, drawing, &highlighted, r);
+            swatch(&mut out, &mut x, colour, &robot_label(mission, drawing, r));
+        }
+        swatch(
+            &mut out,
+            &mut x,
+            "#E69F00",
+            "traffic (darker: more moves in)",
+        );
     }
     // At most a few groups: the regions' titles name the rest.
     const GROUPS_SHOWN: usize = 4;
@@ -292,14 +376,24 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
     } else {
         "numbers are steps"
     };
-    let _ = writeln!(
-        out,
-        r##"<text x="{x:.1}" y="{y:.1}" font-size="13" fill="#222222">solid: prefix, dashed: suffix (repeated); {steps}{}</text>"##,
+    let how = format!(
+        "solid: prefix, dashed: suffix (repeated); {steps}{}",
         if drawing.history.is_empty() {
             ""
         } else {
             "; grey: before the revision; red: blocked"
         }
+    );
+    // On the line of swatches if it fits, else on a line above them.
+    let (hx, hy) = if x + 6.5 * how.chars().count() as f64 <= WIDTH {
+        (x, y)
+    } else {
+        (MARGIN, y - 20.0)
+    };
+    let _ = writeln!(
+        out,
+        r##"<text x="{hx:.1}" y="{hy:.1}" font-size="13" fill="#222222">{}</text>"##,
+        escape(&how)
     );
     out.push_str("</svg>\n");
     Ok(out)

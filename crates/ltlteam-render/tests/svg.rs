@@ -203,10 +203,69 @@ fn a_large_team_is_drawn_thin_without_step_numbers() {
         ..Default::default()
     };
     let s = svg(&m, &d).unwrap();
-    assert!(s.contains("30 robots (colours repeat)"), "one legend line");
+    assert!(s.contains("30 robots (grey)"), "one legend line");
     assert!(!s.contains(">R29</text>"), "no legend entry per robot");
-    // No step numbers: 36 region markers are polygons-free circles, plus
-    // one start dot per robot.
-    assert_eq!(s.matches("<circle cx").count(), 36 + n);
-    assert!(s.contains("stroke-width=\"1.5\""));
+    // No step numbers; the others thin and grey.
+    assert!(!s.contains("font-size=\"9\""), "no step numbers");
+    assert!(s.contains("stroke=\"#8c8c8c\" stroke-width=\"1\""));
+    // Three robots drawn in colour (the task names none: those that move
+    // the most), on top, and in the legend.
+    assert_eq!(s.matches("class=\"robot highlighted\"").count(), 3);
+    let last = s.rfind("<g id=\"robot-").unwrap();
+    assert!(
+        s[last..].starts_with("<g id=\"robot-R2\" class=\"robot highlighted\""),
+        "{}",
+        &s[last..last + 60]
+    );
+    // The traffic: the moves into each region over the prefix, the cycle
+    // and back to its start (right, left, right again).
+    let density = &s[s.find("<g id=\"density\">").unwrap()..];
+    let density = &density[..density.find("</g>").unwrap()];
+    assert_eq!(density.matches("entered 1 time<").count(), 6, "column 0");
+    assert_eq!(
+        density.matches("entered 3 times").count(),
+        24,
+        "columns 1-4"
+    );
+    assert_eq!(density.matches("entered 2 times").count(), 6, "column 5");
+}
+
+#[test]
+fn a_large_team_s_highlighted_robots_are_those_the_task_names() {
+    let k = 5;
+    let cell = |x: usize, y: usize| format!("c{x}_{y}");
+    let regions: Vec<String> = (0..k * k).map(|i| cell(i % k, i / k)).collect();
+    let mut edges = Vec::new();
+    for y in 0..k {
+        for x in 0..k - 1 {
+            edges.push(format!("[{}, {}]", cell(x, y), cell(x + 1, y)));
+        }
+    }
+    let n = 15;
+    let robots: String = (0..n)
+        .map(|i| format!("  - {{name: R{i}, start: {}}}\n", cell(i % 3, i / 3)))
+        .collect();
+    let m = parse_mission(&format!(
+        "environment:\n  regions: [{}]\n  edges: [{}]\nrobots:\n{robots}task: \"G F R11@c4_0 & G F R14@c4_2\"\n",
+        regions.join(", "),
+        edges.join(", ")
+    ))
+    .unwrap();
+    let at: Vec<String> = (0..n).map(|i| cell(i % 3, i / 3)).collect();
+    let d = Drawing {
+        robots: (0..n).map(|i| format!("R{i}")).collect(),
+        prefix: vec![],
+        suffix: vec![at],
+        ..Default::default()
+    };
+    let s = svg(&m, &d).unwrap();
+    let lit: Vec<&str> = s
+        .match_indices("class=\"robot highlighted\"")
+        .map(|(i, _)| {
+            let head = &s[..i];
+            let from = head.rfind("<g id=\"robot-").unwrap() + "<g id=\"robot-".len();
+            &head[from..head.len() - 2]
+        })
+        .collect();
+    assert_eq!(lit, ["R11", "R14"]);
 }

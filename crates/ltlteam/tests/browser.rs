@@ -2,11 +2,17 @@
 //! renders, is not blank, and its animation advances. Ignored by default
 //! because it needs Chromium; `.ci/run` installs it and runs this test.
 
+mod support;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn chromium(args: &[&str], page: &Path) -> std::process::Output {
-    let profile = tempdir("profile");
+    // A profile of its own: browsers of tests running side by side do not
+    // share one.
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let profile = tempdir(&format!("profile-{call}"));
     Command::new("chromium")
         .args([
             "--headless",
@@ -103,4 +109,107 @@ fn the_animation_renders_and_advances() {
         a, b,
         "the picture did not change while the animation played"
     );
+}
+
+#[test]
+#[ignore = "needs Debian's chromium; .ci/run installs it and runs this test"]
+fn pictures_of_2_50_and_1000_robots_stay_readable_and_the_page_finds_a_robot() {
+    let root = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
+    let dir = tempdir("sizes");
+    let fleet = dir.join("fleet.yaml");
+    support::thousand_robots(&fleet);
+    let bin = env!("CARGO_BIN_EXE_ltlteam");
+    let run = |args: &[&str]| {
+        let o = Command::new(bin).args(args).output().unwrap();
+        assert!(matches!(o.status.code(), Some(0 | 3)), "{args:?}");
+    };
+    for (mission, robots, search) in [
+        (root.join("examples/kloetzer-belta-2006.yaml"), 2, "R2"),
+        (
+            root.join("testdata/ladder/grid32x32-50robots-surveil6-pair.yaml"),
+            50,
+            "R17",
+        ),
+        (fleet, 1000, "R500"),
+    ] {
+        let m = mission.to_str().unwrap();
+        let plan = dir.join(format!("plan-{robots}.json"));
+        let (svg, page) = (
+            dir.join(format!("plan-{robots}.svg")),
+            dir.join(format!("plan-{robots}.html")),
+        );
+        run(&[
+            "plan",
+            m,
+            "--time-limit",
+            "5",
+            "-q",
+            "-o",
+            plan.to_str().unwrap(),
+        ]);
+        run(&[
+            "render",
+            m,
+            plan.to_str().unwrap(),
+            "-o",
+            svg.to_str().unwrap(),
+        ]);
+        run(&[
+            "render",
+            m,
+            plan.to_str().unwrap(),
+            "-o",
+            page.to_str().unwrap(),
+        ]);
+        // The picture's structure: a path group per robot; a large team's
+        // few robots highlighted over grey ones, and its traffic.
+        let picture = std::fs::read_to_string(&svg).unwrap();
+        assert_eq!(picture.matches("<g id=\"robot-").count(), robots);
+        let lit = picture.matches("class=\"robot highlighted\"").count();
+        if robots > 12 {
+            assert!((1..=6).contains(&lit), "{robots} robots: {lit} highlighted");
+            assert!(picture.contains("<g id=\"density\">"));
+        } else {
+            assert_eq!(lit, 0);
+        }
+        // The page, told to find a robot and zoom: it animates, finds the
+        // robot, dims the others, zooms.
+        let address = PathBuf::from(format!("{}#robot={search}&zoom=2", page.display()));
+        let dom = String::from_utf8_lossy(
+            &chromium(&["--virtual-time-budget=2300", "--dump-dom"], &address).stdout,
+        )
+        .into_owned();
+        assert!(
+            dom.contains("data-step=\"3\""),
+            "{robots} robots: no animation"
+        );
+        assert!(
+            dom.contains(&format!("data-robot=\"{search}\"")),
+            "{robots} robots: not found"
+        );
+        assert!(
+            dom.contains("data-zoom=\"2.00\""),
+            "{robots} robots: not zoomed"
+        );
+        assert!(
+            dom.contains("class=\"searching\""),
+            "{robots} robots: others not dimmed"
+        );
+        assert!(dom.contains(&format!("id=\"robot-{search}\" class=\"robot found")));
+        assert_eq!(dom.matches("id=\"marker-").count(), robots);
+        let shot = dir.join(format!("plan-{robots}.png"));
+        chromium(
+            &[
+                "--window-size=900,900",
+                "--virtual-time-budget=1500",
+                &format!("--screenshot={}", shot.display()),
+            ],
+            &address,
+        );
+        let size = std::fs::metadata(&shot).map(|m| m.len()).unwrap_or(0);
+        assert!(
+            size > 20_000,
+            "{robots} robots: a screenshot of {size} bytes looks blank"
+        );
+    }
 }
