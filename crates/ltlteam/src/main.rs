@@ -13,6 +13,10 @@ use std::process::ExitCode;
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Quiet: no progress display on stderr, and no word on stdout about a
+    /// file written with -o (errors and answers on stdout still print).
+    #[arg(short, long, global = true)]
+    quiet: bool,
 }
 
 #[derive(Subcommand)]
@@ -76,6 +80,7 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    output::set_quiet(cli.quiet);
     // The formula algorithms may recurse as deep as a formula is nested
     // (the parser caps that), so run on a thread with a roomy stack.
     let worker = std::thread::Builder::new()

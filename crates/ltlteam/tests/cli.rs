@@ -1028,3 +1028,79 @@ fn output_files_are_written_and_said_so() {
     );
     assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
 }
+
+#[test]
+fn every_command_takes_quiet_and_then_says_nothing_about_the_file_it_writes() {
+    let d = std::env::temp_dir().join(format!("ltlteam-quiet-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    let m = case_study();
+    let f = |name: &str| d.join(name).display().to_string();
+    let plan = f("plan.json");
+    let runs: Vec<Vec<String>> = vec![
+        vec!["plan".into(), m.clone(), "-o".into(), plan.clone()],
+        vec![
+            "render".into(),
+            m.clone(),
+            plan.clone(),
+            "-o".into(),
+            f("plan.svg"),
+        ],
+        vec![
+            "schedule".into(),
+            m.clone(),
+            plan.clone(),
+            "-o".into(),
+            f("schedule.json"),
+        ],
+        vec![
+            "revise".into(),
+            m.clone(),
+            plan.clone(),
+            "--at".into(),
+            "2".into(),
+            "-o".into(),
+            f("revised.json"),
+        ],
+        vec![
+            "controllers".into(),
+            m.clone(),
+            plan.clone(),
+            "--speed".into(),
+            "0.05".into(),
+            "-o".into(),
+            f("controllers.json"),
+        ],
+        vec![
+            "trace".into(),
+            m.clone(),
+            plan.clone(),
+            "--speed".into(),
+            "0.05".into(),
+            "-o".into(),
+            f("trace.csv"),
+        ],
+    ];
+    for args in &runs {
+        // Before the command's name or after it.
+        for at in [0, args.len()] {
+            let mut a: Vec<&str> = args.iter().map(String::as_str).collect();
+            a.insert(at, "-q");
+            let o = ltlteam(&a);
+            assert_eq!(o.status.code(), Some(0), "{a:?}: {}", text(&o.stderr));
+            assert!(o.stdout.is_empty(), "{a:?} said: {}", text(&o.stdout));
+            assert!(std::path::Path::new(args.last().unwrap()).exists());
+        }
+        // Without it, a word on the file.
+        let a: Vec<&str> = args.iter().map(String::as_str).collect();
+        assert!(!ltlteam(&a).stdout.is_empty(), "{a:?}");
+    }
+    // Answers on stdout still print.
+    for a in [
+        vec!["verify", m.as_str(), plan.as_str(), "-q"],
+        vec!["translate", "-q", "-f", "G F a"],
+    ] {
+        let o = ltlteam(&a);
+        assert_eq!(o.status.code(), Some(0));
+        assert!(!o.stdout.is_empty(), "{a:?}");
+    }
+}

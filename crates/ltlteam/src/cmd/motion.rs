@@ -97,7 +97,7 @@ pub fn run_controllers(args: ControllersArgs) -> u8 {
                 eprintln!("error: {}: {e}", path.display());
                 return 2;
             }
-            outln!("wrote {}: {summary}", path.display());
+            sayln!("wrote {}: {summary}", path.display());
         }
         None => outln!("{summary}"),
     }
@@ -153,7 +153,7 @@ pub fn run_trace(args: TraceArgs) -> u8 {
             eprintln!("error: {}: {e}", path.display());
             return 2;
         }
-        outln!("wrote {}: {summary}", path.display());
+        sayln!("wrote {}: {summary}", path.display());
     } else {
         outln!("{summary}");
     }

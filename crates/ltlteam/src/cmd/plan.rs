@@ -25,9 +25,6 @@ pub struct PlanArgs {
     /// The planning settings (one table: `ltlteam::settings`).
     #[command(flatten)]
     settings: super::settings::SettingArgs,
-    /// No progress display on stderr.
-    #[arg(short, long)]
-    quiet: bool,
 }
 
 fn table(mission: &Mission, p: &Plan) -> String {
@@ -182,7 +179,7 @@ pub fn run(args: PlanArgs) -> u8 {
     };
     options.limits.cancel = Some(on_ctrl_c());
     let suboptimal = options.suboptimal;
-    let bar = spinner(args.quiet);
+    let bar = spinner(crate::output::quiet());
     let clock = std::time::Instant::now();
     let mut report = |p: ltlteam_plan::limits::Progress| show_progress(&bar, clock, p);
     // Counted first: when the count cannot be made, nothing is planned.
@@ -221,6 +218,8 @@ pub fn run(args: PlanArgs) -> u8 {
     }
     if args.json {
         out!("{pretty}");
+    } else if args.output.is_some() && crate::output::quiet() {
+        // The file is the answer.
     } else {
         print_outcome(&mission, &outcome, &stats, suboptimal);
         if let Some((q, r)) = starts {

@@ -139,7 +139,7 @@ pub fn run(args: RenderArgs) -> u8 {
                     "html" | "htm" => "an animated page of the plan",
                     _ => "each robot's waypoints",
                 };
-                outln!(
+                sayln!(
                     "wrote {}: {what} ({} robots)",
                     args.output.display(),
                     mission.robots.len()

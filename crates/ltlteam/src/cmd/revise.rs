@@ -49,9 +49,6 @@ pub struct ReviseArgs {
     /// The planning settings (one table: `ltlteam::settings`).
     #[command(flatten)]
     settings: super::settings::RevisionSettingArgs,
-    /// No progress display on stderr.
-    #[arg(short, long)]
-    quiet: bool,
 }
 
 /// Runs `ltlteam revise`: 0 found, 1 infeasible, 2 bad input, 3 limit.
@@ -94,7 +91,7 @@ pub fn run(args: ReviseArgs) -> u8 {
         }
     }
     options.limits.cancel = Some(super::plan::on_ctrl_c());
-    let bar = super::plan::spinner(args.quiet);
+    let bar = super::plan::spinner(crate::output::quiet());
     let clock = std::time::Instant::now();
     let mut report = |p| super::plan::show_progress(&bar, clock, p);
     let req = Request {
@@ -133,13 +130,16 @@ pub fn run(args: ReviseArgs) -> u8 {
     }
     if args.json {
         out!("{pretty}");
+    } else if args.output.is_some() && crate::output::quiet() {
+        // The file is the answer.
     } else {
         let r = out.revision.as_ref().expect("a revision");
+        let history = ltlteam::document::history_runs(&r.history).map_or(0, |h| h.len());
         outln!(
             "revised at step {} ({}, {} configurations of history, {} changes), {:.3} ms",
             r.at,
             r.method,
-            r.history.len(),
+            history,
             r.changes.len(),
             r.time_ms
         );

@@ -85,7 +85,7 @@ pub fn run_schedule(args: ScheduleArgs) -> u8 {
             }
             // As `plan -o` and `render -o` do: the file, and a word on it.
             let kind = if args.lockstep { "lockstep" } else { "minimal" };
-            outln!(
+            sayln!(
                 "wrote {}: a {kind} schedule, {} orderings and {} moves made together",
                 path.display(),
                 schedule.before.len(),
