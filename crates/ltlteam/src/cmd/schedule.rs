@@ -56,6 +56,16 @@ pub fn run_schedule(args: ScheduleArgs) -> u8 {
             return 2;
         }
     };
+    // The construction checks orderings one by one (a minute for 1,000
+    // robots): a spinner says it is at work.
+    let bar = super::plan::spinner(crate::output::quiet());
+    if let Some(b) = &bar {
+        b.set_message(format!(
+            "making a minimal schedule for {} robots",
+            scheduled.robots.len()
+        ));
+        b.enable_steady_tick(std::time::Duration::from_millis(200));
+    }
     let made = if args.lockstep {
         Ok(ltlteam::schedule::Made {
             schedule: ltlteam::exec::Schedule::lockstep(&scheduled.execution),
@@ -65,6 +75,9 @@ pub fn run_schedule(args: ScheduleArgs) -> u8 {
     } else {
         schedule_for(&mission, &scheduled)
     };
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
     let made = match made {
         Ok(m) => m,
         Err(e) => {
