@@ -988,11 +988,11 @@ fn revise_takes_no_automaton() {
 #[test]
 fn output_files_are_written_and_said_so() {
     // `-o` writes the document; the command says what it wrote (as `plan
-    // -o` still prints its table).
+    // -o` still prints its table; `-q` silences both).
     let dir = std::env::temp_dir().join(format!("ltlteam-said-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let plan = dir.join("plan.json");
-    let out = ltlteam(&["plan", &case_study(), "-q", "-o", plan.to_str().unwrap()]);
+    let out = ltlteam(&["plan", &case_study(), "-o", plan.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(0));
     assert!(text(&out.stdout).contains("objective 18"));
     let schedule = dir.join("schedule.json");
