@@ -862,6 +862,46 @@ fn schedule(
     .map_err(value_error)
 }
 
+/// The controllers of the plan's moves and waits, as JSON text (schema
+/// `ltlteam/controllers/v1`), each checked at its vertices.
+#[pyfunction]
+#[pyo3(signature = (mission, plan, speed=1.0))]
+fn controllers(mission: &NativeMission, plan: &str, speed: f64) -> PyResult<String> {
+    let doc = read_document(plan)?;
+    let m = &mission.loaded.mission;
+    session::require_valid(m, &doc).map_err(value_error)?;
+    let made = ltlteam::motion::plan_controllers(m, &doc, speed).map_err(value_error)?;
+    let out = ltlteam::motion::controllers_document(m, &made, speed);
+    Ok(serde_json::to_string(&out).expect("controllers serialize"))
+}
+
+/// The team's trace under the controllers, as JSON text (schema
+/// `ltlteam/trace/v1`).
+#[pyfunction]
+#[pyo3(signature = (mission, plan, speed=1.0, dt=None))]
+fn trace(
+    py: Python<'_>,
+    mission: &NativeMission,
+    plan: &str,
+    speed: f64,
+    dt: Option<f64>,
+) -> PyResult<String> {
+    let doc = read_document(plan)?;
+    let m = mission.loaded.mission.clone();
+    run_detached(
+        py,
+        None,
+        |_| Ok(()),
+        move || {
+            session::require_valid(&m, &doc)?;
+            let made = ltlteam::motion::plan_controllers(&m, &doc, speed)?;
+            let (_, t) = ltlteam::motion::trace(&m, &doc, &made, dt)?;
+            Ok(serde_json::to_string(&t).expect("traces serialize"))
+        },
+    )?
+    .map_err(value_error)
+}
+
 /// The workspace's geometry: each region's point (`at`, else its polygon's
 /// centroid, else none) and polygon, the edges, and the robots' starts.
 #[pyfunction]
@@ -968,6 +1008,8 @@ fn _ltlteam(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(render_html, m)?)?;
     m.add_function(wrap_pyfunction!(waypoints, m)?)?;
     m.add_function(wrap_pyfunction!(schedule, m)?)?;
+    m.add_function(wrap_pyfunction!(controllers, m)?)?;
+    m.add_function(wrap_pyfunction!(trace, m)?)?;
     m.add_function(wrap_pyfunction!(geometry, m)?)?;
     m.add_function(wrap_pyfunction!(contains, m)?)?;
     m.add_function(wrap_pyfunction!(region_at, m)?)?;

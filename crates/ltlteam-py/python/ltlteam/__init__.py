@@ -51,11 +51,13 @@ __all__ = [
     "RevisionError",
     "Schedule",
     "Verification",
+    "controllers",
     "plan",
     "plan_many",
     "render_html",
     "render_svg",
     "schedule",
+    "trace",
     "translate",
     "verify",
     "waypoints",
@@ -854,6 +856,55 @@ def verify(mission: Mission, plan: Union[Plan, Mapping[str, Any], str]) -> Verif
     v = json.loads(_ltlteam.verify(mission._native, doc))
     cost = None if v["cost"] is None else Cost(**v["cost"])
     return Verification(valid=v["valid"], message=v["message"], cost=cost)
+
+
+def _number(value: Any, name: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        try:
+            return float(value)  # numpy scalars
+        except (TypeError, ValueError):
+            raise TypeError(f"{name} must be a number, not {type(value).__name__}") from None
+    return float(value)
+
+
+def controllers(
+    mission: Mission, plan: Union[Plan, Mapping[str, Any]], *, speed: Number = 1.0
+) -> Dict[str, Any]:
+    """The feedback controllers of the plan's moves and waits, as ``ltlteam
+    controllers`` writes them (schema ``ltlteam/controllers/v1``,
+    docs/motion.md): per region and next region, cells tiling the region
+    with their vertex velocities, each checked at its vertices, and the
+    time bound. The regions need outlines; the plan is verified first.
+    """
+    doc = _document(plan, mission)
+    return json.loads(_ltlteam.controllers(mission._native, doc, _number(speed, "speed")))
+
+
+def trace(
+    mission: Mission,
+    plan: Union[Plan, Mapping[str, Any]],
+    *,
+    speed: Number = 1.0,
+    dt: Optional[Number] = None,
+    arrays: bool = True,
+) -> Dict[str, Any]:
+    """The team run through the plan under its controllers in continuous
+    time, as ``ltlteam trace`` writes it (schema ``ltlteam/trace/v1``,
+    docs/motion.md): ``t``, per robot ``positions`` and ``regions``, and
+    the ``checks``. With numpy installed and ``arrays`` true, ``t`` is an
+    array and each robot's positions an ``(n, 2)`` array, ready to plot.
+    """
+    doc = _document(plan, mission)
+    step = None if dt is None else _number(dt, "dt")
+    out = json.loads(_ltlteam.trace(mission._native, doc, _number(speed, "speed"), step))
+    if arrays:
+        try:
+            import numpy  # type: ignore[import-not-found]
+        except ImportError:
+            return out
+        out["t"] = numpy.asarray(out["t"], dtype=float)
+        out["positions"] = {r: numpy.asarray(p, dtype=float) for r, p in out["positions"].items()}
+    return out
 
 
 def render_svg(mission: Mission, plan: Union[Plan, Mapping[str, Any]]) -> str:

@@ -1,0 +1,56 @@
+"""Controllers and traces from Python: the same documents as the command
+line, arrays for plotting, and errors as values."""
+
+import json
+import subprocess
+
+import pytest
+
+import ltlteam
+
+
+def test_controllers_hold_at_their_vertices_and_equal_the_command_line(case_study, cli, tmp_path):
+    p = ltlteam.plan(case_study)
+    c = ltlteam.controllers(case_study, p, speed=0.05)
+    assert c["schema"] == "ltlteam/controllers/v1"
+    moves = [x for x in c["controllers"] if x["exit"] is not None]
+    assert moves and all(x["time_bound"] > 0 for x in moves)
+    for x in c["controllers"]:
+        for cell in x["cells"]:
+            v, u = cell["vertices"], cell["velocities"]
+            assert len(v) == len(u) and cell["interpolation"] in ("barycentric", "bilinear")
+            assert all((a * a + b * b) ** 0.5 <= 0.05 * (1 + 1e-9) for a, b in u)
+    plan = tmp_path / "plan.json"
+    plan.write_text(p.to_json())
+    out = tmp_path / "controllers.json"
+    subprocess.run(
+        [cli, "controllers", case_study.path, str(plan), "--speed", "0.05", "-q", "-o", str(out)],
+        check=True,
+    )
+    assert json.loads(out.read_text()) == c
+
+
+def test_a_trace_follows_the_plan_and_gives_arrays(case_study):
+    np = pytest.importorskip("numpy")
+    p = ltlteam.plan(case_study)
+    t = ltlteam.trace(case_study, p, speed=0.05)
+    assert t["checks"]["regions_follow_the_plan"] and t["checks"]["wrong_facets"] == 0
+    assert isinstance(t["t"], np.ndarray)
+    assert t["positions"]["R1"].shape == (len(t["t"]), 2)
+    plain = ltlteam.trace(case_study, p, speed=0.05, arrays=False)
+    assert isinstance(plain["t"], list) and len(plain["t"]) == len(t["t"])
+
+
+def test_regions_without_outlines_and_bad_speeds_are_value_errors():
+    m = ltlteam.Mission.from_dict(
+        {
+            "environment": {"regions": ["a", "b"], "edges": [["a", "b"]]},
+            "robots": [{"name": "r1", "start": "a"}],
+            "task": "G F b & G F a",
+        }
+    )
+    p = ltlteam.plan(m)
+    with pytest.raises(ValueError, match="has no polygon"):
+        ltlteam.controllers(m, p)
+    with pytest.raises(TypeError, match="speed must be a number"):
+        ltlteam.controllers(m, p, speed="fast")
