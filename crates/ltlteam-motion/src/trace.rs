@@ -12,6 +12,40 @@ use crate::integrate::Now;
 use crate::region::{home, Controller, MotionError};
 use std::collections::HashMap;
 
+/// Robots that are unicycles (`ẋ = v cos θ, ẏ = v sin θ, θ̇ = ω`), driven
+/// by feedback linearisation at the point `offset` ahead of the wheels'
+/// axle: `v = u · (cos θ, sin θ)`, `ω = u · (−sin θ, cos θ) / offset`
+/// makes that point move with the controllers' velocity `u` exactly, so it
+/// keeps their guarantees; the body stays within `offset` of it, and turns
+/// at most `speed / offset`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Unicycle {
+    /// The distance from the axle to the controlled point.
+    pub offset: f64,
+}
+
+/// The unicycle's pose after moving its offset point with the constant
+/// velocity `u` for `dt`: the heading relaxes towards `u`'s direction,
+/// `tan(ψ/2)` shrinking as `exp(−|u| t / offset)` (ψ the angle from `u`'s
+/// direction to the heading), exactly.
+pub fn turn(theta: f64, u: P, dt: f64, offset: f64) -> f64 {
+    let speed = norm(u);
+    if speed == 0.0 {
+        return theta;
+    }
+    let phi = u[1].atan2(u[0]);
+    let mut psi = theta - phi;
+    // Into (−π, π].
+    psi =
+        (psi + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI;
+    if (psi.abs() - std::f64::consts::PI).abs() < 1e-12 {
+        // Heading exactly backwards: an unstable rest; any turn starts it.
+        psi -= 1e-9;
+    }
+    let half = (psi / 2.0).tan() * (-speed * dt / offset).exp();
+    phi + 2.0 * half.atan()
+}
+
 /// A team's trace.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Trace {
@@ -29,6 +63,10 @@ pub struct Trace {
     pub min_distance: f64,
     /// How many times a rotation went on together.
     pub rotations: usize,
+    /// For unicycles: per robot, its heading at each sample.
+    pub headings: Vec<Vec<f64>>,
+    /// For unicycles: the largest turning rate met.
+    pub max_turn_rate: f64,
 }
 
 /// Traces the run `configs` (region per robot; consecutive
@@ -42,6 +80,7 @@ pub fn trace(
     rings: &dyn Fn(usize) -> Vec<P>,
     dt: f64,
     max_step_time: f64,
+    unicycle: Option<Unicycle>,
 ) -> Result<Trace, MotionError> {
     let n = configs.first().map_or(0, Vec::len);
     let get = |q: usize, e: Option<usize>| {
@@ -63,13 +102,25 @@ pub fn trace(
         wrong_facets: 0,
         min_distance: f64::INFINITY,
         rotations: 0,
+        headings: if unicycle.is_some() {
+            vec![vec![0.0]; n]
+        } else {
+            Vec::new()
+        },
+        max_turn_rate: 0.0,
     };
+    let mut heading = vec![0.0f64; n];
     let mut now = 0.0;
-    let record = |out: &mut Trace, now: f64, pos: &[P], region: &[usize]| {
+    let record = |out: &mut Trace, now: f64, pos: &[P], region: &[usize], heading: &[f64]| {
         out.t.push(now);
         for i in 0..pos.len() {
             out.positions[i].push(pos[i]);
             out.regions[i].push(region[i]);
+        }
+        if !out.headings.is_empty() {
+            for i in 0..pos.len() {
+                out.headings[i].push(heading[i]);
+            }
         }
         for i in 0..pos.len() {
             for j in i + 1..pos.len() {
@@ -152,10 +203,46 @@ pub fn trace(
                 released = true;
                 out.rotations += 1;
             }
+            // Unicycles: each heading turns with the step its offset point
+            // made.
+            if let Some(u) = unicycle {
+                for i in 0..n {
+                    let last = *out.positions[i].last().expect("a sample");
+                    let v = crate::geometry::scale(sub(pos[i], last), 1.0 / dt);
+                    let before = heading[i];
+                    heading[i] = turn(before, v, dt, u.offset);
+                    // ω = u · (−sin θ, cos θ) / offset at the step's start.
+                    let w = (-before.sin() * v[0] + before.cos() * v[1]) / u.offset;
+                    out.max_turn_rate = out.max_turn_rate.max(w.abs());
+                }
+            }
             now += dt;
-            record(&mut out, now, &pos, &region);
+            record(&mut out, now, &pos, &region, &heading);
         }
         out.steps.push(now - started);
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_heading_turns_as_the_unicycle_s_equation_says() {
+        // θ' = |u| / offset · sin(φ − θ), integrated finely.
+        let (u, offset, dt): (P, f64, f64) = ([0.3, -0.4], 0.2, 0.7);
+        for theta0 in [0.0, 1.0, 2.5, -2.9, 3.1] {
+            let phi = u[1].atan2(u[0]);
+            let (mut th, steps) = (theta0, 200_000);
+            let h = dt / steps as f64;
+            for _ in 0..steps {
+                th += h * norm(u) / offset * (phi - th).sin();
+            }
+            let got = turn(theta0, u, dt, offset);
+            let d = (got - th).sin().abs();
+            assert!(d < 1e-4, "from {theta0}: {got} against {th}");
+        }
+        assert_eq!(turn(0.3, [0.0, 0.0], 1.0, 0.1), 0.3);
+    }
 }

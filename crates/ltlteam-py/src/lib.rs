@@ -878,13 +878,14 @@ fn controllers(mission: &NativeMission, plan: &str, speed: f64) -> PyResult<Stri
 /// The team's trace under the controllers, as JSON text (schema
 /// `ltlteam/trace/v1`).
 #[pyfunction]
-#[pyo3(signature = (mission, plan, speed=1.0, dt=None))]
+#[pyo3(signature = (mission, plan, speed=1.0, dt=None, unicycle=None))]
 fn trace(
     py: Python<'_>,
     mission: &NativeMission,
     plan: &str,
     speed: f64,
     dt: Option<f64>,
+    unicycle: Option<f64>,
 ) -> PyResult<String> {
     let doc = read_document(plan)?;
     let m = mission.loaded.mission.clone();
@@ -895,7 +896,7 @@ fn trace(
         move || {
             session::require_valid(&m, &doc)?;
             let made = ltlteam::motion::plan_controllers(&m, &doc, speed)?;
-            let (_, t) = ltlteam::motion::trace(&m, &doc, &made, dt)?;
+            let (_, t) = ltlteam::motion::trace(&m, &doc, &made, dt, unicycle)?;
             Ok(serde_json::to_string(&t).expect("traces serialize"))
         },
     )?

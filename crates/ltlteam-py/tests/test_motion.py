@@ -54,3 +54,13 @@ def test_regions_without_outlines_and_bad_speeds_are_value_errors():
         ltlteam.controllers(m, p)
     with pytest.raises(TypeError, match="speed must be a number"):
         ltlteam.controllers(m, p, speed="fast")
+
+
+def test_unicycles_turn_within_their_bound(case_study):
+    p = ltlteam.plan(case_study)
+    t = ltlteam.trace(case_study, p, speed=0.05, unicycle=0.02, arrays=False)
+    u = t["checks"]["unicycle"]
+    assert u["max_turn_rate"] <= u["turn_rate_bound"] + 1e-9
+    assert len(t["bodies"]["R1"]) == len(t["headings"]["R1"]) == len(t["t"])
+    with pytest.raises(ValueError, match="offset is"):
+        ltlteam.trace(case_study, p, unicycle=-1)

@@ -190,6 +190,13 @@ pub struct TraceDocument {
     pub positions: serde_json::Map<String, serde_json::Value>,
     /// Per robot, its region at each time.
     pub regions: serde_json::Map<String, serde_json::Value>,
+    /// For unicycles: per robot, its heading (radians) at each time.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub headings: Option<serde_json::Map<String, serde_json::Value>>,
+    /// For unicycles: per robot, its axle's position at each time (the
+    /// controlled point is `offset` ahead of it, along the heading).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bodies: Option<serde_json::Map<String, serde_json::Value>>,
     /// What the trace checks.
     pub checks: TraceChecks,
 }
@@ -208,6 +215,23 @@ pub struct TraceChecks {
     pub step_durations: Vec<f64>,
     /// Rotations that went on together.
     pub rotations: usize,
+    /// For unicycles: the offset, the largest turning rate met and its
+    /// bound (`speed / offset`), the smallest distance between axles.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub unicycle: Option<UnicycleChecks>,
+}
+
+/// A unicycle team's checks.
+#[derive(Clone, Debug, Serialize)]
+pub struct UnicycleChecks {
+    /// The controlled point's distance ahead of the axle.
+    pub offset: f64,
+    /// The largest turning rate met (radians per second).
+    pub max_turn_rate: f64,
+    /// Its bound, `speed / offset`.
+    pub turn_rate_bound: f64,
+    /// The smallest distance between two axles.
+    pub min_body_distance: f64,
 }
 
 /// The team's trace through the plan (prefix, one round of the cycle,
@@ -218,7 +242,14 @@ pub fn trace(
     doc: &PlanDocument,
     made: &[Controller],
     dt: Option<f64>,
+    unicycle: Option<f64>,
 ) -> Result<(ltlteam_motion::trace::Trace, TraceDocument), Error> {
+    if let Some(l) = unicycle.filter(|l| !(l.is_finite() && *l > 0.0)) {
+        return Err(Error::new(
+            ErrorKind::Settings,
+            format!("the unicycle's offset is {l}; it is a distance above 0"),
+        ));
+    }
     let (prefix, suffix) = lists(mission, doc)?;
     let run: Vec<Vec<usize>> = prefix
         .iter()
@@ -251,7 +282,8 @@ pub fn trace(
     // A step takes at most its slowest move, waits for free regions
     // included: robots in a row each wait for the one ahead.
     let limit = (slowest + dt) * (mission.robots.len() as f64 + 2.0) * 2.0;
-    let t = ltlteam_motion::trace::trace(&run, &by, &rings, dt, limit)
+    let body = unicycle.map(|offset| ltlteam_motion::trace::Unicycle { offset });
+    let t = ltlteam_motion::trace::trace(&run, &by, &rings, dt, limit, body)
         .map_err(|e| Error::new(ErrorKind::Motion, e.0))?;
     let robots: Vec<String> = mission.robots.iter().map(|r| r.name.clone()).collect();
     let follows = (0..robots.len()).all(|i| {
@@ -280,18 +312,68 @@ pub fn trace(
                 .collect::<Vec<_>>()),
         );
     }
+    // Unicycles: headings, axles, and their checks.
+    let (mut headings, mut bodies, mut checks) = (None, None, None);
+    if let Some(offset) = unicycle {
+        let speed = made
+            .iter()
+            .flat_map(|c| &c.cells)
+            .flat_map(|c| &c.velocities)
+            .map(|u| (u[0] * u[0] + u[1] * u[1]).sqrt())
+            .fold(0.0, f64::max);
+        let axle = |i: usize, k: usize| {
+            let (p, th) = (t.positions[i][k], t.headings[i][k]);
+            [p[0] - offset * th.cos(), p[1] - offset * th.sin()]
+        };
+        let mut least = f64::INFINITY;
+        for k in 0..t.t.len() {
+            for i in 0..robots.len() {
+                for j in i + 1..robots.len() {
+                    let (a, b) = (axle(i, k), axle(j, k));
+                    least = least.min(((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt());
+                }
+            }
+        }
+        let (mut h, mut b) = (serde_json::Map::new(), serde_json::Map::new());
+        for (i, r) in robots.iter().enumerate() {
+            h.insert(
+                r.clone(),
+                serde_json::json!(t.headings[i].iter().map(|&x| round(x)).collect::<Vec<_>>()),
+            );
+            b.insert(
+                r.clone(),
+                serde_json::json!((0..t.t.len())
+                    .map(|k| {
+                        let a = axle(i, k);
+                        [round(a[0]), round(a[1])]
+                    })
+                    .collect::<Vec<_>>()),
+            );
+        }
+        headings = Some(h);
+        bodies = Some(b);
+        checks = Some(UnicycleChecks {
+            offset,
+            max_turn_rate: t.max_turn_rate,
+            turn_rate_bound: speed / offset,
+            min_body_distance: least,
+        });
+    }
     let document = TraceDocument {
         schema: TRACE_SCHEMA.to_owned(),
         robots,
         t: t.t.iter().map(|&x| round(x)).collect(),
         positions,
         regions,
+        headings,
+        bodies,
         checks: TraceChecks {
             regions_follow_the_plan: follows,
             wrong_facets: t.wrong_facets,
             min_distance: t.min_distance,
             step_durations: t.steps.iter().map(|&x| round(x)).collect(),
             rotations: t.rotations,
+            unicycle: checks,
         },
     };
     Ok((t, document))

@@ -187,3 +187,59 @@ fn regions_without_outlines_and_bad_speeds_are_bad_input() {
     let o = ltlteam(&["trace", &m, &s(&plan), "--dt", "-1"]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+#[test]
+fn unicycles_keep_their_axles_behind_the_controlled_point_and_turn_within_the_bound() {
+    let d = dir("unicycle");
+    let m = case_study();
+    let plan = d.join("plan.json");
+    assert_eq!(
+        ltlteam(&["plan", &m, "-q", "-o", &s(&plan)]).status.code(),
+        Some(0)
+    );
+    let trace = d.join("trace.json");
+    let o = ltlteam(&[
+        "trace",
+        &m,
+        &s(&plan),
+        "--speed",
+        "0.05",
+        "--unicycle",
+        "0.02",
+        "-o",
+        &s(&trace),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("unicycles: turning at most"));
+    let t: Value = serde_json::from_str(&std::fs::read_to_string(&trace).unwrap()).unwrap();
+    let u = &t["checks"]["unicycle"];
+    assert!(u["max_turn_rate"].as_f64().unwrap() <= u["turn_rate_bound"].as_f64().unwrap() + 1e-9);
+    assert!((u["turn_rate_bound"].as_f64().unwrap() - 0.05 / 0.02).abs() < 1e-6);
+    for r in ["R1", "R2"] {
+        let (p, b, h) = (&t["positions"][r], &t["bodies"][r], &t["headings"][r]);
+        let n = t["t"].as_array().unwrap().len();
+        assert_eq!(
+            (
+                p.as_array().unwrap().len(),
+                b.as_array().unwrap().len(),
+                h.as_array().unwrap().len()
+            ),
+            (n, n, n)
+        );
+        for k in 0..n {
+            let (x, y) = (pt(&p[k]), pt(&b[k]));
+            let dist = ((x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2)).sqrt();
+            assert!(
+                (dist - 0.02).abs() < 1e-5,
+                "{r} at {k}: the axle is {dist} behind"
+            );
+        }
+    }
+    let o = ltlteam(&["trace", &m, &s(&plan), "--unicycle", "0"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("offset is 0"),
+        "{}",
+        text(&o.stderr)
+    );
+}

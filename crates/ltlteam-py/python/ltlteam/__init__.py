@@ -886,17 +886,21 @@ def trace(
     *,
     speed: Number = 1.0,
     dt: Optional[Number] = None,
+    unicycle: Optional[Number] = None,
     arrays: bool = True,
 ) -> Dict[str, Any]:
     """The team run through the plan under its controllers in continuous
     time, as ``ltlteam trace`` writes it (schema ``ltlteam/trace/v1``,
     docs/motion.md): ``t``, per robot ``positions`` and ``regions``, and
-    the ``checks``. With numpy installed and ``arrays`` true, ``t`` is an
-    array and each robot's positions an ``(n, 2)`` array, ready to plot.
+    the ``checks``; with ``unicycle=L``, unicycles driven at a point ``L``
+    ahead of the axle, with ``headings`` and ``bodies`` (the axles). With
+    numpy installed and ``arrays`` true, ``t`` is an array and each
+    robot's positions (and axles) an ``(n, 2)`` array, ready to plot.
     """
     doc = _document(plan, mission)
     step = None if dt is None else _number(dt, "dt")
-    out = json.loads(_ltlteam.trace(mission._native, doc, _number(speed, "speed"), step))
+    offset = None if unicycle is None else _number(unicycle, "unicycle")
+    out = json.loads(_ltlteam.trace(mission._native, doc, _number(speed, "speed"), step, offset))
     if arrays:
         try:
             import numpy  # type: ignore[import-not-found]
@@ -904,6 +908,9 @@ def trace(
             return out
         out["t"] = numpy.asarray(out["t"], dtype=float)
         out["positions"] = {r: numpy.asarray(p, dtype=float) for r, p in out["positions"].items()}
+        if "bodies" in out:
+            out["bodies"] = {r: numpy.asarray(p, dtype=float) for r, p in out["bodies"].items()}
+            out["headings"] = {r: numpy.asarray(h, dtype=float) for r, h in out["headings"].items()}
     return out
 
 

@@ -39,6 +39,11 @@ pub struct TraceArgs {
     /// fiftieth of the quickest move's time bound).
     #[arg(long, value_name = "T")]
     dt: Option<f64>,
+    /// Robots are unicycles driven at a point this far ahead of the axle
+    /// (feedback linearisation): the trace adds headings and axles, and
+    /// checks the turning rate against speed / L.
+    #[arg(long, value_name = "L")]
+    unicycle: Option<f64>,
 }
 
 fn load(
@@ -119,7 +124,7 @@ pub fn run_trace(args: TraceArgs) -> u8 {
             return 2;
         }
     };
-    let (_, trace) = match motion::trace(mission, &doc, &made, args.dt) {
+    let (_, trace) = match motion::trace(mission, &doc, &made, args.dt, args.unicycle) {
         Ok(t) => t,
         Err(e) => {
             eprintln!("error: {e}");
@@ -129,8 +134,14 @@ pub fn run_trace(args: TraceArgs) -> u8 {
     let c = &trace.checks;
     let total: f64 = c.step_durations.iter().sum();
     let holds = c.regions_follow_the_plan && c.wrong_facets == 0;
+    let turning = c.unicycle.as_ref().map_or(String::new(), |u| {
+        format!(
+            "; unicycles: turning at most {:.3} rad/s (bound {:.3}), smallest distance between axles {:.4}",
+            u.max_turn_rate, u.turn_rate_bound, u.min_body_distance
+        )
+    });
     let summary = format!(
-        "{} steps in {total:.3} s (longest {:.3} s); regions {} the plan, {} wrong facets, smallest distance between robots {:.4}{}",
+        "{} steps in {total:.3} s (longest {:.3} s); regions {} the plan, {} wrong facets, smallest distance between robots {:.4}{}{turning}",
         c.step_durations.len(),
         c.step_durations.iter().copied().fold(0.0, f64::max),
         if c.regions_follow_the_plan { "follow" } else { "do not follow" },
