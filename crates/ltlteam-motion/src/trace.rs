@@ -118,8 +118,8 @@ pub fn trace(
             out.regions[i].push(region[i]);
         }
         if !out.headings.is_empty() {
-            for i in 0..pos.len() {
-                out.headings[i].push(heading[i]);
+            for (h, &x) in out.headings.iter_mut().zip(heading) {
+                h.push(x);
             }
         }
         for i in 0..pos.len() {
