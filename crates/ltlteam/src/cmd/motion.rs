@@ -117,6 +117,7 @@ pub fn run_trace(args: TraceArgs) -> u8 {
         Err(code) => return code,
     };
     let mission = &loaded.mission;
+    let bar = super::plan::busy(format!("tracing {} robots", mission.robots.len()));
     let made = match motion::plan_controllers(mission, &doc, args.speed) {
         Ok(m) => m,
         Err(e) => {
@@ -131,6 +132,7 @@ pub fn run_trace(args: TraceArgs) -> u8 {
             return 2;
         }
     };
+    drop(bar);
     let c = &trace.checks;
     let total: f64 = c.step_durations.iter().sum();
     let holds = c.regions_follow_the_plan && c.wrong_facets == 0;

@@ -262,6 +262,26 @@ pub(super) fn spinner(quiet: bool) -> Option<indicatif::ProgressBar> {
     })
 }
 
+/// A spinner that says what a command is at (with the time it has taken),
+/// for work without finer progress; cleared when dropped. None when quiet
+/// or stderr is no terminal.
+pub(super) fn busy(what: String) -> Option<Busy> {
+    spinner(crate::output::quiet()).map(|bar| {
+        bar.set_message(what);
+        bar.enable_steady_tick(std::time::Duration::from_millis(200));
+        Busy(bar)
+    })
+}
+
+/// A [`busy`] spinner, cleared when dropped.
+pub(super) struct Busy(indicatif::ProgressBar);
+
+impl Drop for Busy {
+    fn drop(&mut self) {
+        self.0.finish_and_clear();
+    }
+}
+
 /// Shows a search's progress on the spinner.
 pub(super) fn show_progress(
     bar: &Option<indicatif::ProgressBar>,

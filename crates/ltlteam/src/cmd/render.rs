@@ -99,6 +99,7 @@ pub fn run(args: RenderArgs) -> u8 {
             }
         },
     };
+    let bar = super::plan::busy(format!("drawing {} robots", mission.robots.len()));
     let ext = args
         .output
         .extension()
@@ -131,6 +132,7 @@ pub fn run(args: RenderArgs) -> u8 {
         }),
         _ => Err(format!("cannot write '.{ext}' files; name an .svg, .html, .json (waypoints) or .csv (waypoints) file")),
     };
+    drop(bar);
     match picture {
         Ok(s) => match std::fs::write(&args.output, s) {
             Ok(()) => {

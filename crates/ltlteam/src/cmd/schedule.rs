@@ -58,14 +58,10 @@ pub fn run_schedule(args: ScheduleArgs) -> u8 {
     };
     // The construction checks orderings one by one (a minute for 1,000
     // robots): a spinner says it is at work.
-    let bar = super::plan::spinner(crate::output::quiet());
-    if let Some(b) = &bar {
-        b.set_message(format!(
-            "making a minimal schedule for {} robots",
-            scheduled.robots.len()
-        ));
-        b.enable_steady_tick(std::time::Duration::from_millis(200));
-    }
+    let bar = super::plan::busy(format!(
+        "making a minimal schedule for {} robots",
+        scheduled.robots.len()
+    ));
     let made = if args.lockstep {
         Ok(ltlteam::schedule::Made {
             schedule: ltlteam::exec::Schedule::lockstep(&scheduled.execution),
@@ -75,9 +71,7 @@ pub fn run_schedule(args: ScheduleArgs) -> u8 {
     } else {
         schedule_for(&mission, &scheduled)
     };
-    if let Some(b) = bar {
-        b.finish_and_clear();
-    }
+    drop(bar);
     let made = match made {
         Ok(m) => m,
         Err(e) => {
@@ -165,7 +159,10 @@ pub fn run_verify_schedule(args: VerifyScheduleArgs) -> u8 {
             return 2;
         }
     };
-    match check_schedule(&mission, &scheduled, &schedule) {
+    let bar = super::plan::busy("checking every order of events".into());
+    let checked = check_schedule(&mission, &scheduled, &schedule);
+    drop(bar);
+    match checked {
         Err(e) => {
             eprintln!("error: {e}");
             2
@@ -298,6 +295,7 @@ pub fn run_simulate(args: SimulateArgs) -> u8 {
             }
         },
     };
+    let bar = super::plan::busy(format!("simulating {} runs", args.runs));
     let summary = match ltlteam::schedule::simulate_runs(
         &mission,
         &scheduled,
@@ -309,10 +307,12 @@ pub fn run_simulate(args: SimulateArgs) -> u8 {
     ) {
         Ok(s) => s,
         Err(e) => {
+            drop(bar);
             eprintln!("error: {e}");
             return 2;
         }
     };
+    drop(bar);
     if args.json {
         outln!(
             "{}",
