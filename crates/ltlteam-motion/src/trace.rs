@@ -69,6 +69,91 @@ pub struct Trace {
     pub max_turn_rate: f64,
 }
 
+/// What a robot did in a tick.
+enum Tick {
+    /// Drove on towards its next region.
+    Moving,
+    /// Reached the border of a region still held, and held back.
+    Holding,
+    /// Entered its next region.
+    Arrived,
+    /// Stayed under its region's staying field.
+    Staying,
+}
+
+/// The team's state, borrowed for one robot's tick.
+struct Robot<'a> {
+    pos: &'a mut Vec<P>,
+    region: &'a mut Vec<usize>,
+    cell: &'a mut Vec<Option<usize>>,
+}
+
+type Lookup<'a> = dyn Fn(usize, Option<usize>) -> Result<&'a Controller, MotionError> + 'a;
+
+impl Robot<'_> {
+    /// Robot `i` for `dt`: towards `exit` under the move's controller
+    /// (entering only a free region unless `released`), or under its
+    /// region's staying controller.
+    #[allow(clippy::too_many_arguments)]
+    fn tick<'c>(
+        self,
+        i: usize,
+        exit: Option<usize>,
+        released: bool,
+        get: &Lookup<'c>,
+        rings: &dyn Fn(usize) -> Vec<P>,
+        dt: f64,
+        out: &mut Trace,
+    ) -> Result<Tick, MotionError> {
+        let n = self.pos.len();
+        let q = self.region[i];
+        let c = get(q, exit)?;
+        let k_cell = match self.cell[i] {
+            Some(c0) if c0 < c.cells.len() && c.cells[c0].holds(self.pos[i], 1e-9) => c0,
+            _ => c.cell_at(self.pos[i]).ok_or_else(|| {
+                MotionError(format!(
+                    "robot {i} at {:?} is outside region {q}",
+                    self.pos[i]
+                ))
+            })?,
+        };
+        let (y, at, _) = c.advance(k_cell, self.pos[i], dt);
+        match (exit, at) {
+            (_, Now::In(j)) => {
+                self.pos[i] = y;
+                self.cell[i] = Some(j);
+                Ok(if exit.is_some() {
+                    Tick::Moving
+                } else {
+                    Tick::Staying
+                })
+            }
+            (Some(next), Now::Out) => {
+                let taken = (0..n).any(|j| j != i && self.region[j] == next);
+                if taken && !released {
+                    // Hold: the staying field of the region.
+                    let s = get(q, None)?;
+                    let sc = s.cell_at(self.pos[i]).unwrap_or(0);
+                    let (z, _, _) = s.advance(sc, self.pos[i], dt);
+                    self.pos[i] = z;
+                    self.cell[i] = None;
+                    return Ok(Tick::Holding);
+                }
+                if !inside(&rings(next), y, 1e-6 * (1.0 + norm(y))) {
+                    out.wrong_facets += 1;
+                }
+                self.pos[i] = y;
+                self.region[i] = next;
+                self.cell[i] = None;
+                Ok(Tick::Arrived)
+            }
+            (None, Now::Out) => Err(MotionError(format!(
+                "robot {i} left region {q} under its staying controller"
+            ))),
+        }
+    }
+}
+
 /// Traces the run `configs` (region per robot; consecutive
 /// configurations one step apart) under `controllers` (one per move and
 /// wait the run makes, keyed by region and next region), from each
@@ -148,55 +233,17 @@ pub fn trace(
             let mut holding = 0;
             let mut moving = 0;
             for i in 0..n {
-                let q = region[i];
                 let exit = (!arrived[i]).then_some(to[i]);
-                let c = get(q, exit)?;
-                let k_cell = match cell[i].filter(|_| true) {
-                    Some(c0) if c0 < c.cells.len() && c.cells[c0].holds(pos[i], 1e-9) => c0,
-                    _ => match c.cell_at(pos[i]) {
-                        Some(x) => x,
-                        None => {
-                            return Err(MotionError(format!(
-                                "robot {i} at {:?} is outside region {q}",
-                                pos[i]
-                            )))
-                        }
-                    },
+                let robot = Robot {
+                    pos: &mut pos,
+                    region: &mut region,
+                    cell: &mut cell,
                 };
-                let (y, at, _) = c.advance(k_cell, pos[i], dt);
-                match (exit, at) {
-                    (_, Now::In(j)) => {
-                        pos[i] = y;
-                        cell[i] = Some(j);
-                        if exit.is_some() {
-                            moving += 1;
-                        }
-                    }
-                    (Some(next), Now::Out) => {
-                        let taken = (0..n).any(|j| j != i && region[j] == next);
-                        if taken && !released {
-                            // Hold: the staying field of the region.
-                            let s = get(q, None)?;
-                            let sc = s.cell_at(pos[i]).unwrap_or(0);
-                            let (z, _, _) = s.advance(sc, pos[i], dt);
-                            pos[i] = z;
-                            cell[i] = None;
-                            holding += 1;
-                            continue;
-                        }
-                        if !inside(&rings(next), y, 1e-6 * (1.0 + norm(y))) {
-                            out.wrong_facets += 1;
-                        }
-                        pos[i] = y;
-                        region[i] = next;
-                        cell[i] = None;
-                        arrived[i] = true;
-                    }
-                    (None, Now::Out) => {
-                        return Err(MotionError(format!(
-                            "robot {i} left region {q} under its staying controller"
-                        )))
-                    }
+                match robot.tick(i, exit, released, &get, rings, dt, &mut out)? {
+                    Tick::Moving => moving += 1,
+                    Tick::Holding => holding += 1,
+                    Tick::Arrived => arrived[i] = true,
+                    Tick::Staying => {}
                 }
             }
             if holding > 0 && moving == 0 && !released {
@@ -220,6 +267,200 @@ pub fn trace(
             record(&mut out, now, &pos, &region, &heading);
         }
         out.steps.push(now - started);
+    }
+    Ok(out)
+}
+
+/// A move of one robot in a scheduled run: from region `from` to `to`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Event {
+    /// The robot.
+    pub robot: usize,
+    /// Its region before.
+    pub from: usize,
+    /// Its region after.
+    pub to: usize,
+}
+
+/// A scheduled run: each robot's moves in order (indices into `events`),
+/// orderings (`(a, b)`: move `b` starts only once move `a` has entered
+/// its region) and moves made together (they start at once, when each of
+/// them may).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Scheduled {
+    /// The moves.
+    pub events: Vec<Event>,
+    /// Per robot, its moves in order.
+    pub order: Vec<Vec<usize>>,
+    /// The orderings.
+    pub before: Vec<(usize, usize)>,
+    /// The moves made together.
+    pub together: Vec<Vec<usize>>,
+}
+
+/// Traces a scheduled run: every robot goes through its moves in order,
+/// each starting once its orderings allow (and its together-moves may
+/// start too), entering only free regions; robots between moves stay.
+/// `starts` are the robots' first regions; `Trace::steps` holds, per
+/// robot, the time its last move ended.
+#[allow(clippy::too_many_arguments)]
+pub fn trace_scheduled(
+    starts: &[usize],
+    run: &Scheduled,
+    controllers: &HashMap<(usize, Option<usize>), Controller>,
+    rings: &dyn Fn(usize) -> Vec<P>,
+    dt: f64,
+    max_time: f64,
+    unicycle: Option<Unicycle>,
+) -> Result<Trace, MotionError> {
+    let n = starts.len();
+    let get = |q: usize, e: Option<usize>| {
+        controllers
+            .get(&(q, e))
+            .ok_or_else(|| MotionError(format!("no controller for region {q} to {e:?}")))
+    };
+    let mut pos: Vec<P> = Vec::with_capacity(n);
+    for &q in starts {
+        pos.push(home(get(q, None)?).expect("a staying controller has a target"));
+    }
+    let mut region = starts.to_vec();
+    let mut cell: Vec<Option<usize>> = vec![None; n];
+    let mut out = Trace {
+        t: vec![0.0],
+        positions: pos.iter().map(|&p| vec![p]).collect(),
+        regions: region.iter().map(|&q| vec![q]).collect(),
+        steps: vec![0.0; n],
+        wrong_facets: 0,
+        min_distance: f64::INFINITY,
+        rotations: 0,
+        headings: if unicycle.is_some() {
+            vec![vec![0.0]; n]
+        } else {
+            Vec::new()
+        },
+        max_turn_rate: 0.0,
+    };
+    for i in 0..n {
+        for j in i + 1..n {
+            out.min_distance = out.min_distance.min(norm(sub(pos[i], pos[j])));
+        }
+    }
+    let mut heading = vec![0.0f64; n];
+    let (mut next, mut moving) = (vec![0usize; n], vec![false; n]);
+    let mut done = vec![false; run.events.len()];
+    let mut group: Vec<Option<usize>> = vec![None; run.events.len()];
+    for (g, set) in run.together.iter().enumerate() {
+        for &e in set {
+            group[e] = Some(g);
+        }
+    }
+    let mut now = 0.0;
+    // Set when every moving robot held back in the last tick (a
+    // rotation): they go on together.
+    let mut release = false;
+    let finished = |next: &[usize], moving: &[bool]| {
+        (0..n).all(|r| next[r] >= run.order[r].len() && !moving[r])
+    };
+    while !finished(&next, &moving) {
+        if now > max_time {
+            return Err(MotionError(format!(
+                "the run took longer than {max_time} s"
+            )));
+        }
+        // Moves that may start: the robot's next, its orderings met.
+        let ready = |e: usize, done: &[bool]| run.before.iter().all(|&(a, b)| b != e || done[a]);
+        let head = |r: usize, next: &[usize]| run.order[r].get(next[r]).copied();
+        let mut start = Vec::new();
+        for r in 0..n {
+            if moving[r] {
+                continue;
+            }
+            let Some(e) = head(r, &next) else { continue };
+            if !ready(e, &done) {
+                continue;
+            }
+            let together_ok = group[e].is_none_or(|g| {
+                run.together[g].iter().all(|&f| {
+                    let s = run.events[f].robot;
+                    (head(s, &next) == Some(f) && !moving[s] && ready(f, &done))
+                        || moving[s] && head(s, &next) == Some(f)
+                })
+            });
+            if together_ok {
+                start.push(r);
+            }
+        }
+        for r in start {
+            moving[r] = true;
+        }
+        let mut holding = 0;
+        let mut driving = 0;
+        let mut arrivals = 0;
+        for i in 0..n {
+            let exit = if moving[i] {
+                head(i, &next).map(|e| run.events[e].to)
+            } else {
+                None
+            };
+            let robot = Robot {
+                pos: &mut pos,
+                region: &mut region,
+                cell: &mut cell,
+            };
+            match robot.tick(i, exit, release, &get, rings, dt, &mut out)? {
+                Tick::Moving => driving += 1,
+                Tick::Holding => holding += 1,
+                Tick::Arrived => {
+                    arrivals += 1;
+                    let e = head(i, &next).expect("a move under way");
+                    done[e] = true;
+                    moving[i] = false;
+                    next[i] += 1;
+                    out.steps[i] = now + dt;
+                }
+                Tick::Staying => {}
+            }
+        }
+        release = holding > 0 && driving == 0;
+        if release {
+            out.rotations += 1;
+        }
+        if driving == 0
+            && holding == 0
+            && arrivals == 0
+            && !finished(&next, &moving)
+            && !moving.iter().any(|&m| m)
+        {
+            return Err(MotionError(
+                "the schedule lets no robot move on: its orderings wait on each other".into(),
+            ));
+        }
+        if let Some(u) = unicycle {
+            for i in 0..n {
+                let last = *out.positions[i].last().expect("a sample");
+                let v = crate::geometry::scale(sub(pos[i], last), 1.0 / dt);
+                let before = heading[i];
+                heading[i] = turn(before, v, dt, u.offset);
+                let w = (-before.sin() * v[0] + before.cos() * v[1]) / u.offset;
+                out.max_turn_rate = out.max_turn_rate.max(w.abs());
+            }
+        }
+        now += dt;
+        out.t.push(now);
+        for i in 0..n {
+            out.positions[i].push(pos[i]);
+            out.regions[i].push(region[i]);
+        }
+        if !out.headings.is_empty() {
+            for (h, &x) in out.headings.iter_mut().zip(&heading) {
+                h.push(x);
+            }
+        }
+        for i in 0..n {
+            for j in i + 1..n {
+                out.min_distance = out.min_distance.min(norm(sub(pos[i], pos[j])));
+            }
+        }
     }
     Ok(out)
 }

@@ -896,7 +896,7 @@ fn trace(
         move || {
             session::require_valid(&m, &doc)?;
             let made = ltlteam::motion::plan_controllers(&m, &doc, speed)?;
-            let (_, t) = ltlteam::motion::trace(&m, &doc, &made, dt, unicycle)?;
+            let (_, t) = ltlteam::motion::trace(&m, &doc, &made, dt, unicycle, None)?;
             Ok(serde_json::to_string(&t).expect("traces serialize"))
         },
     )?

@@ -211,8 +211,14 @@ pub struct TraceChecks {
     pub wrong_facets: usize,
     /// The smallest distance between two robots.
     pub min_distance: f64,
-    /// Each step's duration.
+    /// Each step's duration (the lockstep run).
     pub step_durations: Vec<f64>,
+    /// Each robot's time at the end of its last move (a scheduled run).
+    pub finish_times: Vec<f64>,
+    /// The whole run's duration.
+    pub makespan: f64,
+    /// Whether the run followed a schedule (else the lockstep run).
+    pub scheduled: bool,
     /// Rotations that went on together.
     pub rotations: usize,
     /// For unicycles: the offset, the largest turning rate met and its
@@ -243,6 +249,7 @@ pub fn trace(
     made: &[Controller],
     dt: Option<f64>,
     unicycle: Option<f64>,
+    schedule: Option<(&ltlteam_exec::Execution, &ltlteam_exec::Schedule)>,
 ) -> Result<(ltlteam_motion::trace::Trace, TraceDocument), Error> {
     if let Some(l) = unicycle.filter(|l| !(l.is_finite() && *l > 0.0)) {
         return Err(Error::new(
@@ -283,8 +290,17 @@ pub fn trace(
     // included: robots in a row each wait for the one ahead.
     let limit = (slowest + dt) * (mission.robots.len() as f64 + 2.0) * 2.0;
     let body = unicycle.map(|offset| ltlteam_motion::trace::Unicycle { offset });
-    let t = ltlteam_motion::trace::trace(&run, &by, &rings, dt, limit, body)
-        .map_err(|e| Error::new(ErrorKind::Motion, e.0))?;
+    let t = match schedule {
+        None => ltlteam_motion::trace::trace(&run, &by, &rings, dt, limit, body),
+        Some((e, sched)) => {
+            let scheduled = one_round(e, sched);
+            let whole = limit * run.len() as f64;
+            ltlteam_motion::trace::trace_scheduled(
+                &run[0], &scheduled, &by, &rings, dt, whole, body,
+            )
+        }
+    }
+    .map_err(|e| Error::new(ErrorKind::Motion, e.0))?;
     let robots: Vec<String> = mission.robots.iter().map(|r| r.name.clone()).collect();
     let follows = (0..robots.len()).all(|i| {
         let mut seen: Vec<usize> = t.regions[i].clone();
@@ -371,12 +387,68 @@ pub fn trace(
             regions_follow_the_plan: follows,
             wrong_facets: t.wrong_facets,
             min_distance: t.min_distance,
-            step_durations: t.steps.iter().map(|&x| round(x)).collect(),
+            step_durations: if schedule.is_none() {
+                t.steps.iter().map(|&x| round(x)).collect()
+            } else {
+                Vec::new()
+            },
+            finish_times: if schedule.is_some() {
+                t.steps.iter().map(|&x| round(x)).collect()
+            } else {
+                Vec::new()
+            },
+            makespan: round(*t.t.last().unwrap_or(&0.0)),
+            scheduled: schedule.is_some(),
             rotations: t.rotations,
             unicycle: checks,
         },
     };
     Ok((t, document))
+}
+
+/// One round of a scheduled execution: each robot's prefix moves and its
+/// cycle's moves once, the orderings that bind them (an ordering of two
+/// cycle moves with a lag binds later rounds only) and the joined moves.
+fn one_round(
+    e: &ltlteam_exec::Execution,
+    s: &ltlteam_exec::Schedule,
+) -> ltlteam_motion::trace::Scheduled {
+    use ltlteam_motion::trace::{Event, Scheduled};
+    let mut out = Scheduled::default();
+    let mut id: HashMap<(usize, usize), usize> = HashMap::new();
+    for r in 0..e.robots() {
+        let mut mine = Vec::new();
+        for &t in e.prefix_moves[r].iter().chain(&e.cycle_moves[r]) {
+            let t = t as usize;
+            id.insert((r, t), out.events.len());
+            mine.push(out.events.len());
+            out.events.push(Event {
+                robot: r,
+                from: e.paths[r][t] as usize,
+                to: e.paths[r][t + 1] as usize,
+            });
+        }
+        out.order.push(mine);
+    }
+    let key = |m: &ltlteam_exec::Move| (m.robot as usize, m.step as usize);
+    for b in &s.before {
+        let both_cycle =
+            e.is_cycle_step(b.first.step as usize) && e.is_cycle_step(b.then.step as usize);
+        if both_cycle && b.lag > 0 {
+            continue;
+        }
+        if let (Some(&a), Some(&c)) = (id.get(&key(&b.first)), id.get(&key(&b.then))) {
+            out.before.push((a, c));
+        }
+    }
+    for set in &s.together {
+        out.together.push(
+            set.iter()
+                .filter_map(|m| id.get(&key(m)).copied())
+                .collect(),
+        );
+    }
+    out
 }
 
 /// The trace as CSV: `t,robot,x,y,region`, one row per robot and time.

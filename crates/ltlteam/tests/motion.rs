@@ -243,3 +243,70 @@ fn unicycles_keep_their_axles_behind_the_controlled_point_and_turn_within_the_bo
         text(&o.stderr)
     );
 }
+
+#[test]
+fn a_trace_can_follow_the_plan_s_schedule() {
+    let d = dir("scheduled");
+    let m = case_study();
+    let plan = d.join("plan.json");
+    assert_eq!(
+        ltlteam(&["plan", &m, "-q", "-o", &s(&plan)]).status.code(),
+        Some(0)
+    );
+    let schedule = d.join("schedule.json");
+    assert_eq!(
+        ltlteam(&["schedule", &m, &s(&plan), "-q", "-o", &s(&schedule)])
+            .status
+            .code(),
+        Some(0)
+    );
+    let (lockstep, scheduled) = (d.join("lockstep.json"), d.join("scheduled.json"));
+    let o = ltlteam(&[
+        "trace",
+        &m,
+        &s(&plan),
+        "--speed",
+        "0.05",
+        "-o",
+        &s(&lockstep),
+    ]);
+    assert_eq!(o.status.code(), Some(0));
+    let o = ltlteam(&[
+        "trace",
+        &m,
+        &s(&plan),
+        "--speed",
+        "0.05",
+        "--schedule",
+        &s(&schedule),
+        "-o",
+        &s(&scheduled),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stdout).contains("by the schedule"),
+        "{}",
+        text(&o.stdout)
+    );
+    let read = |p: &std::path::Path| -> Value {
+        serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
+    };
+    let (a, b) = (read(&lockstep), read(&scheduled));
+    assert_eq!(b["checks"]["scheduled"], true);
+    assert_eq!(b["checks"]["regions_follow_the_plan"], true);
+    assert_eq!(b["checks"]["wrong_facets"], 0);
+    assert_eq!(b["checks"]["finish_times"].as_array().unwrap().len(), 2);
+    // Waiting only where the schedule says is never slower than lockstep.
+    let span = |v: &Value| v["checks"]["makespan"].as_f64().unwrap();
+    assert!(
+        span(&b) <= span(&a) + 1e-9,
+        "{} against {}",
+        span(&b),
+        span(&a)
+    );
+    // A schedule of another plan is refused.
+    let other = d.join("other.json");
+    std::fs::write(&other, r#"{"schema": "ltlteam/schedule/v1", "robots": ["R1"], "prefix_steps": 0, "cycle_steps": 1, "paths": [["q1", "q1"]], "before": [], "together": []}"#).unwrap();
+    let o = ltlteam(&["trace", &m, &s(&plan), "--schedule", &s(&other)]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stdout));
+}

@@ -44,6 +44,10 @@ pub struct TraceArgs {
     /// checks the turning rate against speed / L.
     #[arg(long, value_name = "L")]
     unicycle: Option<f64>,
+    /// Follow this schedule (from `ltlteam schedule`) instead of the
+    /// lockstep run: each move starts once its orderings allow.
+    #[arg(long, value_name = "SCHEDULE.json")]
+    schedule: Option<PathBuf>,
 }
 
 fn load(
@@ -125,7 +129,27 @@ pub fn run_trace(args: TraceArgs) -> u8 {
             return 2;
         }
     };
-    let (_, trace) = match motion::trace(mission, &doc, &made, args.dt, args.unicycle) {
+    let scheduled = match &args.schedule {
+        None => None,
+        Some(path) => {
+            let run = match ltlteam::schedule::execution(mission, &doc) {
+                Ok(x) => x,
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    return 2;
+                }
+            };
+            match crate::cmd::schedule::read_schedule(&run, path) {
+                Ok(s) => Some((run.execution, s)),
+                Err(e) => {
+                    eprintln!("{e}");
+                    return 2;
+                }
+            }
+        }
+    };
+    let with = scheduled.as_ref().map(|(e, s)| (e, s));
+    let (_, trace) = match motion::trace(mission, &doc, &made, args.dt, args.unicycle, with) {
         Ok(t) => t,
         Err(e) => {
             eprintln!("error: {e}");
@@ -142,10 +166,21 @@ pub fn run_trace(args: TraceArgs) -> u8 {
             u.max_turn_rate, u.turn_rate_bound, u.min_body_distance
         )
     });
+    let timing = if c.scheduled {
+        format!(
+            "{} robots by the schedule in {:.3} s",
+            c.finish_times.len(),
+            c.makespan
+        )
+    } else {
+        format!(
+            "{} steps in {total:.3} s (longest {:.3} s)",
+            c.step_durations.len(),
+            c.step_durations.iter().copied().fold(0.0, f64::max)
+        )
+    };
     let summary = format!(
-        "{} steps in {total:.3} s (longest {:.3} s); regions {} the plan, {} wrong facets, smallest distance between robots {:.4}{}{turning}",
-        c.step_durations.len(),
-        c.step_durations.iter().copied().fold(0.0, f64::max),
+        "{timing}; regions {} the plan, {} wrong facets, smallest distance between robots {:.4}{}{turning}",
         if c.regions_follow_the_plan { "follow" } else { "do not follow" },
         c.wrong_facets,
         c.min_distance,
