@@ -154,6 +154,82 @@ impl Robot<'_> {
     }
 }
 
+/// The team at its start: each robot at its region's staying target, and
+/// the trace's first sample.
+fn start(
+    starts: &[usize],
+    get: &Lookup<'_>,
+    unicycle: Option<Unicycle>,
+) -> Result<(Vec<P>, Trace), MotionError> {
+    let n = starts.len();
+    let mut pos: Vec<P> = Vec::with_capacity(n);
+    for &q in starts {
+        pos.push(home(get(q, None)?).expect("a staying controller has a target"));
+    }
+    let mut out = Trace {
+        t: vec![0.0],
+        positions: pos.iter().map(|&p| vec![p]).collect(),
+        regions: starts.iter().map(|&q| vec![q]).collect(),
+        steps: Vec::new(),
+        wrong_facets: 0,
+        min_distance: f64::INFINITY,
+        rotations: 0,
+        headings: if unicycle.is_some() {
+            vec![vec![0.0]; n]
+        } else {
+            Vec::new()
+        },
+        max_turn_rate: 0.0,
+    };
+    closest(&mut out, &pos);
+    Ok((pos, out))
+}
+
+/// The smallest distance between two robots, with this sample's.
+fn closest(out: &mut Trace, pos: &[P]) {
+    for i in 0..pos.len() {
+        for j in i + 1..pos.len() {
+            out.min_distance = out.min_distance.min(norm(sub(pos[i], pos[j])));
+        }
+    }
+}
+
+/// The sample after a tick of `dt` ending at `now`: unicycles' headings
+/// turned with the step each offset point made, then every robot's
+/// position, region and heading recorded.
+fn sample(
+    out: &mut Trace,
+    now: f64,
+    dt: f64,
+    pos: &[P],
+    region: &[usize],
+    heading: &mut [f64],
+    unicycle: Option<Unicycle>,
+) {
+    if let Some(u) = unicycle {
+        for i in 0..pos.len() {
+            let last = *out.positions[i].last().expect("a sample");
+            let v = crate::geometry::scale(sub(pos[i], last), 1.0 / dt);
+            let before = heading[i];
+            heading[i] = turn(before, v, dt, u.offset);
+            // ω = u · (−sin θ, cos θ) / offset at the step's start.
+            let w = (-before.sin() * v[0] + before.cos() * v[1]) / u.offset;
+            out.max_turn_rate = out.max_turn_rate.max(w.abs());
+        }
+    }
+    out.t.push(now);
+    for i in 0..pos.len() {
+        out.positions[i].push(pos[i]);
+        out.regions[i].push(region[i]);
+    }
+    if !out.headings.is_empty() {
+        for (h, &x) in out.headings.iter_mut().zip(heading.iter()) {
+            h.push(x);
+        }
+    }
+    closest(out, pos);
+}
+
 /// Traces the run `configs` (region per robot; consecutive
 /// configurations one step apart) under `controllers` (one per move and
 /// wait the run makes, keyed by region and next region), from each
@@ -173,51 +249,11 @@ pub fn trace(
             .get(&(q, e))
             .ok_or_else(|| MotionError(format!("no controller for region {q} to {e:?}")))
     };
-    let mut pos: Vec<P> = Vec::with_capacity(n);
-    for &q in &configs[0] {
-        pos.push(home(get(q, None)?).expect("a staying controller has a target"));
-    }
+    let (mut pos, mut out) = start(&configs[0], &get, unicycle)?;
     let mut region: Vec<usize> = configs[0].clone();
     let mut cell: Vec<Option<usize>> = vec![None; n];
-    let mut out = Trace {
-        t: vec![0.0],
-        positions: pos.iter().map(|&p| vec![p]).collect(),
-        regions: region.iter().map(|&q| vec![q]).collect(),
-        steps: Vec::new(),
-        wrong_facets: 0,
-        min_distance: f64::INFINITY,
-        rotations: 0,
-        headings: if unicycle.is_some() {
-            vec![vec![0.0]; n]
-        } else {
-            Vec::new()
-        },
-        max_turn_rate: 0.0,
-    };
     let mut heading = vec![0.0f64; n];
     let mut now = 0.0;
-    let record = |out: &mut Trace, now: f64, pos: &[P], region: &[usize], heading: &[f64]| {
-        out.t.push(now);
-        for i in 0..pos.len() {
-            out.positions[i].push(pos[i]);
-            out.regions[i].push(region[i]);
-        }
-        if !out.headings.is_empty() {
-            for (h, &x) in out.headings.iter_mut().zip(heading) {
-                h.push(x);
-            }
-        }
-        for i in 0..pos.len() {
-            for j in i + 1..pos.len() {
-                out.min_distance = out.min_distance.min(norm(sub(pos[i], pos[j])));
-            }
-        }
-    };
-    for i in 0..n {
-        for j in i + 1..n {
-            out.min_distance = out.min_distance.min(norm(sub(pos[i], pos[j])));
-        }
-    }
     for k in 0..configs.len().saturating_sub(1) {
         let (from, to) = (&configs[k], &configs[k + 1]);
         let started = now;
@@ -250,21 +286,8 @@ pub fn trace(
                 released = true;
                 out.rotations += 1;
             }
-            // Unicycles: each heading turns with the step its offset point
-            // made.
-            if let Some(u) = unicycle {
-                for i in 0..n {
-                    let last = *out.positions[i].last().expect("a sample");
-                    let v = crate::geometry::scale(sub(pos[i], last), 1.0 / dt);
-                    let before = heading[i];
-                    heading[i] = turn(before, v, dt, u.offset);
-                    // ω = u · (−sin θ, cos θ) / offset at the step's start.
-                    let w = (-before.sin() * v[0] + before.cos() * v[1]) / u.offset;
-                    out.max_turn_rate = out.max_turn_rate.max(w.abs());
-                }
-            }
             now += dt;
-            record(&mut out, now, &pos, &region, &heading);
+            sample(&mut out, now, dt, &pos, &region, &mut heading, unicycle);
         }
         out.steps.push(now - started);
     }
@@ -319,32 +342,10 @@ pub fn trace_scheduled(
             .get(&(q, e))
             .ok_or_else(|| MotionError(format!("no controller for region {q} to {e:?}")))
     };
-    let mut pos: Vec<P> = Vec::with_capacity(n);
-    for &q in starts {
-        pos.push(home(get(q, None)?).expect("a staying controller has a target"));
-    }
+    let (mut pos, mut out) = start(starts, &get, unicycle)?;
+    out.steps = vec![0.0; n];
     let mut region = starts.to_vec();
     let mut cell: Vec<Option<usize>> = vec![None; n];
-    let mut out = Trace {
-        t: vec![0.0],
-        positions: pos.iter().map(|&p| vec![p]).collect(),
-        regions: region.iter().map(|&q| vec![q]).collect(),
-        steps: vec![0.0; n],
-        wrong_facets: 0,
-        min_distance: f64::INFINITY,
-        rotations: 0,
-        headings: if unicycle.is_some() {
-            vec![vec![0.0]; n]
-        } else {
-            Vec::new()
-        },
-        max_turn_rate: 0.0,
-    };
-    for i in 0..n {
-        for j in i + 1..n {
-            out.min_distance = out.min_distance.min(norm(sub(pos[i], pos[j])));
-        }
-    }
     let mut heading = vec![0.0f64; n];
     let (mut next, mut moving) = (vec![0usize; n], vec![false; n]);
     let mut done = vec![false; run.events.len()];
@@ -435,32 +436,8 @@ pub fn trace_scheduled(
                 "the schedule lets no robot move on: its orderings wait on each other".into(),
             ));
         }
-        if let Some(u) = unicycle {
-            for i in 0..n {
-                let last = *out.positions[i].last().expect("a sample");
-                let v = crate::geometry::scale(sub(pos[i], last), 1.0 / dt);
-                let before = heading[i];
-                heading[i] = turn(before, v, dt, u.offset);
-                let w = (-before.sin() * v[0] + before.cos() * v[1]) / u.offset;
-                out.max_turn_rate = out.max_turn_rate.max(w.abs());
-            }
-        }
         now += dt;
-        out.t.push(now);
-        for i in 0..n {
-            out.positions[i].push(pos[i]);
-            out.regions[i].push(region[i]);
-        }
-        if !out.headings.is_empty() {
-            for (h, &x) in out.headings.iter_mut().zip(&heading) {
-                h.push(x);
-            }
-        }
-        for i in 0..n {
-            for j in i + 1..n {
-                out.min_distance = out.min_distance.min(norm(sub(pos[i], pos[j])));
-            }
-        }
+        sample(&mut out, now, dt, &pos, &region, &mut heading, unicycle);
     }
     Ok(out)
 }

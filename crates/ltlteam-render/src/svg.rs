@@ -12,6 +12,15 @@ const MANY_REGIONS: usize = 400;
 use ltlteam_env::Mission;
 use std::fmt::Write;
 
+/// A polygon's corners on the page, as an SVG `points` list.
+fn points(canvas: &Canvas, poly: &[[f64; 2]]) -> String {
+    poly.iter()
+        .map(|&p| canvas.px(p))
+        .map(|(x, y)| format!("{x:.1},{y:.1}"))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
 /// The plan drawn over the workspace, as a standalone SVG document.
 pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
     let env = &mission.environment;
@@ -69,15 +78,10 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
         };
         match &shape.polygon {
             Some(poly) => {
-                let pts: Vec<String> = poly
-                    .iter()
-                    .map(|&p| px(p))
-                    .map(|(x, y)| format!("{x:.1},{y:.1}"))
-                    .collect();
                 let _ = writeln!(
                     out,
                     r##"<polygon points="{}" fill="{fill}" fill-opacity="{opacity}" stroke="{border}" stroke-width="{border_width}"><title>{}</title></polygon>"##,
-                    pts.join(" "),
+                    points(&canvas, poly),
                     escape(&env.regions[i].name)
                 );
             }
@@ -146,15 +150,10 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
             );
             match &shape.polygon {
                 Some(poly) => {
-                    let pts: Vec<String> = poly
-                        .iter()
-                        .map(|&p| px(p))
-                        .map(|(x, y)| format!("{x:.1},{y:.1}"))
-                        .collect();
                     let _ = writeln!(
                         out,
                         r##"<polygon points="{}" fill="#E69F00" fill-opacity="{opacity:.2}" stroke="none"><title>{}</title></polygon>"##,
-                        pts.join(" "),
+                        points(&canvas, poly),
                         escape(&title)
                     );
                 }

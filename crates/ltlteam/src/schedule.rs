@@ -237,23 +237,28 @@ fn negated_task(
     let automaton = if scheduled.since.is_empty() {
         model.automaton
     } else {
-        let letters: Vec<(Vec<u64>, usize)> = scheduled
-            .since
-            .runs()
-            .iter()
-            .map(|r| {
-                let l = r
-                    .items
-                    .iter()
-                    .map(|c| robots_letter(mission, &model.atoms, c));
-                (l.collect(), r.times)
-            })
-            .collect();
-        model
-            .automaton
-            .after_runs(letters.iter().map(|(l, t)| (&l[..], *t)))
+        after_history(mission, &model.automaton, &model.atoms, &scheduled.since)
     };
     Ok(Some((automaton, model.atoms)))
+}
+
+/// The automaton of what may follow the history `since` (its blocks read
+/// as often as they ran).
+fn after_history(
+    mission: &Mission,
+    automaton: &ltlteam_automata::Buchi,
+    atoms: &[Atom],
+    since: &ltlteam_env::Runs<Vec<u32>>,
+) -> ltlteam_automata::Buchi {
+    let letters: Vec<(Vec<u64>, usize)> = since
+        .runs()
+        .iter()
+        .map(|r| {
+            let l = r.items.iter().map(|c| robots_letter(mission, atoms, c));
+            (l.collect(), r.times)
+        })
+        .collect();
+    automaton.after_runs(letters.iter().map(|(l, t)| (&l[..], *t)))
 }
 
 /// What [`schedule_for`] made.
@@ -403,21 +408,7 @@ pub fn simulate_runs(
     let mission = &tasked(mission, scheduled);
     let env = &mission.environment;
     let model = ltlteam_plan::task_model(mission, None).map_err(|e| fail(e.to_string()))?;
-    let before: Vec<(Vec<u64>, usize)> = scheduled
-        .since
-        .runs()
-        .iter()
-        .map(|r| {
-            let l = r
-                .items
-                .iter()
-                .map(|c| robots_letter(mission, &model.atoms, c));
-            (l.collect(), r.times)
-        })
-        .collect();
-    let after = model
-        .automaton
-        .after_runs(before.iter().map(|(l, t)| (&l[..], *t)));
+    let after = after_history(mission, &model.automaton, &model.atoms, &scheduled.since);
     let ba = if scheduled.since.is_empty() {
         &model.automaton
     } else {
