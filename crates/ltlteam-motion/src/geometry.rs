@@ -37,6 +37,11 @@ pub(crate) fn unit(a: P) -> P {
     }
 }
 
+/// The signed area of a ring (positive counter-clockwise).
+pub fn signed_area_of(ring: &[P]) -> f64 {
+    signed_area2(ring) / 2.0
+}
+
 /// Twice the signed area of a ring (positive counter-clockwise).
 pub(crate) fn signed_area2(ring: &[P]) -> f64 {
     (0..ring.len())
@@ -139,6 +144,57 @@ pub fn segment_distance(x: P, a: P, b: P) -> f64 {
     norm(sub(x, add(a, scale(d, t))))
 }
 
+/// How much of the segment `a`–`b` lies on the border of `ring`.
+pub(crate) fn overlap(a: P, b: P, ring: &[P], eps: f64) -> f64 {
+    let len = norm(sub(b, a));
+    if len <= eps {
+        return 0.0;
+    }
+    let d = scale(sub(b, a), 1.0 / len);
+    let mut parts: Vec<(f64, f64)> = Vec::new();
+    for j in 0..ring.len() {
+        let (r, s) = (ring[j], ring[(j + 1) % ring.len()]);
+        if line_distance(r, a, b) > eps || line_distance(s, a, b) > eps {
+            continue;
+        }
+        let (tr, ts) = (dot(sub(r, a), d), dot(sub(s, a), d));
+        let (lo, hi) = (tr.min(ts).max(0.0), tr.max(ts).min(len));
+        if hi > lo {
+            parts.push((lo, hi));
+        }
+    }
+    parts.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let (mut covered, mut end) = (0.0, 0.0f64);
+    for (lo, hi) in parts {
+        let lo = lo.max(end);
+        if hi > lo {
+            covered += hi - lo;
+            end = hi;
+        }
+    }
+    covered
+}
+
+/// The convex counter-clockwise ring cut by the half-plane on the inner
+/// side of the line through `a` (outward normal `n`) moved in by `by`
+/// (Sutherland–Hodgman).
+pub(crate) fn clip(ring: &[P], a: P, n: P, by: f64) -> Vec<P> {
+    let side = |p: P| dot(sub(p, a), n) + by; // <= 0 inside
+    let mut out = Vec::new();
+    for i in 0..ring.len() {
+        let (p, q) = (ring[i], ring[(i + 1) % ring.len()]);
+        let (sp, sq) = (side(p), side(q));
+        if sp <= 0.0 {
+            out.push(p);
+        }
+        if (sp < 0.0 && sq > 0.0) || (sp > 0.0 && sq < 0.0) {
+            let t = sp / (sp - sq);
+            out.push(add(p, scale(sub(q, p), t)));
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -155,6 +211,18 @@ mod tests {
         // A corner touch is no border.
         let c = [[2.0, 1.0], [3.0, 1.0], [3.0, 2.0]];
         assert!(shared_segment(&[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0]], &c, 1e-9).is_none());
+    }
+
+    #[test]
+    fn a_ring_clipped_by_a_moved_half_plane_loses_that_strip() {
+        let sq = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]];
+        // The right side moved in by 0.5.
+        let c = clip(&sq, [2.0, 0.0], [1.0, 0.0], 0.5);
+        assert!((signed_area2(&c) / 2.0 - 3.0).abs() < 1e-12, "{c:?}");
+        assert!(clip(&sq, [2.0, 0.0], [1.0, 0.0], 3.0).is_empty());
+        // Half of the bottom edge lies on another ring's border.
+        let other = [[1.0, 0.0], [3.0, 0.0], [3.0, -1.0], [1.0, -1.0]];
+        assert!((overlap([0.0, 0.0], [2.0, 0.0], &other, 1e-9) - 1.0).abs() < 1e-12);
     }
 
     #[test]

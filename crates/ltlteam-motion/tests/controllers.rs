@@ -68,20 +68,29 @@ struct Figures {
     least_margin: f64,
 }
 
-/// Every move between adjacent regions (at most `pairs`) and every wait.
-fn every_controller(m: &Mission, pairs: usize, speed: f64) -> Figures {
+/// Every move between adjacent regions (at most `pairs`) and every wait,
+/// for robots of this reach (the regions' walls moved in by it; regions
+/// and passages it takes away are skipped).
+fn every_controller(m: &Mission, pairs: usize, speed: f64, reach: f64) -> Figures {
     let env = &m.environment;
+    let ws = ltlteam_motion::Workspace::new(m, reach).unwrap();
     let mut f = Figures {
         least_margin: f64::INFINITY,
         ..Default::default()
     };
     let n = points();
-    let ring = |q: usize| env.regions[q].polygon.as_deref().unwrap();
+    let ring = |q: usize| ws.ring(q).unwrap();
     let mut moves: Vec<(usize, Option<usize>)> = Vec::new();
     for (q, adj) in env.adjacency.iter().enumerate() {
+        if ws.ring(q).is_none() {
+            continue;
+        }
         moves.push((q, None));
         for (r, _) in adj {
-            moves.push((q, Some(r.index())));
+            let r = r.index();
+            if !ws.closed.contains(&(q.min(r), q.max(r))) {
+                moves.push((q, Some(r)));
+            }
         }
     }
     moves.truncate(pairs);
@@ -164,7 +173,7 @@ fn every_controller(m: &Mission, pairs: usize, speed: f64) -> Figures {
 #[test]
 fn the_case_study_s_moves_leave_through_the_border_they_cross() {
     let m = mission("examples/kloetzer-belta-2006.yaml");
-    let f = every_controller(&m, usize::MAX, 0.05);
+    let f = every_controller(&m, usize::MAX, 0.05, 0.0);
     let e = &m.environment;
     assert_eq!(f.controllers, e.regions.len() + 2 * e.edges.len());
     assert!(f.worst_time_ratio <= 1.0 + 1e-9, "{f:?}");
@@ -177,7 +186,7 @@ fn a_triangulated_hall_and_a_floor_plan_of_rooms() {
         "examples/floorplan/free-space.yaml",
         "examples/floorplan/mission.yaml",
     ] {
-        let f = every_controller(&mission(path), usize::MAX, 1.0);
+        let f = every_controller(&mission(path), usize::MAX, 1.0, 0.0);
         assert!(
             f.controllers > 0 && f.worst_time_ratio <= 1.0 + 1e-9,
             "{path}: {f:?}"
@@ -193,7 +202,7 @@ fn grid_cells_are_rectangles_with_bilinear_fields() {
         std::fs::read(root.join(name)).map_err(|e| e.to_string())
     })
     .unwrap();
-    let f = every_controller(&m, 200, 1.0);
+    let f = every_controller(&m, 200, 1.0, 0.0);
     assert_eq!(f.controllers, 200);
     assert!(f.worst_time_ratio <= 1.0 + 1e-9, "{f:?}");
     let c = controller(
@@ -208,4 +217,58 @@ fn grid_cells_are_rectangles_with_bilinear_fields() {
         c.cells[0].interpolation,
         ltlteam_motion::Interpolation::Bilinear
     );
+}
+
+#[test]
+fn a_safety_radius_moves_the_walls_in_and_the_controllers_keep_their_guarantees() {
+    let m = mission("examples/kloetzer-belta-2006.yaml");
+    let e = &m.environment;
+    // A small radius takes nothing away; the controllers hold on the
+    // shrunk regions.
+    let ws = ltlteam_motion::Workspace::new(&m, 0.01).unwrap();
+    assert!(ws.too_small.is_empty() && ws.closed.is_empty(), "{ws:?}");
+    let f = every_controller(&m, usize::MAX, 0.05, 0.01);
+    assert_eq!(f.controllers, e.regions.len() + 2 * e.edges.len());
+    assert!(f.worst_time_ratio <= 1.0 + 1e-9, "{f:?}");
+    // A shrunk region lies inside its region, a wall's width away from
+    // the walls, and keeps its borders with its neighbours.
+    for (q, r) in e.regions.iter().enumerate() {
+        let (full, shrunk) = (r.polygon.as_deref().unwrap(), ws.ring(q).unwrap());
+        assert!(shrunk.iter().all(|&p| inside(full, p, 1e-9)));
+        assert!(
+            ltlteam_motion::geometry::signed_area_of(shrunk)
+                < ltlteam_motion::geometry::signed_area_of(full).abs() + 1e-12
+        );
+    }
+    // A larger radius closes the short border between q10 and q11, then
+    // more; the move across it is refused by name.
+    let q = |n: &str| e.regions.iter().position(|r| r.name == n).unwrap();
+    let ws = ltlteam_motion::Workspace::new(&m, 0.03).unwrap();
+    assert_eq!(
+        ws.closed,
+        vec![(q("q10").min(q("q11")), q("q10").max(q("q11")))]
+    );
+    let err =
+        ltlteam_motion::controllers(&m, &ws, &[(q("q11"), Some(q("q10")))], 0.05).unwrap_err();
+    assert!(err.0.contains("closed"), "{}", err.0);
+    // Half the workspace's height: every region on its outline is too
+    // small; the ones inside it (no walls) keep their outline.
+    let ws = ltlteam_motion::Workspace::new(&m, 0.5).unwrap();
+    assert!(
+        ws.too_small.len() >= e.regions.len() / 2,
+        "{:?}",
+        ws.too_small
+    );
+    for (q, r) in e.regions.iter().enumerate() {
+        if let Some(kept) = ws.ring(q) {
+            let full =
+                ltlteam_motion::geometry::signed_area_of(r.polygon.as_deref().unwrap()).abs();
+            let kept = ltlteam_motion::geometry::signed_area_of(kept).abs();
+            assert!(
+                (kept - full).abs() < 1e-12,
+                "{} lost area without walls",
+                r.name
+            );
+        }
+    }
 }

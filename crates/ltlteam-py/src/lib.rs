@@ -865,12 +865,12 @@ fn schedule(
 /// The controllers of the plan's moves and waits, as JSON text (schema
 /// `ltlteam/controllers/v1`), each checked at its vertices.
 #[pyfunction]
-#[pyo3(signature = (mission, plan, speed=1.0))]
-fn controllers(mission: &NativeMission, plan: &str, speed: f64) -> PyResult<String> {
+#[pyo3(signature = (mission, plan, speed=1.0, radius=0.0))]
+fn controllers(mission: &NativeMission, plan: &str, speed: f64, radius: f64) -> PyResult<String> {
     let doc = read_document(plan)?;
     let m = &mission.loaded.mission;
     session::require_valid(m, &doc).map_err(value_error)?;
-    let made = ltlteam::motion::plan_controllers(m, &doc, speed).map_err(value_error)?;
+    let made = ltlteam::motion::plan_controllers(m, &doc, speed, radius).map_err(value_error)?;
     let out = ltlteam::motion::controllers_document(m, &made, speed);
     Ok(serde_json::to_string(&out).expect("controllers serialize"))
 }
@@ -878,7 +878,7 @@ fn controllers(mission: &NativeMission, plan: &str, speed: f64) -> PyResult<Stri
 /// The team's trace under the controllers, as JSON text (schema
 /// `ltlteam/trace/v1`).
 #[pyfunction]
-#[pyo3(signature = (mission, plan, speed=1.0, dt=None, unicycle=None))]
+#[pyo3(signature = (mission, plan, speed=1.0, dt=None, unicycle=None, radius=0.0))]
 fn trace(
     py: Python<'_>,
     mission: &NativeMission,
@@ -886,6 +886,7 @@ fn trace(
     speed: f64,
     dt: Option<f64>,
     unicycle: Option<f64>,
+    radius: f64,
 ) -> PyResult<String> {
     let doc = read_document(plan)?;
     let m = mission.loaded.mission.clone();
@@ -895,7 +896,8 @@ fn trace(
         |_| Ok(()),
         move || {
             session::require_valid(&m, &doc)?;
-            let made = ltlteam::motion::plan_controllers(&m, &doc, speed)?;
+            let reach = radius + unicycle.unwrap_or(0.0).max(0.0);
+            let made = ltlteam::motion::plan_controllers(&m, &doc, speed, reach)?;
             let (_, t) = ltlteam::motion::trace(&m, &doc, &made, dt, unicycle, None)?;
             Ok(serde_json::to_string(&t).expect("traces serialize"))
         },

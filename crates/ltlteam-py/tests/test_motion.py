@@ -64,3 +64,11 @@ def test_unicycles_turn_within_their_bound(case_study):
     assert len(t["bodies"]["R1"]) == len(t["headings"]["R1"]) == len(t["t"])
     with pytest.raises(ValueError, match="offset is"):
         ltlteam.trace(case_study, p, unicycle=-1)
+
+
+def test_a_safety_radius_is_named_when_it_closes_a_passage(case_study):
+    p = ltlteam.plan(case_study)
+    c = ltlteam.controllers(case_study, p, speed=0.05, radius=0.01)
+    assert c["reach"] == 0.01 and c["closed"] == [] and c["too_small"] == []
+    with pytest.raises(ValueError, match="border is closed"):
+        ltlteam.controllers(case_study, p, speed=0.05, radius=0.03)

@@ -34,5 +34,6 @@ pub use ltlteam_automata as automata;
 pub use ltlteam_env as env;
 pub use ltlteam_exec as exec;
 pub use ltlteam_ltl as ltl;
+pub use ltlteam_motion as motion_geometry;
 pub use ltlteam_plan as plan;
 pub use ltlteam_render as render;

@@ -22,6 +22,13 @@ pub struct ControllersDocument {
     pub schema: String,
     /// The speed bound of every velocity.
     pub speed: f64,
+    /// How far the robot reaches from its controlled point (its safety
+    /// radius): the regions' walls were moved in by it.
+    pub reach: f64,
+    /// Regions too small for that reach.
+    pub too_small: Vec<String>,
+    /// Passages that reach closes.
+    pub closed: Vec<[String; 2]>,
     /// One per move and wait of the plan.
     pub controllers: Vec<ControllerDocument>,
 }
@@ -94,17 +101,34 @@ fn lists(mission: &Mission, doc: &PlanDocument) -> Result<(Configs, Configs), Er
     Ok((prefix, suffix))
 }
 
+/// A plan's controllers and the workspace they were made in.
+#[derive(Clone, Debug)]
+pub struct Made {
+    /// One per move and wait of the plan.
+    pub controllers: Vec<Controller>,
+    /// The regions as the robots' controlled points may use them.
+    pub workspace: ltlteam_motion::Workspace,
+}
+
 /// The controllers of every move and wait of a plan (which the caller
-/// has verified), each checked at its vertices.
+/// has verified), for robots that reach `reach` from their controlled
+/// point (0 for points), each checked at its vertices.
 pub fn plan_controllers(
     mission: &Mission,
     doc: &PlanDocument,
     speed: f64,
-) -> Result<Vec<Controller>, Error> {
+    reach: f64,
+) -> Result<Made, Error> {
     if !(speed.is_finite() && speed > 0.0) {
         return Err(Error::new(
             ErrorKind::Settings,
             format!("the speed is {speed}; it is a number above 0"),
+        ));
+    }
+    if !(reach.is_finite() && reach >= 0.0) {
+        return Err(Error::new(
+            ErrorKind::Settings,
+            format!("the radius is {reach}; it is a distance of 0 or more"),
         ));
     }
     let (prefix, suffix) = lists(mission, doc)?;
@@ -118,14 +142,13 @@ pub fn plan_controllers(
             }
         }
     }
-    let made = ltlteam_motion::controllers(mission, &uses, speed)
-        .map_err(|e| Error::new(ErrorKind::Motion, e.0))?;
+    let motion = |e: ltlteam_motion::MotionError| Error::new(ErrorKind::Motion, e.0);
+    let workspace = ltlteam_motion::Workspace::new(mission, reach).map_err(motion)?;
+    let made = ltlteam_motion::controllers(mission, &workspace, &uses, speed).map_err(motion)?;
     let env = &mission.environment;
     for c in &made {
-        let ring = env.regions[c.region].polygon.as_deref().expect("made");
-        let next = c
-            .exit
-            .map(|r| env.regions[r].polygon.as_deref().expect("made"));
+        let ring = workspace.ring(c.region).expect("made");
+        let next = c.exit.map(|r| workspace.ring(r).expect("made"));
         ltlteam_motion::check::check(c, ring, next, speed).map_err(|b| {
             Error::new(
                 ErrorKind::Motion,
@@ -136,20 +159,24 @@ pub fn plan_controllers(
             )
         })?;
     }
-    Ok(made)
+    Ok(Made {
+        controllers: made,
+        workspace,
+    })
 }
 
 /// The controllers as a document.
-pub fn controllers_document(
-    mission: &Mission,
-    made: &[Controller],
-    speed: f64,
-) -> ControllersDocument {
+pub fn controllers_document(mission: &Mission, made: &Made, speed: f64) -> ControllersDocument {
     let name = |q: usize| mission.environment.regions[q].name.clone();
+    let ws = &made.workspace;
     ControllersDocument {
         schema: CONTROLLERS_SCHEMA.to_owned(),
         speed,
+        reach: ws.reach,
+        too_small: ws.too_small.iter().map(|&q| name(q)).collect(),
+        closed: ws.closed.iter().map(|&(a, b)| [name(a), name(b)]).collect(),
         controllers: made
+            .controllers
             .iter()
             .map(|c| ControllerDocument {
                 region: name(c.region),
@@ -246,7 +273,7 @@ pub struct UnicycleChecks {
 pub fn trace(
     mission: &Mission,
     doc: &PlanDocument,
-    made: &[Controller],
+    made: &Made,
     dt: Option<f64>,
     unicycle: Option<f64>,
     schedule: Option<(&ltlteam_exec::Execution, &ltlteam_exec::Schedule)>,
@@ -264,6 +291,8 @@ pub fn trace(
         .chain(std::iter::once(&suffix[0]))
         .cloned()
         .collect();
+    let ws = &made.workspace;
+    let made = &made.controllers;
     let by: HashMap<(usize, Option<usize>), Controller> = made
         .iter()
         .map(|c| ((c.region, c.exit), c.clone()))
@@ -285,7 +314,7 @@ pub fn trace(
         None => 0.1,
     };
     let env = &mission.environment;
-    let rings = |q: usize| env.regions[q].polygon.clone().unwrap_or_default();
+    let rings = |q: usize| ws.ring(q).map(<[_]>::to_vec).unwrap_or_default();
     // A step takes at most its slowest move, waits for free regions
     // included: robots in a row each wait for the one ahead.
     let limit = (slowest + dt) * (mission.robots.len() as f64 + 2.0) * 2.0;

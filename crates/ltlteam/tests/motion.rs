@@ -310,3 +310,78 @@ fn a_trace_can_follow_the_plan_s_schedule() {
     let o = ltlteam(&["trace", &m, &s(&plan), "--schedule", &s(&other)]);
     assert_eq!(o.status.code(), Some(2), "{}", text(&o.stdout));
 }
+
+#[test]
+fn a_safety_radius_names_the_regions_and_passages_it_takes_away() {
+    let d = dir("radius");
+    let m = case_study();
+    let plan = d.join("plan.json");
+    assert_eq!(
+        ltlteam(&["plan", &m, "-q", "-o", &s(&plan)]).status.code(),
+        Some(0)
+    );
+    let out = d.join("controllers.json");
+    let o = ltlteam(&[
+        "controllers",
+        &m,
+        &s(&plan),
+        "--speed",
+        "0.05",
+        "--radius",
+        "0.01",
+        "-o",
+        &s(&out),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let doc: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(doc["reach"], 0.01);
+    assert_eq!(doc["closed"].as_array().unwrap().len(), 0);
+    assert!(vertex_conditions(&doc) > 0);
+    // The plan crosses q10–q11, whose border a radius of 0.03 closes.
+    let o = ltlteam(&[
+        "controllers",
+        &m,
+        &s(&plan),
+        "--speed",
+        "0.05",
+        "--radius",
+        "0.03",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = text(&o.stderr);
+    assert!(
+        e.contains("the move from q11 to q10: their border is closed"),
+        "{e}"
+    );
+    assert!(e.contains("passages closed: q10–q11"), "{e}");
+    // A unicycle's reach is its radius plus its offset.
+    let o = ltlteam(&[
+        "trace",
+        &m,
+        &s(&plan),
+        "--speed",
+        "0.05",
+        "--unicycle",
+        "0.01",
+        "--radius",
+        "0.01",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let o = ltlteam(&[
+        "trace",
+        &m,
+        &s(&plan),
+        "--speed",
+        "0.05",
+        "--unicycle",
+        "0.02",
+        "--radius",
+        "0.01",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("reach of 0.03"),
+        "{}",
+        text(&o.stderr)
+    );
+}

@@ -868,16 +868,23 @@ def _number(value: Any, name: str) -> float:
 
 
 def controllers(
-    mission: Mission, plan: Union[Plan, Mapping[str, Any]], *, speed: Number = 1.0
+    mission: Mission,
+    plan: Union[Plan, Mapping[str, Any]],
+    *,
+    speed: Number = 1.0,
+    radius: Number = 0.0,
 ) -> Dict[str, Any]:
     """The feedback controllers of the plan's moves and waits, as ``ltlteam
     controllers`` writes them (schema ``ltlteam/controllers/v1``,
     docs/motion.md): per region and next region, cells tiling the region
     with their vertex velocities, each checked at its vertices, and the
-    time bound. The regions need outlines; the plan is verified first.
+    time bound. ``radius`` moves the regions' walls in by the robots'
+    safety radius. The regions need outlines; the plan is verified first.
     """
     doc = _document(plan, mission)
-    return json.loads(_ltlteam.controllers(mission._native, doc, _number(speed, "speed")))
+    return json.loads(
+        _ltlteam.controllers(mission._native, doc, _number(speed, "speed"), _number(radius, "radius"))
+    )
 
 
 def trace(
@@ -887,6 +894,7 @@ def trace(
     speed: Number = 1.0,
     dt: Optional[Number] = None,
     unicycle: Optional[Number] = None,
+    radius: Number = 0.0,
     arrays: bool = True,
 ) -> Dict[str, Any]:
     """The team run through the plan under its controllers in continuous
@@ -900,7 +908,11 @@ def trace(
     doc = _document(plan, mission)
     step = None if dt is None else _number(dt, "dt")
     offset = None if unicycle is None else _number(unicycle, "unicycle")
-    out = json.loads(_ltlteam.trace(mission._native, doc, _number(speed, "speed"), step, offset))
+    out = json.loads(
+        _ltlteam.trace(
+            mission._native, doc, _number(speed, "speed"), step, offset, _number(radius, "radius")
+        )
+    )
     if arrays:
         try:
             import numpy  # type: ignore[import-not-found]

@@ -19,6 +19,11 @@ pub struct ControllersArgs {
     /// The speed bound of every velocity, in the mission's units per second.
     #[arg(long, default_value_t = 1.0, value_name = "V")]
     speed: f64,
+    /// The robots' safety radius: every region's walls move in by it (the
+    /// borders between regions stay), and the regions and passages left
+    /// too small are named.
+    #[arg(long, default_value_t = 0.0, value_name = "R")]
+    radius: f64,
 }
 
 /// Arguments of `ltlteam trace`.
@@ -35,6 +40,10 @@ pub struct TraceArgs {
     /// The speed bound, in the mission's units per second.
     #[arg(long, default_value_t = 1.0, value_name = "V")]
     speed: f64,
+    /// The robots' safety radius (with --unicycle, the regions' walls move
+    /// in by the radius plus the offset: the axle's body must stay clear).
+    #[arg(long, default_value_t = 0.0, value_name = "R")]
+    radius: f64,
     /// The integration and sampling step, in seconds (default: a
     /// fiftieth of the quickest move's time bound).
     #[arg(long, value_name = "T")]
@@ -82,22 +91,28 @@ pub fn run_controllers(args: ControllersArgs) -> u8 {
         Err(code) => return code,
     };
     let mission = &loaded.mission;
-    let made = match motion::plan_controllers(mission, &doc, args.speed) {
+    let made = match motion::plan_controllers(mission, &doc, args.speed, args.radius) {
         Ok(m) => m,
         Err(e) => {
             eprintln!("error: {e}");
+            eprint!("{}", unusable(mission, args.radius));
             return 2;
         }
     };
-    let moves = made.iter().filter(|c| c.exit.is_some()).count();
-    let cells: usize = made.iter().map(|c| c.cells.len()).sum();
-    let worst = made.iter().filter_map(|c| c.time_bound).fold(0.0, f64::max);
+    let moves = made.controllers.iter().filter(|c| c.exit.is_some()).count();
+    let cells: usize = made.controllers.iter().map(|c| c.cells.len()).sum();
+    let worst = made
+        .controllers
+        .iter()
+        .filter_map(|c| c.time_bound)
+        .fold(0.0, f64::max);
     let summary = format!(
         "{} controllers ({moves} moves, {} waits), {cells} cells, each checked at its vertices; the slowest move takes at most {worst:.3} s at speed {}",
-        made.len(),
-        made.len() - moves,
+        made.controllers.len(),
+        made.controllers.len() - moves,
         args.speed
     );
+    let summary = summary + &said(mission, &made.workspace);
     match &args.output {
         Some(path) => {
             let doc = motion::controllers_document(mission, &made, args.speed);
@@ -122,10 +137,13 @@ pub fn run_trace(args: TraceArgs) -> u8 {
     };
     let mission = &loaded.mission;
     let bar = super::plan::busy(format!("tracing {} robots", mission.robots.len()));
-    let made = match motion::plan_controllers(mission, &doc, args.speed) {
+    let reach = args.radius + args.unicycle.unwrap_or(0.0).max(0.0);
+    let made = match motion::plan_controllers(mission, &doc, args.speed, reach) {
         Ok(m) => m,
         Err(e) => {
+            drop(bar);
             eprintln!("error: {e}");
+            eprint!("{}", unusable(mission, reach));
             return 2;
         }
     };
@@ -209,5 +227,45 @@ pub fn run_trace(args: TraceArgs) -> u8 {
         0
     } else {
         1
+    }
+}
+
+/// What a reach takes away, said after a summary: the regions too small
+/// and the passages closed (nothing for points).
+fn said(mission: &ltlteam::env::Mission, ws: &ltlteam::motion_geometry::Workspace) -> String {
+    if ws.reach <= 0.0 {
+        return String::new();
+    }
+    let env = &mission.environment;
+    let name = |q: usize| env.regions[q].name.as_str();
+    let small: Vec<&str> = ws.too_small.iter().map(|&q| name(q)).collect();
+    let closed: Vec<String> = ws
+        .closed
+        .iter()
+        .map(|&(a, b)| format!("{}–{}", name(a), name(b)))
+        .collect();
+    let list = |v: &[String]| {
+        if v.is_empty() {
+            "none".to_owned()
+        } else {
+            v.join(", ")
+        }
+    };
+    format!(
+        "; for a reach of {}: regions too small: {}; passages closed: {}",
+        ws.reach,
+        list(&small.iter().map(|s| s.to_string()).collect::<Vec<_>>()),
+        list(&closed)
+    )
+}
+
+/// The regions and passages a reach takes away, as a note for an error
+/// (empty when it takes none, or the workspace cannot be read).
+fn unusable(mission: &ltlteam::env::Mission, reach: f64) -> String {
+    match ltlteam::motion_geometry::Workspace::new(mission, reach) {
+        Ok(ws) if ws.reach > 0.0 && !(ws.too_small.is_empty() && ws.closed.is_empty()) => {
+            format!("note: {}\n", said(mission, &ws).trim_start_matches("; "))
+        }
+        _ => String::new(),
     }
 }
