@@ -21,7 +21,7 @@ use ltlteam_env::Mission;
 
 /// A plan to draw: regions by name, one list per configuration in robot
 /// order.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Drawing {
     /// Robot names.
     pub robots: Vec<String>,
@@ -38,6 +38,9 @@ pub struct Drawing {
     pub closed: Vec<[String; 2]>,
     /// Regions the task forbids everyone (hatched).
     pub forbidden: Vec<String>,
+    /// Continuous traces under the controllers (`ltlteam trace`), one
+    /// polyline per robot in map coordinates, robot order; empty for none.
+    pub traces: Vec<Vec<[f64; 2]>>,
 }
 
 /// The Okabe–Ito palette, safe for colour-blind readers.

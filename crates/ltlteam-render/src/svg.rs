@@ -220,6 +220,19 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
         }
         let _ = writeln!(out, "</g>");
     }
+    // Continuous traces, thin, under the plan's paths.
+    if !drawing.traces.is_empty() {
+        let _ = writeln!(out, r#"<g id="traces" opacity="0.8">"#);
+        for (r, trace) in drawing.traces.iter().enumerate() {
+            let colour = crate::picture_colour(mission, drawing, &highlighted, r);
+            let _ = writeln!(
+                out,
+                r#"<polyline points="{}" fill="none" stroke="{colour}" stroke-width="1.2" stroke-linejoin="round"/>"#,
+                points(&canvas, trace)
+            );
+        }
+        let _ = writeln!(out, "</g>");
+    }
     // Paths: prefix solid, suffix dashed, and back to the suffix's start;
     // a large team's highlighted robots last, on top.
     let p = drawing.prefix.len();
@@ -382,7 +395,11 @@ pub fn svg(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
         } else {
             "; grey: before the revision; red: blocked"
         }
-    );
+    ) + if drawing.traces.is_empty() {
+        ""
+    } else {
+        "; thin: the traces under the controllers"
+    };
     // On the line of swatches if it fits, else on a line above them.
     let (hx, hy) = if x + 6.5 * how.chars().count() as f64 <= WIDTH {
         (x, y)

@@ -480,6 +480,44 @@ fn one_round(
     out
 }
 
+/// The robots' positions in a trace document (`ltlteam trace -o
+/// trace.json`), for the plan's robots, or what is wrong with it.
+pub fn read_trace(text: &str, robots: &[String]) -> Result<Vec<Vec<[f64; 2]>>, String> {
+    let v: serde_json::Value =
+        serde_json::from_str(text).map_err(|e| format!("the trace is not JSON: {e}"))?;
+    if v["schema"] != TRACE_SCHEMA {
+        return Err(format!(
+            "the trace's schema is {}; a trace of `ltlteam trace` has \"{TRACE_SCHEMA}\"",
+            v["schema"]
+        ));
+    }
+    let named: Vec<&str> = v["robots"]
+        .as_array()
+        .map(|a| a.iter().filter_map(|r| r.as_str()).collect())
+        .unwrap_or_default();
+    if named != robots.iter().map(String::as_str).collect::<Vec<_>>() {
+        return Err(format!(
+            "the trace's robots {named:?} are not the plan's {robots:?}"
+        ));
+    }
+    robots
+        .iter()
+        .map(|r| {
+            let points = v["positions"][r]
+                .as_array()
+                .ok_or_else(|| format!("the trace has no positions for {r}"))?;
+            points
+                .iter()
+                .enumerate()
+                .map(|(k, p)| match (p[0].as_f64(), p[1].as_f64()) {
+                    (Some(x), Some(y)) if x.is_finite() && y.is_finite() => Ok([x, y]),
+                    _ => Err(format!("positions.{r}[{k}] is not a point [x, y]")),
+                })
+                .collect()
+        })
+        .collect()
+}
+
 /// The trace as CSV: `t,robot,x,y,region`, one row per robot and time.
 pub fn trace_csv(doc: &TraceDocument) -> String {
     let mut out = String::from("t,robot,x,y,region\n");

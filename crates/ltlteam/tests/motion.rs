@@ -385,3 +385,64 @@ fn a_safety_radius_names_the_regions_and_passages_it_takes_away() {
         text(&o.stderr)
     );
 }
+
+#[test]
+fn render_draws_the_traces_under_the_plan_s_paths() {
+    let d = dir("render");
+    let m = case_study();
+    let plan = d.join("plan.json");
+    assert_eq!(
+        ltlteam(&["plan", &m, "-q", "-o", &s(&plan)]).status.code(),
+        Some(0)
+    );
+    let trace = d.join("trace.json");
+    let o = ltlteam(&[
+        "trace",
+        &m,
+        &s(&plan),
+        "--speed",
+        "0.05",
+        "-q",
+        "-o",
+        &s(&trace),
+    ]);
+    assert_eq!(o.status.code(), Some(0));
+    let svg = d.join("plan.svg");
+    let o = ltlteam(&[
+        "render",
+        &m,
+        &s(&plan),
+        "--trace",
+        &s(&trace),
+        "-o",
+        &s(&svg),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let picture = std::fs::read_to_string(&svg).unwrap();
+    let traces = &picture[picture.find("<g id=\"traces\"").expect("a traces group")..];
+    let traces = &traces[..traces.find("</g>").unwrap()];
+    assert_eq!(traces.matches("<polyline").count(), 2);
+    assert!(picture.contains("thin: the traces under the controllers"));
+    // A plan given as a trace, and a trace for another output, are refused.
+    let o = ltlteam(&[
+        "render",
+        &m,
+        &s(&plan),
+        "--trace",
+        &s(&plan),
+        "-o",
+        &s(&svg),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("schema"), "{}", text(&o.stderr));
+    let o = ltlteam(&[
+        "render",
+        &m,
+        &s(&plan),
+        "--trace",
+        &s(&trace),
+        "-o",
+        &s(&d.join("p.html")),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+}

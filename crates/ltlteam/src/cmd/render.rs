@@ -21,6 +21,10 @@ pub struct RenderArgs {
     /// simulated run in which the robots wait only where the schedule says.
     #[arg(long, value_name = "SCHEDULE.json")]
     schedule: Option<PathBuf>,
+    /// With .svg: draw these continuous traces (`ltlteam trace -o
+    /// trace.json`) under the plan's paths.
+    #[arg(long, value_name = "TRACE.json")]
+    trace: Option<PathBuf>,
 }
 
 /// The plan's execution and the schedule a file describes.
@@ -82,13 +86,28 @@ pub fn run(args: RenderArgs) -> u8 {
         eprintln!("error: {}: {e}", args.plan.display());
         return 2;
     }
-    let drawing = match doc.to_drawing(mission) {
+    let mut drawing = match doc.to_drawing(mission) {
         Ok(d) => d,
         Err(e) => {
             eprintln!("error: {}: {e}", args.plan.display());
             return 2;
         }
     };
+    if let Some(path) = &args.trace {
+        let read = ltlteam::session::read_text(path)
+            .map_err(|e| e.to_string())
+            .and_then(|text| {
+                ltlteam::motion::read_trace(&text, &drawing.robots)
+                    .map_err(|e| format!("error: {}: {e}", path.display()))
+            });
+        match read {
+            Ok(t) => drawing.traces = t,
+            Err(e) => {
+                eprintln!("{e}");
+                return 2;
+            }
+        }
+    }
     let schedule = match &args.schedule {
         None => None,
         Some(path) => match read_schedule(mission, &doc, path) {
@@ -105,6 +124,10 @@ pub fn run(args: RenderArgs) -> u8 {
         .extension()
         .and_then(|e| e.to_str())
         .unwrap_or("");
+    if args.trace.is_some() && ext != "svg" {
+        eprintln!("error: --trace applies to .svg pictures; a .{ext} file does not draw traces");
+        return 2;
+    }
     if schedule.is_some() && !matches!(ext, "html" | "htm" | "json") {
         eprintln!(
             "error: --schedule applies to .html (an animated run) and .json (waypoints with wait_for) outputs; a .{ext} file has no time to show it in"
