@@ -20,6 +20,14 @@ fn s(p: &std::path::Path) -> String {
     p.display().to_string()
 }
 
+/// Plans `mission` into `plan.json` in `d`.
+fn planned(d: &std::path::Path, mission: &str) -> PathBuf {
+    let plan = d.join("plan.json");
+    let o = ltlteam(&["plan", mission, "-q", "-o", &s(&plan)]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    plan
+}
+
 fn pt(v: &Value) -> [f64; 2] {
     [v[0].as_f64().unwrap(), v[1].as_f64().unwrap()]
 }
@@ -192,11 +200,7 @@ fn regions_without_outlines_and_bad_speeds_are_bad_input() {
 fn unicycles_keep_their_axles_behind_the_controlled_point_and_turn_within_the_bound() {
     let d = dir("unicycle");
     let m = case_study();
-    let plan = d.join("plan.json");
-    assert_eq!(
-        ltlteam(&["plan", &m, "-q", "-o", &s(&plan)]).status.code(),
-        Some(0)
-    );
+    let plan = planned(&d, &m);
     let trace = d.join("trace.json");
     let o = ltlteam(&[
         "trace",
@@ -248,11 +252,7 @@ fn unicycles_keep_their_axles_behind_the_controlled_point_and_turn_within_the_bo
 fn a_trace_can_follow_the_plan_s_schedule() {
     let d = dir("scheduled");
     let m = case_study();
-    let plan = d.join("plan.json");
-    assert_eq!(
-        ltlteam(&["plan", &m, "-q", "-o", &s(&plan)]).status.code(),
-        Some(0)
-    );
+    let plan = planned(&d, &m);
     let schedule = d.join("schedule.json");
     assert_eq!(
         ltlteam(&["schedule", &m, &s(&plan), "-q", "-o", &s(&schedule)])
@@ -315,11 +315,7 @@ fn a_trace_can_follow_the_plan_s_schedule() {
 fn a_safety_radius_names_the_regions_and_passages_it_takes_away() {
     let d = dir("radius");
     let m = case_study();
-    let plan = d.join("plan.json");
-    assert_eq!(
-        ltlteam(&["plan", &m, "-q", "-o", &s(&plan)]).status.code(),
-        Some(0)
-    );
+    let plan = planned(&d, &m);
     let out = d.join("controllers.json");
     let o = ltlteam(&[
         "controllers",
@@ -390,11 +386,7 @@ fn a_safety_radius_names_the_regions_and_passages_it_takes_away() {
 fn render_draws_the_traces_under_the_plan_s_paths() {
     let d = dir("render");
     let m = case_study();
-    let plan = d.join("plan.json");
-    assert_eq!(
-        ltlteam(&["plan", &m, "-q", "-o", &s(&plan)]).status.code(),
-        Some(0)
-    );
+    let plan = planned(&d, &m);
     let trace = d.join("trace.json");
     let o = ltlteam(&[
         "trace",
