@@ -54,6 +54,10 @@ pub struct Cell {
     pub time_bound: Option<f64>,
 }
 
+/// The least angle of the next cell at an exit vertex that
+/// [`Cell::aim_into`] aims into.
+const MIN_AIM_DEGREES: f64 = 10.0;
+
 /// How much a velocity at an exit vertex leans off the exit normal,
 /// towards the cell's inside (a tangent of this size to 1).
 const LEAN: f64 = 0.25;
@@ -88,6 +92,64 @@ impl Cell {
         };
         c.time_bound = Some(c.exit_time());
         c
+    }
+
+    /// Aims the exit facet's two vertex velocities into `beyond` (the
+    /// next cell of the chain, or the next region), not merely out of the
+    /// facet: each turns from the facet towards the outside by half the
+    /// smaller of `beyond`'s angle at the vertex and what this cell's
+    /// other facet there allows, so that it points strictly into
+    /// `beyond` and strictly inside that other facet. A robot that drifts
+    /// a little (commands held between samples) at a corner then stays in
+    /// the cells and regions of its move. A vertex where `beyond`'s
+    /// angle cannot be found keeps its velocity; the exit time is made
+    /// again.
+    pub fn aim_into(&mut self, beyond: &[P], speed: f64) {
+        let Some([i, j]) = self.exit_facet else {
+            return;
+        };
+        if self.interpolation != Interpolation::Barycentric {
+            return;
+        }
+        let n = outward(self.vertices[i], self.vertices[j]);
+        let len = self.vertices.len();
+        let extent = self
+            .vertices
+            .iter()
+            .map(|&v| norm(sub(v, self.vertices[i])))
+            .fold(0.0, f64::max);
+        for (at, towards, other) in [(i, j, (i + len - 1) % len), (j, i, (j + 1) % len)] {
+            let a = self.vertices[at];
+            let t = unit(sub(self.vertices[towards], a));
+            // This cell's angle at the vertex, between the facet and its
+            // other side.
+            let o = unit(sub(self.vertices[other], a));
+            let inner = dot(t, o).clamp(-1.0, 1.0).acos().to_degrees();
+            // `beyond`'s angle at the vertex, from the facet outwards,
+            // probed a degree at a time close to the vertex.
+            let rho = extent * 1e-4;
+            let mut wide = 0.0;
+            for deg in 1..180 {
+                let phi = f64::from(deg).to_radians();
+                let probe = add(a, scale(add(scale(t, phi.cos()), scale(n, phi.sin())), rho));
+                if !crate::geometry::inside(beyond, probe, 0.0) {
+                    break;
+                }
+                wide = f64::from(deg);
+            }
+            // A sliver beyond (a few degrees) would have the robot hug
+            // its walls: the velocity stays as it was.
+            if wide < MIN_AIM_DEGREES {
+                continue;
+            }
+            let phi = wide.min(180.0 - inner) / 2.0;
+            if phi <= 0.0 {
+                continue;
+            }
+            let phi = phi.to_radians();
+            self.velocities[at] = scale(add(scale(t, phi.cos()), scale(n, phi.sin())), speed);
+        }
+        self.time_bound = Some(self.exit_time());
     }
 
     /// An axis-aligned rectangle (corners counter-clockwise from the lower

@@ -132,8 +132,8 @@ pub fn inside(ring: &[P], x: P, eps: f64) -> bool {
     (0..ring.len()).any(|i| segment_distance(x, ring[i], ring[(i + 1) % ring.len()]) <= eps)
 }
 
-/// The distance from `x` to the segment `a`–`b`.
-pub fn segment_distance(x: P, a: P, b: P) -> f64 {
+/// The point of the segment `a`–`b` nearest `x`.
+pub(crate) fn nearest_on(x: P, a: P, b: P) -> P {
     let d = sub(b, a);
     let l2 = dot(d, d);
     let t = if l2 == 0.0 {
@@ -141,7 +141,12 @@ pub fn segment_distance(x: P, a: P, b: P) -> f64 {
     } else {
         (dot(sub(x, a), d) / l2).clamp(0.0, 1.0)
     };
-    norm(sub(x, add(a, scale(d, t))))
+    add(a, scale(d, t))
+}
+
+/// The distance from `x` to the segment `a`–`b`.
+pub fn segment_distance(x: P, a: P, b: P) -> f64 {
+    norm(sub(x, nearest_on(x, a, b)))
 }
 
 /// How much of the segment `a`–`b` lies on the border of `ring`.

@@ -2,7 +2,7 @@
 //! robot is in (the one nearest the exit along the chain where cells
 //! meet), integrated with the classical Runge–Kutta step.
 
-use crate::geometry::{add, scale, P};
+use crate::geometry::{add, nearest_on, norm, scale, sub, P};
 use crate::region::Controller;
 
 impl Controller {
@@ -27,6 +27,47 @@ impl Controller {
         match self.cell_at(x) {
             Some(k) => self.cells[k].velocity(x),
             None => [0.0, 0.0],
+        }
+    }
+
+    /// The velocity for a robot that may have slipped out of the region
+    /// (a command held too long, a wheel that slid): the field of its
+    /// cell inside; outside, the nearest cell's field at the nearest point
+    /// of that cell, turned half back towards it, at most `speed` fast.
+    /// It returns the robot to the region in finite time.
+    pub fn velocity_or_back(&self, x: P, speed: f64) -> P {
+        if let Some(k) = self.cell_at(x) {
+            return self.cells[k].velocity(x);
+        }
+        let nearest = |c: &crate::cell::Cell| {
+            let n = c.vertices.len();
+            (0..n)
+                .map(|i| nearest_on(x, c.vertices[i], c.vertices[(i + 1) % n]))
+                .min_by(|a, b| norm(sub(*a, x)).total_cmp(&norm(sub(*b, x))))
+                .expect("a cell has vertices")
+        };
+        let Some((k, y)) = self
+            .cells
+            .iter()
+            .enumerate()
+            .map(|(k, c)| (k, nearest(c)))
+            .min_by(|a, b| norm(sub(a.1, x)).total_cmp(&norm(sub(b.1, x))))
+        else {
+            return [0.0, 0.0];
+        };
+        let back = sub(y, x);
+        let d = norm(back);
+        let field = self.cells[k].velocity(y);
+        let v = if d > 0.0 {
+            add(scale(field, 0.5), scale(back, 0.5 * speed / d))
+        } else {
+            field
+        };
+        let n = norm(v);
+        if n > speed {
+            scale(v, speed / n)
+        } else {
+            v
         }
     }
 

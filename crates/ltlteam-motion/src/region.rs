@@ -109,12 +109,24 @@ pub fn controller(
     if seen.iter().any(|s| !s) {
         return Err(MotionError("the region's cells do not connect".into()));
     }
+    let beyond_region = exit.map(|(_, next)| ccw(next, eps));
     let cells: Vec<Cell> = cells_geo
         .iter()
         .zip(&facet)
-        .map(|(g, &f)| match g.len() {
-            4 => Cell::rectangle([g[0], g[1], g[2], g[3]], f, speed),
-            _ => Cell::triangle([g[0], g[1], g[2]], f, speed),
+        .zip(&next)
+        .map(|((g, &f), &to)| {
+            let mut cell = match g.len() {
+                4 => Cell::rectangle([g[0], g[1], g[2], g[3]], f, speed),
+                _ => Cell::triangle([g[0], g[1], g[2]], f, speed),
+            };
+            let beyond = match to {
+                Some(d) => Some(&cells_geo[d][..]),
+                None => beyond_region.as_deref(),
+            };
+            if let (Some(_), Some(beyond)) = (f, beyond) {
+                cell.aim_into(beyond, speed);
+            }
+            cell
         })
         .collect();
     // The longest chain to the exit.

@@ -272,3 +272,61 @@ fn a_safety_radius_moves_the_walls_in_and_the_controllers_keep_their_guarantees(
         }
     }
 }
+
+/// Every move of `m` through a border at least four steps long, followed
+/// as a sampled executor would: the velocity at the robot's point held
+/// for `step / speed` seconds at a time (Euler steps of length `step`),
+/// from random points. The count of runs that enter a region other than
+/// the move's two (or leave the map) before they cross, and of runs.
+/// (A border shorter than a few steps, such as the case study's 5 mm
+/// passages into its obstacles, is missed by steps that size.)
+fn sampled_moves(m: &Mission, speed: f64, step: f64) -> (usize, usize) {
+    let env = &m.environment;
+    let ws = ltlteam_motion::Workspace::new(m, 0.0).unwrap();
+    let ring = |q: usize| ws.ring(q).unwrap();
+    let (mut wrong, mut runs) = (0, 0);
+    let dt = step / speed;
+    for (q, adj) in env.adjacency.iter().enumerate() {
+        for (r, _) in adj {
+            let r = r.index();
+            let (a, b) = ltlteam_motion::geometry::shared_segment(ring(q), ring(r), 1e-9).unwrap();
+            if ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt() < 4.0 * step {
+                continue;
+            }
+            let c = controller(q, ring(q), Some((r, ring(r))), speed).unwrap();
+            for mut x in random_points(ring(q), 60, (q * 1000 + r) as u64) {
+                runs += 1;
+                for _ in 0..10_000 {
+                    let v = c.velocity_or_back(x, speed);
+                    x = [x[0] + v[0] * dt, x[1] + v[1] * dt];
+                    let in_r = inside(ring(r), x, 1e-9);
+                    if in_r && !inside(ring(q), x, 1e-9) {
+                        break;
+                    }
+                    if !in_r && !inside(ring(q), x, 1e-9) {
+                        wrong += 1;
+                        break;
+                    }
+                    if in_r {
+                        // On the border, under the next region's staying
+                        // controller in the executor; here: arrived.
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    (wrong, runs)
+}
+
+#[test]
+fn a_sampled_robot_at_a_corner_stays_in_the_regions_of_its_move() {
+    // Steps of 2.5 % of the map's width: before the exit vertices were
+    // aimed into the next cell, 15 of these 1,920 runs of the case study
+    // slipped into a third region or off the map at a corner.
+    let m = mission("examples/kloetzer-belta-2006.yaml");
+    let (wrong, runs) = sampled_moves(&m, 0.5, 0.025);
+    eprintln!("{wrong} of {runs} sampled runs left the regions of their move");
+    assert!(runs > 1000);
+    assert_eq!(wrong, 0);
+}
