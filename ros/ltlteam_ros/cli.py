@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import tempfile
 import time
@@ -38,10 +39,13 @@ def main(argv: Optional[List[str]] = None) -> int:
     sim.add_argument("--jitter", type=float, default=0.0, metavar="SIGMA",
                      help="relative spread of the robots' speeds, drawn per move (default 0)")
     sim.add_argument("--seed", type=int, default=0, help="the seed of the speed draws (default 0)")
-    sim.add_argument("--rate", type=float, default=20.0, metavar="HZ",
-                     help="how often poses are published (default 20)")
+    sim.add_argument("--rate", type=float, default=50.0, metavar="HZ",
+                     help="how often poses are published and velocities integrated (default 50)")
     sim.add_argument("--fail", action="append", default=[], metavar="ROBOT:SECONDS",
                      help="stop a robot for good after this many seconds (repeatable)")
+    sim.add_argument("--unicycle", action="store_true",
+                     help="robots are unicycles: velocity commands drive linear.x along the heading and "
+                     "turn by angular.z (default: holonomic, linear.x and linear.y in the map frame)")
     sim.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     ex = sub.add_parser("execute", help="execute a plan on the team",
                         description="Send each robot its next goal pose as the schedule allows, "
@@ -59,6 +63,17 @@ def main(argv: Optional[List[str]] = None) -> int:
                     help="how near a goal counts as arrived, map units (default: a tenth of the spacing of the region points)")
     ex.add_argument("-q", "--quiet", action="store_true",
                     help="no line per arrival, no start and end lines (errors still go to stderr)")
+    ex.add_argument("--velocity", action="store_true",
+                    help="drive by velocity (Twist on /<robot>/cmd_vel) under the plan's feedback "
+                    "controllers instead of sending goal poses (docs/motion.md)")
+    ex.add_argument("--speed", type=float, default=1.0, metavar="M_PER_S",
+                    help="with --velocity: the controllers' speed bound, map units per second (default 1)")
+    ex.add_argument("--unicycle", type=float, metavar="OFFSET",
+                    help="drive unicycles by velocity: linear.x and angular.z for a point OFFSET ahead "
+                    "of the axle (implies --velocity; the regions' walls move in by OFFSET)")
+    ex.add_argument("--report", metavar="REPORT.json",
+                    help="write what happened: the arrivals in the order they came, the revisions, "
+                    "poses outside their move's regions, the smallest distance")
     ex.add_argument("--lost-after", type=float, metavar="SECONDS",
                     help="a robot that does not move for this long while it has a goal is lost, and the plan is revised without it (default: never)")
     demo = sub.add_parser("demo", help="plan, schedule, simulate and execute",
@@ -76,14 +91,19 @@ def main(argv: Optional[List[str]] = None) -> int:
         from . import sim as s
 
         return s.run(args.mission, args.speed, args.jitter, args.seed, args.rate, _fail(args.fail),
-                     quiet=args.quiet)
+                     quiet=args.quiet, unicycle=args.unicycle)
     if args.command == "execute":
         from . import executor as e
 
         if args.cycles is not None and args.cycles < 1:
             raise SystemExit("error: --cycles takes a number of cycles, 1 or more")
+        if not (args.speed > 0 and math.isfinite(args.speed)):
+            raise SystemExit(f"error: --speed takes a speed above 0, found {args.speed}")
+        if args.unicycle is not None and not (args.unicycle > 0 and math.isfinite(args.unicycle)):
+            raise SystemExit(f"error: --unicycle takes an offset above 0, found {args.unicycle}")
         return e.run(args.mission, args.plan, args.schedule, args.lockstep, args.cycles,
-                     args.tolerance, args.lost_after, quiet=args.quiet)
+                     args.tolerance, args.lost_after, quiet=args.quiet, velocity=args.velocity,
+                     speed=args.speed, unicycle=args.unicycle, report=args.report)
     return _demo(args)
 
 

@@ -10,7 +10,17 @@ and markers for RViz (transient-local QoS, again after every revision) and
 the progress at each arrival. A robot whose pose does not change for
 ``lost_after`` seconds while it has a goal, or a region name on
 ``/ltlteam/blocked``, makes it revise the plan from the team's state
-(``Plan.revise``); an infeasible revision stops every robot where it is."""
+(``Plan.revise``); an infeasible revision stops every robot where it is.
+
+With ``velocity``, it drives by velocity instead: ``geometry_msgs/Twist``
+on ``/<robot>/cmd_vel`` at 50 Hz, the velocity of the feedback controller
+of the robot's region and move (``ltlteam.VelocityField``, docs/motion.md)
+at its pose, or of staying in its region while it waits. A robot has then
+arrived when its pose has crossed into the next region. Unicycles
+(``unicycle``, the offset of their controlled point ahead of the axle) get
+``linear.x`` and ``angular.z`` by feedback linearisation at that point. It
+counts the poses seen outside the regions of a robot's move or wait (a
+wrong facet) and the smallest distance between two robots."""
 
 from __future__ import annotations
 
@@ -22,7 +32,7 @@ from typing import Dict, List, Optional, Set, Tuple
 
 import rclpy
 from geometry_msgs.msg import Point as PointMsg
-from geometry_msgs.msg import PoseStamped
+from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import Path
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -56,6 +66,8 @@ class RobotState:
         self.via: Optional[Tuple[float, float]] = None
         self.goal: Optional[Tuple[float, float]] = None
         self.pose: Optional[Tuple[float, float]] = None
+        self.heading = 0.0
+        self.outside = False
         self.moved_at = time.monotonic()
         self.lost = False
         self.finished = False
@@ -73,6 +85,9 @@ class Executor(Node):
         lost_after: Optional[float] = None,
         revise_time_limit: float = 30.0,
         talk: bool = False,
+        velocity: bool = False,
+        speed: float = 1.0,
+        unicycle: Optional[float] = None,
     ) -> None:
         super().__init__("ltlteam_executor")
         # A line on stdout per arrival (the command's, unless --quiet).
@@ -92,13 +107,26 @@ class Executor(Node):
         self.rounds_said = 0
         self.began = time.monotonic()
         self.revisions: List[dict] = []
+        # Every arrival as it happened, in order: the observed interleaving.
+        self.arrivals: List[dict] = []
         self.pending_blocks: List[str] = []
         # Regions blocked by the revisions so far.
         self.blocked: Set[str] = set()
         self.pending_lost: Set[str] = set()
         self.revising = False
         self.listening = False
+        self.velocity = velocity or unicycle is not None
+        self.speed = speed
+        self.unicycle = unicycle
+        # Poses seen outside the regions of the robot's move or wait, and
+        # the smallest distance between two robots' poses.
+        self.wrong_facets: List[dict] = []
+        self.min_distance = math.inf
+        self.halted = False
         names = mission.robots
+        self.cmd_pub = (
+            {n: self.create_publisher(Twist, f"/{n}/cmd_vel", 10) for n in names} if self.velocity else {}
+        )
         self.goal_pub = {n: self.create_publisher(PoseStamped, f"/{n}/goal_pose", 10) for n in names}
         self.path_pub = {n: self.create_publisher(Path, f"/{n}/plan", LATCHED) for n in names}
         self.plan_pub = self.create_publisher(String, "/ltlteam/plan", LATCHED)
@@ -117,6 +145,10 @@ class Executor(Node):
         if plan.status not in ("found", "limit") or plan.suffix is None:
             raise ValueError(f"the plan has no configurations to execute (status {plan.status})")
         self.plan = plan
+        if self.velocity:
+            self.field = ltlteam.VelocityField(
+                self.mission, plan, speed=self.speed, radius=self.unicycle or 0.0
+            )
         if schedule is None:
             schedule = ltlteam.schedule(self.mission, plan, lockstep=self.lockstep)
         self.schedule = ltlteam.Schedule(schedule)
@@ -161,6 +193,12 @@ class Executor(Node):
         if r.pose is None or math.dist(p, r.pose) > 1e-4:
             r.moved_at = time.monotonic()
         r.pose = p
+        q = msg.pose.orientation
+        r.heading = 2.0 * math.atan2(q.z, q.w)
+        # By velocity, each pose is answered at once (a command computed
+        # from an older pose is a step of delay).
+        if self.velocity and self.exit_code is None:
+            self._steer(r)
 
     def _blocked(self, msg: String) -> None:
         region = msg.data.strip()
@@ -176,12 +214,19 @@ class Executor(Node):
     # The loop.
 
     def _tick(self) -> None:
+        self._advance()
+        self._drive()
+
+    def _advance(self) -> None:
         if self.exit_code is not None:
             return
         now = time.monotonic()
         for i, r in enumerate(self.robots):
             if r.target is not None and r.pose is not None:
-                self._follow(i, r)
+                if self.velocity:
+                    self._cross(i, r)
+                else:
+                    self._follow(i, r)
             if (
                 self.lost_after is not None
                 and r.target is not None
@@ -204,10 +249,88 @@ class Executor(Node):
         if any(r.pose is None for r in self.robots):
             return
         if not self.listening:
-            self.listening = all(p.get_subscription_count() > 0 for p in self.goal_pub.values())
+            drivers = self.cmd_pub if self.velocity else self.goal_pub
+            self.listening = all(p.get_subscription_count() > 0 for p in drivers.values())
             if not self.listening:
                 return
         self._dispatch()
+
+    def _drive(self) -> None:
+        """Velocity mode: each robot's command from the controller of its
+        move (or of staying), the wrong facets and the distances seen."""
+        if self.exit_code is not None:
+            return
+        points = []
+        for r in self.robots:
+            if r.pose is None:
+                continue
+            p = self._controlled(r)
+            points.append(p)
+            if not self.velocity or not self.workspace.has_polygons():
+                continue
+            inside = self.workspace.contains(r.region, p) or (
+                r.target is not None and self.workspace.contains(r.target, p)
+            )
+            depth = 0.0 if inside else min(
+                self.workspace.outside_by(q, p) for q in ([r.region] + ([r.target] if r.target else []))
+            )
+            if not inside and not r.outside:
+                # Once per time out (the controller brings it back), with
+                # how far out it went.
+                self.wrong_facets.append({"robot": r.name, "region": r.region, "target": r.target,
+                                          "at": [round(p[0], 4), round(p[1], 4)],
+                                          "in": self.workspace.region_of(p),
+                                          "t": round(time.monotonic() - self.began, 3), "depth": depth})
+            elif not inside:
+                last = self.wrong_facets[-1]
+                last["depth"] = max(last["depth"], depth)
+            r.outside = not inside
+        for a in range(len(points)):
+            for b in range(a + 1, len(points)):
+                self.min_distance = min(self.min_distance, math.dist(points[a], points[b]))
+
+    def _steer(self, r: RobotState) -> None:
+        """Velocity mode: the robot's command from the controller of its
+        move, or of staying (zero once stopped or lost)."""
+        if r.pose is None:
+            return
+        if self.halted or r.lost:
+            self._command(r, 0.0, 0.0)
+            return
+        p = self._controlled(r)
+        ux, uy = self.field.velocity(r.region, r.target, p[0], p[1])
+        self._command(r, ux, uy)
+
+    def _controlled(self, r: RobotState) -> Tuple[float, float]:
+        """The point the controllers drive: the pose, or a unicycle's point
+        ahead of its axle."""
+        assert r.pose is not None
+        if self.unicycle is None:
+            return r.pose
+        return (r.pose[0] + self.unicycle * math.cos(r.heading), r.pose[1] + self.unicycle * math.sin(r.heading))
+
+    def _command(self, r: RobotState, ux: float, uy: float) -> None:
+        msg = Twist()
+        if self.unicycle is None:
+            msg.linear.x, msg.linear.y = float(ux), float(uy)
+        else:
+            # Feedback linearisation: the point ahead moves at (ux, uy).
+            c, s = math.cos(r.heading), math.sin(r.heading)
+            msg.linear.x = float(c * ux + s * uy)
+            msg.angular.z = float((-s * ux + c * uy) / self.unicycle)
+        self.cmd_pub[r.name].publish(msg)
+
+    def _cross(self, i: int, r: RobotState) -> None:
+        """Velocity mode: the robot has arrived once its controlled point
+        lies in the next region and no longer in its own."""
+        assert r.target is not None and r.pose is not None
+        p = self._controlled(r)
+        if self.workspace.has_polygons():
+            arrived = self.workspace.contains(r.target, p) and not self.workspace.contains(r.region, p)
+        else:
+            arrived = math.dist(p, self.workspace.point(r.target)) <= self.tolerance
+        if arrived:
+            self._arrive(i, r)
 
     def _follow(self, i: int, r: RobotState) -> None:
         assert r.target is not None and r.pose is not None
@@ -227,9 +350,14 @@ class Executor(Node):
         if r.via is not None:
             r.via = None
             self._send(r, self.workspace.point(r.target))
+        self._arrive(i, r)
+
+    def _arrive(self, i: int, r: RobotState) -> None:
         s = self.schedule
         step = s.step(r.g)
         self.done[(i, step)] = self.done.get((i, step), 0) + 1
+        self.arrivals.append({"robot": r.name, "from": r.region, "region": r.target, "step": step,
+                              "t": round(time.monotonic() - self.began, 3)})
         r.region, r.target = r.target, None
         r.g += 1
         self.events += 1
@@ -317,6 +445,8 @@ class Executor(Node):
         r = self.robots[i]
         r.target = self.schedule.region(i, r.g + 1)
         r.moved_at = time.monotonic()
+        if self.velocity:
+            return
         r.via = self.workspace.border(r.region, r.target)
         self._send(r, r.via if r.via is not None else self.workspace.point(r.target))
 
@@ -421,6 +551,22 @@ class Executor(Node):
             r.target = None
         self._start(revised, None)
 
+    def report(self, code: int) -> dict:
+        """What the run did: the arrivals in the order they happened, the
+        revisions, the wrong facets and the smallest distance."""
+        return {
+            "schema": "ltlteam/execution-report/v1",
+            "robots": list(self.mission.robots),
+            "mode": ("unicycle" if self.unicycle is not None else "velocity") if self.velocity else "goal",
+            "exit": code,
+            "reason": self.reason or None,
+            "seconds": round(time.monotonic() - self.began, 3),
+            "arrivals": self.arrivals,
+            "revisions": self.revisions,
+            "wrong_facets": self.wrong_facets,
+            "min_distance": None if self.min_distance == math.inf else self.min_distance,
+        }
+
     def _configuration(self, g: int) -> List[str]:
         p = self.plan
         k = g if g < len(p.prefix or []) else None
@@ -430,7 +576,11 @@ class Executor(Node):
         return list(suffix[(g - len(p.prefix or [])) % len(suffix)])
 
     def _stop(self, why: str) -> None:
+        self.halted = True
         for r in self.robots:
+            if self.velocity and r.pose is not None:
+                self._command(r, 0.0, 0.0)
+                continue
             if r.pose is not None:
                 self._send(r, r.pose)
         self.reason = why
@@ -536,6 +686,10 @@ def run(
     tolerance: Optional[float],
     lost_after: Optional[float],
     quiet: bool = False,
+    velocity: bool = False,
+    speed: float = 1.0,
+    unicycle: Optional[float] = None,
+    report: Optional[str] = None,
 ) -> int:
     mission = ltlteam.Mission.load(mission_path)
     with open(plan_path, encoding="utf-8") as f:
@@ -550,12 +704,20 @@ def run(
         with open(schedule_path, encoding="utf-8") as f:
             schedule = json.load(f)
     rclpy.init()
-    node = Executor(mission, plan, schedule, lockstep, cycles, tolerance, lost_after, talk=not quiet)
+    try:
+        node = Executor(mission, plan, schedule, lockstep, cycles, tolerance, lost_after, talk=not quiet,
+                        velocity=velocity, speed=speed, unicycle=unicycle)
+    except ValueError as e:
+        print(f"error: {e}", file=sys.stderr)
+        rclpy.shutdown()
+        return 2
     kind = "lockstep" if lockstep else ("the given schedule" if schedule is not None else "the minimal schedule")
     rounds = f"{cycles} rounds of the cycle" if cycles is not None else "until stopped (Ctrl-C)"
     if not quiet:
+        how = (f"velocities on /<robot>/cmd_vel ({'unicycles' if unicycle is not None else 'holonomic'}, "
+               f"at most {speed:g} per second)" if node.velocity else "goals on /<robot>/goal_pose")
         print(f"executing {plan_path} for {len(mission.robots)} robots by {kind}, {rounds}: "
-              f"goals on /<robot>/goal_pose, progress on /ltlteam/progress", flush=True)
+              f"{how}, progress on /ltlteam/progress", flush=True)
     try:
         while rclpy.ok() and node.exit_code is None:
             rclpy.spin_once(node, timeout_sec=0.05)
@@ -565,11 +727,19 @@ def run(
     if code == 1:
         print(f"error: {node.reason}", file=sys.stderr)
     elif not quiet:
+        distance = "" if node.min_distance == math.inf else f"; smallest distance between robots {node.min_distance:.3f}"
+        facets = f"; {len(node.wrong_facets)} poses outside their move's regions" if node.velocity else ""
         print(f"{node.events} arrivals, {len(node.revisions)} revisions in "
-              f"{time.monotonic() - node.began:.1f} s; exit {code}", flush=True)
-    # Let the last messages go out.
+              f"{time.monotonic() - node.began:.1f} s{distance}{facets}; exit {code}", flush=True)
+    if report is not None:
+        with open(report, "w", encoding="utf-8") as f:
+            json.dump(node.report(code), f, indent=1)
+    # Let the last messages go out (and the robots stop, by velocity).
     end = time.monotonic() + 0.3
     while rclpy.ok() and time.monotonic() < end:
+        for r in node.robots:
+            if node.velocity and r.pose is not None:
+                node._command(r, 0.0, 0.0)
         rclpy.spin_once(node, timeout_sec=0.05)
     node.destroy_node()
     if rclpy.ok():

@@ -71,6 +71,13 @@ class Workspace:
         inside); ``False`` for a region without one."""
         return region in self.polygons and self.mission.contains(region, p[0], p[1])
 
+    def outside_by(self, region: str, p: Point) -> float:
+        """How far ``p`` lies outside the region's polygon (0 inside or on
+        its border)."""
+        if self.contains(region, p):
+            return 0.0
+        return _distance_to_boundary(p, self.polygons[region])
+
     def border(self, a: str, b: str) -> Optional[Point]:
         """A point of the border regions ``a`` and ``b`` share: the middle of
         the stretch of ``a``'s outline that lies on ``b``'s, or ``None``

@@ -3,6 +3,7 @@ until stopped (SIGTERM or SIGINT): a process of its own, as a third
 party on the DDS bus."""
 
 import json
+import math
 import signal
 import sys
 import time
@@ -24,7 +25,10 @@ def main() -> None:
 
     def pose(name, msg):
         stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
-        out.write(json.dumps({"pose": name, "stamp": stamp, "x": msg.pose.position.x, "y": msg.pose.position.y}) + "\n")
+        q = msg.pose.orientation
+        heading = 2.0 * math.atan2(q.z, q.w)
+        out.write(json.dumps({"pose": name, "stamp": stamp, "x": msg.pose.position.x, "y": msg.pose.position.y,
+                              "h": heading}) + "\n")
 
     for name in mission.robots:
         node.create_subscription(PoseStamped, f"/{name}/pose", lambda m, n=name: pose(n, m), 100)

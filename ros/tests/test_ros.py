@@ -85,13 +85,21 @@ def run_team(env, tmp, mission, plan, cycles, sim_args=(), exec_args=(), during=
     return ex.returncode, err, seconds, lines
 
 
-def observed(lines, workspace, robots):
+def point(l, offset=None):
+    """A recorded pose's point: the pose, or a unicycle's controlled point
+    ``offset`` ahead of its axle."""
+    if offset is None:
+        return (l["x"], l["y"])
+    return (l["x"] + offset * math.cos(l["h"]), l["y"] + offset * math.sin(l["h"]))
+
+
+def observed(lines, workspace, robots, offset=None):
     """Each robot's sequence of regions, repeats collapsed."""
     seq = {r: [] for r in robots}
     for l in lines:
         if "pose" not in l:
             continue
-        region = workspace.region_of((l["x"], l["y"]), hint=seq[l["pose"]][-1:])
+        region = workspace.region_of(point(l, offset), hint=seq[l["pose"]][-1:])
         if region is not None and (not seq[l["pose"]] or seq[l["pose"]][-1] != region):
             seq[l["pose"]].append(region)
     return seq
@@ -109,11 +117,11 @@ def expected(schedule, cycles):
     return out
 
 
-def min_distance(lines):
+def min_distance(lines, offset=None):
     by_stamp = {}
     for l in lines:
         if "pose" in l:
-            by_stamp.setdefault(l["stamp"], {})[l["pose"]] = (l["x"], l["y"])
+            by_stamp.setdefault(l["stamp"], {})[l["pose"]] = point(l, offset)
     best = math.inf
     for poses in by_stamp.values():
         ps = list(poses.values())
@@ -153,7 +161,7 @@ def check_orderings(lines, schedule):
 
 
 def check_run(tmp, env, mission_path, cycles, sim_args=(), exec_args=(), lockstep=False, name="",
-              schedule_file=False):
+              schedule_file=False, offset=None):
     mission = ltlteam.Mission.load(mission_path)
     plan = ltlteam.plan(mission, time_limit=20)
     assert plan.suffix is not None
@@ -171,12 +179,12 @@ def check_run(tmp, env, mission_path, cycles, sim_args=(), exec_args=(), lockste
         list(exec_args) + (["--lockstep"] if lockstep else []),
     )
     assert code == 0, err
-    seq = observed(lines, workspace, mission.robots)
+    seq = observed(lines, workspace, mission.robots, offset)
     want = expected(schedule, cycles)
     for i, r in enumerate(mission.robots):
         assert seq[r] == want[i], f"{r}: observed {seq[r]}, planned {want[i]}"
     events, checked = check_orderings(lines, schedule)
-    distance = min_distance(lines)
+    distance = min_distance(lines, offset)
     cost = plan.cost.prefix + cycles * plan.cost.suffix
     report(run=name, robots=len(mission.robots), cycles=cycles, events=events,
            orderings_checked=checked, min_distance=round(distance, 4),
@@ -302,3 +310,63 @@ def test_twenty_robots_on_the_32x32_rung_complete_three_cycles(tmp_path, bus):
     report(run="32x32 rung, 20 robots", robots=20, cycles=3, events=events,
            orderings_checked=checked, min_distance=round(distance, 4), seconds=round(seconds, 2),
            cost=cost, seconds_per_cost=round(seconds / cost, 3), status=plan.status)
+
+
+def check_velocity_run(tmp, env, mission_path, cycles, sim_args=(), exec_args=(), name="", offset=None):
+    """A run by velocity (``--velocity``): the observed regions are the
+    plan's, the executor's report has no pose outside a move's regions,
+    its arrivals are the plan's moves in an order the schedule allows."""
+    report_file = tmp / "report.json"
+    distance, ws, seconds = check_run(
+        tmp, env, mission_path, cycles, sim_args, ["--report", str(report_file), *exec_args], name=name,
+        offset=offset,
+    )
+    done = json.loads(report_file.read_text())
+    assert done["schema"] == "ltlteam/execution-report/v1" and done["exit"] == 0
+    # The controllers' guarantee is for continuous feedback; commands a
+    # pose late (50 Hz, over DDS) may let a robot graze a wall or corner:
+    # each time out is recorded, and none goes deeper than two commands'
+    # worth of motion.
+    speed = float(exec_args[list(exec_args).index("--speed") + 1])
+    deepest = max((w["depth"] for w in done["wrong_facets"]), default=0.0)
+    assert deepest <= 2 * speed / 50, done["wrong_facets"][:5]
+    # Each arrival crosses a border of the map, from the region it left.
+    mission = ltlteam.Mission.load(mission_path)
+    edges = {frozenset(e) for e in json.loads(ltlteam._ltlteam.geometry(mission._native))["edges"]}
+    assert done["arrivals"] and all(frozenset((a["from"], a["region"])) in edges for a in done["arrivals"])
+    assert done["min_distance"] > 0
+    return distance, ws, seconds, done
+
+
+def test_the_case_study_by_velocity_under_the_controllers(tmp_path, bus):
+    distance, ws, seconds, done = check_velocity_run(
+        tmp_path, bus, CASE_STUDY, 2, ["--jitter", "0.3", "--seed", "4"], ["--velocity", "--speed", "0.5"],
+        name="case study, velocity",
+    )
+    report(run="case study by velocity", arrivals=len(done["arrivals"]), outside=len(done["wrong_facets"]),
+           deepest=max((w["depth"] for w in done["wrong_facets"]), default=0.0),
+           min_distance_executor=round(done["min_distance"], 4), min_distance_recorded=round(distance, 4),
+           seconds=round(seconds, 2))
+
+
+def test_unicycles_in_the_warehouse_by_velocity(tmp_path, bus):
+    """Ten unicycles driven at a point 0.2 ahead of their axles (the
+    walls moved in by 0.2): linear.x and angular.z."""
+    distance, ws, seconds, done = check_velocity_run(
+        tmp_path, bus, WAREHOUSE, 1, ["--unicycle"], ["--unicycle", "0.2", "--speed", "1.5"],
+        name="warehouse, unicycles", offset=0.2,
+    )
+    assert done["mode"] == "unicycle"
+    report(run="warehouse, 10 unicycles by velocity", arrivals=len(done["arrivals"]),
+           min_distance=round(done["min_distance"], 4), seconds=round(seconds, 2),
+           outside=len(done["wrong_facets"]))
+
+
+def test_ten_robots_in_the_warehouse_by_velocity(tmp_path, bus):
+    distance, ws, seconds, done = check_velocity_run(
+        tmp_path, bus, WAREHOUSE, 2, ["--jitter", "0.3", "--seed", "6"], ["--velocity", "--speed", "2"],
+        name="warehouse, 10 robots, velocity",
+    )
+    report(run="warehouse, 10 robots by velocity", arrivals=len(done["arrivals"]),
+           min_distance=round(done["min_distance"], 4), spacing=round(ws.spacing, 4),
+           seconds=round(seconds, 2))

@@ -875,6 +875,139 @@ fn controllers(mission: &NativeMission, plan: &str, speed: f64, radius: f64) -> 
     Ok(serde_json::to_string(&out).expect("controllers serialize"))
 }
 
+/// The plan's controllers as a velocity field, for executors that drive
+/// robots by velocity: `velocity(region, next, x, y)` is the velocity the
+/// controller of the move from `region` to `next` (or of staying in
+/// `region`, `next` None) gives at the point. A move or wait the plan does
+/// not make gets its controller when first asked for, checked like the
+/// others.
+#[pyclass(module = "ltlteam._ltlteam")]
+struct NativeField {
+    mission: ltlteam::env::Mission,
+    made: ltlteam::motion::Made,
+    speed: f64,
+    by_use: std::collections::HashMap<(usize, Option<usize>), usize>,
+}
+
+impl NativeField {
+    /// The controller of a move or wait, made and checked when first
+    /// asked for.
+    fn index_of(
+        &mut self,
+        key: (usize, Option<usize>),
+        region: &str,
+        next: Option<&str>,
+    ) -> PyResult<usize> {
+        if let Some(&k) = self.by_use.get(&key) {
+            return Ok(k);
+        }
+        let env = &self.mission.environment;
+        if let Some(r) = key.1 {
+            let (a, b) = (
+                ltlteam::env::RegionId(key.0 as u32),
+                ltlteam::env::RegionId(r as u32),
+            );
+            if env.move_cost(a, b).is_none() {
+                return Err(PyValueError::new_err(format!(
+                    "{region} and {} are not adjacent: no controller drives between them",
+                    next.unwrap_or_default()
+                )));
+            }
+        }
+        let made = &mut self.made;
+        let c = ltlteam::motion_geometry::controllers(
+            &self.mission,
+            &made.workspace,
+            &[key],
+            self.speed,
+        )
+        .map_err(|e| PyValueError::new_err(e.0))?;
+        for c in &c {
+            let ring = made.workspace.ring(c.region).expect("made");
+            let next = c.exit.and_then(|r| made.workspace.ring(r));
+            ltlteam::motion_geometry::check::check(c, ring, next, self.speed)
+                .map_err(|b| PyValueError::new_err(b.0))?;
+        }
+        made.controllers.extend(c);
+        let k = made.controllers.len() - 1;
+        self.by_use.insert(key, k);
+        Ok(k)
+    }
+}
+
+#[pymethods]
+impl NativeField {
+    #[new]
+    #[pyo3(signature = (mission, plan, speed=1.0, radius=0.0))]
+    fn new(mission: &NativeMission, plan: &str, speed: f64, radius: f64) -> PyResult<NativeField> {
+        let doc = read_document(plan)?;
+        let m = mission.loaded.mission.clone();
+        session::require_valid(&m, &doc).map_err(value_error)?;
+        let made =
+            ltlteam::motion::plan_controllers(&m, &doc, speed, radius).map_err(value_error)?;
+        let by_use = made
+            .controllers
+            .iter()
+            .enumerate()
+            .map(|(k, c)| ((c.region, c.exit), k))
+            .collect();
+        Ok(NativeField {
+            mission: m,
+            made,
+            speed,
+            by_use,
+        })
+    }
+
+    /// The velocity at (x, y) under the controller of the move from
+    /// `region` to `next` (None: staying); outside the region, back
+    /// towards it.
+    #[pyo3(signature = (region, next, x, y))]
+    fn velocity(
+        &mut self,
+        region: &str,
+        next: Option<&str>,
+        x: f64,
+        y: f64,
+    ) -> PyResult<(f64, f64)> {
+        let env = &self.mission.environment;
+        let id = |name: &str| {
+            env.region(name)
+                .map(|r| r.index())
+                .ok_or_else(|| PyValueError::new_err(format!("the mission has no region '{name}'")))
+        };
+        let q = id(region)?;
+        // A "move" into the region itself is staying.
+        let key = (q, next.map(id).transpose()?.filter(|&n| n != q));
+        let k = self.index_of(key, region, next)?;
+        let x = [x, y];
+        let in_cell = self.made.controllers[k].cell_at(x).is_some();
+        // Across the exit already: the next region's staying controller
+        // takes it in.
+        let across = !in_cell
+            && key
+                .1
+                .and_then(|r| self.made.workspace.ring(r))
+                .is_some_and(|ring| ltlteam::motion_geometry::geometry::inside(ring, x, 0.0));
+        let v = if in_cell {
+            self.made.controllers[k].velocity(x)
+        } else if across {
+            let r = key.1.expect("a move");
+            let stay = self.index_of((r, None), next.unwrap_or_default(), None)?;
+            self.made.controllers[stay].velocity_or_back(x, self.speed)
+        } else {
+            self.made.controllers[k].velocity_or_back(x, self.speed)
+        };
+        Ok((v[0], v[1]))
+    }
+
+    /// The speed the field was made for.
+    #[getter]
+    fn speed(&self) -> f64 {
+        self.speed
+    }
+}
+
 /// The team's trace under the controllers, as JSON text (schema
 /// `ltlteam/trace/v1`).
 #[pyfunction]
@@ -1002,6 +1135,7 @@ fn region_at(
 fn _ltlteam(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<NativeMission>()?;
     m.add_class::<NativeAutomaton>()?;
+    m.add_class::<NativeField>()?;
     m.add_function(wrap_pyfunction!(translate, m)?)?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;
     m.add_function(wrap_pyfunction!(plan_many, m)?)?;

@@ -72,3 +72,52 @@ def test_a_safety_radius_is_named_when_it_closes_a_passage(case_study):
     assert c["reach"] == 0.01 and c["closed"] == [] and c["too_small"] == []
     with pytest.raises(ValueError, match="border is closed"):
         ltlteam.controllers(case_study, p, speed=0.05, radius=0.03)
+
+
+def _field_at(cell, x):
+    """The document's field of a triangle cell at x (barycentric)."""
+    (ax, ay), (bx, by), (cx, cy) = cell["vertices"]
+    det = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay)
+    l1 = ((x[0] - ax) * (cy - ay) - (cx - ax) * (x[1] - ay)) / det
+    l2 = ((bx - ax) * (x[1] - ay) - (x[0] - ax) * (by - ay)) / det
+    w = (1 - l1 - l2, l1, l2)
+    u = cell["velocities"]
+    return (sum(wi * ui[0] for wi, ui in zip(w, u)), sum(wi * ui[1] for wi, ui in zip(w, u)))
+
+
+def test_the_velocity_field_is_the_controllers_and_drives_a_robot_across(case_study):
+    p = ltlteam.plan(case_study)
+    f = ltlteam.VelocityField(case_study, p, speed=0.05)
+    assert f.speed == 0.05
+    doc = ltlteam.controllers(case_study, p, speed=0.05)
+    move = next(x for x in doc["controllers"] if x["exit"] is not None)
+    # Inside a cell, the document's field (the cell nearest the exit
+    # where two meet: a cell's centroid is in that cell alone).
+    for cell in move["cells"]:
+        if len(cell["vertices"]) != 3:
+            continue
+        centre = [sum(v[k] for v in cell["vertices"]) / 3 for k in (0, 1)]
+        got = f.velocity(move["region"], move["exit"], *centre)
+        want = _field_at(cell, centre)
+        assert got == pytest.approx(want, abs=1e-12)
+    # Sampled steps from the region's point cross into the next region
+    # and no other, within the time bound (and a few steps).
+    x, y = _point(case_study, move["region"])
+    dt, t = 0.02, 0.0
+    while not (case_study.contains(move["exit"], x, y) and not case_study.contains(move["region"], x, y)):
+        assert case_study.region_at(x, y, [move["region"], move["exit"]]) in (move["region"], move["exit"])
+        vx, vy = f.velocity(move["region"], move["exit"], x, y)
+        x, y, t = x + vx * dt, y + vy * dt, t + dt
+        assert t <= move["time_bound"] + 5 * dt
+    # Outside the region, back towards it; regions not adjacent are refused.
+    vx, vy = f.velocity("q1", None, 0.5, -0.2)
+    assert vy > 0
+    with pytest.raises(ValueError, match="not adjacent"):
+        f.velocity("q1", "q12", 0.5, 0.1)
+    with pytest.raises(ValueError, match="no region"):
+        f.velocity("q99", None, 0.5, 0.1)
+
+
+def _point(mission, region):
+    g = json.loads(ltlteam._ltlteam.geometry(mission._native))
+    return next(r["point"] for r in g["regions"] if r["name"] == region)

@@ -51,6 +51,7 @@ __all__ = [
     "RevisionError",
     "Schedule",
     "Verification",
+    "VelocityField",
     "controllers",
     "plan",
     "plan_many",
@@ -885,6 +886,42 @@ def controllers(
     return json.loads(
         _ltlteam.controllers(mission._native, doc, _number(speed, "speed"), _number(radius, "radius"))
     )
+
+
+class VelocityField:
+    """The plan's feedback controllers as a velocity field, for driving
+    robots by velocity (the ROS 2 executor's ``--velocity`` mode):
+    ``field.velocity(region, next, x, y)`` is the velocity that the
+    controller of the move from ``region`` into ``next`` (``None``:
+    staying in ``region``) gives at the point, at most ``speed`` fast;
+    ``(0, 0)`` outside the region. The same controllers as
+    :func:`controllers` (docs/motion.md); a move or wait the plan does not
+    make gets its controller when first asked for. ``radius`` moves the
+    regions' walls in by the robots' reach. The plan is verified first.
+    """
+
+    def __init__(
+        self,
+        mission: Mission,
+        plan: Union[Plan, Mapping[str, Any]],
+        *,
+        speed: Number = 1.0,
+        radius: Number = 0.0,
+    ) -> None:
+        doc = _document(plan, mission)
+        self._native = _ltlteam.NativeField(
+            mission._native, doc, _number(speed, "speed"), _number(radius, "radius")
+        )
+
+    @property
+    def speed(self) -> float:
+        """The speed bound the controllers were made for."""
+        return self._native.speed
+
+    def velocity(self, region: str, next: Optional[str], x: Number, y: Number) -> Tuple[float, float]:
+        """The velocity at ``(x, y)`` while moving from ``region`` into
+        ``next`` (or staying, ``next=None``)."""
+        return self._native.velocity(region, next, float(x), float(y))
 
 
 def trace(
