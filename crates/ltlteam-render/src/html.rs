@@ -9,7 +9,8 @@ use std::fmt::Write;
 /// play, pause, step, and a slider; the suffix loops. The picture zooms
 /// (wheel, `+`/`−`) and pans (drag); a robot's name in the search box
 /// shows its path and marker over the dimmed others. The page's address
-/// may preselect: `#robot=R7&zoom=2`.
+/// may preselect: `#robot=R7&zoom=2`. With traces (and their times) the
+/// team moves along them in time instead, at most [`TIMED_FRAMES`] frames.
 pub fn html(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
     let picture = svg(mission, drawing)?;
     let canvas = Canvas::new(mission);
@@ -30,6 +31,47 @@ pub fn html(mission: &Mission, drawing: &Drawing) -> Result<String, String> {
         frames.push(']');
     }
     frames.push(']');
+    // Along the traces: frames at evenly spread samples, and their times.
+    let timed = !drawing.trace_times.is_empty()
+        && drawing.traces.len() == drawing.robots.len()
+        && drawing
+            .traces
+            .iter()
+            .all(|t| t.len() == drawing.trace_times.len());
+    let mut times = String::from("null");
+    if timed {
+        let n = drawing.trace_times.len();
+        let count = n.min(TIMED_FRAMES);
+        let picks: Vec<usize> = (0..count)
+            .map(|k| {
+                if count == 1 {
+                    0
+                } else {
+                    k * (n - 1) / (count - 1)
+                }
+            })
+            .collect();
+        frames = String::from("[");
+        times = String::from("[");
+        for (k, &i) in picks.iter().enumerate() {
+            if k > 0 {
+                frames.push(',');
+                times.push(',');
+            }
+            let _ = write!(times, "{:.3}", drawing.trace_times[i]);
+            frames.push('[');
+            for (r, t) in drawing.traces.iter().enumerate() {
+                if r > 0 {
+                    frames.push(',');
+                }
+                let (x, y) = canvas.px(t[i]);
+                let _ = write!(frames, "[{x:.1},{y:.1}]");
+            }
+            frames.push(']');
+        }
+        frames.push(']');
+        times.push(']');
+    }
     // Each frame's regions, by name, for the search's line.
     let region_names: Vec<Vec<String>> = configs
         .iter()
@@ -99,7 +141,8 @@ svg.searching .found polyline {{ stroke-width: 4; }}
 <div id="picture">{picture}</div>
 <script>
 const frames = {frames};
-const regions = {regions};
+const times = {times};
+const regions = times ? [] : {regions};
 const prefix = {prefix};
 const names = [{names}];
 const colours = [{colours}];
@@ -168,16 +211,17 @@ function show(k) {{
   step = k;
   frames[k].forEach((p, r) => {{ markers[r].setAttribute("cx", p[0]); markers[r].setAttribute("cy", p[1]); }});
   slider.value = k;
-  label.textContent = "step " + k + (k < prefix ? " (prefix)" : " (suffix, repeats)");
+  if (times) {{ label.textContent = "t = " + times[k].toFixed(2) + " s of " + times[times.length - 1].toFixed(2); document.body.dataset.time = times[k]; }}
+  else label.textContent = "step " + k + (k < prefix ? " (prefix)" : " (suffix, repeats)");
   document.body.dataset.step = k;
-  document.getElementById("found").textContent = chosen >= 0 ? names[chosen] + " in " + regions[k][chosen] : "";
+  document.getElementById("found").textContent = chosen >= 0 ? names[chosen] + (regions.length ? " in " + regions[k][chosen] : "") : "";
 }}
-function next() {{ show(step + 1 < frames.length ? step + 1 : prefix); }}
+function next() {{ show(step + 1 < frames.length ? step + 1 : (times ? 0 : prefix)); }}
 const play = document.getElementById("play");
 play.onclick = () => {{ playing = !playing; play.textContent = playing ? "Pause" : "Play"; }};
 document.getElementById("step").onclick = () => {{ playing = false; play.textContent = "Play"; next(); }};
 slider.oninput = () => show(parseInt(slider.value, 10));
-setInterval(() => {{ if (playing) next(); }}, 700);
+setInterval(() => {{ if (playing) next(); }}, times ? 40 : 700);
 show(0);
 setView(full.slice());
 // The address may preselect a robot and a zoom: #robot=R7&zoom=2.
@@ -187,7 +231,15 @@ if (wanted.get("robot")) {{ document.getElementById("search").value = wanted.get
 </script>
 </body></html>
 "##,
-        last = configs.len().saturating_sub(1),
+        last = if timed {
+            drawing
+                .trace_times
+                .len()
+                .min(TIMED_FRAMES)
+                .saturating_sub(1)
+        } else {
+            configs.len().saturating_sub(1)
+        },
         prefix = drawing.prefix.len(),
         names = names.join(","),
         colours = colours.join(","),
@@ -195,6 +247,10 @@ if (wanted.get("robot")) {{ document.getElementById("search").value = wanted.get
     );
     Ok(page)
 }
+
+/// The most frames of a page animated along traces (25 per second of
+/// playing: a minute).
+pub const TIMED_FRAMES: usize = 1500;
 
 /// A name as it may go into a script's string: characters that need no
 /// escaping there.

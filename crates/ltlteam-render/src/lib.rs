@@ -41,6 +41,9 @@ pub struct Drawing {
     /// Continuous traces under the controllers (`ltlteam trace`), one
     /// polyline per robot in map coordinates, robot order; empty for none.
     pub traces: Vec<Vec<[f64; 2]>>,
+    /// The traces' times, one per position (the HTML view animates the
+    /// team along them); empty for none.
+    pub trace_times: Vec<f64>,
 }
 
 /// The Okabe–Ito palette, safe for colour-blind readers.

@@ -480,9 +480,13 @@ fn one_round(
     out
 }
 
-/// The robots' positions in a trace document (`ltlteam trace -o
-/// trace.json`), for the plan's robots, or what is wrong with it.
-pub fn read_trace(text: &str, robots: &[String]) -> Result<Vec<Vec<[f64; 2]>>, String> {
+/// A trace document as read back: the times and, per robot, its
+/// positions at those times.
+pub type ReadTrace = (Vec<f64>, Vec<Vec<[f64; 2]>>);
+
+/// The times and the robots' positions in a trace document (`ltlteam
+/// trace -o trace.json`), for the plan's robots, or what is wrong with it.
+pub fn read_trace(text: &str, robots: &[String]) -> Result<ReadTrace, String> {
     let v: serde_json::Value =
         serde_json::from_str(text).map_err(|e| format!("the trace is not JSON: {e}"))?;
     if v["schema"] != TRACE_SCHEMA {
@@ -500,7 +504,20 @@ pub fn read_trace(text: &str, robots: &[String]) -> Result<Vec<Vec<[f64; 2]>>, S
             "the trace's robots {named:?} are not the plan's {robots:?}"
         ));
     }
-    robots
+    let times: Vec<f64> = v["t"]
+        .as_array()
+        .ok_or("the trace has no times `t`")?
+        .iter()
+        .enumerate()
+        .map(|(k, t)| match t.as_f64() {
+            Some(t) if t.is_finite() => Ok(t),
+            _ => Err(format!("t[{k}] is not a time")),
+        })
+        .collect::<Result<_, _>>()?;
+    if times.windows(2).any(|w| w[1] < w[0]) {
+        return Err("the trace's times `t` go back".into());
+    }
+    let positions: Vec<Vec<[f64; 2]>> = robots
         .iter()
         .map(|r| {
             let points = v["positions"][r]
@@ -515,7 +532,16 @@ pub fn read_trace(text: &str, robots: &[String]) -> Result<Vec<Vec<[f64; 2]>>, S
                 })
                 .collect()
         })
-        .collect()
+        .collect::<Result<_, String>>()?;
+    if let Some(r) = positions.iter().position(|p| p.len() != times.len()) {
+        return Err(format!(
+            "positions.{} has {} points for {} times",
+            robots[r],
+            positions[r].len(),
+            times.len()
+        ));
+    }
+    Ok((times, positions))
 }
 
 /// The trace as CSV: `t,robot,x,y,region`, one row per robot and time.

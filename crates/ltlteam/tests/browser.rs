@@ -213,3 +213,60 @@ fn pictures_of_2_50_and_1000_robots_stay_readable_and_the_page_finds_a_robot() {
         );
     }
 }
+
+#[test]
+#[ignore = "needs Debian's chromium; .ci/run installs it and runs this test"]
+fn the_page_of_a_trace_moves_the_team_in_time() {
+    let root = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
+    let mission = root.join("examples/kloetzer-belta-2006.yaml");
+    let m = mission.to_str().unwrap();
+    let dir = tempdir("trace");
+    let (plan, trace, page) = (
+        dir.join("plan.json"),
+        dir.join("trace.json"),
+        dir.join("trace.html"),
+    );
+    let bin = env!("CARGO_BIN_EXE_ltlteam");
+    let run = |args: &[&str]| {
+        assert!(
+            Command::new(bin).args(args).status().unwrap().success(),
+            "{args:?}"
+        )
+    };
+    run(&["plan", m, "-q", "-o", plan.to_str().unwrap()]);
+    let p = plan.to_str().unwrap();
+    run(&[
+        "trace",
+        m,
+        p,
+        "--speed",
+        "0.05",
+        "-q",
+        "-o",
+        trace.to_str().unwrap(),
+    ]);
+    run(&[
+        "render",
+        m,
+        p,
+        "--trace",
+        trace.to_str().unwrap(),
+        "-o",
+        page.to_str().unwrap(),
+    ]);
+    // 40 ms a frame: after 2 s of virtual time, about 50 frames on, and
+    // the page says the time it shows.
+    let dom = String::from_utf8_lossy(
+        &chromium(&["--virtual-time-budget=2000", "--dump-dom"], &page).stdout,
+    )
+    .into_owned();
+    let step: usize = dom
+        .split("data-step=\"")
+        .nth(1)
+        .and_then(|s| s.split('"').next())
+        .and_then(|s| s.parse().ok())
+        .expect("the page shows a frame");
+    assert!((30..=60).contains(&step), "frame {step} after 2 s");
+    assert!(dom.contains("data-time=\""), "no time shown");
+    assert!(dom.contains(" s of "), "the label gives the time");
+}

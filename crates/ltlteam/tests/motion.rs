@@ -415,6 +415,39 @@ fn render_draws_the_traces_under_the_plan_s_paths() {
     let traces = &traces[..traces.find("</g>").unwrap()];
     assert_eq!(traces.matches("<polyline").count(), 2);
     assert!(picture.contains("thin: the traces under the controllers"));
+    // The page: the team moves along the traces, frame by frame in time.
+    let page = d.join("plan.html");
+    let o = ltlteam(&[
+        "render",
+        &m,
+        &s(&plan),
+        "--trace",
+        &s(&trace),
+        "-o",
+        &s(&page),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let html = std::fs::read_to_string(&page).unwrap();
+    let doc: Value = serde_json::from_str(&std::fs::read_to_string(&trace).unwrap()).unwrap();
+    let n = doc["t"].as_array().unwrap().len();
+    let line = |name: &str| -> Value {
+        let at = html.find(&format!("const {name} = ")).unwrap() + name.len() + 9;
+        let end = at + html[at..].find(";\n").unwrap();
+        serde_json::from_str(&html[at..end]).unwrap()
+    };
+    let (times, frames) = (line("times"), line("frames"));
+    let times = times.as_array().expect("times along the trace");
+    assert_eq!(times.len(), n.min(1500));
+    assert_eq!(frames.as_array().unwrap().len(), times.len());
+    assert_eq!(times[0].as_f64(), doc["t"][0].as_f64());
+    let last = doc["t"][n - 1].as_f64().unwrap();
+    assert!((times[times.len() - 1].as_f64().unwrap() - last).abs() < 1e-3);
+    // The markers move: R1's first and last frames are the trace's ends,
+    // apart.
+    let r1 = |k: usize| pt(&frames[k][0]);
+    let (a, b) = (r1(0), r1(times.len() - 1));
+    assert!(((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt() > 1.0);
+    assert!(html.contains("<g id=\"traces\""));
     // A plan given as a trace, and a trace for another output, are refused.
     let o = ltlteam(&[
         "render",
@@ -434,7 +467,7 @@ fn render_draws_the_traces_under_the_plan_s_paths() {
         "--trace",
         &s(&trace),
         "-o",
-        &s(&d.join("p.html")),
+        &s(&d.join("p.png")),
     ]);
     assert_eq!(o.status.code(), Some(2));
 }

@@ -21,8 +21,9 @@ pub struct RenderArgs {
     /// simulated run in which the robots wait only where the schedule says.
     #[arg(long, value_name = "SCHEDULE.json")]
     schedule: Option<PathBuf>,
-    /// With .svg: draw these continuous traces (`ltlteam trace -o
-    /// trace.json`) under the plan's paths.
+    /// Draw these continuous traces (`ltlteam trace -o trace.json`) under
+    /// the plan's paths (.svg), and animate the team along them in time
+    /// (.html).
     #[arg(long, value_name = "TRACE.json")]
     trace: Option<PathBuf>,
 }
@@ -101,7 +102,10 @@ pub fn run(args: RenderArgs) -> u8 {
                     .map_err(|e| format!("error: {}: {e}", path.display()))
             });
         match read {
-            Ok(t) => drawing.traces = t,
+            Ok((times, positions)) => {
+                drawing.trace_times = times;
+                drawing.traces = positions;
+            }
             Err(e) => {
                 eprintln!("{e}");
                 return 2;
@@ -124,8 +128,8 @@ pub fn run(args: RenderArgs) -> u8 {
         .extension()
         .and_then(|e| e.to_str())
         .unwrap_or("");
-    if args.trace.is_some() && ext != "svg" {
-        eprintln!("error: --trace applies to .svg pictures; a .{ext} file does not draw traces");
+    if args.trace.is_some() && !matches!(ext, "svg" | "html" | "htm") {
+        eprintln!("error: --trace applies to .svg pictures and .html pages; a .{ext} file does not draw traces");
         return 2;
     }
     if schedule.is_some() && !matches!(ext, "html" | "htm" | "json") {
