@@ -12,9 +12,9 @@ pub struct Limits {
     pub max_states: Option<usize>,
     /// Stop at this instant.
     pub deadline: Option<Instant>,
-    /// Stop when the run's memory passes this many bytes: the larger of the
-    /// search's own estimate and the process's resident memory above
-    /// [`Limits::base_rss`] (where the system tells it).
+    /// Stop when the run's memory passes this many bytes: the process's
+    /// resident memory above [`Limits::base_rss`] where the system tells
+    /// it, else the search's own estimate.
     pub memory_bytes: Option<u64>,
     /// The process's resident memory when the run began (see
     /// [`resident_bytes`]); the memory limit counts what the run adds.
@@ -90,8 +90,11 @@ impl Limits {
             }
         }
         if let Some(m) = self.memory_bytes {
+            // The process's own memory where the system says it (the
+            // search's estimate runs ahead of it: capacity not yet
+            // touched, freed states), else the estimate.
             let grown = resident_bytes().map(|r| r.saturating_sub(self.base_rss));
-            let used = grown.map_or(bytes, |g| bytes.max(g));
+            let used = grown.unwrap_or(bytes);
             if used > m {
                 let mib = |b: u64| {
                     if b >= 1 << 20 {
@@ -104,10 +107,8 @@ impl Limits {
                 // search's estimate of what its states take (which may
                 // run ahead of the memory the system has given it yet).
                 let measure = match grown {
-                    Some(g) if g >= bytes => {
-                        format!("the run's resident memory ({})", mib(g))
-                    }
-                    _ => format!(
+                    Some(g) => format!("the run's resident memory ({})", mib(g)),
+                    None => format!(
                         "the search's estimate of its states' memory ({})",
                         mib(bytes)
                     ),
@@ -147,9 +148,19 @@ mod tests {
             assert!(l.memory_implicit);
             assert!(resident_bytes().is_some());
             assert_eq!(l.reached(0, 0), None);
-            // An estimate past it stops the run, saying whose limit it is.
-            let reason = l.reached(0, total).unwrap();
+            // Where the process's memory is known, a search's estimate past
+            // the limit does not stop the run (it runs ahead of the
+            // memory used); the memory itself does, saying whose limit
+            // it is.
+            assert_eq!(l.reached(0, total), None);
+            let tiny = Limits {
+                memory_bytes: Some(1),
+                base_rss: 0,
+                ..l.clone()
+            };
+            let reason = tiny.reached(0, 0).unwrap();
             assert!(reason.contains("machine's memory"), "{reason}");
+            assert!(reason.contains("resident memory"), "{reason}");
         }
         // A limit asked for stays as asked.
         let asked = Limits::default().with_memory(1 << 30).with_machine_memory();

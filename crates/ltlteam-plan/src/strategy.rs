@@ -34,6 +34,9 @@ pub struct Facts {
     pub large: bool,
     /// A time limit was given.
     pub timed: bool,
+    /// A limit was asked for: time, memory (`--memory-limit`, not the
+    /// machine's share) or states (`--max-states`).
+    pub limited: bool,
     /// An automaton was given for the task (`--automaton`).
     pub given_automaton: bool,
     /// The search asked for.
@@ -53,6 +56,9 @@ impl Facts {
             robots,
             large: robots > MAX_TEAM,
             timed: options.limits.deadline.is_some(),
+            limited: options.limits.deadline.is_some()
+                || options.limits.max_states.is_some()
+                || (options.limits.memory_bytes.is_some() && !options.limits.memory_implicit),
             given_automaton: options.automaton.is_some(),
             engine: options.engine,
             suboptimal: options.suboptimal,
@@ -61,9 +67,10 @@ impl Facts {
     }
 
     /// Whether first plans (routed, shuttled, toured) come before the
-    /// exact search: under a time limit, or for a large team.
+    /// exact search: under a limit asked for (a run it may stop has a
+    /// plan to give), or for a large team.
     pub fn first_plans(&self) -> bool {
-        self.timed || self.large
+        self.limited || self.large
     }
 }
 

@@ -43,15 +43,21 @@ fn max_states_stops_the_exploration() {
             lower_bound,
             reason,
         } => {
-            // No plan yet; the only bound is the one known before the
-            // search (the visits'), never above the optimum.
-            assert!(plan.is_none());
+            // The first plans' best (a limit was asked for, so they ran
+            // first), never below the optimum; the bound never above it.
+            assert!(plan.is_none_or(|p| p.objective >= optimum.objective));
             assert!(lower_bound.is_none_or(|lb| lb <= optimum.objective));
             assert!(reason.contains("max-states"), "{reason}");
+            assert!(stats.product_states > 100);
         }
-        other => panic!("expected a limit, got {other:?}"),
+        // A first plan that meets the bound known before the search is
+        // the answer: the exploration is not needed.
+        Outcome::Found(p) => {
+            assert_eq!(p.objective, optimum.objective);
+            assert!(stats.product_states <= 101, "{stats:?}");
+        }
+        other => panic!("expected a limit or the optimum, got {other:?}"),
     }
-    assert!(stats.product_states > 100);
 }
 
 #[test]

@@ -292,8 +292,10 @@ fn the_old_plan_rejoined_is_the_repair_and_stands_in_at_a_limit() {
     let doc = json(&out);
     assert_eq!(doc["revision"]["method"], "repair");
     assert!(ltlteam(&["verify", &m, &s(&out)]).status.success());
-    // Without --repair but with a state limit too small for the search, the
-    // rejoined old plan is the best plan so far.
+    // Without --repair but with a state limit too small for the search:
+    // the first plans (a limit was asked for) stand in, the rejoined old
+    // plan among them, and the answer is the best of them, verified; here
+    // one meets the bound, so it is proven.
     let out = d.join("limit.json");
     let o = ltlteam(&[
         "revise",
@@ -309,10 +311,17 @@ fn the_old_plan_rejoined_is_the_repair_and_stands_in_at_a_limit() {
         "-o",
         &s(&out),
     ]);
-    assert_eq!(o.status.code(), Some(3), "{}", text(&o.stderr));
     let doc = json(&out);
-    assert_eq!(doc["status"], "limit");
-    assert!(doc["cost"]["objective"].as_f64().unwrap() >= doc["lower_bound"].as_f64().unwrap());
+    let (objective, bound) = (
+        doc["cost"]["objective"].as_f64().unwrap(),
+        doc["lower_bound"].as_f64().unwrap(),
+    );
+    assert!(objective >= bound);
+    match o.status.code() {
+        Some(3) => assert_eq!(doc["status"], "limit"),
+        Some(0) => assert!(doc["status"] == "found" && objective == bound, "{doc}"),
+        other => panic!("exit {other:?}: {}", text(&o.stderr)),
+    }
     assert!(ltlteam(&["verify", &m, &s(&out)]).status.success());
 }
 

@@ -97,7 +97,7 @@ pub fn explore(
         edges += out.len();
         p.succ.push(out);
         i += 1;
-        if i % 4096 == 1 {
+        if i % 256 == 1 {
             let bytes = bytes_estimate(p.states.len(), edges);
             progress(Progress {
                 states: p.states.len(),
