@@ -11,14 +11,14 @@ import time
 from typing import Dict, List, Optional
 
 
-def _fail(items: List[str]) -> Dict[str, float]:
+def _fail(items: List[str], option: str = "--fail") -> Dict[str, float]:
     out = {}
     for item in items:
         robot, _, at = item.partition(":")
         try:
             out[robot] = float(at)
         except ValueError:
-            raise SystemExit(f"error: --fail takes ROBOT:SECONDS, found '{item}'")
+            raise SystemExit(f"error: {option} takes ROBOT:SECONDS, found '{item}'")
     return out
 
 
@@ -43,6 +43,8 @@ def main(argv: Optional[List[str]] = None) -> int:
                      help="how often poses are published and velocities integrated (default 50)")
     sim.add_argument("--fail", action="append", default=[], metavar="ROBOT:SECONDS",
                      help="stop a robot for good after this many seconds (repeatable)")
+    sim.add_argument("--mute", action="append", default=[], metavar="ROBOT:SECONDS",
+                     help="stop a robot and its pose messages after this many seconds (repeatable)")
     sim.add_argument("--unicycle", action="store_true",
                      help="robots are unicycles: velocity commands drive linear.x along the heading and "
                      "turn by angular.z (default: holonomic, linear.x and linear.y in the map frame)")
@@ -91,7 +93,7 @@ def main(argv: Optional[List[str]] = None) -> int:
         from . import sim as s
 
         return s.run(args.mission, args.speed, args.jitter, args.seed, args.rate, _fail(args.fail),
-                     quiet=args.quiet, unicycle=args.unicycle)
+                     quiet=args.quiet, unicycle=args.unicycle, mute=_fail(args.mute, "--mute"))
     if args.command == "execute":
         from . import executor as e
 

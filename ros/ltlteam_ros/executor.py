@@ -43,6 +43,9 @@ import ltlteam
 
 from .geometry import Workspace
 
+# How long a robot is seen out of place before the plan is revised.
+DISPLACED_AFTER = 0.5
+
 LATCHED = QoSProfile(
     depth=1,
     durability=DurabilityPolicy.TRANSIENT_LOCAL,
@@ -69,6 +72,10 @@ class RobotState:
         self.heading = 0.0
         self.outside = False
         self.moved_at = time.monotonic()
+        # When its last pose came, and since when it has been seen in a
+        # region that is neither its own nor its move's.
+        self.heard_at = time.monotonic()
+        self.displaced_since: Optional[float] = None
         self.lost = False
         self.finished = False
 
@@ -113,6 +120,10 @@ class Executor(Node):
         # Regions blocked by the revisions so far.
         self.blocked: Set[str] = set()
         self.pending_lost: Set[str] = set()
+        # Robots seen elsewhere than the plan has them (a simulator or a
+        # robot restarted, a robot pushed): robot to the region it is in.
+        self.pending_displaced: Dict[str, str] = {}
+        self.resent_at = 0.0
         self.revising = False
         self.listening = False
         self.velocity = velocity or unicycle is not None
@@ -161,6 +172,7 @@ class Executor(Node):
             r = RobotState(name, self.schedule.region(i, 0))
             if name in old:
                 r.pose, r.lost, r.moved_at = old[name].pose, old[name].lost, time.monotonic()
+                r.heading, r.heard_at = old[name].heading, old[name].heard_at
             self.robots.append(r)
             self._skip_stays(i)
         self._publish_plan()
@@ -193,6 +205,7 @@ class Executor(Node):
         if r.pose is None or math.dist(p, r.pose) > 1e-4:
             r.moved_at = time.monotonic()
         r.pose = p
+        r.heard_at = time.monotonic()
         q = msg.pose.orientation
         r.heading = 2.0 * math.atan2(q.z, q.w)
         # By velocity, each pose is answered at once (a command computed
@@ -236,10 +249,27 @@ class Executor(Node):
                 self.get_logger().warn(f"{r.name} has not moved for {self.lost_after} s: lost")
                 r.lost = True
                 self.pending_lost.add(r.name)
-        if self.pending_blocks or self.pending_lost:
-            # Revise once every robot still moving has arrived.
-            if all(r.target is None or r.lost for r in self.robots):
+            elif (
+                self.lost_after is not None
+                and r.pose is not None
+                and not r.lost
+                and now - r.heard_at > self.lost_after
+            ):
+                self.get_logger().warn(f"{r.name} has sent no pose for {self.lost_after} s: lost")
+                r.lost = True
+                self.pending_lost.add(r.name)
+            self._watch_place(r, now)
+        if self.pending_blocks or self.pending_lost or self.pending_displaced:
+            # Revise once every robot still moving has arrived (or is lost,
+            # or is somewhere else); goals are sent again meanwhile, for a
+            # driver that restarted without them.
+            if all(r.target is None or r.lost or r.name in self.pending_displaced for r in self.robots):
                 self._revise()
+            elif not self.velocity and now - self.resent_at > 1.0:
+                self.resent_at = now
+                for r in self.robots:
+                    if r.target is not None and r.goal is not None and not r.lost:
+                        self._send(r, r.goal)
             return
         if all(r.finished or r.lost for r in self.robots):
             self.exit_code = 0
@@ -254,6 +284,35 @@ class Executor(Node):
             if not self.listening:
                 return
         self._dispatch()
+
+    def _seen(self, r: RobotState) -> Optional[str]:
+        """The region the robot's point is in (with polygons), or whose
+        point it is at (within the tolerance); None between regions."""
+        p = self._controlled(r)
+        if self.workspace.has_polygons():
+            return self.workspace.region_of(p, hint=[r.region] + ([r.target] if r.target else []))
+        q = self.workspace.region_of(p)
+        return q if math.dist(p, self.workspace.point(q)) <= self.tolerance else None
+
+    def _watch_place(self, r: RobotState, now: float) -> None:
+        """A robot seen for half a second in a region that is neither its
+        own nor its move's (its simulator or itself restarted, it was
+        pushed) makes the executor revise from where it is."""
+        if r.pose is None or r.lost or r.name in self.pending_displaced:
+            return
+        seen = self._seen(r)
+        if seen is None or seen == r.region or seen == r.target:
+            r.displaced_since = None
+            return
+        if r.displaced_since is None:
+            r.displaced_since = now
+        elif now - r.displaced_since >= DISPLACED_AFTER:
+            self.get_logger().warn(
+                f"{r.name} is in {seen}, not in {r.region}"
+                + (f" nor {r.target}" if r.target else "")
+                + ": revising from where the team is"
+            )
+            self.pending_displaced[r.name] = seen
 
     def _drive(self) -> None:
         """Velocity mode: each robot's command from the controller of its
@@ -501,15 +560,22 @@ class Executor(Node):
         s = self.schedule
         lost = sorted(self.pending_lost)
         blocks = list(dict.fromkeys(self.pending_blocks))
+        displaced = dict(self.pending_displaced)
         self.pending_lost.clear()
         self.pending_blocks.clear()
-        # Where each robot is: its region, or for a lost robot caught
-        # between two, the region its pose lies in.
+        self.pending_displaced.clear()
+        # Where each robot is: its region; for a robot seen elsewhere, the
+        # region it is in; for a lost robot caught between two, the region
+        # its pose lies in.
         where = []
         for r in self.robots:
             region = r.region
-            if r.target is not None and r.pose is not None:
-                found = self.workspace.region_of(r.pose, hint=[r.region, r.target])
+            if r.name in displaced:
+                region = displaced[r.name]
+                r.target = None
+                r.displaced_since = None
+            elif r.target is not None and r.pose is not None:
+                found = self.workspace.region_of(self._controlled(r), hint=[r.region, r.target])
                 region = found if found is not None else r.region
                 r.target = None
             where.append(region)
@@ -533,6 +599,7 @@ class Executor(Node):
             "at": step,
             "block": blocks,
             "lose": lost,
+            "displaced": displaced,
             "at_region": placed,
             "status": revised.status,
             "ms": round((time.monotonic() - started) * 1e3, 3),
@@ -721,7 +788,12 @@ def run(
     try:
         while rclpy.ok() and node.exit_code is None:
             rclpy.spin_once(node, timeout_sec=0.05)
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        node.exit_code = 130
+    except Exception:
+        # A signal ended the context while it waited.
+        if rclpy.ok():
+            raise
         node.exit_code = 130
     code = node.exit_code if node.exit_code is not None else 0
     if code == 1:
@@ -736,11 +808,15 @@ def run(
             json.dump(node.report(code), f, indent=1)
     # Let the last messages go out (and the robots stop, by velocity).
     end = time.monotonic() + 0.3
-    while rclpy.ok() and time.monotonic() < end:
-        for r in node.robots:
-            if node.velocity and r.pose is not None:
-                node._command(r, 0.0, 0.0)
-        rclpy.spin_once(node, timeout_sec=0.05)
+    try:
+        while rclpy.ok() and time.monotonic() < end:
+            for r in node.robots:
+                if node.velocity and r.pose is not None:
+                    node._command(r, 0.0, 0.0)
+            rclpy.spin_once(node, timeout_sec=0.05)
+    except Exception:
+        if rclpy.ok():
+            raise
     node.destroy_node()
     if rclpy.ok():
         rclpy.shutdown()

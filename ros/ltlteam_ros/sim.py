@@ -10,7 +10,9 @@ enters): holonomic robots move by ``linear.x`` and ``linear.y`` in the map
 frame, unicycles (``unicycle``) drive ``linear.x`` along their heading and
 turn by ``angular.z``. A robot whose last command is older than half a
 second stops; a goal pose after it drives it again. ``fail`` stops robots
-for good at given times (a broken robot, for tests and demos)."""
+for good at given times (a broken robot, for tests and demos); ``mute``
+stops a robot and its pose messages at given times (a robot whose link
+went down)."""
 
 from __future__ import annotations
 
@@ -53,6 +55,7 @@ class Simulator(Node):
         rate: float = 50.0,
         fail: Optional[Dict[str, float]] = None,
         unicycle: bool = False,
+        mute: Optional[Dict[str, float]] = None,
     ) -> None:
         super().__init__("ltlteam_sim")
         geometry = mission.geometry()
@@ -62,6 +65,7 @@ class Simulator(Node):
         self.random = random.Random(seed)
         self.fail = dict(fail or {})
         self.unicycle = unicycle
+        self.mute = dict(mute or {})
         start_of = {r["name"]: r["start"] for r in geometry["robots"]}
         self.robots: List[Robot] = []
         self.publishers_: Dict[str, object] = {}
@@ -126,6 +130,10 @@ class Simulator(Node):
         for r in self.robots:
             if r.name in self.fail and now - self.started >= self.fail[r.name]:
                 r.failed = True
+            if r.name in self.mute and now - self.started >= self.mute[r.name]:
+                # Stopped, and heard no more.
+                r.failed = True
+                continue
             if r.command is not None and not r.failed:
                 if now - r.command_at <= 0.5:
                     self._drive(r, dt)
@@ -150,10 +158,11 @@ class Simulator(Node):
 
 
 def run(mission_path: str, speed: float, jitter: float, seed: int, rate: float, fail: Dict[str, float],
-        quiet: bool = False, unicycle: bool = False) -> int:
+        quiet: bool = False, unicycle: bool = False, mute: Optional[Dict[str, float]] = None) -> int:
     mission = ltlteam.Mission.load(mission_path)
     rclpy.init()
-    node = Simulator(mission, speed=speed, jitter=jitter, seed=seed, rate=rate, fail=fail, unicycle=unicycle)
+    node = Simulator(mission, speed=speed, jitter=jitter, seed=seed, rate=rate, fail=fail, unicycle=unicycle,
+                     mute=mute)
     if not quiet:
         print(f"simulating {len(mission.robots)} robots of {mission_path} at {speed} per second: "
               f"poses on /<robot>/pose at {rate:g} Hz, goals taken on /<robot>/goal_pose, "

@@ -55,7 +55,8 @@ def start(env, *args):
     )
 
 
-def run_team(env, tmp, mission, plan, cycles, sim_args=(), exec_args=(), during=None, timeout=240):
+def run_team(env, tmp, mission, plan, cycles, sim_args=(), exec_args=(), during=None, timeout=240,
+             restart_sim_after=None):
     """Sim, recorder and executor as three processes; returns the
     executor's exit code and stderr, the seconds it ran and the
     recording."""
@@ -74,6 +75,18 @@ def run_team(env, tmp, mission, plan, cycles, sim_args=(), exec_args=(), during=
         ex = start(env, "execute", mission, plan_file, "--cycles", cycles, *exec_args)
         if during is not None:
             during(env)
+        if restart_sim_after is not None:
+            # After that many arrivals the simulator ends and starts again:
+            # every robot back at its start, none with a goal.
+            deadline = time.time() + 60
+            while time.time() < deadline and not any(
+                json.loads(l).get("progress", {}).get("events", 0) >= restart_sim_after
+                for l in record.read_text().splitlines() if '"progress"' in l
+            ):
+                time.sleep(0.1)
+            sim.terminate()
+            sim.wait(timeout=10)
+            sim = start(env, "sim", mission, *sim_args)
         _, err = ex.communicate(timeout=timeout)
         seconds = time.monotonic() - began
         time.sleep(0.3)
@@ -369,4 +382,47 @@ def test_ten_robots_in_the_warehouse_by_velocity(tmp_path, bus):
     )
     report(run="warehouse, 10 robots by velocity", arrivals=len(done["arrivals"]),
            min_distance=round(done["min_distance"], 4), spacing=round(ws.spacing, 4),
+           seconds=round(seconds, 2))
+
+
+def test_a_restarted_simulator_is_revised_from_where_the_robots_are(tmp_path, bus):
+    """The simulator restarts mid-run (every robot back at its start, no
+    goals): the executor sees robots out of place, revises from there, and
+    the team completes the revised plan's cycle."""
+    mission = ltlteam.Mission.load(CASE_STUDY)
+    plan = ltlteam.plan(mission, time_limit=20)
+    report_file = tmp_path / "report.json"
+    code, err, seconds, lines = run_team(
+        bus, tmp_path, CASE_STUDY, plan, 1, sim_args=["--speed", "0.5"],
+        exec_args=["--report", str(report_file)], restart_sim_after=4,
+    )
+    assert code == 0, err
+    done = json.loads(report_file.read_text())
+    revisions = done["revisions"]
+    assert len(revisions) == 1 and revisions[0]["displaced"], revisions
+    assert revisions[0]["status"] in ("found", "limit")
+    # Every arrival crosses a border of the map, before and after.
+    edges = {frozenset(e) for e in json.loads(ltlteam._ltlteam.geometry(mission._native))["edges"]}
+    assert all(frozenset((a["from"], a["region"])) in edges for a in done["arrivals"])
+    report(run="sim restart", revisions=len(revisions), displaced=revisions[0]["displaced"],
+           arrivals=len(done["arrivals"]), seconds=round(seconds, 2))
+
+
+def test_a_robot_that_stops_reporting_is_lost_and_revised_without(tmp_path, bus):
+    mission = ltlteam.Mission.load(PATROL)
+    plan = ltlteam.plan(mission, time_limit=20)
+    report_file = tmp_path / "report.json"
+    code, err, seconds, lines = run_team(
+        bus, tmp_path, PATROL, plan, 1, sim_args=["--speed", "2", "--mute", "R2:6"],
+        exec_args=["--lost-after", "1.0", "--report", str(report_file)],
+    )
+    assert code == 0, err
+    done = json.loads(report_file.read_text())
+    assert [r["lose"] for r in done["revisions"]] == [["R2"]], done["revisions"]
+    # Nothing of R2 after it went quiet; R1 goes on.
+    quiet = [l for l in lines if l.get("pose") == "R2"]
+    assert quiet and all(l["stamp"] <= quiet[-1]["stamp"] for l in quiet)
+    after = [a for a in done["arrivals"] if a["t"] > done["arrivals"][0]["t"] and a["robot"] == "R1"]
+    assert after
+    report(run="robot stops reporting", revisions=len(done["revisions"]), arrivals=len(done["arrivals"]),
            seconds=round(seconds, 2))
