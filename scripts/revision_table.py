@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""Revisions of fleets on the MovingAI maps: for each map and team size, a
+labelled mission (movingai_mission.py, seeded), planned under a time limit,
+then revised at step 10 twice from that plan: a cell blocked on a robot's
+way (the first cell of the prefix where a robot stands after step 10 that
+no robot starts or ends in) and a robot lost. Each revision under the same
+time limit; the revised plan is verified (`ltlteam verify`).
+
+usage: revision_table.py [--maps M,...] [--sizes N,...] [--seed S]
+                         [--time-limit T] [--bin PATH] [--at K]
+
+Prints a Markdown table: the plan's time and objective, then per
+revision its exit, status, wall time, objective, bound, the document's
+size and whether verify accepts it.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+MAPS = os.path.join(HERE, "..", "examples", "movingai")
+
+
+def timed(cmd):
+    start = time.monotonic()
+    p = subprocess.run(["/usr/bin/time", "-f", "%M", *cmd], capture_output=True, text=True)
+    rss = p.stderr.strip().splitlines()[-1] if p.stderr.strip() else "0"
+    return p.returncode, time.monotonic() - start, int(rss) if rss.isdigit() else 0, p
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--maps", default="warehouse-10-20-10-2-1,room-64-64-8,random-64-64-10,den312d")
+    ap.add_argument("--sizes", default="200,500,1000")
+    ap.add_argument("--seed", type=int, default=41)
+    ap.add_argument("--time-limit", type=float, default=10)
+    ap.add_argument("--at", type=int, default=10)
+    ap.add_argument("--bin", default="target/release/ltlteam")
+    args = ap.parse_args()
+    tmp = tempfile.mkdtemp()
+    print(f"seed {args.seed}, --time-limit {args.time_limit}, revised --at {args.at}")
+    print("| map | N | plan s | plan objective | change | exit | status | wall s | RSS MiB | objective | bound | doc KB | verify |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for name in args.maps.split(","):
+        for n in map(int, args.sizes.split(",")):
+            mission = os.path.join(tmp, f"{name}-{n}.yaml")
+            text = subprocess.run(
+                [sys.executable, os.path.join(HERE, "movingai_mission.py"),
+                 os.path.join(MAPS, name + ".map"), str(n), str(args.seed), "labeled",
+                 "--map-name", os.path.abspath(os.path.join(MAPS, name + ".map"))],
+                check=True, capture_output=True, text=True).stdout
+            with open(mission, "w") as f:
+                f.write(text)
+            plan = os.path.join(tmp, f"{name}-{n}.plan.json")
+            code, wall, rss, _ = timed([args.bin, "plan", mission, "--time-limit", str(args.time_limit),
+                                        "-q", "-o", plan])
+            if code not in (0, 3) or not os.path.exists(plan):
+                print(f"| {name} | {n} | {wall:.2f} | no plan (exit {code}) | | | | | | | | | |")
+                continue
+            doc = json.load(open(plan))
+            configs = (doc.get("prefix") or []) + doc["suffix"]
+            robots = doc["robots"]
+            k = min(args.at, len(configs) - 1)
+            # A cell on a robot's way: where some robot stands after step
+            # k, and no robot starts or ends.
+            fixed = set(configs[0]) | set(configs[-1]) | set(configs[k])
+            block = next((q for c in configs[k + 1:] for q in c if q not in fixed), None)
+            changes = [("lose " + robots[0], ["--lose", robots[0]])]
+            if block is not None:
+                changes.insert(0, ("block " + block, ["--block", block]))
+            for label, opts in changes:
+                out = os.path.join(tmp, f"{name}-{n}.revised.json")
+                if os.path.exists(out):
+                    os.remove(out)
+                code, wall_r, rss_r, p = timed([args.bin, "revise", mission, plan, "--at", str(k), *opts,
+                                                "--time-limit", str(args.time_limit), "-q", "-o", out])
+                if not os.path.exists(out):
+                    reason = (p.stderr.strip().splitlines() or [""])[0][:60]
+                    print(f"| {name} | {n} | {wall:.2f} | {doc['cost']['objective']} | {label} | {code} | "
+                          f"{reason} | {wall_r:.2f} | {rss_r // 1024} | | | | |", flush=True)
+                    continue
+                r = json.load(open(out))
+                v = subprocess.run([args.bin, "verify", mission, out, "-q"], capture_output=True, text=True)
+                cost = (r.get("cost") or {}).get("objective")
+                print(f"| {name} | {n} | {wall:.2f} | {doc['cost']['objective']} | {label} | {code} | "
+                      f"{r.get('status')} | {wall_r:.2f} | {rss_r // 1024} | {cost} | {r.get('lower_bound')} | "
+                      f"{os.path.getsize(out) // 1024} | {'yes' if v.returncode == 0 else 'NO'} |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
