@@ -82,7 +82,7 @@ pub fn plan_with_progress(
 
 /// The outcome with a further lower bound (millionths) taken in: a plan
 /// that meets it is optimal.
-fn with_bound(outcome: Outcome, stats: &mut Stats, bound: u128) -> Outcome {
+pub(crate) fn with_bound(outcome: Outcome, stats: &mut Stats, bound: u128) -> Outcome {
     match outcome {
         Outcome::Found(p) => {
             let lb = stats.lower_bound.unwrap_or(p.objective).max(bound);

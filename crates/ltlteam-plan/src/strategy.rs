@@ -104,23 +104,33 @@ impl Prepared {
         }
     }
 
-    /// A revision's run: no bound known before the search (the history may
-    /// have made some of the task already); the placement only where first
-    /// plans are made.
+    /// A revision's run (`mission`: the changed one, the team starting
+    /// where it stands): the held goals' bound when the whole team
+    /// remains, for `F G φ` holds of a run exactly when it holds of the
+    /// run's tail, so the history makes none of it and the continuation
+    /// still has to reach a placement (the rest of the task, which the
+    /// history may have made, is left out of the bound as it is for a
+    /// fresh plan); the placement only where first plans are made.
     pub(crate) fn of_revision(
         mission: &Mission,
         model: TaskModel,
         history: Arc<Check>,
         facts: &Facts,
+        whole_team: bool,
     ) -> Prepared {
         let placement = if facts.first_plans() {
             bounds::hold_bound::placement_task(mission)
         } else {
             None
         };
+        let hold_bound = if whole_team {
+            bounds::hold_bound::hold_bound(mission)
+        } else {
+            None
+        };
         Prepared {
             model,
-            hold_bound: None,
+            hold_bound,
             placement,
             history: Some(history),
         }

@@ -275,6 +275,17 @@ struct Figures {
 }
 
 fn check_mission(name: &str, m: &Mission, per_mission: u64, figures: &mut Figures) {
+    check_mission_with(name, m, per_mission, figures, Options::default);
+}
+
+/// [`check_mission`] with the revisions planned under `options()`.
+fn check_mission_with(
+    name: &str,
+    m: &Mission,
+    per_mission: u64,
+    figures: &mut Figures,
+    options: impl Fn() -> Options,
+) {
     let Ok((Outcome::Found(p), _)) = plan(m, Options::default()) else {
         return;
     };
@@ -312,7 +323,7 @@ fn check_mission(name: &str, m: &Mission, per_mission: u64, figures: &mut Figure
             s.step, s.changes
         );
         let clock = Instant::now();
-        let (outcome, stats, method) = revise(&rev, Options::default(), None, false, &mut |_| {})
+        let (outcome, stats, method) = revise(&rev, options(), None, false, &mut |_| {})
             .unwrap_or_else(|e| panic!("{what}: {e}"));
         let replan_time = clock.elapsed().as_secs_f64();
         assert_eq!(method, Method::Replan);
@@ -390,6 +401,12 @@ fn check_mission(name: &str, m: &Mission, per_mission: u64, figures: &mut Figure
                     "{what}: {} below the optimum {o}",
                     plan.objective
                 );
+                // Every bound holds: never above the optimum.
+                assert!(
+                    stats.lower_bound.is_none_or(|b| b <= o),
+                    "{what}: bound {:?} above the optimum {o}",
+                    stats.lower_bound
+                );
                 if stats.lower_bound == Some(plan.objective) {
                     assert_eq!(
                         plan.objective, o,
@@ -451,6 +468,60 @@ fn quantile(xs: &mut [f64], q: f64) -> f64 {
     }
     xs.sort_by(f64::total_cmp);
     xs[((xs.len() - 1) as f64 * q).round() as usize]
+}
+
+/// A 3×3 grid (cells cXY) with robots at `starts` and this task.
+fn held_mission(starts: &[&str], task: &str) -> Mission {
+    let mut text = String::from("environment:\n  regions: [");
+    let names: Vec<String> = (0..3)
+        .flat_map(|y| (0..3).map(move |x| format!("c{x}{y}")))
+        .collect();
+    text += &names.join(", ");
+    text += "]\n  edges: [";
+    let mut edges = Vec::new();
+    for y in 0..3 {
+        for x in 0..3 {
+            if x < 2 {
+                edges.push(format!("[c{x}{y}, c{}{y}]", x + 1));
+            }
+            if y < 2 {
+                edges.push(format!("[c{x}{y}, c{x}{}]", y + 1));
+            }
+        }
+    }
+    text += &edges.join(", ");
+    text += "]\nrobots:\n";
+    for (i, s) in starts.iter().enumerate() {
+        text += &format!("  - {{name: R{}, start: {s}}}\n", i + 1);
+    }
+    text += &format!("task: \"{task}\"\n");
+    parse_mission(&text).unwrap()
+}
+
+#[test]
+fn revisions_of_held_goals_keep_their_bound_under_the_optimum() {
+    // Goals held for good (`F G`) give a revision its bound from where the
+    // team stands: it must never pass the brute-force optimum.
+    let mut figures = Figures::default();
+    for (starts, task) in [
+        (&["c00", "c22"][..], "F G (R1@c20 & R2@c02)"),
+        (&["c00", "c22", "c11"][..], "F G (c20 & c02 & c12)"),
+        (&["c00", "c10"][..], "F G R1@c22 & F G R2@c21 & G F c00"),
+        (&["c01", "c21", "c10"][..], "F G (R1@c12 & R3@c00) & G !c11"),
+        (&["c00", "c20"][..], "F G (c02 & c22) & F c11"),
+    ] {
+        let m = held_mission(starts, task);
+        // Without a limit, and under one (first plans, which a bound met
+        // ends).
+        check_mission(task, &m, 6, &mut figures);
+        check_mission_with(task, &m, 6, &mut figures, || {
+            let mut o = Options::default();
+            o.limits.deadline = Some(Instant::now() + std::time::Duration::from_secs(30));
+            o
+        });
+    }
+    assert!(figures.scenarios >= 20, "{} scenarios", figures.scenarios);
+    assert!(figures.compared >= 5, "{} proven", figures.compared);
 }
 
 #[test]

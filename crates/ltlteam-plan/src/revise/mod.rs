@@ -306,7 +306,9 @@ fn prepare(rev: &Revision<'_>, options: &Options) -> Result<Result<Prepared, Str
         automaton,
     };
     let facts = Facts::new(&changed, options);
-    let planned = strategy::Prepared::of_revision(&changed, revised, check.clone(), &facts);
+    let whole_team = kept.len() == rev.mission.robots.len();
+    let planned =
+        strategy::Prepared::of_revision(&changed, revised, check.clone(), &facts, whole_team);
     Ok(Ok(Prepared {
         changed,
         facts,
@@ -534,6 +536,12 @@ pub fn revise(
             }
         }
         (other, _) => other,
+    };
+    // The held goals' bound from where the team stands, as a fresh plan
+    // takes it in.
+    let outcome = match p.planned.hold_bound {
+        Some(bound) => pipeline::with_bound(outcome, &mut stats, bound),
+        None => outcome,
     };
     let (check, kept) = (&p.check, &p.kept);
     // Back to the whole team.
