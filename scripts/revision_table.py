@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
-"""Revisions of fleets on the MovingAI maps: for each map and team size, a
-labelled mission (movingai_mission.py, seeded), planned under a time limit,
-then revised at step 10 twice from that plan: a cell blocked on a robot's
-way (the first cell of the prefix where a robot stands after step 10 that
-no robot starts or ends in) and a robot lost. Each revision under the same
-time limit; the revised plan is verified (`ltlteam verify`).
+"""Revisions of fleets on the MovingAI maps: for each map and team size,
+two missions (movingai_mission.py, seeded): labelled goals held for good
+and surveillance (visits), each planned under a time limit, then revised
+at step 10 from that plan: a cell blocked on a robot's way (the first
+cell of the run after step 10 where a robot stands that no robot starts
+in, stands in at step 10 or ends in) on both, and a robot lost on the
+visits (a lost robot of labelled goals leaves its goal unreachable: the
+task becomes infeasible). Each revision under the same time limit; the
+revised plan is verified (`ltlteam verify`).
 
 usage: revision_table.py [--maps M,...] [--sizes N,...] [--seed S]
                          [--time-limit T] [--bin PATH] [--at K]
@@ -46,20 +49,20 @@ def main():
     print("| map | N | plan s | plan objective | change | exit | status | wall s | RSS MiB | objective | bound | doc KB | verify |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for name in args.maps.split(","):
-        for n in map(int, args.sizes.split(",")):
-            mission = os.path.join(tmp, f"{name}-{n}.yaml")
+        for n, form in [(int(n), f) for n in args.sizes.split(",") for f in ("labeled", "visits")]:
+            mission = os.path.join(tmp, f"{name}-{n}-{form}.yaml")
             text = subprocess.run(
                 [sys.executable, os.path.join(HERE, "movingai_mission.py"),
-                 os.path.join(MAPS, name + ".map"), str(n), str(args.seed), "labeled",
+                 os.path.join(MAPS, name + ".map"), str(n), str(args.seed), form,
                  "--map-name", os.path.abspath(os.path.join(MAPS, name + ".map"))],
                 check=True, capture_output=True, text=True).stdout
             with open(mission, "w") as f:
                 f.write(text)
-            plan = os.path.join(tmp, f"{name}-{n}.plan.json")
+            plan = os.path.join(tmp, f"{name}-{n}-{form}.plan.json")
             code, wall, rss, _ = timed([args.bin, "plan", mission, "--time-limit", str(args.time_limit),
                                         "-q", "-o", plan])
             if code not in (0, 3) or not os.path.exists(plan):
-                print(f"| {name} | {n} | {wall:.2f} | no plan (exit {code}) | | | | | | | | | |")
+                print(f"| {name} | {n} {form} | {wall:.2f} | no plan (exit {code}) | | | | | | | | | |")
                 continue
             doc = json.load(open(plan))
             configs = (doc.get("prefix") or []) + doc["suffix"]
@@ -69,26 +72,27 @@ def main():
             # k, and no robot starts or ends.
             fixed = set(configs[0]) | set(configs[-1]) | set(configs[k])
             block = next((q for c in configs[k + 1:] for q in c if q not in fixed), None)
-            changes = [("lose " + robots[0], ["--lose", robots[0]])]
+            changes = [("lose " + robots[0], ["--lose", robots[0]])] if form == "visits" else []
             if block is not None:
                 changes.insert(0, ("block " + block, ["--block", block]))
             for label, opts in changes:
-                out = os.path.join(tmp, f"{name}-{n}.revised.json")
+                out = os.path.join(tmp, f"{name}-{n}-{form}.revised.json")
                 if os.path.exists(out):
                     os.remove(out)
                 code, wall_r, rss_r, p = timed([args.bin, "revise", mission, plan, "--at", str(k), *opts,
                                                 "--time-limit", str(args.time_limit), "-q", "-o", out])
                 if not os.path.exists(out):
                     reason = (p.stderr.strip().splitlines() or [""])[0][:60]
-                    print(f"| {name} | {n} | {wall:.2f} | {doc['cost']['objective']} | {label} | {code} | "
+                    print(f"| {name} | {n} {form} | {wall:.2f} | {doc['cost']['objective']} | {label} | {code} | "
                           f"{reason} | {wall_r:.2f} | {rss_r // 1024} | | | | |", flush=True)
                     continue
                 r = json.load(open(out))
                 v = subprocess.run([args.bin, "verify", mission, out, "-q"], capture_output=True, text=True)
                 cost = (r.get("cost") or {}).get("objective")
-                print(f"| {name} | {n} | {wall:.2f} | {doc['cost']['objective']} | {label} | {code} | "
+                ok = "-" if r.get("suffix") is None else ("yes" if v.returncode == 0 else "NO")
+                print(f"| {name} | {n} {form} | {wall:.2f} | {doc['cost']['objective']} | {label} | {code} | "
                       f"{r.get('status')} | {wall_r:.2f} | {rss_r // 1024} | {cost} | {r.get('lower_bound')} | "
-                      f"{os.path.getsize(out) // 1024} | {'yes' if v.returncode == 0 else 'NO'} |", flush=True)
+                      f"{os.path.getsize(out) // 1024} | {ok} |", flush=True)
 
 
 if __name__ == "__main__":
