@@ -4,7 +4,7 @@ two missions (movingai_mission.py, seeded): labelled goals held for good
 and surveillance (visits), each planned under a time limit, then revised
 at step 10 from that plan: a cell blocked on a robot's way (the first
 cell of the run after step 10 where a robot stands that no robot starts
-in, stands in at step 10 or ends in) on both, and a robot lost on the
+in, stands in at step 10 or ends in, and the task does not name) on both, and a robot lost on the
 visits (a lost robot of labelled goals leaves its goal unreachable: the
 task becomes infeasible). Each revision under the same time limit; the
 revised plan is verified (`ltlteam verify`).
@@ -19,6 +19,7 @@ size and whether verify accepts it.
 import argparse
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -71,7 +72,10 @@ def main():
             # A cell on a robot's way: where some robot stands after step
             # k, and no robot starts or ends.
             fixed = set(configs[0]) | set(configs[-1]) | set(configs[k])
-            block = next((q for c in configs[k + 1:] for q in c if q not in fixed), None)
+            # Not a cell the task names (blocking one it visits makes it
+            # infeasible, which is not what this measures).
+            named = set(re.findall(r"c\d+_\d+", text.split("task:", 1)[1]))
+            block = next((q for c in configs[k + 1:] for q in c if q not in fixed and q not in named), None)
             changes = [("lose " + robots[0], ["--lose", robots[0]])] if form == "visits" else []
             if block is not None:
                 changes.insert(0, ("block " + block, ["--block", block]))

@@ -240,24 +240,17 @@ class Executor(Node):
                     self._cross(i, r)
                 else:
                     self._follow(i, r)
-            if (
-                self.lost_after is not None
-                and r.target is not None
-                and not r.lost
-                and now - r.moved_at > self.lost_after
-            ):
-                self.get_logger().warn(f"{r.name} has not moved for {self.lost_after} s: lost")
-                r.lost = True
-                self.pending_lost.add(r.name)
-            elif (
-                self.lost_after is not None
-                and r.pose is not None
-                and not r.lost
-                and now - r.heard_at > self.lost_after
-            ):
-                self.get_logger().warn(f"{r.name} has sent no pose for {self.lost_after} s: lost")
-                r.lost = True
-                self.pending_lost.add(r.name)
+            if self.lost_after is not None and not r.lost:
+                # Still while it has a goal, or silent: lost.
+                why = None
+                if r.target is not None and now - r.moved_at > self.lost_after:
+                    why = f"has not moved for {self.lost_after} s"
+                elif r.pose is not None and now - r.heard_at > self.lost_after:
+                    why = f"has sent no pose for {self.lost_after} s"
+                if why is not None:
+                    self.get_logger().warn(f"{r.name} {why}: lost")
+                    r.lost = True
+                    self.pending_lost.add(r.name)
             self._watch_place(r, now)
         if self.pending_blocks or self.pending_lost or self.pending_displaced:
             # Revise once every robot still moving has arrived (or is lost,

@@ -399,35 +399,33 @@ fn render_draws_the_traces_under_the_plan_s_paths() {
         &s(&trace),
     ]);
     assert_eq!(o.status.code(), Some(0));
+    // `render --trace` to a file, its exit code and what it wrote.
+    let drawn = |out: &std::path::Path| {
+        let o = ltlteam(&[
+            "render",
+            &m,
+            &s(&plan),
+            "--trace",
+            &s(&trace),
+            "-o",
+            &s(out),
+        ]);
+        (
+            o.status.code(),
+            text(&o.stderr),
+            std::fs::read_to_string(out).unwrap_or_default(),
+        )
+    };
     let svg = d.join("plan.svg");
-    let o = ltlteam(&[
-        "render",
-        &m,
-        &s(&plan),
-        "--trace",
-        &s(&trace),
-        "-o",
-        &s(&svg),
-    ]);
-    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
-    let picture = std::fs::read_to_string(&svg).unwrap();
+    let (code, err, picture) = drawn(&svg);
+    assert_eq!(code, Some(0), "{err}");
     let traces = &picture[picture.find("<g id=\"traces\"").expect("a traces group")..];
     let traces = &traces[..traces.find("</g>").unwrap()];
     assert_eq!(traces.matches("<polyline").count(), 2);
     assert!(picture.contains("thin: the traces under the controllers"));
     // The page: the team moves along the traces, frame by frame in time.
-    let page = d.join("plan.html");
-    let o = ltlteam(&[
-        "render",
-        &m,
-        &s(&plan),
-        "--trace",
-        &s(&trace),
-        "-o",
-        &s(&page),
-    ]);
-    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
-    let html = std::fs::read_to_string(&page).unwrap();
+    let (code, err, html) = drawn(&d.join("plan.html"));
+    assert_eq!(code, Some(0), "{err}");
     let doc: Value = serde_json::from_str(&std::fs::read_to_string(&trace).unwrap()).unwrap();
     let n = doc["t"].as_array().unwrap().len();
     let line = |name: &str| -> Value {
@@ -460,14 +458,5 @@ fn render_draws_the_traces_under_the_plan_s_paths() {
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o.stderr).contains("schema"), "{}", text(&o.stderr));
-    let o = ltlteam(&[
-        "render",
-        &m,
-        &s(&plan),
-        "--trace",
-        &s(&trace),
-        "-o",
-        &s(&d.join("p.png")),
-    ]);
-    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(drawn(&d.join("p.png")).0, Some(2));
 }

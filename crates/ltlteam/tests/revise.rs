@@ -464,9 +464,9 @@ fn changes_are_made_once_and_revision_fields_agree() {
 #[test]
 fn a_task_of_visits_past_an_automaton_is_revised_by_tours() {
     // 70 cells visited forever on a 12 x 12 grid: more atoms than an
-    // automaton holds. A revision that loses a robot (off the visits) and
-    // blocks a cell is planned by the tours, and `verify` accepts it with
-    // its history.
+    // automaton holds. A revision that loses a robot (off the visits, or on
+    // one, which it then holds) and blocks a cell is planned by the tours,
+    // and `verify` accepts it with its history.
     let d = dir("visits");
     let k = 12;
     let cell = |x: usize, y: usize| format!("c{x}_{y}");
@@ -533,6 +533,45 @@ fn a_task_of_visits_past_an_automaton_is_revised_by_tours() {
     assert!(doc["suffix"].is_array(), "{doc}");
     assert_eq!(doc["revision"]["history"].as_array().unwrap().len(), 1);
     let v = ltlteam(&["verify", &m, &s(&revised)]);
+    assert_eq!(v.status.code(), Some(0), "{}", text(&v.stdout));
+    // A robot lost where the task visits forever: it holds that visit for
+    // good, the tours plan the rest, and `verify` accepts it.
+    let planned_doc = json(&plan);
+    let configs: Vec<&Value> = planned_doc["prefix"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .chain(planned_doc["suffix"].as_array().unwrap())
+        .collect();
+    let visited = |q: &str| visits.iter().any(|v| v == &format!("G F {q}"));
+    let (step, robot) = (1..configs.len())
+        .find_map(|k| {
+            (0..6)
+                .find(|&i| visited(configs[k][i].as_str().unwrap()))
+                .map(|i| (k, i))
+        })
+        .expect("a robot on a visited cell");
+    let held = d.join("held.json");
+    let o = ltlteam(&[
+        "revise",
+        &m,
+        &s(&plan),
+        "--at",
+        &step.to_string(),
+        "--lose",
+        &format!("R{}", robot + 1),
+        "-q",
+        "-o",
+        &s(&held),
+    ]);
+    assert!(
+        matches!(o.status.code(), Some(0 | 3)),
+        "{}{}",
+        text(&o.stdout),
+        text(&o.stderr)
+    );
+    assert!(json(&held)["suffix"].is_array(), "{}", json(&held));
+    let v = ltlteam(&["verify", &m, &s(&held)]);
     assert_eq!(v.status.code(), Some(0), "{}", text(&v.stdout));
     // Blocking a cell the task visits forever: no continuation, said so.
     let o = ltlteam(&[

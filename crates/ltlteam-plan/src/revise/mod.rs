@@ -337,13 +337,44 @@ fn history_check(rev: &Revision<'_>, force: &InForce) -> Check {
     }
 }
 
+/// The task with the lost robots' atoms made constants or lower counts,
+/// as the automaton's way makes them ([`becomes`]), simplified and written
+/// in Spot's syntax: what is left for the robots that remain. `None` where
+/// an atom cannot be read so.
+fn held_by_lost(rev: &Revision<'_>, lost: &[bool]) -> Option<String> {
+    let mission = rev.mission;
+    let mut store = ltlteam_ltl::Store::new();
+    let root = mission.parse_task(&mut store).ok()?;
+    let mut unread = false;
+    let rewritten = store.map_bottom_up(root, |st, node, kids| {
+        let ltlteam_ltl::Node::Atom(a) = node else {
+            return st.rebuild(node, kids);
+        };
+        let name = st.atom_name(*a).to_owned();
+        let Ok(atom) = atoms::resolve(mission, &name) else {
+            unread = true;
+            return st.rebuild(node, kids);
+        };
+        match becomes(&name, &atom, mission, lost, &rev.current) {
+            Becomes::Same => st.rebuild(node, kids),
+            Becomes::Renamed(x) => st.atom(&x),
+            Becomes::Constant(v) => st.constant(v),
+        }
+    });
+    if unread {
+        return None;
+    }
+    let simplified = store.simplify(rewritten);
+    Some(store.print(simplified, ltlteam_ltl::Syntax::Spot))
+}
+
 /// A task of visits past an automaton whose parts keep no memory of the
 /// run (`G F a`, `G !a`, `F G a`, meetings; no once-visits, sequences or
 /// responses): after a history that kept its `G !` parts, what is left is
 /// the task itself, so the continuation is the changed mission's tours
 /// ([`crate::anytime::toured`]), checked with the history and widened to
-/// the whole team. `None` for every other task, and where a lost robot
-/// stands on a part of the task (the automaton's way).
+/// the whole team; a lost robot standing on a part of the task holds it
+/// ([`held_by_lost`]). `None` for every other task.
 fn toured_revision(
     rev: &Revision<'_>,
     options: &Options,
@@ -359,26 +390,15 @@ fn toured_revision(
     if !v.once.is_empty() || !v.chains.is_empty() || !v.responses.is_empty() {
         return None;
     }
-    // The same task read over the robots left (a lost robot the task
-    // names makes it another task: the automaton's way says so).
-    let changed = changed_mission(rev, &force);
-    let visits = crate::visits::shape::shape(&changed)?;
-    // A lost robot standing on a part of the task holds it for good, which
-    // the changed mission (without the lost robots) cannot say: the
-    // automaton's way.
-    let mission = rev.mission;
-    let mut parts = v
-        .forever
-        .iter()
-        .chain(&v.held)
-        .chain(v.meetings.iter().flatten());
-    let on_a_part = parts.any(|a| {
-        (0..mission.robots.len())
-            .any(|i| force.lost[i] && a.regions.contains(&rev.current[i].index()))
-    });
-    if on_a_part {
-        return None;
+    // The same task read over the robots left, the lost robots' atoms
+    // made constants or lower counts (a lost robot standing on a part of
+    // the task holds it for good; one the task names elsewhere breaks it).
+    let mut changed = changed_mission(rev, &force);
+    if force.lost.iter().any(|&l| l) {
+        changed.task = held_by_lost(rev, &force.lost)?;
+        changed.syntax = ltlteam_ltl::Dialect::Spot;
     }
+    let visits = crate::visits::shape::shape(&changed)?;
     let kept: Vec<usize> = (0..rev.mission.robots.len())
         .filter(|&i| !force.lost[i])
         .collect();
