@@ -593,6 +593,13 @@ fn a_task_of_visits_past_an_automaton_is_revised_by_tours() {
             .contains("'c5_5' never holds"),
         "{doc}"
     );
+    assert!(
+        doc["reason"]
+            .as_str()
+            .unwrap()
+            .ends_with("with c5_5 blocked"),
+        "{doc}"
+    );
 }
 
 #[test]

@@ -436,9 +436,35 @@ fn toured_revision(
                 lower_bound,
             },
         },
+        // On the map the changes leave: say which.
+        Outcome::Infeasible(why) => match changes_said(rev).as_slice() {
+            [] => Outcome::Infeasible(why),
+            said => Outcome::Infeasible(format!("{why}, with {}", said.join(", "))),
+        },
         other => other,
     };
     Some((outcome, stats, Method::Replan))
+}
+
+/// The revision's changes of the map and the team, as a sentence's parts
+/// (`c4 blocked`, `a-b closed`, `R2 lost in c7`), each once.
+fn changes_said(rev: &Revision<'_>) -> Vec<String> {
+    let m = rev.mission;
+    let env = &m.environment;
+    let name = |r: RegionId| env.regions[r.index()].name.as_str();
+    let mut changes: Vec<String> = Vec::new();
+    for d in &rev.changes {
+        let c = match &d.change {
+            Change::Block(q) => format!("{} blocked", name(*q)),
+            Change::BlockEdge(a, b) => format!("{}-{} closed", name(*a), name(*b)),
+            Change::Lose(r) => format!("{} lost in {}", m.robots[*r].name, name(rev.current[*r])),
+            Change::AtRegion(..) | Change::Task(_) => continue,
+        };
+        if !changes.contains(&c) {
+            changes.push(c);
+        }
+    }
+    changes
 }
 
 /// Revises a plan: the cheapest continuation from the team's state under
@@ -754,19 +780,7 @@ fn reach(m: &Mission, i: usize, from: RegionId, closed: &[bool]) -> Vec<bool> {
 fn cut_off(rev: &Revision<'_>, p: &Prepared, why: String) -> String {
     let m = rev.mission;
     let env = &m.environment;
-    let name = |r: RegionId| env.regions[r.index()].name.as_str();
-    let mut changes: Vec<String> = Vec::new();
-    for d in &rev.changes {
-        let c = match &d.change {
-            Change::Block(q) => format!("{} blocked", name(*q)),
-            Change::BlockEdge(a, b) => format!("{}-{} closed", name(*a), name(*b)),
-            Change::Lose(r) => format!("{} lost in {}", m.robots[*r].name, name(rev.current[*r])),
-            Change::AtRegion(..) | Change::Task(_) => continue,
-        };
-        if !changes.contains(&c) {
-            changes.push(c);
-        }
-    }
+    let changes = changes_said(rev);
     if changes.is_empty() {
         return why;
     }
