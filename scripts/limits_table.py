@@ -83,7 +83,7 @@ def main():
         ("time 10 s", ["--time-limit", "10"], None, 10.0, None),
         ("memory 256M", ["--memory-limit", "256M"], None, None, 256),
         ("memory 1G", ["--memory-limit", "1G"], None, None, 1024),
-        ("memory 4G", ["--memory-limit", "4G", "--time-limit", "120"], None, None, 4096),
+        ("memory 4G", ["--memory-limit", "4G", "--time-limit", "40"], None, None, 4096),
         ("states 10000", ["--max-states", "10000"], None, None, None),
         ("Ctrl-C after 2 s", [], 2.0, 2.0, None),
     ]

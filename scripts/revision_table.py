@@ -7,7 +7,9 @@ cell of the run after step 10 where a robot stands that no robot starts
 in, stands in at step 10 or ends in, and the task does not name) on both, and a robot lost on the
 visits (a lost robot of labelled goals leaves its goal unreachable: the
 task becomes infeasible). Each revision under the same time limit; the
-revised plan is verified (`ltlteam verify`).
+revised plan is verified (`ltlteam verify`); for a block, a fresh `plan`
+of the changed mission (the team starting where it stands, the cell
+forbidden) under the same limit gives the objective to compare with.
 
 usage: revision_table.py [--maps M,...] [--sizes N,...] [--seed S]
                          [--time-limit T] [--bin PATH] [--at K]
@@ -47,8 +49,8 @@ def main():
     args = ap.parse_args()
     tmp = tempfile.mkdtemp()
     print(f"seed {args.seed}, --time-limit {args.time_limit}, revised --at {args.at}")
-    print("| map | N | plan s | plan objective | change | exit | status | wall s | RSS MiB | objective | bound | doc KB | verify |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| map | N | plan s | plan objective | change | exit | status | wall s | RSS MiB | objective | bound | fresh plan | doc KB | verify |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for name in args.maps.split(","):
         for n, form in [(int(n), f) for n in args.sizes.split(",") for f in ("labeled", "visits")]:
             mission = os.path.join(tmp, f"{name}-{n}-{form}.yaml")
@@ -88,15 +90,41 @@ def main():
                 if not os.path.exists(out):
                     reason = (p.stderr.strip().splitlines() or [""])[0][:60]
                     print(f"| {name} | {n} {form} | {wall:.2f} | {doc['cost']['objective']} | {label} | {code} | "
-                          f"{reason} | {wall_r:.2f} | {rss_r // 1024} | | | | |", flush=True)
+                          f"{reason} | {wall_r:.2f} | {rss_r // 1024} | | | | | |", flush=True)
                     continue
                 r = json.load(open(out))
                 v = subprocess.run([args.bin, "verify", mission, out, "-q"], capture_output=True, text=True)
+                # A fresh plan of the changed mission, same limit: the team
+                # starting where it stands at step k, the blocked cell
+                # forbidden (`& G !cell`). (For a lost robot there is no
+                # mission that says it: left out.)
+                fresh = ""
+                if opts[0] == "--block":
+                    starts = {robots[i]: q for i, q in enumerate(configs[k])}
+                    lines = []
+                    for line in text.splitlines():
+                        m = re.match(r"  - \{name: (\S+), start: \S+\}", line)
+                        if m:
+                            line = f"  - {{name: {m.group(1)}, start: {starts[m.group(1)]}}}"
+                        elif line.startswith("task: "):
+                            body = line[len("task: "):].strip().strip('"')
+                            line = f'task: "({body}) & G !{opts[1]}"'
+                        lines.append(line)
+                    changed = os.path.join(tmp, f"{name}-{n}-{form}.changed.yaml")
+                    with open(changed, "w") as f:
+                        f.write("\n".join(lines) + "\n")
+                    fc, fw, _, fp = timed([args.bin, "plan", changed, "--time-limit", str(args.time_limit),
+                                           "-q", "--json"])
+                    try:
+                        fd = json.loads(fp.stdout)
+                        fresh = f"{(fd.get('cost') or {}).get('objective')} ({fw:.1f} s)"
+                    except json.JSONDecodeError:
+                        fresh = f"exit {fc}"
                 cost = (r.get("cost") or {}).get("objective")
                 ok = "-" if r.get("suffix") is None else ("yes" if v.returncode == 0 else "NO")
                 print(f"| {name} | {n} {form} | {wall:.2f} | {doc['cost']['objective']} | {label} | {code} | "
                       f"{r.get('status')} | {wall_r:.2f} | {rss_r // 1024} | {cost} | {r.get('lower_bound')} | "
-                      f"{os.path.getsize(out) // 1024} | {ok} |", flush=True)
+                      f"{fresh} | {os.path.getsize(out) // 1024} | {ok} |", flush=True)
 
 
 if __name__ == "__main__":

@@ -37,17 +37,29 @@ pub fn plan_with_progress(
         let v = facts.visits.as_ref().expect("a task of visits");
         return Ok(anytime::toured(mission, v, &options, clock, &why));
     }
-    // The limits hold while the task is translated too.
+    // The limits hold while the task is translated too; the reason is
+    // kept when it is seen (memory the translation held is freed by the
+    // time it has unwound).
     let limits = options.limits.clone();
+    let seen = std::sync::Arc::new(std::sync::Mutex::new(None::<String>));
+    let keep = seen.clone();
     let translated = ltlteam_automata::stop::with_stop(
-        move || limits.reached(0, 0).is_some(),
+        move || match limits.reached(0, 0) {
+            Some(reason) => {
+                keep.lock().expect("the reason").get_or_insert(reason);
+                true
+            }
+            None => false,
+        },
         || task_model(mission, options.automaton.clone()),
     );
     let model = match translated {
         Err(PlanError::Translate(ltlteam_automata::TranslateError::Stopped)) => {
-            let reason = options
-                .limits
-                .reached(0, 0)
+            let reason = seen
+                .lock()
+                .expect("the reason")
+                .take()
+                .or_else(|| options.limits.reached(0, 0))
                 .unwrap_or_else(|| "a limit was reached".into());
             let stats = Stats {
                 engine: options.engine,
