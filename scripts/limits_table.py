@@ -41,7 +41,7 @@ def fleet(path, n, seed, template):
     text = subprocess.run(
         [sys.executable, os.path.join(here, "general_mission.py"),
          os.path.join(here, "..", "examples", "movingai", "warehouse-10-20-10-2-1.map"),
-         str(n), str(seed), template],
+         str(n), str(seed), template, "--map-dir", os.path.dirname(path)],
         check=True, capture_output=True, text=True,
     ).stdout
     with open(path, "w") as f:
@@ -73,6 +73,7 @@ def main():
     ap.add_argument("--load", type=int, default=0, help="busy processes beside each run")
     ap.add_argument("--long", action="store_true", help="also --time-limit 60")
     ap.add_argument("--seed", type=int, default=17, help="the fleet missions' seed")
+    ap.add_argument("--fleets-only", action="store_true", help="only the fleet missions")
     args = ap.parse_args()
     tmp = tempfile.mkdtemp()
     missions = RUNGS + [slow_translation(os.path.join(tmp, "xor.yaml"))]
@@ -94,7 +95,7 @@ def main():
         print(f"busy processes beside each run: {args.load}")
         print("| mission | engine | limit | exit | status | wall s | wall / asked | peak RSS MiB | RSS / asked | stored states | reason |")
         print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-        runs = [(m, e, l) for m in missions for e in ["astar", "dijkstra"] for l in limits]
+        runs = [] if args.fleets_only else [(m, e, l) for m in missions for e in ["astar", "dijkstra"] for l in limits]
         runs += [(m, "astar", l) for m in fleets for l in limits if l[0].startswith(("time", "Ctrl"))]
         for m, engine, (label, opts, intr, secs, mib) in runs:
             name = os.path.basename(m)

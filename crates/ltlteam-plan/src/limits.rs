@@ -82,6 +82,23 @@ impl Limits {
         self
     }
 
+    /// The reason to stop by the clock or an interruption, if any: the
+    /// cheap part of [`Limits::reached`], for loops whose steps are slow
+    /// (a large team's heuristic) to check between its full checks.
+    pub fn due(&self) -> Option<String> {
+        if self.deadline.is_some_and(|d| Instant::now() >= d) {
+            return Some("the time limit was reached (--time-limit)".into());
+        }
+        if self
+            .cancel
+            .as_ref()
+            .is_some_and(|c| c.load(Ordering::Relaxed))
+        {
+            return Some("the run was interrupted".into());
+        }
+        None
+    }
+
     /// The reason to stop, if any.
     pub fn reached(&self, states: usize, bytes: u64) -> Option<String> {
         if let Some(m) = self.max_states {

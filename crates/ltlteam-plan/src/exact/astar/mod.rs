@@ -557,6 +557,15 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
                 }
             }
             pops += 1;
+            // The clock between the full checks: a large team's pop can
+            // take a millisecond.
+            if pops % 64 == 0 {
+                if let Some(reason) = limits.due() {
+                    let bound = self.open_bound(Some(q));
+                    let best = self.incumbent.map(|i| self.lasso(i));
+                    return Searched::Stopped(best, bound, reason);
+                }
+            }
             if pops % 4096 == 1 || self.table.nodes.len() > state_cap {
                 let figures = self.figures();
                 progress(Progress {
