@@ -41,7 +41,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 import ltlteam
 
-from .geometry import Workspace
+from .geometry import Workspace, distance_to_segment
 
 # How long a robot is seen out of place before the plan is revised.
 DISPLACED_AFTER = 0.5
@@ -133,6 +133,7 @@ class Executor(Node):
         # the smallest distance between two robots' poses.
         self.wrong_facets: List[dict] = []
         self.min_distance = math.inf
+        self.ticks = 0
         self.halted = False
         names = mission.robots
         self.cmd_pub = (
@@ -284,6 +285,12 @@ class Executor(Node):
         p = self._controlled(r)
         if self.workspace.has_polygons():
             return self.workspace.region_of(p, hint=[r.region] + ([r.target] if r.target else []))
+        # On its way between its two points (it drives straight): in
+        # neither, and not out of place; else the nearest point.
+        a = self.workspace.point(r.region)
+        b = self.workspace.point(r.target) if r.target else a
+        if distance_to_segment(p, a, b) <= self.tolerance:
+            return None if math.dist(p, a) > self.tolerance else r.region
         q = self.workspace.region_of(p)
         return q if math.dist(p, self.workspace.point(q)) <= self.tolerance else None
 
@@ -337,9 +344,13 @@ class Executor(Node):
                 last = self.wrong_facets[-1]
                 last["depth"] = max(last["depth"], depth)
             r.outside = not inside
-        for a in range(len(points)):
-            for b in range(a + 1, len(points)):
-                self.min_distance = min(self.min_distance, math.dist(points[a], points[b]))
+        # Every tick for a small team, twice a second for a large one
+        # (all pairs).
+        self.ticks += 1
+        if len(points) <= 64 or self.ticks % 25 == 0:
+            for a in range(len(points)):
+                for b in range(a + 1, len(points)):
+                    self.min_distance = min(self.min_distance, math.dist(points[a], points[b]))
 
     def _steer(self, r: RobotState) -> None:
         """Velocity mode: the robot's command from the controller of its

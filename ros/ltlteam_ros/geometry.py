@@ -13,7 +13,7 @@ if TYPE_CHECKING:
 Point = Tuple[float, float]
 
 
-def _distance_to_segment(p: Point, a: Point, b: Point) -> float:
+def distance_to_segment(p: Point, a: Point, b: Point) -> float:
     (px, py), (ax, ay), (bx, by) = p, a, b
     dx, dy = bx - ax, by - ay
     length = dx * dx + dy * dy
@@ -23,7 +23,7 @@ def _distance_to_segment(p: Point, a: Point, b: Point) -> float:
 
 def _distance_to_boundary(p: Point, poly: Sequence[Sequence[float]]) -> float:
     n = len(poly)
-    return min(_distance_to_segment(p, tuple(poly[i]), tuple(poly[(i + 1) % n])) for i in range(n))
+    return min(distance_to_segment(p, tuple(poly[i]), tuple(poly[(i + 1) % n])) for i in range(n))
 
 
 class Workspace:
