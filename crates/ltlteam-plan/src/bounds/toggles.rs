@@ -6,12 +6,14 @@
 //! For presence atoms (some robot in one of the atom's regions) over
 //! pairwise disjoint regions, a move makes at most one of them true (the
 //! region it enters) and at most one false (the region it leaves), so a
-//! cycle that must switch `k` of them makes at least `k` moves, each
-//! costing at least the cheapest move of any class. With `G F b & G !(a &
-//! b) & G F a` and robots standing on `a` and `b`, the bound at the start
-//! (robots independent, resting on a cycle's atoms for free) is 0, and
-//! this one 2 moves; the start bound takes the larger of the two (not
-//! their sum: a robot walking between the atoms pays both at once).
+//! cycle that must switch `k` of them makes at least `k` moves, and `2k`
+//! when no region of one is next to a region of another; each costs at
+//! least the cheapest move of any class. With `G F b & G !(a & b) & G F
+//! a` and robots standing on `a` and `b`, the bound at the start (robots
+//! independent, resting on a cycle's atoms for free) is 0, and this one 2
+//! moves (4 when `a` and `b` are not next to each other); the start bound
+//! takes the larger of the two (not their sum: a robot walking between
+//! the atoms pays both at once).
 
 use crate::model::atoms::{Atom, Who};
 use ltlteam_automata::Buchi;
@@ -69,11 +71,42 @@ pub(crate) fn switched(ba: &Buchi, atoms: &[Atom]) -> Vec<usize> {
     out
 }
 
+/// The least number of moves in a round of any team run's cycle that
+/// switches the atoms `switched`: each must rise (a move into one of its
+/// regions) and fall (a move out of one) in every round, and one move
+/// serves two of these only when it goes from a region of one switched
+/// atom straight into a region of another. Atoms with no region next to
+/// another's take two moves each; the others' two events share moves at
+/// best in pairs, one move each.
+fn switch_moves(mission: &Mission, atoms: &[Atom], switched: &[usize]) -> u64 {
+    let regions = mission.environment.regions.len();
+    let mut owner = vec![usize::MAX; regions];
+    for &p in switched {
+        for &r in &atoms[p].regions {
+            owner[r] = p;
+        }
+    }
+    let beside_another = |p: usize| {
+        atoms[p].regions.iter().any(|&r| {
+            mission.classes.iter().any(|c| {
+                c.adjacency[r]
+                    .iter()
+                    .any(|&(t, _)| owner[t.index()] != usize::MAX && owner[t.index()] != p)
+            })
+        })
+    };
+    switched
+        .iter()
+        .map(|&p| if beside_another(p) { 1 } else { 2 })
+        .sum()
+}
+
 /// The least cost (thousandths) of a round of any team run's cycle: the
-/// switched atoms' count times the cheapest move of any class; 0 when
-/// none must switch.
+/// moves the switched atoms take ([`switch_moves`]) times the cheapest
+/// move of any class; 0 when none must switch.
 pub(crate) fn cycle_bound(mission: &Mission, ba: &Buchi, atoms: &[Atom]) -> u64 {
-    let k = switched(ba, atoms).len() as u64;
+    let switched = switched(ba, atoms);
+    let k = switch_moves(mission, atoms, &switched);
     if k == 0 {
         return 0;
     }
@@ -102,6 +135,11 @@ mod tests {
             .map(|p| model.automaton.atoms[p].as_str())
             .collect();
         assert_eq!(names, ["c", "e"]);
+        // `c` and `e` are not next to each other: four moves a round.
+        assert_eq!(cycle_bound(&m, &model.automaton, &model.atoms), 4000);
+        // Next to each other, a move from one into the other serves both.
+        let m = crate::testing::five("G F c & G F d & G !(c & d)");
+        let model = task_model(&m, None).expect("a model");
         assert_eq!(cycle_bound(&m, &model.automaton, &model.atoms), 2000);
         // Visits alone switch nothing: robots may rest on every one.
         let m = crate::testing::five("G F c & G F e");

@@ -196,7 +196,8 @@ pub(crate) fn guided(
     accept: &mut dyn FnMut(&Walk) -> bool,
     found: &mut dyn FnMut(&Walk),
 ) {
-    let guide = Guide { router, ba };
+    let near = near_atoms(router.mission, router.atoms);
+    let guide = Guide { router, ba, near };
     let start = router.starts.clone();
     let starts: Vec<usize> = ba
         .targets(ba.initial, guide.letter(&start))
@@ -211,11 +212,18 @@ pub(crate) fn guided(
             break;
         }
         after += usize::from(best.is_some());
-        // Without parking robots ahead on what the next state's self-loop
-        // demands, then with.
+        // With robots next to what a step of one move demands, then
+        // parking robots ahead on what the next state's self-loop
+        // demands, then neither.
         let walked = guide
-            .walk(&lasso, false)
-            .or_else(|| guide.walk(&lasso, true));
+            .walk(&lasso, false, true)
+            .or_else(|| guide.walk(&lasso, true, false))
+            .or_else(|| {
+                guide
+                    .one_move_after(&lasso)
+                    .then(|| guide.walk(&lasso, false, false))
+                    .flatten()
+            });
         let Some(mut walk) = walked else {
             continue;
         };
@@ -231,10 +239,68 @@ pub(crate) fn guided(
     }
 }
 
+/// The atoms of the task followed by, for each, the atom "a robot of its
+/// own within one move of its regions" (its regions and their neighbours,
+/// at [`Near::around`]) and "... on a neighbour, off its regions" (at
+/// [`Near::beside`]): what a step before a step of one move asks for, so
+/// that the one move can make the next label true. Empty past 64 bits.
+struct Near {
+    atoms: Vec<crate::model::atoms::Atom>,
+    /// The task's atom count: the first bit of the atoms "around".
+    around: usize,
+}
+
+impl Near {
+    /// The first bit of the atoms "beside".
+    fn beside(&self) -> usize {
+        2 * self.around
+    }
+}
+
+fn near_atoms(mission: &ltlteam_env::Mission, atoms: &[crate::model::atoms::Atom]) -> Near {
+    let n = atoms.len();
+    if 3 * n > 64 || atoms.iter().any(|a| a.is_compound()) {
+        return Near {
+            atoms: Vec::new(),
+            around: n,
+        };
+    }
+    let regions = mission.environment.regions.len();
+    let mut out = atoms.to_vec();
+    let spread = |a: &crate::model::atoms::Atom, own: bool| {
+        let mut inside = vec![false; regions];
+        for &r in &a.regions {
+            inside[r] = true;
+        }
+        let mut near = inside.clone();
+        for class in &mission.classes {
+            for &r in &a.regions {
+                for &(t, _) in &class.adjacency[r] {
+                    near[t.index()] = true;
+                }
+            }
+        }
+        let regions: Vec<usize> = (0..regions)
+            .filter(|&r| near[r] && (own || !inside[r]))
+            .collect();
+        crate::model::atoms::Atom {
+            regions,
+            ..a.clone()
+        }
+    };
+    out.extend(atoms.iter().map(|a| spread(a, true)));
+    out.extend(atoms.iter().map(|a| spread(a, false)));
+    Near {
+        atoms: out,
+        around: n,
+    }
+}
+
 /// The automaton and the router that walk its lassos.
 struct Guide<'r, 'c, 's> {
     router: &'r Router<'c, 's>,
     ba: &'r Buchi,
+    near: Near,
 }
 
 impl Guide<'_, '_, '_> {
@@ -353,8 +419,52 @@ impl Guide<'_, '_, '_> {
         transit.is_some_and(|t| router.spec.block_atoms[router.robot_block[i]][r] & t.neg != 0)
     }
 
+    /// Whether some step of the lasso is followed by a step of one move
+    /// (a state whose self-loops all demand atoms, or none).
+    fn one_move_after(&self, lasso: &Lasso) -> bool {
+        !self.near.atoms.is_empty()
+            && lasso
+                .prefix
+                .iter()
+                .chain(&lasso.cycle)
+                .any(|s| self.transit(s.from, 0).is_none())
+    }
+
+    /// What a step to `target` also asks for when the next step, from
+    /// state `next_from` to `next_label`, is of one move: for each atom
+    /// the next label demands and `target` does not, a robot of its own
+    /// within one move of it (beside it when `target` negates it). Bits
+    /// of [`Near`]'s atoms; empty when the next state has a self-loop
+    /// that demands nothing.
+    fn lookahead(&self, target: Cube, next_from: usize, next_label: Cube) -> Cube {
+        let none = Cube { pos: 0, neg: 0 };
+        if self.near.atoms.is_empty() || self.transit(next_from, 0).is_some() {
+            return none;
+        }
+        let n = self.near.around;
+        let mut pos = 0u64;
+        let mut bits = next_label.pos & !target.pos;
+        while bits != 0 {
+            let p = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            pos |= if target.neg >> p & 1 == 1 {
+                1u64 << (self.near.beside() + p)
+            } else {
+                1u64 << (n + p)
+            };
+        }
+        Cube { pos, neg: 0 }
+    }
+
     /// The lasso as a walk of the team, or `None` when a step finds no way.
-    fn walk(&self, lasso: &Lasso, ahead: bool) -> Option<Walk> {
+    /// `ahead`: robots park ahead on the next state's self-loop's demands;
+    /// `near`: before a step of one move, robots stand next to what it
+    /// demands ([`Guide::lookahead`]).
+    fn walk(&self, lasso: &Lasso, ahead: bool, near: bool) -> Option<Walk> {
+        let look = |target: Cube, next: Option<(usize, Cube)>| match next {
+            Some((from, label)) if near => self.lookahead(target, from, label),
+            _ => Cube { pos: 0, neg: 0 },
+        };
         let ahead = |label: Cube, to: usize| {
             if ahead {
                 self.ahead(label, to)
@@ -365,13 +475,24 @@ impl Guide<'_, '_, '_> {
         let router = self.router;
         let close = lasso.cycle.last()?;
         let mut configs = vec![router.starts.clone()];
-        for (k, step) in lasso.prefix.iter().enumerate() {
-            let target = if k + 1 == lasso.prefix.len() {
-                step.label.and(close.label)?
+        // The target of prefix step k (the last one also makes the cycle's
+        // last label true).
+        let prefix_target = |k: usize| -> Option<Cube> {
+            let step = lasso.prefix[k];
+            if k + 1 == lasso.prefix.len() {
+                step.label.and(close.label)
             } else {
-                step.label
+                Some(step.label)
+            }
+        };
+        for (k, step) in lasso.prefix.iter().enumerate() {
+            let target = ahead(prefix_target(k)?, step.to);
+            let next = if k + 1 < lasso.prefix.len() {
+                Some((lasso.prefix[k + 1].from, prefix_target(k + 1)?))
+            } else {
+                lasso.cycle.first().map(|s| (s.from, s.label))
             };
-            let ys = self.step(configs.last()?, step.from, ahead(target, step.to))?;
+            let ys = self.step(configs.last()?, step.from, target, look(target, next))?;
             configs.extend(ys);
         }
         let anchor = configs.last()?.clone();
@@ -380,8 +501,11 @@ impl Guide<'_, '_, '_> {
         }
         let mut cycle = vec![anchor.clone()];
         let (_, rest) = lasso.cycle.split_last()?;
-        for step in rest {
-            let ys = self.step(cycle.last()?, step.from, ahead(step.label, step.to))?;
+        for (j, step) in rest.iter().enumerate() {
+            let target = ahead(step.label, step.to);
+            // (The last step routes back to the anchor: no look ahead.)
+            let next = rest.get(j + 1).map(|s| (s.from, s.label));
+            let ys = self.step(cycle.last()?, step.from, target, look(target, next))?;
             cycle.extend(ys);
         }
         let back = if cycle.last() == Some(&anchor) {
@@ -394,6 +518,15 @@ impl Guide<'_, '_, '_> {
         }
         cycle.extend(back);
         cycle.pop();
+        // The same word in its cheapest shape: a prefix that ends as the
+        // cycle does gives up its last configurations (`X` steps often
+        // reach the anchor one move after the cycle's last).
+        let mut prefix = configs;
+        prefix.pop();
+        crate::exact::teamrun::normalize(&mut prefix, &mut cycle);
+        prefix.push(cycle[0].clone());
+        let configs = prefix;
+        let anchor = cycle[0].clone();
         let n = anchor.len();
         let spec = router.spec;
         let class = |i: usize| router.mission.robots[i].class.index();
@@ -416,8 +549,31 @@ impl Guide<'_, '_, '_> {
     }
 
     /// The configurations after `x` (in state `from`) up to one that makes
-    /// `target` true, every one before it holding a self-loop of `from`.
-    fn step(&self, x: &[u16], from: usize, target: Cube) -> Option<Vec<Vec<u16>>> {
+    /// `target` true, every one before it holding a self-loop of `from`;
+    /// the team parked on `extra`'s demands too when it can be (bits of
+    /// [`Near`]'s atoms), else without them.
+    fn step(&self, x: &[u16], from: usize, target: Cube, extra: Cube) -> Option<Vec<Vec<u16>>> {
+        if extra.pos != 0 {
+            let asked = Cube {
+                pos: target.pos | extra.pos,
+                neg: target.neg,
+            };
+            if let Some(ys) = self.step_to(x, from, target, asked) {
+                return Some(ys);
+            }
+        }
+        self.step_to(x, from, target, target)
+    }
+
+    /// [`Guide::step`] with the team parked on `parked_on` (`target` and the
+    /// atoms of [`Near`] beyond it).
+    fn step_to(
+        &self,
+        x: &[u16],
+        from: usize,
+        target: Cube,
+        parked_on: Cube,
+    ) -> Option<Vec<Vec<u16>>> {
         let router = self.router;
         let mission = router.mission;
         let n = x.len();
@@ -435,7 +591,12 @@ impl Guide<'_, '_, '_> {
         }
         let allowed = self.passable(x, transit, &|i, r| asked[i].contains(&r))?;
         let parked = router.at(x.to_vec(), allowed);
-        let (routed, goal, _) = parked.park_on(target, &[], None, &mut |_| {})?;
+        let parked = if parked_on == target {
+            parked
+        } else {
+            parked.with_atoms(&self.near.atoms)
+        };
+        let (routed, goal, _) = parked.park_on(parked_on, &[], None, &mut |_| {})?;
         if parked.stopped() {
             return None;
         }
@@ -550,6 +711,7 @@ mod tests {
         let guide = Guide {
             router: &router,
             ba,
+            near: near_atoms(&m, &model.atoms),
         };
         let starts: Vec<usize> = ba
             .targets(ba.initial, guide.letter(&router.starts))
@@ -589,6 +751,53 @@ mod tests {
     }
 
     #[test]
+    fn before_a_step_of_one_move_a_robot_stands_next_to_what_it_demands() {
+        // When `a` holds, `b` (or the far `c`) must hold at the next step,
+        // and never both `a` and `b`: a robot beside `b` as the other
+        // enters `a` lets the cycle swing between them, with nobody sent
+        // to `c`.
+        let task = "G F c2_1 & G F c5_1 & G !(c2_1 & c5_1) & G (c2_1 -> X (c5_1 | c7_2))";
+        let m = crate::testing::grid((8, 3), &[(0, 0), (7, 0), (0, 2)], false, task, "1");
+        let model = task_model(&m, None).expect("a model");
+        let ba = &model.automaton;
+        let spec = model.team(&m);
+        let router = Router::new(&m, &spec, ba, &model.atoms, &Default::default());
+        let guide = Guide {
+            router: &router,
+            ba,
+            near: near_atoms(&m, &model.atoms),
+        };
+        let starts: Vec<usize> = ba
+            .targets(ba.initial, guide.letter(&router.starts))
+            .into_iter()
+            .map(|s| s as usize)
+            .collect();
+        let alpha = m.objective.suffix_weight;
+        let verified = |w: &Walk| crate::check::verify_plan(&m, None, &w.plan(alpha), true).is_ok();
+        let cost = |w: &Walk| w.prefix_cost * 1000 + alpha * w.cycle_cost;
+        // Without looking ahead, the cheapest verified walk.
+        let before = lassos(ba, &starts)
+            .iter()
+            .flat_map(|l| [guide.walk(l, false, false), guide.walk(l, true, false)])
+            .flatten()
+            .filter(|w| verified(w))
+            .map(|w| cost(&w))
+            .min()
+            .expect("a walk without looking ahead");
+        let mut found = Vec::new();
+        guided(&router, ba, &mut |w: &Walk| verified(w), &mut |w| {
+            found.push(w.clone())
+        });
+        let w = found.last().expect("a verified walk");
+        assert!(cost(w) < before, "{} against {before}", cost(w));
+        let c = m.environment.region("c7_2").expect("c7_2").index() as u16;
+        assert!(w.cycle.iter().all(|x| !x.contains(&c)), "nobody holds c");
+        // Two robots swing, a move each way: four moves a round.
+        assert_eq!(w.cycle.len(), 2);
+        assert_eq!(w.cycle_cost, 4000);
+    }
+
+    #[test]
     fn a_robot_enters_a_region_the_way_forbids_at_the_last_move() {
         // `!d U (d & ...)`-like steps: robot 0 walks a -> d while the way
         // forbids d; it reaches d at the second move but the route lasts
@@ -606,6 +815,7 @@ mod tests {
         let guide = Guide {
             router: &router,
             ba: &model.automaton,
+            near: near_atoms(&m, &model.atoms),
         };
         let d = m.environment.region("d").expect("d").index() as u16;
         let bit = model

@@ -199,6 +199,28 @@ impl<'c, 's> Router<'c, 's> {
         }
     }
 
+    /// The same routing reading the labels' bits as the atoms `atoms` (the
+    /// task's, then atoms of the caller's own beyond them).
+    pub(crate) fn with_atoms<'x>(self, atoms: &'x [Atom]) -> Router<'x, 's>
+    where
+        'c: 'x,
+    {
+        Router {
+            mission: self.mission,
+            spec: self.spec,
+            atoms,
+            allowed: self.allowed,
+            starts: self.starts,
+            robot_block: self.robot_block,
+            labels: Vec::new(),
+            metrics: self.metrics,
+            metric_of: self.metric_of,
+            may_stay: self.may_stay,
+            limits: self.limits,
+            lns_share: self.lns_share,
+        }
+    }
+
     /// Whether a limit of the run was reached.
     pub(crate) fn stopped(&self) -> bool {
         self.limits.reached(0, 0).is_some()
