@@ -46,6 +46,12 @@ fn cell(x: usize, y: usize) -> String {
 /// An open `k` × `k` grid, `n` robots on random cells, the template `t`
 /// over random cells (none on a start), the zone one random cell.
 fn mission(k: usize, n: usize, t: usize, seed: u64) -> Mission {
+    mission_of(k, n, TEMPLATES[t], seed, 1000)
+}
+
+/// [`mission`] of the template `template`, with the suffix weight `alpha`
+/// (thousandths).
+fn mission_of(k: usize, n: usize, template: &str, seed: u64, alpha: u64) -> Mission {
     let mut rng = Rng(seed);
     let mut cells: Vec<(usize, usize)> = (0..k * k).map(|c| (c % k, c / k)).collect();
     rng.shuffle(&mut cells);
@@ -54,7 +60,7 @@ fn mission(k: usize, n: usize, t: usize, seed: u64) -> Mission {
     let marks: Vec<String> = cells[n..n + 5].iter().map(|&c| name(c)).collect();
     let zone = name(cells[n + 5]);
     let pair = format!("[{}, {}]", marks[3], marks[4]);
-    let mut task = TEMPLATES[t].to_owned();
+    let mut task = template.to_owned();
     for (key, m) in ["{a}", "{b}", "{c}", "{d}", "{e}"].iter().zip(&marks) {
         task = task.replace(key, m);
     }
@@ -80,6 +86,10 @@ fn mission(k: usize, n: usize, t: usize, seed: u64) -> Mission {
         "environment:\n  regions: [{}]\n  edges: [{}]\n  groups:\n    zone: [{zone}]\n    pair: {pair}\nrobots:\n{robots}task: \"{task}\"\n",
         regions.join(", "),
         edges.join(", ")
+    );
+    let text = format!(
+        "{text}objective: {{suffix_weight: {}}}\n",
+        alpha as f64 / 1000.0
     );
     parse_mission(&text).expect("a mission")
 }
@@ -148,6 +158,41 @@ fn small_plans_are_verified_and_never_below_the_team_run_optimum() {
         planned * 10 >= feasible * 7,
         "{planned} of {feasible} planned"
     );
+}
+
+/// Tasks whose cycle must switch atoms (`bounds/toggles.rs`): each must be
+/// entered and left again in every round.
+const SWITCHING: [&str; 4] = [
+    "G F {a} & G F {b} & G !({a} & {b})",
+    "G F {a} & G F {b} & G !({a} & {b}) & G ({a} -> X ({b} | {c}))",
+    "G ({a} -> X !{a}) & G F {a} & G F {b}",
+    "G F {a} & G F {b} & G F {c} & G !({a} & {b}) & G !({b} & {c}) & G !({a} & {c})",
+];
+
+#[test]
+fn the_bound_of_switched_atoms_never_passes_the_team_run_optimum() {
+    let (mut checked, mut tight) = (0, 0);
+    for (t, template) in SWITCHING.iter().enumerate() {
+        for seed in 0..10u64 {
+            for alpha in [500, 1000, 2000] {
+                let n = 1 + (seed % 3) as usize;
+                let m = mission_of(3, n, template, 97 * t as u64 + seed, alpha);
+                let Some(o) = reference(&m) else { continue };
+                let b = ltlteam_plan::start_lower_bound(&m, None)
+                    .unwrap()
+                    .expect("a bound");
+                assert!(
+                    b <= o,
+                    "{}, {n} robots, alpha {alpha}: bound {b} above the optimum {o}",
+                    m.task
+                );
+                checked += 1;
+                tight += usize::from(b == o);
+            }
+        }
+    }
+    eprintln!("{checked} bounds checked, {tight} tight");
+    assert!(checked >= 60, "{checked} feasible missions");
 }
 
 #[test]

@@ -119,6 +119,94 @@ pub(crate) fn cycle_bound(mission: &Mission, ba: &Buchi, atoms: &[Atom]) -> u64 
     k * cheapest
 }
 
+/// A bound (millionths) on the objective of every team run from the
+/// start, when its cycle must switch atoms: the cycle's moves
+/// ([`cycle_bound`]) together with the walks that bring robots to the
+/// switched atoms.
+///
+/// In every round some robot stands on each switched atom. When distinct
+/// robots `i` stand on them, robot `i` enters the cycle at `c_i`: its
+/// prefix costs at least `x_i = d(s_i, c_i)` and its share of the cycle
+/// `2 y_i` with `y_i = d(c_i, a_i)`, and `x_i + y_i >= d(s_i, a_i)`. With
+/// `A` the cheapest assignment of distinct robots to the atoms, `X + Y >=
+/// A`, and the objective `1000 X + alpha max(T, 2 Y)` is least at `Y =
+/// T / 2`: at least `1000 A + (alpha - 500) T` for `alpha >= 500` (a
+/// longer walk inside the cycle costs more than it saves). When one
+/// robot stands on two of them, its round alone passes both: at least
+/// twice their distance. The bound is the smaller of the two cases, and
+/// never below `alpha T`.
+pub(crate) fn lasso_bound(mission: &Mission, ba: &Buchi, atoms: &[Atom], alpha: u64) -> u128 {
+    use crate::model::assignment::{assignment, INF};
+    use crate::model::distances::{Distances, UNREACHABLE};
+    let t = cycle_bound(mission, ba, atoms) as u128;
+    let alpha = alpha as u128;
+    let base = alpha * t;
+    let switched = switched(ba, atoms);
+    if switched.is_empty() || alpha < 500 {
+        return base;
+    }
+    let regions = mission.environment.regions.len();
+    // Per class, the distance to each switched atom's regions.
+    let fields: Vec<Vec<Box<[u32]>>> = mission
+        .classes
+        .iter()
+        .map(|c| {
+            let d = Distances::with_adjacency(&c.adjacency, vec![true; regions]);
+            switched
+                .iter()
+                .map(|&p| d.field(&atoms[p].regions))
+                .collect()
+        })
+        .collect();
+    let finite = |d: u32| (d != UNREACHABLE).then_some(d as u128);
+    // Distinct robots on the atoms.
+    let cost: Vec<Vec<u64>> = (0..switched.len())
+        .map(|k| {
+            mission
+                .robots
+                .iter()
+                .map(|r| {
+                    finite(fields[r.class.index()][k][r.start.index()]).map_or(INF, |d| d as u64)
+                })
+                .collect()
+        })
+        .collect();
+    let distinct = (switched.len() <= mission.robots.len())
+        .then(|| assignment(&cost))
+        .flatten()
+        .map(|chosen| {
+            let a: u128 = chosen
+                .iter()
+                .enumerate()
+                .map(|(k, &i)| cost[k][i] as u128)
+                .sum();
+            (1000 * a + (alpha - 500) * t).max(base)
+        });
+    // One robot on two of them.
+    let mut apart: Option<u128> = None;
+    for k in 0..switched.len() {
+        for (l, &q) in switched.iter().enumerate() {
+            if l == k {
+                continue;
+            }
+            for f in &fields {
+                for &r in &atoms[q].regions {
+                    if let Some(d) = finite(f[k][r]) {
+                        apart = Some(apart.map_or(d, |a| a.min(d)));
+                    }
+                }
+            }
+        }
+    }
+    let shared = apart.map(|d| alpha * t.max(2 * d));
+    match (distinct, shared) {
+        (Some(a), Some(b)) => a.min(b),
+        (Some(a), None) => a,
+        (None, Some(b)) => b,
+        (None, None) => base,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -141,6 +229,20 @@ mod tests {
         let m = crate::testing::five("G F c & G F d & G !(c & d)");
         let model = task_model(&m, None).expect("a model");
         assert_eq!(cycle_bound(&m, &model.automaton, &model.atoms), 2000);
+        // Robots at `a`, `b`, `c`: R3 on `c` swinging to `e` and back
+        // costs 4 a round (one robot on both: twice their distance); R2
+        // walking to `e` (3) beside R3 costs 3 + (4 - 2) at least.
+        let m = crate::testing::five("G F c & G F e & G !(c & e)");
+        let model = task_model(&m, None).expect("a model");
+        assert_eq!(
+            lasso_bound(&m, &model.automaton, &model.atoms, 1000),
+            4_000_000
+        );
+        // Weighted below a half, the cycle's moves alone.
+        assert_eq!(
+            lasso_bound(&m, &model.automaton, &model.atoms, 400),
+            400 * 4000
+        );
         // Visits alone switch nothing: robots may rest on every one.
         let m = crate::testing::five("G F c & G F e");
         let model = task_model(&m, None).expect("a model");

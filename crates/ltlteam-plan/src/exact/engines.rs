@@ -59,8 +59,13 @@ pub(crate) fn start_bound_within(
     // (`bounds::toggles`), which the relaxation (robots resting on a
     // cycle's atoms for free) may miss. (Not added to the relaxation's
     // bound: a robot walking between the atoms makes both at once.)
-    let cycle = crate::bounds::toggles::cycle_bound(mission, ba, &model.atoms);
-    Some(best.max(alpha as u128 * cycle as u128))
+    // With the walks to the switched atoms (`toggles::lasso_bound`).
+    Some(best.max(crate::bounds::toggles::lasso_bound(
+        mission,
+        ba,
+        &model.atoms,
+        alpha,
+    )))
 }
 
 /// The relaxation's bound at the start under the suffix weight `alpha`:
