@@ -195,6 +195,42 @@ fn the_bound_of_switched_atoms_never_passes_the_team_run_optimum() {
     assert!(checked >= 60, "{checked} feasible missions");
 }
 
+/// Tasks with demands before their cycle (`bounds/staged.rs`): the
+/// paper's pattern and others like it.
+const STAGED: [&str; 5] = [
+    "F ({a} & {b} & G F ({c} & {d} & F ({e} & {d})))",
+    "F ({a} & G F {b} & G F {c})",
+    "F ({a} & F ({b} & G F ({c} & {d})))",
+    "F (R1@{a} & G F ({b} & {c}))",
+    "F ({a} & {b}) & G F {c} & G !zone",
+];
+
+#[test]
+fn the_staged_bound_never_passes_the_team_run_optimum() {
+    let (mut checked, mut tight) = (0, 0);
+    for (t, template) in STAGED.iter().enumerate() {
+        for seed in 0..8u64 {
+            for alpha in [500, 1000, 2000] {
+                let n = 1 + (seed % 3) as usize;
+                let m = mission_of(3, n, template, 31 * t as u64 + seed, alpha);
+                let Some(o) = reference(&m) else { continue };
+                let b = ltlteam_plan::start_lower_bound(&m, None)
+                    .unwrap()
+                    .expect("a bound");
+                assert!(
+                    b <= o,
+                    "{}, {n} robots, alpha {alpha}: bound {b} above the optimum {o}",
+                    m.task
+                );
+                checked += 1;
+                tight += usize::from(b == o);
+            }
+        }
+    }
+    eprintln!("{checked} bounds checked, {tight} tight");
+    assert!(checked >= 60, "{checked} feasible missions");
+}
+
 #[test]
 fn every_template_is_planned_for_forty_robots_and_given_out() {
     for t in 0..TEMPLATES.len() {

@@ -101,6 +101,29 @@ fn switch_moves(mission: &Mission, atoms: &[Atom], switched: &[usize]) -> u64 {
         .sum()
 }
 
+/// The atoms every accepting cycle makes true at some point, over pairwise
+/// disjoint regions: the switched ones ([`switched`]), then the others
+/// (presence atoms of anyone, a robot or a class; the first of two that
+/// overlap kept).
+fn visited(ba: &Buchi, atoms: &[Atom]) -> Vec<usize> {
+    let mut out = switched(ba, atoms);
+    let mut taken: Vec<usize> = out.iter().flat_map(|&p| atoms[p].regions.clone()).collect();
+    for (p, atom) in atoms.iter().enumerate() {
+        if out.contains(&p)
+            || atom.at_least != 1
+            || atom.is_compound()
+            || atom.regions.iter().any(|r| taken.contains(r))
+        {
+            continue;
+        }
+        if !cycle_keeping(ba, p, false) {
+            taken.extend(&atom.regions);
+            out.push(p);
+        }
+    }
+    out
+}
+
 /// The least cost (thousandths) of a round of any team run's cycle: the
 /// moves the switched atoms take ([`switch_moves`]) times the cheapest
 /// move of any class; 0 when none must switch.
@@ -124,27 +147,44 @@ pub(crate) fn cycle_bound(mission: &Mission, ba: &Buchi, atoms: &[Atom]) -> u64 
 /// ([`cycle_bound`]) together with the walks that bring robots to the
 /// switched atoms.
 ///
-/// In every round some robot stands on each switched atom. When distinct
-/// robots `i` stand on them, robot `i` enters the cycle at `c_i`: its
+/// In every round some robot stands on each switched atom, and on each
+/// atom every cycle visits ([`visited`]). When distinct robots `i` stand
+/// on them, robot `i` enters the cycle at `c_i`: its
 /// prefix costs at least `x_i = d(s_i, c_i)` and its share of the cycle
 /// `2 y_i` with `y_i = d(c_i, a_i)`, and `x_i + y_i >= d(s_i, a_i)`. With
-/// `A` the cheapest assignment of distinct robots to the atoms, `X + Y >=
+/// `A` the cheapest assignment of distinct robots to the atoms (each of a
+/// robot that counts for it), `X + Y >=
 /// A`, and the objective `1000 X + alpha max(T, 2 Y)` is least at `Y =
 /// T / 2`: at least `1000 A + (alpha - 500) T` for `alpha >= 500` (a
 /// longer walk inside the cycle costs more than it saves). When one
 /// robot stands on two of them, its round alone passes both: at least
 /// twice their distance. The bound is the smaller of the two cases, and
-/// never below `alpha T`.
+/// never below `alpha T`; taken over the switched atoms alone and with the
+/// visited ones (more atoms weigh the first case and may lighten the
+/// second), the larger.
 pub(crate) fn lasso_bound(mission: &Mission, ba: &Buchi, atoms: &[Atom], alpha: u64) -> u128 {
-    use crate::model::assignment::{assignment, INF};
-    use crate::model::distances::{Distances, UNREACHABLE};
     let t = cycle_bound(mission, ba, atoms) as u128;
-    let alpha = alpha as u128;
-    let base = alpha * t;
+    let base = alpha as u128 * t;
     let switched = switched(ba, atoms);
     if switched.is_empty() || alpha < 500 {
         return base;
     }
+    let visited = visited(ba, atoms);
+    let with_visited = if visited.len() > switched.len() {
+        walks_bound(mission, atoms, &visited, alpha, t)
+    } else {
+        base
+    };
+    walks_bound(mission, atoms, &switched, alpha, t).max(with_visited)
+}
+
+/// [`lasso_bound`] over the atoms `switched` (pairwise disjoint, each
+/// visited by every cycle), with `t` the round's switching moves.
+fn walks_bound(mission: &Mission, atoms: &[Atom], switched: &[usize], alpha: u64, t: u128) -> u128 {
+    use crate::model::assignment::{assignment, INF};
+    use crate::model::distances::{Distances, UNREACHABLE};
+    let alpha = alpha as u128;
+    let base = alpha * t;
     let regions = mission.environment.regions.len();
     // Per class, the distance to each switched atom's regions.
     let fields: Vec<Vec<Box<[u32]>>> = mission
@@ -162,10 +202,15 @@ pub(crate) fn lasso_bound(mission: &Mission, ba: &Buchi, atoms: &[Atom], alpha: 
     // Distinct robots on the atoms.
     let cost: Vec<Vec<u64>> = (0..switched.len())
         .map(|k| {
+            let atom = &atoms[switched[k]];
             mission
                 .robots
                 .iter()
-                .map(|r| {
+                .enumerate()
+                .map(|(i, r)| {
+                    if !atom.counts(mission, i) {
+                        return INF;
+                    }
                     finite(fields[r.class.index()][k][r.start.index()]).map_or(INF, |d| d as u64)
                 })
                 .collect()

@@ -59,13 +59,12 @@ pub(crate) fn start_bound_within(
     // (`bounds::toggles`), which the relaxation (robots resting on a
     // cycle's atoms for free) may miss. (Not added to the relaxation's
     // bound: a robot walking between the atoms makes both at once.)
-    // With the walks to the switched atoms (`toggles::lasso_bound`).
-    Some(best.max(crate::bounds::toggles::lasso_bound(
-        mission,
-        ba,
-        &model.atoms,
-        alpha,
-    )))
+    // With the walks to the switched atoms (`toggles::lasso_bound`), and
+    // the demands before the cycle met before those of the cycle
+    // (`staged`, small teams).
+    let toggled = crate::bounds::toggles::lasso_bound(mission, ba, &model.atoms, alpha);
+    let staged = crate::bounds::staged::staged_bound(mission, model, spec, alpha).unwrap_or(0);
+    Some(best.max(toggled).max(staged))
 }
 
 /// The relaxation's bound at the start under the suffix weight `alpha`:
