@@ -492,7 +492,13 @@ impl Guide<'_, '_, '_> {
             } else {
                 lasso.cycle.first().map(|s| (s.from, s.label))
             };
-            let ys = self.step(configs.last()?, step.from, target, look(target, next))?;
+            let before = configs.len().checked_sub(2).map(|k| configs[k].as_slice());
+            let ys = self.step(
+                (configs.last()?, before),
+                step.from,
+                target,
+                look(target, next),
+            )?;
             configs.extend(ys);
         }
         let anchor = configs.last()?.clone();
@@ -505,7 +511,16 @@ impl Guide<'_, '_, '_> {
             let target = ahead(step.label, step.to);
             // (The last step routes back to the anchor: no look ahead.)
             let next = rest.get(j + 1).map(|s| (s.from, s.label));
-            let ys = self.step(cycle.last()?, step.from, target, look(target, next))?;
+            let before = match cycle.len() {
+                1 => configs.len().checked_sub(2).map(|k| configs[k].as_slice()),
+                l => Some(cycle[l - 2].as_slice()),
+            };
+            let ys = self.step(
+                (cycle.last()?, before),
+                step.from,
+                target,
+                look(target, next),
+            )?;
             cycle.extend(ys);
         }
         let back = if cycle.last() == Some(&anchor) {
@@ -552,24 +567,32 @@ impl Guide<'_, '_, '_> {
     /// `target` true, every one before it holding a self-loop of `from`;
     /// the team parked on `extra`'s demands too when it can be (bits of
     /// [`Near`]'s atoms), else without them.
-    fn step(&self, x: &[u16], from: usize, target: Cube, extra: Cube) -> Option<Vec<Vec<u16>>> {
+    /// `at`: the configuration the step starts from, and the one before it
+    /// if any (robots stepping aside step back there when as near).
+    fn step(
+        &self,
+        at: (&[u16], Option<&[u16]>),
+        from: usize,
+        target: Cube,
+        extra: Cube,
+    ) -> Option<Vec<Vec<u16>>> {
         if extra.pos != 0 {
             let asked = Cube {
                 pos: target.pos | extra.pos,
                 neg: target.neg,
             };
-            if let Some(ys) = self.step_to(x, from, target, asked) {
+            if let Some(ys) = self.step_to(at, from, target, asked) {
                 return Some(ys);
             }
         }
-        self.step_to(x, from, target, target)
+        self.step_to(at, from, target, target)
     }
 
     /// [`Guide::step`] with the team parked on `parked_on` (`target` and the
     /// atoms of [`Near`] beyond it).
     fn step_to(
         &self,
-        x: &[u16],
+        (x, before): (&[u16], Option<&[u16]>),
         from: usize,
         target: Cube,
         parked_on: Cube,
@@ -590,7 +613,9 @@ impl Guide<'_, '_, '_> {
             }
         }
         let allowed = self.passable(x, transit, &|i, r| asked[i].contains(&r))?;
-        let parked = router.at(x.to_vec(), allowed);
+        let parked = router
+            .at(x.to_vec(), allowed)
+            .came_from(before.map(<[u16]>::to_vec).unwrap_or_default());
         let parked = if parked_on == target {
             parked
         } else {

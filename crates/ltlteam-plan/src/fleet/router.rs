@@ -140,6 +140,11 @@ pub struct Router<'c, 's> {
     /// Under a time limit, the share (percent) of the time left that the
     /// large-neighbourhood search may take.
     pub(crate) lns_share: u32,
+    /// Where each robot was before `starts` (robot order), if known: a
+    /// robot that must step aside steps back there when that is as near
+    /// as any other place (a walk that swings back and forth closes
+    /// sooner). Empty when unknown.
+    pub(crate) came_from: Vec<u16>,
 }
 
 impl<'c, 's> Router<'c, 's> {
@@ -176,6 +181,7 @@ impl<'c, 's> Router<'c, 's> {
             may_stay,
             limits: limits.clone(),
             lns_share: 50,
+            came_from: Vec::new(),
         }
     }
 
@@ -196,6 +202,7 @@ impl<'c, 's> Router<'c, 's> {
             may_stay: self.may_stay.clone(),
             limits: self.limits.clone(),
             lns_share: self.lns_share,
+            came_from: Vec::new(),
         }
     }
 
@@ -218,7 +225,14 @@ impl<'c, 's> Router<'c, 's> {
             may_stay: self.may_stay,
             limits: self.limits,
             lns_share: self.lns_share,
+            came_from: self.came_from,
         }
+    }
+
+    /// The same routing, knowing where each robot was before its start.
+    pub(crate) fn came_from(mut self, before: Vec<u16>) -> Self {
+        self.came_from = before;
+        self
     }
 
     /// Whether a limit of the run was reached.
@@ -482,9 +496,10 @@ impl Router<'_, '_> {
                     from_robot[i] = self.field(i, &[s]);
                 }
                 let d = &from_robot[i];
+                let back = self.came_from.get(i).map(|&r| r as usize);
                 (0..regions)
                     .filter(|&r| rest_ok(i, r) && !taken[r] && off_way(i, r) && d[r] < INF)
-                    .min_by_key(|&r| (d[r], r))?
+                    .min_by_key(|&r| (d[r], Some(r) != back, r))?
             };
             taken[site] = true;
             goal[i] = Some(site as u16);
