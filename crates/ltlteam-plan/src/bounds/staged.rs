@@ -37,7 +37,7 @@
 use crate::bounds::heuristic::allowed_regions;
 use crate::model::atoms::{Atom, Who};
 use crate::model::distances::{Distances, UNREACHABLE};
-use crate::model::requirements::Requirements;
+use crate::model::requirements::{easier, Requirements};
 use crate::model::task::TaskModel;
 use crate::model::team::TeamSpec;
 use ltlteam_env::Mission;
@@ -338,21 +338,32 @@ pub(crate) fn staged_bound(
     let letter = spec.letter_of(&spec.start(mission));
     let mut budget = BUDGET;
     let mut best: Option<u64> = None;
+    // The pairs of demands, fewest atoms first; a pair at least as hard as
+    // one bounded already (each group inside one of its groups) bounds no
+    // lower, and is skipped.
+    let mut pairs: Vec<(&[u64], &[u64])> = Vec::new();
     for b in ba.targets(ba.initial, letter) {
         for c in 0..ba.states.len() as u32 {
-            let cycles = req.cycle_open(c, c);
-            if cycles.is_empty() {
-                continue;
-            }
-            for s in req.cycle_closing(b, c) {
-                for l in cycles {
-                    let v = split_bound(s, l, &eligible_of, &metric, alpha, &mut budget)?;
-                    best = Some(best.map_or(v, |x| x.min(v)));
-                    if best == Some(0) {
-                        return Some(0);
-                    }
+            for l in req.cycle_open(c, c) {
+                for s in req.cycle_closing(b, c) {
+                    pairs.push((s, l));
                 }
             }
+        }
+    }
+    let weight = |d: &[u64]| d.iter().map(|g| g.count_ones()).sum::<u32>();
+    pairs.sort_by_key(|&(s, l)| (weight(s) + weight(l), s.to_vec(), l.to_vec()));
+    pairs.dedup();
+    let mut done: Vec<(&[u64], &[u64])> = Vec::new();
+    for (s, l) in pairs {
+        if done.iter().any(|(s0, l0)| easier(s0, s) && easier(l0, l)) {
+            continue;
+        }
+        let v = split_bound(s, l, &eligible_of, &metric, alpha, &mut budget)?;
+        done.push((s, l));
+        best = Some(best.map_or(v, |x| x.min(v)));
+        if best == Some(0) {
+            return Some(0);
         }
     }
     // No split can be walked: no bound from here (the task's
