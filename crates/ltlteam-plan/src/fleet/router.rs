@@ -79,21 +79,30 @@ fn labels(ba: &Buchi) -> Vec<ltlteam_automata::Cube> {
                 continue;
             }
             let loop_label = e.label;
-            // Breadth first from the initial state over edges the final
-            // letter does not contradict.
+            // From the initial state over edges the final letter does not
+            // contradict, fewest atoms beyond the loop's demanded first
+            // (then fewest edges): `G F c & (G F a | G F b)` reaches the
+            // loop `c & b` by its own edge, not by `c & a`.
             let fits = |c: ltlteam_automata::Cube| c.pos & loop_label.neg == 0;
+            let extra = |c: ltlteam_automata::Cube| (c.pos & !loop_label.pos).count_ones();
             let mut parent: Vec<Option<(usize, u64)>> = vec![None; ba.states.len()];
             let init = ba.initial.index();
-            let mut queue = std::collections::VecDeque::from([init]);
+            let mut dist = vec![(u32::MAX, u32::MAX); ba.states.len()];
+            dist[init] = (0, 0);
+            let mut heap = std::collections::BinaryHeap::from([Reverse(((0u32, 0u32), init))]);
             let mut seen = vec![false; ba.states.len()];
-            seen[init] = true;
-            while let Some(v) = queue.pop_front() {
+            while let Some(Reverse((d, v))) = heap.pop() {
+                if seen[v] {
+                    continue;
+                }
+                seen[v] = true;
                 for f in &ba.states[v].edges {
                     let w = f.target.index();
-                    if !seen[w] && fits(f.label) {
-                        seen[w] = true;
+                    let dw = (d.0 + extra(f.label), d.1 + 1);
+                    if !seen[w] && fits(f.label) && dw < dist[w] {
+                        dist[w] = dw;
                         parent[w] = Some((v, f.label.pos));
-                        queue.push_back(w);
+                        heap.push(Reverse((dw, w)));
                     }
                 }
             }
@@ -260,34 +269,40 @@ impl<'c, 's> Router<'c, 's> {
     /// was found, the first before the search starts. For large teams the
     /// first is LaCAM's, then prioritised routing's if cheaper.
     pub fn park(&self, accept: &mut dyn FnMut(&Walk) -> bool, found: &mut dyn FnMut(&Walk)) {
+        // The cost of the last plan shown, if one was; every label is
+        // routed (a choice `G F a | G F b` may be cheaper by its second
+        // disjunct), and the large-neighbourhood search improves the plan
+        // of the label that gave the cheapest.
+        let mut shown: Option<u64> = None;
+        let mut show = |r: &Routed, shown: &mut Option<u64>| {
+            if shown.is_none_or(|c| r.cost < c) {
+                let mut walk = r.walk();
+                if accept(&walk) {
+                    walk.at = std::time::Instant::now();
+                    found(&walk);
+                    *shown = Some(r.cost);
+                }
+            }
+        };
+        let mut chosen: Option<(Routed, Vec<u16>, Vec<Vec<u64>>)> = None;
         for &label in &self.labels {
             if self.stopped() {
                 break;
             }
-            // The cost of the last plan shown, if one was.
-            let mut shown: Option<u64> = None;
-            let mut show = |r: &Routed, shown: &mut Option<u64>| {
-                if shown.is_none_or(|c| r.cost < c) {
-                    let mut walk = r.walk();
-                    if accept(&walk) {
-                        walk.at = std::time::Instant::now();
-                        found(&walk);
-                        *shown = Some(r.cost);
-                    }
-                }
-            };
+            let before = shown;
             let parked = self.park_on(label, &[], None, &mut |r| show(r, &mut shown));
             let Some((routed, goal, to_goal)) = parked else {
                 continue;
             };
             show(&routed, &mut shown);
-            if shown.is_none() {
-                continue;
+            if shown != before {
+                chosen = Some((routed, goal, to_goal));
             }
+        }
+        if let Some((routed, goal, to_goal)) = chosen {
             if let Some(better) = self.improve(&routed, &goal, &to_goal) {
                 show(&better, &mut shown);
             }
-            return;
         }
     }
 }
@@ -854,4 +869,40 @@ pub(crate) fn passable(
                 .collect()
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::task::task_model;
+
+    #[test]
+    fn every_final_letter_is_routed_and_the_cheapest_kept() {
+        // On the path a–f with R1 at b and R2 at e: `c` with `a` takes R2
+        // four moves to `a`; `c` with `f` takes a move each.
+        let m = crate::testing::path(
+            &["a", "b", "c", "d", "e", "f"],
+            &[],
+            &["b", "e"],
+            "G F c & (G F a | G F f)",
+        );
+        let model = task_model(&m, None).expect("a model");
+        let spec = model.team(&m);
+        let router = Router::new(
+            &m,
+            &spec,
+            &model.automaton,
+            &model.atoms,
+            &Default::default(),
+        );
+        assert!(router.labels.len() >= 2, "{:?}", router.labels);
+        let alpha = m.objective.suffix_weight;
+        let mut found: Vec<Walk> = Vec::new();
+        router.park(
+            &mut |w: &Walk| crate::check::verify_plan(&m, None, &w.plan(alpha), true).is_ok(),
+            &mut |w| found.push(w.clone()),
+        );
+        let best = found.last().expect("a plan");
+        assert_eq!(best.prefix_cost, 2000);
+    }
 }
