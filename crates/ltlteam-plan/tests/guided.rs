@@ -169,14 +169,17 @@ const SWITCHING: [&str; 4] = [
     "G F {a} & G F {b} & G F {c} & G !({a} & {b}) & G !({b} & {c}) & G !({a} & {c})",
 ];
 
-#[test]
-fn the_bound_of_switched_atoms_never_passes_the_team_run_optimum() {
+/// The start bound of seeded missions of `templates` (1 to 3 robots on a
+/// 3 × 3 grid, suffix weights 0.5, 1 and 2) against the brute-force
+/// team-run optimum: never above it. How many were checked, and how many
+/// tight.
+fn bounds_below_the_optimum(templates: &[&str], seeds: u64, salt: u64) -> (usize, usize) {
     let (mut checked, mut tight) = (0, 0);
-    for (t, template) in SWITCHING.iter().enumerate() {
-        for seed in 0..10u64 {
+    for (t, template) in templates.iter().enumerate() {
+        for seed in 0..seeds {
             for alpha in [500, 1000, 2000] {
                 let n = 1 + (seed % 3) as usize;
-                let m = mission_of(3, n, template, 97 * t as u64 + seed, alpha);
+                let m = mission_of(3, n, template, salt * t as u64 + seed, alpha);
                 let Some(o) = reference(&m) else { continue };
                 let b = ltlteam_plan::start_lower_bound(&m, None)
                     .unwrap()
@@ -192,6 +195,12 @@ fn the_bound_of_switched_atoms_never_passes_the_team_run_optimum() {
         }
     }
     eprintln!("{checked} bounds checked, {tight} tight");
+    (checked, tight)
+}
+
+#[test]
+fn the_bound_of_switched_atoms_never_passes_the_team_run_optimum() {
+    let (checked, _) = bounds_below_the_optimum(&SWITCHING, 10, 97);
     assert!(checked >= 60, "{checked} feasible missions");
 }
 
@@ -207,27 +216,7 @@ const STAGED: [&str; 5] = [
 
 #[test]
 fn the_staged_bound_never_passes_the_team_run_optimum() {
-    let (mut checked, mut tight) = (0, 0);
-    for (t, template) in STAGED.iter().enumerate() {
-        for seed in 0..8u64 {
-            for alpha in [500, 1000, 2000] {
-                let n = 1 + (seed % 3) as usize;
-                let m = mission_of(3, n, template, 31 * t as u64 + seed, alpha);
-                let Some(o) = reference(&m) else { continue };
-                let b = ltlteam_plan::start_lower_bound(&m, None)
-                    .unwrap()
-                    .expect("a bound");
-                assert!(
-                    b <= o,
-                    "{}, {n} robots, alpha {alpha}: bound {b} above the optimum {o}",
-                    m.task
-                );
-                checked += 1;
-                tight += usize::from(b == o);
-            }
-        }
-    }
-    eprintln!("{checked} bounds checked, {tight} tight");
+    let (checked, _) = bounds_below_the_optimum(&STAGED, 8, 31);
     assert!(checked >= 60, "{checked} feasible missions");
 }
 

@@ -196,14 +196,8 @@ pub(crate) fn guided(
     accept: &mut dyn FnMut(&Walk) -> bool,
     found: &mut dyn FnMut(&Walk),
 ) {
-    let near = near_atoms(router.mission, router.atoms);
-    let guide = Guide { router, ba, near };
-    let start = router.starts.clone();
-    let starts: Vec<usize> = ba
-        .targets(ba.initial, guide.letter(&start))
-        .into_iter()
-        .map(|s| s as usize)
-        .collect();
+    let guide = Guide::new(router, ba);
+    let starts = guide.start_states();
     let alpha = router.mission.objective.suffix_weight as u128;
     let mut best: Option<u128> = None;
     let mut after = 0;
@@ -303,7 +297,21 @@ struct Guide<'r, 'c, 's> {
     near: Near,
 }
 
-impl Guide<'_, '_, '_> {
+impl<'r, 'c, 's> Guide<'r, 'c, 's> {
+    fn new(router: &'r Router<'c, 's>, ba: &'r Buchi) -> Self {
+        let near = near_atoms(router.mission, router.atoms);
+        Guide { router, ba, near }
+    }
+
+    /// The states the start's letter leads to.
+    fn start_states(&self) -> Vec<usize> {
+        self.ba
+            .targets(self.ba.initial, self.letter(&self.router.starts))
+            .into_iter()
+            .map(|s| s as usize)
+            .collect()
+    }
+
     /// The letter of a configuration.
     fn letter(&self, config: &[u16]) -> u64 {
         let regions: Vec<u32> = config.iter().map(|&r| r as u32).collect();
@@ -733,16 +741,8 @@ mod tests {
         let ba = &model.automaton;
         let spec = model.team(&m);
         let router = Router::new(&m, &spec, ba, &model.atoms, &Default::default());
-        let guide = Guide {
-            router: &router,
-            ba,
-            near: near_atoms(&m, &model.atoms),
-        };
-        let starts: Vec<usize> = ba
-            .targets(ba.initial, guide.letter(&router.starts))
-            .into_iter()
-            .map(|s| s as usize)
-            .collect();
+        let guide = Guide::new(&router, ba);
+        let starts = guide.start_states();
         let all = lassos(ba, &starts);
         assert!(!all.is_empty());
         for l in &all {
@@ -787,16 +787,8 @@ mod tests {
         let ba = &model.automaton;
         let spec = model.team(&m);
         let router = Router::new(&m, &spec, ba, &model.atoms, &Default::default());
-        let guide = Guide {
-            router: &router,
-            ba,
-            near: near_atoms(&m, &model.atoms),
-        };
-        let starts: Vec<usize> = ba
-            .targets(ba.initial, guide.letter(&router.starts))
-            .into_iter()
-            .map(|s| s as usize)
-            .collect();
+        let guide = Guide::new(&router, ba);
+        let starts = guide.start_states();
         let alpha = m.objective.suffix_weight;
         let verified = |w: &Walk| crate::check::verify_plan(&m, None, &w.plan(alpha), true).is_ok();
         let cost = |w: &Walk| w.prefix_cost * 1000 + alpha * w.cycle_cost;
@@ -837,11 +829,7 @@ mod tests {
             &model.atoms,
             &Default::default(),
         );
-        let guide = Guide {
-            router: &router,
-            ba: &model.automaton,
-            near: near_atoms(&m, &model.atoms),
-        };
+        let guide = Guide::new(&router, &model.automaton);
         let d = m.environment.region("d").expect("d").index() as u16;
         let bit = model
             .atoms
