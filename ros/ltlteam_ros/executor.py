@@ -399,7 +399,17 @@ class Executor(Node):
         assert r.target is not None and r.pose is not None
         poly = self.workspace.polygons.get(r.target)
         if r.via is not None:
-            if math.dist(r.pose, r.via) <= self.tolerance or (poly and self.workspace.contains(r.target, r.pose)):
+            # On to the region's point once inside it, at the border's
+            # point, or near that point when the straight way from here
+            # stays in the two regions (a border a few centimetres long
+            # beside a third region: cutting the corner from a tolerance
+            # away would pass through the third).
+            d = math.dist(r.pose, r.via)
+            inside = poly and self.workspace.contains(r.target, r.pose)
+            near = d <= self.tolerance and (
+                not poly or d == 0.0 or self._way_stays(r.region, r.target, r.pose, self.workspace.point(r.target))
+            )
+            if inside or near:
                 r.via = None
                 self._send(r, self.workspace.point(r.target))
         # Arrived at the region's point: a pose on the border would count as
@@ -414,6 +424,18 @@ class Executor(Node):
             r.via = None
             self._send(r, self.workspace.point(r.target))
         self._arrive(i, r)
+
+    def _way_stays(self, a: str, b: str, p: Tuple[float, float], q: Tuple[float, float]) -> bool:
+        """Whether the segment from ``p`` to ``q`` stays in regions ``a`` and
+        ``b`` (sampled every twentieth of the tolerance, at most 256 points)."""
+        length = math.dist(p, q)
+        n = min(256, max(2, int(length / (self.tolerance / 20)) + 1))
+        for k in range(n + 1):
+            t = k / n
+            x = (p[0] + (q[0] - p[0]) * t, p[1] + (q[1] - p[1]) * t)
+            if not (self.workspace.contains(a, x) or self.workspace.contains(b, x)):
+                return False
+        return True
 
     def _arrive(self, i: int, r: RobotState) -> None:
         s = self.schedule
