@@ -290,6 +290,17 @@ fn near_atoms(mission: &ltlteam_env::Mission, atoms: &[crate::model::atoms::Atom
     }
 }
 
+/// The last configuration of `trail` and the one before it, looked for in
+/// `earlier` (what came before `trail`) when `trail` has only one.
+fn tail<'a>(
+    trail: &'a [Vec<u16>],
+    earlier: &'a [Vec<u16>],
+) -> Option<(&'a [u16], Option<&'a [u16]>)> {
+    let (last, rest) = trail.split_last()?;
+    let before = rest.last().or_else(|| earlier.iter().rev().nth(1));
+    Some((last, before.map(Vec::as_slice)))
+}
+
 /// The automaton and the router that walk its lassos.
 struct Guide<'r, 'c, 's> {
     router: &'r Router<'c, 's>,
@@ -500,13 +511,7 @@ impl<'r, 'c, 's> Guide<'r, 'c, 's> {
             } else {
                 lasso.cycle.first().map(|s| (s.from, s.label))
             };
-            let before = configs.len().checked_sub(2).map(|k| configs[k].as_slice());
-            let ys = self.step(
-                (configs.last()?, before),
-                step.from,
-                target,
-                look(target, next),
-            )?;
+            let ys = self.step(tail(&configs, &[])?, step.from, target, look(target, next))?;
             configs.extend(ys);
         }
         let anchor = configs.last()?.clone();
@@ -519,12 +524,8 @@ impl<'r, 'c, 's> Guide<'r, 'c, 's> {
             let target = ahead(step.label, step.to);
             // (The last step routes back to the anchor: no look ahead.)
             let next = rest.get(j + 1).map(|s| (s.from, s.label));
-            let before = match cycle.len() {
-                1 => configs.len().checked_sub(2).map(|k| configs[k].as_slice()),
-                l => Some(cycle[l - 2].as_slice()),
-            };
             let ys = self.step(
-                (cycle.last()?, before),
+                tail(&cycle, &configs)?,
                 step.from,
                 target,
                 look(target, next),
