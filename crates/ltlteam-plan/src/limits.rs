@@ -19,10 +19,13 @@ pub struct Limits {
     /// The process's resident memory when the run began (see
     /// [`resident_bytes`]); the memory limit counts what the run adds.
     pub base_rss: u64,
-    /// Whether `memory_bytes` was not asked for but set from the machine's
-    /// memory ([`Limits::with_machine_memory`]), so that a run stops with
-    /// status `limit` before the system would end it.
-    pub memory_implicit: bool,
+    /// Where `memory_bytes` came from when it was not asked for: the words
+    /// a reason gives after its figure. Set from the machine's memory
+    /// ([`Limits::with_machine_memory`]), so that a run stops with status
+    /// `limit` before the system would end it, or the exact search's share
+    /// for a large team ([`Limits::with_share`]). `None`: asked for
+    /// (`--memory-limit`), or no memory limit.
+    pub memory_implicit: Option<&'static str>,
     /// Stop when this flag is set (for example by Ctrl-C).
     pub cancel: Option<Arc<AtomicBool>>,
 }
@@ -68,11 +71,32 @@ impl Limits {
         match machine_bytes() {
             Some(total) => {
                 let mut l = self.with_memory(total / 10 * 9);
-                l.memory_implicit = true;
+                l.memory_implicit = Some("nine tenths of the machine's memory");
                 l
             }
             None => self,
         }
+    }
+
+    /// Whether the memory limit was asked for (`--memory-limit`).
+    pub fn memory_asked(&self) -> bool {
+        self.memory_bytes.is_some() && self.memory_implicit.is_none()
+    }
+
+    /// A memory share that was not asked for, `why` in a reason's words
+    /// after its figure: `bytes` where no memory limit was asked for and
+    /// none smaller holds, counted from the same resident memory as the
+    /// limit it replaces (from now where there was none).
+    pub fn with_share(mut self, bytes: u64, why: &'static str) -> Limits {
+        if self.memory_asked() || self.memory_bytes.is_some_and(|m| m <= bytes) {
+            return self;
+        }
+        if self.memory_bytes.is_none() {
+            self.base_rss = resident_bytes().unwrap_or(0);
+        }
+        self.memory_bytes = Some(bytes);
+        self.memory_implicit = Some(why);
+        self
     }
 
     /// `memory_bytes`, counted from the process's resident memory now.
@@ -113,9 +137,11 @@ impl Limits {
             let grown = resident_bytes().map(|r| r.saturating_sub(self.base_rss));
             let used = grown.unwrap_or(bytes);
             if used > m {
-                let mib = |b: u64| {
+                // A limit's figure rounded down, a measure's up: the
+                // measure that passed it reads larger.
+                let mib = |b: u64, up: bool| {
                     if b >= 1 << 20 {
-                        format!("{} MiB", b >> 20)
+                        format!("{} MiB", (b + if up { (1 << 20) - 1 } else { 0 }) >> 20)
                     } else {
                         format!("{b} bytes")
                     }
@@ -124,16 +150,16 @@ impl Limits {
                 // search's estimate of what its states take (which may
                 // run ahead of the memory the system has given it yet).
                 let measure = match grown {
-                    Some(g) => format!("the run's resident memory ({})", mib(g)),
+                    Some(g) => format!("the run's resident memory ({})", mib(g, true)),
                     None => format!(
                         "the search's estimate of its states' memory ({})",
-                        mib(bytes)
+                        mib(bytes, true)
                     ),
                 };
-                let size = mib(m);
-                if self.memory_implicit {
+                let size = mib(m, false);
+                if let Some(why) = self.memory_implicit {
                     return Some(format!(
-                        "{measure} passed {size}, nine tenths of the machine's memory (--memory-limit sets another limit)"
+                        "{measure} passed {size}, {why} (--memory-limit sets another limit)"
                     ));
                 }
                 return Some(format!("{measure} passed {size} (--memory-limit)"));
@@ -162,7 +188,7 @@ mod tests {
         let l = Limits::default().with_machine_memory();
         if let Some(total) = machine_bytes() {
             assert_eq!(l.memory_bytes, Some(total / 10 * 9));
-            assert!(l.memory_implicit);
+            assert!(l.memory_implicit.is_some());
             assert!(resident_bytes().is_some());
             assert_eq!(l.reached(0, 0), None);
             // Where the process's memory is known, a search's estimate past
@@ -182,6 +208,49 @@ mod tests {
         // A limit asked for stays as asked.
         let asked = Limits::default().with_memory(1 << 30).with_machine_memory();
         assert_eq!(asked.memory_bytes, Some(1 << 30));
-        assert!(!asked.memory_implicit);
+        assert!(asked.memory_asked());
+    }
+
+    #[test]
+    fn a_share_replaces_only_a_larger_limit_that_was_not_asked_for() {
+        let why = "the share";
+        // None asked: the share, counted from now.
+        let none = Limits::default().with_share(1 << 30, why);
+        assert_eq!(none.memory_bytes, Some(1 << 30));
+        assert_eq!(none.memory_implicit, Some(why));
+        assert!(!none.memory_asked());
+        // The machine's larger limit gives way; its base stays.
+        let machine = Limits {
+            memory_bytes: Some(8 << 30),
+            base_rss: 12345,
+            memory_implicit: Some("nine tenths of the machine's memory"),
+            ..Limits::default()
+        };
+        let shared = machine.clone().with_share(1 << 30, why);
+        assert_eq!(
+            (shared.memory_bytes, shared.base_rss),
+            (Some(1 << 30), 12345)
+        );
+        let reason = Limits {
+            memory_bytes: Some(1),
+            base_rss: 0,
+            ..shared
+        }
+        .reached(0, 0);
+        if resident_bytes().is_some() {
+            let reason = reason.expect("past one byte");
+            assert!(
+                reason.contains(", the share (--memory-limit sets another limit)"),
+                "{reason}"
+            );
+        }
+        // A smaller limit, or one asked for, stays.
+        let small = machine.with_share(16 << 30, why);
+        assert_eq!(small.memory_bytes, Some(8 << 30));
+        let asked = Limits::default()
+            .with_memory(4 << 30)
+            .with_share(1 << 30, why);
+        assert_eq!(asked.memory_bytes, Some(4 << 30));
+        assert!(asked.memory_asked());
     }
 }

@@ -223,9 +223,22 @@ pub(crate) fn plan_prepared(
     // never make it come later. The memory limit counts the whole process
     // (both threads), so the exact search keeps it whole and the weighted
     // ones stop at a quarter of it.
-    let weighted_memory = options.limits.memory_bytes.map(|m| m / 4);
+    //
+    // A large team's exact search (and the weighted ones beside it) keeps
+    // to its memory share where no limit was asked for.
+    let mut exact_options = options.clone();
+    if let Some(share) = route.exact_memory {
+        exact_options.limits = exact_options
+            .limits
+            .with_share(share, strategy::LARGE_EXACT_SHARE);
+    }
+    let run = Run {
+        options: &exact_options,
+        ..run
+    };
+    let weighted_memory = exact_options.limits.memory_bytes.map(|m| m / 4);
     let stop = Arc::new(AtomicBool::new(false));
-    let mut weighted_options = options.clone();
+    let mut weighted_options = exact_options.clone();
     weighted_options.limits.cancel = Some(stop.clone());
     weighted_options.limits.memory_bytes = weighted_memory;
     let template = stats.clone();

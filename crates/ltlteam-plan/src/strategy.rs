@@ -24,6 +24,20 @@ use std::sync::Arc;
 /// search takes for goals held by a large team.
 const LNS_SHARE_HELD: u32 = 85;
 
+/// The memory (bytes) the exact search of a large team takes where no
+/// memory limit was asked for. Past the explicit search, the product's A*
+/// rarely proves a plan and seldom betters the first plans after its first
+/// seconds, while its states grow by gigabytes a minute (20 robots on the
+/// warehouse: 3 GB in 60 s); the run ends with its best plan instead.
+pub const LARGE_EXACT_MEMORY: u64 = 1536 << 20;
+
+/// What a reason says of [`LARGE_EXACT_MEMORY`] after its figure.
+pub const LARGE_EXACT_SHARE: &str = "the exact search's share for a team of more than 8 robots";
+const _: () = assert!(
+    MAX_TEAM == 8,
+    "LARGE_EXACT_SHARE names the explicit search's team"
+);
+
 /// What is known of a run before its task is translated: the team, the
 /// options, and the task's shape as visits (read once).
 #[derive(Clone, Debug)]
@@ -58,7 +72,7 @@ impl Facts {
             timed: options.limits.deadline.is_some(),
             limited: options.limits.deadline.is_some()
                 || options.limits.max_states.is_some()
-                || (options.limits.memory_bytes.is_some() && !options.limits.memory_implicit),
+                || options.limits.memory_asked(),
             given_automaton: options.automaton.is_some(),
             engine: options.engine,
             suboptimal: options.suboptimal,
@@ -183,6 +197,9 @@ pub struct Route {
     /// The team-run search after the product's (where the product's
     /// optimum may be dearer than the team-run optimum).
     pub team_run: bool,
+    /// The exact search's memory share (bytes) where no memory limit was
+    /// asked for: [`LARGE_EXACT_MEMORY`] for a large team.
+    pub exact_memory: Option<u64>,
 }
 
 /// Why a task is planned without an automaton before any is built: more
@@ -242,6 +259,7 @@ pub(crate) fn route(facts: &Facts, prepared: &Prepared) -> Route {
             && facts.suboptimal.is_none_or(|w| w <= 1000),
         exact,
         team_run: !prepared.model.exact,
+        exact_memory: facts.large.then_some(LARGE_EXACT_MEMORY),
     }
 }
 
@@ -409,6 +427,7 @@ mod tests {
                     then_explicit: true
                 },
                 team_run: true,
+                exact_memory: None,
             }
         );
         // Under a time limit, first plans and the weighted searches too;
@@ -445,6 +464,8 @@ mod tests {
         let route = route(&facts, &prepared);
         assert!(route.first_plans && route.settle_first);
         assert_eq!(route.lns_share, Some(LNS_SHARE_HELD));
+        // The exact search keeps to its share of memory.
+        assert_eq!(route.exact_memory, Some(LARGE_EXACT_MEMORY));
         assert_eq!(
             route.exact,
             Exact::AStar {
