@@ -236,6 +236,12 @@ fn corridors(router: &Router<'_, '_>, items: &[&Atom], pairs: &[Shuttle]) -> Cle
         regions: vec![false; mission.environment.regions.len()],
         walkers: Vec::new(),
     };
+    // Where the team starts: a way through fewer of them moves fewer
+    // robots off it.
+    let mut taken = vec![false; mission.environment.regions.len()];
+    for &s in &router.starts {
+        taken[s as usize] = true;
+    }
     for p in pairs {
         let (a, b) = (items[p.kept], items[p.dropped]);
         let walker = match a.who {
@@ -255,7 +261,7 @@ fn corridors(router: &Router<'_, '_>, items: &[&Atom], pairs: &[Shuttle]) -> Cle
             vec![(&a.regions, &b.regions)]
         };
         for (from, to) in legs {
-            for r in shortest_way(router, i, from, to) {
+            for r in shortest_way(router, i, from, to, &taken) {
                 clear.regions[r] = true;
             }
         }
@@ -264,22 +270,30 @@ fn corridors(router: &Router<'_, '_>, items: &[&Atom], pairs: &[Shuttle]) -> Cle
 }
 
 /// The regions of robot `i`'s shortest way from a region of `from` to one
-/// of `to` (the others ignored), both ends included; empty when there is
-/// none or `to` is empty.
-fn shortest_way(router: &Router<'_, '_>, i: usize, from: &[usize], to: &[usize]) -> Vec<usize> {
+/// of `to` (the others ignored), both ends included; of the shortest, one
+/// through the fewest `taken` regions. Empty when there is none or `to`
+/// is empty.
+fn shortest_way(
+    router: &Router<'_, '_>,
+    i: usize,
+    from: &[usize],
+    to: &[usize],
+    taken: &[bool],
+) -> Vec<usize> {
     let mission = router.mission;
     let class = &mission.classes[mission.robots[i].class.index()].adjacency;
     let regions = mission.environment.regions.len();
     if to.is_empty() {
         return Vec::new();
     }
-    let mut dist = vec![u64::MAX; regions];
+    // Lengths, then taken regions on the way.
+    let mut dist = vec![(u64::MAX, u32::MAX); regions];
     let mut parent = vec![usize::MAX; regions];
     let mut heap = BinaryHeap::new();
     for &f in from {
         if router.allowed[i][f] {
-            dist[f] = 0;
-            heap.push(Reverse((0u64, f)));
+            dist[f] = (0, 0);
+            heap.push(Reverse(((0u64, 0u32), f)));
         }
     }
     while let Some(Reverse((d, v))) = heap.pop() {
@@ -297,10 +311,14 @@ fn shortest_way(router: &Router<'_, '_>, i: usize, from: &[usize], to: &[usize])
         }
         for &(w, c) in &class[v] {
             let w = w.index();
-            if router.allowed[i][w] && d + c < dist[w] {
-                dist[w] = d + c;
+            let nd = (
+                d.0 + c,
+                d.1 + u32::from(taken[w] && w != router.starts[i] as usize),
+            );
+            if router.allowed[i][w] && nd < dist[w] {
+                dist[w] = nd;
                 parent[w] = v;
-                heap.push(Reverse((d + c, w)));
+                heap.push(Reverse((nd, w)));
             }
         }
     }
@@ -511,4 +529,51 @@ pub(crate) fn walk_through(
         })
         .collect();
     Some((cost, configs))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::task::task_model;
+
+    #[test]
+    fn of_the_shortest_ways_the_corridor_takes_one_through_the_fewest_robots() {
+        // A 5 × 3 grid: R0 at c0_0 on its way to c4_2 (six moves, many
+        // ways); R1 and R2 stand at c2_0 and c2_1, R3 at c4_0.
+        let m = crate::testing::grid(
+            (5, 3),
+            &[(0, 0), (2, 0), (2, 1), (4, 0)],
+            false,
+            "G F R0@c4_2",
+            "1",
+        );
+        let model = task_model(&m, None).expect("a model");
+        let spec = model.team(&m);
+        let router = Router::new(
+            &m,
+            &spec,
+            &model.automaton,
+            &model.atoms,
+            &Default::default(),
+        );
+        let at = |name: &str| m.environment.region(name).expect("a cell").index();
+        let mut taken = vec![false; m.environment.regions.len()];
+        for &s in &router.starts {
+            taken[s as usize] = true;
+        }
+        let way = shortest_way(&router, 0, &[at("c0_0")], &[at("c4_2")], &taken);
+        assert_eq!(way.len(), 7, "a shortest way: {way:?}");
+        let through: Vec<usize> = way[..way.len() - 1]
+            .iter()
+            .copied()
+            .filter(|&r| taken[r] && r != at("c0_0"))
+            .collect();
+        assert!(through.is_empty(), "through robots at {through:?}");
+        // Without robots to avoid, a way of the same length.
+        let free = vec![false; taken.len()];
+        assert_eq!(
+            shortest_way(&router, 0, &[at("c0_0")], &[at("c4_2")], &free).len(),
+            7
+        );
+    }
 }
