@@ -620,6 +620,14 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
         let mut best = self
             .incumbent
             .map_or(u64::MAX, |i| self.table.nodes[i as usize].g);
+        // Unweighted, an entry's key is its bound and the current entry
+        // just popped has the least: no scan of the queue (tens of
+        // millions of entries for a large team, seconds past the limit).
+        if let (1000, Some(q)) = (self.goal.weight, popped.as_ref()) {
+            if self.current(q) {
+                return best.min(q.f);
+            }
+        }
         for q in self.queue.iter().map(|r| &r.0).chain(popped.as_ref()) {
             if !self.current(q) {
                 continue;
