@@ -58,9 +58,57 @@ fn weight(label: Cube) -> u32 {
     1 + label.pos.count_ones()
 }
 
+/// Whether some configuration may make `label` true, as far as a named
+/// robot's demands tell: the regions each named robot must be in (every
+/// positive atom of its own) meet, off those where it would make a
+/// negative atom true. A label that asks one robot to stand in two places
+/// (the edge of an automaton that meets two patrols of one robot at once)
+/// is never walked.
+pub(crate) fn possible(
+    mission: &ltlteam_env::Mission,
+    atoms: &[crate::model::atoms::Atom],
+    label: Cube,
+) -> bool {
+    use crate::model::atoms::Who;
+    let regions = mission.environment.regions.len();
+    let mut places: Vec<(usize, Vec<bool>)> = Vec::new();
+    for part in demands(atoms, label) {
+        let Who::Robot(i) = part.who else { continue };
+        if !places.iter().any(|(j, _)| *j == i) {
+            places.push((i, mission.class_of(i).regions.clone()));
+        }
+        let (_, here) = places.iter_mut().find(|(j, _)| *j == i).expect("added");
+        let mut inside = vec![false; regions];
+        for &r in &part.regions {
+            inside[r] = true;
+        }
+        for (r, h) in here.iter_mut().enumerate() {
+            *h &= inside[r];
+        }
+    }
+    for (p, atom) in atoms.iter().enumerate() {
+        if label.neg >> p & 1 == 0 || atom.is_compound() || atom.at_least != 1 {
+            continue;
+        }
+        for (i, here) in places.iter_mut() {
+            if atom.counts(mission, *i) {
+                for &r in &atom.regions {
+                    here[r] = false;
+                }
+            }
+        }
+    }
+    places.iter().all(|(_, here)| here.iter().any(|&h| h))
+}
+
 /// Cheapest ways (by [`weight`]) over edges between distinct states from
-/// `sources`: the distance and the step that reaches each state.
-fn ways(ba: &Buchi, sources: &[usize]) -> (Vec<u32>, Vec<Option<Step>>) {
+/// `sources`, over the edges whose labels are `possible`: the distance and
+/// the step that reaches each state.
+fn ways(
+    ba: &Buchi,
+    sources: &[usize],
+    possible: &dyn Fn(Cube) -> bool,
+) -> (Vec<u32>, Vec<Option<Step>>) {
     let n = ba.states.len();
     let mut dist = vec![u32::MAX; n];
     let mut via: Vec<Option<Step>> = vec![None; n];
@@ -76,7 +124,7 @@ fn ways(ba: &Buchi, sources: &[usize]) -> (Vec<u32>, Vec<Option<Step>>) {
         for e in &ba.states[s].edges {
             let t = e.target.index();
             let dt = d + weight(e.label);
-            if t != s && dt < dist[t] {
+            if t != s && dt < dist[t] && possible(e.label) {
                 dist[t] = dt;
                 via[t] = Some(Step {
                     from: s,
@@ -107,8 +155,9 @@ fn steps_to(via: &[Option<Step>], mut to: usize, sources: &[usize]) -> Vec<Step>
 /// cheapest way there, then each of its self-loops as a cycle of one step
 /// and its cheapest cycle through other states. A lasso whose prefix is
 /// empty is also tried with the cycle as its prefix (the start need not
-/// make the cycle's last label true).
-pub(crate) fn lassos(ba: &Buchi, starts: &[usize]) -> Vec<Lasso> {
+/// make the cycle's last label true). Only edges whose labels are
+/// `possible` are taken.
+pub(crate) fn lassos(ba: &Buchi, starts: &[usize], possible: &dyn Fn(Cube) -> bool) -> Vec<Lasso> {
     let mut out: Vec<(u32, Lasso)> = Vec::new();
     let add = |w: u32, lasso: Lasso, out: &mut Vec<(u32, Lasso)>| {
         if lasso.prefix.is_empty() {
@@ -122,13 +171,13 @@ pub(crate) fn lassos(ba: &Buchi, starts: &[usize]) -> Vec<Lasso> {
         out.push((w, lasso));
     };
     for &start in starts {
-        let (dist, via) = ways(ba, &[start]);
+        let (dist, via) = ways(ba, &[start], possible);
         for (a, state) in ba.states.iter().enumerate() {
             if !state.accepting || dist[a] == u32::MAX {
                 continue;
             }
             let prefix = steps_to(&via, a, &[start]);
-            for e in &state.edges {
+            for e in state.edges.iter().filter(|e| possible(e.label)) {
                 if e.target.index() == a {
                     let cycle = vec![Step {
                         from: a,
@@ -146,12 +195,12 @@ pub(crate) fn lassos(ba: &Buchi, starts: &[usize]) -> Vec<Lasso> {
             // Cycles through other states: the cheapest from each edge out
             // (a cheap one may pass states without a self-loop, where the
             // team has one move only, and fail where a dearer one holds).
-            for e in &state.edges {
+            for e in state.edges.iter().filter(|e| possible(e.label)) {
                 let t = e.target.index();
                 if t == a {
                     continue;
                 }
-                let (back, back_via) = ways(ba, &[t]);
+                let (back, back_via) = ways(ba, &[t], possible);
                 if back[a] == u32::MAX {
                     continue;
                 }
@@ -201,7 +250,8 @@ pub(crate) fn guided(
     let alpha = router.mission.objective.suffix_weight as u128;
     let mut best: Option<u128> = None;
     let mut after = 0;
-    for lasso in lassos(ba, &starts) {
+    let possible = |label: Cube| possible(router.mission, router.atoms, label);
+    for lasso in lassos(ba, &starts, &possible) {
         if router.stopped() || after > AFTER_FIRST {
             break;
         }
@@ -734,6 +784,48 @@ mod tests {
     }
 
     #[test]
+    fn a_label_that_puts_one_robot_in_two_places_is_not_possible() {
+        let m = crate::testing::grid((5, 3), &[(2, 1), (0, 2)], true, "G F R1@c0_0", "1");
+        let atoms: Vec<_> = ["R1@c0_0", "R1@c4_0", "c0_0", "R2@c4_0"]
+            .iter()
+            .map(|a| crate::model::atoms::resolve(&m, a).expect("an atom"))
+            .collect();
+        let cube = |pos: u64, neg: u64| Cube { pos, neg };
+        let possible = |c: Cube| possible(&m, &atoms, c);
+        assert!(possible(cube(0b0001, 0)));
+        assert!(!possible(cube(0b0011, 0)), "R1 at two corners at once");
+        assert!(possible(cube(0b0101, 0)), "R1 at c0_0 makes c0_0 true");
+        assert!(
+            !possible(cube(0b0001, 0b0100)),
+            "R1 at c0_0 with nobody there"
+        );
+        assert!(possible(cube(0b1001, 0)), "two robots at two corners");
+        // The automaton of two patrols of one robot has an edge meeting
+        // both at once; the lassos walked never take it.
+        let two = crate::testing::grid((5, 3), &[(2, 1)], true, "G F R1@c0_0 & G F R1@c4_0", "1");
+        let model = task_model(&two, None).expect("a model");
+        let ba = &model.automaton;
+        let both = |c: Cube| c.pos.count_ones() == 2;
+        let never = |c: Cube| crate::fleet::guided::possible(&two, &model.atoms, c);
+        let spec = model.team(&two);
+        let router = Router::new(&two, &spec, ba, &model.atoms, &Default::default());
+        let starts = Guide::new(&router, ba).start_states();
+        let steps = |l: &Lasso| {
+            l.prefix
+                .iter()
+                .chain(&l.cycle)
+                .map(|s| s.label)
+                .collect::<Vec<_>>()
+        };
+        assert!(lassos(ba, &starts, &|_| true)
+            .iter()
+            .any(|l| steps(l).into_iter().any(both)));
+        let walked = lassos(ba, &starts, &never);
+        assert!(!walked.is_empty());
+        assert!(walked.iter().all(|l| !steps(l).into_iter().any(both)));
+    }
+
+    #[test]
     fn a_next_step_is_walked_as_one_move_and_the_plan_verifies() {
         // A robot leaves `c` right after entering it, and `a` and `e` are
         // visited again and again: a state without a self-loop.
@@ -744,7 +836,7 @@ mod tests {
         let router = Router::new(&m, &spec, ba, &model.atoms, &Default::default());
         let guide = Guide::new(&router, ba);
         let starts = guide.start_states();
-        let all = lassos(ba, &starts);
+        let all = lassos(ba, &starts, &|_| true);
         assert!(!all.is_empty());
         for l in &all {
             well_formed(ba, l);
@@ -794,7 +886,7 @@ mod tests {
         let verified = |w: &Walk| crate::check::verify_plan(&m, None, &w.plan(alpha), true).is_ok();
         let cost = |w: &Walk| w.prefix_cost * 1000 + alpha * w.cycle_cost;
         // Without looking ahead, the cheapest verified walk.
-        let before = lassos(ba, &starts)
+        let before = lassos(ba, &starts, &|_| true)
             .iter()
             .flat_map(|l| [guide.walk(l, false, false), guide.walk(l, true, false)])
             .flatten()
