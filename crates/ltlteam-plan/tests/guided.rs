@@ -174,6 +174,23 @@ const SWITCHING: [&str; 4] = [
 /// team-run optimum: never above it. How many were checked, and how many
 /// tight.
 fn bounds_below_the_optimum(templates: &[&str], seeds: u64, salt: u64) -> (usize, usize) {
+    bound_below_the_optimum(templates, seeds, salt, &|m| {
+        Some(
+            ltlteam_plan::start_lower_bound(m, None)
+                .unwrap()
+                .expect("a bound"),
+        )
+    })
+}
+
+/// [`bounds_below_the_optimum`] for the bound `bound` gives (none: not
+/// counted).
+fn bound_below_the_optimum(
+    templates: &[&str],
+    seeds: u64,
+    salt: u64,
+    bound: &dyn Fn(&Mission) -> Option<u128>,
+) -> (usize, usize) {
     let (mut checked, mut tight) = (0, 0);
     for (t, template) in templates.iter().enumerate() {
         for seed in 0..seeds {
@@ -181,9 +198,7 @@ fn bounds_below_the_optimum(templates: &[&str], seeds: u64, salt: u64) -> (usize
                 let n = 1 + (seed % 3) as usize;
                 let m = mission_of(3, n, template, salt * t as u64 + seed, alpha);
                 let Some(o) = reference(&m) else { continue };
-                let b = ltlteam_plan::start_lower_bound(&m, None)
-                    .unwrap()
-                    .expect("a bound");
+                let Some(b) = bound(&m) else { continue };
                 assert!(
                     b <= o,
                     "{}, {n} robots, alpha {alpha}: bound {b} above the optimum {o}",
@@ -218,6 +233,28 @@ const STAGED: [&str; 5] = [
 fn the_staged_bound_never_passes_the_team_run_optimum() {
     let (checked, _) = bounds_below_the_optimum(&STAGED, 8, 31);
     assert!(checked >= 60, "{checked} feasible missions");
+}
+
+/// Counts and visits (`bounds/visit_bound.rs`, held goals in
+/// `bounds/hold_bound.rs`): a count of as many robots as its group has
+/// regions takes each region.
+const COUNTS: [&str; 5] = [
+    "G F pair>=2 & G F {a}",
+    "G F pair>=2 & G F {b} & G !zone",
+    "F G pair>=2 & G F {a}",
+    "G F (pair>=2 & {a})",
+    "G F pair>=1 & G F R1@{c}",
+];
+
+#[test]
+fn the_bound_of_counts_and_visits_never_passes_the_team_run_optimum() {
+    let (checked, tight) = bound_below_the_optimum(&COUNTS, 10, 53, &|m| {
+        ltlteam_plan::bounds::hold_bound::hold_bound(m)
+    });
+    assert!(
+        checked >= 40 && tight > 0,
+        "{checked} checked, {tight} tight"
+    );
 }
 
 #[test]

@@ -4,7 +4,8 @@
 //! atom of ψ is a *slot*: some robot (a named one, one of a class, or any)
 //! in one of its regions at some instant of the cycle; the slots of one ψ
 //! whose regions are apart need distinct robots (they hold at once), and
-//! so do the copies of a count `q>=n`.
+//! so do the copies of a count `q>=n` (each in its own region of `q` when
+//! `q` has `n` regions: no two robots share one).
 //!
 //! The robots' costs add up, so the objective is at least the cheapest way
 //! to hand the slots to robots, each robot paying at least what its own
@@ -101,10 +102,17 @@ fn slots(mission: &Mission, store: &Store, f: FormulaId) -> Vec<Slot> {
             if atom.is_compound() || atom.regions.is_empty() {
                 continue;
             }
-            for _ in 0..atom.at_least.min(MAX_SHARED) {
+            // A count of as many robots as it has regions takes them all:
+            // each copy its own region (no two robots share one).
+            let all = atom.at_least == atom.regions.len();
+            for copy in 0..atom.at_least.min(MAX_SHARED) {
                 out.push(Slot {
                     who: atom.who,
-                    regions: atom.regions.clone(),
+                    regions: if all {
+                        vec![atom.regions[copy]]
+                    } else {
+                        atom.regions.clone()
+                    },
                     part: k,
                     atom: j,
                 });
@@ -558,9 +566,9 @@ mod tests {
         // Parts of other shapes are left out.
         assert_eq!(visit_bound(&mission("F G d")), None);
         assert_eq!(visit_bound(&mission("G F (d | e)")), None);
-        // Two at the ends at once: two robots, R1 there already; the bound
-        // does not keep them in distinct regions, so R2 to a (1) counts.
-        assert_eq!(visit_bound(&mission("G F ends>=2")), Some(1_000_000));
+        // Two at the ends at once: both ends taken, R1 at a already and
+        // R3 to e (2); not R2 to a beside R1 (1), which shares a region.
+        assert_eq!(visit_bound(&mission("G F ends>=2")), Some(2_000_000));
     }
 
     #[test]
