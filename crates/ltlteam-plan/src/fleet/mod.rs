@@ -2,7 +2,8 @@
 //! ([`reservations`]), PIBT inside LaCAM ([`pibt`]), the
 //! large-neighbourhood search ([`lns`]), the router that parks robots on
 //! the task's demands ([`router`]), the shuttles between two demands
-//! ([`shuttle`]) and the walks of the automaton's lassos ([`guided`]).
+//! ([`shuttle`]), robots that stepped aside staying aside ([`stay`]) and
+//! the walks of the automaton's lassos ([`guided`]).
 
 pub(crate) mod guided;
 pub(crate) mod lns;
@@ -10,3 +11,4 @@ pub(crate) mod pibt;
 pub(crate) mod reservations;
 pub(crate) mod router;
 pub(crate) mod shuttle;
+pub(crate) mod stay;

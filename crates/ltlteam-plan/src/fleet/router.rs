@@ -273,14 +273,19 @@ impl<'c, 's> Router<'c, 's> {
         // routed (a choice `G F a | G F b` may be cheaper by its second
         // disjunct), and the large-neighbourhood search improves the plan
         // of the label that gave the cheapest.
+        // Robots that stepped aside stay aside where nobody comes after
+        // (`stay`), when that verifies; else the plan as routed.
         let mut shown: Option<u64> = None;
+        let quiet = crate::fleet::stay::quiet_regions(self.mission, self.atoms);
         let mut show = |r: &Routed, shown: &mut Option<u64>| {
-            if shown.is_none_or(|c| r.cost < c) {
-                let mut walk = r.walk();
-                if accept(&walk) {
+            let routed = r.walk();
+            let stayed = crate::fleet::stay::stay_aside(self.mission, self.spec, &quiet, &routed);
+            for mut walk in stayed.into_iter().chain([routed]) {
+                if shown.is_none_or(|c| walk.prefix_cost < c) && accept(&walk) {
                     walk.at = std::time::Instant::now();
                     found(&walk);
-                    *shown = Some(r.cost);
+                    *shown = Some(walk.prefix_cost);
+                    break;
                 }
             }
         };
