@@ -153,11 +153,14 @@ fn small_plans_are_verified_and_never_below_the_team_run_optimum() {
         "{planned} of {feasible} feasible planned, {optimal} at the optimum; {bounds_checked} bounds checked, {tight} tight"
     );
     // Most feasible missions get a plan (3 × 3 grids are crowded: the
-    // walks fail where robots must dodge each other).
+    // walks fail where robots must dodge each other), half at the
+    // optimum (81 and 61 of 84 with the lassos that take demands apart
+    // and the variants of each; 69 and 46 before).
     assert!(
-        planned * 10 >= feasible * 7,
+        planned * 10 >= feasible * 9,
         "{planned} of {feasible} planned"
     );
+    assert!(optimal * 2 >= feasible, "{optimal} of {feasible} at the optimum");
 }
 
 /// Tasks whose cycle must switch atoms (`bounds/toggles.rs`): each must be

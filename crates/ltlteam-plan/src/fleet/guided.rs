@@ -58,6 +58,13 @@ fn weight(label: Cube) -> u32 {
     1 + label.pos.count_ones()
 }
 
+/// The weight that prefers demands one at a time: one per step, the
+/// square of the demanded atoms (`a & b` 5, `a` then `b` 4), so that one
+/// robot may serve them in turn.
+fn apart(label: Cube) -> u32 {
+    1 + label.pos.count_ones().pow(2)
+}
+
 /// Whether some configuration may make `label` true, as far as a named
 /// robot's demands tell: the regions each named robot must be in (every
 /// positive atom of its own) meet, off those where it would make a
@@ -108,6 +115,7 @@ fn ways(
     ba: &Buchi,
     sources: &[usize],
     possible: &dyn Fn(Cube) -> bool,
+    weight: fn(Cube) -> u32,
 ) -> (Vec<u32>, Vec<Option<Step>>) {
     let n = ba.states.len();
     let mut dist = vec![u32::MAX; n];
@@ -158,6 +166,31 @@ fn steps_to(via: &[Option<Step>], mut to: usize, sources: &[usize]) -> Vec<Step>
 /// make the cycle's last label true). Only edges whose labels are
 /// `possible` are taken.
 pub(crate) fn lassos(ba: &Buchi, starts: &[usize], possible: &dyn Fn(Cube) -> bool) -> Vec<Lasso> {
+    // Cheapest by `weight`, and by `apart`, in turn.
+    let (one, two) = (
+        lassos_by(ba, starts, possible, weight),
+        lassos_by(ba, starts, possible, apart),
+    );
+    let mut seen = rustc_hash::FxHashSet::default();
+    let mut out = Vec::new();
+    for k in 0..one.len().max(two.len()) {
+        for l in [one.get(k), two.get(k)].into_iter().flatten() {
+            if seen.insert(l.clone()) {
+                out.push(l.clone());
+            }
+        }
+    }
+    out.truncate(MAX_LASSOS);
+    out
+}
+
+/// [`lassos`] by one weight of the edges.
+fn lassos_by(
+    ba: &Buchi,
+    starts: &[usize],
+    possible: &dyn Fn(Cube) -> bool,
+    weight: fn(Cube) -> u32,
+) -> Vec<Lasso> {
     let mut out: Vec<(u32, Lasso)> = Vec::new();
     let add = |w: u32, lasso: Lasso, out: &mut Vec<(u32, Lasso)>| {
         if lasso.prefix.is_empty() {
@@ -171,7 +204,7 @@ pub(crate) fn lassos(ba: &Buchi, starts: &[usize], possible: &dyn Fn(Cube) -> bo
         out.push((w, lasso));
     };
     for &start in starts {
-        let (dist, via) = ways(ba, &[start], possible);
+        let (dist, via) = ways(ba, &[start], possible, weight);
         for (a, state) in ba.states.iter().enumerate() {
             if !state.accepting || dist[a] == u32::MAX {
                 continue;
@@ -200,7 +233,7 @@ pub(crate) fn lassos(ba: &Buchi, starts: &[usize], possible: &dyn Fn(Cube) -> bo
                 if t == a {
                     continue;
                 }
-                let (back, back_via) = ways(ba, &[t], possible);
+                let (back, back_via) = ways(ba, &[t], possible, weight);
                 if back[a] == u32::MAX {
                     continue;
                 }
@@ -268,19 +301,58 @@ pub(crate) fn guided(
                     .then(|| guide.walk(&lasso, false, false))
                     .flatten()
             });
-        let Some(mut walk) = walked else {
-            continue;
+        let objective = |w: &Walk| w.prefix_cost as u128 * 1000 + alpha * w.cycle_cost as u128;
+        let mut offer = |walk: Option<Walk>, best: &mut Option<u128>| {
+            let Some(mut walk) = walk else { return };
+            if best.is_none_or(|b| objective(&walk) < b) && accept(&walk) {
+                walk.at = std::time::Instant::now();
+                *best = Some(objective(&walk));
+                found(&walk);
+            }
         };
-        let objective = walk.prefix_cost as u128 * 1000 + alpha * walk.cycle_cost as u128;
-        if best.is_some_and(|b| objective >= b) {
-            continue;
-        }
-        if accept(&walk) {
-            walk.at = std::time::Instant::now();
-            best = Some(objective);
-            found(&walk);
+        offer(walked, &mut best);
+        // Then two variants, each given out when cheaper: the prefix
+        // parking robots on all the cycle's demands at once (one
+        // assignment for them all), and the cycle walked once as the
+        // prefix (folded into the cycle where it ends as the cycle does):
+        // one robot may serve the demands in turn, where the prefix's own
+        // label asks for robots on all of them.
+        for variant in [joint(&lasso, &possible), rounds(&lasso)] {
+            if router.stopped() {
+                break;
+            }
+            let walk = variant.and_then(|l| {
+                guide
+                    .walk(&l, false, true)
+                    .or_else(|| guide.walk(&l, false, false))
+            });
+            offer(walk, &mut best);
         }
     }
+}
+
+/// The lasso with its cycle walked once as its prefix too; `None` when its
+/// prefix is that already or empty (the lassos have that variant).
+fn rounds(lasso: &Lasso) -> Option<Lasso> {
+    (!lasso.prefix.is_empty() && lasso.prefix != lasso.cycle).then(|| Lasso {
+        prefix: lasso.cycle.clone(),
+        ..lasso.clone()
+    })
+}
+
+/// The lasso with its prefix's last step asking also for every atom its
+/// cycle's steps demand, when some configuration may make them all true;
+/// `None` without a prefix, or when that asks for nothing more.
+fn joint(lasso: &Lasso, possible: &dyn Fn(Cube) -> bool) -> Option<Lasso> {
+    let last = lasso.prefix.last()?;
+    let pos = lasso.cycle.iter().fold(0, |a, s| a | s.label.pos);
+    let label = last.label.and(Cube { pos, neg: 0 })?;
+    if label == last.label || !possible(label) {
+        return None;
+    }
+    let mut out = lasso.clone();
+    out.prefix.last_mut()?.label = label;
+    Some(out)
 }
 
 /// The atoms of the task followed by, for each, the atom "a robot of its
