@@ -160,7 +160,10 @@ fn small_plans_are_verified_and_never_below_the_team_run_optimum() {
         planned * 10 >= feasible * 9,
         "{planned} of {feasible} planned"
     );
-    assert!(optimal * 2 >= feasible, "{optimal} of {feasible} at the optimum");
+    assert!(
+        optimal * 2 >= feasible,
+        "{optimal} of {feasible} at the optimum"
+    );
 }
 
 /// Tasks whose cycle must switch atoms (`bounds/toggles.rs`): each must be

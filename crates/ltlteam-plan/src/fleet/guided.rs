@@ -53,16 +53,25 @@ pub(crate) struct Lasso {
 }
 
 /// The weight of an edge in the lasso's estimate: one per step, one per
-/// demanded atom.
-fn weight(label: Cube) -> u32 {
+/// demanded atom. (`looped`: whether the edge's state has a self-loop.)
+fn weight(_looped: bool, label: Cube) -> u32 {
     1 + label.pos.count_ones()
 }
 
 /// The weight that prefers demands one at a time: one per step, the
 /// square of the demanded atoms (`a & b` 5, `a` then `b` 4), so that one
-/// robot may serve them in turn.
-fn apart(label: Cube) -> u32 {
-    1 + label.pos.count_ones().pow(2)
+/// robot may serve them in turn; and four more per atom demanded out of a
+/// state without a self-loop, where the team has one move to make it
+/// true (a robot that must leave `a` at once reaches a far `b` through a
+/// state that waits for it).
+fn apart(looped: bool, label: Cube) -> u32 {
+    let k = label.pos.count_ones();
+    1 + k * k + if looped { 0 } else { 4 * k }
+}
+
+/// Whether state `s` has a self-loop.
+fn looped(ba: &Buchi, s: usize) -> bool {
+    ba.states[s].edges.iter().any(|e| e.target.index() == s)
 }
 
 /// Whether some configuration may make `label` true, as far as a named
@@ -115,7 +124,7 @@ fn ways(
     ba: &Buchi,
     sources: &[usize],
     possible: &dyn Fn(Cube) -> bool,
-    weight: fn(Cube) -> u32,
+    weight: fn(bool, Cube) -> u32,
 ) -> (Vec<u32>, Vec<Option<Step>>) {
     let n = ba.states.len();
     let mut dist = vec![u32::MAX; n];
@@ -131,7 +140,7 @@ fn ways(
         }
         for e in &ba.states[s].edges {
             let t = e.target.index();
-            let dt = d + weight(e.label);
+            let dt = d + weight(looped(ba, s), e.label);
             if t != s && dt < dist[t] && possible(e.label) {
                 dist[t] = dt;
                 via[t] = Some(Step {
@@ -189,12 +198,16 @@ fn lassos_by(
     ba: &Buchi,
     starts: &[usize],
     possible: &dyn Fn(Cube) -> bool,
-    weight: fn(Cube) -> u32,
+    weight: fn(bool, Cube) -> u32,
 ) -> Vec<Lasso> {
     let mut out: Vec<(u32, Lasso)> = Vec::new();
     let add = |w: u32, lasso: Lasso, out: &mut Vec<(u32, Lasso)>| {
         if lasso.prefix.is_empty() {
-            let cycle_w: u32 = lasso.cycle.iter().map(|s| weight(s.label)).sum();
+            let cycle_w: u32 = lasso
+                .cycle
+                .iter()
+                .map(|s| weight(looped(ba, s.from), s.label))
+                .sum();
             let twice = Lasso {
                 prefix: lasso.cycle.clone(),
                 ..lasso.clone()
@@ -222,7 +235,7 @@ fn lassos_by(
                         prefix: prefix.clone(),
                         cycle,
                     };
-                    add(dist[a] + weight(e.label), lasso, &mut out);
+                    add(dist[a] + weight(true, e.label), lasso, &mut out);
                 }
             }
             // Cycles through other states: the cheapest from each edge out
@@ -237,7 +250,7 @@ fn lassos_by(
                 if back[a] == u32::MAX {
                     continue;
                 }
-                let w = weight(e.label) + back[a];
+                let w = weight(looped(ba, a), e.label) + back[a];
                 let mut cycle = vec![Step {
                     from: a,
                     label: e.label,
@@ -977,6 +990,33 @@ mod tests {
         // Two robots swing, a move each way: four moves a round.
         assert_eq!(w.cycle.len(), 2);
         assert_eq!(w.cycle_cost, 4000);
+    }
+
+    #[test]
+    fn one_robot_that_must_leave_a_at_once_serves_a_and_b_in_turn() {
+        // R1 between a and b, R2 five moves from b: R1 swinging m–a–m–b
+        // from where it stands (four moves a round) beats R2 walking to b
+        // while R1 swings in and out of a (six and two): the lasso through
+        // the state that waits for b after leaving a, not the one that
+        // asks for b one move after a.
+        let m = crate::testing::path(
+            &["a", "m", "b", "p1", "p2", "p3", "p4", "s"],
+            &[],
+            &["m", "s"],
+            "G (a -> X !a) & G F a & G F b",
+        );
+        let model = task_model(&m, None).expect("a model");
+        let ba = &model.automaton;
+        let spec = model.team(&m);
+        let router = Router::new(&m, &spec, ba, &model.atoms, &Default::default());
+        let alpha = m.objective.suffix_weight;
+        let verified = |w: &Walk| crate::check::verify_plan(&m, None, &w.plan(alpha), true).is_ok();
+        let mut found = Vec::new();
+        guided(&router, ba, &mut |w: &Walk| verified(w), &mut |w| {
+            found.push(w.clone())
+        });
+        let w = found.last().expect("a verified walk");
+        assert_eq!((w.prefix_cost, w.cycle_cost), (0, 4000));
     }
 
     #[test]
