@@ -680,9 +680,13 @@ impl<'r, 'c, 's> Guide<'r, 'c, 's> {
         // The same word in its cheapest shape: a prefix that ends as the
         // cycle does gives up its last configurations (`X` steps often
         // reach the anchor one move after the cycle's last).
+        // (Not with `lasso: accepting`: the cycle must start where the run
+        // is in the accepting state, as the lasso's does.)
         let mut prefix = configs;
         prefix.pop();
-        crate::exact::teamrun::normalize(&mut prefix, &mut cycle);
+        if router.mission.objective.lasso == ltlteam_env::LassoMode::Free {
+            crate::exact::teamrun::normalize(&mut prefix, &mut cycle);
+        }
         prefix.push(cycle[0].clone());
         let configs = prefix;
         let anchor = cycle[0].clone();
