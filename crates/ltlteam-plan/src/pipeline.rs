@@ -284,7 +284,23 @@ pub(crate) fn plan_prepared(
         outcome
     };
     stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
-    Ok((outcome, stats))
+    Ok((proven(outcome, &mut stats), stats))
+}
+
+/// A plan that a limit stopped at, whose lower bound meets its objective,
+/// is optimal: the search that was stopped could only have proven it.
+fn proven(outcome: Outcome, stats: &mut Stats) -> Outcome {
+    match outcome {
+        Outcome::Limit {
+            plan: Some(p),
+            lower_bound: Some(lb),
+            ..
+        } if lb >= p.objective => {
+            stats.lower_bound = Some(p.objective);
+            Outcome::Found(p)
+        }
+        other => other,
+    }
 }
 
 /// The exact search of the route: A* (or, where it gives way, the
@@ -502,6 +518,14 @@ mod tests {
             panic!("still a limit");
         };
         assert_eq!(lower_bound, Some(30));
+        // A limit whose own bound meets the plan's objective is a proof.
+        let mut stats = Stats::default();
+        assert_eq!(
+            proven(limited(Some(50)), &mut stats),
+            Outcome::Found(p.clone())
+        );
+        assert_eq!(stats.lower_bound, Some(50));
+        assert_eq!(proven(limited(Some(49)), &mut stats), limited(Some(49)));
     }
 
     #[test]

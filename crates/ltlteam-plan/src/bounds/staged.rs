@@ -20,12 +20,13 @@
 //! a group met in `u` the robot on it at the group's instant, and for each
 //! atom of a group met in `v` a robot on it at some instant of `v`
 //! (distinct robots within a group: their regions are disjoint). Then
-//! robot `i` walks, within `u` and the first pass of `v`, through its
-//! atoms of `S1` (in some order), then through its atoms of `v`: at least
-//! `path_i`; and its round of `v` passes its atoms of `v`: at least
-//! `closed_i`. Its part of the objective, `cost_i(u) + a cost_i(v)` (`a`
-//! the suffix weight), is at least `min(1, a) path_i + max(0, a - 1)
-//! closed_i` and at least `a closed_i`. The bound is the least, over the
+//! robot `i` walks, within `u`, through its atoms of `S1` (in some order)
+//! and on to where it stands when `v` starts; its round of `v` is a closed
+//! walk from there through its atoms of `v`. Its part of the objective,
+//! `cost_i(u) + a cost_i(v)` (`a` the suffix weight), is at least the walk
+//! through `S1`, plus `min(1, a)` times the way from there to its first
+//! atom of `v`, plus `a` times the least closed walk through its atoms of
+//! `v` (`Metric::part`). The bound is the least, over the
 //! demands, splits and picks, of the sum over robots.
 //!
 //! Distances are those of each robot's class through the regions some
@@ -66,6 +67,9 @@ struct Metric {
     apart: Vec<Vec<Vec<u64>>>,
     /// Each robot's index into `apart` (its class).
     class_of: Vec<usize>,
+    /// Whether the atom holds in one region only (then `apart` from it is
+    /// the distance between regions, not only a lower bound on it).
+    single: Vec<bool>,
 }
 
 impl Metric {
@@ -102,16 +106,33 @@ impl Metric {
                 (0..atoms).map(|p| widen(f[p][r.start.index()])).collect()
             })
             .collect();
+        let single = model.atom_regions.iter().map(|r| r.len() == 1).collect();
         Metric {
             from_start,
             apart,
             class_of,
+            single,
         }
     }
 
-    /// The least walk of robot `i` from its start through `share.first` in
-    /// some order, then `share.then` in some order.
-    fn path(&self, i: usize, share: &Share) -> u64 {
+    /// A lower bound (millionths) on robot `i`'s part of the objective of
+    /// a lasso under the suffix weight `alpha` (thousandths), given its
+    /// share.
+    ///
+    /// Say it walks `w` through `share.first` to the last of them, `l` (or
+    /// stays at its start), then `x` on to `z`, where it stands when the
+    /// cycle starts; its round of the cycle is a closed walk `T` from `z`
+    /// through `share.then`. Its part is at least `w + x + alpha T`, and
+    /// `x + T` is at least the open walk `P` from `l` through
+    /// `share.then`, and at least `tour + g`: `tour` the least closed walk
+    /// through `share.then`, and `g` what reaching it from `l` adds. With
+    /// `p`, `q` the atoms `T` passes before and after `z`, the triangle
+    /// inequality gives `2x + d(p, z) + d(z, q) >= d(l, p) + d(l, q)`, so
+    /// `g >= (d(l, p) + d(l, q) - d(p, q)) / 2`, least over the pairs,
+    /// where `d(p, q)` is exact (atoms of one region each); `g = d(l, p)`
+    /// for a single atom `p`. So the part is at least
+    /// `w + min(1, alpha) max(P, tour + g) + max(0, alpha - 1) tour`.
+    fn part(&self, i: usize, share: &Share, alpha: u64) -> u64 {
         let apart = &self.apart[self.class_of[i]];
         // Ends of the first stage: (atom, cost), or the start itself.
         let ends: Vec<(Option<usize>, u64)> = if share.first.is_empty() {
@@ -124,29 +145,53 @@ impl Metric {
                 .map(|(c, &p)| (Some(p), c))
                 .collect()
         };
-        if share.then.is_empty() {
-            return ends.iter().map(|e| e.1).min().unwrap_or(0);
+        let tour = self.closed(i, &share.then);
+        if tour >= FAR {
+            return FAR;
         }
-        let starts: Vec<u64> = share
-            .then
+        let then = &share.then;
+        let exact = then.iter().all(|&q| self.single[q]);
+        let best = ends
             .iter()
-            .map(|&q| {
-                ends.iter()
-                    .map(|&(e, c)| {
-                        let d = match e {
-                            Some(p) => apart[p][q],
-                            None => self.from_start[i][q],
-                        };
-                        c.saturating_add(d)
-                    })
+            .map(|&(e, w)| {
+                if w >= FAR {
+                    return FAR;
+                }
+                if then.is_empty() {
+                    return 1000 * w;
+                }
+                let from = |q: usize| match e {
+                    Some(p) => apart[p][q],
+                    None => self.from_start[i][q],
+                };
+                let starts: Vec<u64> = then.iter().map(|&q| from(q)).collect();
+                let open = held_karp(then, &starts, apart)
+                    .into_iter()
                     .min()
-                    .unwrap_or(FAR)
+                    .unwrap_or(FAR);
+                if open >= FAR {
+                    return FAR;
+                }
+                let g = if then.len() == 1 {
+                    starts[0]
+                } else if exact {
+                    let mut g = FAR;
+                    for (a, &p) in then.iter().enumerate() {
+                        for (b, &q) in then.iter().enumerate().skip(a + 1) {
+                            let sum = starts[a] + starts[b];
+                            g = g.min(sum.saturating_sub(apart[p][q]) / 2);
+                        }
+                    }
+                    g
+                } else {
+                    0
+                };
+                let reach = open.max(tour + g);
+                1000 * w + alpha.min(1000) * reach + alpha.saturating_sub(1000) * tour
             })
-            .collect();
-        held_karp(&share.then, &starts, apart)
-            .into_iter()
             .min()
-            .unwrap_or(FAR)
+            .unwrap_or(FAR);
+        best.min(FAR)
     }
 
     /// The least closed walk of robot `i` through `atoms` (0 for one atom
@@ -254,14 +299,11 @@ impl Picks<'_> {
             if share.first.len() + share.then.len() > MAX_ITEMS {
                 return 0;
             }
-            let path = self.metric.path(i, &share);
-            let closed = self.metric.closed(i, &share.then);
-            if path >= FAR || closed >= FAR {
+            let part = self.metric.part(i, &share, self.alpha);
+            if part >= FAR {
                 return FAR;
             }
-            let a = self.alpha;
-            let walked = a.min(1000) * path + a.saturating_sub(1000) * closed;
-            total = total.saturating_add(walked.max(a * closed));
+            total = total.saturating_add(part);
         }
         total
     }
@@ -469,5 +511,26 @@ mod tests {
         let model = task_model(&m, None).expect("a model");
         let spec = model.team(&m);
         assert_eq!(staged_bound(&m, &model, &spec, 1000), Some(3_000_000));
+    }
+
+    #[test]
+    fn a_robot_that_shuttles_in_the_cycle_pays_its_way_there_and_its_round() {
+        // One robot at `a` on the path a–e: `b` once, then `c` and `e` in
+        // turn forever. It walks a -> b -> c (2), then c -> e -> c each
+        // round (4): 6. Walking b -> c -> e only once, or only its round,
+        // is 4; the way from `b` into the round adds
+        // (d(b, c) + d(b, e) - d(c, e)) / 2 = 1 to the round's 4.
+        let m = crate::testing::path(
+            &["a", "b", "c", "d", "e"],
+            &[],
+            &["a"],
+            "F (b & G F (c & F e))",
+        );
+        let model = task_model(&m, None).expect("a model");
+        let spec = model.team(&m);
+        assert_eq!(staged_bound(&m, &model, &spec, 1000), Some(6_000_000));
+        // Weighted 2: 2 + 2 × 4; weighted 1/2: 1 + (1 + 4) / 2.
+        assert_eq!(staged_bound(&m, &model, &spec, 2000), Some(10_000_000));
+        assert_eq!(staged_bound(&m, &model, &spec, 500), Some(3_500_000));
     }
 }
