@@ -203,6 +203,10 @@ pub(crate) fn weighted_plans(
     for weight in WEIGHTS {
         let best = out.best.as_ref().map(|c| c.plan.objective);
         if best.is_some_and(|b| proven.is_some_and(|x| x >= b)) {
+            // The plan is optimal: the exact search need not go on.
+            if let Some(settled) = &options.limits.settled {
+                settled.store(true, std::sync::atomic::Ordering::Relaxed);
+            }
             break;
         }
         let mut weighted = Options {

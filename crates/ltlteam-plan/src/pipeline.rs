@@ -232,6 +232,11 @@ pub(crate) fn plan_prepared(
             .limits
             .with_share(share, strategy::LARGE_EXACT_SHARE);
     }
+    // A weighted plan that meets its proven bound stops the exact search
+    // (where the weighted plans are taken in after it).
+    if route.first_plans {
+        exact_options.limits.settled = Some(Arc::new(AtomicBool::new(false)));
+    }
     let run = Run {
         options: &exact_options,
         ..run

@@ -17,6 +17,7 @@
 //! their being consistent.
 
 mod split;
+pub(crate) mod stages;
 mod tours;
 
 use crate::model::distances::{Distances, UNREACHABLE};
@@ -65,6 +66,8 @@ struct BlockMetric {
     apart: Vec<u64>,
     /// The atoms with a field (and a hop field).
     present: Vec<usize>,
+    /// The atoms that hold in one region only, for the block's robots.
+    single: u64,
 }
 
 /// A subset of a cycle's atoms and each robot's cost of walking a closed
@@ -95,6 +98,36 @@ const MAX_DP_ITEMS: usize = 7;
 /// With [`Heuristic::set_exhaustive`], demand sets up to this many atoms
 /// (and items) are split exactly: for a bound computed once.
 const MAX_EXHAUSTIVE: usize = 12;
+
+/// The staged bound is taken at every configuration for teams of at most
+/// this many robots,
+const MAX_STAGED_ROBOTS: usize = 8;
+/// and demands of at most this many atoms.
+const MAX_STAGED_ITEMS: usize = 8;
+
+/// The current configuration, as the staged bound reads it.
+struct Here<'h>(&'h Heuristic);
+
+impl stages::Places for Here<'_> {
+    fn robots(&self) -> usize {
+        self.0.n
+    }
+    fn from(&self, i: usize, p: usize) -> u64 {
+        let c = self.0.cost[i * 64 + p];
+        if c >= stages::FAR {
+            stages::FAR
+        } else {
+            c
+        }
+    }
+    fn apart(&self, i: usize, p: usize, q: usize) -> u64 {
+        let d = self.0.blocks[self.0.block_of[i]].apart[p * 64 + q];
+        d.min(stages::FAR)
+    }
+    fn single(&self, i: usize, p: usize) -> bool {
+        self.0.blocks[self.0.block_of[i]].single >> p & 1 == 1
+    }
+}
 
 /// Lower bounds over one mission and automaton.
 pub struct Heuristic {
@@ -157,6 +190,10 @@ pub struct Heuristic {
     /// From the last matching: the largest distance of a robot to the
     /// entry's nearest region.
     farthest_back: u64,
+    /// For small teams without counts: per automaton state, the pairs of
+    /// demands of the staged bound ([`crate::bounds::staged`]), made when
+    /// first asked for.
+    staged: Option<Vec<Option<Rc<Vec<(Demand, Demand)>>>>>,
 }
 
 fn widen(d: u32) -> u64 {
@@ -341,12 +378,16 @@ impl Heuristic {
                     }
                 }
                 let present = (0..fields.len()).filter(|&p| fields[p].is_some()).collect();
+                let single = (0..sites.len().min(64))
+                    .filter(|&p| sites[p].len() == 1)
+                    .fold(0u64, |m, p| m | 1 << p);
                 BlockMetric {
                     distances,
                     fields,
                     hops,
                     apart,
                     present,
+                    single,
                 }
             })
             .collect();
@@ -356,7 +397,7 @@ impl Heuristic {
             .flat_map(|c| c.adjacency.iter().flatten().map(|&(_, c)| c))
             .max()
             .unwrap_or(0);
-        Heuristic {
+        let mut h = Heuristic {
             n,
             dp_atoms: MAX_DP_ATOMS,
             dp_items: MAX_DP_ITEMS,
@@ -403,7 +444,14 @@ impl Heuristic {
             // Closed tours are bounded for teams that fit one state word
             // (and, with `set_exhaustive`, for a bound computed once).
             tours_off: env.regions.len() > 1 << 20 || n > crate::MAX_TEAM,
-        }
+            staged: None,
+        };
+        h.staged = (n <= MAX_STAGED_ROBOTS
+            && spec.compounds.is_empty()
+            && spec.counting.is_empty()
+            && h.requirements.exact)
+            .then(|| vec![None; ba.states.len()]);
+        h
     }
 
     /// Splits demand sets of up to 12 atoms exactly (the default is 6): a
@@ -562,7 +610,27 @@ impl Heuristic {
         if best >= INF {
             return None;
         }
-        Some((best * self.prefix_weight, steps))
+        let staged = self.staged_bound(b).unwrap_or(0);
+        Some(((best * self.prefix_weight).max(staged), steps))
+    }
+
+    /// The staged bound ([`crate::bounds::staged`]) from the current
+    /// configuration in automaton state `b`, for small teams without
+    /// counts: what the automaton demands before its cycle is met before
+    /// what the cycle demands (the plain bound lets a robot take them in
+    /// any order).
+    fn staged_bound(&mut self, b: u32) -> Option<u64> {
+        let cache = self.staged.as_mut()?;
+        let pairs = match &cache[b as usize] {
+            Some(p) => p.clone(),
+            None => {
+                let p = Rc::new(stages::pairs(&self.requirements, cache.len(), b));
+                cache[b as usize] = Some(p.clone());
+                p
+            }
+        };
+        let v = stages::least(&Here(self), &pairs, self.cycle_weight, MAX_STAGED_ITEMS)?;
+        (v < stages::FAR).then_some(v)
     }
 
     /// Steps: the atom farthest from its nearest robot, in moves, for the
@@ -803,6 +871,18 @@ mod tests {
         let (mut h, ba) = setup("G F r3 & G F r6", 1, 1000);
         h.set_config(&[0]);
         assert_eq!(h.prefix(ba.initial.0).map(|b| b.0), Some(9 * 1000 * 1000));
+    }
+
+    #[test]
+    fn what_the_prefix_demands_is_met_before_the_cycle() {
+        // One robot at r4: r1 once, then r6 forever. In any order it walks
+        // r4, r6, r1 (7); r1 first, then r6: 3 + 5.
+        let (mut h, ba) = setup("F (r1 & G F r6)", 1, 1000);
+        h.set_config(&[4]);
+        assert_eq!(h.prefix(ba.initial.0).map(|b| b.0), Some(8 * 1000 * 1000));
+        h.staged = None;
+        h.prefix_memo.clear();
+        assert_eq!(h.prefix(ba.initial.0).map(|b| b.0), Some(7 * 1000 * 1000));
     }
 
     #[test]
