@@ -624,7 +624,14 @@ impl Heuristic {
         let pairs = match &cache[b as usize] {
             Some(p) => p.clone(),
             None => {
-                let p = Rc::new(stages::pairs(&self.requirements, cache.len(), b));
+                // Where some lasso's cycle demands nothing, the stages
+                // have no order to keep: the plain bound is as strong,
+                // and cheaper.
+                let mut p = stages::pairs(&self.requirements, cache.len(), b);
+                if p.iter().any(|(_, l)| l.is_empty()) {
+                    p.clear();
+                }
+                let p = Rc::new(p);
                 cache[b as usize] = Some(p.clone());
                 p
             }
