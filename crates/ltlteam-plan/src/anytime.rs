@@ -186,11 +186,9 @@ pub(crate) struct Weighted {
 }
 
 /// Bounded-suboptimal searches with decreasing weights, each a fresh
-/// search, run on a thread of their own beside the exact search (so a
-/// generous time limit never makes the exact answer come later): they stop
-/// at the deadline, when the cancel flag of `options` is set (the caller
-/// sets it once the exact search has answered), or at the first that does
-/// not finish. `options` carries their share of the memory limit.
+/// search within a budget of states, run before the exact search: they
+/// stop at a limit of `options`, at the first that does not finish, or
+/// once a plan meets the proven bound (then it is the answer).
 pub(crate) fn weighted_plans(
     run: Run<'_>,
     template: &Stats,
@@ -203,10 +201,6 @@ pub(crate) fn weighted_plans(
     for weight in WEIGHTS {
         let best = out.best.as_ref().map(|c| c.plan.objective);
         if best.is_some_and(|b| proven.is_some_and(|x| x >= b)) {
-            // The plan is optimal: the exact search need not go on.
-            if let Some(settled) = &options.limits.settled {
-                settled.store(true, std::sync::atomic::Ordering::Relaxed);
-            }
             break;
         }
         let mut weighted = Options {

@@ -28,14 +28,7 @@ pub struct Limits {
     pub memory_implicit: Option<&'static str>,
     /// Stop when this flag is set (for example by Ctrl-C).
     pub cancel: Option<Arc<AtomicBool>>,
-    /// Stop when this flag is set because a plan found beside the search
-    /// met a proven lower bound: nothing the search could find is cheaper
-    /// (the weighted searches set it for the exact one).
-    pub settled: Option<Arc<AtomicBool>>,
 }
-
-/// The reason a search stopped by [`Limits::settled`] gives.
-pub const SETTLED: &str = "a plan met the proven lower bound";
 
 /// How far a run got, for progress reports.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -127,14 +120,7 @@ impl Limits {
         {
             return Some("the run was interrupted".into());
         }
-        self.settled_now()
-    }
-
-    fn settled_now(&self) -> Option<String> {
-        self.settled
-            .as_ref()
-            .is_some_and(|c| c.load(Ordering::Relaxed))
-            .then(|| SETTLED.to_string())
+        None
     }
 
     /// The reason to stop, if any.
@@ -189,7 +175,7 @@ impl Limits {
                 return Some("the run was interrupted".into());
             }
         }
-        self.settled_now()
+        None
     }
 }
 
@@ -223,19 +209,6 @@ mod tests {
         let asked = Limits::default().with_memory(1 << 30).with_machine_memory();
         assert_eq!(asked.memory_bytes, Some(1 << 30));
         assert!(asked.memory_asked());
-    }
-
-    #[test]
-    fn a_settled_run_stops_with_its_own_reason() {
-        let flag = Arc::new(AtomicBool::new(false));
-        let l = Limits {
-            settled: Some(flag.clone()),
-            ..Limits::default()
-        };
-        assert_eq!((l.reached(0, 0), l.due()), (None, None));
-        flag.store(true, Ordering::Relaxed);
-        assert_eq!(l.reached(0, 0).as_deref(), Some(SETTLED));
-        assert_eq!(l.due().as_deref(), Some(SETTLED));
     }
 
     #[test]

@@ -14,8 +14,6 @@ use crate::outcome::{Engine, Options, Outcome, Plan, PlanError, Stats, Walk, MAX
 use crate::strategy::{self, Exact, Facts, Prepared, Route};
 use ltlteam_automata::Buchi;
 use ltlteam_env::Mission;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::Arc;
 use std::time::Instant;
 
 /// Plans the mission: an optimal lasso, lifted to the robots and verified.
@@ -218,13 +216,7 @@ pub(crate) fn plan_prepared(
         };
         return Ok((outcome, stats));
     }
-    // Weighted searches run on a second thread beside the exact one, and
-    // stop when it answers: they give better plans while it runs, and
-    // never make it come later. The memory limit counts the whole process
-    // (both threads), so the exact search keeps it whole and the weighted
-    // ones stop at a quarter of it.
-    //
-    // A large team's exact search (and the weighted ones beside it) keeps
+    // A large team's exact search (and the weighted ones before it) keeps
     // to its memory share where no limit was asked for.
     let mut exact_options = options.clone();
     if let Some(share) = route.exact_memory {
@@ -232,57 +224,36 @@ pub(crate) fn plan_prepared(
             .limits
             .with_share(share, strategy::LARGE_EXACT_SHARE);
     }
-    // A weighted plan that meets its proven bound stops the exact search
-    // (where the weighted plans are taken in after it).
-    if route.first_plans {
-        exact_options.limits.settled = Some(Arc::new(AtomicBool::new(false)));
-    }
     let run = Run {
         options: &exact_options,
         ..run
     };
-    let weighted_memory = exact_options.limits.memory_bytes.map(|m| m / 4);
-    let stop = Arc::new(AtomicBool::new(false));
-    let mut weighted_options = exact_options.clone();
-    weighted_options.limits.cancel = Some(stop.clone());
-    weighted_options.limits.memory_bytes = weighted_memory;
-    let template = stats.clone();
-    let (exact, weighted) = std::thread::scope(|scope| {
-        let helper = route.weighted.then(|| {
-            let weighted_run = Run {
-                options: &weighted_options,
-                ..run
-            };
-            let template = &template;
-            std::thread::Builder::new()
-                .name("ltlteam-weighted".into())
-                .stack_size(64 << 20)
-                .spawn_scoped(scope, move || {
-                    anytime::weighted_plans(weighted_run, template, clock)
-                })
-                .expect("a thread for the weighted searches")
-        });
-        // The progress shows the best plan so far: the first plans' until
-        // the search has a cheaper one.
-        let first = best.as_ref().map(|c| c.plan.objective);
-        let mut shown = |p: limits::Progress| {
-            let best = match (p.best, first) {
-                (Some(a), Some(b)) => Some(a.min(b)),
-                (a, b) => a.or(b),
-            };
-            progress(limits::Progress { best, ..p })
+    // Weighted searches first, each within a budget of states: they give
+    // better plans at once, and one that meets its proven bound is the
+    // answer. They run before the exact search, not beside it, so that
+    // the answer never depends on which of two threads came first.
+    let weighted = if route.weighted {
+        anytime::weighted_plans(run, &stats, clock)?
+    } else {
+        anytime::Weighted::default()
+    };
+    let best = anytime::merge(best, weighted, &mut stats);
+    if let Some(c) = best.as_ref().filter(|c| c.bound >= c.plan.objective) {
+        stats.lower_bound = Some(c.plan.objective);
+        stats.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+        return Ok((Outcome::Found(c.plan.clone()), stats));
+    }
+    // The progress shows the best plan so far: the first plans' until the
+    // search has a cheaper one.
+    let first = best.as_ref().map(|c| c.plan.objective);
+    let mut shown = |p: limits::Progress| {
+        let best = match (p.best, first) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
         };
-        let exact = exact_search(run, &route, &mut stats, &mut shown);
-        stop.store(true, Ordering::Relaxed);
-        let weighted = match helper.map(|h| h.join()) {
-            Some(Ok(w)) => w,
-            Some(Err(panic)) => std::panic::resume_unwind(panic),
-            None => Ok(anytime::Weighted::default()),
-        };
-        (exact, weighted)
-    });
-    let outcome = exact?;
-    let best = anytime::merge(best, weighted?, &mut stats);
+        progress(limits::Progress { best, ..p })
+    };
+    let outcome = exact_search(run, &route, &mut stats, &mut shown)?;
     let outcome = if route.first_plans {
         anytime::after_exact(outcome, best, &mut stats, clock)
     } else {

@@ -190,7 +190,7 @@ pub struct Route {
     /// The share (percent) of the time left that the large-neighbourhood
     /// search takes after routing, when not the router's own.
     pub lns_share: Option<u32>,
-    /// Weighted searches on a second thread beside the exact one.
+    /// Weighted searches before the exact one.
     pub weighted: bool,
     /// The exact search.
     pub exact: Exact,
