@@ -100,33 +100,125 @@ fn edge_demands(ba: &Buchi, disjoint: &dyn Fn(u64) -> bool) -> Vec<Vec<Demand>> 
         .collect()
 }
 
+/// What a step from one edge to the next demands beside the edges' own
+/// groups: for each pair of an atom of the first edge and one of the next
+/// that no robot can make true one after the other (`apart`), a group of
+/// the two (distinct robots). Indexed by the edges' global numbers.
+struct Steps {
+    /// Global number of state `q`'s first edge.
+    first: Vec<usize>,
+    /// `pairs[e1][k]`: what going on from edge `e1` by the `k`-th edge of
+    /// its target demands.
+    pairs: Vec<Vec<Demand>>,
+}
+
+impl Steps {
+    /// `None` when no step demands anything.
+    fn new(ba: &Buchi, apart: &dyn Fn(usize, usize) -> bool) -> Option<Steps> {
+        let mut first = Vec::with_capacity(ba.states.len());
+        let mut count = 0;
+        for s in &ba.states {
+            first.push(count);
+            count += s.edges.len();
+        }
+        let atoms = |pos: u64| (0..64).filter(move |&p| pos >> p & 1 == 1);
+        let mut pairs = Vec::with_capacity(count);
+        let mut any = false;
+        for s in &ba.states {
+            for e in &s.edges {
+                let next = &ba.states[e.target.index()].edges;
+                let row: Vec<Demand> = next
+                    .iter()
+                    .map(|e2| {
+                        let mut groups = Vec::new();
+                        for p in atoms(e.label.pos) {
+                            for q in atoms(e2.label.pos) {
+                                if p != q && apart(p, q) {
+                                    groups.push(1u64 << p | 1 << q);
+                                }
+                            }
+                        }
+                        any |= !groups.is_empty();
+                        join(&groups, &[])
+                    })
+                    .collect();
+                pairs.push(row);
+            }
+        }
+        any.then_some(Steps { first, pairs })
+    }
+}
+
 /// Paths from one source: for every (state, seen accepting), the minimal
-/// demands of paths that reach it.
+/// demands of paths that reach it. With `steps`, a path also demands what
+/// each step from one of its edges to the next does ([`Steps`]), the first
+/// from the edge `last` (global number) that entered the source, if given.
 fn reach(
     ba: &Buchi,
     edges: &[Vec<Demand>],
     source: usize,
     seen0: bool,
+    steps: Option<(&Steps, Option<usize>)>,
     budget: &mut usize,
 ) -> Option<Vec<Antichain>> {
     let n = ba.states.len();
-    let mut sets: Vec<Antichain> = vec![Vec::new(); 2 * n];
-    let slot = |q: usize, seen: bool| 2 * q + usize::from(seen);
-    let mut work = vec![(source, seen0, Vec::new())];
-    sets[slot(source, seen0)].push(Vec::new());
-    while let Some((q, seen, m)) = work.pop() {
+    let no_steps = Steps {
+        first: Vec::new(),
+        pairs: Vec::new(),
+    };
+    let (steps, last0, with_steps) = match steps {
+        Some((s, l)) => (s, l, true),
+        None => (&no_steps, None, false),
+    };
+    // Keyed by (where the path is, seen accepting): where is the source,
+    // or the edge that entered the state when the steps are kept (what the
+    // next step demands depends on it), or the state.
+    let places = if with_steps { steps.pairs.len() } else { n };
+    let at_source = places;
+    let key = |place: usize, seen: bool| 2 * place + usize::from(seen);
+    let mut keyed: Vec<Antichain> = vec![Vec::new(); 2 * (places + 1)];
+    // (state, the edge that entered it, place, seen, demand)
+    let mut work = vec![(source, last0, at_source, seen0, Vec::new())];
+    keyed[key(at_source, seen0)].push(Vec::new());
+    while let Some((q, last, place, seen, m)) = work.pop() {
         // A demand dropped since it was queued is dominated: skip it.
-        if !sets[slot(q, seen)].contains(&m) {
+        if !keyed[key(place, seen)].contains(&m) {
             continue;
         }
-        for (e, d) in ba.states[q].edges.iter().zip(&edges[q]) {
+        for (k, (e, d)) in ba.states[q].edges.iter().zip(&edges[q]).enumerate() {
             let t = e.target.index();
             let s = seen || ba.states[t].accepting;
-            let m2 = join(&m, d);
-            *budget = budget.checked_sub(1 + m2.len())?;
-            if insert(&mut sets[slot(t, s)], m2.clone()) {
-                work.push((t, s, m2));
+            let mut m2 = join(&m, d);
+            let id = if with_steps { steps.first[q] + k } else { 0 };
+            if let (true, Some(l)) = (with_steps, last) {
+                m2 = join(&m2, &steps.pairs[l][k]);
             }
+            *budget = budget.checked_sub(1 + m2.len())?;
+            let to = if with_steps { id } else { t };
+            if insert(&mut keyed[key(to, s)], m2.clone()) {
+                work.push((t, with_steps.then_some(id), to, s, m2));
+            }
+        }
+    }
+    // Back to (state, seen).
+    let mut sets: Vec<Antichain> = vec![Vec::new(); 2 * n];
+    let mut into = |q: usize, place: usize| {
+        for seen in [false, true] {
+            for m in &keyed[key(place, seen)] {
+                insert(&mut sets[2 * q + usize::from(seen)], m.clone());
+            }
+        }
+    };
+    into(source, at_source);
+    if with_steps {
+        for (q, st) in ba.states.iter().enumerate() {
+            for (k, e) in st.edges.iter().enumerate() {
+                into(e.target.index(), steps.first[q] + k);
+            }
+        }
+    } else {
+        for t in 0..n {
+            into(t, t);
         }
     }
     Some(sets)
@@ -170,19 +262,48 @@ impl Requirements {
     /// The demands of `ba`; `disjoint(atoms)` says whether the regions of
     /// these atoms are pairwise disjoint.
     pub fn new(ba: &Buchi, disjoint: &dyn Fn(u64) -> bool) -> Requirements {
-        let n = ba.states.len();
-        // Too large: every shape demands nothing, with no table at all (a
-        // table per pair of states would grow with the square).
-        Self::compute(ba, disjoint).unwrap_or(Requirements {
-            states: n,
-            lasso: Vec::new(),
-            cycle_open: Vec::new(),
-            cycle_closing: Vec::new(),
-            exact: false,
-        })
+        Self::with_steps(ba, disjoint, &|_, _| false)
     }
 
-    fn compute(ba: &Buchi, disjoint: &dyn Fn(u64) -> bool) -> Option<Requirements> {
+    /// [`Requirements::new`], where `apart(p, q)` says that no robot in a
+    /// region of atom `p` at one instant can be in one of atom `q` at the
+    /// next: a path whose edge demands `p` and whose next edge demands `q`
+    /// demands distinct robots for them (for `F (a & X b)` with `a` and
+    /// `b` two moves apart, one robot cannot make both true). Where the
+    /// steps make the tables too large, they are left out.
+    pub fn with_steps(
+        ba: &Buchi,
+        disjoint: &dyn Fn(u64) -> bool,
+        apart: &dyn Fn(usize, usize) -> bool,
+    ) -> Requirements {
+        let n = ba.states.len();
+        let steps = if n <= 256 {
+            Steps::new(ba, apart)
+        } else {
+            None
+        };
+        // Too large: every shape demands nothing, with no table at all (a
+        // table per pair of states would grow with the square).
+        let computed = match &steps {
+            Some(st) => Self::compute(ba, disjoint, Some(st)),
+            None => None,
+        };
+        computed
+            .or_else(|| Self::compute(ba, disjoint, None))
+            .unwrap_or(Requirements {
+                states: n,
+                lasso: Vec::new(),
+                cycle_open: Vec::new(),
+                cycle_closing: Vec::new(),
+                exact: false,
+            })
+    }
+
+    fn compute(
+        ba: &Buchi,
+        disjoint: &dyn Fn(u64) -> bool,
+        steps: Option<&Steps>,
+    ) -> Option<Requirements> {
         let n = ba.states.len();
         if n > 256 {
             return None;
@@ -195,7 +316,14 @@ impl Requirements {
         // counting d itself.
         let mut from_seen = Vec::with_capacity(n);
         for q in 0..n {
-            let r = reach(ba, &edges, q, ba.states[q].accepting, &mut budget)?;
+            let r = reach(
+                ba,
+                &edges,
+                q,
+                ba.states[q].accepting,
+                steps.map(|s| (s, None)),
+                &mut budget,
+            )?;
             let closing: Vec<Antichain> = (0..n)
                 .map(|c| minimal(r[2 * c].iter().chain(&r[2 * c + 1])))
                 .collect();
@@ -203,13 +331,29 @@ impl Requirements {
             plain.push(closing);
             from_seen.push(seen);
         }
-        // cycle_open[q][c]: an edge q -> d, then d ->* c seen accepting.
+        // cycle_open[q][c]: an edge q -> d, then d ->* c seen accepting
+        // (with the steps, from d entered by that edge).
         let mut cycle_open = vec![Vec::new(); n * n];
         for q in 0..n {
-            for (e, ed) in ba.states[q].edges.iter().zip(&edges[q]) {
+            for (k, (e, ed)) in ba.states[q].edges.iter().zip(&edges[q]).enumerate() {
                 let d = e.target.index();
+                let entered = match steps {
+                    Some(st) => Some(reach(
+                        ba,
+                        &edges,
+                        d,
+                        ba.states[d].accepting,
+                        Some((st, Some(st.first[q] + k))),
+                        &mut budget,
+                    )?),
+                    None => None,
+                };
                 for c in 0..n {
-                    for m in &from_seen[d][c] {
+                    let after: &[Demand] = match &entered {
+                        Some(r) => &r[2 * c + 1],
+                        None => &from_seen[d][c],
+                    };
+                    for m in after {
                         budget = budget.checked_sub(1 + m.len())?;
                         insert(&mut cycle_open[q * n + c], join(m, ed));
                     }
@@ -314,6 +458,38 @@ mod tests {
         want.sort();
         let cycle = atoms_of(&want);
         assert_eq!(r.lasso(ba.initial.0), &[(want, cycle)]);
+    }
+
+    #[test]
+    fn atoms_demanded_one_step_apart_ask_for_two_robots_when_no_move_joins_them() {
+        let ba = automaton("F (a & X b) & G F c");
+        let (a, b, c) = (bit(&ba, "a"), bit(&ba, "b"), bit(&ba, "c"));
+        let lassos = |r: &Requirements| -> Vec<Demand> {
+            r.lasso(ba.initial.0)
+                .iter()
+                .map(|(d, _)| d.clone())
+                .collect()
+        };
+        // `a` and `b` next to each other: one robot may step from one to
+        // the other.
+        let near = Requirements::with_steps(&ba, &all_disjoint, &|_, _| false);
+        assert!(
+            lassos(&near).iter().all(|d| !d.contains(&(a | b))),
+            "{:?}",
+            lassos(&near)
+        );
+        // Apart: every lasso through `a` then `b` asks for distinct robots.
+        let ia = a.trailing_zeros() as usize;
+        let ib = b.trailing_zeros() as usize;
+        let apart = |p: usize, q: usize| (p, q) == (ia, ib) || (p, q) == (ib, ia);
+        let far = Requirements::with_steps(&ba, &all_disjoint, &apart);
+        assert!(far.exact);
+        let demands = lassos(&far);
+        assert!(!demands.is_empty());
+        for d in &demands {
+            assert!(d.contains(&(a | b)), "{d:?}");
+            assert!(atoms_of(d) & c != 0, "{d:?}");
+        }
     }
 
     #[test]

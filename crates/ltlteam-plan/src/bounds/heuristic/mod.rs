@@ -265,6 +265,36 @@ fn atom_sites(spec: &TeamSpec<'_>, b: usize, p: usize, atom_regions: &[Vec<usize
         .collect()
 }
 
+/// Whether no robot in a region where it makes atom `p` true can be, one
+/// move later, in one where it makes `q` true: for every block that can
+/// make both true, each of its regions for `p` is two moves or more from
+/// those for `q`. Counts and compound atoms never are.
+fn step_apart(
+    spec: &TeamSpec<'_>,
+    blocks: &[BlockMetric],
+    atom_regions: &[Vec<usize>],
+    p: usize,
+    q: usize,
+) -> bool {
+    let counted = spec
+        .compounds
+        .iter()
+        .map(|c| c.bit)
+        .chain(spec.counting.iter().map(|c| c.bit))
+        .fold(0u64, |a, b| a | b);
+    if (counted >> p | counted >> q) & 1 == 1 {
+        return false;
+    }
+    blocks.iter().enumerate().all(|(b, metric)| {
+        let Some(Some(to_q)) = metric.hops.get(q) else {
+            return true;
+        };
+        atom_sites(spec, b, p, atom_regions)
+            .iter()
+            .all(|&r| to_q[r] >= 2)
+    })
+}
+
 /// The heuristic prepared for one configuration before the cycle: the only
 /// way to ask for prefix bounds, so that they are never asked for another
 /// configuration than the one they were prepared for.
@@ -397,6 +427,17 @@ impl Heuristic {
             .flat_map(|c| c.adjacency.iter().flatten().map(|&(_, c)| c))
             .max()
             .unwrap_or(0);
+        let requirements = Requirements::with_steps(
+            ba,
+            &|atoms: u64| {
+                let mut seen = std::collections::HashSet::new();
+                (0..64)
+                    .filter(|&p| atoms >> p & 1 == 1)
+                    .flat_map(|p| &atom_regions[p])
+                    .all(|&r| seen.insert(r))
+            },
+            &|p, q| step_apart(spec, &blocks, atom_regions, p, q),
+        );
         let mut h = Heuristic {
             n,
             dp_atoms: MAX_DP_ATOMS,
@@ -406,13 +447,7 @@ impl Heuristic {
             prefix_weight: alpha.min(1000),
             cycle_weight: alpha,
             hop: vec![UNREACHABLE; n * 64],
-            requirements: Rc::new(Requirements::new(ba, &|atoms: u64| {
-                let mut seen = std::collections::HashSet::new();
-                (0..64)
-                    .filter(|&p| atoms >> p & 1 == 1)
-                    .flat_map(|p| &atom_regions[p])
-                    .all(|&r| seen.insert(r))
-            })),
+            requirements: Rc::new(requirements),
             cost: vec![INF; n * 64],
             config: Vec::new(),
             entry_back: vec![0; 64],
