@@ -105,6 +105,9 @@ const MAX_STAGED_ROBOTS: usize = 8;
 /// and demands of at most this many atoms.
 const MAX_STAGED_ITEMS: usize = 8;
 
+/// The pairs of demands (before the cycle, in it) of one automaton state.
+type StagedPairs = Rc<Vec<(Demand, Demand)>>;
+
 /// The current configuration, as the staged bound reads it.
 struct Here<'h>(&'h Heuristic);
 
@@ -193,7 +196,7 @@ pub struct Heuristic {
     /// For small teams without counts: per automaton state, the pairs of
     /// demands of the staged bound ([`crate::bounds::staged`]), made when
     /// first asked for.
-    staged: Option<Vec<Option<Rc<Vec<(Demand, Demand)>>>>>,
+    staged: Option<Vec<Option<StagedPairs>>>,
 }
 
 fn widen(d: u32) -> u64 {
