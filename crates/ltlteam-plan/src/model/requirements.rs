@@ -122,6 +122,18 @@ impl Steps {
             count += s.edges.len();
         }
         let atoms = |pos: u64| (0..64).filter(move |&p| pos >> p & 1 == 1);
+        // Each pair of demanded atoms asked once.
+        let demanded = ba
+            .states
+            .iter()
+            .flat_map(|s| s.edges.iter().map(|e| e.label.pos))
+            .fold(0u64, |a, b| a | b);
+        let mut far = vec![false; 64 * 64];
+        for p in atoms(demanded) {
+            for q in atoms(demanded) {
+                far[p * 64 + q] = p != q && apart(p, q);
+            }
+        }
         let mut pairs = Vec::with_capacity(count);
         let mut any = false;
         for s in &ba.states {
@@ -133,7 +145,7 @@ impl Steps {
                         let mut groups = Vec::new();
                         for p in atoms(e.label.pos) {
                             for q in atoms(e2.label.pos) {
-                                if p != q && apart(p, q) {
+                                if far[p * 64 + q] {
                                     groups.push(1u64 << p | 1 << q);
                                 }
                             }
