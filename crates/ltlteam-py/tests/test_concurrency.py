@@ -11,8 +11,9 @@ import ltlteam
 from conftest import ROOT
 
 LADDER = ROOT / "testdata" / "ladder"
-# Two missions that take two to four seconds each on the reference machine.
-SECOND_LONG = ["grid20x20-4robots-sequence.yaml", "grid16x16-4robots-surveil4.yaml"]
+# Two missions that take about six seconds and one second on the reference
+# machine (2 cores).
+SECOND_LONG = ["grid20x20-4robots-sequence.yaml", "grid16x16-4robots-sequence.yaml"]
 # A mission the exact search takes about 20 seconds for.
 ENDLESS = "grid16x16-3robots-paper.yaml"
 
