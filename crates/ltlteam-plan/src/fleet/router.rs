@@ -485,6 +485,7 @@ impl Router<'_, '_> {
         // Goals: items in order of their cost, each at its region or the
         // nearest free site.
         let mut goal: Vec<Option<u16>> = vec![None; n];
+        let mut demanded = vec![false; n];
         let mut taken = vec![false; regions];
         let mut order: Vec<usize> = (0..rows.len()).filter(|&k| chosen[k] < n).collect();
         order.sort_by_key(|&k| (cost[k][chosen[k]], k));
@@ -499,6 +500,7 @@ impl Router<'_, '_> {
             };
             taken[site] = true;
             goal[i] = Some(site as u16);
+            demanded[i] = true;
         }
         // The others stay where they are when they may, else step to the
         // nearest region they may rest in (off the ways kept clear).
@@ -562,8 +564,82 @@ impl Router<'_, '_> {
         } else {
             self.prioritised(&goal, &to_goal)
                 .or_else(|| self.pibt(&goal, &to_goal))
-        }?;
-        Some((routed, goal, to_goal))
+        };
+        // Robots pushed through the crowd instead, where that is cheaper:
+        // the others end where the pushes leave them.
+        let rest = |i: usize, r: usize| rest_ok(i, r) && off_way(i, r);
+        let pushed = self.pushed(&goal, &to_goal, &demanded, &rest);
+        match (routed, pushed) {
+            (Some(r), Some(p)) if p.cost >= r.cost => Some((r, goal, to_goal)),
+            (_, Some(p)) => {
+                let end = p.configs.last().expect("the start").clone();
+                let to_goal = (0..n)
+                    .map(|i| {
+                        if end[i] == goal[i] {
+                            to_goal[i].clone()
+                        } else {
+                            self.field(i, &[end[i] as usize])
+                        }
+                    })
+                    .collect();
+                Some((p, end, to_goal))
+            }
+            (r, None) => r.map(|r| (r, goal, to_goal)),
+        }
+    }
+
+    /// The robots with a goal elsewhere pushed there in turn
+    /// ([`crate::fleet::push`]), nearest first and then farthest first,
+    /// the cheaper kept; robots `demanded` at their goals from the start
+    /// stay put, the others rest where `rest` allows. `None` when neither
+    /// order gets through, or some robot may not wait at its start.
+    fn pushed(
+        &self,
+        goal: &[u16],
+        to_goal: &[Vec<u64>],
+        demanded: &[bool],
+        rest: &dyn Fn(usize, usize) -> bool,
+    ) -> Option<Routed> {
+        let (mission, starts) = (self.mission, &self.starts);
+        let n = starts.len();
+        let class_of = |i: usize| mission.robots[i].class.index();
+        if (0..n).any(|i| !self.may_stay[class_of(i)][starts[i] as usize]) {
+            return None;
+        }
+        let wait = |i: usize, r: usize| self.allowed[i][r] && self.may_stay[class_of(i)][r];
+        let rest = |i: usize, r: usize| wait(i, r) && rest(i, r);
+        let problem = crate::fleet::push::Problem {
+            adjacency: (0..n)
+                .map(|i| &mission.classes[class_of(i)].adjacency[..])
+                .collect(),
+            wait: &wait,
+            rest: &rest,
+            starts: starts.clone(),
+            goals: goal.to_vec(),
+            fixed: (0..n)
+                .map(|i| demanded[i] && goal[i] == starts[i])
+                .collect(),
+        };
+        let mut order: Vec<usize> = (0..n).filter(|&i| goal[i] != starts[i]).collect();
+        order.sort_by_key(|&i| (to_goal[i][starts[i] as usize], i));
+        let regions = mission.environment.regions.len();
+        let mut best: Option<Routed> = None;
+        for _ in 0..2 {
+            let stop = || self.stopped();
+            if let Some(configs) = crate::fleet::push::solve(&problem, &order, regions, &stop) {
+                let cost = (0..n)
+                    .map(|i| {
+                        let path: Vec<u16> = configs.iter().map(|c| c[i]).collect();
+                        crate::fleet::lns::path_cost(self.spec, class_of(i), &path)
+                    })
+                    .sum();
+                if best.as_ref().is_none_or(|b| cost < b.cost) {
+                    best = Some(Routed { configs, cost });
+                }
+            }
+            order.reverse();
+        }
+        best
     }
 
     /// The routed plan after the large-neighbourhood search ([`crate::fleet::lns`])
