@@ -411,12 +411,18 @@ fn routed_plans(
     // the bound at the start comes after the first plans (its relaxation
     // may take long on large teams), which go out with the bound 0 until
     // then; where no plan comes, `settled` asks it whether one exists.
+    // The robots in a named robot's way (`bounds::crowd`) cost a few
+    // shortest paths: that bound goes out with the first plans.
     let known = match routing.hold_bound {
         Some(b) if routing.large => Some(b),
         _ => None,
     };
-    let bound = known.unwrap_or(0);
     let alpha = mission.objective.suffix_weight;
+    let crowd = match routing.history {
+        None => crate::bounds::crowd::crowd_bound(mission, model, spec, alpha),
+        Some(_) => None,
+    };
+    let bound = known.unwrap_or(0).max(crowd.unwrap_or(0));
     let mut accept = |w: &Walk| verified(&w.plan(alpha));
     // Every verified plan goes out with its bound: the caller keeps the
     // cheapest and the best bound of all. The cheapest so far is kept to

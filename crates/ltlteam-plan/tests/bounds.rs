@@ -100,3 +100,74 @@ fn the_hold_bound_is_a_lower_bound() {
     assert!(checked >= 150, "{checked} checked");
     assert!(tight * 2 >= checked, "{tight} of {checked} tight");
 }
+
+/// The bound of the robots in a named robot's way (`bounds::crowd`) never
+/// exceeds the brute-force team-run optimum: seeded small graphs crowded
+/// with three or four robots, named patrols and reaches beside other
+/// parts, suffix weights ¼, 1 and 2.
+#[test]
+fn the_crowd_bound_is_a_lower_bound() {
+    let mut rng = Rng(0xc40d_5eed);
+    let (mut checked, mut raised, mut tight) = (0, 0, 0);
+    for case in 0..240 {
+        let support::SmallGraph {
+            n, edges, regions, ..
+        } = support::small_graph(&mut rng);
+        let robots = 3 + rng.below(2);
+        let q = |i: usize| format!("q{}", regions[i]);
+        let task = match case % 6 {
+            0 => format!("G F R1@{}", q(0)),
+            1 => format!("G F R1@{} & G F R2@{}", q(0), q(1)),
+            2 => format!("F R1@{} & G F {}", q(0), q(1)),
+            3 => format!("G F R1@{} & G !{}", q(0), q(2)),
+            4 => format!("(!{} U R2@{}) & G F R1@{}", q(2), q(0), q(1)),
+            _ => format!("G F (R1@{} | R2@{}) & F R3@{}", q(0), q(1), q(2)),
+        };
+        let alpha = ["0.25", "1", "2"][case % 3];
+        let starts: Vec<String> = (0..robots).map(|i| q(n - 1 - i)).collect();
+        let text = format!(
+            "environment:\n  regions: [{}]\n  edges: [{}]\nrobots:\n{}task: \"{task}\"\nobjective: {{suffix_weight: {alpha}}}\n",
+            (0..n).map(|i| format!("q{i}")).collect::<Vec<_>>().join(", "),
+            edges
+                .iter()
+                .map(|(a, b, c)| format!("[q{a}, q{b}, {c}]"))
+                .collect::<Vec<_>>()
+                .join(", "),
+            starts
+                .iter()
+                .enumerate()
+                .map(|(i, s)| format!("  - {{name: R{}, start: {s}}}\n", i + 1))
+                .collect::<String>(),
+        );
+        let m = parse_mission(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
+        let Some(bound) = ltlteam_plan::bounds::crowd::crowd_lower_bound(&m) else {
+            continue;
+        };
+        let mut store = ltlteam_ltl::Store::new();
+        let f = m.parse_task(&mut store).unwrap();
+        let ba = Translator::new().translate(&store, f).unwrap();
+        let Some(optimum) = support::team_run_optimum(&m, &ba) else {
+            continue;
+        };
+        assert!(
+            bound <= optimum,
+            "case {case}: bound {bound} above the optimum {optimum}\n{text}"
+        );
+        let start = ltlteam_plan::start_lower_bound(&m, None)
+            .unwrap()
+            .unwrap_or(0);
+        checked += 1;
+        tight += usize::from(bound == optimum);
+        raised += usize::from(bound == start && bound > 0);
+    }
+    if std::env::var_os("LTLTEAM_REPORT").is_some() {
+        eprintln!(
+            "crowd bound: {checked} missions checked, {tight} tight, the start bound's in {raised}"
+        );
+    }
+    assert!(checked >= 100, "{checked} checked");
+    assert!(
+        raised >= 20,
+        "the start bound is the crowd bound in {raised} only"
+    );
+}

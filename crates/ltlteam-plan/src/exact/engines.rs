@@ -64,7 +64,10 @@ pub(crate) fn start_bound_within(
     // (`staged`, small teams).
     let toggled = crate::bounds::toggles::lasso_bound(mission, ba, &model.atoms, alpha);
     let staged = crate::bounds::staged::staged_bound(mission, model, spec, alpha).unwrap_or(0);
-    Some(best.max(toggled).max(staged))
+    // And the robots in the way of a named robot's demanded walk
+    // (`crowd`).
+    let crowd = crate::bounds::crowd::crowd_bound(mission, model, spec, alpha).unwrap_or(0);
+    Some(best.max(toggled).max(staged).max(crowd))
 }
 
 /// The relaxation's bound at the start under the suffix weight `alpha`:
