@@ -18,12 +18,8 @@ fn the_hold_bound_is_a_lower_bound() {
     let mut rng = Rng(0x401d_b0d5);
     let (mut checked, mut tight, mut patrols, mut visits, mut tight_visits) = (0, 0, 0, 0, 0);
     for case in 0..480 {
-        let support::SmallGraph {
-            n,
-            robots,
-            edges,
-            regions,
-        } = support::small_graph(&mut rng);
+        let g = support::small_graph(&mut rng);
+        let regions = &g.regions;
         let q = |i: usize| format!("q{}", regions[i]);
         let task = match case % 10 {
             7 => format!("G F {} & G F {}", q(0), q(1)),
@@ -49,24 +45,7 @@ fn the_hold_bound_is_a_lower_bound() {
             3 => format!("F G {} & G F {}", q(0), q(2)),
             _ => format!("F G ({} & {}) & G !{}", q(0), q(1), q(3)),
         };
-        let starts: Vec<String> = (0..robots).map(|i| q(n - 1 - i)).collect();
-        let text = format!(
-            "environment:\n  regions: [{}]\n  edges: [{}]\n  groups:\n    grp: [{}, {}, {}]\nrobots:\n{}task: \"{task}\"\n",
-            (0..n).map(|i| format!("q{i}")).collect::<Vec<_>>().join(", "),
-            edges
-                .iter()
-                .map(|(a, b, c)| format!("[q{a}, q{b}, {c}]"))
-                .collect::<Vec<_>>()
-                .join(", "),
-            q(0),
-            q(1),
-            q(2),
-            starts
-                .iter()
-                .enumerate()
-                .map(|(i, s)| format!("  - {{name: R{}, start: {s}}}\n", i + 1))
-                .collect::<String>(),
-        );
+        let text = g.mission(g.robots, &[("grp", vec![q(0), q(1), q(2)])], &task, "1");
         let m = parse_mission(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
         let Some(bound) = hold_bound(&m) else {
             continue;
@@ -110,9 +89,8 @@ fn the_crowd_bound_is_a_lower_bound() {
     let mut rng = Rng(0xc40d_5eed);
     let (mut checked, mut raised, mut tight) = (0, 0, 0);
     for case in 0..240 {
-        let support::SmallGraph {
-            n, edges, regions, ..
-        } = support::small_graph(&mut rng);
+        let g = support::small_graph(&mut rng);
+        let regions = &g.regions;
         let robots = 3 + rng.below(2);
         let q = |i: usize| format!("q{}", regions[i]);
         let task = match case % 6 {
@@ -124,21 +102,7 @@ fn the_crowd_bound_is_a_lower_bound() {
             _ => format!("G F (R1@{} | R2@{}) & F R3@{}", q(0), q(1), q(2)),
         };
         let alpha = ["0.25", "1", "2"][case % 3];
-        let starts: Vec<String> = (0..robots).map(|i| q(n - 1 - i)).collect();
-        let text = format!(
-            "environment:\n  regions: [{}]\n  edges: [{}]\nrobots:\n{}task: \"{task}\"\nobjective: {{suffix_weight: {alpha}}}\n",
-            (0..n).map(|i| format!("q{i}")).collect::<Vec<_>>().join(", "),
-            edges
-                .iter()
-                .map(|(a, b, c)| format!("[q{a}, q{b}, {c}]"))
-                .collect::<Vec<_>>()
-                .join(", "),
-            starts
-                .iter()
-                .enumerate()
-                .map(|(i, s)| format!("  - {{name: R{}, start: {s}}}\n", i + 1))
-                .collect::<String>(),
-        );
+        let text = g.mission(robots, &[], &task, alpha);
         let m = parse_mission(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
         let Some(bound) = ltlteam_plan::bounds::crowd::crowd_lower_bound(&m) else {
             continue;

@@ -114,23 +114,7 @@ fn meetings_are_verified_and_their_bound_holds() {
 fn mission_text(g: &support::SmallGraph, task: &str, case: usize) -> String {
     let q = |i: usize| format!("q{}", g.regions[i]);
     let weight = ["1", "0.5", "2"][case % 3];
-    let starts: Vec<String> = (0..g.robots).map(|i| q(g.n - 1 - i)).collect();
-    format!(
-        "environment:\n  regions: [{}]\n  edges: [{}]\n  groups:\n    grp: [{}, {}]\nrobots:\n{}task: \"{task}\"\nobjective: {{suffix_weight: {weight}}}\n",
-        (0..g.n).map(|i| format!("q{i}")).collect::<Vec<_>>().join(", "),
-        g.edges
-            .iter()
-            .map(|(a, b, c)| format!("[q{a}, q{b}, {c}]"))
-            .collect::<Vec<_>>()
-            .join(", "),
-        q(2),
-        q(4),
-        starts
-            .iter()
-            .enumerate()
-            .map(|(i, s)| format!("  - {{name: R{}, start: {s}}}\n", i + 1))
-            .collect::<String>(),
-    )
+    g.mission(g.robots, &[("grp", vec![q(2), q(4)])], task, weight)
 }
 
 /// What the missions came to.

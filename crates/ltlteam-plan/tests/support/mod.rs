@@ -135,6 +135,42 @@ pub struct SmallGraph {
     pub regions: Vec<usize>,
 }
 
+impl SmallGraph {
+    /// The mission text on this graph: regions `q0`, `q1`, …, its edges,
+    /// the groups `groups` (name, members), `robots` robots `R1`, `R2`, …
+    /// on the last regions of the order, the task and the suffix weight.
+    pub fn mission(
+        &self,
+        robots: usize,
+        groups: &[(&str, Vec<String>)],
+        task: &str,
+        weight: &str,
+    ) -> String {
+        let q = |i: usize| format!("q{}", self.regions[i]);
+        let groups: String = if groups.is_empty() {
+            String::new()
+        } else {
+            let rows: String = groups
+                .iter()
+                .map(|(name, members)| format!("    {name}: [{}]\n", members.join(", ")))
+                .collect();
+            format!("  groups:\n{rows}")
+        };
+        let robots: String = (0..robots)
+            .map(|i| format!("  - {{name: R{}, start: {}}}\n", i + 1, q(self.n - 1 - i)))
+            .collect();
+        format!(
+            "environment:\n  regions: [{}]\n  edges: [{}]\n{groups}robots:\n{robots}task: \"{task}\"\nobjective: {{suffix_weight: {weight}}}\n",
+            (0..self.n).map(|i| format!("q{i}")).collect::<Vec<_>>().join(", "),
+            self.edges
+                .iter()
+                .map(|(a, b, c)| format!("[q{a}, q{b}, {c}]"))
+                .collect::<Vec<_>>()
+                .join(", "),
+        )
+    }
+}
+
 pub fn small_graph(rng: &mut Rng) -> SmallGraph {
     let n = 5 + rng.below(4);
     let robots = 2 + rng.below(2);
