@@ -140,6 +140,33 @@ pub(crate) fn plan_prepared(
     progress: &mut dyn FnMut(limits::Progress),
     clock: Instant,
 ) -> Result<(Outcome, Stats), PlanError> {
+    let (outcome, stats) = search_prepared(mission, facts, prepared, options, progress, clock)?;
+    // Under the paper's cut, the plan's cycle must start where a run of
+    // the automaton it was planned on is accepting: the verifier checks
+    // that too (a fresh plan's; a revision's run starts in its history).
+    let plan = match &outcome {
+        Outcome::Found(p) | Outcome::Limit { plan: Some(p), .. } => Some(p),
+        _ => None,
+    };
+    if let Some(p) = plan.filter(|_| {
+        mission.objective.lasso == ltlteam_env::LassoMode::Accepting && prepared.history.is_none()
+    }) {
+        let check = crate::check::to_check(mission, p);
+        crate::check::verify::verify_cut(mission, &check, &prepared.model.automaton)
+            .map_err(|e| PlanError::Unverified(e.0))?;
+    }
+    Ok((outcome, stats))
+}
+
+/// [`plan_prepared`] before the check of the cut.
+fn search_prepared(
+    mission: &Mission,
+    facts: &Facts,
+    prepared: &Prepared,
+    options: Options,
+    progress: &mut dyn FnMut(limits::Progress),
+    clock: Instant,
+) -> Result<(Outcome, Stats), PlanError> {
     let model = &prepared.model;
     let route = strategy::route(facts, prepared);
     let spec = model.team(mission);

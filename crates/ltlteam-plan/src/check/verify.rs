@@ -298,6 +298,126 @@ pub fn verify(mission: &Mission, plan: &PlanToCheck) -> Result<Verified, VerifyE
     })
 }
 
+/// Checks the paper's cut (`lasso: accepting`) on the automaton `ba` the
+/// plan was made for: some run of `ba` on the plan's word is in an
+/// accepting state at the cycle's first configuration, and one traversal
+/// of the cycle can bring it back to that state. A run's state at a
+/// configuration is the one reached by reading that configuration's letter
+/// (the product's convention: the start's letter is read from the initial
+/// state). Letters are evaluated here, on the robots' identities; the
+/// automaton's atoms are names as the task writes them, or conjunctions
+/// `(a ∧ b)` of such names. The rest of the plan is [`verify`]'s to check.
+pub fn verify_cut(
+    mission: &Mission,
+    plan: &PlanToCheck,
+    ba: &ltlteam_automata::Buchi,
+) -> Result<(), VerifyError> {
+    let env = &mission.environment;
+    let index = |name: &str| {
+        env.regions
+            .iter()
+            .position(|r| r.name == name)
+            .ok_or_else(|| {
+                VerifyError(format!(
+                    "the plan names a region '{name}' the mission has not"
+                ))
+            })
+    };
+    let configs = |cs: &[Vec<String>]| -> Result<Vec<Vec<usize>>, VerifyError> {
+        cs.iter()
+            .map(|c| c.iter().map(|r| index(r)).collect())
+            .collect()
+    };
+    let prefix = configs(&plan.prefix)?;
+    let suffix = configs(&plan.suffix)?;
+    if suffix.is_empty() || plan.suffix_cycles == 0 || suffix.len() as u64 % plan.suffix_cycles != 0
+    {
+        return fail("the suffix does not split into its traversals".into());
+    }
+    let traversal = suffix.len() / plan.suffix_cycles as usize;
+    if ba.atoms.len() > 64 {
+        return fail(format!(
+            "the automaton has {} atoms, more than 64",
+            ba.atoms.len()
+        ));
+    }
+    // Each atom of the automaton as the verifier's own tests: all of them
+    // for a conjunction.
+    let mut tests: Vec<Vec<AtomTest>> = Vec::new();
+    for name in &ba.atoms {
+        let parts: Vec<&str> = match name.strip_prefix('(').and_then(|x| x.strip_suffix(')')) {
+            Some(inner) if inner.contains(" ∧ ") => inner.split(" ∧ ").collect(),
+            _ => vec![name.as_str()],
+        };
+        let part_tests = parts
+            .iter()
+            .map(|p| {
+                atom_test(mission, p).ok_or_else(|| {
+                    VerifyError(format!("the automaton's atom '{p}' means nothing here"))
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        tests.push(part_tests);
+    }
+    let mut occupancy = vec![0u32; env.regions.len()];
+    let mut letter = |ids: &[usize]| -> u64 {
+        for &r in ids {
+            occupancy[r] += 1;
+        }
+        let l = tests
+            .iter()
+            .enumerate()
+            .filter(|(_, t)| t.iter().all(|t| t.holds(ids, &occupancy)))
+            .fold(0u64, |l, (k, _)| l | 1 << k);
+        for &r in ids {
+            occupancy[r] = 0;
+        }
+        l
+    };
+    let states = ba.states.len();
+    let step = |from: &[bool], l: u64| -> Vec<bool> {
+        let mut to = vec![false; states];
+        for (q, _) in from.iter().enumerate().filter(|(_, &on)| on) {
+            for e in &ba.states[q].edges {
+                if l & e.label.pos == e.label.pos && l & e.label.neg == 0 {
+                    to[e.target.index()] = true;
+                }
+            }
+        }
+        to
+    };
+    // The states a run can be in at the cycle's first configuration.
+    let mut at = vec![false; states];
+    at[ba.initial.index()] = true;
+    for c in prefix.iter().chain(std::iter::once(&suffix[0])) {
+        at = step(&at, letter(c));
+    }
+    // One traversal's letters after its first, then the next traversal's
+    // first (the same letter: the cycle returns to its first configuration
+    // up to interchangeable robots, whose letters are the same).
+    let round: Vec<u64> = suffix[1..traversal]
+        .iter()
+        .chain(std::iter::once(&suffix[traversal % suffix.len()]))
+        .map(|c| letter(c))
+        .collect();
+    let closes = |q: usize| {
+        let mut set = vec![false; states];
+        set[q] = true;
+        for &l in &round {
+            set = step(&set, l);
+        }
+        set[q]
+    };
+    if (0..states).any(|q| at[q] && ba.states[q].accepting && closes(q)) {
+        return Ok(());
+    }
+    fail(if (0..states).any(|q| at[q] && ba.states[q].accepting) {
+        "the plan breaks the cut of `lasso: accepting`: no run of the automaton that is accepting at the cycle's first configuration comes back to its state after one traversal".into()
+    } else {
+        "the plan breaks the cut of `lasso: accepting`: no run of the automaton is in an accepting state at the cycle's first configuration".into()
+    })
+}
+
 /// Every robot in a region of its class, none in a region blocked by then
 /// (a configuration of the cycle, from `cycle_from`, comes again after
 /// every change). A configuration repeated is checked at its last
@@ -1051,5 +1171,59 @@ mod tests {
         let p = after_history(1_000_000, true, Some((5, "G !(b & X c & X X b & X X X c)")));
         let e = verify(&mission(), &p).unwrap_err().0;
         assert!(e.contains("history configuration 5"), "{e}");
+    }
+
+    /// `G F c` as a hand-made automaton: state 0 (initial) reads `!c` to
+    /// itself and `c` to 1; state 1 (accepting) reads `c` to itself and
+    /// `!c` to 0.
+    fn visits_c() -> ltlteam_automata::Buchi {
+        use ltlteam_automata::{Buchi, Cube, Edge, State, StateId};
+        let on = |target: u32, c: bool| Edge {
+            label: if c {
+                Cube { pos: 1, neg: 0 }
+            } else {
+                Cube { pos: 0, neg: 1 }
+            },
+            target: StateId(target),
+        };
+        Buchi {
+            atoms: vec!["c".into()],
+            states: vec![
+                State {
+                    accepting: false,
+                    edges: vec![on(0, false), on(1, true)],
+                },
+                State {
+                    accepting: true,
+                    edges: vec![on(0, false), on(1, true)],
+                },
+            ],
+            initial: StateId(0),
+        }
+    }
+
+    #[test]
+    fn the_cut_starts_the_cycle_where_the_run_accepts() {
+        let m = crate::testing::six("G F c");
+        let ba = visits_c();
+        // R1 walks a -> b -> c and back to b, forever: the cycle (c, b)
+        // starts where the run has just read c (accepting) and comes back.
+        let kept = plan(&[["a", "f"], ["b", "f"]], &[["c", "f"], ["b", "f"]]);
+        assert_eq!(verify_cut(&m, &kept, &ba), Ok(()));
+        // The same moves with the cycle cut at b: the word satisfies the
+        // task, but the run is not accepting where the cycle starts.
+        let cut_at_b = plan(&[["a", "f"]], &[["b", "f"], ["c", "f"]]);
+        assert!(verify(&m, &cut_at_b).is_ok());
+        let e = verify_cut(&m, &cut_at_b, &ba).unwrap_err();
+        assert!(
+            e.0.contains("no run of the automaton is in an accepting state"),
+            "{}",
+            e.0
+        );
+        // An atom the automaton names that the mission has not.
+        let mut other = visits_c();
+        other.atoms = vec!["nowhere".into()];
+        let e = verify_cut(&m, &kept, &other).unwrap_err();
+        assert!(e.0.contains("'nowhere' means nothing here"), "{}", e.0);
     }
 }
