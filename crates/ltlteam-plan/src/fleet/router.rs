@@ -329,6 +329,9 @@ const LNS_ITERATIONS: usize = 400;
 const LNS_STALL: usize = 100;
 /// Robots per neighbourhood.
 const LNS_SIZE: usize = 8;
+/// At most this many robots with a goal elsewhere are pushed
+/// ([`Router::pushed`]).
+const MAX_PUSHERS: usize = 32;
 /// Teams of at least this many robots are routed by LaCAM first, then by
 /// prioritised routing.
 pub(crate) const PIBT_FIRST: usize = 250;
@@ -592,7 +595,8 @@ impl Router<'_, '_> {
     /// ([`crate::fleet::push`]), nearest first and then farthest first,
     /// the cheaper kept; robots `demanded` at their goals from the start
     /// stay put, the others rest where `rest` allows. `None` when neither
-    /// order gets through, or some robot may not wait at its start.
+    /// order gets through, some robot may not wait at its start, or more
+    /// than [`MAX_PUSHERS`] robots have a goal elsewhere.
     fn pushed(
         &self,
         goal: &[u16],
@@ -621,6 +625,12 @@ impl Router<'_, '_> {
                 .collect(),
         };
         let mut order: Vec<usize> = (0..n).filter(|&i| goal[i] != starts[i]).collect();
+        // Pushing is for a few robots through a crowd: many goals are
+        // routed better all at once (and pushed one by one, their moves
+        // times the team would pass what a plan may hold).
+        if order.len() > MAX_PUSHERS {
+            return None;
+        }
         order.sort_by_key(|&i| (to_goal[i][starts[i] as usize], i));
         let regions = mission.environment.regions.len();
         let mut best: Option<Routed> = None;
