@@ -4,7 +4,9 @@
 //! `benches/fleet` (the MovingAI maps of `examples/movingai`, 100 and 200
 //! robots, the goal forms of `scripts/movingai_mission.py`, seed 1; and
 //! tours: 200 robots visiting 400 cells forever, 100 robots of which 20
-//! hold goals of their own beside 200 visits). The
+//! hold goals of their own beside 200 visits; and a crowd: 200 robots on
+//! an open 16 × 16 grid, two of them named patrols, from
+//! `scripts/general_mission.py grid16 200 29 named`). The
 //! exact search is stopped at once (`max_states` 1): what is timed is
 //! routing, the search for a better plan and the verifier. The objective
 //! and bound of each are printed once.
@@ -15,7 +17,7 @@ use ltlteam::env::{parse_mission_with, Mission};
 use ltlteam::plan::{plan, Options, Outcome};
 use std::hint::black_box;
 
-const MISSIONS: [&str; 7] = [
+const MISSIONS: [&str; 8] = [
     "warehouse-10-20-10-2-1-100-labeled",
     "warehouse-10-20-10-2-1-200-anonymous",
     "random-64-64-10-200-labeled",
@@ -23,6 +25,7 @@ const MISSIONS: [&str; 7] = [
     "room-64-64-8-100-counting",
     "warehouse-10-20-10-2-1-200-visits",
     "room-64-64-8-100-visits-held",
+    "grid16-200-named",
 ];
 
 fn mission(name: &str) -> Mission {
