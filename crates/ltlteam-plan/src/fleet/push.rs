@@ -37,6 +37,9 @@ pub(crate) struct Problem<'a> {
     pub goals: Vec<u16>,
     /// Robots that never move (at their goals from the start).
     pub fixed: Vec<bool>,
+    /// What a chain that ends on the pusher's way ahead costs more, in
+    /// moves of its last robot (that region will need clearing again).
+    pub ahead: u64,
 }
 
 /// A pusher gives up after this many moves per region of the workspace.
@@ -263,7 +266,8 @@ fn cheapest_way(
 
 /// A chain that empties region `v` for robot `i`: `v` first, then the
 /// regions its robots step into in turn, the last one empty. The cheapest
-/// such chain, one that ends off `i`'s way ahead when that costs no more.
+/// such chain, counting twice each move and [`Problem::ahead`] moves more
+/// for an end on `i`'s way ahead.
 #[allow(clippy::too_many_arguments)]
 fn clear(
     p: &Problem<'_>,
@@ -276,7 +280,8 @@ fn clear(
     s: &mut Scratch,
 ) -> Option<Vec<u16>> {
     s.reset();
-    // Costs doubled, plus one where the chain ends on the way ahead.
+    // Moves counted twice, and `ahead` more where the chain ends on the
+    // way ahead.
     s.reach(v as u32, 0, NONE);
     while let Some(Reverse((d, u))) = s.heap.pop() {
         if d > s.dist[u as usize] {
@@ -296,8 +301,8 @@ fn clear(
             {
                 continue;
             }
-            let ahead = u64::from(held == NONE && way.contains(&(r as u16)));
-            s.reach(r as u32, d + 2 * c + ahead, u);
+            let ahead = u64::from(held == NONE && way.contains(&(r as u16))) * p.ahead * c;
+            s.reach(r as u32, d + 2 * c + 2 * ahead, u);
         }
     }
     None
@@ -388,6 +393,7 @@ mod tests {
             starts: vec![0, 1, 2, 3],
             goals: vec![4, 1, 2, 3],
             fixed: vec![false; 4],
+            ahead: 1,
         };
         let configs = solve(&p, &[0], 8, &|| false).expect("a plan");
         assert_eq!(configs.last().unwrap(), &vec![4, 5, 6, 7]);
@@ -408,6 +414,7 @@ mod tests {
             starts: vec![0, 4],
             goals: vec![8, 4],
             fixed: vec![false, true],
+            ahead: 1,
         };
         let configs = solve(&p, &[0], 9, &|| false).expect("a plan");
         assert_eq!(moves(&configs), 4);
@@ -435,6 +442,7 @@ mod tests {
             starts: vec![0, 1],
             goals: vec![2, 1],
             fixed: vec![false; 2],
+            ahead: 1,
         };
         let free = solve(&p, &[0], 6, &|| false).expect("a plan");
         assert_eq!(
@@ -491,6 +499,7 @@ mod tests {
                 starts: cells.clone(),
                 goals: goal.clone(),
                 fixed: fixed.clone(),
+                ahead: 2,
             };
             if let Some(configs) = solve(&p, &order, 30, &|| false) {
                 proptest::prop_assert!(lawful(&adj, &configs));

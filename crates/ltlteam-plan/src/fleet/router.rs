@@ -332,6 +332,9 @@ const LNS_SIZE: usize = 8;
 /// At most this many robots with a goal elsewhere are pushed
 /// ([`Router::pushed`]).
 const MAX_PUSHERS: usize = 32;
+/// The pushes tried, by what a chain that ends on the way ahead costs
+/// more ([`crate::fleet::push::Problem::ahead`]), in moves.
+const PUSH_AHEAD: [u64; 2] = [2, 4];
 /// Teams of at least this many robots are routed by LaCAM first, then by
 /// prioritised routing.
 pub(crate) const PIBT_FIRST: usize = 250;
@@ -593,7 +596,7 @@ impl Router<'_, '_> {
 
     /// The robots with a goal elsewhere pushed there in turn
     /// ([`crate::fleet::push`]), nearest first and then farthest first,
-    /// the cheaper kept; robots `demanded` at their goals from the start
+    /// each with the costs of [`PUSH_AHEAD`], the cheapest kept; robots `demanded` at their goals from the start
     /// stay put, the others rest where `rest` allows. `None` when neither
     /// order gets through, some robot may not wait at its start, or more
     /// than [`MAX_PUSHERS`] robots have a goal elsewhere.
@@ -612,7 +615,7 @@ impl Router<'_, '_> {
         }
         let wait = |i: usize, r: usize| self.allowed[i][r] && self.may_stay[class_of(i)][r];
         let rest = |i: usize, r: usize| wait(i, r) && rest(i, r);
-        let problem = crate::fleet::push::Problem {
+        let mut problem = crate::fleet::push::Problem {
             adjacency: (0..n)
                 .map(|i| &mission.classes[class_of(i)].adjacency[..])
                 .collect(),
@@ -623,6 +626,7 @@ impl Router<'_, '_> {
             fixed: (0..n)
                 .map(|i| demanded[i] && goal[i] == starts[i])
                 .collect(),
+            ahead: 0,
         };
         let mut order: Vec<usize> = (0..n).filter(|&i| goal[i] != starts[i]).collect();
         // Pushing is for a few robots through a crowd: many goals are
@@ -634,9 +638,11 @@ impl Router<'_, '_> {
         order.sort_by_key(|&i| (to_goal[i][starts[i] as usize], i));
         let regions = mission.environment.regions.len();
         let mut best: Option<Routed> = None;
-        for _ in 0..2 {
+        let back: Vec<usize> = order.iter().rev().copied().collect();
+        for (ahead, order) in PUSH_AHEAD.iter().flat_map(|&a| [(a, &order), (a, &back)]) {
+            problem.ahead = ahead;
             let stop = || self.stopped();
-            if let Some(configs) = crate::fleet::push::solve(&problem, &order, regions, &stop) {
+            if let Some(configs) = crate::fleet::push::solve(&problem, order, regions, &stop) {
                 let cost = (0..n)
                     .map(|i| {
                         let path: Vec<u16> = configs.iter().map(|c| c[i]).collect();
@@ -647,7 +653,6 @@ impl Router<'_, '_> {
                     best = Some(Routed { configs, cost });
                 }
             }
-            order.reverse();
         }
         best
     }
