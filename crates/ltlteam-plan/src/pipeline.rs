@@ -83,6 +83,18 @@ pub fn plan_with_progress(
     };
     let prepared = Prepared::of_task(mission, model);
     let (outcome, mut stats) = plan_prepared(mission, &facts, &prepared, options, progress, clock)?;
+    // Under the paper's cut, the plan's cycle must start where a run of
+    // the automaton it was planned on is accepting: the verifier checks
+    // that too.
+    let plan = match &outcome {
+        Outcome::Found(p) | Outcome::Limit { plan: Some(p), .. } => Some(p),
+        _ => None,
+    };
+    if let Some(p) = plan.filter(|_| mission.objective.lasso == ltlteam_env::LassoMode::Accepting) {
+        let check = crate::check::to_check(mission, p);
+        crate::check::verify::verify_cut(mission, &check, &prepared.model.automaton)
+            .map_err(|e| PlanError::Unverified(e.0))?;
+    }
     let outcome = match prepared.hold_bound {
         Some(bound) => with_bound(outcome, &mut stats, bound),
         None => outcome,
@@ -133,33 +145,6 @@ pub(crate) fn with_bound(outcome: Outcome, stats: &mut Stats, bound: u128) -> Ou
 /// task's own) by the route its facts choose: the first plans, the exact
 /// search and the figures; every plan checked as prepared.
 pub(crate) fn plan_prepared(
-    mission: &Mission,
-    facts: &Facts,
-    prepared: &Prepared,
-    options: Options,
-    progress: &mut dyn FnMut(limits::Progress),
-    clock: Instant,
-) -> Result<(Outcome, Stats), PlanError> {
-    let (outcome, stats) = search_prepared(mission, facts, prepared, options, progress, clock)?;
-    // Under the paper's cut, the plan's cycle must start where a run of
-    // the automaton it was planned on is accepting: the verifier checks
-    // that too (a fresh plan's; a revision's run starts in its history).
-    let plan = match &outcome {
-        Outcome::Found(p) | Outcome::Limit { plan: Some(p), .. } => Some(p),
-        _ => None,
-    };
-    if let Some(p) = plan.filter(|_| {
-        mission.objective.lasso == ltlteam_env::LassoMode::Accepting && prepared.history.is_none()
-    }) {
-        let check = crate::check::to_check(mission, p);
-        crate::check::verify::verify_cut(mission, &check, &prepared.model.automaton)
-            .map_err(|e| PlanError::Unverified(e.0))?;
-    }
-    Ok((outcome, stats))
-}
-
-/// [`plan_prepared`] before the check of the cut.
-fn search_prepared(
     mission: &Mission,
     facts: &Facts,
     prepared: &Prepared,
