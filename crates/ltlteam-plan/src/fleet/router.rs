@@ -573,8 +573,18 @@ impl Router<'_, '_> {
         };
         // Robots pushed through the crowd instead, where that is cheaper:
         // the others end where the pushes leave them.
+        // Every robot sent elsewhere walks at least its distance, so a
+        // routed plan that costs no more than those distances is not
+        // beaten by pushing.
+        let least: u64 = (0..n)
+            .filter(|&i| goal[i] != starts[i])
+            .map(|i| to_goal[i][starts[i] as usize])
+            .sum();
         let rest = |i: usize, r: usize| rest_ok(i, r) && off_way(i, r);
-        let pushed = self.pushed(&goal, &to_goal, &demanded, &rest);
+        let pushed = match &routed {
+            Some(r) if r.cost <= least => None,
+            _ => self.pushed(&goal, &to_goal, &demanded, &rest),
+        };
         match (routed, pushed) {
             (Some(r), Some(p)) if p.cost >= r.cost => Some((r, goal, to_goal)),
             (_, Some(p)) => {
@@ -596,8 +606,9 @@ impl Router<'_, '_> {
 
     /// The robots with a goal elsewhere pushed there in turn
     /// ([`crate::fleet::push`]), nearest first and then farthest first,
-    /// each with the costs of [`PUSH_AHEAD`], the cheapest kept; robots `demanded` at their goals from the start
-    /// stay put, the others rest where `rest` allows. `None` when neither
+    /// each with the costs of [`PUSH_AHEAD`], the cheapest kept; robots
+    /// `demanded` at their goals from the start stay put, the others rest
+    /// where `rest` allows. `None` when neither
     /// order gets through, some robot may not wait at its start, or more
     /// than [`MAX_PUSHERS`] robots have a goal elsewhere.
     fn pushed(
@@ -643,12 +654,7 @@ impl Router<'_, '_> {
             problem.ahead = ahead;
             let stop = || self.stopped();
             if let Some(configs) = crate::fleet::push::solve(&problem, order, regions, &stop) {
-                let cost = (0..n)
-                    .map(|i| {
-                        let path: Vec<u16> = configs.iter().map(|c| c[i]).collect();
-                        crate::fleet::lns::path_cost(self.spec, class_of(i), &path)
-                    })
-                    .sum();
+                let cost = self.configs_cost(&configs);
                 if best.as_ref().is_none_or(|b| cost < b.cost) {
                     best = Some(Routed { configs, cost });
                 }
@@ -854,13 +860,20 @@ impl Router<'_, '_> {
         // Configurations of the search, at most about 20 million entries.
         let max_nodes = (100_000_000 / n.max(1)).max(1000);
         let configs = crate::fleet::pibt::solve(&problem, regions, max_nodes, &|| self.stopped())?;
-        let cost = (0..n)
+        let cost = self.configs_cost(&configs);
+        Some(Routed { configs, cost })
+    }
+
+    /// The cost of the moves of `configs` (robot order), each robot's by
+    /// its class.
+    fn configs_cost(&self, configs: &[Vec<u16>]) -> u64 {
+        (0..self.starts.len())
             .map(|i| {
                 let path: Vec<u16> = configs.iter().map(|c| c[i]).collect();
-                crate::fleet::lns::path_cost(self.spec, class_of(i), &path)
+                let class = self.mission.robots[i].class.index();
+                crate::fleet::lns::path_cost(self.spec, class, &path)
             })
-            .sum();
-        Some(Routed { configs, cost })
+            .sum()
     }
 }
 
