@@ -168,9 +168,11 @@ fn small_plans_are_verified_and_never_below_the_team_run_optimum() {
 
 /// Tasks whose cycle must switch atoms (`bounds/toggles.rs`): each must be
 /// entered and left again in every round.
-const SWITCHING: [&str; 4] = [
+const SWITCHING: [&str; 6] = [
     "G F {a} & G F {b} & G !({a} & {b})",
     "G F {a} & G F {b} & G !({a} & {b}) & G ({a} -> X ({b} | {c}))",
+    "G F {a} & G F {b} & G !({a} & {b}) & G ({a} -> X {c})",
+    "G F {a} & G F {b} & G !({a} & {b}) & G ({b} -> X ({a} | {c} | {d}))",
     "G ({a} -> X !{a}) & G F {a} & G F {b}",
     "G F {a} & G F {b} & G F {c} & G !({a} & {b}) & G !({b} & {c}) & G !({a} & {c})",
 ];

@@ -14,6 +14,11 @@
 //! moves (4 when `a` and `b` are not next to each other); the start bound
 //! takes the larger of the two (not their sum: a robot walking between
 //! the atoms pays both at once).
+//!
+//! A next step the task asks for weighs the case where one robot walks
+//! between the atoms: with `G (a -> X (b | c))` and no move from `a` into
+//! `b` or `c`, the robot leaving `a` is not the one on `b` or `c` at the
+//! next step, so another robot comes too ([`next_step_regions`]).
 
 use crate::model::atoms::{Atom, Who};
 use ltlteam_automata::Buchi;
@@ -124,6 +129,83 @@ fn visited(ba: &Buchi, atoms: &[Atom]) -> Vec<usize> {
     out
 }
 
+/// The regions of `p` and of the atoms `Q` one of which holds at the step
+/// after every step where `p` holds, in every run of the automaton that
+/// can still be accepted, when no move goes from a region of `p` into one
+/// of `Q`'s (nor does a region lie in both): then the robot on `p` at one
+/// step is not on `Q` at the next, and another robot is. None when some
+/// such step lets every atom apart from `p` be false, or `p` is never
+/// read true. Every atom here, when true, has a robot on one of its
+/// regions.
+fn next_step_regions(
+    mission: &Mission,
+    ba: &Buchi,
+    atoms: &[Atom],
+    p: usize,
+) -> Option<Vec<usize>> {
+    let regions = mission.environment.regions.len();
+    let mut near = vec![false; regions];
+    for &r in &atoms[p].regions {
+        near[r] = true;
+        for c in &mission.classes {
+            for &(t, _) in &c.adjacency[r] {
+                near[t.index()] = true;
+            }
+        }
+    }
+    let apart: u64 = atoms
+        .iter()
+        .enumerate()
+        .filter(|(_, a)| a.regions.iter().all(|&r| !near[r]))
+        .fold(0, |m, (q, _)| m | (1u64 << q));
+    let live = ba.live_states();
+    let n = ba.states.len();
+    let mut reached = vec![false; n];
+    let mut stack = vec![ba.initial.index()];
+    reached[ba.initial.index()] = true;
+    while let Some(s) = stack.pop() {
+        for e in &ba.states[s].edges {
+            let t = e.target.index();
+            if !reached[t] {
+                reached[t] = true;
+                stack.push(t);
+            }
+        }
+    }
+    let bit = 1u64 << p;
+    let mut wanted = 0u64;
+    for s in (0..n).filter(|&s| reached[s] && live[s]) {
+        for first in &ba.states[s].edges {
+            let mid = first.target.index();
+            if first.label.neg & bit != 0 || !live[mid] {
+                continue;
+            }
+            for second in &ba.states[mid].edges {
+                if !live[second.target.index()] {
+                    continue;
+                }
+                let pos = second.label.pos & apart;
+                if pos == 0 {
+                    return None;
+                }
+                wanted |= pos;
+            }
+        }
+    }
+    if wanted == 0 {
+        return None;
+    }
+    let mut out = atoms[p].regions.clone();
+    for (q, atom) in atoms.iter().enumerate() {
+        if wanted & (1u64 << q) != 0 {
+            out.extend(&atom.regions);
+        }
+    }
+    out.sort_unstable();
+    out.dedup();
+    Some(out)
+}
+
 /// The least cost (thousandths) of a round of any team run's cycle: the
 /// moves the switched atoms take ([`switch_moves`]) times the cheapest
 /// move of any class; 0 when none must switch.
@@ -170,28 +252,56 @@ pub(crate) fn lasso_bound(mission: &Mission, ba: &Buchi, atoms: &[Atom], alpha: 
         return base;
     }
     let visited = visited(ba, atoms);
+    let nexts: Vec<Vec<usize>> = visited
+        .iter()
+        .filter_map(|&p| next_step_regions(mission, ba, atoms, p))
+        .collect();
     let with_visited = if visited.len() > switched.len() {
-        walks_bound(mission, atoms, &visited, alpha, t)
+        walks_bound(mission, atoms, &visited, alpha, t, &nexts)
     } else {
         base
     };
-    walks_bound(mission, atoms, &switched, alpha, t).max(with_visited)
+    walks_bound(mission, atoms, &switched, alpha, t, &nexts).max(with_visited)
 }
 
 /// [`lasso_bound`] over the atoms `switched` (pairwise disjoint, each
-/// visited by every cycle), with `t` the round's switching moves.
-fn walks_bound(mission: &Mission, atoms: &[Atom], switched: &[usize], alpha: u64, t: u128) -> u128 {
+/// visited by every cycle), with `t` the round's switching moves and
+/// `nexts` the regions of [`next_step_regions`] of atoms every cycle
+/// visits.
+///
+/// When one robot `T` stands on two of the atoms, at distance `D` from
+/// each other, its round passes both, and the place `c` where it enters
+/// the cycle: `L >= max(2 D, 2 u + D)` with `u` the distance from `c` to
+/// the nearer of the two. Its prefix `x` and `u` together reach the
+/// nearer atom from its start (`x + u >= delta`), so for `alpha >= 500`
+/// its part `1000 x + alpha L` is at least `2 alpha D + 1000 max(0, delta
+/// - D / 2)` (least at `u = D / 2`). And for each entry of `nexts`, some
+/// robot other than `T` stands on those regions in every round: the
+/// robot `W` on the atom, or, when `W` is `T`, the robot on the next
+/// step's atoms. That robot pays at least its distance to them
+/// (`min(1, 2 alpha)` times it, with the walk out and back in the cycle).
+fn walks_bound(
+    mission: &Mission,
+    atoms: &[Atom],
+    switched: &[usize],
+    alpha: u64,
+    t: u128,
+    nexts: &[Vec<usize>],
+) -> u128 {
     use crate::model::assignment::{assignment, INF};
     use crate::model::distances::{Distances, UNREACHABLE};
     let alpha = alpha as u128;
     let base = alpha * t;
     let regions = mission.environment.regions.len();
-    // Per class, the distance to each switched atom's regions.
-    let fields: Vec<Vec<Box<[u32]>>> = mission
+    let distances: Vec<Distances> = mission
         .classes
         .iter()
-        .map(|c| {
-            let d = Distances::with_adjacency(&c.adjacency, vec![true; regions]);
+        .map(|c| Distances::with_adjacency(&c.adjacency, vec![true; regions]))
+        .collect();
+    // Per class, the distance to each switched atom's regions.
+    let fields: Vec<Vec<Box<[u32]>>> = distances
+        .iter()
+        .map(|d| {
             switched
                 .iter()
                 .map(|&p| d.field(&atoms[p].regions))
@@ -227,23 +337,77 @@ fn walks_bound(mission: &Mission, atoms: &[Atom], switched: &[usize], alpha: u64
                 .sum();
             (1000 * a + (alpha - 500) * t).max(base)
         });
-    // One robot on two of them.
-    let mut apart: Option<u128> = None;
-    for k in 0..switched.len() {
-        for (l, &q) in switched.iter().enumerate() {
-            if l == k {
-                continue;
-            }
-            for f in &fields {
-                for &r in &atoms[q].regions {
-                    if let Some(d) = finite(f[k][r]) {
-                        apart = Some(apart.map_or(d, |a| a.min(d)));
+    // One robot on two of them: per class, the least distance between
+    // each pair.
+    let pairs: Vec<(usize, usize)> = (0..switched.len())
+        .flat_map(|k| (k + 1..switched.len()).map(move |l| (k, l)))
+        .collect();
+    let apart: Vec<Vec<Option<u128>>> = fields
+        .iter()
+        .map(|f| {
+            pairs
+                .iter()
+                .map(|&(k, l)| {
+                    atoms[switched[l]]
+                        .regions
+                        .iter()
+                        .filter_map(|&r| finite(f[k][r]))
+                        .min()
+                })
+                .collect()
+        })
+        .collect();
+    // Per entry of `nexts`, each robot's distance to its regions, and the
+    // two robots nearest them (the least for a robot is the nearest other
+    // one's).
+    let others: Vec<[(u128, usize); 2]> = nexts
+        .iter()
+        .map(|regions| {
+            let fields: Vec<Box<[u32]>> = distances.iter().map(|d| d.field(regions)).collect();
+            let mut best = [(u128::MAX, usize::MAX); 2];
+            for (i, r) in mission.robots.iter().enumerate() {
+                if let Some(d) = finite(fields[r.class.index()][r.start.index()]) {
+                    if d < best[0].0 {
+                        best = [(d, i), best[0]];
+                    } else if d < best[1].0 {
+                        best[1] = (d, i);
                     }
                 }
             }
+            best
+        })
+        .collect();
+    let scale = alpha.min(500) * 2;
+    let mut shared: Option<u128> = None;
+    for (i, r) in mission.robots.iter().enumerate() {
+        let c = r.class.index();
+        // Another robot on each entry of `nexts`: none, no such round.
+        let mut other = 0u128;
+        let mut lone = false;
+        for best in &others {
+            let (d, _) = if best[0].1 == i { best[1] } else { best[0] };
+            if d == u128::MAX {
+                lone = true;
+            }
+            other = other.max(d);
+        }
+        if lone {
+            continue;
+        }
+        for (j, &(k, l)) in pairs.iter().enumerate() {
+            let Some(d) = apart[c][j] else { continue };
+            let start = r.start.index();
+            let near = [fields[c][k][start], fields[c][l][start]]
+                .into_iter()
+                .filter_map(finite)
+                .min();
+            let Some(delta) = near else { continue };
+            let walk = (1000 * delta).saturating_sub(500 * d);
+            let part = 2 * alpha * d + walk + scale * other;
+            let b = part.max(base);
+            shared = Some(shared.map_or(b, |s| s.min(b)));
         }
     }
-    let shared = apart.map(|d| alpha * t.max(2 * d));
     match (distinct, shared) {
         (Some(a), Some(b)) => a.min(b),
         (Some(a), None) => a,
@@ -288,6 +452,37 @@ mod tests {
             lasso_bound(&m, &model.automaton, &model.atoms, 400),
             400 * 4000
         );
+        // With robots at `c` and `k` of the path `a`–`k`, one robot
+        // shuttling between `c` and `e` costs 4 a round. The step after
+        // `c` needs a robot on `e` or `a`, and the robot leaving `c` is on
+        // neither: the other robot comes to `a`, `c` or `e` too (6), or is
+        // the one that shuttles and walks there first (5 more). Distinct
+        // robots on `c` and `e`: 6 + (4 - 2). Without the next step, the
+        // shuttle alone.
+        let regions = ["a", "b", "c", "d", "e", "f", "g", "h", "i", "j", "k"];
+        let m = crate::testing::path(&regions, &[], &["c", "k"], "G F c & G F e & G !(c & e)");
+        let model = task_model(&m, None).expect("a model");
+        assert_eq!(
+            lasso_bound(&m, &model.automaton, &model.atoms, 1000),
+            4_000_000
+        );
+        let task = "G F c & G F e & G !(c & e) & G (c -> X (e | a))";
+        let m = crate::testing::path(&regions, &[], &["c", "k"], task);
+        let model = task_model(&m, None).expect("a model");
+        let (ba, atoms) = (&model.automaton, &model.atoms);
+        let c = ba.atoms.iter().position(|a| a == "c").unwrap();
+        let named = |r: &[usize]| -> Vec<String> {
+            r.iter()
+                .map(|&r| m.environment.regions[r].name.clone())
+                .collect()
+        };
+        assert_eq!(
+            next_step_regions(&m, ba, atoms, c).map(|r| named(&r)),
+            Some(vec!["a".to_owned(), "c".to_owned(), "e".to_owned()])
+        );
+        let e = ba.atoms.iter().position(|a| a == "e").unwrap();
+        assert_eq!(next_step_regions(&m, ba, atoms, e), None);
+        assert_eq!(lasso_bound(&m, ba, atoms, 1000), 8_000_000);
         // Visits alone switch nothing: robots may rest on every one.
         let m = crate::testing::five("G F c & G F e");
         let model = task_model(&m, None).expect("a model");
