@@ -453,7 +453,13 @@ fn routed_plans(
         emit(w, bound, Planner::Routed);
     });
     // A robot shuttling between two demands may beat resting on all.
+    let mut shuttled = better_than;
     crate::fleet::shuttle::shuttle(&router, better_than, &mut accept, &mut |w| {
+        shuttled = shuttled.min(w.plan(alpha).objective);
+        emit(w, bound, Planner::Shuttled)
+    });
+    // Or one robot going round two or three demands.
+    crate::fleet::shuttle::tour(&router, shuttled, &mut accept, &mut |w| {
         emit(w, bound, Planner::Shuttled)
     });
     // A task of visits: robots walking tours through them (with their

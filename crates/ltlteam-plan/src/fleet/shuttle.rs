@@ -142,6 +142,205 @@ pub fn shuttle(
     }
 }
 
+/// At most this many sets of demands are tried as tours.
+const MAX_TOURS: usize = 6;
+/// At most this many robots are tried as the walker of each tour.
+const MAX_WALKERS: usize = 2;
+
+/// Plans where one robot walks a round through two or three demands of
+/// the first label while the team rests on the others, entering the round
+/// where it lies nearest: with three robots and `F (a & b & G F (c & d &
+/// F (e & d)))`, two rest on `a` and `d` and the third goes round `b`, `c`
+/// and `e` (the prefix's `a & b` is met in the cycle). Each verified plan
+/// cheaper than `better_than` and than the last goes to `emit`; sets of
+/// demands whose round is shortest are tried first.
+pub fn tour(
+    router: &Router<'_, '_>,
+    better_than: u128,
+    accept: &mut dyn FnMut(&Walk) -> bool,
+    emit: &mut dyn FnMut(&Walk),
+) {
+    let (mission, spec, atoms) = (router.mission, router.spec, router.atoms);
+    let alpha = mission.objective.suffix_weight as u128;
+    let objective = |s: &Walk| s.prefix_cost as u128 * 1000 + alpha * s.cycle_cost as u128;
+    if mission.objective.lasso != ltlteam_env::LassoMode::Free {
+        return;
+    }
+    let Some(&label) = router.labels.first() else {
+        return;
+    };
+    let items = demands(atoms, label);
+    if items.len() < 2 || items.len() > MAX_SHUTTLE_DEMANDS {
+        return;
+    }
+    let n = mission.robots.len();
+    let unit = Distances::with_adjacency(&spec.classes[0].adjacency, router.allowed[0].clone());
+    let fields: Vec<Box<[u32]>> = items.iter().map(|a| unit.field(&a.regions)).collect();
+    // Between two items, the least distance of their regions.
+    let apart = |k: usize, l: usize| -> Option<u64> {
+        items[l]
+            .regions
+            .iter()
+            .map(|&r| fields[k][r])
+            .filter(|&d| d != UNREACHABLE)
+            .min()
+            .map(u64::from)
+    };
+    let single: Vec<usize> = (0..items.len())
+        .filter(|&k| items[k].at_least == 1)
+        .collect();
+    // Sets of two or three items some robot may serve all of, with the
+    // shortest round through them in its order.
+    let mut sets: Vec<(u64, Vec<usize>)> = Vec::new();
+    let serves = |set: &[usize]| (0..n).any(|i| set.iter().all(|&k| items[k].counts(mission, i)));
+    for (x, &k) in single.iter().enumerate() {
+        for (y, &l) in single.iter().enumerate().skip(x + 1) {
+            let Some(kl) = apart(k, l) else { continue };
+            sets.push((2 * kl, vec![k, l]));
+            for &m in &single[y + 1..] {
+                if let (Some(lm), Some(mk)) = (apart(l, m), apart(m, k)) {
+                    // Both directions round three items cost the same.
+                    sets.push((kl + lm + mk, vec![k, l, m]));
+                }
+            }
+        }
+    }
+    // The walker and a robot for each other item.
+    sets.retain(|(_, set)| items.len() - set.len() < n);
+    sets.sort();
+    let chosen = sets
+        .into_iter()
+        .filter(|(_, set)| serves(set))
+        .take(MAX_TOURS);
+    let mut bar = better_than;
+    for (_, set) in chosen {
+        if router.stopped() {
+            return;
+        }
+        let Some((rest, _, _)) = router.park_on(label, &set, None, &mut |_| {}) else {
+            continue;
+        };
+        let Some(last) = rest.configs.last().cloned() else {
+            continue;
+        };
+        // The round's regions, robots ignored: a shortest way between
+        // each item and the next, from the regions nearest each other.
+        let Some(round) = round_regions(router, &items, &set) else {
+            continue;
+        };
+        // Walkers: robots on no other item's region, eligible for the
+        // set, nearest the round first.
+        let on_round = unit.field(&round.iter().map(|&(r, _)| r).collect::<Vec<_>>());
+        let held = |r: usize| {
+            (0..items.len())
+                .filter(|k| !set.contains(k))
+                .any(|k| items[k].regions.contains(&r))
+        };
+        let mut walkers: Vec<(u32, usize)> = (0..n)
+            .filter(|&i| {
+                !held(last[i] as usize) && set.iter().all(|&k| items[k].counts(mission, i))
+            })
+            .map(|i| (on_round[last[i] as usize], i))
+            .filter(|&(d, _)| d != UNREACHABLE)
+            .collect();
+        walkers.sort_unstable();
+        for &(_, i) in walkers.iter().take(MAX_WALKERS) {
+            let Some(candidate) = toured(router, &items, &set, &rest, &last, i, &round) else {
+                continue;
+            };
+            let c = objective(&candidate);
+            if c < bar && accept(&candidate) {
+                bar = c;
+                emit(&candidate);
+            }
+        }
+    }
+}
+
+/// The round through the items `set` in turn and back, robots ignored:
+/// each region of it with the index (into `set`) of the item it goes to
+/// next, the items' regions included (each with its next one).
+fn round_regions(
+    router: &Router<'_, '_>,
+    items: &[&Atom],
+    set: &[usize],
+) -> Option<Vec<(usize, usize)>> {
+    let taken = vec![false; router.mission.environment.regions.len()];
+    // Robot 0's class: the round is only a guide; the walker's own walk
+    // is made with its own.
+    let mut at: Vec<usize> = items[set[0]].regions.clone();
+    let mut out = Vec::new();
+    for s in 0..set.len() {
+        let next = (s + 1) % set.len();
+        let way = shortest_way(router, 0, &at, &items[set[next]].regions, &taken);
+        if way.is_empty() {
+            return None;
+        }
+        // `way` runs from the next item back to here: all but its first
+        // (the next item's region) lead to `next`.
+        for &r in way.iter().skip(1).rev() {
+            out.push((r, next));
+        }
+        at = vec![way[0]];
+    }
+    Some(out)
+}
+
+/// The plan where robot `i` walks from its resting region in `last` (the
+/// end of `rest`) to the region of `round` nearest it, then round the
+/// items from there and back, the others resting.
+fn toured(
+    router: &Router<'_, '_>,
+    items: &[&Atom],
+    set: &[usize],
+    rest: &crate::fleet::router::Routed,
+    last: &[u16],
+    i: usize,
+    round: &[(usize, usize)],
+) -> Option<Walk> {
+    let mission = router.mission;
+    let class = &mission.classes[mission.robots[i].class.index()].adjacency;
+    let d = Distances::with_adjacency(class, router.allowed[i].clone());
+    let from = d.field(&[last[i] as usize]);
+    let taken: Vec<bool> = {
+        let mut t = vec![false; mission.environment.regions.len()];
+        for (j, &r) in last.iter().enumerate() {
+            if j != i {
+                t[r as usize] = true;
+            }
+        }
+        t
+    };
+    // The entry: the nearest region of the round that no one rests on.
+    let (entry, next) = round
+        .iter()
+        .copied()
+        .filter(|&(r, _)| !taken[r] && from[r] != UNREACHABLE)
+        .min_by_key(|&(r, _)| (from[r], r))?;
+    let mut configs = rest.configs.clone();
+    let mut prefix_cost = rest.cost;
+    let mut start = last.to_vec();
+    if entry != last[i] as usize {
+        let (cost, walk) = walk_through(mission, &router.allowed, last, i, &[], entry, true)?;
+        configs.extend(walk.into_iter().skip(1));
+        prefix_cost += cost;
+        start[i] = entry as u16;
+        configs.push(start.clone());
+    }
+    // From the entry, the items in turn from the one it leads to.
+    let targets: Vec<&[usize]> = (0..set.len())
+        .map(|j| items[set[(next + j) % set.len()]].regions.as_slice())
+        .collect();
+    let (cycle_cost, cycle) = walk_round(router, &start, i, &targets)?;
+    Some(Walk {
+        configs,
+        cycle,
+        prefix_cost,
+        cycle_cost,
+        at: std::time::Instant::now(),
+    })
+}
+
 /// One robot's part of a shuttled cycle: from its resting region on item
 /// `kept` out to item `dropped` and back, or, as a `round_trip` (a named
 /// robot's own two items), from wherever it rests to both and back.
@@ -535,6 +734,39 @@ pub(crate) fn walk_through(
 mod tests {
     use super::*;
     use crate::model::task::task_model;
+
+    #[test]
+    fn one_robot_goes_round_three_demands_while_two_rest_on_the_others() {
+        // An 8 × 2 grid: `a & k` first, then `c & j` and `e & j` again and
+        // again, with a, c, e, k on the bottom row (x = 0, 2, 4, 7) and j
+        // above k. Three robots cannot rest on the five. R1 and R2 rest on
+        // j and k (a move each) and R0 goes round a, c and e from c1_0 (8
+        // a round), meeting `a & k` in the cycle. Going round c, e and k
+        // costs 2 + 10; a round through j never has `e & j`.
+        let task = "F (c0_0 & c7_0 & G F (c2_0 & c7_1 & F (c4_0 & c7_1)))";
+        let m = crate::testing::grid((8, 2), &[(1, 0), (6, 1), (6, 0)], false, task, "1");
+        let model = task_model(&m, None).expect("a model");
+        let spec = model.team(&m);
+        let router = Router::new(
+            &m,
+            &spec,
+            &model.automaton,
+            &model.atoms,
+            &Default::default(),
+        );
+        let mut plans: Vec<Walk> = Vec::new();
+        let mut accept =
+            |w: &Walk| crate::check::verify_plan(&m, None, &w.plan(1000), true).is_ok();
+        tour(&router, u128::MAX, &mut accept, &mut |w| {
+            plans.push(w.clone())
+        });
+        let best = plans.last().expect("a toured plan");
+        assert_eq!((best.prefix_cost, best.cycle_cost), (2000, 8000));
+        assert!(crate::check::verify_plan(&m, None, &best.plan(1000), true).is_ok());
+        // No resting plan: five demands, three robots.
+        let resting = router.park_on(router.labels[0], &[], None, &mut |_| {});
+        assert!(resting.is_none());
+    }
 
     #[test]
     fn of_the_shortest_ways_the_corridor_takes_one_through_the_fewest_robots() {
