@@ -485,6 +485,15 @@ fn routed_plans(
             emit(w, bound, Planner::Guided)
         });
     }
+    // The cheapest plan's cycle, entered by a way routed straight there.
+    if !settled.get() {
+        let best = cheapest.borrow().clone();
+        if let Some((w, by)) = best {
+            if let Some(short) = crate::fleet::shortcut::shortcut(&router, &w, &mut accept) {
+                emit(&short, bound, by);
+            }
+        }
+    }
     // The bound at the start, within the limits, for the cheapest plan.
     if known.is_none() {
         let start = crate::exact::engines::start_bound_within(mission, model, spec, Some(limits));
