@@ -31,22 +31,11 @@ pub fn shuttle(
     accept: &mut dyn FnMut(&Walk) -> bool,
     emit: &mut dyn FnMut(&Walk),
 ) {
-    let (mission, spec, atoms) = (router.mission, router.spec, router.atoms);
-    let alpha = mission.objective.suffix_weight as u128;
-    let objective = |s: &Walk| s.prefix_cost as u128 * 1000 + alpha * s.cycle_cost as u128;
-    // A shuttle's cycle is not entered at an accepting state.
-    if mission.objective.lasso != ltlteam_env::LassoMode::Free {
-        return;
-    }
-    let Some(&label) = router.labels.first() else {
+    let (mission, spec) = (router.mission, router.spec);
+    let objective = |s: &Walk| objective_of(mission, s);
+    let Some((label, items)) = first_demands(router) else {
         return;
     };
-    // The demands, as in `park_on`; pairs of them are tried only for a
-    // few.
-    let items = demands(atoms, label);
-    if items.len() > MAX_SHUTTLE_DEMANDS {
-        return;
-    }
     // Demands of one robot, and pairs of them one robot may serve both.
     let single = |p: &Atom| p.at_least == 1;
     let n = mission.robots.len();
@@ -142,6 +131,23 @@ pub fn shuttle(
     }
 }
 
+/// A walk's objective (millionths) under the mission's suffix weight.
+fn objective_of(mission: &Mission, w: &Walk) -> u128 {
+    w.prefix_cost as u128 * 1000 + mission.objective.suffix_weight as u128 * w.cycle_cost as u128
+}
+
+/// The first label and its demands (as in `park_on`), where shuttles and
+/// tours are tried: lassos that may be entered anywhere (a shuttle's cycle
+/// is not entered at an accepting state), labels of a few demands.
+fn first_demands<'a>(router: &Router<'a, '_>) -> Option<(ltlteam_automata::Cube, Vec<&'a Atom>)> {
+    if router.mission.objective.lasso != ltlteam_env::LassoMode::Free {
+        return None;
+    }
+    let &label = router.labels.first()?;
+    let items = demands(router.atoms, label);
+    (items.len() <= MAX_SHUTTLE_DEMANDS).then_some((label, items))
+}
+
 /// At most this many sets of demands are tried as tours.
 const MAX_TOURS: usize = 6;
 /// At most this many robots are tried as the walker of each tour.
@@ -160,19 +166,11 @@ pub fn tour(
     accept: &mut dyn FnMut(&Walk) -> bool,
     emit: &mut dyn FnMut(&Walk),
 ) {
-    let (mission, spec, atoms) = (router.mission, router.spec, router.atoms);
-    let alpha = mission.objective.suffix_weight as u128;
-    let objective = |s: &Walk| s.prefix_cost as u128 * 1000 + alpha * s.cycle_cost as u128;
-    if mission.objective.lasso != ltlteam_env::LassoMode::Free {
-        return;
-    }
-    let Some(&label) = router.labels.first() else {
+    let (mission, spec) = (router.mission, router.spec);
+    let objective = |s: &Walk| objective_of(mission, s);
+    let Some((label, items)) = first_demands(router).filter(|(_, items)| items.len() >= 2) else {
         return;
     };
-    let items = demands(atoms, label);
-    if items.len() < 2 || items.len() > MAX_SHUTTLE_DEMANDS {
-        return;
-    }
     let n = mission.robots.len();
     let unit = Distances::with_adjacency(&spec.classes[0].adjacency, router.allowed[0].clone());
     let fields: Vec<Box<[u32]>> = items.iter().map(|a| unit.field(&a.regions)).collect();
