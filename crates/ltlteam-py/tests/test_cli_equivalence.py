@@ -127,7 +127,7 @@ def test_networkx_mixed_team_plans_as_the_yaml_mission(cli):
     assert ltlteam.verify(m, p).valid
 
 
-def test_a_large_team_gets_a_routed_plan_with_its_gap(cli, tmp_path):
+def test_a_large_team_gets_a_routed_plan_and_its_bound(cli, tmp_path):
     import networkx as nx
 
     G = nx.grid_2d_graph(8, 8)
@@ -135,9 +135,13 @@ def test_a_large_team_gets_a_routed_plan_with_its_gap(cli, tmp_path):
     robots = {f"R{i}": f"c{i % 8}_{i // 8}" for i in range(12)}
     m = ltlteam.Mission.from_networkx(G, robots, "G F c7_7 & G F c0_7 & G F c7_0 & F c5_6 & G F (c2_7 & c6_2)")
     p = ltlteam.plan(m, max_states=500)
-    assert p.status == "limit" and p.gap is not None and p.lower_bound <= p.cost.objective
-    # The routed plan first, then the search's, when better.
+    # Past the explicit search's states: the routed plan first, then
+    # cheaper ones; the last meets the bound (21: a shorter way into the
+    # visits' cycle), so the answer is proven without the search.
+    assert p.improvements[0]["by"] == "routed"
     assert p.improvements[-1]["objective"] == p.cost.objective
+    assert p.status == "found" and p.optimal and p.gap is None
+    assert p.lower_bound == p.cost.objective == 21
     assert ltlteam.verify(m, p).valid
     path = tmp_path / "large.json"
     path.write_text(json.dumps(m.to_dict()))
