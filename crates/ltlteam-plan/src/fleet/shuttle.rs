@@ -133,7 +133,7 @@ pub fn shuttle(
 
 /// A walk's objective (millionths) under the mission's suffix weight.
 fn objective_of(mission: &Mission, w: &Walk) -> u128 {
-    w.prefix_cost as u128 * 1000 + mission.objective.suffix_weight as u128 * w.cycle_cost as u128
+    crate::outcome::Plan::objective_of(w.prefix_cost, w.cycle_cost, mission.objective.suffix_weight)
 }
 
 /// The first label and its demands (as in `park_on`), where shuttles and
