@@ -90,3 +90,21 @@ pub(crate) fn five(task: &str) -> Mission {
 pub(crate) fn six(task: &str) -> Mission {
     path(&["a", "b", "c", "d", "e", "f"], &[], &["a", "f"], task)
 }
+
+/// Hands `f` the router of `m`'s task, with the task's model: the model
+/// and the team the router borrows live here, for the call.
+pub(crate) fn with_router<R>(
+    m: &Mission,
+    f: impl FnOnce(&crate::fleet::router::Router<'_, '_>, &crate::model::task::TaskModel) -> R,
+) -> R {
+    let model = crate::model::task::task_model(m, None).expect("a model");
+    let spec = model.team(m);
+    let router = crate::fleet::router::Router::new(
+        m,
+        &spec,
+        &model.automaton,
+        &model.atoms,
+        &Default::default(),
+    );
+    f(&router, &model)
+}

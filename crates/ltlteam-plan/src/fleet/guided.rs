@@ -1029,38 +1029,31 @@ mod tests {
         // forbids d; it reaches d at the second move but the route lasts
         // three, so it waits in c.
         let m = crate::testing::path(&["a", "b", "c", "d", "e"], &[], &["b", "e"], "F d");
-        let model = task_model(&m, None).expect("a model");
-        let spec = model.team(&m);
-        let router = Router::new(
-            &m,
-            &spec,
-            &model.automaton,
-            &model.atoms,
-            &Default::default(),
-        );
-        let guide = Guide::new(&router, &model.automaton);
-        let d = m.environment.region("d").expect("d").index() as u16;
-        let bit = model
-            .atoms
-            .iter()
-            .position(|a| a.regions == [d as usize])
-            .expect("the atom d");
-        let transit = Some(Cube::literal(bit, false));
-        let r = |n: &str| m.environment.region(n).expect("a region").index() as u16;
-        let configs = vec![
-            vec![r("b"), r("e")],
-            vec![r("c"), r("e")],
-            vec![r("d"), r("e")],
-            vec![r("d"), r("e")],
-        ];
-        let ys = guide.late(configs, &[r("d"), r("e")], transit);
-        assert_eq!(
-            ys,
-            vec![
+        crate::testing::with_router(&m, |router, model| {
+            let guide = Guide::new(router, &model.automaton);
+            let d = m.environment.region("d").expect("d").index() as u16;
+            let bit = model
+                .atoms
+                .iter()
+                .position(|a| a.regions == [d as usize])
+                .expect("the atom d");
+            let transit = Some(Cube::literal(bit, false));
+            let r = |n: &str| m.environment.region(n).expect("a region").index() as u16;
+            let configs = vec![
+                vec![r("b"), r("e")],
                 vec![r("c"), r("e")],
-                vec![r("c"), r("e")],
-                vec![r("d"), r("e")]
-            ]
-        );
+                vec![r("d"), r("e")],
+                vec![r("d"), r("e")],
+            ];
+            let ys = guide.late(configs, &[r("d"), r("e")], transit);
+            assert_eq!(
+                ys,
+                vec![
+                    vec![r("c"), r("e")],
+                    vec![r("c"), r("e")],
+                    vec![r("d"), r("e")]
+                ]
+            );
+        })
     }
 }

@@ -983,7 +983,6 @@ pub(crate) fn passable(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::task::task_model;
 
     #[test]
     fn every_final_letter_is_routed_and_the_cheapest_kept() {
@@ -995,23 +994,16 @@ mod tests {
             &["b", "e"],
             "G F c & (G F a | G F f)",
         );
-        let model = task_model(&m, None).expect("a model");
-        let spec = model.team(&m);
-        let router = Router::new(
-            &m,
-            &spec,
-            &model.automaton,
-            &model.atoms,
-            &Default::default(),
-        );
-        assert!(router.labels.len() >= 2, "{:?}", router.labels);
-        let alpha = m.objective.suffix_weight;
-        let mut found: Vec<Walk> = Vec::new();
-        router.park(
-            &mut |w: &Walk| crate::check::verify_plan(&m, None, &w.plan(alpha), true).is_ok(),
-            &mut |w| found.push(w.clone()),
-        );
-        let best = found.last().expect("a plan");
-        assert_eq!(best.prefix_cost, 2000);
+        crate::testing::with_router(&m, |router, _| {
+            assert!(router.labels.len() >= 2, "{:?}", router.labels);
+            let alpha = m.objective.suffix_weight;
+            let mut found: Vec<Walk> = Vec::new();
+            router.park(
+                &mut |w: &Walk| crate::check::verify_plan(&m, None, &w.plan(alpha), true).is_ok(),
+                &mut |w| found.push(w.clone()),
+            );
+            let best = found.last().expect("a plan");
+            assert_eq!(best.prefix_cost, 2000);
+        })
     }
 }

@@ -78,7 +78,6 @@ pub(crate) fn shortcut(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::task::task_model;
 
     #[test]
     fn a_prefix_that_wanders_is_routed_straight_into_the_cycle() {
@@ -86,33 +85,26 @@ mod tests {
         // A plan whose prefix takes R1 to c and back before the cycle:
         // the same cycle is entered for 1 move instead of 3.
         let m = crate::testing::six("G F c & G F e & G !(c & e)");
-        let model = task_model(&m, None).expect("a model");
-        let spec = model.team(&m);
-        let router = Router::new(
-            &m,
-            &spec,
-            &model.automaton,
-            &model.atoms,
-            &Default::default(),
-        );
-        let at = |name: &str| m.environment.region(name).expect("a region").index() as u16;
-        let (a, b, c, e, f) = (at("a"), at("b"), at("c"), at("e"), at("f"));
-        // Prefix: R1 a → b → c → b; cycle: R1 b → c → b, then R2 f → e → f.
-        let walk = Walk {
-            configs: vec![vec![a, f], vec![b, f], vec![c, f], vec![b, f]],
-            cycle: vec![vec![b, f], vec![c, f], vec![b, f], vec![b, e]],
-            prefix_cost: 3000,
-            cycle_cost: 4000,
-            at: std::time::Instant::now(),
-        };
-        let mut accept =
-            |w: &Walk| crate::check::verify_plan(&m, None, &w.plan(1000), true).is_ok();
-        assert!(accept(&walk), "the wandering plan is lawful");
-        let short = shortcut(&router, &walk, &mut accept).expect("a shorter way in");
-        assert_eq!(short.prefix_cost, 1000);
-        assert_eq!(short.cycle_cost, 4000);
-        assert_eq!(short.configs, vec![vec![a, f], vec![b, f]]);
-        // Nothing to gain once the prefix is straight.
-        assert!(shortcut(&router, &short, &mut accept).is_none());
+        crate::testing::with_router(&m, |router, _| {
+            let at = |name: &str| m.environment.region(name).expect("a region").index() as u16;
+            let (a, b, c, e, f) = (at("a"), at("b"), at("c"), at("e"), at("f"));
+            // Prefix: R1 a → b → c → b; cycle: R1 b → c → b, then R2 f → e → f.
+            let walk = Walk {
+                configs: vec![vec![a, f], vec![b, f], vec![c, f], vec![b, f]],
+                cycle: vec![vec![b, f], vec![c, f], vec![b, f], vec![b, e]],
+                prefix_cost: 3000,
+                cycle_cost: 4000,
+                at: std::time::Instant::now(),
+            };
+            let mut accept =
+                |w: &Walk| crate::check::verify_plan(&m, None, &w.plan(1000), true).is_ok();
+            assert!(accept(&walk), "the wandering plan is lawful");
+            let short = shortcut(router, &walk, &mut accept).expect("a shorter way in");
+            assert_eq!(short.prefix_cost, 1000);
+            assert_eq!(short.cycle_cost, 4000);
+            assert_eq!(short.configs, vec![vec![a, f], vec![b, f]]);
+            // Nothing to gain once the prefix is straight.
+            assert!(shortcut(router, &short, &mut accept).is_none());
+        })
     }
 }

@@ -731,7 +731,6 @@ pub(crate) fn walk_through(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::task::task_model;
 
     #[test]
     fn one_robot_goes_round_three_demands_while_two_rest_on_the_others() {
@@ -743,27 +742,20 @@ mod tests {
         // costs 2 + 10; a round through j never has `e & j`.
         let task = "F (c0_0 & c7_0 & G F (c2_0 & c7_1 & F (c4_0 & c7_1)))";
         let m = crate::testing::grid((8, 2), &[(1, 0), (6, 1), (6, 0)], false, task, "1");
-        let model = task_model(&m, None).expect("a model");
-        let spec = model.team(&m);
-        let router = Router::new(
-            &m,
-            &spec,
-            &model.automaton,
-            &model.atoms,
-            &Default::default(),
-        );
-        let mut plans: Vec<Walk> = Vec::new();
-        let mut accept =
-            |w: &Walk| crate::check::verify_plan(&m, None, &w.plan(1000), true).is_ok();
-        tour(&router, u128::MAX, &mut accept, &mut |w| {
-            plans.push(w.clone())
-        });
-        let best = plans.last().expect("a toured plan");
-        assert_eq!((best.prefix_cost, best.cycle_cost), (2000, 8000));
-        assert!(crate::check::verify_plan(&m, None, &best.plan(1000), true).is_ok());
-        // No resting plan: five demands, three robots.
-        let resting = router.park_on(router.labels[0], &[], None, &mut |_| {});
-        assert!(resting.is_none());
+        crate::testing::with_router(&m, |router, _| {
+            let mut plans: Vec<Walk> = Vec::new();
+            let mut accept =
+                |w: &Walk| crate::check::verify_plan(&m, None, &w.plan(1000), true).is_ok();
+            tour(router, u128::MAX, &mut accept, &mut |w| {
+                plans.push(w.clone())
+            });
+            let best = plans.last().expect("a toured plan");
+            assert_eq!((best.prefix_cost, best.cycle_cost), (2000, 8000));
+            assert!(crate::check::verify_plan(&m, None, &best.plan(1000), true).is_ok());
+            // No resting plan: five demands, three robots.
+            let resting = router.park_on(router.labels[0], &[], None, &mut |_| {});
+            assert!(resting.is_none());
+        })
     }
 
     #[test]
@@ -777,33 +769,26 @@ mod tests {
             "G F R0@c4_2",
             "1",
         );
-        let model = task_model(&m, None).expect("a model");
-        let spec = model.team(&m);
-        let router = Router::new(
-            &m,
-            &spec,
-            &model.automaton,
-            &model.atoms,
-            &Default::default(),
-        );
-        let at = |name: &str| m.environment.region(name).expect("a cell").index();
-        let mut taken = vec![false; m.environment.regions.len()];
-        for &s in &router.starts {
-            taken[s as usize] = true;
-        }
-        let way = shortest_way(&router, 0, &[at("c0_0")], &[at("c4_2")], &taken);
-        assert_eq!(way.len(), 7, "a shortest way: {way:?}");
-        let through: Vec<usize> = way[..way.len() - 1]
-            .iter()
-            .copied()
-            .filter(|&r| taken[r] && r != at("c0_0"))
-            .collect();
-        assert!(through.is_empty(), "through robots at {through:?}");
-        // Without robots to avoid, a way of the same length.
-        let free = vec![false; taken.len()];
-        assert_eq!(
-            shortest_way(&router, 0, &[at("c0_0")], &[at("c4_2")], &free).len(),
-            7
-        );
+        crate::testing::with_router(&m, |router, _| {
+            let at = |name: &str| m.environment.region(name).expect("a cell").index();
+            let mut taken = vec![false; m.environment.regions.len()];
+            for &s in &router.starts {
+                taken[s as usize] = true;
+            }
+            let way = shortest_way(router, 0, &[at("c0_0")], &[at("c4_2")], &taken);
+            assert_eq!(way.len(), 7, "a shortest way: {way:?}");
+            let through: Vec<usize> = way[..way.len() - 1]
+                .iter()
+                .copied()
+                .filter(|&r| taken[r] && r != at("c0_0"))
+                .collect();
+            assert!(through.is_empty(), "through robots at {through:?}");
+            // Without robots to avoid, a way of the same length.
+            let free = vec![false; taken.len()];
+            assert_eq!(
+                shortest_way(router, 0, &[at("c0_0")], &[at("c4_2")], &free).len(),
+                7
+            );
+        })
     }
 }
