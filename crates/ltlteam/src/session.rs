@@ -305,6 +305,39 @@ pub fn verify_document(mission: &Mission, doc: &PlanDocument) -> Result<Verdict,
     })
 }
 
+/// Checks the paper's cut of a plan document under `lasso: accepting`:
+/// the cycle starts where a run of the automaton is accepting, and one
+/// traversal brings that run back to its state
+/// ([`ltlteam_plan::check::verify::verify_cut`]). The automaton is
+/// `automaton` (the one the plan was made with, `--automaton`) or else the
+/// task's own translation. `Ok(None)` when the cut holds or the mission's
+/// lasso is free; `Ok(Some(why))` when it does not; `Err` when the
+/// automaton cannot be had or the document does not fit the mission.
+/// The rest of the plan is [`verify_document`]'s to check.
+pub fn verify_cut_of_document(
+    mission: &Mission,
+    doc: &PlanDocument,
+    automaton: Option<ltlteam_automata::Buchi>,
+) -> Result<Option<String>, Error> {
+    if mission.objective.lasso != ltlteam_env::LassoMode::Accepting {
+        return Ok(None);
+    }
+    let check = doc
+        .to_check()
+        .map_err(|e| Error::new(ErrorKind::Document, e))?;
+    let model = ltlteam_plan::task_model(mission, automaton).map_err(|e| {
+        Error::new(
+            ErrorKind::Document,
+            format!("the cut of `lasso: accepting` is checked on the task's automaton, which could not be had: {e}"),
+        )
+    })?;
+    Ok(
+        ltlteam_plan::check::verify::verify_cut(mission, &check, &model.automaton)
+            .err()
+            .map(|e| e.0),
+    )
+}
+
 /// Verifies a plan document before a command uses it (`render`, `schedule`,
 /// `verify-schedule`, `simulate` and their Python equivalents): a plan that
 /// does not hold is refused with the verifier's reason, as bad input.

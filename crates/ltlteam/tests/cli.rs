@@ -54,6 +54,90 @@ fn plan_prints_a_table_and_json() {
 }
 
 #[test]
+fn verify_checks_the_cut_of_lasso_accepting_on_the_automaton_of_the_plan() {
+    let dir = std::env::temp_dir().join(format!("ltlteam-cut-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let hoa = root().join("testdata/case-study/ltl2ba-automaton.hoa");
+    let hoa = hoa.to_str().unwrap();
+    let with_ltl2ba = dir.join("ltl2ba.json");
+    let ours = dir.join("ours.json");
+    let (a, b) = (with_ltl2ba.to_str().unwrap(), ours.to_str().unwrap());
+    let cs = case_study();
+    for args in [
+        vec![
+            "plan",
+            &cs,
+            "--automaton",
+            hoa,
+            "--lasso",
+            "accepting",
+            "-o",
+            a,
+        ],
+        vec!["plan", &cs, "--lasso", "accepting", "-o", b],
+    ] {
+        let out = ltlteam(&args);
+        assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    }
+    let verify = |extra: &[&str], plan: &str| {
+        let mut args = vec!["verify"];
+        args.extend_from_slice(extra);
+        args.extend_from_slice(&[&cs, plan]);
+        ltlteam(&args)
+    };
+    // Each plan keeps the cut of the automaton it was made on.
+    for (extra, plan) in [
+        (vec!["--lasso", "accepting", "--automaton", hoa], a),
+        (vec!["--lasso", "accepting"], b),
+    ] {
+        let out = verify(&extra, plan);
+        assert_eq!(out.status.code(), Some(0), "{}", text(&out.stdout));
+    }
+    // The ltl2ba plan's cycle does not start where a run of our automaton
+    // accepts: refused, with the way to check it on its own automaton.
+    let out = verify(&["--lasso", "accepting"], a);
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stdout));
+    let said = text(&out.stdout);
+    assert!(
+        said.contains("breaks the cut of `lasso: accepting`"),
+        "{said}"
+    );
+    assert!(said.contains("verify --automaton FILE"), "{said}");
+    // The same moves with the cycle cut one step later: the word is the
+    // same, so the task holds, but the cycle no longer starts where the
+    // run accepts.
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&with_ltl2ba).unwrap()).unwrap();
+    let suffix = v["suffix"].as_array().unwrap().clone();
+    assert_eq!(suffix.len(), 2, "{v}");
+    v["prefix"].as_array_mut().unwrap().push(suffix[0].clone());
+    v["suffix"] = serde_json::json!([suffix[1], suffix[0]]);
+    v["cost"]["prefix"] = 19.into();
+    v["cost"]["objective"] = 21.into();
+    v["optimal"] = false.into();
+    let later = dir.join("later.json");
+    std::fs::write(&later, v.to_string()).unwrap();
+    let later = later.to_str().unwrap();
+    let out = verify(&[], later);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stdout));
+    let out = verify(&["--lasso", "accepting", "--automaton", hoa], later);
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stdout));
+    let said = text(&out.stdout);
+    assert!(
+        said.contains("no run of the automaton is in an accepting state"),
+        "{said}"
+    );
+    // An automaton is read only for the cut.
+    let out = verify(&["--automaton", hoa], a);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        text(&out.stderr).contains("--lasso accepting"),
+        "{}",
+        text(&out.stderr)
+    );
+}
+
+#[test]
 fn written_plans_verify_and_tampered_ones_do_not() {
     let dir = std::env::temp_dir().join(format!("ltlteam-verify-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

@@ -1,11 +1,11 @@
 //! `ltlteam plan`.
 
 use ltlteam::document::{region_names, PlanDocument};
+use ltlteam::env::Mission;
 use ltlteam::message;
 use ltlteam::plan::{satisfying_starts, Outcome, Plan, PlanError, Stats};
 use ltlteam::session;
 use ltlteam::settings::{Caller, Settings};
-use ltlteam::{automata::hoa, env::Mission};
 use std::path::PathBuf;
 
 /// Arguments of `ltlteam plan`.
@@ -137,32 +137,13 @@ pub fn run(args: PlanArgs) -> u8 {
         }
     };
     let automaton = match &args.settings.automaton {
-        Some(path) => {
-            let t = match session::read_text(path) {
-                Ok(t) => t,
-                Err(e) => {
-                    eprintln!("{e}");
-                    return 2;
-                }
-            };
-            match hoa::parse_hoa(&t) {
-                Ok(b) => Some(b),
-                Err(e) => {
-                    eprintln!(
-                        "{}",
-                        message::at(
-                            &path.display().to_string(),
-                            &t,
-                            e.line,
-                            e.column,
-                            &e.message,
-                            None
-                        )
-                    );
-                    return 2;
-                }
+        Some(path) => match super::settings::read_automaton(path) {
+            Ok(b) => Some(b),
+            Err(e) => {
+                eprintln!("{e}");
+                return 2;
             }
-        }
+        },
         None => None,
     };
     let settings = Settings {

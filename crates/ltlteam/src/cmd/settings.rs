@@ -2,7 +2,23 @@
 //! table [`ltlteam::settings::SETTINGS`].
 
 use ltlteam::settings::{Kind, Settings, Value, SETTINGS};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+
+/// Reads the automaton of `--automaton FILE` (HOA); a message that points
+/// into the file when it cannot.
+pub fn read_automaton(path: &Path) -> Result<ltlteam::automata::Buchi, String> {
+    let text = ltlteam::session::read_text(path).map_err(|e| e.to_string())?;
+    ltlteam::automata::hoa::parse_hoa(&text).map_err(|e| {
+        ltlteam::message::at(
+            &path.display().to_string(),
+            &text,
+            e.line,
+            e.column,
+            &e.message,
+            None,
+        )
+    })
+}
 
 /// The planning settings as flags; the automaton is a file to read.
 #[derive(Clone, Debug, Default)]

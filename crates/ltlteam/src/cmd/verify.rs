@@ -15,6 +15,14 @@ pub struct VerifyArgs {
     /// Print the verdict as JSON (schema ltlteam/verification/v1)
     #[arg(long)]
     json: bool,
+    /// The lasso mode the plan was made under, when not the mission's:
+    /// under `accepting` the paper's cut is checked too
+    #[arg(long, value_name = "MODE", value_parser = ["free", "accepting"])]
+    lasso: Option<String>,
+    /// Check the cut of `--lasso accepting` on this automaton (HOA), the
+    /// one the plan was made with, instead of the task's translation
+    #[arg(long, value_name = "FILE")]
+    automaton: Option<PathBuf>,
 }
 
 /// Reads a mission and a plan file, with messages that point into them.
@@ -46,7 +54,42 @@ pub fn run(args: VerifyArgs) -> u8 {
             return 2;
         }
     };
-    let (code, line, cost) = match session::verify_document(&loaded.mission, &doc) {
+    let mut mission = loaded.mission.clone();
+    match args.lasso.as_deref() {
+        Some("accepting") => mission.objective.lasso = ltlteam::env::LassoMode::Accepting,
+        Some(_) => mission.objective.lasso = ltlteam::env::LassoMode::Free,
+        None => {}
+    }
+    if args.automaton.is_some() && mission.objective.lasso != ltlteam::env::LassoMode::Accepting {
+        eprintln!(
+            "error: --automaton is read only to check the cut of `lasso: accepting`, and the lasso is free (the mission's, or --lasso free)\n  = help: add --lasso accepting if the plan was made under it"
+        );
+        return 2;
+    }
+    let automaton = match &args.automaton {
+        Some(path) => match super::settings::read_automaton(path) {
+            Ok(b) => Some(b),
+            Err(e) => {
+                eprintln!("{e}");
+                return 2;
+            }
+        },
+        None => None,
+    };
+    let verdict = session::verify_document(&mission, &doc).and_then(|v| match v {
+        session::Verdict::Holds(r) => {
+            let given = automaton.is_some();
+            Ok(match session::verify_cut_of_document(&mission, &doc, automaton)? {
+                None => session::Verdict::Holds(r),
+                Some(why) if given => session::Verdict::Fails(why),
+                Some(why) => session::Verdict::Fails(format!(
+                    "{why} (the task's own automaton; a plan made with --automaton FILE is checked with verify --automaton FILE)"
+                )),
+            })
+        }
+        fails => Ok(fails),
+    });
+    let (code, line, cost) = match verdict {
         Err(e) => {
             eprintln!("error: {}: {e}", args.plan.display());
             return 2;
