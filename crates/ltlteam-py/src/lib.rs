@@ -760,20 +760,55 @@ fn read_document(text: &str) -> PyResult<PlanDocument> {
 }
 
 /// Verifies a plan document against its mission; gives `{"valid", "message",
-/// "cost"}` as JSON text.
+/// "cost"}` as JSON text. Under `lasso="accepting"` (the mission's, or the
+/// setting's) the paper's cut is checked too, on the task's automaton or on
+/// the `automaton` setting's.
 #[pyfunction]
-fn verify(py: Python<'_>, mission: &NativeMission, plan: &str) -> PyResult<String> {
+#[pyo3(signature = (mission, plan, **settings))]
+fn verify(
+    py: Python<'_>,
+    mission: &NativeMission,
+    plan: &str,
+    settings: Option<&Bound<'_, PyDict>>,
+) -> PyResult<String> {
+    let settings = self::settings(settings)?;
     let doc = read_document(plan)?;
-    let loaded = mission.loaded.clone();
-    let weight = doc.cost.as_ref().map_or(
-        Thousandths(loaded.mission.objective.suffix_weight as u128),
-        |c| c.suffix_weight,
-    );
+    let mut checked = mission.loaded.mission.clone();
+    settings
+        .apply(&mut checked, Caller::Python)
+        .map_err(value_error)?;
+    if settings.automaton.is_some() && checked.objective.lasso != ltlteam::env::LassoMode::Accepting
+    {
+        return Err(PyValueError::new_err(
+            "automaton is read only to check the cut of lasso='accepting', and the lasso is free (add lasso='accepting' if the plan was made under it)",
+        ));
+    }
+    let weight = doc
+        .cost
+        .as_ref()
+        .map_or(Thousandths(checked.objective.suffix_weight as u128), |c| {
+            c.suffix_weight
+        });
+    let automaton = settings.automaton.clone();
     let verdict = run_detached(
         py,
         None,
         |_| Ok(()),
-        move || session::verify_document(&loaded.mission, &doc),
+        move || {
+            let given = automaton.is_some();
+            match session::verify_document(&checked, &doc)? {
+                session::Verdict::Holds(r) => {
+                    Ok(match session::verify_cut_of_document(&checked, &doc, automaton)? {
+                        None => session::Verdict::Holds(r),
+                        Some(why) if given => session::Verdict::Fails(why),
+                        Some(why) => session::Verdict::Fails(format!(
+                            "{why} (the task's own automaton; a plan made with automaton=... is checked with verify(..., automaton=...))"
+                        )),
+                    })
+                }
+                fails => Ok(fails),
+            }
+        },
     )?
     .map_err(value_error)?;
     let v = match verdict {

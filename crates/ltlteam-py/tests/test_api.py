@@ -165,6 +165,39 @@ def test_verify_accepts_plans_and_catches_tampering(case_study):
         ltlteam.verify(case_study, dict(bare, status="infeasible"))
 
 
+def test_verify_checks_the_cut_of_lasso_accepting_on_the_plans_automaton(root, case_study):
+    hoa = (root / "testdata" / "case-study" / "ltl2ba-automaton.hoa").read_text()
+    paper = ltlteam.Automaton.from_hoa(hoa)
+    p = ltlteam.plan(case_study, lasso="accepting", automaton=paper)
+    assert ltlteam.verify(case_study, p).valid
+    assert ltlteam.verify(case_study, p, lasso="accepting", automaton=paper).valid
+    # The cut of our own automaton is another: the plan breaks it.
+    v = ltlteam.verify(case_study, p, lasso="accepting")
+    assert not v.valid
+    assert "breaks the cut of `lasso: accepting`" in v.message
+    assert "automaton=" in v.message
+    ours = ltlteam.plan(case_study, lasso="accepting")
+    assert ltlteam.verify(case_study, ours, lasso="accepting").valid
+    # The cycle cut one step later: the same word, the cut broken.
+    d = p.to_dict()
+    first, second = d["suffix"]
+    d["prefix"].append(first)
+    d["suffix"] = [second, first]
+    d["cost"]["prefix"] += 1
+    d["cost"]["objective"] += 1
+    d["optimal"] = False
+    assert ltlteam.verify(case_study, d).valid
+    v = ltlteam.verify(case_study, d, lasso="accepting", automaton=paper)
+    assert not v.valid
+    assert "no run of the automaton is in an accepting state" in v.message
+    with pytest.raises(ValueError, match="lasso='accepting'"):
+        ltlteam.verify(case_study, p, automaton=paper)
+    with pytest.raises(ValueError, match="lasso"):
+        ltlteam.verify(case_study, p, lasso="sometimes")
+    with pytest.raises(TypeError, match="automaton"):
+        ltlteam.verify(case_study, p, lasso="accepting", automaton=hoa)
+
+
 def test_pictures_and_waypoints(case_study):
     p = ltlteam.plan(case_study)
     svg = ltlteam.render_svg(case_study, p)

@@ -844,17 +844,32 @@ class Schedule:
         )
 
 
-def verify(mission: Mission, plan: Union[Plan, Mapping[str, Any], str]) -> Verification:
+def verify(
+    mission: Mission,
+    plan: Union[Plan, Mapping[str, Any], str],
+    *,
+    lasso: Optional[str] = None,
+    automaton: Optional[Automaton] = None,
+) -> Verification:
     """Checks a plan (a :class:`Plan` or a plan document as a dict) against
     the mission, as ``ltlteam verify`` does: the start, every step
     (adjacency, staying, collisions, swaps), the task on the lasso, and the
-    stated costs.
+    stated costs. Under ``lasso="accepting"`` (the mission's, or given
+    here) the paper's cut is checked too: on the task's own automaton, or
+    on ``automaton``, the one the plan was made with.
 
     >>> ltlteam.verify(m, p).valid
     True
     """
+    if automaton is not None:
+        _expect(automaton, "automaton", Automaton, "an ltlteam.Automaton")
     doc = _document(plan, mission)
-    v = json.loads(_ltlteam.verify(mission._native, doc))
+    settings = {}
+    if lasso is not None:
+        settings["lasso"] = lasso
+    if automaton is not None:
+        settings["automaton"] = automaton._native
+    v = json.loads(_ltlteam.verify(mission._native, doc, **settings))
     cost = None if v["cost"] is None else Cost(**v["cost"])
     return Verification(valid=v["valid"], message=v["message"], cost=cost)
 

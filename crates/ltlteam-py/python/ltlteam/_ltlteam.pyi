@@ -65,7 +65,12 @@ def plan_many(
     suboptimal: Optional[float] = None,
     search: Optional[str] = None,
 ) -> List[str]: ...
-def verify(mission: NativeMission, plan: str) -> str: ...
+def verify(
+    mission: NativeMission,
+    plan: str,
+    lasso: Optional[str] = None,
+    automaton: Optional[NativeAutomaton] = None,
+) -> str: ...
 def revise(
     mission: NativeMission,
     plan: str,
