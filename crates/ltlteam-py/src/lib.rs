@@ -794,21 +794,7 @@ fn verify(
         py,
         None,
         |_| Ok(()),
-        move || {
-            let given = automaton.is_some();
-            match session::verify_document(&checked, &doc)? {
-                session::Verdict::Holds(r) => {
-                    Ok(match session::verify_cut_of_document(&checked, &doc, automaton)? {
-                        None => session::Verdict::Holds(r),
-                        Some(why) if given => session::Verdict::Fails(why),
-                        Some(why) => session::Verdict::Fails(format!(
-                            "{why} (the task's own automaton; a plan made with automaton=... is checked with verify(..., automaton=...))"
-                        )),
-                    })
-                }
-                fails => Ok(fails),
-            }
-        },
+        move || session::verify_with_cut(&checked, &doc, automaton, "verify(..., automaton=...)"),
     )?
     .map_err(value_error)?;
     let v = match verdict {

@@ -305,23 +305,29 @@ pub fn verify_document(mission: &Mission, doc: &PlanDocument) -> Result<Verdict,
     })
 }
 
-/// Checks the paper's cut of a plan document under `lasso: accepting`:
-/// the cycle starts where a run of the automaton is accepting, and one
+/// [`verify_document`], and under `lasso: accepting` the paper's cut: the
+/// cycle starts where a run of the automaton is accepting, and one
 /// traversal brings that run back to its state
 /// ([`ltlteam_plan::check::verify::verify_cut`]). The automaton is
-/// `automaton` (the one the plan was made with, `--automaton`) or else the
-/// task's own translation. `Ok(None)` when the cut holds or the mission's
-/// lasso is free; `Ok(Some(why))` when it does not; `Err` when the
-/// automaton cannot be had or the document does not fit the mission.
-/// The rest of the plan is [`verify_document`]'s to check.
-pub fn verify_cut_of_document(
+/// `automaton` (the one the plan was made with) or else the task's own
+/// translation; `elsewhere` says, as the caller spells it, how a plan made
+/// on another automaton is checked (`verify --automaton FILE`), and goes
+/// into the reason when the task's own automaton refuses the cut. `Err`
+/// is a document that does not fit the mission, or a task without an
+/// automaton under the cut.
+pub fn verify_with_cut(
     mission: &Mission,
     doc: &PlanDocument,
     automaton: Option<ltlteam_automata::Buchi>,
-) -> Result<Option<String>, Error> {
-    if mission.objective.lasso != ltlteam_env::LassoMode::Accepting {
-        return Ok(None);
+    elsewhere: &str,
+) -> Result<Verdict, Error> {
+    let held = verify_document(mission, doc)?;
+    if mission.objective.lasso != ltlteam_env::LassoMode::Accepting
+        || !matches!(held, Verdict::Holds(_))
+    {
+        return Ok(held);
     }
+    let given = automaton.is_some();
     let check = doc
         .to_check()
         .map_err(|e| Error::new(ErrorKind::Document, e))?;
@@ -332,9 +338,14 @@ pub fn verify_cut_of_document(
         )
     })?;
     Ok(
-        ltlteam_plan::check::verify::verify_cut(mission, &check, &model.automaton)
-            .err()
-            .map(|e| e.0),
+        match ltlteam_plan::check::verify::verify_cut(mission, &check, &model.automaton) {
+            Ok(()) => held,
+            Err(e) if given => Verdict::Fails(e.0),
+            Err(e) => Verdict::Fails(format!(
+                "{} (on the task's own automaton; a plan made on another is checked with {elsewhere})",
+                e.0
+            )),
+        },
     )
 }
 

@@ -76,19 +76,7 @@ pub fn run(args: VerifyArgs) -> u8 {
         },
         None => None,
     };
-    let verdict = session::verify_document(&mission, &doc).and_then(|v| match v {
-        session::Verdict::Holds(r) => {
-            let given = automaton.is_some();
-            Ok(match session::verify_cut_of_document(&mission, &doc, automaton)? {
-                None => session::Verdict::Holds(r),
-                Some(why) if given => session::Verdict::Fails(why),
-                Some(why) => session::Verdict::Fails(format!(
-                    "{why} (the task's own automaton; a plan made with --automaton FILE is checked with verify --automaton FILE)"
-                )),
-            })
-        }
-        fails => Ok(fails),
-    });
+    let verdict = session::verify_with_cut(&mission, &doc, automaton, "verify --automaton FILE");
     let (code, line, cost) = match verdict {
         Err(e) => {
             eprintln!("error: {}: {e}", args.plan.display());
