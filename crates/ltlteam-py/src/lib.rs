@@ -33,6 +33,10 @@ use std::time::{Duration, Instant};
 const STACK_BYTES: usize = 256 << 20;
 /// How often the waiting thread looks at signals.
 const TICK: Duration = Duration::from_millis(50);
+/// How often a plan on the caller's thread looks at signals and progress,
+/// at the search's reports: well under PROGRESS_EVERY, so that the
+/// callback's calls are not spaced to two looks apart.
+const INLINE_TICK: Duration = Duration::from_millis(10);
 /// The deepest task planned on the caller's thread (see [`shallow_task`]).
 const INLINE_DEPTH: u32 = 64;
 /// How often the progress callback is called.
@@ -558,7 +562,7 @@ fn plan(
             let mut failure: Option<PyErr> = None;
             let mut last_check = Instant::now();
             let planned = plan_one(&loaded, &settings, &cancel, &mut |p| {
-                if failure.is_some() || last_check.elapsed() < TICK {
+                if failure.is_some() || last_check.elapsed() < INLINE_TICK {
                     return;
                 }
                 last_check = Instant::now();

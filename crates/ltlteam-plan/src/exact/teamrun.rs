@@ -365,7 +365,7 @@ pub fn search(
                 return Searched::Stopped(f, Some(reason));
             }
         }
-        if pops % 4096 == 1 {
+        if pops % crate::exact::astar::PROGRESS_POPS == 1 {
             let bytes = (s.nodes.len() * (std::mem::size_of::<Node>() + 48)) as u64
                 + heuristic.as_ref().map_or(0, |h| h.memo_bytes());
             progress(Progress {
@@ -374,6 +374,11 @@ pub fn search(
                 best: None,
                 bound: Some(f),
             });
+        }
+        // The limits at points of their own, which progress does not move.
+        if pops % 4096 == 1 {
+            let bytes = (s.nodes.len() * (std::mem::size_of::<Node>() + 48)) as u64
+                + heuristic.as_ref().map_or(0, |h| h.memo_bytes());
             if let Some(reason) = limits.reached(s.nodes.len(), bytes) {
                 return Searched::Stopped(f, Some(reason));
             }

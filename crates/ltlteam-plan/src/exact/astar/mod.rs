@@ -55,6 +55,9 @@ const PARTIAL: u32 = 1 << 31;
 /// At most this many nodes of each kind: the entry and the phase share a
 /// word in the table.
 const MAX_NODES: usize = 1 << 30;
+/// Progress goes out every this many pops (the limits and the budget
+/// are checked every 4096).
+pub(crate) const PROGRESS_POPS: usize = 1024;
 
 /// A product state reached, in one phase (and, on the cycle, from one
 /// entry).
@@ -566,7 +569,9 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
                     return Searched::Stopped(best, bound, reason);
                 }
             }
-            if pops % 4096 == 1 || self.table.nodes.len() > state_cap {
+            // Progress goes out more often than the checks below, whose
+            // points decide where a search stops (and must not move).
+            if pops % PROGRESS_POPS == 1 {
                 let figures = self.figures();
                 progress(Progress {
                     states: figures.stored,
@@ -576,6 +581,9 @@ impl<'a, const W: usize, const R: usize> Search<'a, W, R> {
                         .map(|i| self.table.nodes[i as usize].g as u128),
                     bound: Some(q.f as u128 * 1000 / self.goal.weight as u128),
                 });
+            }
+            if pops % 4096 == 1 || self.table.nodes.len() > state_cap {
+                let figures = self.figures();
                 if figures.stored + figures.partial / self.n > self.budget {
                     return Searched::OverBudget;
                 }
